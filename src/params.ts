@@ -1,0 +1,140 @@
+// The one parameter schema. GUI ranges, shader uniforms and URL parsing all read it:
+// adding a control is one entry here.
+
+export type Group = 'planet' | 'cloud' | 'animation' | 'view';
+
+interface Base<K extends string, V> {
+  /** Dotted path, also the URL key: `planet.octaves`. */
+  readonly path: `${Group}.${K}`;
+  /** Label shown in the GUI (unique inside its folder: lil-gui save/load needs it). */
+  readonly name: string;
+  readonly default: V;
+  /** Uniform fed by this value, if any. Enums feed their option index. */
+  readonly uniform?: string;
+}
+
+export interface NumberSpec extends Base<string, number> {
+  readonly kind: 'number';
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+}
+export interface BoolSpec extends Base<string, boolean> {
+  readonly kind: 'bool';
+}
+export interface EnumSpec extends Base<string, string> {
+  readonly kind: 'enum';
+  readonly options: readonly string[];
+}
+export type ParamSpec = NumberSpec | BoolSpec | EnumSpec;
+export type Value = number | boolean | string;
+
+const num = (path: NumberSpec['path'], name: string, def: number, min: number, max: number, step: number, uniform?: string): NumberSpec =>
+  ({ kind: 'number', path, name, default: def, min, max, step, uniform });
+const bool = (path: BoolSpec['path'], name: string, def: boolean, uniform?: string): BoolSpec =>
+  ({ kind: 'bool', path, name, default: def, uniform });
+const choice = (path: EnumSpec['path'], name: string, options: readonly string[], def: string, uniform?: string): EnumSpec =>
+  ({ kind: 'enum', path, name, options, default: def, uniform });
+
+export const PALETTES = ['terrain', 'cosine', 'gas giant'] as const;
+
+export const SCHEMA: readonly ParamSpec[] = [
+  bool('planet.enabled', 'Show planet', true),
+  num('planet.detail', 'Detail', 48, 1, 160, 1),
+  num('planet.octaves', 'Octaves', 6, 1, 10, 1, 'uOctaves'),
+  num('planet.persistence', 'Persistence', 0.5, 0, 1, 0.01, 'uPersistence'),
+  num('planet.frequency', 'Frequency', 1.4, 0.1, 8, 0.01, 'uFrequency'),
+  num('planet.lacunarity', 'Lacunarity', 2, 1, 4, 0.01, 'uLacunarity'),
+  num('planet.amplitude', 'Amplitude', 0.12, 0, 0.5, 0.001, 'uAmplitude'),
+  num('planet.seaLevel', 'Sea level', 0, -1, 1, 0.01, 'uSeaLevel'),
+  choice('planet.palette', 'Palette', PALETTES, 'terrain', 'uPalette'),
+
+  bool('cloud.enabled', 'Show cloud', true),
+  num('cloud.octaves', 'Octaves', 5, 1, 10, 1, 'uOctaves'),
+  num('cloud.persistence', 'Persistence', 0.5, 0, 1, 0.01, 'uPersistence'),
+  num('cloud.frequency', 'Frequency', 1.6, 0.1, 8, 0.01, 'uFrequency'),
+  num('cloud.lacunarity', 'Lacunarity', 2.1, 1, 4, 0.01, 'uLacunarity'),
+  num('cloud.density', 'Density', 6, 0, 20, 0.1, 'uDensity'),
+  num('cloud.coverage', 'Coverage', 0.7, 0, 1, 0.01, 'uCoverage'),
+  num('cloud.anisotropy', 'Forward scatter', 0.5, -0.9, 0.9, 0.01, 'uAnisotropy'),
+
+  num('animation.speed', 'Speed', 1, 0, 5, 0.01),
+  bool('animation.paused', 'Pause', false),
+
+  bool('view.wireframe', 'Wireframe', false),
+  bool('view.autoRotate', 'Auto-rotate', true),
+];
+
+export const SPEC_BY_PATH: ReadonlyMap<string, ParamSpec> = new Map(SCHEMA.map((s) => [s.path, s]));
+
+export type Params = Record<Group, Record<string, Value>>;
+
+export function groupOf(spec: ParamSpec): Group {
+  return spec.path.slice(0, spec.path.indexOf('.')) as Group;
+}
+export function keyOf(spec: ParamSpec): string {
+  return spec.path.slice(spec.path.indexOf('.') + 1);
+}
+
+export function defaults(): Params {
+  const p: Params = { planet: {}, cloud: {}, animation: {}, view: {} };
+  for (const s of SCHEMA) p[groupOf(s)][keyOf(s)] = s.default;
+  return p;
+}
+
+/** What a uniform receives for this value: numbers as they are, enums as their index. */
+export function uniformValue(spec: ParamSpec, value: Value): number | boolean {
+  if (spec.kind === 'enum') return spec.options.indexOf(value as string);
+  return value as number | boolean;
+}
+
+export type Coerced = { ok: true; value: Value; warning?: string } | { ok: false; warning: string };
+
+const MAX_INPUT_LENGTH = 64;
+const TRUE_WORDS = new Set(['', 'true', '1', 'on', 'yes']);
+const FALSE_WORDS = new Set(['false', '0', 'off', 'no']);
+
+/**
+ * Validate one raw value (a URL string, or anything a script passes) against its spec.
+ * Numbers are clamped and snapped to the step; junk is refused with a reason.
+ */
+export function coerce(spec: ParamSpec, raw: unknown): Coerced {
+  const bad = (why: string): Coerced => ({ ok: false, warning: `${spec.path}: ${why}; keeping the current value` });
+  if (typeof raw === 'string' && raw.length > MAX_INPUT_LENGTH) return bad(`value is ${raw.length} characters long`);
+  const shown = typeof raw === 'string' ? JSON.stringify(raw) : String(raw);
+
+  switch (spec.kind) {
+    case 'number': {
+      let n: number;
+      if (typeof raw === 'number') n = raw;
+      else if (typeof raw === 'string' && /^\s*[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?\s*$/i.test(raw)) n = Number(raw);
+      else return bad(`${shown} is not a number`);
+      if (!Number.isFinite(n)) return bad(`${shown} is not a finite number`);
+      const clamped = clamp(snap(clamp(n, spec), spec), spec);
+      if (n < spec.min || n > spec.max) return { ok: true, value: clamped, warning: `${spec.path}: ${n} is outside [${spec.min}, ${spec.max}]; clamped to ${clamped}` };
+      return { ok: true, value: clamped };
+    }
+    case 'bool': {
+      if (typeof raw === 'boolean') return { ok: true, value: raw };
+      const s = typeof raw === 'string' ? raw.trim().toLowerCase() : typeof raw === 'number' ? String(raw) : null;
+      // A bare `?view.wireframe` arrives as '' and means on.
+      if (s !== null && TRUE_WORDS.has(s)) return { ok: true, value: true };
+      if (s !== null && FALSE_WORDS.has(s)) return { ok: true, value: false };
+      return bad(`${shown} is not a boolean`);
+    }
+    case 'enum': {
+      const s = typeof raw === 'string' ? raw.trim().toLowerCase() : '';
+      const hit = spec.options.find((o) => o.toLowerCase() === s);
+      return hit !== undefined ? { ok: true, value: hit } : bad(`${shown} is not one of ${spec.options.join(', ')}`);
+    }
+  }
+}
+
+const clamp = (n: number, spec: NumberSpec): number => Math.min(spec.max, Math.max(spec.min, n));
+
+/** Snap to the step grid measured from min, without float dust (0.1 + 0.2). */
+function snap(n: number, spec: NumberSpec): number {
+  const steps = Math.round((n - spec.min) / spec.step);
+  const decimals = Math.max(0, -Math.floor(Math.log10(spec.step)) + 1);
+  return Number((spec.min + steps * spec.step).toFixed(decimals));
+}

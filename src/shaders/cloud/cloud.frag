@@ -1,0 +1,117 @@
+// Cloud: raymarch fBm density through the box. Beer–Lambert transmittance along the view ray,
+// a short march toward the sun for self-shadowing, Henyey–Greenstein phase for the silver lining.
+// The march stops at the planet's depth, so the planet hides the cloud and the cloud veils it.
+precision highp float;
+
+#include <noise_fbm>
+
+uniform int uOctaves;
+uniform float uPersistence;
+uniform float uFrequency;
+uniform float uLacunarity;
+uniform float uDensity;
+uniform float uCoverage;
+uniform float uAnisotropy;
+uniform float uTime;
+
+uniform vec3 uCenter;
+uniform vec3 uHalfSize;
+uniform vec3 uSunDirection;
+uniform sampler2D uSceneDepth;
+uniform mat4 uInverseViewProjection;
+uniform vec2 uResolution;
+uniform int uSteps;
+uniform int uLightSteps;
+
+in vec3 vWorld;
+out vec4 fragColor;
+
+const float PI = 3.14159265;
+const int MAX_STEPS = 256;
+const int MAX_LIGHT_STEPS = 16;
+
+// Density at p, relative to the box centre: an ellipsoid whose surface fBm eats into.
+float density(vec3 p, int octaves) {
+  vec3 q = p / uHalfSize;
+  float body = 1.0 - smoothstep(0.25, 1.0, length(q));
+  // Zero before the box walls, so the proxy's faces never show.
+  vec3 a = abs(q);
+  float walls = 1.0 - smoothstep(0.7, 0.95, max(max(a.x, a.y), a.z));
+  float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency), uTime);
+  float d = body - (1.0 - uCoverage) + 0.55 * n;
+  return uDensity * walls * smoothstep(0.0, 0.35, d);
+}
+
+float henyeyGreenstein(float cosTheta, float g) {
+  float g2 = g * g;
+  return (1.0 - g2) / (4.0 * PI * pow(max(1.0 + g2 - 2.0 * g * cosTheta, 1e-4), 1.5));
+}
+
+// Ray/box slab test; x = entry, y = exit (y < x: miss).
+vec2 intersectBox(vec3 ro, vec3 rd) {
+  vec3 inv = 1.0 / rd;
+  vec3 t0 = (-uHalfSize - ro) * inv, t1 = (uHalfSize - ro) * inv;
+  vec3 lo = min(t0, t1), hi = max(t0, t1);
+  return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+}
+
+// Distance along the ray to whatever the opaque pass drew at this pixel.
+float sceneDistance(vec3 ro, vec3 rd) {
+  vec2 uv = gl_FragCoord.xy / uResolution;
+  float depth = texture(uSceneDepth, uv).r;
+  if (depth >= 1.0) return 1e9;
+  vec4 h = uInverseViewProjection * vec4(vec3(uv, depth) * 2.0 - 1.0, 1.0);
+  return dot(h.xyz / h.w - uCenter - ro, rd);
+}
+
+// Per-pixel start offset: hides step banding. A fixed function of the pixel, so frames repeat.
+float jitter() {
+  return fract(sin(dot(gl_FragCoord.xy, vec2(12.9898, 78.233))) * 43758.5453);
+}
+
+void main() {
+  vec3 ro = cameraPosition - uCenter;
+  vec3 rd = normalize(vWorld - cameraPosition);
+  vec2 span = intersectBox(ro, rd);
+  span.x = max(span.x, 0.0);
+  span.y = min(span.y, sceneDistance(ro, rd));
+  if (span.y <= span.x) discard;
+
+  vec3 sun = normalize(uSunDirection);
+  // Two lobes: the forward one (silver lining) set by the slider, and a little back-scatter.
+  float cosTheta = dot(rd, sun);
+  float phase = mix(henyeyGreenstein(cosTheta, -0.25), henyeyGreenstein(cosTheta, uAnisotropy), 0.7);
+  float boxSpan = 2.0 * length(uHalfSize);
+  float dt = boxSpan / float(uSteps);
+  float lightDt = 0.6 * length(uHalfSize) / float(uLightSteps);
+  int lightOctaves = max(1, uOctaves - 2);
+
+  vec3 sunColor = vec3(1.0, 0.95, 0.85) * 24.0;
+  vec3 ambient = vec3(0.35, 0.45, 0.65) * 0.3;
+  vec3 light = vec3(0.0);
+  float transmittance = 1.0;
+  float t = span.x + dt * jitter();
+  for (int i = 0; i < MAX_STEPS; i++) {
+    if (i >= uSteps || t >= span.y || transmittance < 0.01) break;
+    vec3 p = ro + rd * t;
+    float sigma = density(p, uOctaves);
+    if (sigma > 0.001) {
+      float shadow = 0.0;
+      for (int j = 0; j < MAX_LIGHT_STEPS; j++) {
+        if (j >= uLightSteps) break;
+        shadow += density(p + sun * lightDt * (float(j) + 0.5), lightOctaves);
+      }
+      vec3 inscatter = sunColor * phase * exp(-shadow * lightDt) + ambient * (0.4 + 0.6 * clamp(p.y / uHalfSize.y + 0.5, 0.0, 1.0));
+      float stepT = exp(-sigma * dt);
+      // Scattering integrated exactly over the step, so thin and thick steps both conserve energy.
+      light += transmittance * (1.0 - stepT) * inscatter;
+      transmittance *= stepT;
+    }
+    t += dt;
+  }
+  float alpha = 1.0 - transmittance;
+  if (alpha < 0.002) discard;
+  // Premultiplied; the composite blends with ONE, ONE_MINUS_SRC_ALPHA. Light is linear: encode.
+  vec3 color = pow(light / max(alpha, 1e-4), vec3(1.0 / 2.2)) * alpha;
+  fragColor = vec4(color, alpha);
+}

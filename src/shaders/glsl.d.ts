@@ -1,0 +1,3 @@
+declare module '*.glsl?raw' { const src: string; export default src; }
+declare module '*.vert?raw' { const src: string; export default src; }
+declare module '*.frag?raw' { const src: string; export default src; }

@@ -1,0 +1,22 @@
+// Every GLSL file, imported as text. The noise library is registered as three.js shader chunks,
+// so the planet and the cloud both pull it in with `#include <noise_fbm>`.
+import { ShaderChunk } from 'three';
+import perlin from './noise/perlin.glsl?raw';
+import fbm from './noise/fbm.glsl?raw';
+import planetVert from './planet/planet.vert?raw';
+import planetFrag from './planet/planet.frag?raw';
+import cloudVert from './cloud/cloud.vert?raw';
+import cloudFrag from './cloud/cloud.frag?raw';
+import screenVert from './post/screen.vert?raw';
+import compositeFrag from './post/composite.frag?raw';
+
+Object.assign(ShaderChunk as Record<string, string>, {
+  noise_perlin: perlin,
+  noise_fbm: fbm,
+});
+
+export const shaders = {
+  planet: { vertex: planetVert, fragment: planetFrag },
+  cloud: { vertex: cloudVert, fragment: cloudFrag },
+  composite: { vertex: screenVert, fragment: compositeFrag },
+} as const;

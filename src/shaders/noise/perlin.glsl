@@ -1,0 +1,77 @@
+// Ken Perlin's Improved Noise (2002) in 3D: his permutation table, the 12 cube-edge gradients,
+// the quintic fade. Range about [-1, 1]; 0 on lattice points. Needs highp.
+// Mirrors src/noise/perlin.ts. uPerm is p[0..511] in a 512x1 R8 texture, read with texelFetch.
+#ifndef NOISE_PERLIN
+#define NOISE_PERLIN
+
+uniform highp sampler2D uPerm;
+
+int perm(int i) { return int(texelFetch(uPerm, ivec2(i, 0), 0).r * 255.0 + 0.5); }
+
+float fade(float t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+vec3 fade(vec3 t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+// d fade / dt = 30 t^2 (t - 1)^2
+vec3 fadeDerivative(vec3 t) { return 30.0 * t * t * (t - 1.0) * (t - 1.0); }
+float lerp(float t, float a, float b) { return a + t * (b - a); }
+vec3 lerp(float t, vec3 a, vec3 b) { return a + t * (b - a); }
+
+// The gradient that grad() dots with: low 4 bits pick one of 12 edge directions.
+vec3 gradVec(int hash) {
+  int h = hash & 15;
+  float su = (h & 1) == 0 ? 1.0 : -1.0;
+  float sv = (h & 2) == 0 ? 1.0 : -1.0;
+  vec3 g = vec3(0.0);
+  if (h < 8) g.x += su; else g.y += su;
+  if (h < 4) g.y += sv; else if (h == 12 || h == 14) g.x += sv; else g.z += sv;
+  return g;
+}
+
+float grad(int hash, float x, float y, float z) { return dot(gradVec(hash), vec3(x, y, z)); }
+
+// Corner hashes in the order 000, 100, 010, 110, 001, 101, 011, 111.
+void cornerHashes(ivec3 c, out int h[8]) {
+  int A = perm(c.x) + c.y, AA = perm(A) + c.z, AB = perm(A + 1) + c.z;
+  int B = perm(c.x + 1) + c.y, BA = perm(B) + c.z, BB = perm(B + 1) + c.z;
+  h[0] = perm(AA); h[1] = perm(BA); h[2] = perm(AB); h[3] = perm(BB);
+  h[4] = perm(AA + 1); h[5] = perm(BA + 1); h[6] = perm(AB + 1); h[7] = perm(BB + 1);
+}
+
+float improvedNoise3(vec3 p) {
+  vec3 cell = floor(p);
+  vec3 f = p - cell;
+  int h[8];
+  cornerHashes(ivec3(cell) & 255, h);
+  vec3 u = fade(f);
+  return lerp(u.z,
+    lerp(u.y, lerp(u.x, grad(h[0], f.x, f.y, f.z), grad(h[1], f.x - 1.0, f.y, f.z)),
+              lerp(u.x, grad(h[2], f.x, f.y - 1.0, f.z), grad(h[3], f.x - 1.0, f.y - 1.0, f.z))),
+    lerp(u.y, lerp(u.x, grad(h[4], f.x, f.y, f.z - 1.0), grad(h[5], f.x - 1.0, f.y, f.z - 1.0)),
+              lerp(u.x, grad(h[6], f.x, f.y - 1.0, f.z - 1.0), grad(h[7], f.x - 1.0, f.y - 1.0, f.z - 1.0))));
+}
+
+// Improved Noise and its analytic gradient: vec4(n, dn/dx, dn/dy, dn/dz).
+vec4 improvedNoise3d(vec3 p) {
+  vec3 cell = floor(p);
+  vec3 f = p - cell;
+  int h[8];
+  cornerHashes(ivec3(cell) & 255, h);
+  vec3 u = fade(f);
+  vec3 du = fadeDerivative(f);
+  vec3 g0 = gradVec(h[0]), g1 = gradVec(h[1]), g2 = gradVec(h[2]), g3 = gradVec(h[3]);
+  vec3 g4 = gradVec(h[4]), g5 = gradVec(h[5]), g6 = gradVec(h[6]), g7 = gradVec(h[7]);
+  float n0 = dot(g0, f), n1 = dot(g1, f - vec3(1, 0, 0)), n2 = dot(g2, f - vec3(0, 1, 0)), n3 = dot(g3, f - vec3(1, 1, 0));
+  float n4 = dot(g4, f - vec3(0, 0, 1)), n5 = dot(g5, f - vec3(1, 0, 1)), n6 = dot(g6, f - vec3(0, 1, 1)), n7 = dot(g7, f - vec3(1, 1, 1));
+
+  float value = lerp(u.z, lerp(u.y, lerp(u.x, n0, n1), lerp(u.x, n2, n3)), lerp(u.y, lerp(u.x, n4, n5), lerp(u.x, n6, n7)));
+  // n = k0 + k1 u + k2 v + k3 w + k4 uv + k5 vw + k6 wu + k7 uvw, differentiated through the fade.
+  float k1 = n1 - n0, k2 = n2 - n0, k3 = n4 - n0;
+  float k4 = n0 - n1 - n2 + n3, k5 = n0 - n2 - n4 + n6, k6 = n0 - n1 - n4 + n5;
+  float k7 = -n0 + n1 + n2 - n3 + n4 - n5 - n6 + n7;
+  vec3 gradient = lerp(u.z, lerp(u.y, lerp(u.x, g0, g1), lerp(u.x, g2, g3)), lerp(u.y, lerp(u.x, g4, g5), lerp(u.x, g6, g7)));
+  gradient += du * vec3(k1 + k4 * u.y + k6 * u.z + k7 * u.y * u.z,
+                        k2 + k4 * u.x + k5 * u.z + k7 * u.x * u.z,
+                        k3 + k5 * u.y + k6 * u.x + k7 * u.x * u.y);
+  return vec4(value, gradient);
+}
+
+#endif

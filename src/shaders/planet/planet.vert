@@ -1,0 +1,37 @@
+// Planet: displace the unit icosphere along its normal by fBm of the 3D position (solid
+// texturing: no UV seams), and rebuild the normal from the fBm's analytic gradient.
+#include <noise_fbm>
+
+uniform int uOctaves;
+uniform float uPersistence;
+uniform float uFrequency;
+uniform float uLacunarity;
+uniform float uAmplitude;
+uniform float uSeaLevel;
+uniform int uPalette;
+
+out vec3 vNormal;     // world space
+out vec3 vSurface;    // undisplaced unit position, the noise domain
+out vec3 vWorld;
+out float vHeight;    // fBm value before the sea floor is flattened
+
+void main() {
+  vec3 n = normalize(position);
+  vec4 f = fbmD(n, Fbm(uOctaves, uPersistence, uLacunarity, uFrequency));
+  float h = f.x;
+  vec3 g = f.yzw;
+  // Terrain: the sea is a flat surface at the sea level.
+  if (uPalette == 0 && h < uSeaLevel) { h = uSeaLevel; g = vec3(0.0); }
+
+  float r = 1.0 + uAmplitude * h;
+  // Normal of S(n) = n (1 + A h): (1 + A h) n - A (the tangential part of grad h).
+  vec3 tangential = g - dot(g, n) * n;
+  vec3 objectNormal = normalize(r * n - uAmplitude * tangential);
+
+  vec4 world = modelMatrix * vec4(n * r, 1.0);
+  vNormal = normalize(mat3(modelMatrix) * objectNormal);
+  vSurface = n;
+  vWorld = world.xyz;
+  vHeight = f.x;
+  gl_Position = projectionMatrix * viewMatrix * world;
+}

@@ -1,0 +1,59 @@
+import { SCHEMA, SPEC_BY_PATH, coerce, defaults, groupOf, keyOf, uniformValue, type Group, type ParamSpec, type Params, type Value } from './params';
+
+type Listener = (value: Value, spec: ParamSpec) => void;
+export type Uniforms = Record<string, { value: unknown }>;
+
+/** The live parameter values. Every write goes through the schema's validation. */
+export class ParamStore {
+  readonly params: Params = defaults();
+  private readonly listeners = new Map<string, Set<Listener>>();
+  private readonly anyListeners = new Set<Listener>();
+
+  get(path: string): Value | undefined {
+    const spec = SPEC_BY_PATH.get(path);
+    return spec ? this.params[groupOf(spec)][keyOf(spec)] : undefined;
+  }
+
+  /** Validate and apply. Returns the warning, if any; never throws on bad input. */
+  set(path: string, raw: unknown): { ok: boolean; warning?: string } {
+    const spec = typeof path === 'string' ? SPEC_BY_PATH.get(path) : undefined;
+    if (!spec) return { ok: false, warning: `unknown parameter ${JSON.stringify(String(path).slice(0, 64))}` };
+    const c = coerce(spec, raw);
+    if (!c.ok) return { ok: false, warning: c.warning };
+    this.params[groupOf(spec)][keyOf(spec)] = c.value;
+    this.listeners.get(path)?.forEach((fn) => fn(c.value, spec));
+    this.anyListeners.forEach((fn) => fn(c.value, spec));
+    return { ok: true, warning: c.warning };
+  }
+
+  reset(): void {
+    for (const spec of SCHEMA) this.set(spec.path, spec.default);
+  }
+
+  on(path: string, fn: Listener): void {
+    let set = this.listeners.get(path);
+    if (!set) this.listeners.set(path, (set = new Set()));
+    set.add(fn);
+  }
+
+  onAny(fn: Listener): void {
+    this.anyListeners.add(fn);
+  }
+
+  /** Uniforms for every schema entry of the group that names one, at their current values. */
+  uniforms(group: Group): Uniforms {
+    const u: Uniforms = {};
+    for (const spec of SCHEMA) {
+      if (groupOf(spec) === group && spec.uniform) u[spec.uniform] = { value: uniformValue(spec, this.params[group][keyOf(spec)]!) };
+    }
+    return u;
+  }
+
+  /** Keep those uniforms in step: a slider reaches its uniform in this one hop. */
+  bindUniforms(group: Group, uniforms: Uniforms): void {
+    for (const spec of SCHEMA) {
+      const name = spec.uniform;
+      if (groupOf(spec) === group && name) this.on(spec.path, (v) => (uniforms[name]!.value = uniformValue(spec, v)));
+    }
+  }
+}

@@ -1,0 +1,43 @@
+import { SPEC_BY_PATH, coerce, type Value } from './params';
+
+export interface UrlState {
+  /** Schema values the query sets, already validated. */
+  readonly values: ReadonlyMap<string, Value>;
+  /** `?t=SECONDS`: time frozen at this value, or null for live time. */
+  readonly frozenTime: number | null;
+  /** One line per ignored or clamped entry, for console.warn. */
+  readonly warnings: readonly string[];
+}
+
+const MAX_ENTRIES = 256;
+const MAX_TIME = 1e6;
+
+/** Parse `location.search`. Never throws: bad entries become warnings. */
+export function parseQuery(search: string): UrlState {
+  const values = new Map<string, Value>();
+  const warnings: string[] = [];
+  let frozenTime: number | null = null;
+  let count = 0;
+
+  for (const [key, raw] of new URLSearchParams(search)) {
+    if (++count > MAX_ENTRIES) {
+      warnings.push(`URL has more than ${MAX_ENTRIES} parameters; ignoring the rest`);
+      break;
+    }
+    if (key === 't') {
+      const t = raw.length <= 32 && raw.trim() !== '' ? Number(raw) : NaN;
+      if (Number.isFinite(t)) frozenTime = Math.min(MAX_TIME, Math.max(-MAX_TIME, t));
+      else warnings.push(`t: ${JSON.stringify(raw.slice(0, 32))} is not a time in seconds; time runs live`);
+      continue;
+    }
+    const spec = SPEC_BY_PATH.get(key);
+    if (!spec) {
+      warnings.push(`unknown URL parameter ${JSON.stringify(key.slice(0, 64))}; ignored`);
+      continue;
+    }
+    const c = coerce(spec, raw);
+    if (c.warning) warnings.push(c.warning);
+    if (c.ok) values.set(key, c.value);
+  }
+  return { values, frozenTime, warnings };
+}

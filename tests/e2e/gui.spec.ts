@@ -1,0 +1,75 @@
+import { expect, test, type Page } from '@playwright/test';
+import { controller, diffFraction, folder, frameCount, nextFrame, openApp, shoot } from './helpers';
+
+test('the panel has the expected folders and controllers', async ({ page }) => {
+  await openApp(page);
+  const expected: Record<string, string[]> = {
+    Planet: ['Show planet', 'Detail', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Amplitude', 'Sea level', 'Palette'],
+    Cloud: ['Show cloud', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Density', 'Coverage', 'Forward scatter'],
+    Animation: ['Speed', 'Pause'],
+    View: ['Wireframe', 'Auto-rotate', 'Reset'],
+  };
+  for (const [title, names] of Object.entries(expected)) {
+    const shown = await folder(page, title).locator('.lil-controller .lil-name').allTextContents();
+    expect(shown, title).toEqual(names);
+  }
+  // lil-gui's save/load round-trips, which needs unique names.
+  const restored = await page.evaluate(() => {
+    const gui = window.noiseLab!.gui;
+    const saved = gui.save();
+    window.noiseLab!.set('planet.octaves', 2);
+    gui.load(saved);
+    return window.noiseLab!.params.planet.octaves;
+  });
+  expect(restored).toBe(6);
+});
+
+async function setThroughGui(page: Page, folderTitle: string, name: string, value: string): Promise<void> {
+  const before = await frameCount(page);
+  const input = controller(page, folderTitle, name).locator('input');
+  await input.fill(value);
+  await input.press('Enter');
+  await nextFrame(page, before);
+}
+
+for (const [folderTitle, isolate] of [['Planet', 'cloud.enabled=false'], ['Cloud', 'planet.enabled=false']] as const) {
+  test(`${folderTitle}: Octaves, Persistence and Frequency each change the frozen picture`, async ({ page }) => {
+    await openApp(page, `?t=1&${isolate}`);
+    const changes: [string, string][] = [['Octaves', '2'], ['Persistence', '0.85'], ['Frequency', '3.1']];
+    let previous = await shoot(page);
+    for (const [name, value] of changes) {
+      await setThroughGui(page, folderTitle, name, value);
+      const now = await shoot(page);
+      expect(diffFraction(previous, now), `${folderTitle} ${name}`).toBeGreaterThan(0.01);
+      previous = now;
+    }
+    const key = folderTitle.toLowerCase() as 'planet' | 'cloud';
+    const p = await page.evaluate((k) => window.noiseLab!.params[k], key);
+    expect([p.octaves, p.persistence, p.frequency]).toEqual([2, 0.85, 3.1]);
+  });
+}
+
+test('noiseLab.set validates, and the panel follows it', async ({ page }) => {
+  await openApp(page);
+  expect(await page.evaluate(() => window.noiseLab!.set('cloud.octaves', 3))).toBe(true);
+  await expect(controller(page, 'Cloud', 'Octaves').locator('input')).toHaveValue('3');
+  expect(await page.evaluate(() => window.noiseLab!.set('cloud.octaves', 'lots'))).toBe(false);
+  expect(await page.evaluate(() => window.noiseLab!.set('cloud.octaves', 400))).toBe(true);
+  await expect(controller(page, 'Cloud', 'Octaves').locator('input')).toHaveValue('10');
+
+  await controller(page, 'View', 'Reset').locator('button').click();
+  await expect(controller(page, 'Cloud', 'Octaves').locator('input')).toHaveValue('5');
+});
+
+test('wireframe and detail reach the planet', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=8');
+  const solid = await shoot(page);
+  await controller(page, 'View', 'Wireframe').locator('input').check();
+  await page.waitForTimeout(100);
+  const wire = await shoot(page);
+  expect(diffFraction(solid, wire)).toBeGreaterThan(0.05);
+  const triangles = () => page.evaluate(() => window.noiseLab!.app.planet.mesh.geometry.getAttribute('position').count / 3);
+  expect(await triangles()).toBe(20 * 9 * 9);
+  await page.evaluate(() => window.noiseLab!.set('planet.detail', 16));
+  expect(await triangles()).toBe(20 * 17 * 17);
+});

@@ -1,0 +1,70 @@
+import { expect, type Locator, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+
+/** Hide the panel while shooting, so only the canvas's own pixels are compared. */
+export const HIDE_GUI = '.lil-gui.lil-root { visibility: hidden !important; }';
+
+export interface Watch {
+  errors: string[];
+  foreignRequests: string[];
+}
+
+/** Record console errors, page errors and any request that leaves the page's origin. */
+export function watch(page: Page): Watch {
+  const w: Watch = { errors: [], foreignRequests: [] };
+  page.on('console', (m) => {
+    if (m.type() === 'error') w.errors.push(m.text());
+  });
+  page.on('pageerror', (e) => w.errors.push(`pageerror: ${e.message}`));
+  page.on('request', (r) => {
+    const url = new URL(r.url());
+    if (url.protocol === 'data:' || url.protocol === 'blob:') return;
+    if (url.origin !== new URL(page.url() === 'about:blank' ? r.url() : page.url()).origin) w.foreignRequests.push(r.url());
+  });
+  return w;
+}
+
+export const frameCount = (page: Page): Promise<number> =>
+  page.evaluate(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame ?? 0));
+
+/** Open the app and wait until it has drawn a frame. */
+export async function openApp(page: Page, query = '?t=1'): Promise<void> {
+  await page.goto(query);
+  await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
+}
+
+/** Wait for the loop to draw a frame after `before`. */
+export async function nextFrame(page: Page, before: number): Promise<void> {
+  await page.waitForFunction((b) => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > b, before);
+}
+
+export async function shoot(page: Page): Promise<PNG> {
+  return PNG.sync.read(await page.locator('#scene').screenshot({ style: HIDE_GUI }));
+}
+
+/** Fraction of pixels whose RGB differs by more than `tolerance` (0–255) in any channel. */
+export function diffFraction(a: PNG, b: PNG, tolerance = 2): number {
+  expect([a.width, a.height]).toEqual([b.width, b.height]);
+  let differ = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (Math.abs(a.data[i]! - b.data[i]!) > tolerance || Math.abs(a.data[i + 1]! - b.data[i + 1]!) > tolerance || Math.abs(a.data[i + 2]! - b.data[i + 2]!) > tolerance) differ++;
+  }
+  return differ / (a.width * a.height);
+}
+
+/** Mean brightness 0–255, to tell a drawn frame from a blank one. */
+export function meanLuma(png: PNG): number {
+  let sum = 0;
+  for (let i = 0; i < png.data.length; i += 4) sum += 0.2126 * png.data[i]! + 0.7152 * png.data[i + 1]! + 0.0722 * png.data[i + 2]!;
+  return sum / (png.width * png.height);
+}
+
+/** A lil-gui folder by its title. */
+export function folder(page: Page, title: string): Locator {
+  return page.locator('.lil-gui').filter({ has: page.locator(':scope > .lil-title', { hasText: new RegExp(`^${title}$`) }) });
+}
+
+/** A controller by folder title and its visible name. */
+export function controller(page: Page, folderTitle: string, name: string): Locator {
+  return folder(page, folderTitle).locator('.lil-controller').filter({ has: page.locator('.lil-name', { hasText: new RegExp(`^${name}$`) }) });
+}

@@ -1,0 +1,106 @@
+import { describe, expect, it } from 'vitest';
+import { SCHEMA, SPEC_BY_PATH, coerce, defaults, groupOf, keyOf, type NumberSpec } from '../../src/params';
+import { ParamStore } from '../../src/store';
+
+const spec = (path: string) => SPEC_BY_PATH.get(path)!;
+
+describe('parameter schema', () => {
+  it('has unique paths, and names unique within each GUI folder', () => {
+    expect(new Set(SCHEMA.map((s) => s.path)).size).toBe(SCHEMA.length);
+    for (const group of ['planet', 'cloud', 'animation', 'view']) {
+      const names = SCHEMA.filter((s) => groupOf(s) === group).map((s) => s.name);
+      expect(new Set(names).size, group).toBe(names.length);
+    }
+  });
+
+  it('keeps every default inside its own range and on its step', () => {
+    for (const s of SCHEMA) {
+      const c = coerce(s, s.default);
+      expect(c.ok && c.value, s.path).toBe(s.default);
+      expect(c.ok && c.warning, s.path).toBeUndefined();
+    }
+  });
+
+  it('gives planet and cloud the fBm controls the issue asks for', () => {
+    for (const g of ['planet', 'cloud']) {
+      const o = spec(`${g}.octaves`) as NumberSpec;
+      expect([o.kind, o.min, o.max, o.step]).toEqual(['number', 1, 10, 1]);
+      const p = spec(`${g}.persistence`) as NumberSpec;
+      expect([p.min, p.max]).toEqual([0, 1]);
+      for (const k of ['frequency', 'lacunarity']) expect(spec(`${g}.${k}`).uniform).toBeDefined();
+    }
+    for (const p of ['planet.amplitude', 'planet.detail', 'planet.palette', 'cloud.density', 'cloud.coverage', 'animation.speed', 'animation.paused', 'view.wireframe', 'view.autoRotate']) {
+      expect(SPEC_BY_PATH.has(p), p).toBe(true);
+    }
+  });
+
+  it('builds defaults from the schema', () => {
+    const d = defaults();
+    for (const s of SCHEMA) expect(d[groupOf(s)][keyOf(s)]).toBe(s.default);
+  });
+});
+
+describe('coerce', () => {
+  const octaves = spec('planet.octaves');
+  const persistence = spec('planet.persistence');
+
+  it('accepts numbers and numeric strings, snapped to the step', () => {
+    expect(coerce(octaves, '6')).toEqual({ ok: true, value: 6 });
+    expect(coerce(octaves, 6.4)).toEqual({ ok: true, value: 6 });
+    expect(coerce(persistence, '0.6')).toEqual({ ok: true, value: 0.6 });
+    expect(coerce(persistence, 0.1 + 0.2)).toEqual({ ok: true, value: 0.3 });
+  });
+
+  it('clamps out-of-range values with a warning', () => {
+    const hi = coerce(octaves, '99');
+    expect(hi.ok && hi.value).toBe(10);
+    expect(hi.warning).toMatch(/outside/);
+    const lo = coerce(persistence, -5);
+    expect(lo.ok && lo.value).toBe(0);
+    expect(coerce(octaves, '1e308').ok).toBe(true);
+  });
+
+  it('refuses NaN, infinities, junk and huge strings', () => {
+    for (const bad of ['NaN', 'Infinity', '-Infinity', 'abc', '6abc', '', '0x10', NaN, Infinity, null, undefined, {}, [], '9'.repeat(500)]) {
+      const c = coerce(octaves, bad);
+      expect(c.ok, String(bad)).toBe(false);
+      expect(c.warning).toMatch(/planet\.octaves/);
+    }
+  });
+
+  it('reads booleans and enums leniently but strictly', () => {
+    const w = spec('view.wireframe');
+    expect(coerce(w, 'true')).toEqual({ ok: true, value: true });
+    expect(coerce(w, '0')).toEqual({ ok: true, value: false });
+    expect(coerce(w, '')).toEqual({ ok: true, value: true });
+    expect(coerce(w, 'maybe').ok).toBe(false);
+    const pal = spec('planet.palette');
+    expect(coerce(pal, 'Gas Giant')).toEqual({ ok: true, value: 'gas giant' });
+    expect(coerce(pal, 'plaid').ok).toBe(false);
+  });
+});
+
+describe('ParamStore', () => {
+  it('validates writes, notifies, and keeps uniforms in step', () => {
+    const store = new ParamStore();
+    const uniforms = store.uniforms('planet');
+    expect(uniforms.uOctaves!.value).toBe(6);
+    store.bindUniforms('planet', uniforms);
+    const seen: unknown[] = [];
+    store.on('planet.octaves', (v) => seen.push(v));
+
+    expect(store.set('planet.octaves', 3).ok).toBe(true);
+    expect(uniforms.uOctaves!.value).toBe(3);
+    expect(store.params.planet.octaves).toBe(3);
+    expect(store.set('planet.octaves', 'junk').ok).toBe(false);
+    expect(store.params.planet.octaves).toBe(3);
+    expect(store.set('no.such', 1).ok).toBe(false);
+    store.set('planet.palette', 'cosine');
+    expect(uniforms.uPalette!.value).toBe(1);
+    expect(seen).toEqual([3]);
+
+    store.reset();
+    expect(uniforms.uOctaves!.value).toBe(6);
+    expect(store.params.planet.palette).toBe('terrain');
+  });
+});
