@@ -48,7 +48,7 @@ export class NoiseLab {
     this.permTexture = new THREE.DataTexture(permutationTable(0), 512, 1, THREE.RedFormat, THREE.UnsignedByteType);
     this.permTexture.needsUpdate = true;
 
-    const sun = { value: new THREE.Vector3(1, 0.45, 0.4).normalize() };
+    const sun = { value: new THREE.Vector3(1, 0.35, 0.15).normalize() };
     const perm = { value: this.permTexture };
     this.planet = new Planet(store, { uPerm: perm, uSunDirection: sun });
     this.cloud = new Cloud(
@@ -61,7 +61,7 @@ export class NoiseLab {
         uResolution: { value: this.resolution },
       },
       new THREE.Vector3(0.85, -0.15, 0.55),
-      new THREE.Vector3(0.95, 0.5, 0.95),
+      new THREE.Vector3(1.0, 0.55, 0.95),
     );
     this.opaque.add(this.planet.mesh);
 

@@ -54,8 +54,8 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('cloud.persistence', 'Persistence', 0.5, 0, 1, 0.01, 'uPersistence'),
   num('cloud.frequency', 'Frequency', 1.6, 0.1, 8, 0.01, 'uFrequency'),
   num('cloud.lacunarity', 'Lacunarity', 2.1, 1, 4, 0.01, 'uLacunarity'),
-  num('cloud.density', 'Density', 6, 0, 20, 0.1, 'uDensity'),
-  num('cloud.coverage', 'Coverage', 0.7, 0, 1, 0.01, 'uCoverage'),
+  num('cloud.density', 'Density', 9, 0, 20, 0.1, 'uDensity'),
+  num('cloud.coverage', 'Coverage', 0.75, 0, 1, 0.01, 'uCoverage'),
   num('cloud.anisotropy', 'Forward scatter', 0.5, -0.9, 0.9, 0.01, 'uAnisotropy'),
 
   num('animation.speed', 'Speed', 1, 0, 5, 0.01),

@@ -33,12 +33,13 @@ const int MAX_LIGHT_STEPS = 16;
 // Density at p, relative to the box centre: an ellipsoid whose surface fBm eats into.
 float density(vec3 p, int octaves) {
   vec3 q = p / uHalfSize;
-  float body = 1.0 - smoothstep(0.25, 1.0, length(q));
+  // A cumulus: round on top, flattened underneath.
+  float body = (1.0 - smoothstep(0.25, 1.0, length(q))) * smoothstep(-0.8, -0.35, q.y);
   // Zero before the box walls, so the proxy's faces never show.
   vec3 a = abs(q);
-  float walls = 1.0 - smoothstep(0.7, 0.95, max(max(a.x, a.y), a.z));
+  float walls = 1.0 - smoothstep(0.6, 0.95, max(max(a.x, a.y), a.z));
   float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency), uTime);
-  float d = body - (1.0 - uCoverage) + 0.55 * n;
+  float d = body - (1.0 - uCoverage) + 0.8 * n * (0.3 + 0.7 * body);
   return uDensity * walls * smoothstep(0.0, 0.35, d);
 }
 
@@ -83,11 +84,11 @@ void main() {
   float phase = mix(henyeyGreenstein(cosTheta, -0.25), henyeyGreenstein(cosTheta, uAnisotropy), 0.7);
   float boxSpan = 2.0 * length(uHalfSize);
   float dt = boxSpan / float(uSteps);
-  float lightDt = 0.6 * length(uHalfSize) / float(uLightSteps);
+  float lightDt = 0.8 * length(uHalfSize) / float(uLightSteps);
   int lightOctaves = max(1, uOctaves - 2);
 
-  vec3 sunColor = vec3(1.0, 0.95, 0.85) * 24.0;
-  vec3 ambient = vec3(0.35, 0.45, 0.65) * 0.3;
+  vec3 sunColor = vec3(1.0, 0.95, 0.85) * 30.0;
+  vec3 ambient = vec3(0.35, 0.45, 0.65) * 0.15;
   vec3 light = vec3(0.0);
   float transmittance = 1.0;
   float t = span.x + dt * jitter();
@@ -112,6 +113,8 @@ void main() {
   float alpha = 1.0 - transmittance;
   if (alpha < 0.002) discard;
   // Premultiplied; the composite blends with ONE, ONE_MINUS_SRC_ALPHA. Light is linear: encode.
-  vec3 color = pow(light / max(alpha, 1e-4), vec3(1.0 / 2.2)) * alpha;
+  // A soft shoulder keeps the sunlit side from clipping to flat white.
+  vec3 mapped = 1.0 - exp(-1.3 * light / max(alpha, 1e-4));
+  vec3 color = pow(mapped, vec3(1.0 / 2.2)) * alpha;
   fragColor = vec4(color, alpha);
 }

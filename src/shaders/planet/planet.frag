@@ -48,6 +48,6 @@ void main() {
   vec3 H = normalize(L + V);
   float specular = wet * pow(max(dot(N, H), 0.0), 120.0) * 0.25;
   float rim = pow(1.0 - max(dot(N, V), 0.0), 3.0);
-  vec3 color = albedo * (0.03 + 1.1 * diffuse) + specular + vec3(0.25, 0.45, 1.0) * rim * (0.1 + 0.5 * diffuse);
+  vec3 color = albedo * (0.006 + 1.2 * diffuse) + specular + vec3(0.25, 0.45, 1.0) * rim * (0.02 + 0.6 * diffuse);
   fragColor = vec4(pow(color, vec3(1.0 / 2.2)), 1.0);
 }
