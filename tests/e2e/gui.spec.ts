@@ -36,6 +36,7 @@ for (const [folderTitle, isolate] of [['Planet', 'cloud.enabled=false'], ['Cloud
   test(`${folderTitle}: Octaves, Persistence and Frequency each change the frozen picture`, async ({ page }) => {
     await openApp(page, `?t=1&${isolate}`);
     const changes: [string, string][] = [['Octaves', '2'], ['Persistence', '0.85'], ['Frequency', '3.1']];
+    const programs = await page.evaluate(() => window.noiseLab!.app.renderer.info.programs!.length);
     let previous = await shoot(page);
     for (const [name, value] of changes) {
       await setThroughGui(page, folderTitle, name, value);
@@ -43,6 +44,8 @@ for (const [folderTitle, isolate] of [['Planet', 'cloud.enabled=false'], ['Cloud
       expect(diffFraction(previous, now), `${folderTitle} ${name}`).toBeGreaterThan(0.01);
       previous = now;
     }
+    // Every change was a uniform: no program was compiled for it.
+    expect(await page.evaluate(() => window.noiseLab!.app.renderer.info.programs!.length)).toBe(programs);
     const key = folderTitle.toLowerCase() as 'planet' | 'cloud';
     const p = await page.evaluate((k) => window.noiseLab!.params[k], key);
     expect([p.octaves, p.persistence, p.frequency]).toEqual([2, 0.85, 3.1]);
