@@ -1,8 +1,8 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { Cloud } from './cloud';
-import { permutationTable } from './noise/perlin';
 import { Planet } from './planet';
+import { GpuSampler } from './sampler';
 import { shaders } from './shaders';
 import type { ParamStore } from './store';
 
@@ -32,11 +32,11 @@ export class NoiseLab {
   private readonly opaque = new THREE.Scene();
   private readonly screen = new THREE.Scene();
   private readonly target: THREE.WebGLRenderTarget;
-  private readonly permTexture: THREE.DataTexture;
   private readonly composite: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
   private readonly resolution = new THREE.Vector2(1, 1);
   private readonly spin = { base: 0, since: 0 };
   private dirty = true;
+  private gpuSampler: GpuSampler | null = null;
 
   constructor(readonly canvas: HTMLCanvasElement, readonly store: ParamStore, frozenTime: number | null) {
     this.frozenTime = frozenTime;
@@ -45,16 +45,12 @@ export class NoiseLab {
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
 
     this.target = new THREE.WebGLRenderTarget(1, 1, { depthTexture: new THREE.DepthTexture(1, 1), depthBuffer: true });
-    this.permTexture = new THREE.DataTexture(permutationTable(0), 512, 1, THREE.RedFormat, THREE.UnsignedByteType);
-    this.permTexture.needsUpdate = true;
 
     const sun = { value: new THREE.Vector3(1, 0.35, 0.15).normalize() };
-    const perm = { value: this.permTexture };
-    this.planet = new Planet(store, { uPerm: perm, uSunDirection: sun });
+    this.planet = new Planet(store, { uSunDirection: sun });
     this.cloud = new Cloud(
       store,
       {
-        uPerm: perm,
         uSunDirection: sun,
         uSceneDepth: { value: this.target.depthTexture },
         uInverseViewProjection: { value: new THREE.Matrix4() },
@@ -133,6 +129,11 @@ export class NoiseLab {
     await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
   }
 
+  /** Made on first use: only scripts and tests ask the GPU for raw noise values. */
+  get sampler(): GpuSampler {
+    return (this.gpuSampler ??= new GpuSampler(this.renderer));
+  }
+
   private tick(timestamp: number): void {
     this.timer.update(timestamp);
     const dt = Math.min(this.timer.getDelta(), 0.25);
@@ -179,12 +180,12 @@ export class NoiseLab {
   dispose(): void {
     this.renderer.setAnimationLoop(null);
     this.controls.dispose();
+    this.gpuSampler?.dispose();
     this.planet.dispose();
     this.cloud.dispose();
     this.composite.geometry.dispose();
     this.composite.material.dispose();
     this.target.dispose();
-    this.permTexture.dispose();
     this.renderer.dispose();
   }
 }

@@ -1,9 +1,9 @@
 import * as THREE from 'three';
+import { createPermTexture, reseedPermTexture } from './perm-texture';
 import { shaders } from './shaders';
 import type { ParamStore } from './store';
 
 export interface CloudInputs {
-  uPerm: { value: THREE.Texture };
   uSunDirection: { value: THREE.Vector3 };
   uSceneDepth: { value: THREE.Texture | null };
   uInverseViewProjection: { value: THREE.Matrix4 };
@@ -14,11 +14,14 @@ export interface CloudInputs {
 export class Cloud {
   readonly mesh: THREE.Mesh<THREE.BoxGeometry, THREE.ShaderMaterial>;
   readonly uniforms;
+  private readonly perm: THREE.DataTexture;
 
   constructor(store: ParamStore, inputs: CloudInputs, center: THREE.Vector3, halfSize: THREE.Vector3) {
+    this.perm = createPermTexture(store.params.cloud.seed as number);
     this.uniforms = {
       ...store.uniforms('cloud'),
       ...inputs,
+      uPerm: { value: this.perm },
       uTime: { value: 0 },
       uCenter: { value: center.clone() },
       uHalfSize: { value: halfSize.clone() },
@@ -47,11 +50,13 @@ export class Cloud {
     this.mesh.position.copy(center);
     this.mesh.renderOrder = 1;
     this.mesh.visible = store.params.cloud.enabled as boolean;
+    store.on('cloud.seed', (seed) => reseedPermTexture(this.perm, seed as number));
     store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean));
   }
 
   dispose(): void {
     this.mesh.geometry.dispose();
     this.mesh.material.dispose();
+    this.perm.dispose();
   }
 }

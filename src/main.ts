@@ -3,6 +3,7 @@ import type GUI from 'lil-gui';
 import { NoiseLab } from './app';
 import { createGui } from './gui';
 import type { Value } from './params';
+import type { SampleFunction, SampleOptions } from './sampler';
 import { ParamStore } from './store';
 import { parseQuery } from './url';
 
@@ -10,6 +11,8 @@ export interface NoiseLabApi {
   readonly params: ParamStore['params'];
   set(path: string, value: unknown): boolean;
   renderAt(t: number): Promise<void>;
+  /** Evaluate a GLSL noise function on the GPU at x, y, z triples; one value per point. */
+  sample(fn: SampleFunction, points: Float32Array, options?: SampleOptions): Promise<Float32Array>;
   readonly app: NoiseLab;
   readonly gui: GUI;
 }
@@ -68,6 +71,7 @@ function boot(): void {
       if (!Number.isFinite(t)) return Promise.reject(new TypeError(`renderAt: ${String(t)} is not a finite time`));
       return app.renderAt(t);
     },
+    sample: async (fn, points, options) => app.sampler.sample(fn, points, options),
   };
   app.start();
 }

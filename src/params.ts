@@ -1,5 +1,7 @@
 // The one parameter schema. GUI ranges, shader uniforms and URL parsing all read it:
 // adding a control is one entry here.
+import { BASES, FRACTALS } from './noise/fbm';
+import { INTERPOLATIONS } from './noise/value';
 
 export type Group = 'planet' | 'cloud' | 'animation' | 'view';
 
@@ -38,22 +40,31 @@ const choice = (path: EnumSpec['path'], name: string, options: readonly string[]
 
 export const PALETTES = ['terrain', 'cosine', 'gas giant'] as const;
 
+/** The noise controls planet and cloud share, each with its own values. */
+function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number }): ParamSpec[] {
+  return [
+    choice(`${g}.basis`, 'Basis', BASES, 'perlin', 'uBasis'),
+    choice(`${g}.interpolation`, 'Interpolation', INTERPOLATIONS, 'quintic', 'uInterpolation'),
+    choice(`${g}.fractal`, 'Fractal', FRACTALS, 'fbm', 'uFractal'),
+    num(`${g}.octaves`, 'Octaves', d.octaves, 1, 10, 1, 'uOctaves'),
+    num(`${g}.persistence`, 'Persistence', d.persistence, 0, 1, 0.01, 'uPersistence'),
+    num(`${g}.frequency`, 'Frequency', d.frequency, 0.1, 8, 0.01, 'uFrequency'),
+    num(`${g}.lacunarity`, 'Lacunarity', d.lacunarity, 1, 4, 0.01, 'uLacunarity'),
+    num(`${g}.warp`, 'Warp', 0, 0, 2, 0.01, 'uWarp'),
+    num(`${g}.seed`, 'Seed', d.seed, 0, 9999, 1, 'uSeed'),
+  ];
+}
+
 export const SCHEMA: readonly ParamSpec[] = [
   bool('planet.enabled', 'Show planet', true),
   num('planet.detail', 'Detail', 48, 1, 160, 1),
-  num('planet.octaves', 'Octaves', 6, 1, 10, 1, 'uOctaves'),
-  num('planet.persistence', 'Persistence', 0.5, 0, 1, 0.01, 'uPersistence'),
-  num('planet.frequency', 'Frequency', 1.4, 0.1, 8, 0.01, 'uFrequency'),
-  num('planet.lacunarity', 'Lacunarity', 2, 1, 4, 0.01, 'uLacunarity'),
+  ...noiseControls('planet', { octaves: 6, persistence: 0.5, frequency: 1.4, lacunarity: 2, seed: 0 }),
   num('planet.amplitude', 'Amplitude', 0.12, 0, 0.5, 0.001, 'uAmplitude'),
   num('planet.seaLevel', 'Sea level', 0, -1, 1, 0.01, 'uSeaLevel'),
   choice('planet.palette', 'Palette', PALETTES, 'terrain', 'uPalette'),
 
   bool('cloud.enabled', 'Show cloud', true),
-  num('cloud.octaves', 'Octaves', 5, 1, 10, 1, 'uOctaves'),
-  num('cloud.persistence', 'Persistence', 0.5, 0, 1, 0.01, 'uPersistence'),
-  num('cloud.frequency', 'Frequency', 1.6, 0.1, 8, 0.01, 'uFrequency'),
-  num('cloud.lacunarity', 'Lacunarity', 2.1, 1, 4, 0.01, 'uLacunarity'),
+  ...noiseControls('cloud', { octaves: 5, persistence: 0.5, frequency: 1.6, lacunarity: 2.1, seed: 0 }),
   num('cloud.density', 'Density', 9, 0, 20, 0.1, 'uDensity'),
   num('cloud.coverage', 'Coverage', 0.75, 0, 1, 0.01, 'uCoverage'),
   num('cloud.anisotropy', 'Forward scatter', 0.5, -0.9, 0.9, 0.01, 'uAnisotropy'),

@@ -1,4 +1,5 @@
 import * as THREE from 'three';
+import { createPermTexture, reseedPermTexture } from './perm-texture';
 import { shaders } from './shaders';
 import type { ParamStore } from './store';
 
@@ -6,8 +7,11 @@ import type { ParamStore } from './store';
 export class Planet {
   readonly mesh: THREE.Mesh<THREE.IcosahedronGeometry, THREE.ShaderMaterial>;
 
-  constructor(store: ParamStore, shared: { uPerm: { value: THREE.Texture }; uSunDirection: { value: THREE.Vector3 } }) {
-    const uniforms = { ...store.uniforms('planet'), ...shared };
+  private readonly perm: THREE.DataTexture;
+
+  constructor(store: ParamStore, shared: { uSunDirection: { value: THREE.Vector3 } }) {
+    this.perm = createPermTexture(store.params.planet.seed as number);
+    const uniforms = { ...store.uniforms('planet'), ...shared, uPerm: { value: this.perm } };
     store.bindUniforms('planet', uniforms);
     const material = new THREE.ShaderMaterial({
       name: 'planet',
@@ -21,6 +25,7 @@ export class Planet {
     this.mesh.name = 'planet';
     this.mesh.visible = store.params.planet.enabled as boolean;
 
+    store.on('planet.seed', (seed) => reseedPermTexture(this.perm, seed as number));
     store.on('planet.detail', (d) => this.setDetail(d as number));
     store.on('planet.enabled', (on) => (this.mesh.visible = on as boolean));
     store.on('view.wireframe', (on) => (material.wireframe = on as boolean));
@@ -35,5 +40,6 @@ export class Planet {
   dispose(): void {
     this.mesh.geometry.dispose();
     this.mesh.material.dispose();
+    this.perm.dispose();
   }
 }

@@ -1,44 +1,96 @@
-// Fractional Brownian motion, the reference for src/shaders/noise/fbm.glsl.
+// Fractal sums, the reference for src/shaders/noise/fbm.glsl. Same names, same order.
 import { improvedNoise3, improvedNoise3d } from './perlin';
+import { valueNoise3, valueNoise3d, type Interpolation } from './value';
+
+export const BASES = ['perlin', 'value'] as const;
+export const FRACTALS = ['fbm', 'ridged', 'turbulence'] as const;
+export type Basis = (typeof BASES)[number];
+export type Fractal = (typeof FRACTALS)[number];
+type Jet = [number, number, number, number];
 
 export interface Fbm {
   octaves: number;
   persistence: number;
   lacunarity: number;
   frequency: number;
+  basis?: Basis;
+  interpolation?: Interpolation;
+  fractal?: Fractal;
+  warp?: number;
+  seed?: number;
+  /** Perlin's table, permutationTable(seed); the reference table when absent. */
+  perm?: Uint8Array;
 }
 
-/**
- * Each octave drifts along its own direction, faster as it gets finer, so animated fBm billows
- * rather than slides. time = 0 is plain fBm.
- */
+/** Each octave drifts its own way, finer ones faster, so animated fBm billows rather than slides. */
 export function octaveDrift(i: number): [number, number, number] {
   const speed = 0.35 + 0.25 * i;
   return [Math.sin(1.7 * i + 0.3) * speed, Math.cos(2.3 * i + 0.1) * speed, Math.sin(0.9 * i + 1.3) * speed];
 }
 
-/** Sum of octaves: amplitude persistence^i at frequency frequency * lacunarity^i. */
-export function fbm(x: number, y: number, z: number, s: Fbm, time = 0, p?: Uint8Array): number {
+export function basisNoise3d(x: number, y: number, z: number, s: Fbm): Jet {
+  return s.basis === 'value' ? valueNoise3d(x, y, z, s.interpolation ?? 'quintic', s.seed ?? 0) : improvedNoise3d(x, y, z, s.perm);
+}
+
+export function basisNoise3(x: number, y: number, z: number, s: Fbm): number {
+  return s.basis === 'value' ? valueNoise3(x, y, z, s.interpolation ?? 'quintic', s.seed ?? 0) : improvedNoise3(x, y, z, s.perm);
+}
+
+export function shapeOctave(n: number, fractal: Fractal = 'fbm'): number {
+  if (fractal === 'fbm') return n;
+  const a = Math.abs(n);
+  return fractal === 'turbulence' ? a : (1 - a) * (1 - a);
+}
+
+export function shapeOctaveD(n: Jet, fractal: Fractal = 'fbm'): Jet {
+  if (fractal === 'fbm') return n;
+  const sg = n[0] < 0 ? -1 : 1;
+  const a = Math.abs(n[0]);
+  if (fractal === 'turbulence') return [a, sg * n[1], sg * n[2], sg * n[3]];
+  const k = -2 * (1 - a) * sg;
+  return [(1 - a) * (1 - a), k * n[1], k * n[2], k * n[3]];
+}
+
+export function fbmSum(x: number, y: number, z: number, s: Fbm, time = 0): number {
   let sum = 0, amp = 1, freq = s.frequency;
   for (let i = 0; i < s.octaves; i++) {
     const [dx, dy, dz] = octaveDrift(i);
-    sum += amp * improvedNoise3(x * freq + time * dx, y * freq + time * dy, z * freq + time * dz, p);
+    sum += amp * shapeOctave(basisNoise3(x * freq + time * dx, y * freq + time * dy, z * freq + time * dz, s), s.fractal);
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
   return sum;
 }
 
-/** fBm and its gradient, [f, df/dx, df/dy, df/dz]. */
-export function fbmD(x: number, y: number, z: number, s: Fbm, p?: Uint8Array): [number, number, number, number] {
-  const out: [number, number, number, number] = [0, 0, 0, 0];
+export function fbmSumD(x: number, y: number, z: number, s: Fbm): Jet {
+  const sum: Jet = [0, 0, 0, 0];
   let amp = 1, freq = s.frequency;
   for (let i = 0; i < s.octaves; i++) {
-    const n = improvedNoise3d(x * freq, y * freq, z * freq, p);
-    out[0] += amp * n[0];
-    for (let a = 1; a < 4; a++) out[a]! += amp * freq * n[a]!;
+    const n = shapeOctaveD(basisNoise3d(x * freq, y * freq, z * freq, s), s.fractal);
+    sum[0] += amp * n[0];
+    for (let a = 1; a < 4; a++) sum[a]! += amp * n[a]! * freq;
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
-  return out;
+  return sum;
+}
+
+/** The fractal sum at (x, y, z), domain-warped when s.warp is non-zero: f(p + k f(p)). */
+export function fbm(x: number, y: number, z: number, s: Fbm, time = 0): number {
+  const k = s.warp ?? 0;
+  if (k !== 0) {
+    const w = k * fbmSum(x, y, z, s, time);
+    x += w; y += w; z += w;
+  }
+  return fbmSum(x, y, z, s, time);
+}
+
+/** fbm and its gradient (time 0). */
+export function fbmD(x: number, y: number, z: number, s: Fbm): Jet {
+  const k = s.warp ?? 0;
+  if (k === 0) return fbmSumD(x, y, z, s);
+  const w = fbmSumD(x, y, z, s);
+  const f = fbmSumD(x + k * w[0], y + k * w[0], z + k * w[0], s);
+  const dot = f[1] + f[2] + f[3];
+  return [f[0], f[1] + k * w[1] * dot, f[2] + k * w[2] * dot, f[3] + k * w[3] * dot];
 }

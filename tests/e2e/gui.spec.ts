@@ -1,11 +1,13 @@
 import { expect, test, type Page } from '@playwright/test';
 import { controller, diffFraction, folder, frameCount, nextFrame, openApp, shoot } from './helpers';
 
+const NOISE = ['Basis', 'Interpolation', 'Fractal', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Warp', 'Seed'];
+
 test('the panel has the expected folders and controllers', async ({ page }) => {
   await openApp(page);
   const expected: Record<string, string[]> = {
-    Planet: ['Show planet', 'Detail', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Amplitude', 'Sea level', 'Palette'],
-    Cloud: ['Show cloud', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Density', 'Coverage', 'Forward scatter'],
+    Planet: ['Show planet', 'Detail', ...NOISE, 'Amplitude', 'Sea level', 'Palette'],
+    Cloud: ['Show cloud', ...NOISE, 'Density', 'Coverage', 'Forward scatter'],
     Animation: ['Speed', 'Pause'],
     View: ['Wireframe', 'Auto-rotate', 'Reset'],
   };
@@ -26,9 +28,13 @@ test('the panel has the expected folders and controllers', async ({ page }) => {
 
 async function setThroughGui(page: Page, folderTitle: string, name: string, value: string): Promise<void> {
   const before = await frameCount(page);
-  const input = controller(page, folderTitle, name).locator('input');
-  await input.fill(value);
-  await input.press('Enter');
+  const c = controller(page, folderTitle, name);
+  if ((await c.locator('select').count()) > 0) {
+    await c.locator('select').selectOption(value);
+  } else {
+    await c.locator('input').fill(value);
+    await c.locator('input').press('Enter');
+  }
   await nextFrame(page, before);
 }
 
@@ -49,6 +55,22 @@ for (const [folderTitle, isolate] of [['Planet', 'cloud.enabled=false'], ['Cloud
     const key = folderTitle.toLowerCase() as 'planet' | 'cloud';
     const p = await page.evaluate((k) => window.noiseLab!.params[k], key);
     expect([p.octaves, p.persistence, p.frequency]).toEqual([2, 0.85, 3.1]);
+  });
+}
+
+for (const [folderTitle, isolate, changes] of [
+  ['Planet', 'cloud.enabled=false', [['Basis', 'value'], ['Interpolation', 'cubic'], ['Fractal', 'ridged'], ['Warp', '0.6'], ['Seed', '7']]],
+  ['Cloud', 'planet.enabled=false', [['Basis', 'value'], ['Fractal', 'turbulence'], ['Seed', '7']]],
+] as const) {
+  test(`${folderTitle}: basis, interpolation, fractal, warp and seed each change the picture`, async ({ page }) => {
+    await openApp(page, `?t=1&${isolate}`);
+    let previous = await shoot(page);
+    for (const [name, value] of changes) {
+      await setThroughGui(page, folderTitle, name, value);
+      const now = await shoot(page);
+      expect(diffFraction(previous, now), `${folderTitle} ${name}`).toBeGreaterThan(0.01);
+      previous = now;
+    }
   });
 }
 

@@ -9,6 +9,11 @@ uniform int uOctaves;
 uniform float uPersistence;
 uniform float uFrequency;
 uniform float uLacunarity;
+uniform int uBasis;
+uniform int uInterpolation;
+uniform int uFractal;
+uniform float uWarp;
+uniform int uSeed;
 uniform float uDensity;
 uniform float uCoverage;
 uniform float uAnisotropy;
@@ -38,7 +43,7 @@ float density(vec3 p, int octaves) {
   // Zero before the box walls, so the proxy's faces never show.
   vec3 a = abs(q);
   float walls = 1.0 - smoothstep(0.6, 0.95, max(max(a.x, a.y), a.z));
-  float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency), uTime);
+  float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency, uBasis, uInterpolation, uFractal, uWarp, uSeed), uTime);
   float d = body - (1.0 - uCoverage) + 0.8 * n * (0.3 + 0.7 * body);
   return uDensity * walls * smoothstep(0.0, 0.35, d);
 }

@@ -1,18 +1,34 @@
-// Fractional Brownian motion over Improved Noise: octave i has amplitude persistence^i at
+// Fractal sums over either basis. Octave i has amplitude persistence^i at frequency
 // frequency * lacunarity^i. Octaves is a uniform loop bound, so a slider never recompiles.
+//   fractal 0 fBm:        sum a_i n_i
+//   fractal 1 ridged:     sum a_i (1 - |n_i|)^2   (sharp crests where the noise crosses zero)
+//   fractal 2 turbulence: sum a_i |n_i|           (creases where it crosses zero)
+//   warp k:  f(p + k f(p)), the lecture's perturbation (k = 0: none).
+// basis 0 Perlin (seeded through uPerm), 1 value noise (seeded through Fbm.seed).
 // Mirrors src/noise/fbm.ts.
 #ifndef NOISE_FBM
 #define NOISE_FBM
 
 #include <noise_perlin>
+#include <noise_value>
 
 const int MAX_OCTAVES = 10;
+const int BASIS_PERLIN = 0;
+const int BASIS_VALUE = 1;
+const int FRACTAL_FBM = 0;
+const int FRACTAL_RIDGED = 1;
+const int FRACTAL_TURBULENCE = 2;
 
 struct Fbm {
   int octaves;
   float persistence;
   float lacunarity;
   float frequency;
+  int basis;
+  int interpolation;
+  int fractal;
+  float warp;
+  int seed;
 };
 
 // Each octave drifts its own way, finer ones faster: animated fBm billows instead of sliding.
@@ -22,29 +38,65 @@ vec3 octaveDrift(int i) {
   return vec3(sin(1.7 * k + 0.3), cos(2.3 * k + 0.1), sin(0.9 * k + 1.3)) * speed;
 }
 
-float fbm(vec3 p, Fbm s, float time) {
+vec4 basisNoise3d(vec3 p, Fbm s) {
+  return s.basis == BASIS_VALUE ? valueNoise3d(p, s.interpolation, s.seed) : improvedNoise3d(p);
+}
+
+float basisNoise3(vec3 p, Fbm s) {
+  return s.basis == BASIS_VALUE ? valueNoise3(p, s.interpolation, s.seed) : improvedNoise3(p);
+}
+
+// One octave's contribution, shaped by the fractal type, with its gradient.
+vec4 shapeOctave(vec4 n, int fractal) {
+  if (fractal == FRACTAL_FBM) return n;
+  float sg = n.x < 0.0 ? -1.0 : 1.0;
+  float a = abs(n.x);
+  if (fractal == FRACTAL_TURBULENCE) return vec4(a, sg * n.yzw);
+  return vec4((1.0 - a) * (1.0 - a), -2.0 * (1.0 - a) * sg * n.yzw);
+}
+
+float shapeOctave(float n, int fractal) {
+  if (fractal == FRACTAL_FBM) return n;
+  float a = abs(n);
+  return fractal == FRACTAL_TURBULENCE ? a : (1.0 - a) * (1.0 - a);
+}
+
+float fbmSum(vec3 p, Fbm s, float time) {
   float sum = 0.0, amp = 1.0, freq = s.frequency;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
-    sum += amp * improvedNoise3(p * freq + time * octaveDrift(i));
+    sum += amp * shapeOctave(basisNoise3(p * freq + time * octaveDrift(i), s), s.fractal);
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
   return sum;
 }
 
-// fBm and its gradient (time 0): vec4(f, df/dx, df/dy, df/dz).
-vec4 fbmD(vec3 p, Fbm s) {
+vec4 fbmSumD(vec3 p, Fbm s) {
   vec4 sum = vec4(0.0);
   float amp = 1.0, freq = s.frequency;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
-    vec4 n = improvedNoise3d(p * freq);
+    vec4 n = shapeOctave(basisNoise3d(p * freq, s), s.fractal);
     sum += amp * vec4(n.x, n.yzw * freq);
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
   return sum;
+}
+
+float fbm(vec3 p, Fbm s, float time) {
+  if (s.warp != 0.0) p += vec3(s.warp * fbmSum(p, s, time));
+  return fbmSum(p, s, time);
+}
+
+// fBm and its gradient (time 0): vec4(f, df/dx, df/dy, df/dz). With warp, the chain rule:
+// grad f(q(p)) = grad F + k grad w (1 . grad F), where q = p + k w(p) (1, 1, 1).
+vec4 fbmD(vec3 p, Fbm s) {
+  if (s.warp == 0.0) return fbmSumD(p, s);
+  vec4 w = fbmSumD(p, s);
+  vec4 f = fbmSumD(p + vec3(s.warp * w.x), s);
+  return vec4(f.x, f.yzw + s.warp * w.yzw * (f.y + f.z + f.w));
 }
 
 #endif

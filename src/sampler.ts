@@ -1,0 +1,130 @@
+import * as THREE from 'three';
+import { BASES, FRACTALS, type Basis, type Fractal } from './noise/fbm';
+import { INTERPOLATIONS, type Interpolation } from './noise/value';
+import { createPermTexture, reseedPermTexture } from './perm-texture';
+import { shaders } from './shaders';
+
+export const SAMPLE_FUNCTIONS = ['perlin', 'value', 'value2', 'fbm', 'sineHash', 'integerHash'] as const;
+export type SampleFunction = (typeof SAMPLE_FUNCTIONS)[number];
+
+export interface SampleOptions {
+  interpolation?: Interpolation;
+  octaves?: number;
+  persistence?: number;
+  lacunarity?: number;
+  frequency?: number;
+  basis?: Basis;
+  fractal?: Fractal;
+  warp?: number;
+  seed?: number;
+  /** 'mediump' applies to the sine hash only: it is the function whose precision story matters. */
+  precision?: 'highp' | 'mediump';
+}
+
+const WIDTH = 256;
+const MAX_POINTS = 1 << 20;
+
+function indexOf<T extends string>(list: readonly T[], value: T | undefined, fallback: T, what: string): number {
+  const i = list.indexOf(value ?? fallback);
+  if (i < 0) throw new RangeError(`sample: unknown ${what} ${JSON.stringify(value)}; expected one of ${list.join(', ')}`);
+  return i;
+}
+
+/** Runs the app's GLSL noise on the GPU at given points, for conformance tests against src/noise. */
+export class GpuSampler {
+  private readonly scene = new THREE.Scene();
+  private readonly camera = new THREE.Camera();
+  private readonly quad: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
+  private readonly materials: Record<'highp' | 'mediump', THREE.ShaderMaterial>;
+  private readonly perm = createPermTexture(0);
+  private permSeed = 0;
+
+  constructor(private readonly renderer: THREE.WebGLRenderer) {
+    const make = (mediump: boolean): THREE.ShaderMaterial =>
+      new THREE.ShaderMaterial({
+        name: mediump ? 'sample-mediump' : 'sample',
+        glslVersion: THREE.GLSL3,
+        vertexShader: shaders.sample.vertex,
+        fragmentShader: shaders.sample.fragment,
+        defines: mediump ? { MEDIUMP_HASH: '' } : {},
+        uniforms: {
+          uPoints: { value: null },
+          uPerm: { value: this.perm },
+          uFunction: { value: 0 },
+          uOctaves: { value: 1 },
+          uPersistence: { value: 0.5 },
+          uLacunarity: { value: 2 },
+          uFrequency: { value: 1 },
+          uBasis: { value: 0 },
+          uInterpolation: { value: 3 },
+          uFractal: { value: 0 },
+          uWarp: { value: 0 },
+          uSeed: { value: 0 },
+        },
+        depthTest: false,
+        depthWrite: false,
+        blending: THREE.NoBlending,
+      });
+    this.materials = { highp: make(false), mediump: make(true) };
+    this.quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), this.materials.highp);
+    this.quad.frustumCulled = false;
+    this.scene.add(this.quad);
+  }
+
+  sample(fn: SampleFunction, points: Float32Array, options: SampleOptions = {}): Float32Array {
+    const f = SAMPLE_FUNCTIONS.indexOf(fn);
+    if (f < 0) throw new RangeError(`sample: unknown function ${JSON.stringify(fn)}; expected one of ${SAMPLE_FUNCTIONS.join(', ')}`);
+    if (!(points instanceof Float32Array) || points.length % 3 !== 0) throw new TypeError('sample: points must be a Float32Array of x, y, z triples');
+    const count = points.length / 3;
+    if (count === 0) return new Float32Array(0);
+    if (count > MAX_POINTS) throw new RangeError(`sample: at most ${MAX_POINTS} points at a time`);
+
+    const material = this.materials[options.precision === 'mediump' ? 'mediump' : 'highp'];
+    const u = material.uniforms;
+    u.uFunction!.value = f;
+    u.uOctaves!.value = options.octaves ?? 8;
+    u.uPersistence!.value = options.persistence ?? 0.5;
+    u.uLacunarity!.value = options.lacunarity ?? 2;
+    u.uFrequency!.value = options.frequency ?? 1;
+    u.uBasis!.value = indexOf(BASES, options.basis, 'perlin', 'basis');
+    u.uInterpolation!.value = indexOf(INTERPOLATIONS, options.interpolation, 'quintic', 'interpolation');
+    u.uFractal!.value = indexOf(FRACTALS, options.fractal, 'fbm', 'fractal');
+    u.uWarp!.value = options.warp ?? 0;
+    const seed = Math.trunc(options.seed ?? 0);
+    u.uSeed!.value = seed;
+    if (seed !== this.permSeed) {
+      reseedPermTexture(this.perm, seed);
+      this.permSeed = seed;
+    }
+
+    const height = Math.ceil(count / WIDTH);
+    const texels = new Float32Array(WIDTH * height * 4);
+    for (let i = 0; i < count; i++) texels.set(points.subarray(i * 3, i * 3 + 3), i * 4);
+    const input = new THREE.DataTexture(texels, WIDTH, height, THREE.RGBAFormat, THREE.FloatType);
+    input.needsUpdate = true;
+    const target = new THREE.WebGLRenderTarget(WIDTH, height, { depthBuffer: false, type: THREE.UnsignedByteType });
+    u.uPoints!.value = input;
+    this.quad.material = material;
+
+    const previous = this.renderer.getRenderTarget();
+    try {
+      this.renderer.setRenderTarget(target);
+      this.renderer.render(this.scene, this.camera);
+      const bytes = new Uint8Array(WIDTH * height * 4);
+      this.renderer.readRenderTargetPixels(target, 0, 0, WIDTH, height, bytes);
+      return new Float32Array(bytes.buffer).slice(0, count);
+    } finally {
+      this.renderer.setRenderTarget(previous);
+      u.uPoints!.value = null;
+      input.dispose();
+      target.dispose();
+    }
+  }
+
+  dispose(): void {
+    this.quad.geometry.dispose();
+    this.materials.highp.dispose();
+    this.materials.mediump.dispose();
+    this.perm.dispose();
+  }
+}

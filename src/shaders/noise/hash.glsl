@@ -1,0 +1,26 @@
+// The lecture's two hashes. Mirrors src/noise/hash.ts.
+//   integerHash: x = (x << 13) ^ x; 1 - ((x (x^2 15731 + 789221) + 1376312589) & 0x7fffffff) / 1073741824.
+//     Range (-1, 1]. Needs 32-bit wrap-around, so it runs on uint (the slide's 10737741824.0 is a typo).
+//   sineHash: fract(sin(dot(p, vec2(12.9898, 78.233))) * 43758.5453). Range [0, 1). Needs highp:
+//     at mediump the product keeps no fractional bits and the hash collapses (see README).
+#ifndef NOISE_HASH
+#define NOISE_HASH
+
+// The masked 31-bit value, before it is scaled: lattice hashes chain it.
+uint integerHashBits(uint x) {
+  x = (x << 13u) ^ x;
+  return (x * (x * x * 15731u + 789221u) + 1376312589u) & 0x7fffffffu;
+}
+
+float integerHash(int x) { return 1.0 - float(integerHashBits(uint(x))) / 1073741824.0; }
+
+float sineHash(vec2 p) { return fract(sin(dot(p, vec2(12.9898, 78.233))) * 43758.5453); }
+
+// Lattice value in (-1, 1]: the integer hash nested per axis (no x + 57 y style collisions).
+float latticeValue(ivec3 c, int seed) {
+  uint h = integerHashBits(uint(c.z) + uint(seed));
+  h = integerHashBits(uint(c.y) + h);
+  return 1.0 - float(integerHashBits(uint(c.x) + h)) / 1073741824.0;
+}
+
+#endif

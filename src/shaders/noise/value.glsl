@@ -1,0 +1,117 @@
+// Value noise: a hashed value on each integer lattice point, interpolated in 2D or 3D.
+// Range (-1, 1]. Mirrors src/noise/value.ts.
+// Interpolation: 0 linear, 1 cosine, 2 cubic through 4 points, 3 quintic fade 6t^5 - 15t^4 + 10t^3.
+// The 3D form carries its gradient along (a "jet": value, d/dx, d/dy, d/dz), since interpolation
+// is linear in the values: each axis adds only its own weight's derivative.
+#ifndef NOISE_VALUE
+#define NOISE_VALUE
+
+#include <noise_hash>
+#include <noise_perlin>
+
+const int INTERP_LINEAR = 0;
+const int INTERP_COSINE = 1;
+const int INTERP_CUBIC = 2;
+const int INTERP_QUINTIC = 3;
+
+float linearInterpolate(float a, float b, float t) { return a * (1.0 - t) + b * t; }
+
+// cos(pi t) on [0, 1] as -sin(pi (t - 1/2)), by its Taylor series to x^11 (error < 1e-7).
+// Built-in cos is not required to be accurate: SwiftShader's is off by about 3e-4.
+float cosPi(float t) {
+  float x = 3.14159265358979 * (t - 0.5);
+  float x2 = x * x;
+  return -x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 - x2 / 39916800.0)))));
+}
+
+float cosineInterpolate(float a, float b, float t) {
+  float cosT = (1.0 - cosPi(t)) * 0.5;
+  return linearInterpolate(a, b, cosT);
+}
+
+// The lecture's cubic_interpolate, with its P read as (v0 - v1) - A.
+float cubicInterpolate(float v0, float v1, float v2, float v3, float t) {
+  float A = (v3 - v2) - (v0 - v1);
+  float B = (v0 - v1) - A;
+  float C = v2 - v0;
+  float D = v1;
+  return A * t * t * t + B * t * t + C * t + D;
+}
+
+// The two-point weight for an interpolation, and its derivative.
+vec2 weight(float t, int interpolation) {
+  if (interpolation == INTERP_COSINE) return vec2((1.0 - cosPi(t)) * 0.5, sin(t * 3.14159265358979) * 1.5707963267949);
+  if (interpolation == INTERP_QUINTIC) return vec2(fade(t), 30.0 * t * t * (t - 1.0) * (t - 1.0));
+  return vec2(t, 1.0);
+}
+
+// Two-point interpolation of jets along axis `axis`.
+vec4 interpolate2(vec4 a, vec4 b, float t, int axis, int interpolation) {
+  vec2 w = weight(t, interpolation);
+  vec4 r = a * (1.0 - w.x) + b * w.x;
+  r[axis + 1] += w.y * (b.x - a.x);
+  return r;
+}
+
+// cubicInterpolate on jets along `axis`.
+vec4 interpolate4(vec4 v0, vec4 v1, vec4 v2, vec4 v3, float t, int axis) {
+  vec4 A = (v3 - v2) - (v0 - v1);
+  vec4 B = (v0 - v1) - A;
+  vec4 C = v2 - v0;
+  vec4 r = A * t * t * t + B * t * t + C * t + v1;
+  r[axis + 1] += 3.0 * A.x * t * t + 2.0 * B.x * t + C.x;
+  return r;
+}
+
+float valueNoise2(vec2 p, int interpolation, int seed) {
+  vec2 cell = floor(p);
+  vec2 f = p - cell;
+  ivec2 c = ivec2(cell);
+  if (interpolation == INTERP_CUBIC) {
+    float row[4];
+    for (int j = 0; j < 4; j++) {
+      ivec3 q = ivec3(c.x, c.y + j - 1, 0);
+      row[j] = cubicInterpolate(latticeValue(q + ivec3(-1, 0, 0), seed), latticeValue(q, seed),
+                                latticeValue(q + ivec3(1, 0, 0), seed), latticeValue(q + ivec3(2, 0, 0), seed), f.x);
+    }
+    return cubicInterpolate(row[0], row[1], row[2], row[3], f.y);
+  }
+  float w0 = weight(f.x, interpolation).x, w1 = weight(f.y, interpolation).x;
+  float a = linearInterpolate(latticeValue(ivec3(c, 0), seed), latticeValue(ivec3(c + ivec2(1, 0), 0), seed), w0);
+  float b = linearInterpolate(latticeValue(ivec3(c + ivec2(0, 1), 0), seed), latticeValue(ivec3(c + ivec2(1, 1), 0), seed), w0);
+  return linearInterpolate(a, b, w1);
+}
+
+// Value noise in 3D and its gradient: vec4(n, dn/dx, dn/dy, dn/dz).
+vec4 valueNoise3d(vec3 p, int interpolation, int seed) {
+  vec3 cell = floor(p);
+  vec3 f = p - cell;
+  ivec3 c = ivec3(cell);
+  if (interpolation == INTERP_CUBIC) {
+    vec4 plane[4];
+    for (int k = 0; k < 4; k++) {
+      vec4 row[4];
+      for (int j = 0; j < 4; j++) {
+        ivec3 q = c + ivec3(0, j - 1, k - 1);
+        row[j] = interpolate4(vec4(latticeValue(q + ivec3(-1, 0, 0), seed), 0, 0, 0), vec4(latticeValue(q, seed), 0, 0, 0),
+                              vec4(latticeValue(q + ivec3(1, 0, 0), seed), 0, 0, 0), vec4(latticeValue(q + ivec3(2, 0, 0), seed), 0, 0, 0), f.x, 0);
+      }
+      plane[k] = interpolate4(row[0], row[1], row[2], row[3], f.y, 1);
+    }
+    return interpolate4(plane[0], plane[1], plane[2], plane[3], f.z, 2);
+  }
+  vec4 face[2];
+  for (int k = 0; k < 2; k++) {
+    vec4 edge[2];
+    for (int j = 0; j < 2; j++) {
+      ivec3 q = c + ivec3(0, j, k);
+      edge[j] = interpolate2(vec4(latticeValue(q, seed), 0, 0, 0), vec4(latticeValue(q + ivec3(1, 0, 0), seed), 0, 0, 0), f.x, 0, interpolation);
+    }
+    face[k] = interpolate2(edge[0], edge[1], f.y, 1, interpolation);
+  }
+  return interpolate2(face[0], face[1], f.z, 2, interpolation);
+}
+
+float valueNoise3(vec3 p, int interpolation, int seed) { return valueNoise3d(p, interpolation, seed).x; }
+
+#endif

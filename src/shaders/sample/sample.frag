@@ -1,0 +1,49 @@
+// Evaluate one noise function at points read from a float texture, one point per pixel, and
+// write the float's exact bits as RGBA8: the readback is bit-for-bit what the GPU computed.
+precision highp float;
+
+#include <noise_fbm>
+
+uniform highp sampler2D uPoints;
+uniform int uFunction;   // 0 perlin, 1 value 3D, 2 value 2D, 3 fbm, 4 sine hash, 5 integer hash
+uniform int uOctaves;
+uniform float uPersistence;
+uniform float uLacunarity;
+uniform float uFrequency;
+uniform int uBasis;
+uniform int uInterpolation;
+uniform int uFractal;
+uniform float uWarp;
+uniform int uSeed;
+
+out vec4 fragColor;
+
+#ifdef MEDIUMP_HASH
+// A mobile GPU's mediump is binary16; SwiftShader computes mediump at 32 bits, so round each
+// step to binary16 to see what such a GPU computes.
+mediump float half16(mediump float x) { return unpackHalf2x16(packHalf2x16(vec2(x, 0.0))).x; }
+mediump float sineHashMediump(mediump vec2 p) {
+  mediump float d = half16(half16(half16(p.x) * half16(12.9898)) + half16(half16(p.y) * half16(78.233)));
+  mediump float s = half16(half16(sin(d)) * half16(43758.5453));
+  return half16(fract(s));
+}
+#endif
+
+float evaluate(vec3 p) {
+  if (uFunction == 0) return improvedNoise3(p);
+  if (uFunction == 1) return valueNoise3(p, uInterpolation, uSeed);
+  if (uFunction == 2) return valueNoise2(p.xy, uInterpolation, uSeed);
+  if (uFunction == 3) return fbm(p, Fbm(uOctaves, uPersistence, uLacunarity, uFrequency, uBasis, uInterpolation, uFractal, uWarp, uSeed), 0.0);
+#ifdef MEDIUMP_HASH
+  if (uFunction == 4) return sineHashMediump(p.xy);
+#else
+  if (uFunction == 4) return sineHash(p.xy);
+#endif
+  return integerHash(int(p.x));
+}
+
+void main() {
+  vec3 p = texelFetch(uPoints, ivec2(gl_FragCoord.xy), 0).xyz;
+  uint bits = floatBitsToUint(evaluate(p));
+  fragColor = vec4(uvec4(bits, bits >> 8u, bits >> 16u, bits >> 24u) & 255u) / 255.0;
+}

@@ -1,0 +1,115 @@
+import { expect, test, type Page } from '@playwright/test';
+import { fbm, type Fbm } from '../../src/noise/fbm';
+import { integerHash, sineHash } from '../../src/noise/hash';
+import { improvedNoise3, permutationTable } from '../../src/noise/perlin';
+import { INTERPOLATIONS, valueNoise2, valueNoise3 } from '../../src/noise/value';
+import type { SampleFunction, SampleOptions } from '../../src/sampler';
+import { openApp } from './helpers';
+
+/**
+ * 4608 points as the GPU sees them (float32): random ones at three scales, negative included,
+ * out to |x| = 1000, plus exact lattice points and points just either side of cell faces.
+ */
+function conformancePoints(): Float32Array {
+  let s = 12345;
+  const rnd = (): number => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+  const pts: number[] = [];
+  for (const scale of [4, 64, 1000]) for (let i = 0; i < 1024; i++) pts.push((rnd() * 2 - 1) * scale, (rnd() * 2 - 1) * scale, (rnd() * 2 - 1) * scale);
+  for (let i = 0; i < 768; i++) pts.push(Math.round((rnd() * 2 - 1) * 300), Math.round((rnd() * 2 - 1) * 300), Math.round((rnd() * 2 - 1) * 300));
+  for (let i = 0; i < 768; i++) {
+    const c = Math.round((rnd() * 2 - 1) * 50);
+    const e = (rnd() < 0.5 ? -1 : 1) * 1e-3 * rnd();
+    pts.push(c + e, (rnd() * 2 - 1) * 50, -c - e);
+  }
+  return new Float32Array(pts);
+}
+
+async function gpu(page: Page, fn: SampleFunction, points: Float32Array, options?: SampleOptions): Promise<Float64Array> {
+  const values = await page.evaluate(async ([f, p, o]) => Array.from(await window.noiseLab!.sample(f, new Float32Array(p), o)), [fn, Array.from(points), options] as const);
+  return Float64Array.from(values);
+}
+
+function maxError(points: Float32Array, got: Float64Array, reference: (x: number, y: number, z: number) => number): { max: number; at: number[] } {
+  let max = 0, at: number[] = [];
+  for (let i = 0; i < got.length; i++) {
+    const [x, y, z] = [points[i * 3]!, points[i * 3 + 1]!, points[i * 3 + 2]!];
+    const e = Math.abs(got[i]! - reference(x, y, z));
+    if (!(e <= max)) { max = e; at = [x, y, z]; }
+  }
+  return { max, at };
+}
+
+const points = conformancePoints();
+
+test.describe('GPU noise matches the float64 TypeScript reference', () => {
+  test.beforeEach(async ({ page }) => openApp(page, '?t=0&cloud.enabled=false&planet.enabled=false'));
+
+  test('Improved Noise, seed 0 and a shuffled seed', async ({ page }) => {
+    expect(points.length / 3).toBeGreaterThanOrEqual(4096);
+    const r0 = maxError(points, await gpu(page, 'perlin', points), (x, y, z) => improvedNoise3(x, y, z));
+    expect(r0.max, `worst at ${r0.at}`).toBeLessThanOrEqual(1e-4);
+    const perm = permutationTable(42);
+    const r42 = maxError(points, await gpu(page, 'fbm', points, { octaves: 1, seed: 42 }), (x, y, z) => improvedNoise3(x, y, z, perm));
+    expect(r42.max, `worst at ${r42.at}`).toBeLessThanOrEqual(1e-4);
+  });
+
+  test('value noise with each interpolation, in 3D and 2D', async ({ page }) => {
+    for (const interpolation of INTERPOLATIONS) {
+      const r3 = maxError(points, await gpu(page, 'value', points, { interpolation, seed: 3 }), (x, y, z) => valueNoise3(x, y, z, interpolation, 3));
+      expect(r3.max, `${interpolation} 3D, worst at ${r3.at}`).toBeLessThanOrEqual(1e-4);
+      const r2 = maxError(points, await gpu(page, 'value2', points, { interpolation }), (x, y) => valueNoise2(x, y, interpolation));
+      expect(r2.max, `${interpolation} 2D, worst at ${r2.at}`).toBeLessThanOrEqual(1e-4);
+    }
+  });
+
+  test('8-octave fBm, and its ridged, turbulent and warped forms', async ({ page }) => {
+    const s: Fbm = { octaves: 8, persistence: 0.5, lacunarity: 2, frequency: 1 };
+    const r = maxError(points, await gpu(page, 'fbm', points, s), (x, y, z) => fbm(x, y, z, s));
+    expect(r.max, `fbm, worst at ${r.at}`).toBeLessThanOrEqual(1e-4);
+    // Away from |x| = 1000, where float32 cannot hold p * 1.7 exactly, the other forms too.
+    const near = points.slice(0, 1024 * 3);
+    for (const extra of [{ fractal: 'ridged' }, { fractal: 'turbulence' }, { warp: 0.5 }, { basis: 'value', interpolation: 'cubic' }] as const) {
+      const t: Fbm = { ...s, persistence: 0.6, frequency: 1.7, ...extra };
+      const e = maxError(near, await gpu(page, 'fbm', near, t), (x, y, z) => fbm(x, y, z, t));
+      expect(e.max, `${JSON.stringify(extra)}, worst at ${e.at}`).toBeLessThanOrEqual(1e-4);
+    }
+  });
+
+  test('the integer hash is exact, with 32-bit wrap-around', async ({ page }) => {
+    const ints = new Float32Array(4096 * 3);
+    for (let i = 0; i < 4096; i++) ints[i * 3] = (i - 2048) * 997;
+    const r = maxError(ints, await gpu(page, 'integerHash', ints), (x) => integerHash(x));
+    expect(r.max, `worst at ${r.at}`).toBeLessThanOrEqual(1e-6);
+  });
+
+  test('the sine hash: sound at highp, collapses at mediump (binary16)', async ({ page }) => {
+    const lattice = new Float32Array(4096 * 3);
+    for (let i = 0; i < 4096; i++) lattice.set([(i % 64) + 1, Math.floor(i / 64) + 1, 0], i * 3);
+    const high = await gpu(page, 'sineHash', lattice);
+    const medium = await gpu(page, 'sineHash', lattice, { precision: 'mediump' });
+    const distinct = (v: Float64Array): number => new Set(Array.from(v, (x) => x.toFixed(6))).size;
+    // highp (float32): sin(d) * 43758.5 reaches 43758, where float32 numbers are 1/256 apart, so
+    // only about 8 bits survive fract(): coarse but spread evenly. float64 keeps all 4096 distinct.
+    const dHigh = distinct(high), dMedium = distinct(medium);
+    console.log(`sine hash over 4096 lattice points: ${dHigh} distinct values at highp, ${dMedium} at mediump`);
+    expect(dHigh).toBeGreaterThan(500);
+    const bins = new Array<number>(10).fill(0);
+    for (const v of high) bins[Math.min(9, Math.floor(v * 10))]!++;
+    for (const b of bins) expect(Math.abs(b - 409.6)).toBeLessThan(100);
+    // mediump (binary16): numbers that large are 32 apart, so fract() leaves nothing.
+    expect(dMedium).toBeLessThan(20);
+    expect(maxError(lattice, medium, (x, y) => sineHash(x, y)).max).toBeGreaterThan(0.5);
+  });
+
+  test('bad requests are refused with a clear error', async ({ page }) => {
+    const msg = await page.evaluate(async () => {
+      try {
+        await window.noiseLab!.sample('simplex' as never, new Float32Array(3));
+        return 'no error';
+      } catch (e) {
+        return (e as Error).message;
+      }
+    });
+    expect(msg).toMatch(/unknown function "simplex"/);
+  });
+});
