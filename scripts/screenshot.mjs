@@ -14,6 +14,7 @@ try {
   page.on('console', (m) => m.type() === 'error' && console.error(m.text()));
   await page.goto(base + query);
   await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 60_000 });
+  await page.waitForFunction(() => !document.querySelector('#analysis') || document.querySelector('#analysis').dataset.shown, null, { timeout: 30_000 });
   await page.screenshot({ path: out, style: process.env.SHOW_GUI ? '' : '.lil-gui.lil-root { visibility: hidden !important; }' });
   console.log(`wrote ${out}`);
 } finally {

@@ -1,5 +1,6 @@
 // Boot: check for WebGL2, build the app from the URL's state, hand the GUI its params.
 import type GUI from 'lil-gui';
+import { AnalysisPanel } from './analysis/panel';
 import { NoiseLab } from './app';
 import { createGui } from './gui';
 import type { Value } from './params';
@@ -57,6 +58,8 @@ function boot(): void {
       app.resetView();
     },
   });
+
+  new AnalysisPanel(store, document.body);
 
   window.noiseLab = {
     params: store.params,

@@ -59,9 +59,12 @@ export function gradVec(hash: number): [number, number, number] {
   return g;
 }
 
+/** dot(gradVec(hash), (x, y, z)), without building the vector: Perlin's own form. */
 export function grad(hash: number, x: number, y: number, z: number): number {
-  const g = gradVec(hash);
-  return g[0] * x + g[1] * y + g[2] * z;
+  const h = hash & 15;
+  const u = h < 8 ? x : y;
+  const v = h < 4 ? y : h === 12 || h === 14 ? x : z;
+  return ((h & 1) === 0 ? u : -u) + ((h & 2) === 0 ? v : -v);
 }
 
 /** The hashes of the 8 cell corners, in the order 000, 100, 010, 110, 001, 101, 011, 111. */
@@ -73,7 +76,15 @@ export function cornerHashes(X: number, Y: number, Z: number, p: Uint8Array): nu
 
 /** Improved Noise at (x, y, z); range about [-1, 1], 0 on every lattice point. */
 export function improvedNoise3(x: number, y: number, z: number, p: Uint8Array = REFERENCE): number {
-  return improvedNoise3d(x, y, z, p)[0];
+  const fx = Math.floor(x), fy = Math.floor(y), fz = Math.floor(z);
+  const h = cornerHashes(fx & 255, fy & 255, fz & 255, p);
+  x -= fx; y -= fy; z -= fz;
+  const u = fade(x), v = fade(y), w = fade(z);
+  return lerp(w,
+    lerp(v, lerp(u, grad(h[0]!, x, y, z), grad(h[1]!, x - 1, y, z)),
+            lerp(u, grad(h[2]!, x, y - 1, z), grad(h[3]!, x - 1, y - 1, z))),
+    lerp(v, lerp(u, grad(h[4]!, x, y, z - 1), grad(h[5]!, x - 1, y, z - 1)),
+            lerp(u, grad(h[6]!, x, y - 1, z - 1), grad(h[7]!, x - 1, y - 1, z - 1))));
 }
 
 /** Improved Noise and its analytic gradient: [n, dn/dx, dn/dy, dn/dz]. */

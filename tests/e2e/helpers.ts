@@ -1,8 +1,8 @@
 import { expect, type Locator, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 
-/** Hide the panel while shooting, so only the canvas's own pixels are compared. */
-export const HIDE_GUI = '.lil-gui.lil-root { visibility: hidden !important; }';
+/** Hide the panels while shooting, so only the canvas's own pixels are compared. */
+export const HIDE_GUI = '.lil-gui.lil-root, #analysis { visibility: hidden !important; }';
 
 export interface Watch {
   errors: string[];

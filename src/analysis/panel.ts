@@ -1,0 +1,161 @@
+import type { Basis, Fbm, Fractal } from '../noise/fbm';
+import type { Interpolation } from '../noise/value';
+import type { ParamStore } from '../store';
+import type { Analysis } from './spectrum';
+import type { AnalysisRequest } from './worker';
+
+// The planet samples fBm on the unit sphere: a slice through it, 2 units wide, is what it sees.
+const EXTENT = 2;
+const W = 240, H = 130, HIST_H = 48;
+
+/**
+ * A small overlay: the radially averaged power spectrum of a slice of the planet's noise on
+ * log–log axes with its fitted and predicted slopes, and a histogram of the values.
+ */
+export class AnalysisPanel {
+  readonly element: HTMLDetailsElement;
+  private readonly spectrum: HTMLCanvasElement;
+  private readonly hist: HTMLCanvasElement;
+  private readonly text: HTMLElement;
+  private readonly stats: HTMLElement;
+  private readonly worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+  private sent = 0;
+  private busy = false;
+  private pending = false;
+  private changedAt = 0;
+
+  constructor(private readonly store: ParamStore, parent: HTMLElement) {
+    this.element = document.createElement('details');
+    this.element.id = 'analysis';
+    this.element.open = window.innerWidth >= 640;
+    this.element.innerHTML = `<summary>Planet noise: spectrum and histogram</summary>
+      <canvas class="spectrum" width="${W}" height="${H}" aria-label="Radially averaged power spectrum, log–log"></canvas>
+      <p class="slope"></p>
+      <canvas class="histogram" width="${W}" height="${HIST_H}" aria-label="Histogram of the noise values"></canvas>
+      <p class="stats"></p>`;
+    parent.append(this.element);
+    this.spectrum = this.element.querySelector('.spectrum')!;
+    this.hist = this.element.querySelector('.histogram')!;
+    this.text = this.element.querySelector('.slope')!;
+    this.stats = this.element.querySelector('.stats')!;
+
+    this.worker.onmessage = (e: MessageEvent<{ id: number; result?: Analysis; error?: string }>) => this.receive(e.data);
+    this.worker.onerror = (e) => {
+      this.text.textContent = `Analysis unavailable: ${e.message}`;
+    };
+    store.onAny((_, spec) => {
+      if (spec.path.startsWith('planet.') && spec.uniform) this.request();
+    });
+    this.request();
+  }
+
+  private spec(): Omit<Fbm, 'perm'> {
+    const p = this.store.params.planet;
+    return {
+      octaves: p.octaves as number,
+      persistence: p.persistence as number,
+      lacunarity: p.lacunarity as number,
+      frequency: p.frequency as number,
+      basis: p.basis as Basis,
+      interpolation: p.interpolation as Interpolation,
+      fractal: p.fractal as Fractal,
+      warp: p.warp as number,
+      seed: p.seed as number,
+    };
+  }
+
+  /** Send the latest parameters; while a job runs, remember that newer ones wait. */
+  private request(): void {
+    this.changedAt = performance.now();
+    if (this.busy) {
+      this.pending = true;
+      return;
+    }
+    this.busy = true;
+    const spec = this.spec();
+    // Value noise (cubic above all) costs more per sample: a coarser slice keeps it quick.
+    const n = spec.basis === 'value' || (spec.warp ?? 0) > 0 ? 128 : 256;
+    const message: AnalysisRequest = { id: ++this.sent, spec, n, extent: EXTENT };
+    this.element.dataset.requested = JSON.stringify(spec);
+    this.worker.postMessage(message);
+  }
+
+  private receive(msg: { id: number; result?: Analysis; error?: string }): void {
+    this.busy = false;
+    if (this.pending) {
+      this.pending = false;
+      this.request();
+      return;
+    }
+    if (msg.error || !msg.result) {
+      this.text.textContent = `Analysis failed: ${msg.error}`;
+      return;
+    }
+    this.draw(msg.result);
+    this.element.dataset.shown = this.element.dataset.requested;
+    this.element.dataset.latencyMs = String(Math.round(performance.now() - this.changedAt));
+    this.element.dataset.slope = String(msg.result.slope);
+  }
+
+  private draw(a: Analysis): void {
+    const ctx = this.spectrum.getContext('2d')!;
+    ctx.clearRect(0, 0, W, H);
+    const lx = Array.from(a.k, Math.log10);
+    const ly = Array.from(a.power, (p) => Math.log10(Math.max(p, 1e-30)));
+    const xMin = lx[0]!, xMax = lx[lx.length - 1]!;
+    const finite = ly.filter(Number.isFinite);
+    const yMax = Math.max(...finite), yMin = Math.max(Math.min(...finite), yMax - 12);
+    const X = (x: number): number => 6 + ((x - xMin) / (xMax - xMin)) * (W - 12);
+    const Y = (y: number): number => 6 + ((yMax - y) / (yMax - yMin || 1)) * (H - 12);
+
+    const [b0, b1] = a.band.map(Math.log10) as [number, number];
+    ctx.fillStyle = 'rgba(120, 160, 255, 0.12)';
+    ctx.fillRect(X(b0), 0, X(b1) - X(b0), H);
+    ctx.strokeStyle = '#9fc2ff';
+    ctx.lineWidth = 1.25;
+    ctx.beginPath();
+    lx.forEach((x, i) => (i ? ctx.lineTo(X(x), Y(ly[i]!)) : ctx.moveTo(X(x), Y(ly[i]!))));
+    ctx.stroke();
+
+    // Both lines pass through the measured curve's mean over the band.
+    const inBand = lx.map((x, i) => [x, ly[i]!] as const).filter(([x]) => x >= b0 && x <= b1);
+    const cx = inBand.reduce((s, [x]) => s + x, 0) / Math.max(1, inBand.length);
+    const cy = inBand.reduce((s, [, y]) => s + y, 0) / Math.max(1, inBand.length);
+    const line = (slope: number, color: string, dash: number[]): void => {
+      ctx.strokeStyle = color;
+      ctx.setLineDash(dash);
+      ctx.beginPath();
+      ctx.moveTo(X(b0), Y(cy + slope * (b0 - cx)));
+      ctx.lineTo(X(b1), Y(cy + slope * (b1 - cx)));
+      ctx.stroke();
+      ctx.setLineDash([]);
+    };
+    ctx.fillStyle = 'rgba(223, 230, 243, 0.6)';
+    ctx.fillText('log power', 8, 14);
+    ctx.fillText('log frequency →', W - 88, H - 6);
+    if (a.theory !== null) line(a.theory, '#ffcc66', [4, 3]);
+    if (Number.isFinite(a.slope)) line(a.slope, '#ff7a7a', []);
+
+    const fmt = (v: number): string => v.toFixed(2).replace('-', '−');
+    this.text.innerHTML =
+      `<span style="color:#ff7a7a">fitted slope ${Number.isFinite(a.slope) ? fmt(a.slope) : '—'}</span> · ` +
+      `<span style="color:#ffcc66">theory ${a.theory === null ? '— (needs persistence > 0, lacunarity > 1)' : `${fmt(a.theory)} = −(2H+2)`}</span>`;
+
+    const hctx = this.hist.getContext('2d')!;
+    hctx.clearRect(0, 0, W, HIST_H);
+    const peak = Math.max(...a.histogram.counts);
+    const bw = W / a.histogram.counts.length;
+    hctx.fillStyle = '#9fc2ff';
+    a.histogram.counts.forEach((c, i) => {
+      const h = (c / peak) * (HIST_H - 2);
+      hctx.fillRect(i * bw + 0.5, HIST_H - h, bw - 1, h);
+    });
+    const { min, max, mean } = a.histogram;
+    this.stats.textContent = `min ${fmt(min)} · mean ${fmt(mean)} · max ${fmt(max)}`;
+  }
+
+  dispose(): void {
+    this.worker.terminate();
+    this.element.remove();
+  }
+}

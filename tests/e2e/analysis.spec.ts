@@ -1,0 +1,30 @@
+import { expect, test, type Page } from '@playwright/test';
+
+test.use({ viewport: { width: 800, height: 450 } });
+
+const shown = (page: Page) => page.locator('#analysis');
+
+async function settle(page: Page, persistence: number): Promise<{ slope: number; latency: number }> {
+  await page.evaluate((p) => window.noiseLab!.set('planet.persistence', p), persistence);
+  await page.waitForFunction((p) => JSON.parse(document.querySelector<HTMLElement>('#analysis')!.dataset.shown ?? '{}').persistence === p, persistence);
+  return shown(page).evaluate((el) => ({ slope: Number(el.dataset.slope), latency: Number(el.dataset.latencyMs) }));
+}
+
+test('the analysis panel plots the spectrum from a worker and follows the sliders', async ({ page }) => {
+  await page.goto('?t=1&cloud.enabled=false&planet.detail=16');
+  await expect(shown(page)).toHaveAttribute('data-shown', /persistence/);
+  expect(page.workers().length).toBeGreaterThanOrEqual(1);
+  await expect(shown(page).locator('.slope')).toContainText(/fitted slope −\d\.\d\d · theory −4\.00/);
+  await expect(shown(page).locator('.stats')).toContainText(/min −?\d\.\d\d · mean −?\d\.\d\d · max −?\d\.\d\d/);
+
+  const soft = await settle(page, 0.8);
+  const rough = await settle(page, 0.35);
+  expect(rough.slope).toBeLessThan(soft.slope - 0.5);
+  // The theory for persistence 0.35, lacunarity 2: -(2H + 2) with H = log2(1/0.35).
+  await expect(shown(page).locator('.slope')).toContainText(`theory −${(2 * Math.log2(1 / 0.35) + 2).toFixed(2)}`);
+  expect(Math.max(soft.latency, rough.latency)).toBeLessThanOrEqual(500);
+
+  // Collapsible.
+  await shown(page).locator('summary').click();
+  await expect(shown(page).locator('canvas.spectrum')).toBeHidden();
+});
