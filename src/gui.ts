@@ -31,6 +31,14 @@ export function createGui(store: ParamStore, actions: { reset: () => void }): GU
   }
   folders.get('view')!.add(actions, 'reset').name('Reset');
 
+  // Interpolation only shapes value noise: grey it out for Perlin.
+  for (const group of ['planet', 'cloud'] as const) {
+    const interpolation = folders.get(group)!.controllers.find((c) => c.property === 'interpolation');
+    const sync = (): void => void interpolation?.enable(store.params[group].basis === 'value');
+    store.on(`${group}.basis`, sync);
+    sync();
+  }
+
   // Writes from the URL or the console API show in the panel too.
   store.onAny(() => gui.controllersRecursive().forEach((c) => c.updateDisplay()));
   return gui;

@@ -64,6 +64,8 @@ for (const [folderTitle, isolate, changes] of [
 ] as const) {
   test(`${folderTitle}: basis, interpolation, fractal, warp and seed each change the picture`, async ({ page }) => {
     await openApp(page, `?t=1&${isolate}`);
+    // Interpolation is for value noise only, and the panel says so.
+    await expect(controller(page, folderTitle, 'Interpolation')).toHaveClass(/lil-disabled/);
     let previous = await shoot(page);
     for (const [name, value] of changes) {
       await setThroughGui(page, folderTitle, name, value);
