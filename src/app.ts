@@ -1,7 +1,9 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import Stats from 'three/addons/libs/stats.module.js';
 import { Cloud } from './cloud';
 import { Planet } from './planet';
+import { AutoQuality, LEVELS, type Level, type Quality } from './quality';
 import { GpuSampler } from './sampler';
 import { shaders } from './shaders';
 import type { ParamStore } from './store';
@@ -12,8 +14,9 @@ const CLOUD_TIME_SCALE = 0.15; // noise units per second of scene time
 const CAMERA_START = new THREE.Vector3(0, 0.35, 3.7);
 
 /**
- * Renderer, passes and clock. Two passes: the planet into an offscreen target with a depth texture,
- * then to the screen the background, the planet's colour and the cloud, which marches up to that depth.
+ * Renderer, passes and clock. Three passes: the planet into an offscreen target with a depth
+ * texture; the cloud into its own target, at the quality level's resolution, marching up to that
+ * depth; then to the screen the background, the planet and the cloud over them.
  */
 export class NoiseLab {
   readonly renderer: THREE.WebGLRenderer;
@@ -21,21 +24,29 @@ export class NoiseLab {
   readonly controls: OrbitControls;
   readonly planet: Planet;
   readonly cloud: Cloud;
+  readonly auto: AutoQuality;
 
   /** Scene time in seconds; what every moving thing reads. */
   time = 0;
   /** When set, time stands still here (`?t=`, renderAt). */
   frozenTime: number | null;
   frame = 0;
+  /** The level the cloud is drawn at now (Auto's pick, or the one chosen). */
+  level: Level;
 
   private readonly timer = new THREE.Timer();
   private readonly opaque = new THREE.Scene();
+  private readonly volume = new THREE.Scene();
   private readonly screen = new THREE.Scene();
   private readonly target: THREE.WebGLRenderTarget;
+  private readonly cloudTarget: THREE.WebGLRenderTarget;
   private readonly composite: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
   private readonly resolution = new THREE.Vector2(1, 1);
+  private readonly cloudResolution = new THREE.Vector2(1, 1);
   private readonly spin = { base: 0, since: 0 };
   private dirty = true;
+  private lastFrameAt: number | null = null;
+  private stats: Stats | null = null;
   private gpuSampler: GpuSampler | null = null;
 
   constructor(readonly canvas: HTMLCanvasElement, readonly store: ParamStore, frozenTime: number | null) {
@@ -45,6 +56,7 @@ export class NoiseLab {
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
 
     this.target = new THREE.WebGLRenderTarget(1, 1, { depthTexture: new THREE.DepthTexture(1, 1), depthBuffer: true });
+    this.cloudTarget = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
 
     const sun = { value: new THREE.Vector3(1, 0.35, 0.15).normalize() };
     this.planet = new Planet(store, { uSunDirection: sun });
@@ -54,12 +66,13 @@ export class NoiseLab {
         uSunDirection: sun,
         uSceneDepth: { value: this.target.depthTexture },
         uInverseViewProjection: { value: new THREE.Matrix4() },
-        uResolution: { value: this.resolution },
+        uResolution: { value: this.cloudResolution },
       },
       new THREE.Vector3(0.85, -0.15, 0.55),
       new THREE.Vector3(1.0, 0.55, 0.95),
     );
     this.opaque.add(this.planet.mesh);
+    this.volume.add(this.cloud.mesh);
 
     this.composite = new THREE.Mesh(
       new THREE.PlaneGeometry(2, 2),
@@ -68,13 +81,17 @@ export class NoiseLab {
         glslVersion: THREE.GLSL3,
         vertexShader: shaders.composite.vertex,
         fragmentShader: shaders.composite.fragment,
-        uniforms: { uSceneColor: { value: this.target.texture }, uSceneDepth: { value: this.target.depthTexture } },
+        uniforms: {
+          uSceneColor: { value: this.target.texture },
+          uSceneDepth: { value: this.target.depthTexture },
+          uCloud: { value: this.cloudTarget.texture },
+        },
         depthTest: false,
         depthWrite: false,
       }),
     );
     this.composite.frustumCulled = false;
-    this.screen.add(this.composite, this.cloud.mesh);
+    this.screen.add(this.composite);
 
     this.camera.position.copy(CAMERA_START);
     this.controls = new OrbitControls(this.camera, canvas);
@@ -83,15 +100,25 @@ export class NoiseLab {
     this.controls.enablePan = false;
     this.controls.addEventListener('change', () => this.invalidate());
 
+    // Software renderers start low: their first frames would otherwise take seconds.
+    const software = /swiftshader|llvmpipe|software/i.test(this.rendererName());
+    this.auto = new AutoQuality(software ? 'low' : 'high');
+    this.level = this.auto.level;
+
     store.onAny(() => this.invalidate());
     store.on('view.autoRotate', (on) => {
       // Keep the planet where it is when spinning stops or starts again.
       this.spin.base = this.spinAngle(!on);
       this.spin.since = this.time;
     });
+    store.on('cloud.quality', () => this.applyQuality());
+    store.on('cloud.octaves', () => this.applyQuality());
+    store.on('view.stats', (on) => this.showStats(on as boolean));
     canvas.addEventListener('webglcontextrestored', () => this.invalidate());
     window.addEventListener('resize', () => this.resize());
     this.timer.connect(document);
+    this.applyQuality();
+    this.showStats(store.params.view.stats as boolean);
     this.resize();
   }
 
@@ -103,6 +130,13 @@ export class NoiseLab {
     this.dirty = true;
   }
 
+  /** The GPU's name as WebGL reports it (unmasked where the browser allows). */
+  rendererName(): string {
+    const gl = this.renderer.getContext();
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  }
+
   resize(): void {
     const w = Math.max(1, this.canvas.clientWidth || window.innerWidth);
     const h = Math.max(1, this.canvas.clientHeight || window.innerHeight);
@@ -110,6 +144,7 @@ export class NoiseLab {
     this.renderer.setSize(w, h, false);
     this.renderer.getDrawingBufferSize(this.resolution);
     this.target.setSize(this.resolution.x, this.resolution.y);
+    this.sizeCloudTarget();
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     this.invalidate();
@@ -129,20 +164,72 @@ export class NoiseLab {
     await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
   }
 
+  /**
+   * Draw `frames` frames at the current state and return each one's wall time in ms, each ended
+   * by a 1-pixel readback so the GPU has really finished (gl.finish returns early on SwiftShader).
+   */
+  timeFrames(frames: number): number[] {
+    const times: number[] = [];
+    for (let i = 0; i < frames; i++) {
+      const start = performance.now();
+      this.draw();
+      this.sync();
+      times.push(performance.now() - start);
+    }
+    return times;
+  }
+
   /** Made on first use: only scripts and tests ask the GPU for raw noise values. */
   get sampler(): GpuSampler {
     return (this.gpuSampler ??= new GpuSampler(this.renderer));
+  }
+
+  private applyQuality(): void {
+    const chosen = this.store.params.cloud.quality as Quality;
+    this.level = chosen === 'auto' ? this.auto.level : chosen;
+    this.cloud.setLevel(LEVELS[this.level], this.store.params.cloud.octaves as number);
+    this.sizeCloudTarget();
+    this.canvas.dataset.quality = this.level;
+    this.invalidate();
+  }
+
+  private sizeCloudTarget(): void {
+    const s = LEVELS[this.level].scale;
+    this.cloudResolution.set(Math.max(1, Math.round(this.resolution.x * s)), Math.max(1, Math.round(this.resolution.y * s)));
+    this.cloudTarget.setSize(this.cloudResolution.x, this.cloudResolution.y);
+  }
+
+  private showStats(on: boolean): void {
+    if (on && !this.stats) {
+      this.stats = new Stats();
+      this.stats.dom.id = 'stats';
+      document.body.append(this.stats.dom);
+    } else if (!on && this.stats) {
+      this.stats.dom.remove();
+      this.stats = null;
+    }
   }
 
   private tick(timestamp: number): void {
     this.timer.update(timestamp);
     const dt = Math.min(this.timer.getDelta(), 0.25);
     const { speed, paused } = this.store.params.animation;
-    if (this.frozenTime === null && !paused && (speed as number) > 0) {
+    const live = this.frozenTime === null && !paused && (speed as number) > 0;
+    if (live) {
       this.time += dt * (speed as number);
       this.dirty = true;
     }
-    if (this.dirty) this.draw();
+    if (!this.dirty) {
+      this.lastFrameAt = null;
+      return;
+    }
+    this.draw();
+    // Auto adapts only while frames run back to back; frozen time holds its level.
+    if (live && this.lastFrameAt !== null && this.store.params.cloud.quality === 'auto') {
+      if (this.auto.observe(timestamp - this.lastFrameAt, timestamp)) this.applyQuality();
+    }
+    this.lastFrameAt = live ? timestamp : null;
+    this.stats?.update();
   }
 
   private spinAngle(autoRotate: boolean): number {
@@ -160,10 +247,13 @@ export class NoiseLab {
     this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(this.camera.matrixWorld, this.camera.projectionMatrixInverse);
 
     const r = this.renderer;
+    r.setClearColor(0x000000, 0);
     r.setRenderTarget(this.target);
-    r.setClearColor(0x000000, 1);
     r.clear();
     r.render(this.opaque, this.camera);
+    r.setRenderTarget(this.cloudTarget);
+    r.clear();
+    if (this.cloud.mesh.visible) r.render(this.volume, this.camera);
     r.setRenderTarget(null);
     r.render(this.screen, this.camera);
 
@@ -181,11 +271,13 @@ export class NoiseLab {
     this.renderer.setAnimationLoop(null);
     this.controls.dispose();
     this.gpuSampler?.dispose();
+    this.showStats(false);
     this.planet.dispose();
     this.cloud.dispose();
     this.composite.geometry.dispose();
     this.composite.material.dispose();
     this.target.dispose();
+    this.cloudTarget.dispose();
     this.renderer.dispose();
   }
 }

@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import { createPermTexture, reseedPermTexture } from './perm-texture';
 import { shaders } from './shaders';
+import type { LevelSettings } from './quality';
 import type { ParamStore } from './store';
 
 export interface CloudInputs {
@@ -27,6 +28,8 @@ export class Cloud {
       uHalfSize: { value: halfSize.clone() },
       uSteps: { value: 64 },
       uLightSteps: { value: 6 },
+      uLightOctaves: { value: 4 },
+      uAdaptive: { value: true },
     };
     store.bindUniforms('cloud', this.uniforms);
     const material = new THREE.ShaderMaterial({
@@ -36,22 +39,26 @@ export class Cloud {
       fragmentShader: shaders.cloud.fragment,
       uniforms: this.uniforms,
       side: THREE.BackSide,
-      transparent: true,
       depthTest: false,
       depthWrite: false,
-      blending: THREE.CustomBlending,
-      blendSrc: THREE.OneFactor,
-      blendDst: THREE.OneMinusSrcAlphaFactor,
-      blendSrcAlpha: THREE.OneFactor,
-      blendDstAlpha: THREE.OneMinusSrcAlphaFactor,
+      // Drawn alone into a cleared target; the composite blends it (premultiplied).
+      blending: THREE.NoBlending,
     });
     this.mesh = new THREE.Mesh(new THREE.BoxGeometry(halfSize.x * 2, halfSize.y * 2, halfSize.z * 2), material);
     this.mesh.name = 'cloud';
     this.mesh.position.copy(center);
-    this.mesh.renderOrder = 1;
     this.mesh.visible = store.params.cloud.enabled as boolean;
     store.on('cloud.seed', (seed) => reseedPermTexture(this.perm, seed as number));
     store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean));
+  }
+
+  /** Apply a quality level's march settings (its resolution is the app's business). */
+  setLevel(level: LevelSettings, octaves: number): void {
+    const u = this.uniforms;
+    u.uSteps.value = level.steps;
+    u.uLightSteps.value = level.lightSteps;
+    u.uLightOctaves.value = Math.max(1, octaves - level.lightOctaveDrop);
+    u.uAdaptive.value = level.adaptive;
   }
 
   dispose(): void {

@@ -2,6 +2,7 @@
 // adding a control is one entry here.
 import { BASES, FRACTALS } from './noise/fbm';
 import { INTERPOLATIONS } from './noise/value';
+import { QUALITIES } from './quality';
 
 export type Group = 'planet' | 'cloud' | 'animation' | 'view';
 
@@ -64,6 +65,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   choice('planet.palette', 'Palette', PALETTES, 'terrain', 'uPalette'),
 
   bool('cloud.enabled', 'Show cloud', true),
+  choice('cloud.quality', 'Quality', QUALITIES, 'auto'),
   ...noiseControls('cloud', { octaves: 5, persistence: 0.5, frequency: 1.6, lacunarity: 2.1, seed: 0 }),
   num('cloud.density', 'Density', 9, 0, 20, 0.1, 'uDensity'),
   num('cloud.coverage', 'Coverage', 0.75, 0, 1, 0.01, 'uCoverage'),
@@ -74,6 +76,7 @@ export const SCHEMA: readonly ParamSpec[] = [
 
   bool('view.wireframe', 'Wireframe', false),
   bool('view.autoRotate', 'Auto-rotate', true),
+  bool('view.stats', 'Frame time', false),
 ];
 
 export const SPEC_BY_PATH: ReadonlyMap<string, ParamSpec> = new Map(SCHEMA.map((s) => [s.path, s]));

@@ -1,11 +1,13 @@
 import * as THREE from 'three';
+import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 import { createPermTexture, reseedPermTexture } from './perm-texture';
 import { shaders } from './shaders';
 import type { ParamStore } from './store';
 
 /** The displaced icosphere. Detail rebuilds the geometry; every other control is a uniform. */
 export class Planet {
-  readonly mesh: THREE.Mesh<THREE.IcosahedronGeometry, THREE.ShaderMaterial>;
+  readonly mesh: THREE.Mesh<THREE.BufferGeometry, THREE.ShaderMaterial>;
+  private detail: number;
 
   private readonly perm: THREE.DataTexture;
 
@@ -21,7 +23,8 @@ export class Planet {
       uniforms,
       wireframe: store.params.view.wireframe as boolean,
     });
-    this.mesh = new THREE.Mesh(new THREE.IcosahedronGeometry(1, store.params.planet.detail as number), material);
+    this.detail = store.params.planet.detail as number;
+    this.mesh = new THREE.Mesh(icosphere(this.detail), material);
     this.mesh.name = 'planet';
     this.mesh.visible = store.params.planet.enabled as boolean;
 
@@ -32,9 +35,10 @@ export class Planet {
   }
 
   private setDetail(detail: number): void {
-    if (this.mesh.geometry.parameters.detail === detail) return;
+    if (this.detail === detail) return;
+    this.detail = detail;
     this.mesh.geometry.dispose();
-    this.mesh.geometry = new THREE.IcosahedronGeometry(1, detail);
+    this.mesh.geometry = icosphere(detail);
   }
 
   dispose(): void {
@@ -42,4 +46,18 @@ export class Planet {
     this.mesh.material.dispose();
     this.perm.dispose();
   }
+}
+
+/**
+ * The icosphere, indexed. three's IcosahedronGeometry repeats each vertex for every triangle
+ * that uses it; sharing them runs the fBm vertex shader about 6 times less per frame. Only
+ * positions are kept: normals come from the shader, and UVs would split the seams.
+ */
+export function icosphere(detail: number): THREE.BufferGeometry {
+  const raw = new THREE.IcosahedronGeometry(1, detail);
+  raw.deleteAttribute('normal');
+  raw.deleteAttribute('uv');
+  const geometry = mergeVertices(raw, 1e-6);
+  raw.dispose();
+  return geometry;
 }

@@ -10,6 +10,8 @@ export interface UrlState {
 }
 
 const MAX_ENTRIES = 256;
+/** Short forms: `?stats=1` is `?view.stats=1`. */
+const ALIASES: Readonly<Record<string, string>> = { stats: 'view.stats' };
 const MAX_TIME = 1e6;
 
 /** Parse `location.search`. Never throws: bad entries become warnings. */
@@ -30,14 +32,15 @@ export function parseQuery(search: string): UrlState {
       else warnings.push(`t: ${JSON.stringify(raw.slice(0, 32))} is not a time in seconds; time runs live`);
       continue;
     }
-    const spec = SPEC_BY_PATH.get(key);
+    const path = ALIASES[key] ?? key;
+    const spec = SPEC_BY_PATH.get(path);
     if (!spec) {
       warnings.push(`unknown URL parameter ${JSON.stringify(key.slice(0, 64))}; ignored`);
       continue;
     }
     const c = coerce(spec, raw);
     if (c.warning) warnings.push(c.warning);
-    if (c.ok) values.set(key, c.value);
+    if (c.ok) values.set(path, c.value);
   }
   return { values, frozenTime, warnings };
 }

@@ -25,8 +25,10 @@ uniform vec3 uSunDirection;
 uniform sampler2D uSceneDepth;
 uniform mat4 uInverseViewProjection;
 uniform vec2 uResolution;
-uniform int uSteps;
+uniform int uSteps;          // per ray, equal steps from box entry to box exit
 uniform int uLightSteps;
+uniform int uLightOctaves;   // octaves for the light march (its samples only shade)
+uniform bool uAdaptive;      // jitter, early exit and empty-space skipping; off for Reference
 
 in vec3 vWorld;
 out vec4 fragColor;
@@ -35,17 +37,33 @@ const float PI = 3.14159265;
 const int MAX_STEPS = 256;
 const int MAX_LIGHT_STEPS = 16;
 
+// The largest |fBm| can be. Perlin and two-point value noise stay within about 1.05 per octave,
+// ridged and turbulence within 1; the 4-point cubic overshoots, up to 1.5 per axis.
+float fbmBound(int octaves) {
+  float perOctave = uBasis == BASIS_VALUE && uInterpolation == INTERP_CUBIC ? 3.4 : 1.05;
+  float sum = 0.0, amp = 1.0;
+  for (int i = 0; i < MAX_OCTAVES; i++) {
+    if (i >= octaves) break;
+    sum += amp;
+    amp *= uPersistence;
+  }
+  return perOctave * sum;
+}
+
 // Density at p, relative to the box centre: an ellipsoid whose surface fBm eats into.
-float density(vec3 p, int octaves) {
+// `bound` is fbmBound(octaves); where even that much noise could not make density, skip the noise.
+float density(vec3 p, int octaves, float bound) {
   vec3 q = p / uHalfSize;
   // A cumulus: round on top, flattened underneath.
   float body = (1.0 - smoothstep(0.25, 1.0, length(q))) * smoothstep(-0.8, -0.35, q.y);
   // Zero before the box walls, so the proxy's faces never show.
   vec3 a = abs(q);
   float walls = 1.0 - smoothstep(0.6, 0.95, max(max(a.x, a.y), a.z));
+  float base = body - (1.0 - uCoverage);
+  float reach = 0.8 * (0.3 + 0.7 * body);
+  if (uAdaptive && (walls <= 0.0 || base + reach * bound <= 0.0)) return 0.0;
   float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency, uBasis, uInterpolation, uFractal, uWarp, uSeed), uTime);
-  float d = body - (1.0 - uCoverage) + 0.8 * n * (0.3 + 0.7 * body);
-  return uDensity * walls * smoothstep(0.0, 0.35, d);
+  return uDensity * walls * smoothstep(0.0, 0.35, base + reach * n);
 }
 
 float henyeyGreenstein(float cosTheta, float g) {
@@ -70,42 +88,44 @@ float sceneDistance(vec3 ro, vec3 rd) {
   return dot(h.xyz / h.w - uCenter - ro, rd);
 }
 
-// Per-pixel start offset: hides step banding. A fixed function of the pixel, so frames repeat.
+// Per-pixel start offset: trades step banding for fine grain. A fixed function of the pixel, so
+// frames at one time repeat. Interleaved gradient noise: even, and cheap.
 float jitter() {
-  return fract(sin(dot(gl_FragCoord.xy, vec2(12.9898, 78.233))) * 43758.5453);
+  return fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
 }
 
 void main() {
   vec3 ro = cameraPosition - uCenter;
   vec3 rd = normalize(vWorld - cameraPosition);
-  vec2 span = intersectBox(ro, rd);
-  span.x = max(span.x, 0.0);
-  span.y = min(span.y, sceneDistance(ro, rd));
-  if (span.y <= span.x) discard;
+  vec2 box = intersectBox(ro, rd);
+  box.x = max(box.x, 0.0);
+  float tEnd = min(box.y, sceneDistance(ro, rd));
+  if (tEnd <= box.x) discard;
 
   vec3 sun = normalize(uSunDirection);
   // Two lobes: the forward one (silver lining) set by the slider, and a little back-scatter.
   float cosTheta = dot(rd, sun);
   float phase = mix(henyeyGreenstein(cosTheta, -0.25), henyeyGreenstein(cosTheta, uAnisotropy), 0.7);
-  float boxSpan = 2.0 * length(uHalfSize);
-  float dt = boxSpan / float(uSteps);
+  float dt = (box.y - box.x) / float(uSteps);
   float lightDt = 0.8 * length(uHalfSize) / float(uLightSteps);
-  int lightOctaves = max(1, uOctaves - 2);
+  float bound = fbmBound(uOctaves);
+  float lightBound = fbmBound(uLightOctaves);
 
   vec3 sunColor = vec3(1.0, 0.95, 0.85) * 30.0;
   vec3 ambient = vec3(0.35, 0.45, 0.65) * 0.15;
   vec3 light = vec3(0.0);
   float transmittance = 1.0;
-  float t = span.x + dt * jitter();
+  float t = box.x + dt * (uAdaptive ? jitter() : 0.5);
   for (int i = 0; i < MAX_STEPS; i++) {
-    if (i >= uSteps || t >= span.y || transmittance < 0.01) break;
+    if (i >= uSteps || t >= tEnd) break;
+    if (uAdaptive && transmittance < 0.01) break;
     vec3 p = ro + rd * t;
-    float sigma = density(p, uOctaves);
-    if (sigma > 0.001) {
+    float sigma = density(p, uOctaves, bound);
+    if (sigma > 0.0) {
       float shadow = 0.0;
       for (int j = 0; j < MAX_LIGHT_STEPS; j++) {
         if (j >= uLightSteps) break;
-        shadow += density(p + sun * lightDt * (float(j) + 0.5), lightOctaves);
+        shadow += density(p + sun * lightDt * (float(j) + 0.5), uLightOctaves, lightBound);
       }
       vec3 inscatter = sunColor * phase * exp(-shadow * lightDt) + ambient * (0.4 + 0.6 * clamp(p.y / uHalfSize.y + 0.5, 0.0, 1.0));
       float stepT = exp(-sigma * dt);
@@ -117,9 +137,7 @@ void main() {
   }
   float alpha = 1.0 - transmittance;
   if (alpha < 0.002) discard;
-  // Premultiplied; the composite blends with ONE, ONE_MINUS_SRC_ALPHA. Light is linear: encode.
-  // A soft shoulder keeps the sunlit side from clipping to flat white.
+  // A soft shoulder keeps the sunlit side from clipping to flat white. Output is premultiplied.
   vec3 mapped = 1.0 - exp(-1.3 * light / max(alpha, 1e-4));
-  vec3 color = pow(mapped, vec3(1.0 / 2.2)) * alpha;
-  fragColor = vec4(color, alpha);
+  fragColor = vec4(pow(mapped, vec3(1.0 / 2.2)) * alpha, alpha);
 }
