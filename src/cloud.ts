@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { createPermTexture, reseedPermTexture } from './perm-texture';
+import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
 import type { LevelSettings } from './quality';
 import type { ParamStore } from './store';
@@ -15,14 +15,14 @@ export interface CloudInputs {
 export class Cloud {
   readonly mesh: THREE.Mesh<THREE.BoxGeometry, THREE.ShaderMaterial>;
   readonly uniforms;
-  private readonly perm: THREE.DataTexture;
+  private readonly perm: PermTextures;
 
   constructor(store: ParamStore, inputs: CloudInputs, center: THREE.Vector3, halfSize: THREE.Vector3) {
-    this.perm = createPermTexture(store.params.cloud.seed as number);
+    this.perm = new PermTextures(store.params.cloud.seed as number);
     this.uniforms = {
       ...store.uniforms('cloud'),
       ...inputs,
-      uPerm: { value: this.perm },
+      ...this.perm.uniforms,
       uTime: { value: 0 },
       uCenter: { value: center.clone() },
       uHalfSize: { value: halfSize.clone() },
@@ -38,17 +38,19 @@ export class Cloud {
       vertexShader: shaders.cloud.vertex,
       fragmentShader: shaders.cloud.fragment,
       uniforms: this.uniforms,
+      defines: store.defines('cloud'),
       side: THREE.BackSide,
       depthTest: false,
       depthWrite: false,
       // Drawn alone into a cleared target; the composite blends it (premultiplied).
       blending: THREE.NoBlending,
     });
+    store.bindDefines('cloud', material);
     this.mesh = new THREE.Mesh(new THREE.BoxGeometry(halfSize.x * 2, halfSize.y * 2, halfSize.z * 2), material);
     this.mesh.name = 'cloud';
     this.mesh.position.copy(center);
     this.mesh.visible = store.params.cloud.enabled as boolean;
-    store.on('cloud.seed', (seed) => reseedPermTexture(this.perm, seed as number));
+    store.on('cloud.seed', (seed) => this.perm.reseed(seed as number));
     store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean));
   }
 

@@ -14,6 +14,11 @@ interface Base<K extends string, V> {
   readonly default: V;
   /** Uniform fed by this value, if any. Enums feed their option index. */
   readonly uniform?: string;
+  /**
+   * Shader define fed by this value's option index instead: for choices that pick code paths.
+   * A software rasteriser runs every branch of a uniform switch; a define compiles one variant.
+   */
+  readonly define?: string;
 }
 
 export interface NumberSpec extends Base<string, number> {
@@ -38,15 +43,17 @@ const bool = (path: BoolSpec['path'], name: string, def: boolean, uniform?: stri
   ({ kind: 'bool', path, name, default: def, uniform });
 const choice = (path: EnumSpec['path'], name: string, options: readonly string[], def: string, uniform?: string): EnumSpec =>
   ({ kind: 'enum', path, name, options, default: def, uniform });
+const variant = (path: EnumSpec['path'], name: string, options: readonly string[], def: string, define: string): EnumSpec =>
+  ({ kind: 'enum', path, name, options, default: def, define });
 
 export const PALETTES = ['terrain', 'cosine', 'gas giant'] as const;
 
 /** The noise controls planet and cloud share, each with its own values. */
 function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number }): ParamSpec[] {
   return [
-    choice(`${g}.basis`, 'Basis', BASES, 'perlin', 'uBasis'),
-    choice(`${g}.interpolation`, 'Interpolation', INTERPOLATIONS, 'quintic', 'uInterpolation'),
-    choice(`${g}.fractal`, 'Fractal', FRACTALS, 'fbm', 'uFractal'),
+    variant(`${g}.basis`, 'Basis', BASES, 'perlin', 'NOISE_BASIS'),
+    variant(`${g}.interpolation`, 'Interpolation', INTERPOLATIONS, 'quintic', 'NOISE_INTERPOLATION'),
+    variant(`${g}.fractal`, 'Fractal', FRACTALS, 'fbm', 'NOISE_FRACTAL'),
     num(`${g}.octaves`, 'Octaves', d.octaves, 1, 10, 1, 'uOctaves'),
     num(`${g}.persistence`, 'Persistence', d.persistence, 0, 1, 0.01, 'uPersistence'),
     num(`${g}.frequency`, 'Frequency', d.frequency, 0.1, 8, 0.01, 'uFrequency'),

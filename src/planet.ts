@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
-import { createPermTexture, reseedPermTexture } from './perm-texture';
+import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
 import type { ParamStore } from './store';
 
@@ -9,11 +9,11 @@ export class Planet {
   readonly mesh: THREE.Mesh<THREE.BufferGeometry, THREE.ShaderMaterial>;
   private detail: number;
 
-  private readonly perm: THREE.DataTexture;
+  private readonly perm: PermTextures;
 
   constructor(store: ParamStore, shared: { uSunDirection: { value: THREE.Vector3 } }) {
-    this.perm = createPermTexture(store.params.planet.seed as number);
-    const uniforms = { ...store.uniforms('planet'), ...shared, uPerm: { value: this.perm } };
+    this.perm = new PermTextures(store.params.planet.seed as number);
+    const uniforms = { ...store.uniforms('planet'), ...shared, ...this.perm.uniforms };
     store.bindUniforms('planet', uniforms);
     const material = new THREE.ShaderMaterial({
       name: 'planet',
@@ -21,14 +21,16 @@ export class Planet {
       vertexShader: shaders.planet.vertex,
       fragmentShader: shaders.planet.fragment,
       uniforms,
+      defines: store.defines('planet'),
       wireframe: store.params.view.wireframe as boolean,
     });
+    store.bindDefines('planet', material);
     this.detail = store.params.planet.detail as number;
     this.mesh = new THREE.Mesh(icosphere(this.detail), material);
     this.mesh.name = 'planet';
     this.mesh.visible = store.params.planet.enabled as boolean;
 
-    store.on('planet.seed', (seed) => reseedPermTexture(this.perm, seed as number));
+    store.on('planet.seed', (seed) => this.perm.reseed(seed as number));
     store.on('planet.detail', (d) => this.setDetail(d as number));
     store.on('planet.enabled', (on) => (this.mesh.visible = on as boolean));
     store.on('view.wireframe', (on) => (material.wireframe = on as boolean));

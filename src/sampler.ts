@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import { BASES, FRACTALS, type Basis, type Fractal } from './noise/fbm';
 import { INTERPOLATIONS, type Interpolation } from './noise/value';
-import { createPermTexture, reseedPermTexture } from './perm-texture';
+import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
 
 export const SAMPLE_FUNCTIONS = ['perlin', 'value', 'value2', 'fbm', 'sineHash', 'integerHash'] as const;
@@ -36,7 +36,7 @@ export class GpuSampler {
   private readonly camera = new THREE.Camera();
   private readonly quad: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
   private readonly materials: Record<'highp' | 'mediump', THREE.ShaderMaterial>;
-  private readonly perm = createPermTexture(0);
+  private readonly perm = new PermTextures(0);
   private permSeed = 0;
 
   constructor(private readonly renderer: THREE.WebGLRenderer) {
@@ -49,15 +49,12 @@ export class GpuSampler {
         defines: mediump ? { MEDIUMP_HASH: '' } : {},
         uniforms: {
           uPoints: { value: null },
-          uPerm: { value: this.perm },
+          ...this.perm.uniforms,
           uFunction: { value: 0 },
           uOctaves: { value: 1 },
           uPersistence: { value: 0.5 },
           uLacunarity: { value: 2 },
           uFrequency: { value: 1 },
-          uBasis: { value: 0 },
-          uInterpolation: { value: 3 },
-          uFractal: { value: 0 },
           uWarp: { value: 0 },
           uSeed: { value: 0 },
         },
@@ -86,14 +83,22 @@ export class GpuSampler {
     u.uPersistence!.value = options.persistence ?? 0.5;
     u.uLacunarity!.value = options.lacunarity ?? 2;
     u.uFrequency!.value = options.frequency ?? 1;
-    u.uBasis!.value = indexOf(BASES, options.basis, 'perlin', 'basis');
-    u.uInterpolation!.value = indexOf(INTERPOLATIONS, options.interpolation, 'quintic', 'interpolation');
-    u.uFractal!.value = indexOf(FRACTALS, options.fractal, 'fbm', 'fractal');
+    const variant = {
+      NOISE_BASIS: indexOf(BASES, options.basis, 'perlin', 'basis'),
+      NOISE_INTERPOLATION: indexOf(INTERPOLATIONS, options.interpolation, 'quintic', 'interpolation'),
+      NOISE_FRACTAL: indexOf(FRACTALS, options.fractal, 'fbm', 'fractal'),
+    };
+    for (const [name, value] of Object.entries(variant)) {
+      if (material.defines[name] !== value) {
+        material.defines[name] = value;
+        material.needsUpdate = true;
+      }
+    }
     u.uWarp!.value = options.warp ?? 0;
     const seed = Math.trunc(options.seed ?? 0);
     u.uSeed!.value = seed;
     if (seed !== this.permSeed) {
-      reseedPermTexture(this.perm, seed);
+      this.perm.reseed(seed);
       this.permSeed = seed;
     }
 

@@ -49,6 +49,27 @@ export class ParamStore {
     return u;
   }
 
+  /** Defines for the group's code-path choices, at their current values. */
+  defines(group: Group): Record<string, number> {
+    const d: Record<string, number> = {};
+    for (const spec of SCHEMA) {
+      if (groupOf(spec) === group && spec.define) d[spec.define] = uniformValue(spec, this.params[group][keyOf(spec)]!) as number;
+    }
+    return d;
+  }
+
+  /** Keep a material's defines in step; three compiles each variant once and caches it. */
+  bindDefines(group: Group, material: { defines: Record<string, unknown>; needsUpdate: boolean }): void {
+    for (const spec of SCHEMA) {
+      const name = spec.define;
+      if (groupOf(spec) !== group || !name) continue;
+      this.on(spec.path, (v) => {
+        material.defines[name] = uniformValue(spec, v);
+        material.needsUpdate = true;
+      });
+    }
+  }
+
   /** Keep those uniforms in step: a slider reaches its uniform in this one hop. */
   bindUniforms(group: Group, uniforms: Uniforms): void {
     for (const spec of SCHEMA) {

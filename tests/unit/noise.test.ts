@@ -99,8 +99,8 @@ describe('fractal sums', () => {
 describe('GLSL and TypeScript agree on the option order', () => {
   it('uses the enum indices the shaders define', () => {
     const value = glsl('value'), fbmSrc = glsl('fbm');
-    INTERPOLATIONS.forEach((name, i) => expect(value).toContain(`const int INTERP_${name.toUpperCase()} = ${i};`));
-    BASES.forEach((name, i) => expect(fbmSrc).toContain(`const int BASIS_${name.toUpperCase()} = ${i};`));
-    FRACTALS.forEach((name, i) => expect(fbmSrc).toContain(`const int FRACTAL_${name.toUpperCase()} = ${i};`));
+    INTERPOLATIONS.forEach((name, i) => expect(value).toContain(`#define INTERP_${name.toUpperCase()} ${i}\n`));
+    BASES.forEach((name, i) => expect(fbmSrc).toContain(`#define BASIS_${name.toUpperCase()} ${i}\n`));
+    FRACTALS.forEach((name, i) => expect(fbmSrc).toContain(`#define FRACTAL_${name.toUpperCase()} ${i}\n`));
   });
 });

@@ -9,9 +9,6 @@ uniform int uOctaves;
 uniform float uPersistence;
 uniform float uFrequency;
 uniform float uLacunarity;
-uniform int uBasis;
-uniform int uInterpolation;
-uniform int uFractal;
 uniform float uWarp;
 uniform int uSeed;
 uniform float uDensity;
@@ -40,7 +37,11 @@ const int MAX_LIGHT_STEPS = 16;
 // The largest |fBm| can be. Perlin and two-point value noise stay within about 1.05 per octave,
 // ridged and turbulence within 1; the 4-point cubic overshoots, up to 1.5 per axis.
 float fbmBound(int octaves) {
-  float perOctave = uBasis == BASIS_VALUE && uInterpolation == INTERP_CUBIC ? 3.4 : 1.05;
+#if NOISE_BASIS == BASIS_VALUE && NOISE_INTERPOLATION == INTERP_CUBIC
+  float perOctave = 3.4;
+#else
+  float perOctave = 1.05;
+#endif
   float sum = 0.0, amp = 1.0;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= octaves) break;
@@ -62,7 +63,7 @@ float density(vec3 p, int octaves, float bound) {
   float base = body - (1.0 - uCoverage);
   float reach = 0.8 * (0.3 + 0.7 * body);
   if (uAdaptive && (walls <= 0.0 || base + reach * bound <= 0.0)) return 0.0;
-  float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency, uBasis, uInterpolation, uFractal, uWarp, uSeed), uTime);
+  float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency, uWarp, uSeed), uTime);
   return uDensity * walls * smoothstep(0.0, 0.35, base + reach * n);
 }
 

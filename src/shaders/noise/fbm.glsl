@@ -4,7 +4,8 @@
 //   fractal 1 ridged:     sum a_i (1 - |n_i|)^2   (sharp crests where the noise crosses zero)
 //   fractal 2 turbulence: sum a_i |n_i|           (creases where it crosses zero)
 //   warp k:  f(p + k f(p)), the lecture's perturbation (k = 0: none).
-// basis 0 Perlin (seeded through uPerm), 1 value noise (seeded through Fbm.seed).
+// Basis (0 Perlin, seeded through its tables; 1 value noise, seeded through Fbm.seed) and fractal
+// type are the defines NOISE_BASIS and NOISE_FRACTAL, for the reason value.glsl gives.
 // Mirrors src/noise/fbm.ts.
 #ifndef NOISE_FBM
 #define NOISE_FBM
@@ -13,20 +14,23 @@
 #include <noise_value>
 
 const int MAX_OCTAVES = 10;
-const int BASIS_PERLIN = 0;
-const int BASIS_VALUE = 1;
-const int FRACTAL_FBM = 0;
-const int FRACTAL_RIDGED = 1;
-const int FRACTAL_TURBULENCE = 2;
+#define BASIS_PERLIN 0
+#define BASIS_VALUE 1
+#define FRACTAL_FBM 0
+#define FRACTAL_RIDGED 1
+#define FRACTAL_TURBULENCE 2
+#ifndef NOISE_BASIS
+#define NOISE_BASIS BASIS_PERLIN
+#endif
+#ifndef NOISE_FRACTAL
+#define NOISE_FRACTAL FRACTAL_FBM
+#endif
 
 struct Fbm {
   int octaves;
   float persistence;
   float lacunarity;
   float frequency;
-  int basis;
-  int interpolation;
-  int fractal;
   float warp;
   int seed;
 };
@@ -39,33 +43,51 @@ vec3 octaveDrift(int i) {
 }
 
 vec4 basisNoise3d(vec3 p, Fbm s) {
-  return s.basis == BASIS_VALUE ? valueNoise3d(p, s.interpolation, s.seed) : improvedNoise3d(p);
+#if NOISE_BASIS == BASIS_VALUE
+  return valueNoise3d(p, s.seed);
+#else
+  return improvedNoise3d(p);
+#endif
 }
 
 float basisNoise3(vec3 p, Fbm s) {
-  return s.basis == BASIS_VALUE ? valueNoise3(p, s.interpolation, s.seed) : improvedNoise3(p);
+#if NOISE_BASIS == BASIS_VALUE
+  return valueNoise3(p, s.seed);
+#else
+  return improvedNoise3(p);
+#endif
 }
 
 // One octave's contribution, shaped by the fractal type, with its gradient.
-vec4 shapeOctave(vec4 n, int fractal) {
-  if (fractal == FRACTAL_FBM) return n;
+vec4 shapeOctave(vec4 n) {
+#if NOISE_FRACTAL == FRACTAL_FBM
+  return n;
+#else
   float sg = n.x < 0.0 ? -1.0 : 1.0;
   float a = abs(n.x);
-  if (fractal == FRACTAL_TURBULENCE) return vec4(a, sg * n.yzw);
+#if NOISE_FRACTAL == FRACTAL_TURBULENCE
+  return vec4(a, sg * n.yzw);
+#else
   return vec4((1.0 - a) * (1.0 - a), -2.0 * (1.0 - a) * sg * n.yzw);
+#endif
+#endif
 }
 
-float shapeOctave(float n, int fractal) {
-  if (fractal == FRACTAL_FBM) return n;
-  float a = abs(n);
-  return fractal == FRACTAL_TURBULENCE ? a : (1.0 - a) * (1.0 - a);
+float shapeOctave(float n) {
+#if NOISE_FRACTAL == FRACTAL_FBM
+  return n;
+#elif NOISE_FRACTAL == FRACTAL_TURBULENCE
+  return abs(n);
+#else
+  return (1.0 - abs(n)) * (1.0 - abs(n));
+#endif
 }
 
 float fbmSum(vec3 p, Fbm s, float time) {
   float sum = 0.0, amp = 1.0, freq = s.frequency;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
-    sum += amp * shapeOctave(basisNoise3(p * freq + time * octaveDrift(i), s), s.fractal);
+    sum += amp * shapeOctave(basisNoise3(p * freq + time * octaveDrift(i), s));
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
@@ -77,7 +99,7 @@ vec4 fbmSumD(vec3 p, Fbm s) {
   float amp = 1.0, freq = s.frequency;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
-    vec4 n = shapeOctave(basisNoise3d(p * freq, s), s.fractal);
+    vec4 n = shapeOctave(basisNoise3d(p * freq, s));
     sum += amp * vec4(n.x, n.yzw * freq);
     freq *= s.lacunarity;
     amp *= s.persistence;

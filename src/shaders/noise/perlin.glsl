@@ -1,12 +1,14 @@
 // Ken Perlin's Improved Noise (2002) in 3D: his permutation table, the 12 cube-edge gradients,
 // the quintic fade. Range about [-1, 1]; 0 on lattice points. Needs highp.
-// Mirrors src/noise/perlin.ts. uPerm is p[0..511] in a 512x1 R8 texture, read with texelFetch.
+// Mirrors src/noise/perlin.ts. The table p[] lives in two textures (src/perm-texture.ts), so the
+// 14 dependent lookups of a cell take 5 texelFetches:
+//   uPermCell, 256x256 RGBA8: texel (X, Y) = p[A], p[A+1], p[B], p[B+1], A = p[X] + Y, B = p[X+1] + Y
+//   uPermPair, 512x1 RG8:     texel i = p[i], p[i+1]
 #ifndef NOISE_PERLIN
 #define NOISE_PERLIN
 
-uniform highp sampler2D uPerm;
-
-int perm(int i) { return int(texelFetch(uPerm, ivec2(i, 0), 0).r * 255.0 + 0.5); }
+uniform highp sampler2D uPermCell;
+uniform highp sampler2D uPermPair;
 
 float fade(float t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
 vec3 fade(vec3 t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
@@ -28,37 +30,40 @@ vec3 gradVec(int hash) {
 
 float grad(int hash, float x, float y, float z) { return dot(gradVec(hash), vec3(x, y, z)); }
 
-// Corner hashes in the order 000, 100, 010, 110, 001, 101, 011, 111.
-void cornerHashes(ivec3 c, out int h[8]) {
-  int A = perm(c.x) + c.y, AA = perm(A) + c.z, AB = perm(A + 1) + c.z;
-  int B = perm(c.x + 1) + c.y, BA = perm(B) + c.z, BB = perm(B + 1) + c.z;
-  h[0] = perm(AA); h[1] = perm(BA); h[2] = perm(AB); h[3] = perm(BB);
-  h[4] = perm(AA + 1); h[5] = perm(BA + 1); h[6] = perm(AB + 1); h[7] = perm(BB + 1);
+ivec2 permPair(int i) { return ivec2(texelFetch(uPermPair, ivec2(i, 0), 0).rg * 255.0 + 0.5); }
+
+// Corner hashes: lo = 000, 100, 010, 110 and hi = 001, 101, 011, 111.
+void cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
+  // AA, AB, BA, BB
+  ivec4 k = ivec4(texelFetch(uPermCell, c.xy, 0) * 255.0 + 0.5) + c.z;
+  ivec2 aa = permPair(k.x), ba = permPair(k.z), ab = permPair(k.y), bb = permPair(k.w);
+  lo = ivec4(aa.x, ba.x, ab.x, bb.x);
+  hi = ivec4(aa.y, ba.y, ab.y, bb.y);
 }
 
 float improvedNoise3(vec3 p) {
   vec3 cell = floor(p);
   vec3 f = p - cell;
-  int h[8];
-  cornerHashes(ivec3(cell) & 255, h);
+  ivec4 lo, hi;
+  cornerHashes(ivec3(cell) & 255, lo, hi);
   vec3 u = fade(f);
   return lerp(u.z,
-    lerp(u.y, lerp(u.x, grad(h[0], f.x, f.y, f.z), grad(h[1], f.x - 1.0, f.y, f.z)),
-              lerp(u.x, grad(h[2], f.x, f.y - 1.0, f.z), grad(h[3], f.x - 1.0, f.y - 1.0, f.z))),
-    lerp(u.y, lerp(u.x, grad(h[4], f.x, f.y, f.z - 1.0), grad(h[5], f.x - 1.0, f.y, f.z - 1.0)),
-              lerp(u.x, grad(h[6], f.x, f.y - 1.0, f.z - 1.0), grad(h[7], f.x - 1.0, f.y - 1.0, f.z - 1.0))));
+    lerp(u.y, lerp(u.x, grad(lo.x, f.x, f.y, f.z), grad(lo.y, f.x - 1.0, f.y, f.z)),
+              lerp(u.x, grad(lo.z, f.x, f.y - 1.0, f.z), grad(lo.w, f.x - 1.0, f.y - 1.0, f.z))),
+    lerp(u.y, lerp(u.x, grad(hi.x, f.x, f.y, f.z - 1.0), grad(hi.y, f.x - 1.0, f.y, f.z - 1.0)),
+              lerp(u.x, grad(hi.z, f.x, f.y - 1.0, f.z - 1.0), grad(hi.w, f.x - 1.0, f.y - 1.0, f.z - 1.0))));
 }
 
 // Improved Noise and its analytic gradient: vec4(n, dn/dx, dn/dy, dn/dz).
 vec4 improvedNoise3d(vec3 p) {
   vec3 cell = floor(p);
   vec3 f = p - cell;
-  int h[8];
-  cornerHashes(ivec3(cell) & 255, h);
+  ivec4 lo, hi;
+  cornerHashes(ivec3(cell) & 255, lo, hi);
   vec3 u = fade(f);
   vec3 du = fadeDerivative(f);
-  vec3 g0 = gradVec(h[0]), g1 = gradVec(h[1]), g2 = gradVec(h[2]), g3 = gradVec(h[3]);
-  vec3 g4 = gradVec(h[4]), g5 = gradVec(h[5]), g6 = gradVec(h[6]), g7 = gradVec(h[7]);
+  vec3 g0 = gradVec(lo.x), g1 = gradVec(lo.y), g2 = gradVec(lo.z), g3 = gradVec(lo.w);
+  vec3 g4 = gradVec(hi.x), g5 = gradVec(hi.y), g6 = gradVec(hi.z), g7 = gradVec(hi.w);
   float n0 = dot(g0, f), n1 = dot(g1, f - vec3(1, 0, 0)), n2 = dot(g2, f - vec3(0, 1, 0)), n3 = dot(g3, f - vec3(1, 1, 0));
   float n4 = dot(g4, f - vec3(0, 0, 1)), n5 = dot(g5, f - vec3(1, 0, 1)), n6 = dot(g6, f - vec3(0, 1, 1)), n7 = dot(g7, f - vec3(1, 1, 1));
 

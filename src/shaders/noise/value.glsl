@@ -1,6 +1,8 @@
 // Value noise: a hashed value on each integer lattice point, interpolated in 2D or 3D.
-// Range (-1, 1]. Mirrors src/noise/value.ts.
-// Interpolation: 0 linear, 1 cosine, 2 cubic through 4 points, 3 quintic fade 6t^5 - 15t^4 + 10t^3.
+// Range (-1, 1]. Mirrors src/noise/value.ts, whose `interpolation` argument is the define
+// NOISE_INTERPOLATION here: 0 linear, 1 cosine, 2 cubic through 4 points, 3 quintic fade
+// 6t^5 - 15t^4 + 10t^3. A define, not a uniform: software rasterisers run every branch of a
+// uniform switch, and the cubic's 64 lattice hashes would then cost every interpolation.
 // The 3D form carries its gradient along (a "jet": value, d/dx, d/dy, d/dz), since interpolation
 // is linear in the values: each axis adds only its own weight's derivative.
 #ifndef NOISE_VALUE
@@ -9,10 +11,13 @@
 #include <noise_hash>
 #include <noise_perlin>
 
-const int INTERP_LINEAR = 0;
-const int INTERP_COSINE = 1;
-const int INTERP_CUBIC = 2;
-const int INTERP_QUINTIC = 3;
+#define INTERP_LINEAR 0
+#define INTERP_COSINE 1
+#define INTERP_CUBIC 2
+#define INTERP_QUINTIC 3
+#ifndef NOISE_INTERPOLATION
+#define NOISE_INTERPOLATION INTERP_QUINTIC
+#endif
 
 float linearInterpolate(float a, float b, float t) { return a * (1.0 - t) + b * t; }
 
@@ -38,16 +43,20 @@ float cubicInterpolate(float v0, float v1, float v2, float v3, float t) {
   return A * t * t * t + B * t * t + C * t + D;
 }
 
-// The two-point weight for an interpolation, and its derivative.
-vec2 weight(float t, int interpolation) {
-  if (interpolation == INTERP_COSINE) return vec2((1.0 - cosPi(t)) * 0.5, sin(t * 3.14159265358979) * 1.5707963267949);
-  if (interpolation == INTERP_QUINTIC) return vec2(fade(t), 30.0 * t * t * (t - 1.0) * (t - 1.0));
+// The two-point weight of the interpolation, and its derivative.
+vec2 weight(float t) {
+#if NOISE_INTERPOLATION == INTERP_COSINE
+  return vec2((1.0 - cosPi(t)) * 0.5, sin(t * 3.14159265358979) * 1.5707963267949);
+#elif NOISE_INTERPOLATION == INTERP_QUINTIC
+  return vec2(fade(t), 30.0 * t * t * (t - 1.0) * (t - 1.0));
+#else
   return vec2(t, 1.0);
+#endif
 }
 
 // Two-point interpolation of jets along axis `axis`.
-vec4 interpolate2(vec4 a, vec4 b, float t, int axis, int interpolation) {
-  vec2 w = weight(t, interpolation);
+vec4 interpolate2(vec4 a, vec4 b, float t, int axis) {
+  vec2 w = weight(t);
   vec4 r = a * (1.0 - w.x) + b * w.x;
   r[axis + 1] += w.y * (b.x - a.x);
   return r;
@@ -63,11 +72,12 @@ vec4 interpolate4(vec4 v0, vec4 v1, vec4 v2, vec4 v3, float t, int axis) {
   return r;
 }
 
-float valueNoise2(vec2 p, int interpolation, int seed) {
+float valueNoise2(vec2 p, int seed) {
   vec2 cell = floor(p);
   vec2 f = p - cell;
   ivec2 c = ivec2(cell);
-  if (interpolation == INTERP_CUBIC) {
+#if NOISE_INTERPOLATION == INTERP_CUBIC
+  {
     float row[4];
     for (int j = 0; j < 4; j++) {
       ivec3 q = ivec3(c.x, c.y + j - 1, 0);
@@ -76,18 +86,21 @@ float valueNoise2(vec2 p, int interpolation, int seed) {
     }
     return cubicInterpolate(row[0], row[1], row[2], row[3], f.y);
   }
-  float w0 = weight(f.x, interpolation).x, w1 = weight(f.y, interpolation).x;
+#else
+  float w0 = weight(f.x).x, w1 = weight(f.y).x;
   float a = linearInterpolate(latticeValue(ivec3(c, 0), seed), latticeValue(ivec3(c + ivec2(1, 0), 0), seed), w0);
   float b = linearInterpolate(latticeValue(ivec3(c + ivec2(0, 1), 0), seed), latticeValue(ivec3(c + ivec2(1, 1), 0), seed), w0);
   return linearInterpolate(a, b, w1);
+#endif
 }
 
 // Value noise in 3D and its gradient: vec4(n, dn/dx, dn/dy, dn/dz).
-vec4 valueNoise3d(vec3 p, int interpolation, int seed) {
+vec4 valueNoise3d(vec3 p, int seed) {
   vec3 cell = floor(p);
   vec3 f = p - cell;
   ivec3 c = ivec3(cell);
-  if (interpolation == INTERP_CUBIC) {
+#if NOISE_INTERPOLATION == INTERP_CUBIC
+  {
     vec4 plane[4];
     for (int k = 0; k < 4; k++) {
       vec4 row[4];
@@ -100,18 +113,20 @@ vec4 valueNoise3d(vec3 p, int interpolation, int seed) {
     }
     return interpolate4(plane[0], plane[1], plane[2], plane[3], f.z, 2);
   }
+#else
   vec4 face[2];
   for (int k = 0; k < 2; k++) {
     vec4 edge[2];
     for (int j = 0; j < 2; j++) {
       ivec3 q = c + ivec3(0, j, k);
-      edge[j] = interpolate2(vec4(latticeValue(q, seed), 0, 0, 0), vec4(latticeValue(q + ivec3(1, 0, 0), seed), 0, 0, 0), f.x, 0, interpolation);
+      edge[j] = interpolate2(vec4(latticeValue(q, seed), 0, 0, 0), vec4(latticeValue(q + ivec3(1, 0, 0), seed), 0, 0, 0), f.x, 0);
     }
-    face[k] = interpolate2(edge[0], edge[1], f.y, 1, interpolation);
+    face[k] = interpolate2(edge[0], edge[1], f.y, 1);
   }
-  return interpolate2(face[0], face[1], f.z, 2, interpolation);
+  return interpolate2(face[0], face[1], f.z, 2);
+#endif
 }
 
-float valueNoise3(vec3 p, int interpolation, int seed) { return valueNoise3d(p, interpolation, seed).x; }
+float valueNoise3(vec3 p, int seed) { return valueNoise3d(p, seed).x; }
 
 #endif

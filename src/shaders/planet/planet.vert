@@ -6,9 +6,6 @@ uniform int uOctaves;
 uniform float uPersistence;
 uniform float uFrequency;
 uniform float uLacunarity;
-uniform int uBasis;
-uniform int uInterpolation;
-uniform int uFractal;
 uniform float uWarp;
 uniform int uSeed;
 uniform float uAmplitude;
@@ -22,7 +19,7 @@ out float vHeight;    // fBm value before the sea floor is flattened
 
 void main() {
   vec3 n = normalize(position);
-  vec4 f = fbmD(n, Fbm(uOctaves, uPersistence, uLacunarity, uFrequency, uBasis, uInterpolation, uFractal, uWarp, uSeed));
+  vec4 f = fbmD(n, Fbm(uOctaves, uPersistence, uLacunarity, uFrequency, uWarp, uSeed));
   float h = f.x;
   vec3 g = f.yzw;
   // Terrain: the sea is a flat surface at the sea level.

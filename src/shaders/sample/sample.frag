@@ -1,4 +1,4 @@
-// Evaluate one noise function at points read from a float texture, one point per pixel, and
+// Evaluate one noise function (basis, interpolation and fractal come as defines) at points read from a float texture, one point per pixel, and
 // write the float's exact bits as RGBA8: the readback is bit-for-bit what the GPU computed.
 precision highp float;
 
@@ -10,9 +10,6 @@ uniform int uOctaves;
 uniform float uPersistence;
 uniform float uLacunarity;
 uniform float uFrequency;
-uniform int uBasis;
-uniform int uInterpolation;
-uniform int uFractal;
 uniform float uWarp;
 uniform int uSeed;
 
@@ -31,9 +28,9 @@ mediump float sineHashMediump(mediump vec2 p) {
 
 float evaluate(vec3 p) {
   if (uFunction == 0) return improvedNoise3(p);
-  if (uFunction == 1) return valueNoise3(p, uInterpolation, uSeed);
-  if (uFunction == 2) return valueNoise2(p.xy, uInterpolation, uSeed);
-  if (uFunction == 3) return fbm(p, Fbm(uOctaves, uPersistence, uLacunarity, uFrequency, uBasis, uInterpolation, uFractal, uWarp, uSeed), 0.0);
+  if (uFunction == 1) return valueNoise3(p, uSeed);
+  if (uFunction == 2) return valueNoise2(p.xy, uSeed);
+  if (uFunction == 3) return fbm(p, Fbm(uOctaves, uPersistence, uLacunarity, uFrequency, uWarp, uSeed), 0.0);
 #ifdef MEDIUMP_HASH
   if (uFunction == 4) return sineHashMediump(p.xy);
 #else
