@@ -59,7 +59,8 @@ export class NoiseLab {
     this.cloudTarget = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
 
     const sun = { value: new THREE.Vector3(1, 0.35, 0.15).normalize() };
-    this.planet = new Planet(store, { uSunDirection: sun });
+    // Baking the planet's height field needs float render targets (EXT_color_buffer_float).
+    this.planet = new Planet(store, { uSunDirection: sun }, this.renderer.extensions.has('EXT_color_buffer_float'));
     this.cloud = new Cloud(
       store,
       {
@@ -114,7 +115,10 @@ export class NoiseLab {
     store.on('cloud.quality', () => this.applyQuality());
     store.on('cloud.octaves', () => this.applyQuality());
     store.on('view.stats', (on) => this.showStats(on as boolean));
-    canvas.addEventListener('webglcontextrestored', () => this.invalidate());
+    canvas.addEventListener('webglcontextrestored', () => {
+      this.planet.invalidate();
+      this.invalidate();
+    });
     window.addEventListener('resize', () => this.resize());
     this.timer.connect(document);
     this.applyQuality();
@@ -247,6 +251,7 @@ export class NoiseLab {
     this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(this.camera.matrixWorld, this.camera.projectionMatrixInverse);
 
     const r = this.renderer;
+    this.planet.update(r);
     r.setClearColor(0x000000, 0);
     r.setRenderTarget(this.target);
     r.clear();

@@ -65,7 +65,7 @@ function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence:
 
 export const SCHEMA: readonly ParamSpec[] = [
   bool('planet.enabled', 'Show planet', true),
-  num('planet.detail', 'Detail', 48, 1, 160, 1),
+  num('planet.detail', 'Detail', 40, 1, 160, 1),
   ...noiseControls('planet', { octaves: 6, persistence: 0.5, frequency: 1.4, lacunarity: 2, seed: 0 }),
   num('planet.amplitude', 'Amplitude', 0.12, 0, 0.5, 0.001, 'uAmplitude'),
   num('planet.seaLevel', 'Sea level', 0, -1, 1, 0.01, 'uSeaLevel'),

@@ -4,31 +4,70 @@ import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
 import type { ParamStore } from './store';
 
-/** The displaced icosphere. Detail rebuilds the geometry; every other control is a uniform. */
+const BAKE_WIDTH = 1024;
+/** The parameters the height field depends on: changing one of these re-bakes it. */
+const HEIGHT_INPUTS = ['octaves', 'persistence', 'frequency', 'lacunarity', 'warp', 'seed', 'basis', 'interpolation', 'fractal', 'detail'].map((k) => `planet.${k}`);
+
+/**
+ * The displaced icosphere. Detail rebuilds the geometry; every other control is a uniform or,
+ * for the noise's code paths, a define.
+ *
+ * The height field does not change with time, so where float render targets exist it is baked:
+ * bake.vert runs the fBm once per noise change, one point per vertex, into a float texture, and
+ * planet.vert fetches its vertex's texel. Without them, planet.vert computes it every frame.
+ */
 export class Planet {
   readonly mesh: THREE.Mesh<THREE.BufferGeometry, THREE.ShaderMaterial>;
+  /** True when the height field is baked rather than computed per frame. */
+  readonly baked: boolean;
   private detail: number;
-
   private readonly perm: PermTextures;
+  private readonly bakeScene = new THREE.Scene();
+  private readonly bakeCamera = new THREE.Camera();
+  private readonly bakePoints: THREE.Points<THREE.BufferGeometry, THREE.ShaderMaterial> | null = null;
+  private bakeTarget: THREE.WebGLRenderTarget | null = null;
+  private bakeDirty = true;
 
-  constructor(store: ParamStore, shared: { uSunDirection: { value: THREE.Vector3 } }) {
+  constructor(store: ParamStore, shared: { uSunDirection: { value: THREE.Vector3 } }, canBake: boolean) {
+    this.baked = canBake;
     this.perm = new PermTextures(store.params.planet.seed as number);
-    const uniforms = { ...store.uniforms('planet'), ...shared, ...this.perm.uniforms };
-    store.bindUniforms('planet', uniforms);
+    const noise = { ...store.uniforms('planet'), ...this.perm.uniforms };
+    store.bindUniforms('planet', noise);
+    const bakeUniforms = { uBaked: { value: null as THREE.Texture | null }, uBakeWidth: { value: BAKE_WIDTH }, uBakeSize: { value: new THREE.Vector2(BAKE_WIDTH, 1) } };
     const material = new THREE.ShaderMaterial({
       name: 'planet',
       glslVersion: THREE.GLSL3,
       vertexShader: shaders.planet.vertex,
       fragmentShader: shaders.planet.fragment,
-      uniforms,
-      defines: store.defines('planet'),
+      uniforms: { ...noise, ...shared, ...bakeUniforms },
+      defines: this.baked ? { BAKED_HEIGHT: '' } : store.defines('planet'),
       wireframe: store.params.view.wireframe as boolean,
     });
-    store.bindDefines('planet', material);
     this.detail = store.params.planet.detail as number;
     this.mesh = new THREE.Mesh(icosphere(this.detail), material);
     this.mesh.name = 'planet';
     this.mesh.visible = store.params.planet.enabled as boolean;
+
+    if (this.baked) {
+      const bake = new THREE.ShaderMaterial({
+        name: 'planet-bake',
+        glslVersion: THREE.GLSL3,
+        vertexShader: shaders.bake.vertex,
+        fragmentShader: shaders.bake.fragment,
+        uniforms: { ...noise, ...bakeUniforms },
+        defines: store.defines('planet'),
+        depthTest: false,
+        depthWrite: false,
+        blending: THREE.NoBlending,
+      });
+      store.bindDefines('planet', bake);
+      this.bakePoints = new THREE.Points(this.mesh.geometry, bake);
+      this.bakePoints.frustumCulled = false;
+      this.bakeScene.add(this.bakePoints);
+      for (const path of HEIGHT_INPUTS) store.on(path, () => (this.bakeDirty = true));
+    } else {
+      store.bindDefines('planet', material);
+    }
 
     store.on('planet.seed', (seed) => this.perm.reseed(seed as number));
     store.on('planet.detail', (d) => this.setDetail(d as number));
@@ -36,24 +75,58 @@ export class Planet {
     store.on('view.wireframe', (on) => (material.wireframe = on as boolean));
   }
 
+  /** Re-bake the height field if its inputs changed (or the GPU lost it). Call before drawing. */
+  update(renderer: THREE.WebGLRenderer): void {
+    if (!this.bakePoints || !this.bakeDirty || !this.mesh.visible) return;
+    this.bakeDirty = false;
+    const count = this.mesh.geometry.getAttribute('position').count;
+    const height = Math.ceil(count / BAKE_WIDTH);
+    if (!this.bakeTarget || this.bakeTarget.height !== height) {
+      this.bakeTarget?.dispose();
+      this.bakeTarget = new THREE.WebGLRenderTarget(BAKE_WIDTH, height, {
+        type: THREE.FloatType,
+        depthBuffer: false,
+        minFilter: THREE.NearestFilter,
+        magFilter: THREE.NearestFilter,
+        generateMipmaps: false,
+      });
+      this.bakeTarget.texture.name = 'planet-height';
+    }
+    const u = this.bakePoints.material.uniforms;
+    u.uBakeSize!.value.set(BAKE_WIDTH, height);
+    this.mesh.material.uniforms.uBaked!.value = this.bakeTarget.texture;
+    const previous = renderer.getRenderTarget();
+    renderer.setRenderTarget(this.bakeTarget);
+    renderer.render(this.bakeScene, this.bakeCamera);
+    renderer.setRenderTarget(previous);
+  }
+
+  /** After a context loss the baked texture is gone. */
+  invalidate(): void {
+    this.bakeDirty = true;
+  }
+
   private setDetail(detail: number): void {
     if (this.detail === detail) return;
     this.detail = detail;
     this.mesh.geometry.dispose();
     this.mesh.geometry = icosphere(detail);
+    if (this.bakePoints) this.bakePoints.geometry = this.mesh.geometry;
   }
 
   dispose(): void {
     this.mesh.geometry.dispose();
     this.mesh.material.dispose();
+    this.bakePoints?.material.dispose();
+    this.bakeTarget?.dispose();
     this.perm.dispose();
   }
 }
 
 /**
- * The icosphere, indexed. three's IcosahedronGeometry repeats each vertex for every triangle
- * that uses it; sharing them runs the fBm vertex shader about 6 times less per frame. Only
- * positions are kept: normals come from the shader, and UVs would split the seams.
+ * The icosphere, indexed: three's IcosahedronGeometry repeats each vertex for every triangle
+ * that uses it. Only positions are kept: normals come from the shader, and UVs would split the
+ * seams.
  */
 export function icosphere(detail: number): THREE.BufferGeometry {
   const raw = new THREE.IcosahedronGeometry(1, detail);

@@ -7,6 +7,9 @@ import value from './noise/value.glsl?raw';
 import fbm from './noise/fbm.glsl?raw';
 import planetVert from './planet/planet.vert?raw';
 import planetFrag from './planet/planet.frag?raw';
+import planetHeight from './planet/height.glsl?raw';
+import bakeVert from './planet/bake.vert?raw';
+import bakeFrag from './planet/bake.frag?raw';
 import cloudVert from './cloud/cloud.vert?raw';
 import cloudFrag from './cloud/cloud.frag?raw';
 import screenVert from './post/screen.vert?raw';
@@ -18,10 +21,12 @@ Object.assign(ShaderChunk as Record<string, string>, {
   noise_perlin: perlin,
   noise_value: value,
   noise_fbm: fbm,
+  planet_height: planetHeight,
 });
 
 export const shaders = {
   planet: { vertex: planetVert, fragment: planetFrag },
+  bake: { vertex: bakeVert, fragment: bakeFrag },
   cloud: { vertex: cloudVert, fragment: cloudFrag },
   composite: { vertex: screenVert, fragment: compositeFrag },
   sample: { vertex: screenVert, fragment: sampleFrag },

@@ -7,9 +7,9 @@ test('the panel has the expected folders and controllers', async ({ page }) => {
   await openApp(page);
   const expected: Record<string, string[]> = {
     Planet: ['Show planet', 'Detail', ...NOISE, 'Amplitude', 'Sea level', 'Palette'],
-    Cloud: ['Show cloud', ...NOISE, 'Density', 'Coverage', 'Forward scatter'],
+    Cloud: ['Show cloud', 'Quality', ...NOISE, 'Density', 'Coverage', 'Forward scatter'],
     Animation: ['Speed', 'Pause'],
-    View: ['Wireframe', 'Auto-rotate', 'Reset'],
+    View: ['Wireframe', 'Auto-rotate', 'Frame time', 'Reset'],
   };
   for (const [title, names] of Object.entries(expected)) {
     const shown = await folder(page, title).locator('.lil-controller .lil-name').allTextContents();
@@ -95,7 +95,7 @@ test('wireframe and detail reach the planet', async ({ page }) => {
   await page.waitForTimeout(100);
   const wire = await shoot(page);
   expect(diffFraction(solid, wire)).toBeGreaterThan(0.05);
-  const triangles = () => page.evaluate(() => window.noiseLab!.app.planet.mesh.geometry.getAttribute('position').count / 3);
+  const triangles = () => page.evaluate(() => window.noiseLab!.app.planet.mesh.geometry.index!.count / 3);
   expect(await triangles()).toBe(20 * 9 * 9);
   await page.evaluate(() => window.noiseLab!.set('planet.detail', 16));
   expect(await triangles()).toBe(20 * 17 * 17);

@@ -1,13 +1,13 @@
 // Planet: displace the unit icosphere along its normal by fBm of the 3D position (solid
 // texturing: no UV seams), and rebuild the normal from the fBm's analytic gradient.
-#include <noise_fbm>
+// With BAKED_HEIGHT the fBm comes from bake.vert's texture, else it is computed here.
+#ifdef BAKED_HEIGHT
+uniform highp sampler2D uBaked;
+uniform int uBakeWidth;
+#else
+#include <planet_height>
+#endif
 
-uniform int uOctaves;
-uniform float uPersistence;
-uniform float uFrequency;
-uniform float uLacunarity;
-uniform float uWarp;
-uniform int uSeed;
 uniform float uAmplitude;
 uniform float uSeaLevel;
 uniform int uPalette;
@@ -19,7 +19,11 @@ out float vHeight;    // fBm value before the sea floor is flattened
 
 void main() {
   vec3 n = normalize(position);
-  vec4 f = fbmD(n, Fbm(uOctaves, uPersistence, uLacunarity, uFrequency, uWarp, uSeed));
+#ifdef BAKED_HEIGHT
+  vec4 f = texelFetch(uBaked, ivec2(gl_VertexID % uBakeWidth, gl_VertexID / uBakeWidth), 0);
+#else
+  vec4 f = planetHeight(n);
+#endif
   float h = f.x;
   vec3 g = f.yzw;
   // Terrain: the sea is a flat surface at the sea level.
