@@ -1,8 +1,38 @@
-import { defineConfig } from 'vitest/config';
+import { fileURLToPath } from 'node:url';
+import { defineConfig, type Plugin } from 'vitest/config';
+
+/**
+ * The built page's Content-Security-Policy. Only the build gets it: the dev server injects inline
+ * scripts for hot reload. Workers and every asset come from the page's own origin.
+ */
+export const CSP = [
+  "default-src 'self'",
+  "script-src 'self'",
+  "style-src 'self'",
+  "img-src 'self' data: blob:",
+  "worker-src 'self'",
+  "connect-src 'self'",
+  "object-src 'none'",
+  "base-uri 'self'",
+  "form-action 'none'",
+].join('; ');
+
+function contentSecurityPolicy(): Plugin {
+  return {
+    name: 'noise-lab-csp',
+    apply: 'build',
+    transformIndexHtml: (html) => html.replace('<meta charset="utf-8" />', `<meta charset="utf-8" />\n    <meta http-equiv="Content-Security-Policy" content="${CSP}" />`),
+  };
+}
 
 export default defineConfig({
   // Relative asset URLs, so the build works from any sub-path (GitHub project pages).
   base: './',
+  plugins: [contentSecurityPolicy()],
+  resolve: {
+    // lil-gui's package exports do not list its stylesheet; under the CSP it must be a file.
+    alias: { 'lil-gui/dist/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)) },
+  },
   build: { target: 'es2022', chunkSizeWarningLimit: 1024 },
   test: {
     include: ['tests/unit/**/*.test.ts'],

@@ -49,9 +49,13 @@ export class NoiseLab {
   private stats: Stats | null = null;
   private gpuSampler: GpuSampler | null = null;
 
+  /** Called with a readable message when a shader fails to compile. */
+  onShaderError: (message: string) => void = () => {};
+
   constructor(readonly canvas: HTMLCanvasElement, readonly store: ParamStore, frozenTime: number | null) {
     this.frozenTime = frozenTime;
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, powerPreference: 'high-performance' });
+    this.renderer.debug.onShaderError = (gl, program, vertex, fragment) => this.onShaderError(describeShaderError(gl, program, vertex, fragment));
     this.renderer.autoClear = false;
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
 
@@ -169,18 +173,43 @@ export class NoiseLab {
   }
 
   /**
-   * Draw `frames` frames at the current state and return each one's wall time in ms, each ended
-   * by a 1-pixel readback so the GPU has really finished (gl.finish returns early on SwiftShader).
+   * Draw `frames` frames at the current state. Each one's wall time ends with a 1-pixel readback,
+   * so the GPU has really finished (gl.finish returns early on SwiftShader); where the browser
+   * offers EXT_disjoint_timer_query_webgl2, each frame's GPU time is measured too.
    */
-  timeFrames(frames: number): number[] {
-    const times: number[] = [];
+  async profile(frames: number): Promise<{ wallMs: number[]; gpuMs: number[] | null }> {
+    const gl = this.renderer.getContext() as WebGL2RenderingContext;
+    const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } | null;
+    const wallMs: number[] = [];
+    const queries: WebGLQuery[] = [];
     for (let i = 0; i < frames; i++) {
+      const query = ext ? gl.createQuery() : null;
+      if (ext && query) gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
       const start = performance.now();
       this.draw();
+      if (ext && query) {
+        gl.endQuery(ext.TIME_ELAPSED_EXT);
+        queries.push(query);
+      }
       this.sync();
-      times.push(performance.now() - start);
+      wallMs.push(performance.now() - start);
     }
-    return times;
+    if (!ext) return { wallMs, gpuMs: null };
+    const deadline = performance.now() + 5000;
+    while (!queries.every((q) => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE)) && performance.now() < deadline) {
+      await new Promise((r) => setTimeout(r, 10));
+    }
+    const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT) as boolean;
+    const gpuMs = queries.map((q) => (gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE) ? (gl.getQueryParameter(q, gl.QUERY_RESULT) as number) / 1e6 : NaN));
+    queries.forEach((q) => gl.deleteQuery(q));
+    return { wallMs, gpuMs: disjoint ? null : gpuMs };
+  }
+
+  /** The current frame as a PNG at the canvas's size. Drawn and read in one task, so the
+   * drawing buffer still holds it. */
+  savePng(): Promise<Blob> {
+    this.draw();
+    return new Promise((resolve, reject) => this.canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the canvas gave no PNG'))), 'image/png'));
   }
 
   /** Made on first use: only scripts and tests ask the GPU for raw noise values. */
@@ -285,4 +314,20 @@ export class NoiseLab {
     this.cloudTarget.dispose();
     this.renderer.dispose();
   }
+}
+
+/** The compiler's complaint, with the offending line of source, for the page to show. */
+export function describeShaderError(gl: WebGLRenderingContext, program: WebGLProgram, ...shaders: WebGLShader[]): string {
+  const parts: string[] = [];
+  for (const shader of shaders) {
+    if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) continue;
+    const kind = gl.getShaderParameter(shader, gl.SHADER_TYPE) === gl.VERTEX_SHADER ? 'vertex' : 'fragment';
+    const log = (gl.getShaderInfoLog(shader) ?? '').trim();
+    const lines = (gl.getShaderSource(shader) ?? '').split('\n');
+    const at = /ERROR:\s*\d+:(\d+)/.exec(log);
+    const n = at ? Number(at[1]) : 0;
+    parts.push(`${kind} shader: ${log}` + (n > 0 && lines[n - 1] !== undefined ? `\n  line ${n}: ${lines[n - 1]!.trim()}` : ''));
+  }
+  if (parts.length === 0) parts.push(`link: ${(gl.getProgramInfoLog(program) ?? '').trim()}`);
+  return `A shader failed to compile.\n${parts.join('\n')}`;
 }

@@ -1,12 +1,14 @@
 // Boot: check for WebGL2, build the app from the URL's state, hand the GUI its params.
+import 'lil-gui/dist/lil-gui.css';
 import type GUI from 'lil-gui';
 import { AnalysisPanel } from './analysis/panel';
 import { NoiseLab } from './app';
 import { createGui } from './gui';
-import type { Value } from './params';
+import { SCHEMA, groupOf, type Value } from './params';
+import { findPreset, type Preset } from './presets';
 import type { SampleFunction, SampleOptions } from './sampler';
 import { ParamStore } from './store';
-import { parseQuery } from './url';
+import { parseQuery, toQuery } from './url';
 
 export interface NoiseLabApi {
   readonly params: ParamStore['params'];
@@ -14,6 +16,10 @@ export interface NoiseLabApi {
   renderAt(t: number): Promise<void>;
   /** Evaluate a GLSL noise function on the GPU at x, y, z triples; one value per point. */
   sample(fn: SampleFunction, points: Float32Array, options?: SampleOptions): Promise<Float32Array>;
+  /** Apply a built-in look by name (case-insensitive). */
+  preset(name: string): boolean;
+  /** The address that reproduces the current look. */
+  link(): string;
   readonly app: NoiseLab;
   readonly gui: GUI;
 }
@@ -38,6 +44,40 @@ function hasWebGL2(): boolean {
   }
 }
 
+const warn = (w: string | undefined): void => void (w && console.warn(`[noise-lab] ${w}`));
+
+/** Back to the defaults for the look (planet and cloud, not the quality), then the preset's values. */
+function applyPreset(store: ParamStore, preset: Preset): void {
+  for (const spec of SCHEMA) {
+    const g = groupOf(spec);
+    if ((g === 'planet' || g === 'cloud') && spec.path !== 'cloud.quality') store.set(spec.path, spec.default);
+  }
+  for (const [path, value] of Object.entries(preset.values)) warn(store.set(path, value).warning);
+}
+
+function download(blob: Blob, name: string): void {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+function bindKeys(store: ParamStore, gui: GUI, savePng: () => void): void {
+  window.addEventListener('keydown', (e) => {
+    const t = e.target as HTMLElement | null;
+    if (e.ctrlKey || e.metaKey || e.altKey || (t && /^(INPUT|SELECT|TEXTAREA|BUTTON)$/.test(t.tagName))) return;
+    if (e.code === 'Space') {
+      e.preventDefault();
+      store.set('animation.paused', !store.params.animation.paused);
+    } else if (e.key === 'h' || e.key === 'H') {
+      gui.show(gui._hidden);
+    } else if (e.key === 's' || e.key === 'S') {
+      savePng();
+    }
+  });
+}
+
 function boot(): void {
   const canvas = document.getElementById('scene') as HTMLCanvasElement;
   if (!hasWebGL2()) {
@@ -48,17 +88,38 @@ function boot(): void {
 
   const url = parseQuery(location.search);
   const store = new ParamStore();
-  for (const w of url.warnings) console.warn(`[noise-lab] ${w}`);
+  url.warnings.forEach(warn);
+  if (url.preset) applyPreset(store, url.preset);
+  // Reduced motion starts paused, unless the link says otherwise.
+  if (matchMedia('(prefers-reduced-motion: reduce)').matches) store.set('animation.paused', true);
   for (const [path, value] of url.values) store.set(path, value as Value);
 
   const app = new NoiseLab(canvas, store, url.frozenTime);
+  app.onShaderError = (message) => {
+    console.error(`[noise-lab] ${message}`);
+    showMessage(message);
+  };
+  const link = (): string => `${location.origin}${location.pathname}${toQuery(store.params)}`;
+  const savePng = (): void => {
+    app.savePng().then((blob) => download(blob, 'noise-lab.png'), (err: unknown) => console.warn(`[noise-lab] Save PNG: ${String(err)}`));
+  };
   const gui = createGui(store, {
     reset: () => {
       store.reset();
       app.resetView();
     },
-  });
-
+    applyPreset: (name) => {
+      const p = findPreset(name);
+      if (p) applyPreset(store, p);
+    },
+    copyLink: () => {
+      const href = link();
+      history.replaceState(null, '', href);
+      navigator.clipboard?.writeText(href).catch(() => warn(`could not reach the clipboard; the link is in the address bar: ${href}`));
+    },
+    savePng,
+  }, url.preset?.name);
+  bindKeys(store, gui, savePng);
   new AnalysisPanel(store, document.body);
 
   window.noiseLab = {
@@ -67,7 +128,7 @@ function boot(): void {
     gui,
     set(path, value) {
       const r = store.set(path, value);
-      if (r.warning) console.warn(`[noise-lab] ${r.warning}`);
+      warn(r.warning);
       return r.ok;
     },
     renderAt: (t) => {
@@ -75,6 +136,12 @@ function boot(): void {
       return app.renderAt(t);
     },
     sample: async (fn, points, options) => app.sampler.sample(fn, points, options),
+    preset(name) {
+      const p = typeof name === 'string' ? findPreset(name) : undefined;
+      if (p) applyPreset(store, p);
+      return !!p;
+    },
+    link,
   };
   app.start();
 }

@@ -46,7 +46,7 @@ const choice = (path: EnumSpec['path'], name: string, options: readonly string[]
 const variant = (path: EnumSpec['path'], name: string, options: readonly string[], def: string, define: string): EnumSpec =>
   ({ kind: 'enum', path, name, options, default: def, define });
 
-export const PALETTES = ['terrain', 'cosine', 'gas giant'] as const;
+export const PALETTES = ['terrain', 'cosine', 'gas giant', 'lunar'] as const;
 
 /** The noise controls planet and cloud share, each with its own values. */
 function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number }): ParamSpec[] {

@@ -101,6 +101,16 @@ export class Planet {
     renderer.setRenderTarget(previous);
   }
 
+  /** The baked (height, gradient) of some vertices, for tests; null when nothing is baked. */
+  readHeights(renderer: THREE.WebGLRenderer, vertices: readonly number[]): number[][] | null {
+    if (!this.bakeTarget) return null;
+    const texel = new Float32Array(4);
+    return vertices.map((i) => {
+      renderer.readRenderTargetPixels(this.bakeTarget!, i % BAKE_WIDTH, Math.floor(i / BAKE_WIDTH), 1, 1, texel);
+      return Array.from(texel);
+    });
+  }
+
   /** After a context loss the baked texture is gone. */
   invalidate(): void {
     this.bakeDirty = true;

@@ -1,10 +1,13 @@
-import { SPEC_BY_PATH, coerce, type Value } from './params';
+import { SCHEMA, SPEC_BY_PATH, coerce, groupOf, keyOf, type Params, type Value } from './params';
+import { findPreset, PRESETS, type Preset } from './presets';
 
 export interface UrlState {
   /** Schema values the query sets, already validated. */
   readonly values: ReadonlyMap<string, Value>;
   /** `?t=SECONDS`: time frozen at this value, or null for live time. */
   readonly frozenTime: number | null;
+  /** `?preset=NAME`: a built-in look, applied before the other parameters. */
+  readonly preset: Preset | null;
   /** One line per ignored or clamped entry, for console.warn. */
   readonly warnings: readonly string[];
 }
@@ -19,6 +22,7 @@ export function parseQuery(search: string): UrlState {
   const values = new Map<string, Value>();
   const warnings: string[] = [];
   let frozenTime: number | null = null;
+  let preset: Preset | null = null;
   let count = 0;
 
   for (const [key, raw] of new URLSearchParams(search)) {
@@ -32,6 +36,11 @@ export function parseQuery(search: string): UrlState {
       else warnings.push(`t: ${JSON.stringify(raw.slice(0, 32))} is not a time in seconds; time runs live`);
       continue;
     }
+    if (key === 'preset') {
+      preset = findPreset(raw.slice(0, 64)) ?? null;
+      if (!preset) warnings.push(`preset: ${JSON.stringify(raw.slice(0, 64))} is not one of ${PRESETS.map((p) => p.name).join(', ')}; ignored`);
+      continue;
+    }
     const path = ALIASES[key] ?? key;
     const spec = SPEC_BY_PATH.get(path);
     if (!spec) {
@@ -42,5 +51,16 @@ export function parseQuery(search: string): UrlState {
     if (c.warning) warnings.push(c.warning);
     if (c.ok) values.set(path, c.value);
   }
-  return { values, frozenTime, warnings };
+  return { values, frozenTime, preset, warnings };
+}
+
+/** The query that reproduces these values: every parameter that is not at its default. */
+export function toQuery(params: Params): string {
+  const q = new URLSearchParams();
+  for (const spec of SCHEMA) {
+    const v = params[groupOf(spec)][keyOf(spec)];
+    if (v !== spec.default && v !== undefined) q.set(spec.path, String(v));
+  }
+  const s = q.toString();
+  return s ? `?${s}` : '';
 }

@@ -137,9 +137,13 @@ export class AnalysisPanel {
     if (Number.isFinite(a.slope)) line(a.slope, '#ff7a7a', []);
 
     const fmt = (v: number): string => v.toFixed(2).replace('-', '−');
-    this.text.innerHTML =
-      `<span style="color:#ff7a7a">fitted slope ${Number.isFinite(a.slope) ? fmt(a.slope) : '—'}</span> · ` +
-      `<span style="color:#ffcc66">theory ${a.theory === null ? '— (needs persistence > 0, lacunarity > 1)' : `${fmt(a.theory)} = −(2H+2)`}</span>`;
+    const fitted = document.createElement('span');
+    fitted.className = 'fitted';
+    fitted.textContent = `fitted slope ${Number.isFinite(a.slope) ? fmt(a.slope) : '—'}`;
+    const theory = document.createElement('span');
+    theory.className = 'theory';
+    theory.textContent = `theory ${a.theory === null ? '— (needs persistence > 0, lacunarity > 1)' : `${fmt(a.theory)} = −(2H+2)`}`;
+    this.text.replaceChildren(fitted, ' · ', theory);
 
     const hctx = this.hist.getContext('2d')!;
     hctx.clearRect(0, 0, W, HIST_H);

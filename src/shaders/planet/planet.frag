@@ -1,7 +1,7 @@
 // Planet colour from the noise height, lit by the sun with the rebuilt normal.
 precision highp float;
 
-uniform int uPalette;      // 0 terrain bands, 1 cosine palette, 2 banded gas giant
+uniform int uPalette;      // 0 terrain bands, 1 cosine palette, 2 banded gas giant, 3 lunar greys
 uniform float uSeaLevel;
 uniform vec3 uSunDirection;
 
@@ -37,6 +37,9 @@ void main() {
     albedo = terrain(vHeight, wet);
   } else if (uPalette == 1) {
     albedo = cosinePalette(vHeight * 0.6 + 0.5, vec3(0.5), vec3(0.5), vec3(1.0, 1.0, 0.5), vec3(0.8, 0.9, 0.3));
+  } else if (uPalette == 3) {
+    // Dust and bare rock: greys, darker in the low maria.
+    albedo = mix(vec3(0.22, 0.21, 0.2), vec3(0.62, 0.6, 0.57), smoothstep(-0.2, 0.9, vHeight));
   } else {
     // Latitude bands, bent by the noise.
     float band = vSurface.y * 4.0 + vHeight * 0.9;

@@ -1,0 +1,45 @@
+import type { Value } from './params';
+
+/** Built-in looks. A preset starts from the defaults and sets only what differs. */
+export interface Preset {
+  readonly name: string;
+  readonly values: Readonly<Record<string, Value>>;
+}
+
+export const PRESETS: readonly Preset[] = [
+  { name: 'Blue marble', values: {} },
+  {
+    name: 'Rocky moon',
+    values: {
+      'planet.palette': 'lunar', 'planet.fractal': 'ridged', 'planet.octaves': 8, 'planet.persistence': 0.45,
+      'planet.frequency': 2.2, 'planet.amplitude': 0.05, 'planet.seed': 11, 'cloud.enabled': false,
+    },
+  },
+  {
+    name: 'Ocean world',
+    values: {
+      'planet.seaLevel': 0.32, 'planet.amplitude': 0.06, 'planet.frequency': 2.4, 'planet.octaves': 7,
+      'planet.seed': 3, 'cloud.coverage': 0.65, 'cloud.density': 6,
+    },
+  },
+  {
+    name: 'Gas giant',
+    values: {
+      'planet.palette': 'gas giant', 'planet.amplitude': 0, 'planet.warp': 0.9, 'planet.frequency': 1.1,
+      'planet.persistence': 0.55, 'planet.fractal': 'turbulence', 'cloud.enabled': false, 'view.autoRotate': true,
+    },
+  },
+  {
+    name: 'Storm cloud',
+    values: {
+      'cloud.density': 16, 'cloud.coverage': 0.9, 'cloud.octaves': 6, 'cloud.persistence': 0.58,
+      'cloud.warp': 0.5, 'cloud.anisotropy': 0.2, 'cloud.frequency': 2.2, 'planet.palette': 'cosine', 'animation.speed': 2.5,
+    },
+  },
+];
+
+/** The preset whose name matches, ignoring case and surrounding space. */
+export function findPreset(name: string): Preset | undefined {
+  const key = name.trim().toLowerCase();
+  return PRESETS.find((p) => p.name.toLowerCase() === key);
+}

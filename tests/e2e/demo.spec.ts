@@ -1,0 +1,203 @@
+import { readFileSync } from 'node:fs';
+import { expect, test } from '@playwright/test';
+import { PNG } from 'pngjs';
+import { controller, diffFraction, folder, openApp, shoot, watch } from './helpers';
+
+/** Collect CSP violations from the first script on. */
+test.beforeEach(async ({ page }) => {
+  await page.addInitScript(() => {
+    const seen: string[] = [];
+    (window as unknown as { cspViolations: string[] }).cspViolations = seen;
+    document.addEventListener('securitypolicyviolation', (e) => seen.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+});
+const violations = (page: import('@playwright/test').Page) => page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
+
+test('the built page carries a strict CSP and runs under it, from a sub-path, with every request answered', async ({ page }) => {
+  const failed: string[] = [];
+  page.on('response', (r) => r.status() >= 400 && failed.push(`${r.status()} ${r.url()}`));
+  const w = watch(page);
+  await openApp(page, '?t=1&stats=1');
+  expect(new URL(page.url()).pathname).toBe('/noise-lab/');
+  const csp = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content');
+  expect(csp).toContain("default-src 'self'");
+  expect(csp).toContain("object-src 'none'");
+  expect(csp).not.toContain('unsafe-inline');
+  expect(csp).not.toContain('unsafe-eval');
+  // The panel's stylesheet is linked, not injected.
+  await expect(page.locator('.lil-gui.lil-root')).toHaveCSS('position', 'fixed');
+  await expect(page.locator('#analysis')).toHaveAttribute('data-shown', /persistence/);
+  await expect(page.locator('#stats')).toBeVisible();
+  await folder(page, 'Share & save').locator('.lil-title').first().click();
+  expect(await violations(page)).toEqual([]);
+  expect(failed).toEqual([]);
+  expect(w.errors).toEqual([]);
+});
+
+test('Copy link puts the whole look in the URL, and the link opens the same look', async ({ page, browser }) => {
+  await openApp(page, '?t=1');
+  await page.evaluate(() => {
+    window.noiseLab!.set('planet.octaves', 3);
+    window.noiseLab!.set('planet.palette', 'gas giant');
+    window.noiseLab!.set('cloud.persistence', 0.71);
+    window.noiseLab!.set('view.wireframe', true);
+  });
+  await folder(page, 'Share & save').locator('.lil-title').first().click();
+  await controller(page, 'Share & save', 'Copy link').locator('button').click();
+  await expect(page).toHaveURL(/planet\.octaves=3/);
+  const link = page.url();
+  const params = await page.evaluate(() => JSON.stringify(window.noiseLab!.params));
+  const other = await browser.newPage({ viewport: { width: 320, height: 200 } });
+  await other.goto(link);
+  await other.waitForFunction(() => window.noiseLab);
+  expect(await other.evaluate(() => JSON.stringify(window.noiseLab!.params))).toBe(params);
+  await other.close();
+});
+
+test('built-in presets: the dropdown and ?preset=, each a different look', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.quality=low');
+  const select = page.locator('.lil-gui.lil-root > .lil-children > .lil-controller select').first();
+  const names = await select.locator('option').allTextContents();
+  expect(names.length).toBeGreaterThanOrEqual(4);
+  const shots = [];
+  for (const name of names) {
+    await select.selectOption(name);
+    await page.evaluate(() => window.noiseLab!.renderAt(1));
+    shots.push(await shoot(page));
+  }
+  for (let i = 0; i < shots.length; i++) for (let j = i + 1; j < shots.length; j++) expect(diffFraction(shots[i]!, shots[j]!), `${names[i]} vs ${names[j]}`).toBeGreaterThan(0.05);
+
+  await openApp(page, '?t=1&preset=rOCKY%20moon&planet.octaves=4');
+  const p = await page.evaluate(() => window.noiseLab!.params);
+  expect([p.planet.palette, p.cloud.enabled, p.planet.octaves]).toEqual(['lunar', false, 4]);
+  await expect(select).toHaveValue('Rocky moon');
+});
+
+test('named looks are saved in localStorage, load back, and a corrupt store is ignored', async ({ page }) => {
+  await openApp(page, '?t=1');
+  await folder(page, 'Share & save').locator('.lil-title').first().click();
+  await page.evaluate(() => window.noiseLab!.set('planet.frequency', 3.3));
+  await controller(page, 'Share & save', 'Look name').locator('input').fill('tall');
+  await controller(page, 'Share & save', 'Save look').locator('button').click();
+  await page.evaluate(() => window.noiseLab!.set('planet.frequency', 0.5));
+  await controller(page, 'Share & save', 'Load look').locator('button').click();
+  expect(await page.evaluate(() => window.noiseLab!.params.planet.frequency)).toBe(3.3);
+  expect(await page.evaluate(() => JSON.parse(localStorage.getItem('noise-lab:presets')!).tall.folders.Planet.controllers.Frequency)).toBe(3.3);
+
+  // A corrupt entry beside a good one, then a store that is not JSON at all.
+  const warnings: string[] = [];
+  page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
+  const w = watch(page);
+  await page.evaluate(() => localStorage.setItem('noise-lab:presets', JSON.stringify({ broken: 42, tall: JSON.parse(localStorage.getItem('noise-lab:presets')!).tall })));
+  await openApp(page, '?t=1');
+  await expect(controller(page, 'Share & save', 'Saved looks').locator('option')).toHaveText(['tall']);
+  await page.evaluate(() => localStorage.setItem('noise-lab:presets', '{{{ not json'));
+  await openApp(page, '?t=1');
+  expect(warnings.filter((t) => /corrupt|not JSON/.test(t)).length).toBe(2);
+  expect(w.errors).toEqual([]);
+});
+
+test('S and the Save PNG button download the frame at the canvas size', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.quality=low');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('s')]);
+  expect(download.suggestedFilename()).toBe('noise-lab.png');
+  const png = PNG.sync.read(readFileSync((await download.path())!));
+  expect([png.width, png.height]).toEqual([320, 200]);
+  const mid = png.data.slice((100 * 320 + 160) * 4, (100 * 320 + 160) * 4 + 3);
+  expect(Math.max(...mid)).toBeGreaterThan(20); // the planet, not an empty buffer
+
+  await folder(page, 'Share & save').locator('.lil-title').first().click();
+  const [again] = await Promise.all([page.waitForEvent('download'), controller(page, 'Share & save', 'Save PNG \\(S\\)').locator('button').click()]);
+  expect(again.suggestedFilename()).toBe('noise-lab.png');
+});
+
+test('Space pauses, H hides the panel', async ({ page }) => {
+  await openApp(page, '?cloud.quality=low');
+  await page.locator('#scene').click({ position: { x: 40, y: 40 } });
+  await page.keyboard.press('Space');
+  expect(await page.evaluate(() => window.noiseLab!.params.animation.paused)).toBe(true);
+  await page.keyboard.press('Space');
+  expect(await page.evaluate(() => window.noiseLab!.params.animation.paused)).toBe(false);
+  await page.keyboard.press('h');
+  await expect(page.locator('.lil-gui.lil-root')).toBeHidden();
+  await page.keyboard.press('h');
+  await expect(page.locator('.lil-gui.lil-root')).toBeVisible();
+});
+
+test('prefers-reduced-motion starts paused', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await openApp(page, '?cloud.quality=low');
+  expect(await page.evaluate(() => window.noiseLab!.params.animation.paused)).toBe(true);
+});
+
+test.describe('on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+  test('the panel fits and works at 390×844', async ({ page }) => {
+    await openApp(page, '?t=1&cloud.quality=low');
+    const box = (await page.locator('.lil-gui.lil-root').boundingBox())!;
+    expect(box.x).toBeGreaterThanOrEqual(0);
+    expect(box.x + box.width).toBeLessThanOrEqual(390);
+    await expect(page.locator('#analysis')).not.toHaveAttribute('open', '');
+    const octaves = controller(page, 'Planet', 'Octaves').locator('input');
+    await octaves.scrollIntoViewIfNeeded();
+    await octaves.tap();
+    await octaves.fill('3');
+    await octaves.press('Enter');
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.octaves)).toBe(3);
+    await folder(page, 'Planet').locator(':scope > .lil-title').tap();
+    await expect(controller(page, 'Planet', 'Octaves')).toBeHidden();
+  });
+});
+
+test('a shader that fails to compile is shown with its message and line', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.quality=low');
+  await page.evaluate(() => {
+    const m = window.noiseLab!.app.planet.mesh.material;
+    m.fragmentShader = m.fragmentShader.replace('void main() {', 'void main() {\n  undefinedThing = 1.0;');
+    m.needsUpdate = true;
+    window.noiseLab!.app.invalidate();
+  });
+  const alert = page.getByRole('alert');
+  await expect(alert).toBeVisible();
+  await expect(alert).toContainText('A shader failed to compile');
+  await expect(alert).toContainText(/line \d+: undefinedThing = 1\.0;/);
+});
+
+test.describe('no leaks', () => {
+  test.use({ viewport: { width: 160, height: 100 } });
+
+  test('200 Detail changes and 50 preset switches leave geometries and textures where they started', async ({ page }) => {
+    test.setTimeout(180_000);
+    await openApp(page, '?t=1&cloud.quality=low');
+    const memory = () => page.evaluate(() => ({ ...window.noiseLab!.app.renderer.info.memory }));
+    const start = await memory();
+    await page.evaluate(async () => {
+      for (let i = 0; i < 200; i++) {
+        window.noiseLab!.set('planet.detail', 1 + (i % 24));
+        await window.noiseLab!.renderAt(1);
+      }
+      window.noiseLab!.set('planet.detail', 40);
+      await window.noiseLab!.renderAt(1);
+    });
+    expect(await memory()).toEqual(start);
+    const names = ['Blue marble', 'Rocky moon', 'Ocean world', 'Gas giant', 'Storm cloud'];
+    await page.evaluate(async (list) => {
+      for (let i = 0; i < 50; i++) {
+        window.noiseLab!.preset(list[i % list.length]!);
+        await window.noiseLab!.renderAt(1);
+      }
+      window.noiseLab!.preset('Blue marble');
+      await window.noiseLab!.renderAt(1);
+    }, names);
+    expect(await memory()).toEqual(start);
+  });
+
+  test('600 frames run with no console error', async ({ page }) => {
+    test.setTimeout(180_000);
+    const w = watch(page);
+    await openApp(page, '?cloud.quality=low');
+    const start = Number(await page.locator('#scene').getAttribute('data-frame'));
+    await page.waitForFunction((s) => Number(document.querySelector<HTMLElement>('#scene')!.dataset.frame) >= s + 600, start, { timeout: 170_000 });
+    expect(w.errors).toEqual([]);
+  });
+});
