@@ -12,8 +12,11 @@ export default defineConfig({
   // SwiftShader renders on the CPU: one browser at a time keeps frame times predictable.
   workers: 1,
   timeout: 90_000,
-  expect: { timeout: 20_000, // The panel is hidden in baselines: only the canvas is under test.
-    toHaveScreenshot: { maxDiffPixelRatio: 0.02, threshold: 0.2, stylePath: 'tests/e2e/hide-gui.css' } },
+  expect: {
+    timeout: 20_000,
+    // Tests hide the overlays before a baseline shot (helpers.hideOverlays): only the canvas is compared.
+    toHaveScreenshot: { maxDiffPixelRatio: 0.02, threshold: 0.2 },
+  },
   retries: process.env.CI ? 1 : 0,
   reporter: [['list']],
   snapshotPathTemplate: '{testDir}/__screenshots__/{testFilePath}/{arg}{ext}',

@@ -10,6 +10,8 @@ export const CSP = [
   "script-src 'self'",
   "style-src 'self'",
   "img-src 'self' data: blob:",
+  // lil-gui's stylesheet embeds its icon font as a data: URL.
+  "font-src 'self' data:",
   "worker-src 'self'",
   "connect-src 'self'",
   "object-src 'none'",

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { meanLuma, openApp, shoot, watch } from './helpers';
+import { hideOverlays, meanLuma, openApp, shoot, watch } from './helpers';
 
 test('boots with no console error, on WebGL2, with every request on the page\'s origin', async ({ page }) => {
   const w = watch(page);
@@ -19,12 +19,14 @@ test('boots with no console error, on WebGL2, with every request on the page\'s 
 
 test('a frozen frame matches its baseline', async ({ page }) => {
   await openApp(page, '?t=2');
+  await hideOverlays(page);
   await expect(page.locator('#scene')).toHaveScreenshot('default-t2.png');
 });
 
 test('each palette matches its baseline', async ({ page }) => {
-  for (const palette of ['cosine', 'gas giant']) {
+  for (const palette of ['cosine', 'gas giant', 'lunar']) {
     await openApp(page, `?t=2&cloud.enabled=false&planet.palette=${encodeURIComponent(palette)}`);
+    await hideOverlays(page);
     await expect(page.locator('#scene')).toHaveScreenshot(`palette-${palette.replace(' ', '-')}.png`);
   }
 });

@@ -1,8 +1,15 @@
 import { expect, type Locator, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 
-/** Hide the panels while shooting, so only the canvas's own pixels are compared. */
-export const HIDE_GUI = '.lil-gui.lil-root, #analysis { visibility: hidden !important; }';
+/**
+ * Hide the overlays, so only the canvas's own pixels are compared. Through CSSOM, not an injected
+ * stylesheet (Playwright's `style` option): the page's CSP rightly blocks inline styles.
+ */
+export async function hideOverlays(page: Page, hidden = true): Promise<void> {
+  await page.evaluate((h) => {
+    for (const el of document.querySelectorAll<HTMLElement>('.lil-gui.lil-root, #analysis, #stats')) el.style.visibility = h ? 'hidden' : '';
+  }, hidden);
+}
 
 export interface Watch {
   errors: string[];
@@ -39,7 +46,12 @@ export async function nextFrame(page: Page, before: number): Promise<void> {
 }
 
 export async function shoot(page: Page): Promise<PNG> {
-  return PNG.sync.read(await page.locator('#scene').screenshot({ style: HIDE_GUI }));
+  await hideOverlays(page);
+  try {
+    return PNG.sync.read(await page.locator('#scene').screenshot());
+  } finally {
+    await hideOverlays(page, false);
+  }
 }
 
 /** Fraction of pixels whose RGB differs by more than `tolerance` (0–255) in any channel. */
