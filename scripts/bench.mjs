@@ -24,7 +24,6 @@ const WARMUP = 2;
 // SSIM is measured against the first level: Reference, unless a quick run asks for others.
 const LEVELS = arg('levels', 'reference,high,medium,low,auto').split(',');
 const T = 2;
-const HIDE = '.lil-gui.lil-root, #analysis, #stats { visibility: hidden !important; }';
 
 const flags = GPU
   ? ['--enable-gpu', '--ignore-gpu-blocklist', '--use-angle=vulkan', '--enable-features=Vulkan', '--disable-vulkan-surface']
@@ -43,7 +42,14 @@ async function time(page) {
 
 async function picture(page) {
   await page.evaluate((t) => window.noiseLab.renderAt(t), T);
-  return PNG.sync.read(await page.locator('#scene').screenshot({ style: HIDE }));
+  // Hide the overlays through CSSOM: the page's CSP blocks the inline style Playwright's `style` option injects.
+  const show = (on) => page.evaluate((v) => document.querySelectorAll('.lil-gui.lil-root, #analysis, #stats').forEach((el) => (el.style.visibility = v ? '' : 'hidden')), on);
+  await show(false);
+  try {
+    return PNG.sync.read(await page.locator('#scene').screenshot());
+  } finally {
+    await show(true);
+  }
 }
 
 /** Pixels where the frame with the cloud differs from the one without it. */
@@ -79,18 +85,19 @@ const results = { date: new Date().toISOString(), machine: `${os.cpus().length} 
 try {
   for (const [width, height] of SIZES) {
     const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
+    page.setDefaultTimeout(600_000);
     page.on('console', (m) => m.type() === 'error' && console.error(`  console: ${m.text()}`));
     let reference = null, mask = null;
     for (const quality of LEVELS) {
       const t0 = Date.now();
       if (quality === 'auto') {
         // Auto adapts only while time runs: let it settle live, then freeze; it holds its level.
-        await page.goto(`${base}?cloud.quality=auto`);
+        await page.goto(`${base}?cloud.quality=auto`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
         await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 600_000 });
         await page.waitForTimeout(8000);
         await page.evaluate((t) => window.noiseLab.renderAt(t), T);
       } else {
-        await page.goto(`${base}?t=${T}&cloud.quality=${quality}`);
+        await page.goto(`${base}?t=${T}&cloud.quality=${quality}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
         await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 600_000 });
       }
       const level = await page.evaluate(() => window.noiseLab.app.level);

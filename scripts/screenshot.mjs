@@ -15,7 +15,9 @@ try {
   await page.goto(base + query);
   await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 60_000 });
   await page.waitForFunction(() => !document.querySelector('#analysis') || document.querySelector('#analysis').dataset.shown, null, { timeout: 30_000 });
-  await page.screenshot({ path: out, style: process.env.SHOW_GUI ? '' : '.lil-gui.lil-root { visibility: hidden !important; }' });
+  // CSSOM, not Playwright's `style` option: the page's CSP blocks injected inline styles.
+  if (!process.env.SHOW_GUI) await page.evaluate(() => document.querySelectorAll('.lil-gui.lil-root').forEach((el) => (el.style.visibility = 'hidden')));
+  await page.screenshot({ path: out });
   console.log(`wrote ${out}`);
 } finally {
   await browser.close();

@@ -159,9 +159,22 @@ export class NoiseLab {
   }
 
   resetView(): void {
-    this.camera.position.copy(CAMERA_START);
+    this.lookFrom(CAMERA_START.toArray());
+  }
+
+  /** Put the camera at `position`, looking at the planet, within the zoom limits. */
+  lookFrom(position: readonly number[]): void {
+    const v = new THREE.Vector3().fromArray(position as number[]);
+    v.setLength(THREE.MathUtils.clamp(v.length(), this.controls.minDistance, this.controls.maxDistance));
+    this.camera.position.copy(v);
     this.controls.target.set(0, 0, 0);
     this.controls.update();
+    this.invalidate();
+  }
+
+  /** The camera's position, or null while it is where it starts. */
+  get cameraPosition(): number[] | null {
+    return this.camera.position.distanceTo(CAMERA_START) < 1e-4 ? null : this.camera.position.toArray();
   }
 
   /** Draw one frame at frozen time t; resolves once the GPU has finished it. */

@@ -110,7 +110,17 @@ function addShareFolder(gui: GUI, actions: GuiActions): void {
       refresh();
     },
   }, 'save').name('Save look');
-  folder.add({ load: () => state.saved && saved[state.saved] && gui.load(saved[state.saved]!) }, 'load').name('Load look');
+  folder.add({
+    load: () => {
+      const look = saved[state.saved];
+      if (!look) return;
+      try {
+        gui.load(look);
+      } catch (err) {
+        console.warn(`[noise-lab] saved look ${JSON.stringify(state.saved)} could not be loaded (${err instanceof Error ? err.message : String(err)}); ignoring it`);
+      }
+    },
+  }, 'load').name('Load look');
   folder.add({
     remove: () => {
       if (!state.saved) return;
@@ -154,11 +164,19 @@ function readSaved(): Record<string, Saved> {
   }
   const out: Record<string, Saved> = {};
   for (const [name, entry] of Object.entries(parsed)) {
-    const ok = typeof entry === 'object' && entry !== null && typeof (entry as Saved).controllers === 'object' && typeof (entry as Saved).folders === 'object';
+    const ok = isSaved(entry);
     if (ok) out[name] = entry as Saved;
     else console.warn(`[noise-lab] saved look ${JSON.stringify(name.slice(0, 64))} is corrupt; ignoring it`);
   }
   return out;
+}
+
+/** lil-gui's save() shape, all the way down: load() throws on anything else. */
+function isSaved(v: unknown): v is Saved {
+  if (typeof v !== 'object' || v === null) return false;
+  const { controllers, folders } = v as Partial<Saved>;
+  if (typeof controllers !== 'object' || controllers === null || typeof folders !== 'object' || folders === null) return false;
+  return Object.values(folders).every(isSaved);
 }
 
 function writeSaved(saved: Record<string, Saved>): void {

@@ -5,7 +5,7 @@ import { AnalysisPanel } from './analysis/panel';
 import { NoiseLab } from './app';
 import { createGui } from './gui';
 import { SCHEMA, groupOf, type Value } from './params';
-import { findPreset, type Preset } from './presets';
+import { findPreset, PRESETS, type Preset } from './presets';
 import type { SampleFunction, SampleOptions } from './sampler';
 import { ParamStore } from './store';
 import { parseQuery, toQuery } from './url';
@@ -46,12 +46,15 @@ function hasWebGL2(): boolean {
 
 const warn = (w: string | undefined): void => void (w && console.warn(`[noise-lab] ${w}`));
 
-/** Back to the defaults for the look (planet and cloud, not the quality), then the preset's values. */
+/** Everything a look consists of: planet and cloud (but the quality), and whatever a preset sets. */
+const LOOK = new Set([
+  ...SCHEMA.filter((s) => (groupOf(s) === 'planet' || groupOf(s) === 'cloud') && s.path !== 'cloud.quality').map((s) => s.path),
+  ...PRESETS.flatMap((p) => Object.keys(p.values)),
+]);
+
+/** Back to the defaults for the look, then the preset's values. */
 function applyPreset(store: ParamStore, preset: Preset): void {
-  for (const spec of SCHEMA) {
-    const g = groupOf(spec);
-    if ((g === 'planet' || g === 'cloud') && spec.path !== 'cloud.quality') store.set(spec.path, spec.default);
-  }
+  for (const spec of SCHEMA) if (LOOK.has(spec.path)) store.set(spec.path, spec.default);
   for (const [path, value] of Object.entries(preset.values)) warn(store.set(path, value).warning);
 }
 
@@ -66,7 +69,7 @@ function download(blob: Blob, name: string): void {
 function bindKeys(store: ParamStore, gui: GUI, savePng: () => void): void {
   window.addEventListener('keydown', (e) => {
     const t = e.target as HTMLElement | null;
-    if (e.ctrlKey || e.metaKey || e.altKey || (t && /^(INPUT|SELECT|TEXTAREA|BUTTON)$/.test(t.tagName))) return;
+    if (e.repeat || e.ctrlKey || e.metaKey || e.altKey || (t && /^(INPUT|SELECT|TEXTAREA|BUTTON)$/.test(t.tagName))) return;
     if (e.code === 'Space') {
       e.preventDefault();
       store.set('animation.paused', !store.params.animation.paused);
@@ -95,23 +98,36 @@ function boot(): void {
   for (const [path, value] of url.values) store.set(path, value as Value);
 
   const app = new NoiseLab(canvas, store, url.frozenTime);
+  if (url.camera) app.lookFrom(url.camera);
   app.onShaderError = (message) => {
     console.error(`[noise-lab] ${message}`);
     showMessage(message);
   };
-  const link = (): string => `${location.origin}${location.pathname}${toQuery(store.params)}`;
+  const link = (): string => `${location.origin}${location.pathname}${toQuery(store.params, { camera: app.cameraPosition ?? undefined, t: app.frozenTime })}`;
   const savePng = (): void => {
     app.savePng().then((blob) => download(blob, 'noise-lab.png'), (err: unknown) => console.warn(`[noise-lab] Save PNG: ${String(err)}`));
+  };
+  // The Preset dropdown names the preset applied last, however it was applied.
+  const showPreset = (name: string): void => {
+    const c = gui.controllers.find((x) => x.property === 'preset');
+    if (!c) return;
+    (c.object as { preset: string }).preset = name;
+    c.updateDisplay();
+  };
+  const usePreset = (name: unknown): boolean => {
+    const p = typeof name === 'string' ? findPreset(name) : undefined;
+    if (!p) return false;
+    applyPreset(store, p);
+    showPreset(p.name);
+    return true;
   };
   const gui = createGui(store, {
     reset: () => {
       store.reset();
       app.resetView();
+      showPreset(PRESETS[0]!.name);
     },
-    applyPreset: (name) => {
-      const p = findPreset(name);
-      if (p) applyPreset(store, p);
-    },
+    applyPreset: (name) => void usePreset(name),
     copyLink: () => {
       const href = link();
       history.replaceState(null, '', href);
@@ -136,11 +152,7 @@ function boot(): void {
       return app.renderAt(t);
     },
     sample: async (fn, points, options) => app.sampler.sample(fn, points, options),
-    preset(name) {
-      const p = typeof name === 'string' ? findPreset(name) : undefined;
-      if (p) applyPreset(store, p);
-      return !!p;
-    },
+    preset: usePreset,
     link,
   };
   app.start();

@@ -86,6 +86,9 @@ export const SCHEMA: readonly ParamSpec[] = [
   bool('view.stats', 'Frame time', false),
 ];
 
+/** The planet parameters its height field depends on (the bake and the analysis both follow these). */
+export const PLANET_HEIGHT_INPUTS: readonly string[] = ['octaves', 'persistence', 'frequency', 'lacunarity', 'warp', 'seed', 'basis', 'interpolation', 'fractal'].map((k) => `planet.${k}`);
+
 export const SPEC_BY_PATH: ReadonlyMap<string, ParamSpec> = new Map(SCHEMA.map((s) => [s.path, s]));
 
 export type Params = Record<Group, Record<string, Value>>;

@@ -1,12 +1,11 @@
 import * as THREE from 'three';
 import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
+import { PLANET_HEIGHT_INPUTS } from './params';
 import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
 import type { ParamStore } from './store';
 
 const BAKE_WIDTH = 1024;
-/** The parameters the height field depends on: changing one of these re-bakes it. */
-const HEIGHT_INPUTS = ['octaves', 'persistence', 'frequency', 'lacunarity', 'warp', 'seed', 'basis', 'interpolation', 'fractal', 'detail'].map((k) => `planet.${k}`);
 
 /**
  * The displaced icosphere. Detail rebuilds the geometry; every other control is a uniform or,
@@ -61,10 +60,10 @@ export class Planet {
         blending: THREE.NoBlending,
       });
       store.bindDefines('planet', bake);
-      this.bakePoints = new THREE.Points(this.mesh.geometry, bake);
+      this.bakePoints = new THREE.Points(pointsOf(this.mesh.geometry), bake);
       this.bakePoints.frustumCulled = false;
       this.bakeScene.add(this.bakePoints);
-      for (const path of HEIGHT_INPUTS) store.on(path, () => (this.bakeDirty = true));
+      for (const path of [...PLANET_HEIGHT_INPUTS, 'planet.detail']) store.on(path, () => (this.bakeDirty = true));
     } else {
       store.bindDefines('planet', material);
     }
@@ -121,12 +120,16 @@ export class Planet {
     this.detail = detail;
     this.mesh.geometry.dispose();
     this.mesh.geometry = icosphere(detail);
-    if (this.bakePoints) this.bakePoints.geometry = this.mesh.geometry;
+    if (this.bakePoints) {
+      this.bakePoints.geometry.dispose();
+      this.bakePoints.geometry = pointsOf(this.mesh.geometry);
+    }
   }
 
   dispose(): void {
     this.mesh.geometry.dispose();
     this.mesh.material.dispose();
+    this.bakePoints?.geometry.dispose();
     this.bakePoints?.material.dispose();
     this.bakeTarget?.dispose();
     this.perm.dispose();
@@ -145,4 +148,11 @@ export function icosphere(detail: number): THREE.BufferGeometry {
   const geometry = mergeVertices(raw, 1e-6);
   raw.dispose();
   return geometry;
+}
+
+/** The same vertices without the index: each is baked once, not once per triangle that uses it. */
+function pointsOf(mesh: THREE.BufferGeometry): THREE.BufferGeometry {
+  const points = new THREE.BufferGeometry();
+  points.setAttribute('position', mesh.getAttribute('position'));
+  return points;
 }

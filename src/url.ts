@@ -8,6 +8,8 @@ export interface UrlState {
   readonly frozenTime: number | null;
   /** `?preset=NAME`: a built-in look, applied before the other parameters. */
   readonly preset: Preset | null;
+  /** `?cam=X,Y,Z`: where the camera looks from (at the planet's centre). */
+  readonly camera: readonly [number, number, number] | null;
   /** One line per ignored or clamped entry, for console.warn. */
   readonly warnings: readonly string[];
 }
@@ -23,6 +25,7 @@ export function parseQuery(search: string): UrlState {
   const warnings: string[] = [];
   let frozenTime: number | null = null;
   let preset: Preset | null = null;
+  let camera: [number, number, number] | null = null;
   let count = 0;
 
   for (const [key, raw] of new URLSearchParams(search)) {
@@ -34,6 +37,12 @@ export function parseQuery(search: string): UrlState {
       const t = raw.length <= 32 && raw.trim() !== '' ? Number(raw) : NaN;
       if (Number.isFinite(t)) frozenTime = Math.min(MAX_TIME, Math.max(-MAX_TIME, t));
       else warnings.push(`t: ${JSON.stringify(raw.slice(0, 32))} is not a time in seconds; time runs live`);
+      continue;
+    }
+    if (key === 'cam') {
+      const v = raw.length <= 96 ? raw.split(',').map((x) => (x.trim() === '' ? NaN : Number(x))) : [];
+      if (v.length === 3 && v.every(Number.isFinite) && Math.hypot(...v) > 0) camera = v as [number, number, number];
+      else warnings.push(`cam: ${JSON.stringify(raw.slice(0, 64))} is not three numbers x,y,z; keeping the default view`);
       continue;
     }
     if (key === 'preset') {
@@ -51,12 +60,17 @@ export function parseQuery(search: string): UrlState {
     if (c.warning) warnings.push(c.warning);
     if (c.ok) values.set(path, c.value);
   }
-  return { values, frozenTime, preset, warnings };
+  return { values, frozenTime, preset, camera, warnings };
 }
 
-/** The query that reproduces these values: every parameter that is not at its default. */
-export function toQuery(params: Params): string {
+/**
+ * The query that reproduces a look: every parameter that is not at its default, and the view and
+ * frozen time when given.
+ */
+export function toQuery(params: Params, view: { camera?: readonly number[]; t?: number | null } = {}): string {
   const q = new URLSearchParams();
+  if (view.t !== undefined && view.t !== null) q.set('t', String(view.t));
+  if (view.camera) q.set('cam', view.camera.map((x) => Number(x.toFixed(3))).join(','));
   for (const spec of SCHEMA) {
     const v = params[groupOf(spec)][keyOf(spec)];
     if (v !== spec.default && v !== undefined) q.set(spec.path, String(v));

@@ -1,5 +1,6 @@
 import type { Basis, Fbm, Fractal } from '../noise/fbm';
 import type { Interpolation } from '../noise/value';
+import { PLANET_HEIGHT_INPUTS } from '../params';
 import type { ParamStore } from '../store';
 import type { Analysis } from './spectrum';
 import type { AnalysisRequest } from './worker';
@@ -41,12 +42,11 @@ export class AnalysisPanel {
 
     this.worker.onmessage = (e: MessageEvent<{ id: number; result?: Analysis; error?: string }>) => this.receive(e.data);
     this.worker.onerror = (e) => {
+      this.busy = this.pending = false;
       this.text.textContent = `Analysis unavailable: ${e.message}`;
     };
-    store.onAny((_, spec) => {
-      if (spec.path.startsWith('planet.') && spec.uniform) this.request();
-    });
-    this.request();
+    for (const path of PLANET_HEIGHT_INPUTS) store.on(path, () => this.request(true));
+    this.request(true);
   }
 
   private spec(): Omit<Fbm, 'perm'> {
@@ -65,8 +65,9 @@ export class AnalysisPanel {
   }
 
   /** Send the latest parameters; while a job runs, remember that newer ones wait. */
-  private request(): void {
-    this.changedAt = performance.now();
+  private request(changed: boolean): void {
+    // Latency counts from the change, including any wait behind the job already running.
+    if (changed) this.changedAt = performance.now();
     if (this.busy) {
       this.pending = true;
       return;
@@ -84,7 +85,7 @@ export class AnalysisPanel {
     this.busy = false;
     if (this.pending) {
       this.pending = false;
-      this.request();
+      this.request(false);
       return;
     }
     if (msg.error || !msg.result) {

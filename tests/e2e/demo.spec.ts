@@ -11,7 +11,11 @@ test.beforeEach(async ({ page }) => {
     document.addEventListener('securitypolicyviolation', (e) => seen.push(`${e.violatedDirective} ${e.blockedURI}`));
   });
 });
-const violations = (page: import('@playwright/test').Page) => page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
+const violations = (page: import('@playwright/test').Page) => page.evaluate(() => (window as unknown as { cspViolations?: string[] }).cspViolations ?? []);
+// Whatever a test exercised, it must not have broken the policy.
+test.afterEach(async ({ page }) => {
+  if (page.url().startsWith('http')) expect(await violations(page)).toEqual([]);
+});
 
 test('the built page carries a strict CSP and runs under it, from a sub-path, with every request answered', async ({ page }) => {
   const failed: string[] = [];
@@ -28,6 +32,8 @@ test('the built page carries a strict CSP and runs under it, from a sub-path, wi
   await expect(page.locator('.lil-gui.lil-root')).toHaveCSS('position', 'fixed');
   await expect(page.locator('#analysis')).toHaveAttribute('data-shown', /persistence/);
   await expect(page.locator('#stats')).toBeVisible();
+  await controller(page, 'View', 'Frame time').locator('input').uncheck();
+  await expect(page.locator('#stats')).toHaveCount(0);
   await folder(page, 'Share & save').locator('.lil-title').first().click();
   expect(await violations(page)).toEqual([]);
   expect(failed).toEqual([]);
@@ -37,6 +43,7 @@ test('the built page carries a strict CSP and runs under it, from a sub-path, wi
 test('Copy link puts the whole look in the URL, and the link opens the same look', async ({ page, browser }) => {
   await openApp(page, '?t=1');
   await page.evaluate(() => {
+    window.noiseLab!.app.lookFrom([2.5, 1, 2.5]);
     window.noiseLab!.set('planet.octaves', 3);
     window.noiseLab!.set('planet.palette', 'gas giant');
     window.noiseLab!.set('cloud.persistence', 0.71);
@@ -46,11 +53,15 @@ test('Copy link puts the whole look in the URL, and the link opens the same look
   await controller(page, 'Share & save', 'Copy link').locator('button').click();
   await expect(page).toHaveURL(/planet\.octaves=3/);
   const link = page.url();
+  expect(link).toMatch(/[?&]t=1(&|$)/);
   const params = await page.evaluate(() => JSON.stringify(window.noiseLab!.params));
+  const before = await shoot(page);
   const other = await browser.newPage({ viewport: { width: 320, height: 200 } });
   await other.goto(link);
   await other.waitForFunction(() => window.noiseLab);
   expect(await other.evaluate(() => JSON.stringify(window.noiseLab!.params))).toBe(params);
+  await other.waitForFunction(() => Number(document.querySelector<HTMLElement>('#scene')?.dataset.frame) > 0);
+  expect(diffFraction(before, await shoot(other))).toBeLessThan(0.01);
   await other.close();
 });
 
@@ -66,6 +77,11 @@ test('built-in presets: the dropdown and ?preset=, each a different look', async
     shots.push(await shoot(page));
   }
   for (let i = 0; i < shots.length; i++) for (let j = i + 1; j < shots.length; j++) expect(diffFraction(shots[i]!, shots[j]!), `${names[i]} vs ${names[j]}`).toBeGreaterThan(0.05);
+
+  // Nothing of one preset survives into the next.
+  await page.evaluate(() => (window.noiseLab!.preset('storm cloud'), window.noiseLab!.preset('Blue marble')));
+  expect(await page.evaluate(() => window.noiseLab!.params.animation.speed)).toBe(1);
+  await expect(select).toHaveValue('Blue marble');
 
   await openApp(page, '?t=1&preset=rOCKY%20moon&planet.octaves=4');
   const p = await page.evaluate(() => window.noiseLab!.params);
@@ -122,6 +138,26 @@ test('Space pauses, H hides the panel', async ({ page }) => {
   await expect(page.locator('.lil-gui.lil-root')).toBeHidden();
   await page.keyboard.press('h');
   await expect(page.locator('.lil-gui.lil-root')).toBeVisible();
+});
+
+test('drag orbits, and the wheel zooms within limits', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.quality=low');
+  const camera = () => page.evaluate(() => window.noiseLab!.app.camera.position.toArray());
+  const before = await camera();
+  await page.mouse.move(60, 150);
+  await page.mouse.down();
+  await page.mouse.move(20, 130, { steps: 5 });
+  await page.mouse.up();
+  const after = await camera();
+  expect(Math.hypot(after[0]! - before[0]!, after[1]! - before[1]!, after[2]! - before[2]!)).toBeGreaterThan(0.3);
+  const distance = () => page.evaluate(() => window.noiseLab!.app.camera.position.length());
+  await page.mouse.move(60, 150);
+  for (let i = 0; i < 30; i++) await page.mouse.wheel(0, -400);
+  await expect.poll(distance).toBeGreaterThanOrEqual(1.8 - 1e-6);
+  expect(await distance()).toBeLessThan(2.2);
+  for (let i = 0; i < 60; i++) await page.mouse.wheel(0, 400);
+  await expect.poll(distance).toBeGreaterThan(11);
+  expect(await distance()).toBeLessThanOrEqual(12 + 1e-6);
 });
 
 test('prefers-reduced-motion starts paused', async ({ page }) => {

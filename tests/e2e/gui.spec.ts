@@ -38,18 +38,23 @@ async function setThroughGui(page: Page, folderTitle: string, name: string, valu
   await nextFrame(page, before);
 }
 
+/** Set each control in turn through the GUI; each must change the frozen picture. */
+async function expectEachChangeShows(page: Page, folderTitle: string, changes: readonly (readonly [string, string])[]): Promise<void> {
+  let previous = await shoot(page);
+  for (const [name, value] of changes) {
+    await setThroughGui(page, folderTitle, name, value);
+    const now = await shoot(page);
+    expect(diffFraction(previous, now), `${folderTitle} ${name}`).toBeGreaterThan(0.01);
+    previous = now;
+  }
+}
+
 for (const [folderTitle, isolate] of [['Planet', 'cloud.enabled=false'], ['Cloud', 'planet.enabled=false']] as const) {
   test(`${folderTitle}: Octaves, Persistence and Frequency each change the frozen picture`, async ({ page }) => {
     await openApp(page, `?t=1&${isolate}`);
     const changes: [string, string][] = [['Octaves', '2'], ['Persistence', '0.85'], ['Frequency', '3.1']];
     const programs = await page.evaluate(() => window.noiseLab!.app.renderer.info.programs!.length);
-    let previous = await shoot(page);
-    for (const [name, value] of changes) {
-      await setThroughGui(page, folderTitle, name, value);
-      const now = await shoot(page);
-      expect(diffFraction(previous, now), `${folderTitle} ${name}`).toBeGreaterThan(0.01);
-      previous = now;
-    }
+    await expectEachChangeShows(page, folderTitle, changes);
     // Every change was a uniform: no program was compiled for it.
     expect(await page.evaluate(() => window.noiseLab!.app.renderer.info.programs!.length)).toBe(programs);
     const key = folderTitle.toLowerCase() as 'planet' | 'cloud';
@@ -60,19 +65,13 @@ for (const [folderTitle, isolate] of [['Planet', 'cloud.enabled=false'], ['Cloud
 
 for (const [folderTitle, isolate, changes] of [
   ['Planet', 'cloud.enabled=false', [['Basis', 'value'], ['Interpolation', 'cubic'], ['Fractal', 'ridged'], ['Warp', '0.6'], ['Seed', '7']]],
-  ['Cloud', 'planet.enabled=false', [['Basis', 'value'], ['Fractal', 'turbulence'], ['Seed', '7']]],
+  ['Cloud', 'planet.enabled=false', [['Basis', 'value'], ['Interpolation', 'linear'], ['Fractal', 'turbulence'], ['Warp', '0.6'], ['Seed', '7']]],
 ] as const) {
   test(`${folderTitle}: basis, interpolation, fractal, warp and seed each change the picture`, async ({ page }) => {
     await openApp(page, `?t=1&${isolate}`);
     // Interpolation is for value noise only, and the panel says so.
     await expect(controller(page, folderTitle, 'Interpolation')).toHaveClass(/lil-disabled/);
-    let previous = await shoot(page);
-    for (const [name, value] of changes) {
-      await setThroughGui(page, folderTitle, name, value);
-      const now = await shoot(page);
-      expect(diffFraction(previous, now), `${folderTitle} ${name}`).toBeGreaterThan(0.01);
-      previous = now;
-    }
+    await expectEachChangeShows(page, folderTitle, changes);
   });
 }
 
