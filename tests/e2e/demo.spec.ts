@@ -144,14 +144,15 @@ test('drag orbits, and the wheel zooms within limits', async ({ page }) => {
   await openApp(page, '?t=1&cloud.quality=low');
   const camera = () => page.evaluate(() => window.noiseLab!.app.camera.position.toArray());
   const before = await camera();
-  await page.mouse.move(60, 150);
+  // Left of the panel, which takes 245 of the 320 pixels.
+  await page.mouse.move(40, 100);
   await page.mouse.down();
-  await page.mouse.move(20, 130, { steps: 5 });
+  await page.mouse.move(10, 80, { steps: 5 });
   await page.mouse.up();
   const after = await camera();
   expect(Math.hypot(after[0]! - before[0]!, after[1]! - before[1]!, after[2]! - before[2]!)).toBeGreaterThan(0.3);
   const distance = () => page.evaluate(() => window.noiseLab!.app.camera.position.length());
-  await page.mouse.move(60, 150);
+  await page.mouse.move(30, 100);
   for (let i = 0; i < 30; i++) await page.mouse.wheel(0, -400);
   await expect.poll(distance).toBeGreaterThanOrEqual(1.8 - 1e-6);
   expect(await distance()).toBeLessThan(2.2);
