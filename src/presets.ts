@@ -11,8 +11,8 @@ export const PRESETS: readonly Preset[] = [
   {
     name: 'Rocky moon',
     values: {
-      'planet.palette': 'lunar', 'planet.fractal': 'ridged', 'planet.octaves': 8, 'planet.persistence': 0.45,
-      'planet.frequency': 2.2, 'planet.amplitude': 0.05, 'planet.seed': 11, 'cloud.enabled': false,
+      'planet.palette': 'lunar', 'planet.fractal': 'ridged', 'planet.octaves': 6, 'planet.persistence': 0.45,
+      'planet.frequency': 1.6, 'planet.amplitude': 0.06, 'planet.seed': 11, 'planet.detail': 96, 'cloud.enabled': false,
     },
   },
   {
