@@ -77,6 +77,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('cloud.density', 'Density', 9, 0, 20, 0.1, 'uDensity'),
   num('cloud.coverage', 'Coverage', 0.75, 0, 1, 0.01, 'uCoverage'),
   num('cloud.anisotropy', 'Forward scatter', 0.5, -0.9, 0.9, 0.01, 'uAnisotropy'),
+  num('cloud.sunlight', 'Sunlight', 1, 0, 2, 0.01, 'uSunlight'),
 
   num('animation.speed', 'Speed', 1, 0, 5, 0.01),
   bool('animation.paused', 'Pause', false),

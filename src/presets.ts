@@ -33,7 +33,8 @@ export const PRESETS: readonly Preset[] = [
     name: 'Storm cloud',
     values: {
       'cloud.density': 16, 'cloud.coverage': 0.9, 'cloud.octaves': 6, 'cloud.persistence': 0.58,
-      'cloud.warp': 0.5, 'cloud.anisotropy': 0.2, 'cloud.frequency': 2.2, 'planet.palette': 'cosine', 'animation.speed': 2.5,
+      'cloud.warp': 0.5, 'cloud.anisotropy': 0.2, 'cloud.frequency': 2.2, 'cloud.sunlight': 0.25,
+      'planet.palette': 'cosine', 'animation.speed': 2.5,
     },
   },
 ];

@@ -14,6 +14,7 @@ uniform int uSeed;
 uniform float uDensity;
 uniform float uCoverage;
 uniform float uAnisotropy;
+uniform float uSunlight;     // scales the sun's light on the cloud: low for a storm
 uniform float uTime;
 
 uniform vec3 uCenter;
@@ -112,7 +113,7 @@ void main() {
   float bound = fbmBound(uOctaves);
   float lightBound = fbmBound(uLightOctaves);
 
-  vec3 sunColor = vec3(1.0, 0.95, 0.85) * 30.0;
+  vec3 sunColor = vec3(1.0, 0.95, 0.85) * 30.0 * uSunlight;
   vec3 ambient = vec3(0.35, 0.45, 0.65) * 0.15;
   vec3 light = vec3(0.0);
   float transmittance = 1.0;
