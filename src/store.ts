@@ -43,26 +43,25 @@ export class ParamStore {
   /** Uniforms for every schema entry of the group that names one, at their current values. */
   uniforms(group: Group): Uniforms {
     const u: Uniforms = {};
-    for (const spec of SCHEMA) {
-      if (groupOf(spec) === group && spec.uniform) u[spec.uniform] = { value: uniformValue(spec, this.params[group][keyOf(spec)]!) };
-    }
+    for (const [spec, name] of named(group, 'uniform')) u[name] = { value: this.value(spec) };
     return u;
   }
 
   /** Defines for the group's code-path choices, at their current values. */
   defines(group: Group): Record<string, number> {
     const d: Record<string, number> = {};
-    for (const spec of SCHEMA) {
-      if (groupOf(spec) === group && spec.define) d[spec.define] = uniformValue(spec, this.params[group][keyOf(spec)]!) as number;
-    }
+    for (const [spec, name] of named(group, 'define')) d[name] = this.value(spec) as number;
     return d;
+  }
+
+  /** Keep those uniforms in step: a slider reaches its uniform in this one hop. */
+  bindUniforms(group: Group, uniforms: Uniforms): void {
+    for (const [spec, name] of named(group, 'uniform')) this.on(spec.path, (v) => (uniforms[name]!.value = uniformValue(spec, v)));
   }
 
   /** Keep a material's defines in step; three compiles each variant once and caches it. */
   bindDefines(group: Group, material: { defines: Record<string, unknown>; needsUpdate: boolean }): void {
-    for (const spec of SCHEMA) {
-      const name = spec.define;
-      if (groupOf(spec) !== group || !name) continue;
+    for (const [spec, name] of named(group, 'define')) {
       this.on(spec.path, (v) => {
         material.defines[name] = uniformValue(spec, v);
         material.needsUpdate = true;
@@ -70,11 +69,13 @@ export class ParamStore {
     }
   }
 
-  /** Keep those uniforms in step: a slider reaches its uniform in this one hop. */
-  bindUniforms(group: Group, uniforms: Uniforms): void {
-    for (const spec of SCHEMA) {
-      const name = spec.uniform;
-      if (groupOf(spec) === group && name) this.on(spec.path, (v) => (uniforms[name]!.value = uniformValue(spec, v)));
-    }
+  private value(spec: ParamSpec): number | boolean {
+    return uniformValue(spec, this.params[groupOf(spec)][keyOf(spec)]!);
   }
 }
+
+/** The group's schema entries that feed a uniform (or a define), with its name. */
+function named(group: Group, field: 'uniform' | 'define'): [ParamSpec, string][] {
+  return SCHEMA.filter((s) => groupOf(s) === group && s[field]).map((s) => [s, s[field]!]);
+}
+
