@@ -1,17 +1,18 @@
 import * as THREE from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import Stats from 'three/addons/libs/stats.module.js';
+import { ViewCamera } from './camera';
 import { Cloud } from './cloud';
+import { GpuTimer } from './gpu-timer';
 import { Planet } from './planet';
 import { AutoQuality, LEVELS, type Level, type Quality } from './quality';
 import { GpuSampler } from './sampler';
 import { shaders } from './shaders';
-import type { ParamStore } from './store';
+import type { ParamStore, Unsubscribe } from './store';
 
 const MAX_PIXEL_RATIO = 2;
 const SPIN_RATE = 0.12; // rad per second of scene time
 const CLOUD_TIME_SCALE = 0.15; // noise units per second of scene time
-const CAMERA_START = new THREE.Vector3(0, 0.35, 3.7);
+const CLOUD_BOX = { center: new THREE.Vector3(0.85, -0.15, 0.55), halfSize: new THREE.Vector3(1.0, 0.55, 0.95) };
 
 /**
  * Renderer, passes and clock. Three passes: the planet into an offscreen target with a depth
@@ -20,8 +21,8 @@ const CAMERA_START = new THREE.Vector3(0, 0.35, 3.7);
  */
 export class NoiseLab {
   readonly renderer: THREE.WebGLRenderer;
-  readonly camera = new THREE.PerspectiveCamera(40, 1, 0.1, 100);
-  readonly controls: OrbitControls;
+  readonly view: ViewCamera;
+  readonly camera: THREE.PerspectiveCamera;
   readonly planet: Planet;
   readonly cloud: Cloud;
   readonly auto: AutoQuality;
@@ -46,8 +47,17 @@ export class NoiseLab {
   private readonly spin = { base: 0, since: 0 };
   private dirty = true;
   private lastFrameAt: number | null = null;
+  /** Times the loop's frames on the GPU, tagged with the level they were drawn at, for Auto. */
+  private readonly frameTimer: GpuTimer<Level>;
+  private lastGpuMs: number | null = null;
   private stats: Stats | null = null;
   private gpuSampler: GpuSampler | null = null;
+  private readonly listening: Unsubscribe[] = [];
+  private readonly onResize = (): void => this.resize();
+  private readonly onContextRestored = (): void => {
+    this.planet.invalidate();
+    this.invalidate();
+  };
 
   /** Called with a readable message when a shader fails to compile. */
   onShaderError: (message: string) => void = () => {};
@@ -73,8 +83,8 @@ export class NoiseLab {
         uInverseViewProjection: { value: new THREE.Matrix4() },
         uResolution: { value: this.cloudResolution },
       },
-      new THREE.Vector3(0.85, -0.15, 0.55),
-      new THREE.Vector3(1.0, 0.55, 0.95),
+      CLOUD_BOX.center,
+      CLOUD_BOX.halfSize,
     );
     this.opaque.add(this.planet.mesh);
     this.volume.add(this.cloud.mesh);
@@ -98,32 +108,29 @@ export class NoiseLab {
     this.composite.frustumCulled = false;
     this.screen.add(this.composite);
 
-    this.camera.position.copy(CAMERA_START);
-    this.controls = new OrbitControls(this.camera, canvas);
-    this.controls.minDistance = 1.8;
-    this.controls.maxDistance = 12;
-    this.controls.enablePan = false;
-    this.controls.addEventListener('change', () => this.invalidate());
+    this.view = new ViewCamera(canvas, CLOUD_BOX, () => this.invalidate());
+    this.camera = this.view.camera;
+    this.frameTimer = new GpuTimer(this.renderer.getContext() as WebGL2RenderingContext);
 
     // Software renderers start low: their first frames would otherwise take seconds.
     const software = /swiftshader|llvmpipe|software/i.test(this.rendererName());
     this.auto = new AutoQuality(software ? 'low' : 'high');
     this.level = this.auto.level;
 
-    store.onAny(() => this.invalidate());
-    store.on('view.autoRotate', (on) => {
-      // Keep the planet where it is when spinning stops or starts again.
-      this.spin.base = this.spinAngle(!on);
-      this.spin.since = this.time;
-    });
-    store.on('cloud.quality', () => this.applyQuality());
-    store.on('cloud.octaves', () => this.applyQuality());
-    store.on('view.stats', (on) => this.showStats(on as boolean));
-    canvas.addEventListener('webglcontextrestored', () => {
-      this.planet.invalidate();
-      this.invalidate();
-    });
-    window.addEventListener('resize', () => this.resize());
+    this.listening.push(
+      store.onAny(() => this.invalidate()),
+      // The store reports only real changes, so this runs once per start or stop: the planet
+      // stays where it is, and a preset that leaves the spin on does not snap it back.
+      store.on('view.autoRotate', (on) => {
+        this.spin.base = this.spinAngle(!on);
+        this.spin.since = this.time;
+      }),
+      store.on('cloud.quality', () => this.applyQuality()),
+      store.on('cloud.octaves', () => this.applyQuality()),
+      store.on('view.stats', (on) => this.showStats(on as boolean)),
+    );
+    canvas.addEventListener('webglcontextrestored', this.onContextRestored);
+    window.addEventListener('resize', this.onResize);
     this.timer.connect(document);
     this.applyQuality();
     this.showStats(store.params.view.stats as boolean);
@@ -153,28 +160,7 @@ export class NoiseLab {
     this.renderer.getDrawingBufferSize(this.resolution);
     this.target.setSize(this.resolution.x, this.resolution.y);
     this.sizeCloudTarget();
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
-    this.invalidate();
-  }
-
-  resetView(): void {
-    this.lookFrom(CAMERA_START.toArray());
-  }
-
-  /** Put the camera at `position`, looking at the planet, within the zoom limits. */
-  lookFrom(position: readonly number[]): void {
-    const v = new THREE.Vector3().fromArray(position as number[]);
-    v.setLength(THREE.MathUtils.clamp(v.length(), this.controls.minDistance, this.controls.maxDistance));
-    this.camera.position.copy(v);
-    this.controls.target.set(0, 0, 0);
-    this.controls.update();
-    this.invalidate();
-  }
-
-  /** The camera's position, or null while it is where it starts. */
-  get cameraPosition(): number[] | null {
-    return this.camera.position.distanceTo(CAMERA_START) < 1e-4 ? null : this.camera.position.toArray();
+    this.view.resize(w, h);
   }
 
   /** Draw one frame at frozen time t; resolves once the GPU has finished it. */
@@ -191,31 +177,19 @@ export class NoiseLab {
    * offers EXT_disjoint_timer_query_webgl2, each frame's GPU time is measured too.
    */
   async profile(frames: number): Promise<{ wallMs: number[]; gpuMs: number[] | null }> {
-    const gl = this.renderer.getContext() as WebGL2RenderingContext;
-    const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } | null;
+    const timer = new GpuTimer<null>(this.renderer.getContext() as WebGL2RenderingContext);
     const wallMs: number[] = [];
-    const queries: WebGLQuery[] = [];
     for (let i = 0; i < frames; i++) {
-      const query = ext ? gl.createQuery() : null;
-      if (ext && query) gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
+      timer.begin(null);
       const start = performance.now();
       this.draw();
-      if (ext && query) {
-        gl.endQuery(ext.TIME_ELAPSED_EXT);
-        queries.push(query);
-      }
+      timer.end();
       this.sync();
       wallMs.push(performance.now() - start);
     }
-    if (!ext) return { wallMs, gpuMs: null };
-    const deadline = performance.now() + 5000;
-    while (!queries.every((q) => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE)) && performance.now() < deadline) {
-      await new Promise((r) => setTimeout(r, 10));
-    }
-    const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT) as boolean;
-    const gpuMs = queries.map((q) => (gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE) ? (gl.getQueryParameter(q, gl.QUERY_RESULT) as number) / 1e6 : NaN));
-    queries.forEach((q) => gl.deleteQuery(q));
-    return { wallMs, gpuMs: disjoint ? null : gpuMs };
+    if (!timer.available) return { wallMs, gpuMs: null };
+    const gpuMs = await timer.settle();
+    return { wallMs, gpuMs: gpuMs.every((ms) => ms === null) ? null : gpuMs.map((ms) => ms ?? NaN) };
   }
 
   /** The current frame as a PNG at the canvas's size. Drawn and read in one task, so the
@@ -269,10 +243,18 @@ export class NoiseLab {
       this.lastFrameAt = null;
       return;
     }
+    const auto = live && this.store.params.cloud.quality === 'auto';
+    if (auto) this.frameTimer.begin(this.level);
     this.draw();
-    // Auto adapts only while frames run back to back; frozen time holds its level.
-    if (live && this.lastFrameAt !== null && this.store.params.cloud.quality === 'auto') {
-      if (this.auto.observe(timestamp - this.lastFrameAt, timestamp)) this.applyQuality();
+    this.frameTimer.end();
+    // Auto adapts only while frames run back to back; frozen time holds its level. It judges a
+    // frame by its GPU time where the browser measures it (the latest for the current level).
+    if (auto) {
+      for (const r of this.frameTimer.poll()) if (r.tag === this.level) this.lastGpuMs = r.ms;
+      if (this.lastFrameAt !== null && this.auto.observe({ intervalMs: timestamp - this.lastFrameAt, gpuMs: this.lastGpuMs }, timestamp)) {
+        this.lastGpuMs = null;
+        this.applyQuality();
+      }
     }
     this.lastFrameAt = live ? timestamp : null;
     this.stats?.update();
@@ -316,7 +298,12 @@ export class NoiseLab {
 
   dispose(): void {
     this.renderer.setAnimationLoop(null);
-    this.controls.dispose();
+    this.listening.splice(0).forEach((off) => off());
+    window.removeEventListener('resize', this.onResize);
+    this.canvas.removeEventListener('webglcontextrestored', this.onContextRestored);
+    this.timer.dispose();
+    this.frameTimer.dispose();
+    this.view.dispose();
     this.gpuSampler?.dispose();
     this.showStats(false);
     this.planet.dispose();

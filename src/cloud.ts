@@ -2,7 +2,7 @@ import * as THREE from 'three';
 import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
 import type { LevelSettings } from './quality';
-import type { ParamStore } from './store';
+import { all, type ParamStore, type Unsubscribe } from './store';
 
 export interface CloudInputs {
   uSunDirection: { value: THREE.Vector3 };
@@ -16,6 +16,7 @@ export class Cloud {
   readonly mesh: THREE.Mesh<THREE.BoxGeometry, THREE.ShaderMaterial>;
   readonly uniforms;
   private readonly perm: PermTextures;
+  private readonly stopListening: Unsubscribe;
 
   constructor(store: ParamStore, inputs: CloudInputs, center: THREE.Vector3, halfSize: THREE.Vector3) {
     this.perm = new PermTextures(store.params.cloud.seed as number);
@@ -31,7 +32,7 @@ export class Cloud {
       uLightOctaves: { value: 4 },
       uAdaptive: { value: true },
     };
-    store.bindUniforms('cloud', this.uniforms);
+    const listening = [store.bindUniforms('cloud', this.uniforms)];
     const material = new THREE.ShaderMaterial({
       name: 'cloud',
       glslVersion: THREE.GLSL3,
@@ -45,13 +46,16 @@ export class Cloud {
       // Drawn alone into a cleared target; the composite blends it (premultiplied).
       blending: THREE.NoBlending,
     });
-    store.bindDefines('cloud', material);
+    listening.push(store.bindDefines('cloud', material));
     this.mesh = new THREE.Mesh(new THREE.BoxGeometry(halfSize.x * 2, halfSize.y * 2, halfSize.z * 2), material);
     this.mesh.name = 'cloud';
     this.mesh.position.copy(center);
     this.mesh.visible = store.params.cloud.enabled as boolean;
-    store.on('cloud.seed', (seed) => this.perm.reseed(seed as number));
-    store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean));
+    listening.push(
+      store.on('cloud.seed', (seed) => this.perm.reseed(seed as number)),
+      store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean)),
+    );
+    this.stopListening = all(listening);
   }
 
   /** Apply a quality level's march settings (its resolution is the app's business). */
@@ -64,6 +68,7 @@ export class Cloud {
   }
 
   dispose(): void {
+    this.stopListening();
     this.mesh.geometry.dispose();
     this.mesh.material.dispose();
     this.perm.dispose();

@@ -46,7 +46,7 @@ export function createGui(store: ParamStore, actions: GuiActions, preset = PRESE
     sync();
   }
 
-  addShareFolder(gui, actions);
+  addShareFolder(gui, store, actions);
   // Writes from the URL, presets or the console API show in the panel too.
   store.onAny(() => gui.controllersRecursive().forEach((c) => c.updateDisplay()));
   return gui;
@@ -84,7 +84,7 @@ function addController(folder: GUI, store: ParamStore, spec: ParamSpec): Control
 }
 
 /** Copy link, Save PNG, and named presets kept in localStorage through lil-gui's save/load. */
-function addShareFolder(gui: GUI, actions: GuiActions): void {
+function addShareFolder(gui: GUI, store: ParamStore, actions: GuiActions): void {
   const folder = gui.addFolder(SHARE_FOLDER);
   folder.add(actions, 'copyLink').name('Copy link');
   folder.add(actions, 'savePng').name('Save PNG (S)');
@@ -113,12 +113,7 @@ function addShareFolder(gui: GUI, actions: GuiActions): void {
   folder.add({
     load: () => {
       const look = saved[state.saved];
-      if (!look) return;
-      try {
-        gui.load(look);
-      } catch (err) {
-        console.warn(`[noise-lab] saved look ${JSON.stringify(state.saved)} could not be loaded (${err instanceof Error ? err.message : String(err)}); ignoring it`);
-      }
+      if (look) applyLook(store, look);
     },
   }, 'load').name('Load look');
   folder.add({
@@ -132,6 +127,19 @@ function addShareFolder(gui: GUI, actions: GuiActions): void {
   }, 'remove').name('Delete look');
   refresh();
   folder.close();
+}
+
+/**
+ * Every parameter from the look, through the store's validation; one the look does not hold (a
+ * control added since it was saved) or holds a bad value for goes back to its default.
+ */
+function applyLook(store: ParamStore, look: Saved): void {
+  for (const spec of SCHEMA) {
+    const saved = look.folders[FOLDERS[groupOf(spec)]]?.controllers[spec.name];
+    const r = saved === undefined ? store.set(spec.path, spec.default) : store.set(spec.path, saved);
+    if (r.warning) console.warn(`[noise-lab] saved look: ${r.warning}`);
+    if (!r.ok) store.set(spec.path, spec.default);
+  }
 }
 
 /** lil-gui's save(), without the Preset picker and this folder: a look is the parameters only. */
@@ -171,7 +179,7 @@ function readSaved(): Record<string, Saved> {
   return out;
 }
 
-/** lil-gui's save() shape, all the way down: load() throws on anything else. */
+/** lil-gui's save() shape, all the way down: what applyLook reads. */
 function isSaved(v: unknown): v is Saved {
   if (typeof v !== 'object' || v === null) return false;
   const { controllers, folders } = v as Partial<Saved>;

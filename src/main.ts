@@ -2,6 +2,7 @@
 import 'lil-gui/dist/lil-gui.css';
 import type GUI from 'lil-gui';
 import { AnalysisPanel } from './analysis/panel';
+import { narrowScreen } from './layout';
 import { NoiseLab } from './app';
 import { createGui } from './gui';
 import { SCHEMA, groupOf, type Value } from './params';
@@ -98,12 +99,12 @@ function boot(): void {
   for (const [path, value] of url.values) store.set(path, value as Value);
 
   const app = new NoiseLab(canvas, store, url.frozenTime);
-  if (url.camera) app.lookFrom(url.camera);
+  if (url.camera) app.view.lookFrom(url.camera);
   app.onShaderError = (message) => {
     console.error(`[noise-lab] ${message}`);
     showMessage(message);
   };
-  const link = (): string => `${location.origin}${location.pathname}${toQuery(store.params, { camera: app.cameraPosition ?? undefined, t: app.frozenTime })}`;
+  const link = (): string => `${location.origin}${location.pathname}${toQuery(store.params, { camera: app.view.position ?? undefined, t: app.frozenTime })}`;
   const savePng = (): void => {
     app.savePng().then((blob) => download(blob, 'noise-lab.png'), (err: unknown) => console.warn(`[noise-lab] Save PNG: ${String(err)}`));
   };
@@ -124,7 +125,7 @@ function boot(): void {
   const gui = createGui(store, {
     reset: () => {
       store.reset();
-      app.resetView();
+      app.view.reset();
       showPreset(PRESETS[0]!.name);
     },
     applyPreset: (name) => void usePreset(name),
@@ -136,7 +137,10 @@ function boot(): void {
     savePng,
   }, url.preset?.name);
   bindKeys(store, gui, savePng);
-  new AnalysisPanel(store, document.body);
+  const analysis = new AnalysisPanel(store, document.body);
+  // A narrow screen starts with the panel closed (its title bar stays; one tap opens it).
+  if (narrowScreen()) gui.close();
+  app.view.avoid([gui.domElement, analysis.element]);
 
   window.noiseLab = {
     params: store.params,

@@ -67,7 +67,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   bool('planet.enabled', 'Show planet', true),
   num('planet.detail', 'Detail', 40, 1, 160, 1),
   ...noiseControls('planet', { octaves: 6, persistence: 0.5, frequency: 1.4, lacunarity: 2, seed: 0 }),
-  num('planet.amplitude', 'Amplitude', 0.12, 0, 0.5, 0.001, 'uAmplitude'),
+  num('planet.amplitude', 'Amplitude', 0.24, 0, 0.5, 0.001, 'uAmplitude'),
   num('planet.seaLevel', 'Sea level', 0, -1, 1, 0.01, 'uSeaLevel'),
   choice('planet.palette', 'Palette', PALETTES, 'terrain', 'uPalette'),
 

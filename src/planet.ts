@@ -3,9 +3,11 @@ import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 import { PLANET_HEIGHT_INPUTS } from './params';
 import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
-import type { ParamStore } from './store';
+import { all, type ParamStore, type Unsubscribe } from './store';
 
 const BAKE_WIDTH = 1024;
+/** No point of the surface comes nearer the centre than this, in radii (planet.vert). */
+export const CORE_RADIUS = 0.4;
 
 /**
  * The displaced icosphere. Detail rebuilds the geometry; every other control is a uniform or,
@@ -26,12 +28,13 @@ export class Planet {
   private readonly bakePoints: THREE.Points<THREE.BufferGeometry, THREE.ShaderMaterial> | null = null;
   private bakeTarget: THREE.WebGLRenderTarget | null = null;
   private bakeDirty = true;
+  private readonly listening: Unsubscribe[] = [];
 
   constructor(store: ParamStore, shared: { uSunDirection: { value: THREE.Vector3 } }, canBake: boolean) {
     this.baked = canBake;
     this.perm = new PermTextures(store.params.planet.seed as number);
     const noise = { ...store.uniforms('planet'), ...this.perm.uniforms };
-    store.bindUniforms('planet', noise);
+    this.listening.push(store.bindUniforms('planet', noise));
     const bakeUniforms = { uBaked: { value: null as THREE.Texture | null }, uBakeWidth: { value: BAKE_WIDTH }, uBakeSize: { value: new THREE.Vector2(BAKE_WIDTH, 1) } };
     const material = new THREE.ShaderMaterial({
       name: 'planet',
@@ -39,7 +42,7 @@ export class Planet {
       vertexShader: shaders.planet.vertex,
       fragmentShader: shaders.planet.fragment,
       uniforms: { ...noise, ...shared, ...bakeUniforms },
-      defines: this.baked ? { BAKED_HEIGHT: '' } : store.defines('planet'),
+      defines: { CORE_RADIUS: CORE_RADIUS.toFixed(3), ...(this.baked ? { BAKED_HEIGHT: '' } : store.defines('planet')) },
       wireframe: store.params.view.wireframe as boolean,
     });
     this.detail = store.params.planet.detail as number;
@@ -59,19 +62,21 @@ export class Planet {
         depthWrite: false,
         blending: THREE.NoBlending,
       });
-      store.bindDefines('planet', bake);
+      this.listening.push(store.bindDefines('planet', bake));
       this.bakePoints = new THREE.Points(pointsOf(this.mesh.geometry), bake);
       this.bakePoints.frustumCulled = false;
       this.bakeScene.add(this.bakePoints);
-      for (const path of [...PLANET_HEIGHT_INPUTS, 'planet.detail']) store.on(path, () => (this.bakeDirty = true));
+      for (const path of [...PLANET_HEIGHT_INPUTS, 'planet.detail']) this.listening.push(store.on(path, () => (this.bakeDirty = true)));
     } else {
-      store.bindDefines('planet', material);
+      this.listening.push(store.bindDefines('planet', material));
     }
 
-    store.on('planet.seed', (seed) => this.perm.reseed(seed as number));
-    store.on('planet.detail', (d) => this.setDetail(d as number));
-    store.on('planet.enabled', (on) => (this.mesh.visible = on as boolean));
-    store.on('view.wireframe', (on) => (material.wireframe = on as boolean));
+    this.listening.push(
+      store.on('planet.seed', (seed) => this.perm.reseed(seed as number)),
+      store.on('planet.detail', (d) => this.setDetail(d as number)),
+      store.on('planet.enabled', (on) => (this.mesh.visible = on as boolean)),
+      store.on('view.wireframe', (on) => (material.wireframe = on as boolean)),
+    );
   }
 
   /** Re-bake the height field if its inputs changed (or the GPU lost it). Call before drawing. */
@@ -127,6 +132,7 @@ export class Planet {
   }
 
   dispose(): void {
+    all(this.listening)();
     this.mesh.geometry.dispose();
     this.mesh.material.dispose();
     this.bakePoints?.geometry.dispose();

@@ -12,20 +12,20 @@ export const PRESETS: readonly Preset[] = [
     name: 'Rocky moon',
     values: {
       'planet.palette': 'lunar', 'planet.fractal': 'ridged', 'planet.octaves': 6, 'planet.persistence': 0.45,
-      'planet.frequency': 1.6, 'planet.amplitude': 0.06, 'planet.seed': 11, 'planet.detail': 96, 'cloud.enabled': false,
+      'planet.frequency': 1.6, 'planet.amplitude': 0.12, 'planet.seed': 11, 'planet.detail': 96, 'cloud.enabled': false,
     },
   },
   {
     name: 'Ocean world',
     values: {
-      'planet.seaLevel': 0.32, 'planet.amplitude': 0.06, 'planet.frequency': 2.4, 'planet.octaves': 7,
+      'planet.seaLevel': 0.16, 'planet.amplitude': 0.12, 'planet.frequency': 2.4, 'planet.octaves': 7,
       'planet.seed': 3, 'cloud.coverage': 0.65, 'cloud.density': 6,
     },
   },
   {
     name: 'Gas giant',
     values: {
-      'planet.palette': 'gas giant', 'planet.amplitude': 0, 'planet.warp': 0.9, 'planet.frequency': 1.1,
+      'planet.palette': 'gas giant', 'planet.amplitude': 0, 'planet.warp': 1.8, 'planet.frequency': 1.1,
       'planet.persistence': 0.55, 'planet.fractal': 'turbulence', 'cloud.enabled': false, 'view.autoRotate': true,
     },
   },
@@ -33,7 +33,7 @@ export const PRESETS: readonly Preset[] = [
     name: 'Storm cloud',
     values: {
       'cloud.density': 16, 'cloud.coverage': 0.9, 'cloud.octaves': 6, 'cloud.persistence': 0.58,
-      'cloud.warp': 0.5, 'cloud.anisotropy': 0.2, 'cloud.frequency': 2.2, 'cloud.sunlight': 0.25,
+      'cloud.warp': 1.1, 'cloud.anisotropy': 0.2, 'cloud.frequency': 2.2, 'cloud.sunlight': 0.25,
       'planet.palette': 'cosine', 'animation.speed': 2.5,
     },
   },

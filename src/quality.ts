@@ -26,17 +26,39 @@ export const LEVELS: Record<Level, LevelSettings> = {
 
 /** The levels Auto moves between, cheapest first. */
 const LADDER: readonly Level[] = ['low', 'medium', 'high'];
-const BUDGET_MS = 33;
+/** A frame may cost this much: 30 frames a second. */
+export const BUDGET_MS = 33;
 const WINDOW = 12;
+/** Intervals remembered to find the display's own frame interval (a few seconds' worth). */
+const DISPLAY_WINDOW = 120;
+/** The slowest display believed in: 30 Hz, with some jitter. Longer intervals are the machine's. */
+const SLOWEST_DISPLAY_MS = 36;
+
+/** One animation frame, as the loop saw it. */
+export interface FrameSample {
+  /** Time since the previous animation frame. */
+  intervalMs: number;
+  /** What the GPU spent on it, where EXT_disjoint_timer_query_webgl2 measures it. */
+  gpuMs?: number | null;
+}
+
+const median = (xs: readonly number[]): number => [...xs].sort((a, b) => a - b)[xs.length >> 1]!;
 
 /**
- * Steps down when frames stay above 33 ms, and back up when there is headroom. An up-step that
- * turns out too slow is undone and not retried for twice as long as last time, so the level
- * settles instead of flickering between two.
+ * Judges each frame by the work it costs, not by how often the display asks for one: a 30 Hz
+ * display (or a power-saving mode) spaces frames 33 ms apart however cheap they are.
+ *
+ * With GPU times, a window of frames is too slow when their median is over the budget, and has
+ * headroom under 60% of it. Without them, the interval between frames is all there is: too slow
+ * means frames miss the display's own interval (over 1.5 of it, and over the budget); headroom
+ * means they come under 60% of the budget, or keep pace with a display that is itself no faster
+ * than the budget, where only trying the next level can tell. An up-step that turns out too slow
+ * is undone and not retried for twice as long as last time, so the level settles.
  */
 export class AutoQuality {
   level: Level;
-  private samples: number[] = [];
+  private samples: FrameSample[] = [];
+  private intervals: number[] = [];
   private cooldownMs = 2000;
   private lastChange = 0;
   private probing = false;
@@ -45,25 +67,48 @@ export class AutoQuality {
     this.level = start;
   }
 
-  /** Feed one frame's time; returns true when the level changed. */
-  observe(frameMs: number, now: number): boolean {
-    this.samples.push(frameMs);
+  /** The display's frame interval: the shortest interval seen lately (60 Hz until one is seen). */
+  get displayMs(): number {
+    const shortest = Math.min(...this.intervals);
+    return shortest <= SLOWEST_DISPLAY_MS ? shortest : 1000 / 60;
+  }
+
+  /** Feed one frame; returns true when the level changed. */
+  observe(frame: FrameSample, now: number): boolean {
+    if (Number.isFinite(frame.intervalMs) && frame.intervalMs > 0) {
+      this.intervals.push(frame.intervalMs);
+      if (this.intervals.length > DISPLAY_WINDOW) this.intervals.shift();
+    }
+    this.samples.push(frame);
     if (this.samples.length < WINDOW) return false;
-    const sorted = [...this.samples].sort((a, b) => a - b);
-    const median = sorted[WINDOW >> 1]!;
+    const verdict = this.judge(this.samples);
     this.samples = [];
     const i = LADDER.indexOf(this.level);
-    if (median > BUDGET_MS && i > 0) {
+    if (verdict === 'slow' && i > 0) {
       if (this.probing) this.cooldownMs = Math.min(this.cooldownMs * 2, 120_000);
       this.probing = false;
       return this.change(LADDER[i - 1]!, now);
     }
     this.probing = false;
-    if (median < BUDGET_MS * 0.6 && i < LADDER.length - 1 && now - this.lastChange > this.cooldownMs) {
+    if (verdict === 'headroom' && i < LADDER.length - 1 && now - this.lastChange > this.cooldownMs) {
       this.probing = true;
       return this.change(LADDER[i + 1]!, now);
     }
     return false;
+  }
+
+  private judge(window: readonly FrameSample[]): 'slow' | 'headroom' | 'fine' {
+    const gpu = window.map((f) => f.gpuMs).filter((ms): ms is number => typeof ms === 'number' && Number.isFinite(ms));
+    if (gpu.length * 2 > window.length) {
+      const cost = median(gpu);
+      return cost > BUDGET_MS ? 'slow' : cost < BUDGET_MS * 0.6 ? 'headroom' : 'fine';
+    }
+    const interval = median(window.map((f) => f.intervalMs));
+    const display = this.displayMs;
+    if (interval > Math.max(BUDGET_MS, display * 1.5)) return 'slow';
+    if (interval < BUDGET_MS * 0.6) return 'headroom';
+    if (display >= BUDGET_MS * 0.9 && interval <= display * 1.2) return 'headroom';
+    return 'fine';
   }
 
   private change(level: Level, now: number): boolean {

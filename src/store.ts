@@ -2,6 +2,8 @@ import { SCHEMA, SPEC_BY_PATH, coerce, defaults, groupOf, keyOf, uniformValue, t
 
 type Listener = (value: Value, spec: ParamSpec) => void;
 export type Uniforms = Record<string, { value: unknown }>;
+/** Call it to stop listening. */
+export type Unsubscribe = () => void;
 
 /** The live parameter values. Every write goes through the schema's validation. */
 export class ParamStore {
@@ -14,30 +16,44 @@ export class ParamStore {
     return spec ? this.params[groupOf(spec)][keyOf(spec)] : undefined;
   }
 
-  /** Validate and apply. Returns the warning, if any; never throws on bad input. */
-  set(path: string, raw: unknown): { ok: boolean; warning?: string } {
+  /**
+   * Validate and apply. Returns the warning, if any; never throws on bad input. Listeners hear
+   * only real changes: writing the value a parameter already has is not an event.
+   */
+  set(path: string, raw: unknown): { ok: boolean; changed: boolean; warning?: string } {
     const spec = typeof path === 'string' ? SPEC_BY_PATH.get(path) : undefined;
-    if (!spec) return { ok: false, warning: `unknown parameter ${JSON.stringify(String(path).slice(0, 64))}` };
+    if (!spec) return { ok: false, changed: false, warning: `unknown parameter ${JSON.stringify(String(path).slice(0, 64))}` };
     const c = coerce(spec, raw);
-    if (!c.ok) return { ok: false, warning: c.warning };
-    this.params[groupOf(spec)][keyOf(spec)] = c.value;
+    if (!c.ok) return { ok: false, changed: false, warning: c.warning };
+    const values = this.params[groupOf(spec)];
+    if (values[keyOf(spec)] === c.value) return { ok: true, changed: false, warning: c.warning };
+    values[keyOf(spec)] = c.value;
     this.listeners.get(path)?.forEach((fn) => fn(c.value, spec));
     this.anyListeners.forEach((fn) => fn(c.value, spec));
-    return { ok: true, warning: c.warning };
+    return { ok: true, changed: true, warning: c.warning };
   }
 
   reset(): void {
     for (const spec of SCHEMA) this.set(spec.path, spec.default);
   }
 
-  on(path: string, fn: Listener): void {
+  on(path: string, fn: Listener): Unsubscribe {
     let set = this.listeners.get(path);
     if (!set) this.listeners.set(path, (set = new Set()));
     set.add(fn);
+    return () => void set.delete(fn);
   }
 
-  onAny(fn: Listener): void {
+  onAny(fn: Listener): Unsubscribe {
     this.anyListeners.add(fn);
+    return () => void this.anyListeners.delete(fn);
+  }
+
+  /** How many listeners are attached, for leak tests. */
+  get listenerCount(): number {
+    let n = this.anyListeners.size;
+    for (const set of this.listeners.values()) n += set.size;
+    return n;
   }
 
   /** Uniforms for every schema entry of the group that names one, at their current values. */
@@ -55,18 +71,18 @@ export class ParamStore {
   }
 
   /** Keep those uniforms in step: a slider reaches its uniform in this one hop. */
-  bindUniforms(group: Group, uniforms: Uniforms): void {
-    for (const [spec, name] of named(group, 'uniform')) this.on(spec.path, (v) => (uniforms[name]!.value = uniformValue(spec, v)));
+  bindUniforms(group: Group, uniforms: Uniforms): Unsubscribe {
+    return all(named(group, 'uniform').map(([spec, name]) => this.on(spec.path, (v) => (uniforms[name]!.value = uniformValue(spec, v)))));
   }
 
   /** Keep a material's defines in step; three compiles each variant once and caches it. */
-  bindDefines(group: Group, material: { defines: Record<string, unknown>; needsUpdate: boolean }): void {
-    for (const [spec, name] of named(group, 'define')) {
+  bindDefines(group: Group, material: { defines: Record<string, unknown>; needsUpdate: boolean }): Unsubscribe {
+    return all(named(group, 'define').map(([spec, name]) =>
       this.on(spec.path, (v) => {
         material.defines[name] = uniformValue(spec, v);
         material.needsUpdate = true;
-      });
-    }
+      }),
+    ));
   }
 
   private value(spec: ParamSpec): number | boolean {
@@ -79,3 +95,8 @@ function named(group: Group, field: 'uniform' | 'define'): [ParamSpec, string][]
   return SCHEMA.filter((s) => groupOf(s) === group && s[field]).map((s) => [s, s[field]!]);
 }
 
+
+/** One handle for many: what a component keeps to let go of everything it listened to. */
+export function all(unsubscribers: Unsubscribe[]): Unsubscribe {
+  return () => unsubscribers.splice(0).forEach((off) => off());
+}

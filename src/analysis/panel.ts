@@ -1,7 +1,8 @@
 import type { Basis, Fbm, Fractal } from '../noise/fbm';
 import type { Interpolation } from '../noise/value';
 import { PLANET_HEIGHT_INPUTS } from '../params';
-import type { ParamStore } from '../store';
+import { narrowScreen } from '../layout';
+import { all, type ParamStore, type Unsubscribe } from '../store';
 import type { Analysis } from './spectrum';
 import type { AnalysisRequest } from './worker';
 
@@ -24,11 +25,12 @@ export class AnalysisPanel {
   private busy = false;
   private pending = false;
   private changedAt = 0;
+  private readonly stopListening: Unsubscribe;
 
   constructor(private readonly store: ParamStore, parent: HTMLElement) {
     this.element = document.createElement('details');
     this.element.id = 'analysis';
-    this.element.open = window.innerWidth >= 640;
+    this.element.open = !narrowScreen();
     this.element.innerHTML = `<summary>Planet noise: spectrum and histogram</summary>
       <canvas class="spectrum" width="${W}" height="${H}" aria-label="Radially averaged power spectrum, log–log"></canvas>
       <p class="slope"></p>
@@ -45,7 +47,7 @@ export class AnalysisPanel {
       this.busy = this.pending = false;
       this.text.textContent = `Analysis unavailable: ${e.message}`;
     };
-    for (const path of PLANET_HEIGHT_INPUTS) store.on(path, () => this.request(true));
+    this.stopListening = all(PLANET_HEIGHT_INPUTS.map((path) => store.on(path, () => this.request(true))));
     this.request(true);
   }
 
@@ -160,6 +162,7 @@ export class AnalysisPanel {
   }
 
   dispose(): void {
+    this.stopListening();
     this.worker.terminate();
     this.element.remove();
   }

@@ -1,4 +1,5 @@
-// Fractal sums, the reference for src/shaders/noise/fbm.glsl. Same names, same order.
+// Fractal sums, the reference for src/shaders/noise/fbm.glsl. Same names, same order; each sum
+// is divided by the sum of its octave amplitudes, so its range is the basis's.
 import { improvedNoise3, improvedNoise3d } from './perlin';
 import { valueNoise3, valueNoise3d, type Interpolation } from './value';
 
@@ -52,27 +53,29 @@ export function shapeOctaveD(n: Jet, fractal: Fractal = 'fbm'): Jet {
 }
 
 export function fbmSum(x: number, y: number, z: number, s: Fbm, time = 0): number {
-  let sum = 0, amp = 1, freq = s.frequency;
+  let sum = 0, norm = 0, amp = 1, freq = s.frequency;
   for (let i = 0; i < s.octaves; i++) {
     const [dx, dy, dz] = octaveDrift(i);
     sum += amp * shapeOctave(basisNoise3(x * freq + time * dx, y * freq + time * dy, z * freq + time * dz, s), s.fractal);
+    norm += amp;
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
-  return sum;
+  return sum / norm;
 }
 
 export function fbmSumD(x: number, y: number, z: number, s: Fbm): Jet {
   const sum: Jet = [0, 0, 0, 0];
-  let amp = 1, freq = s.frequency;
+  let norm = 0, amp = 1, freq = s.frequency;
   for (let i = 0; i < s.octaves; i++) {
     const n = shapeOctaveD(basisNoise3d(x * freq, y * freq, z * freq, s), s.fractal);
     sum[0] += amp * n[0];
     for (let a = 1; a < 4; a++) sum[a]! += amp * n[a]! * freq;
+    norm += amp;
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
-  return sum;
+  return sum.map((v) => v / norm) as Jet;
 }
 
 /** The fractal sum at (x, y, z), domain-warped when s.warp is non-zero: f(p + k f(p)). */

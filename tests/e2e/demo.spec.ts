@@ -43,7 +43,7 @@ test('the built page carries a strict CSP and runs under it, from a sub-path, wi
 test('Copy link puts the whole look in the URL, and the link opens the same look', async ({ page, browser }) => {
   await openApp(page, '?t=1');
   await page.evaluate(() => {
-    window.noiseLab!.app.lookFrom([2.5, 1, 2.5]);
+    window.noiseLab!.app.view.lookFrom([2.5, 1, 2.5]);
     window.noiseLab!.set('planet.octaves', 3);
     window.noiseLab!.set('planet.palette', 'gas giant');
     window.noiseLab!.set('cloud.persistence', 0.71);

@@ -41,11 +41,27 @@ describe('Improved Noise reference', () => {
 describe('fBm reference', () => {
   const s = { octaves: 6, persistence: 0.5, lacunarity: 2, frequency: 1.3 };
 
-  it('is the weighted sum of its octaves', () => {
+  it('is the weighted sum of its octaves, divided by the sum of their amplitudes', () => {
     const one = fbm(0.37, 0.51, -0.2, { ...s, octaves: 1 });
     expect(one).toBe(improvedNoise3(0.37 * 1.3, 0.51 * 1.3, -0.2 * 1.3));
     const two = fbm(0.37, 0.51, -0.2, { ...s, octaves: 2 });
-    expect(two - one).toBeCloseTo(0.5 * improvedNoise3(0.37 * 2.6, 0.51 * 2.6, -0.2 * 2.6), 12);
+    expect(two * 1.5).toBeCloseTo(one + 0.5 * improvedNoise3(0.37 * 2.6, 0.51 * 2.6, -0.2 * 2.6), 12);
+  });
+
+  it('keeps the basis\'s range at any octaves and persistence, so Amplitude is a fraction of the radius', () => {
+    // Persistence 1 and 10 octaves summed to about ±3.4 before the division.
+    let worst = 0;
+    for (const persistence of [0, 0.5, 1]) {
+      for (const octaves of [1, 10]) {
+        for (let i = 0; i < 4000; i++) {
+          const t = i * 0.7548776662, u = i * 0.5698402910;
+          const v = fbm(3 * Math.sin(t), 3 * Math.cos(u), 3 * Math.sin(t + u), { octaves, persistence, lacunarity: 2, frequency: 1.7 });
+          worst = Math.max(worst, Math.abs(v));
+        }
+      }
+    }
+    expect(worst).toBeLessThanOrEqual(1.05);
+    expect(worst).toBeGreaterThan(0.5);
   });
 
   it('fbmD gives the same value and a gradient matching finite differences', () => {

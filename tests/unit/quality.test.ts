@@ -2,12 +2,16 @@ import { describe, expect, it } from 'vitest';
 import { AutoQuality, LEVELS, QUALITIES } from '../../src/quality';
 import { SPEC_BY_PATH } from '../../src/params';
 
-/** Feed `n` frames of `ms` each, 16 ms apart in wall time from `t0`; returns the levels seen. */
-function run(auto: AutoQuality, ms: number, n: number, t0: { now: number }): string[] {
+/**
+ * Feed `n` frames that each cost `ms` on a display refreshing every `displayMs`: a frame takes
+ * the next refresh after its work is done. With `gpu`, the GPU time is reported too.
+ */
+function run(auto: AutoQuality, ms: number, n: number, t0: { now: number }, { displayMs = 1000 / 60, gpu = false } = {}): string[] {
   const seen: string[] = [];
   for (let i = 0; i < n; i++) {
-    t0.now += Math.max(ms, 16);
-    if (auto.observe(ms, t0.now)) seen.push(auto.level);
+    const intervalMs = Math.max(1, Math.ceil(ms / displayMs - 1e-9)) * displayMs;
+    t0.now += intervalMs;
+    if (auto.observe({ intervalMs, gpuMs: gpu ? ms : null }, t0.now)) seen.push(auto.level);
   }
   return seen;
 }
@@ -49,6 +53,43 @@ describe('AutoQuality', () => {
     expect(auto.level).toBe('high');
   });
 
+  it('frames that cost 10 ms on a 30 Hz display keep Auto at High, with GPU times or without', () => {
+    for (const gpu of [true, false]) {
+      const auto = new AutoQuality('high');
+      const clock = { now: 0 };
+      expect(run(auto, 10, 600, clock, { displayMs: 1000 / 30, gpu }), `gpu ${gpu}`).toEqual([]);
+      expect(auto.level).toBe('high');
+      expect(auto.displayMs).toBeCloseTo(1000 / 30, 6);
+    }
+  });
+
+  it('on a 30 Hz display, cheap frames climb from Low to High; frames that miss refreshes step down', () => {
+    const up = new AutoQuality('low');
+    expect(run(up, 10, 600, { now: 0 }, { displayMs: 1000 / 30 })).toEqual(['medium', 'high']);
+    // 40 ms of work misses every other refresh: 67 ms apart.
+    const down = new AutoQuality('high');
+    expect(run(down, 40, 24, { now: 0 }, { displayMs: 1000 / 30 })).toEqual(['medium', 'low']);
+    const gpuDown = new AutoQuality('high');
+    expect(run(gpuDown, 40, 24, { now: 0 }, { displayMs: 1000 / 30, gpu: true })).toEqual(['medium', 'low']);
+  });
+
+  it('does not take a slow machine for a slow display', () => {
+    // Every frame takes 100 ms of work: that is not a 10 Hz display with room to spare.
+    const auto = new AutoQuality('low');
+    expect(run(auto, 100, 600, { now: 0 })).toEqual([]);
+  });
+
+  it('believes the GPU time over the interval when it has it', () => {
+    // A 60 Hz display, but something else (another tab, the compositor) spaces frames 50 ms apart.
+    const auto = new AutoQuality('medium');
+    const clock = { now: 0 };
+    for (let i = 0; i < 240; i++) {
+      clock.now += 50;
+      auto.observe({ intervalMs: 50, gpuMs: 5 }, clock.now);
+    }
+    expect(auto.level).toBe('high');
+  });
+
   it('steps back up with headroom, and backs off after an up-step that was too slow', () => {
     const auto = new AutoQuality('low');
     const clock = { now: 0 };
@@ -62,8 +103,10 @@ describe('AutoQuality', () => {
     const before = c2.now;
     const changes: number[] = [];
     for (let i = 0; i < 400; i++) {
-      c2.now += 16;
-      if (down.observe(down.level === 'high' ? 60 : 8, c2.now)) changes.push(c2.now - before);
+      const ms = down.level === 'high' ? 60 : 8;
+      const intervalMs = Math.ceil(ms / (1000 / 60)) * (1000 / 60);
+      c2.now += intervalMs;
+      if (down.observe({ intervalMs }, c2.now)) changes.push(c2.now - before);
     }
     // The retries come further and further apart: no steady flicker.
     const ups = changes.filter((_, i) => i % 2 === 0);

@@ -35,26 +35,18 @@ const float PI = 3.14159265;
 const int MAX_STEPS = 256;
 const int MAX_LIGHT_STEPS = 16;
 
-// The largest |fBm| can be. Perlin and two-point value noise stay within about 1.05 per octave,
-// ridged and turbulence within 1; the 4-point cubic overshoots, up to 1.5 per axis.
-float fbmBound(int octaves) {
+// The largest |fBm| can be, whatever the octaves (the sum is divided by its octave amplitudes):
+// Perlin and two-point value noise stay within about 1.05, ridged and turbulence within 1; value
+// noise's 4-point cubic overshoots its lattice values, up to 1.5 per axis.
 #if NOISE_BASIS == BASIS_VALUE && NOISE_INTERPOLATION == INTERP_CUBIC
-  float perOctave = 3.4;
+const float FBM_BOUND = 3.4;
 #else
-  float perOctave = 1.05;
+const float FBM_BOUND = 1.05;
 #endif
-  float sum = 0.0, amp = 1.0;
-  for (int i = 0; i < MAX_OCTAVES; i++) {
-    if (i >= octaves) break;
-    sum += amp;
-    amp *= uPersistence;
-  }
-  return perOctave * sum;
-}
 
 // Density at p, relative to the box centre: an ellipsoid whose surface fBm eats into.
-// `bound` is fbmBound(octaves); where even that much noise could not make density, skip the noise.
-float density(vec3 p, int octaves, float bound) {
+// Where even FBM_BOUND of noise could not make density, skip the noise.
+float density(vec3 p, int octaves) {
   vec3 q = p / uHalfSize;
   // A cumulus: round on top, flattened underneath.
   float body = (1.0 - smoothstep(0.25, 1.0, length(q))) * smoothstep(-0.8, -0.35, q.y);
@@ -62,8 +54,9 @@ float density(vec3 p, int octaves, float bound) {
   vec3 a = abs(q);
   float walls = 1.0 - smoothstep(0.6, 0.95, max(max(a.x, a.y), a.z));
   float base = body - (1.0 - uCoverage);
-  float reach = 0.8 * (0.3 + 0.7 * body);
-  if (uAdaptive && (walls <= 0.0 || base + reach * bound <= 0.0)) return 0.0;
+  // How far the noise moves the surface, deeper inside the body.
+  float reach = 1.55 * (0.3 + 0.7 * body);
+  if (uAdaptive && (walls <= 0.0 || base + reach * FBM_BOUND <= 0.0)) return 0.0;
   float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency, uWarp, uSeed), uTime);
   return uDensity * walls * smoothstep(0.0, 0.35, base + reach * n);
 }
@@ -110,8 +103,6 @@ void main() {
   float phase = mix(henyeyGreenstein(cosTheta, -0.25), henyeyGreenstein(cosTheta, uAnisotropy), 0.7);
   float dt = (box.y - box.x) / float(uSteps);
   float lightDt = 0.8 * length(uHalfSize) / float(uLightSteps);
-  float bound = fbmBound(uOctaves);
-  float lightBound = fbmBound(uLightOctaves);
 
   vec3 sunColor = vec3(1.0, 0.95, 0.85) * 30.0 * uSunlight;
   vec3 ambient = vec3(0.35, 0.45, 0.65) * 0.15;
@@ -122,12 +113,12 @@ void main() {
     if (i >= uSteps || t >= tEnd) break;
     if (uAdaptive && transmittance < 0.01) break;
     vec3 p = ro + rd * t;
-    float sigma = density(p, uOctaves, bound);
+    float sigma = density(p, uOctaves);
     if (sigma > 0.0) {
       float shadow = 0.0;
       for (int j = 0; j < MAX_LIGHT_STEPS; j++) {
         if (j >= uLightSteps) break;
-        shadow += density(p + sun * lightDt * (float(j) + 0.5), uLightOctaves, lightBound);
+        shadow += density(p + sun * lightDt * (float(j) + 0.5), uLightOctaves);
       }
       vec3 inscatter = sunColor * phase * exp(-shadow * lightDt) + ambient * (0.4 + 0.6 * clamp(p.y / uHalfSize.y + 0.5, 0.0, 1.0));
       float stepT = exp(-sigma * dt);

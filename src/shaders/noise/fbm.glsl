@@ -1,5 +1,8 @@
 // Fractal sums over either basis. Octave i has amplitude persistence^i at frequency
-// frequency * lacunarity^i. Octaves is a uniform loop bound, so a slider never recompiles.
+// frequency * lacunarity^i, and the sum is divided by the sum of those amplitudes, so its range
+// is the basis's whatever the octaves and persistence (as most noise tools do): the planet's
+// Amplitude stays a fraction of its radius. Octaves is a uniform loop bound, so a slider never
+// recompiles.
 //   fractal 0 fBm:        sum a_i n_i
 //   fractal 1 ridged:     sum a_i (1 - |n_i|)^2   (sharp crests where the noise crosses zero)
 //   fractal 2 turbulence: sum a_i |n_i|           (creases where it crosses zero)
@@ -84,27 +87,29 @@ float shapeOctave(float n) {
 }
 
 float fbmSum(vec3 p, Fbm s, float time) {
-  float sum = 0.0, amp = 1.0, freq = s.frequency;
+  float sum = 0.0, norm = 0.0, amp = 1.0, freq = s.frequency;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
     sum += amp * shapeOctave(basisNoise3(p * freq + time * octaveDrift(i), s));
+    norm += amp;
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
-  return sum;
+  return sum / norm;
 }
 
 vec4 fbmSumD(vec3 p, Fbm s) {
   vec4 sum = vec4(0.0);
-  float amp = 1.0, freq = s.frequency;
+  float norm = 0.0, amp = 1.0, freq = s.frequency;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
     vec4 n = shapeOctave(basisNoise3d(p * freq, s));
     sum += amp * vec4(n.x, n.yzw * freq);
+    norm += amp;
     freq *= s.lacunarity;
     amp *= s.persistence;
   }
-  return sum;
+  return sum / norm;
 }
 
 float fbm(vec3 p, Fbm s, float time) {

@@ -30,6 +30,9 @@ void main() {
   if (uPalette == 0 && h < uSeaLevel) { h = uSeaLevel; g = vec3(0.0); }
 
   float r = 1.0 + uAmplitude * h;
+  // A floor under the surface (value noise's cubic overshoots its lattice values): however the
+  // noise is set, the planet stays a body instead of turning inside out.
+  if (r < CORE_RADIUS) { r = CORE_RADIUS; g = vec3(0.0); }
   // Normal of S(n) = n (1 + A h): (1 + A h) n - A (the tangential part of grad h).
   vec3 tangential = g - dot(g, n) * n;
   vec3 objectNormal = normalize(r * n - uAmplitude * tangential);
