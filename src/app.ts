@@ -199,6 +199,14 @@ export class NoiseLab {
     return new Promise((resolve, reject) => this.canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the canvas gave no PNG'))), 'image/png'));
   }
 
+  /** The cloud pass's own target as RGBA bytes, bottom row first; tests read the march from it. */
+  readCloudTarget(): { width: number; height: number; data: Uint8Array } {
+    const { width, height } = this.cloudTarget;
+    const data = new Uint8Array(width * height * 4);
+    this.renderer.readRenderTargetPixels(this.cloudTarget, 0, 0, width, height, data);
+    return { width, height, data };
+  }
+
   /** Made on first use: only scripts and tests ask the GPU for raw noise values. */
   get sampler(): GpuSampler {
     return (this.gpuSampler ??= new GpuSampler(this.renderer));

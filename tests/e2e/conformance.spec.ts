@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { fbm, type Fbm } from '../../src/noise/fbm';
-import { integerHash, sineHash } from '../../src/noise/hash';
+import { integerHash, integerHashBits, sineHash } from '../../src/noise/hash';
 import { improvedNoise3, permutationTable } from '../../src/noise/perlin';
 import { INTERPOLATIONS, valueNoise2, valueNoise3 } from '../../src/noise/value';
 import type { SampleFunction, SampleOptions } from '../../src/sampler';
@@ -62,24 +62,44 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     }
   });
 
-  test('8-octave fBm, and its ridged, turbulent and warped forms', async ({ page }) => {
-    const s: Fbm = { octaves: 8, persistence: 0.5, lacunarity: 2, frequency: 1 };
-    const r = maxError(points, await gpu(page, 'fbm', points, s), (x, y, z) => fbm(x, y, z, s));
-    expect(r.max, `fbm, worst at ${r.at}`).toBeLessThanOrEqual(1e-4);
-    // Away from |x| = 1000, where float32 cannot hold p * 1.7 exactly, the other forms too.
-    const near = points.slice(0, 1024 * 3);
-    for (const extra of [{ fractal: 'ridged' }, { fractal: 'turbulence' }, { warp: 0.5 }, { basis: 'value', interpolation: 'cubic' }] as const) {
-      const t: Fbm = { ...s, persistence: 0.6, frequency: 1.7, ...extra };
-      const e = maxError(near, await gpu(page, 'fbm', near, t), (x, y, z) => fbm(x, y, z, t));
+  // Frequency 1 and lacunarity 2 keep every octave's p · frequency exact in float32 out to
+  // |x| = 1000 (float32 cannot hold 1000 · 1.7), so the whole point set applies.
+  const FORMS = [
+    {},
+    { fractal: 'ridged' },
+    { fractal: 'turbulence' },
+    ...INTERPOLATIONS.map((interpolation) => ({ basis: 'value' as const, interpolation })),
+    { basis: 'value', interpolation: 'cubic', fractal: 'ridged' },
+  ] as const;
+  for (const extra of FORMS) {
+    test(`8-octave fBm on every point: ${JSON.stringify(extra)}`, async ({ page }) => {
+      // Seed 5: Perlin through its shuffled table, value noise through its hash.
+      const s: Fbm = { octaves: 8, persistence: 0.5, lacunarity: 2, frequency: 1, seed: 5, perm: permutationTable(5), ...extra };
+      const r = maxError(points, await gpu(page, 'fbm', points, s), (x, y, z) => fbm(x, y, z, s));
+      expect(r.max, `worst at ${r.at}`).toBeLessThanOrEqual(1e-4);
+    });
+  }
+
+  test('8-octave warped fBm, where float32 can hold the warped point', async ({ page }) => {
+    // f(p + k f(p)) moves p by a float32 sum: at |x| = 300, where float32 numbers are 3e-5 apart,
+    // that rounding alone changes the finest octave by more than 1e-4. So: |x| ≤ 64.
+    const near = points.filter((_, i) => i < 2048 * 3);
+    expect(Math.max(...Array.from(near, Math.abs))).toBeLessThanOrEqual(64);
+    for (const extra of [{ warp: 0.5 }, { warp: 2, basis: 'value', interpolation: 'cosine' }] as const) {
+      const s: Fbm = { octaves: 8, persistence: 0.5, lacunarity: 2, frequency: 1, ...extra };
+      const e = maxError(near, await gpu(page, 'fbm', near, s), (x, y, z) => fbm(x, y, z, s));
       expect(e.max, `${JSON.stringify(extra)}, worst at ${e.at}`).toBeLessThanOrEqual(1e-4);
     }
   });
 
-  test('the integer hash is exact, with 32-bit wrap-around', async ({ page }) => {
+  test('the integer hash is exact, with 32-bit wrap-around: bit for bit the float32 of the reference\'s integer', async ({ page }) => {
     const ints = new Float32Array(4096 * 3);
     for (let i = 0; i < 4096; i++) ints[i * 3] = (i - 2048) * 997;
-    const r = maxError(ints, await gpu(page, 'integerHash', ints), (x) => integerHash(x));
-    expect(r.max, `worst at ${r.at}`).toBeLessThanOrEqual(1e-6);
+    // The 31 bits are integer arithmetic; 1 - bits / 2^30 then rounds to float32 twice, as on the GPU.
+    const r = maxError(ints, await gpu(page, 'integerHash', ints), (x) => Math.fround(1 - Math.fround(integerHashBits(x)) / 1073741824));
+    expect(r.max, `worst at ${r.at}`).toBe(0);
+    // And within float32's rounding of the float64 formula.
+    expect(maxError(ints, await gpu(page, 'integerHash', ints), (x) => integerHash(x)).max).toBeLessThanOrEqual(2 ** -23);
   });
 
   test('the sine hash: sound at highp, collapses at mediump (binary16)', async ({ page }) => {

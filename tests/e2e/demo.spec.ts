@@ -21,7 +21,7 @@ test('the built page carries a strict CSP and runs under it, from a sub-path, wi
   const failed: string[] = [];
   page.on('response', (r) => r.status() >= 400 && failed.push(`${r.status()} ${r.url()}`));
   const w = watch(page);
-  await openApp(page, '?t=1&stats=1');
+  await openApp(page, '?t=1&stats=1', { panel: true });
   expect(new URL(page.url()).pathname).toBe('/noise-lab/');
   const csp = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content');
   expect(csp).toContain("default-src 'self'");
@@ -41,7 +41,7 @@ test('the built page carries a strict CSP and runs under it, from a sub-path, wi
 });
 
 test('Copy link puts the whole look in the URL, and the link opens the same look', async ({ page, browser }) => {
-  await openApp(page, '?t=1');
+  await openApp(page, '?t=1', { panel: true });
   await page.evaluate(() => {
     window.noiseLab!.app.view.lookFrom([2.5, 1, 2.5]);
     window.noiseLab!.set('planet.octaves', 3);
@@ -66,7 +66,7 @@ test('Copy link puts the whole look in the URL, and the link opens the same look
 });
 
 test('built-in presets: the dropdown and ?preset=, each a different look', async ({ page }) => {
-  await openApp(page, '?t=1&cloud.quality=low');
+  await openApp(page, '?t=1&cloud.quality=low', { panel: true });
   const select = page.locator('.lil-gui.lil-root > .lil-children > .lil-controller select').first();
   const names = await select.locator('option').allTextContents();
   expect(names.length).toBeGreaterThanOrEqual(4);
@@ -83,14 +83,14 @@ test('built-in presets: the dropdown and ?preset=, each a different look', async
   expect(await page.evaluate(() => window.noiseLab!.params.animation.speed)).toBe(1);
   await expect(select).toHaveValue('Blue marble');
 
-  await openApp(page, '?t=1&preset=rOCKY%20moon&planet.octaves=4');
+  await openApp(page, '?t=1&preset=rOCKY%20moon&planet.octaves=4', { panel: true });
   const p = await page.evaluate(() => window.noiseLab!.params);
   expect([p.planet.palette, p.cloud.enabled, p.planet.octaves]).toEqual(['lunar', false, 4]);
   await expect(select).toHaveValue('Rocky moon');
 });
 
 test('named looks are saved in localStorage, load back, and a corrupt store is ignored', async ({ page }) => {
-  await openApp(page, '?t=1');
+  await openApp(page, '?t=1', { panel: true });
   await folder(page, 'Share & save').locator('.lil-title').first().click();
   await page.evaluate(() => window.noiseLab!.set('planet.frequency', 3.3));
   await controller(page, 'Share & save', 'Look name').locator('input').fill('tall');
@@ -105,16 +105,16 @@ test('named looks are saved in localStorage, load back, and a corrupt store is i
   page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
   const w = watch(page);
   await page.evaluate(() => localStorage.setItem('noise-lab:presets', JSON.stringify({ broken: 42, tall: JSON.parse(localStorage.getItem('noise-lab:presets')!).tall })));
-  await openApp(page, '?t=1');
+  await openApp(page, '?t=1', { panel: true });
   await expect(controller(page, 'Share & save', 'Saved looks').locator('option')).toHaveText(['tall']);
   await page.evaluate(() => localStorage.setItem('noise-lab:presets', '{{{ not json'));
-  await openApp(page, '?t=1');
+  await openApp(page, '?t=1', { panel: true });
   expect(warnings.filter((t) => /corrupt|not JSON/.test(t)).length).toBe(2);
   expect(w.errors).toEqual([]);
 });
 
 test('S and the Save PNG button download the frame at the canvas size', async ({ page }) => {
-  await openApp(page, '?t=1&cloud.quality=low');
+  await openApp(page, '?t=1&cloud.quality=low', { panel: true });
   const [download] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('s')]);
   expect(download.suggestedFilename()).toBe('noise-lab.png');
   const png = PNG.sync.read(readFileSync((await download.path())!));

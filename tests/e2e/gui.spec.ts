@@ -4,7 +4,7 @@ import { controller, diffFraction, folder, frameCount, nextFrame, openApp, shoot
 const NOISE = ['Basis', 'Interpolation', 'Fractal', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Warp', 'Seed'];
 
 test('the panel has the expected folders and controllers', async ({ page }) => {
-  await openApp(page);
+  await openApp(page, '?t=1', { panel: true });
   const expected: Record<string, string[]> = {
     Planet: ['Show planet', 'Detail', ...NOISE, 'Amplitude', 'Sea level', 'Palette'],
     Cloud: ['Show cloud', 'Quality', ...NOISE, 'Density', 'Coverage', 'Forward scatter', 'Sunlight'],
@@ -51,7 +51,7 @@ async function expectEachChangeShows(page: Page, folderTitle: string, changes: r
 
 for (const [folderTitle, isolate] of [['Planet', 'cloud.enabled=false'], ['Cloud', 'planet.enabled=false']] as const) {
   test(`${folderTitle}: Octaves, Persistence and Frequency each change the frozen picture`, async ({ page }) => {
-    await openApp(page, `?t=1&${isolate}`);
+    await openApp(page, `?t=1&${isolate}`, { panel: true });
     const changes: [string, string][] = [['Octaves', '2'], ['Persistence', '0.85'], ['Frequency', '3.1']];
     const programs = await page.evaluate(() => window.noiseLab!.app.renderer.info.programs!.length);
     await expectEachChangeShows(page, folderTitle, changes);
@@ -68,7 +68,7 @@ for (const [folderTitle, isolate, changes] of [
   ['Cloud', 'planet.enabled=false', [['Basis', 'value'], ['Interpolation', 'linear'], ['Fractal', 'turbulence'], ['Warp', '0.6'], ['Seed', '7']]],
 ] as const) {
   test(`${folderTitle}: basis, interpolation, fractal, warp and seed each change the picture`, async ({ page }) => {
-    await openApp(page, `?t=1&${isolate}`);
+    await openApp(page, `?t=1&${isolate}`, { panel: true });
     // Interpolation is for value noise only, and the panel says so.
     await expect(controller(page, folderTitle, 'Interpolation')).toHaveClass(/lil-disabled/);
     await expectEachChangeShows(page, folderTitle, changes);
@@ -76,7 +76,7 @@ for (const [folderTitle, isolate, changes] of [
 }
 
 test('noiseLab.set validates, and the panel follows it', async ({ page }) => {
-  await openApp(page);
+  await openApp(page, '?t=1', { panel: true });
   expect(await page.evaluate(() => window.noiseLab!.set('cloud.octaves', 3))).toBe(true);
   await expect(controller(page, 'Cloud', 'Octaves').locator('input')).toHaveValue('3');
   expect(await page.evaluate(() => window.noiseLab!.set('cloud.octaves', 'lots'))).toBe(false);
@@ -88,7 +88,7 @@ test('noiseLab.set validates, and the panel follows it', async ({ page }) => {
 });
 
 test('wireframe and detail reach the planet', async ({ page }) => {
-  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=8');
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=8', { panel: true });
   const solid = await shoot(page);
   await controller(page, 'View', 'Wireframe').locator('input').check();
   await page.waitForTimeout(100);

@@ -34,10 +34,22 @@ export function watch(page: Page): Watch {
 export const frameCount = (page: Page): Promise<number> =>
   page.evaluate(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame ?? 0));
 
-/** Open the app and wait until it has drawn a frame. */
-export async function openApp(page: Page, query = '?t=1'): Promise<void> {
+/**
+ * Open the app and wait until it has drawn a frame. Narrow screens (the tests' 320×200 among
+ * them) start with the panel closed: `panel: true` opens it, for tests that use its controls.
+ */
+export async function openApp(page: Page, query = '?t=1', { panel = false } = {}): Promise<void> {
   await page.goto(query);
   await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
+  if (panel) await openPanel(page);
+}
+
+/** Open the panel if it is closed, and wait for its controls to show. */
+export async function openPanel(page: Page): Promise<void> {
+  const root = page.locator('.lil-gui.lil-root');
+  if (await root.evaluate((el) => el.classList.contains('lil-closed'))) await root.locator(':scope > .lil-title').click();
+  await expect(root).not.toHaveClass(/lil-closed/);
+  await expect(root.locator('.lil-controller').first()).toBeVisible();
 }
 
 /** Wait for the loop to draw a frame after `before`. */

@@ -1,7 +1,7 @@
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { fbmD } from '../../src/noise/fbm';
-import { openApp, shoot } from './helpers';
+import { diffFraction, meanLuma, openApp, shoot } from './helpers';
 
 test('at Detail 128 every vertex gets the full fBm and its analytic gradient', async ({ page }) => {
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=128&planet.octaves=8');
@@ -49,4 +49,90 @@ test('the planet hides the cloud behind it, and the cloud veils the planet in fr
   expect(overlap).toBeGreaterThan(1000);
   expect(hidden / overlap).toBeGreaterThan(0.1);
   expect(veiled / overlap).toBeGreaterThan(0.1);
+});
+
+test('without EXT_color_buffer_float the vertex shader computes the heights each frame, and the picture is the same', async ({ page }) => {
+  const baked = async () => {
+    await openApp(page, '?t=2&cloud.enabled=false&planet.octaves=8');
+    return { baked: await page.evaluate(() => window.noiseLab!.app.planet.baked), shot: await shoot(page) };
+  };
+  const withExt = await baked();
+  await page.addInitScript(() => {
+    // Hide the extension as a GPU without float render targets would.
+    const proto = WebGL2RenderingContext.prototype;
+    const get = proto.getExtension, list = proto.getSupportedExtensions;
+    proto.getExtension = function (this: WebGL2RenderingContext, name: string) {
+      return name === 'EXT_color_buffer_float' ? null : (get as (n: string) => unknown).call(this, name);
+    } as unknown as typeof get;
+    proto.getSupportedExtensions = function (this: WebGL2RenderingContext) {
+      return (list.call(this) ?? []).filter((n) => n !== 'EXT_color_buffer_float');
+    };
+  });
+  const without = await baked();
+  expect([withExt.baked, without.baked]).toEqual([true, false]);
+  expect(meanLuma(without.shot)).toBeGreaterThan(10);
+  // The same float32 fBm either way: at most a few pixels differ, by a level or two.
+  expect(diffFraction(withExt.shot, without.shot, 2)).toBeLessThan(0.001);
+});
+
+/** Where the planet drew, as a mask: a frame with it against the same frame without it. */
+async function planetMask(page: Page, query: string): Promise<{ mask: Uint8Array; width: number; centre: number[]; radius: (r: number) => number; core: number }> {
+  await openApp(page, `?t=0&cloud.enabled=false&view.autoRotate=false&${query}`);
+  // Light the face the camera sees, so the night side does not pass for empty space.
+  const geometry = await page.evaluate(async () => {
+    const { app } = window.noiseLab!;
+    app.planet.mesh.material.uniforms.uSunDirection!.value.copy(app.camera.position).normalize();
+    await window.noiseLab!.renderAt(0);
+    const rect = app.canvas.getBoundingClientRect();
+    const toPx = (v: { x: number; y: number }) => [((v.x + 1) / 2) * rect.width, ((1 - v.y) / 2) * rect.height];
+    const centre = toPx(app.camera.position.clone().set(0, 0, 0).project(app.camera));
+    // A point on the silhouette of a sphere of radius 1 seen from the camera, and its distance on screen.
+    const d = app.camera.position.length();
+    const side = app.camera.up.clone().cross(app.camera.position).normalize();
+    const edge = toPx(side.multiplyScalar(d / Math.sqrt(d * d - 1)).project(app.camera));
+    return { centre, unit: Math.hypot(edge[0]! - centre[0]!, edge[1]! - centre[1]!), d, core: Number(app.planet.mesh.material.defines.CORE_RADIUS) };
+  });
+  const on = await shoot(page);
+  await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(0)));
+  const off = await shoot(page);
+  const mask = new Uint8Array(on.width * on.height);
+  for (let i = 0; i < mask.length; i++) mask[i] = [0, 1, 2].some((c) => Math.abs(on.data[i * 4 + c]! - off.data[i * 4 + c]!) > 8) ? 1 : 0;
+  // A sphere of radius r subtends asin(r / d): its silhouette is that much wider on screen.
+  const { d, unit } = geometry;
+  const radius = (r: number) => (unit * Math.tan(Math.asin(Math.min(r / d, 0.999)))) / Math.tan(Math.asin(1 / d));
+  return { mask, width: on.width, centre: geometry.centre, radius, core: geometry.core };
+}
+
+test('at the schema\'s extreme corners the planet stays a body: solid to the core, no spike past its amplitude', async ({ page }) => {
+  const corners = [
+    'planet.persistence=1&planet.octaves=10&planet.lacunarity=1.5&planet.frequency=2',
+    'planet.persistence=1&planet.octaves=10&planet.lacunarity=4&planet.frequency=8&planet.warp=2',
+    'planet.persistence=1&planet.octaves=10&planet.fractal=ridged&planet.frequency=0.1&planet.lacunarity=4',
+    'planet.persistence=0&planet.octaves=1&planet.frequency=8&planet.fractal=turbulence',
+  ];
+  for (const corner of corners) {
+    const { mask, width, centre, radius, core: coreRadius } = await planetMask(page, `planet.amplitude=0.5&planet.detail=64&${corner}`);
+    const [cx, cy] = centre as [number, number];
+    // Perlin fBm, normalised, stays within 1.05: the surface within 1 ± 0.5 · 1.05 of the centre.
+    expect(coreRadius).toBeGreaterThan(0.2);
+    const outer = radius(1 + 0.5 * 1.05) + 2, core = radius(coreRadius) * 0.9;
+    let outside = 0, holes = 0, drawn = 0;
+    mask.forEach((m, i) => {
+      const r = Math.hypot((i % width) + 0.5 - cx, Math.floor(i / width) + 0.5 - cy);
+      if (m) drawn++;
+      if (m && r > outer) outside++;
+      if (!m && r < core) holes++;
+    });
+    expect(drawn, corner).toBeGreaterThan(1000);
+    expect(outside, `${corner}: pixels past the largest radius`).toBe(0);
+    expect(holes, `${corner}: holes in the core`).toBe(0);
+  }
+  // Value noise's cubic overshoots its lattice values, the widest range of any basis: a body still.
+  const cubic = await planetMask(page, 'planet.amplitude=0.5&planet.detail=64&planet.basis=value&planet.interpolation=cubic&planet.persistence=1&planet.octaves=10&planet.lacunarity=1');
+  const core = cubic.radius(cubic.core) * 0.9;
+  let holes = 0;
+  cubic.mask.forEach((m, i) => {
+    if (!m && Math.hypot((i % cubic.width) + 0.5 - cubic.centre[0]!, Math.floor(i / cubic.width) + 0.5 - cubic.centre[1]!) < core) holes++;
+  });
+  expect(holes).toBe(0);
 });

@@ -103,4 +103,32 @@ describe('ParamStore', () => {
     expect(uniforms.uOctaves!.value).toBe(6);
     expect(store.params.planet.palette).toBe('terrain');
   });
+
+  it('notifies only real changes: writing the current value, or a value that clamps to it, is not an event', () => {
+    const store = new ParamStore();
+    const heard: string[] = [];
+    store.onAny((v, spec) => heard.push(`${spec.path}=${String(v)}`));
+    expect(store.set('view.autoRotate', true)).toEqual({ ok: true, changed: false });
+    expect(store.set('planet.octaves', '6').changed).toBe(false);
+    store.set('planet.octaves', 10);
+    const clamped = store.set('planet.octaves', 99);
+    expect([clamped.ok, clamped.changed, clamped.warning !== undefined]).toEqual([true, false, true]);
+    store.reset();
+    expect(heard).toEqual(['planet.octaves=10', 'planet.octaves=6']);
+  });
+
+  it('gives every listener a way to stop, bound uniforms and defines included', () => {
+    const store = new ParamStore();
+    const before = store.listenerCount;
+    const uniforms = store.uniforms('cloud');
+    const material = { defines: store.defines('cloud') as Record<string, unknown>, needsUpdate: false };
+    const offs = [store.bindUniforms('cloud', uniforms), store.bindDefines('cloud', material), store.on('cloud.seed', () => {}), store.onAny(() => {})];
+    expect(store.listenerCount).toBeGreaterThan(before + 4);
+    offs.forEach((off) => off());
+    expect(store.listenerCount).toBe(before);
+    store.set('cloud.octaves', 2);
+    store.set('cloud.basis', 'value');
+    expect(uniforms.uOctaves!.value).toBe(5);
+    expect(material.needsUpdate).toBe(false);
+  });
 });

@@ -35,6 +35,11 @@ const float PI = 3.14159265;
 const int MAX_STEPS = 256;
 const int MAX_LIGHT_STEPS = 16;
 
+#ifdef MARCH_STATS
+// Test instrumentation (tests/e2e/quality.spec.ts): noise evaluations skipped as empty space.
+int skippedNoise = 0;
+#endif
+
 // The largest |fBm| can be, whatever the octaves (the sum is divided by its octave amplitudes):
 // Perlin and two-point value noise stay within about 1.05, ridged and turbulence within 1; value
 // noise's 4-point cubic overshoots its lattice values, up to 1.5 per axis.
@@ -56,7 +61,12 @@ float density(vec3 p, int octaves) {
   float base = body - (1.0 - uCoverage);
   // How far the noise moves the surface, deeper inside the body.
   float reach = 1.55 * (0.3 + 0.7 * body);
-  if (uAdaptive && (walls <= 0.0 || base + reach * FBM_BOUND <= 0.0)) return 0.0;
+  if (uAdaptive && (walls <= 0.0 || base + reach * FBM_BOUND <= 0.0)) {
+#ifdef MARCH_STATS
+    skippedNoise++;
+#endif
+    return 0.0;
+  }
   float n = fbm(p, Fbm(octaves, uPersistence, uLacunarity, uFrequency, uWarp, uSeed), uTime);
   return uDensity * walls * smoothstep(0.0, 0.35, base + reach * n);
 }
@@ -108,10 +118,13 @@ void main() {
   vec3 ambient = vec3(0.35, 0.45, 0.65) * 0.15;
   vec3 light = vec3(0.0);
   float transmittance = 1.0;
-  float t = box.x + dt * (uAdaptive ? jitter() : 0.5);
+  float start = uAdaptive ? jitter() : 0.5;
+  float t = box.x + dt * start;
+  int marched = 0;
   for (int i = 0; i < MAX_STEPS; i++) {
     if (i >= uSteps || t >= tEnd) break;
     if (uAdaptive && transmittance < 0.01) break;
+    marched++;
     vec3 p = ro + rd * t;
     float sigma = density(p, uOctaves);
     if (sigma > 0.0) {
@@ -128,6 +141,11 @@ void main() {
     }
     t += dt;
   }
+#ifdef MARCH_STATS
+  // What the march did, in place of the colour: samples, skipped noise, start offset in steps.
+  fragColor = vec4(float(marched), float(min(skippedNoise, 255)), start * 255.0, 255.0) / 255.0;
+  return;
+#endif
   float alpha = 1.0 - transmittance;
   if (alpha < 0.002) discard;
   // A soft shoulder keeps the sunlit side from clipping to flat white. Output is premultiplied.
