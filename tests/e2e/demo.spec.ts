@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { controller, diffFraction, folder, openApp, shoot, watch } from './helpers';
+import { controller, diffFraction, folder, openApp, openPanel, shoot, watch } from './helpers';
 
 /** Collect CSP violations from the first script on. */
 test.beforeEach(async ({ page }) => {
@@ -61,7 +61,30 @@ test('Copy link puts the whole look in the URL, and the link opens the same look
   await other.waitForFunction(() => window.noiseLab);
   expect(await other.evaluate(() => JSON.stringify(window.noiseLab!.params))).toBe(params);
   await other.waitForFunction(() => Number(document.querySelector<HTMLElement>('#scene')?.dataset.frame) > 0);
+  // The same panel state, so the same framing.
+  await openPanel(other);
+  await other.evaluate(() => window.noiseLab!.renderAt(1));
   expect(diffFraction(before, await shoot(other))).toBeLessThan(0.01);
+  await other.close();
+});
+
+test('a preset, then Copy link: the link opens the same frame, pixel for pixel (the spin does not snap)', async ({ page, browser }) => {
+  await openApp(page, '?t=1&cloud.quality=low', { panel: true });
+  const angle = () => page.evaluate(() => window.noiseLab!.app.planet.mesh.rotation.y);
+  const before = await angle();
+  const select = page.locator('.lil-gui.lil-root > .lil-children > .lil-controller select').first();
+  await select.selectOption('Ocean world');
+  await page.evaluate(() => window.noiseLab!.renderAt(1));
+  expect(await angle()).toBe(before);
+  await folder(page, 'Share & save').locator('.lil-title').first().click();
+  await controller(page, 'Share & save', 'Copy link').locator('button').click();
+  await expect(page).toHaveURL(/planet\.seaLevel=/);
+  const shot = await shoot(page);
+  const other = await browser.newPage({ viewport: { width: 320, height: 200 } });
+  await openApp(other, page.url().slice(page.url().indexOf('?')), { panel: true });
+  await folder(other, 'Share & save').locator('.lil-title').first().click();
+  await other.evaluate(() => window.noiseLab!.renderAt(1));
+  expect(diffFraction(shot, await shoot(other), 0)).toBe(0);
   await other.close();
 });
 
@@ -100,6 +123,18 @@ test('named looks are saved in localStorage, load back, and a corrupt store is i
   expect(await page.evaluate(() => window.noiseLab!.params.planet.frequency)).toBe(3.3);
   expect(await page.evaluate(() => JSON.parse(localStorage.getItem('noise-lab:presets')!).tall.folders.Planet.controllers.Frequency)).toBe(3.3);
 
+  // A look saved before Sunlight existed: loading it puts Sunlight back to its default, not where it was.
+  await page.evaluate(() => {
+    const looks = JSON.parse(localStorage.getItem('noise-lab:presets')!);
+    delete looks.tall.folders.Cloud.controllers.Sunlight;
+    localStorage.setItem('noise-lab:presets', JSON.stringify(looks));
+  });
+  await openApp(page, '?t=1', { panel: true });
+  await folder(page, 'Share & save').locator('.lil-title').first().click();
+  await page.evaluate(() => (window.noiseLab!.set('cloud.sunlight', 1.7), window.noiseLab!.set('planet.frequency', 0.5)));
+  await controller(page, 'Share & save', 'Load look').locator('button').click();
+  expect(await page.evaluate(() => [window.noiseLab!.params.cloud.sunlight, window.noiseLab!.params.planet.frequency])).toEqual([1, 3.3]);
+
   // A corrupt entry beside a good one, then a store that is not JSON at all.
   const warnings: string[] = [];
   page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
@@ -114,7 +149,7 @@ test('named looks are saved in localStorage, load back, and a corrupt store is i
 });
 
 test('S and the Save PNG button download the frame at the canvas size', async ({ page }) => {
-  await openApp(page, '?t=1&cloud.quality=low', { panel: true });
+  await openApp(page, '?t=1&cloud.quality=low');
   const [download] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('s')]);
   expect(download.suggestedFilename()).toBe('noise-lab.png');
   const png = PNG.sync.read(readFileSync((await download.path())!));
@@ -122,6 +157,7 @@ test('S and the Save PNG button download the frame at the canvas size', async ({
   const mid = png.data.slice((100 * 320 + 160) * 4, (100 * 320 + 160) * 4 + 3);
   expect(Math.max(...mid)).toBeGreaterThan(20); // the planet, not an empty buffer
 
+  await openPanel(page);
   await folder(page, 'Share & save').locator('.lil-title').first().click();
   const [again] = await Promise.all([page.waitForEvent('download'), controller(page, 'Share & save', 'Save PNG \\(S\\)').locator('button').click()]);
   expect(again.suggestedFilename()).toBe('noise-lab.png');
@@ -171,6 +207,7 @@ test.describe('on a phone', () => {
   test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
   test('the panel fits and works at 390×844', async ({ page }) => {
     await openApp(page, '?t=1&cloud.quality=low');
+    await page.locator('.lil-gui.lil-root > .lil-title').tap();
     const box = (await page.locator('.lil-gui.lil-root').boundingBox())!;
     expect(box.x).toBeGreaterThanOrEqual(0);
     expect(box.x + box.width).toBeLessThanOrEqual(390);

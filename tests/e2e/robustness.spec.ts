@@ -47,3 +47,48 @@ test('the pixel ratio is clamped to 2', async ({ browser }) => {
   expect(await page.evaluate(() => [window.noiseLab!.app.renderer.getPixelRatio(), document.querySelector<HTMLCanvasElement>('#scene')!.width])).toEqual([2, 320]);
   await context.close();
 });
+
+test('dispose() lets go of everything it listened to: the store, the window, the document, the panels\' observer', async ({ page }) => {
+  await page.addInitScript(() => {
+    // Which listeners window and document hold, as they come and go (removing an absent one is a no-op).
+    const live = new Map<string, Set<unknown>>();
+    (window as unknown as { liveListeners: Map<string, Set<unknown>> }).liveListeners = live;
+    const key = (t: EventTarget, type: string) => `${t === window ? 'window' : 'document'}:${type}`;
+    const add = EventTarget.prototype.addEventListener, remove = EventTarget.prototype.removeEventListener;
+    EventTarget.prototype.addEventListener = function (this: EventTarget, type: string, fn: unknown, ...rest: unknown[]) {
+      if (this === window || this === document) {
+        const k = key(this, type);
+        if (!live.has(k)) live.set(k, new Set());
+        live.get(k)!.add(fn);
+      }
+      return (add as (...a: unknown[]) => void).call(this, type, fn, ...rest);
+    } as typeof add;
+    EventTarget.prototype.removeEventListener = function (this: EventTarget, type: string, fn: unknown, ...rest: unknown[]) {
+      if (this === window || this === document) live.get(key(this, type))?.delete(fn);
+      return (remove as (...a: unknown[]) => void).call(this, type, fn, ...rest);
+    } as typeof remove;
+  });
+  await openApp(page, '?t=1&cloud.quality=low');
+  const result = await page.evaluate(async () => {
+    const { app } = window.noiseLab!;
+    const live = (window as unknown as { liveListeners: Map<string, Set<unknown>> }).liveListeners;
+    const snapshot = () => JSON.stringify([...live].map(([k, fns]) => [k, fns.size]).filter(([, n]) => n !== 0).sort());
+    const before = { store: app.store.listenerCount, events: snapshot() };
+    // A second app on its own canvas, sharing the page's store, drawn once and then disposed.
+    const canvas = document.createElement('canvas');
+    document.body.append(canvas);
+    const Lab = app.constructor as new (c: HTMLCanvasElement, s: typeof app.store, t: number | null) => typeof app;
+    const second = new Lab(canvas, app.store, 1);
+    second.view.avoid([document.body]);
+    await second.renderAt(1);
+    const during = { store: app.store.listenerCount, events: snapshot() };
+    second.dispose();
+    canvas.remove();
+    // The store still drives the first app, and nothing of the second one hears it.
+    window.noiseLab!.set('planet.octaves', 3);
+    return { before, during, after: { store: app.store.listenerCount, events: snapshot() } };
+  });
+  expect(result.during.store).toBeGreaterThan(result.before.store);
+  expect(result.during.events).not.toBe(result.before.events);
+  expect(result.after).toEqual(result.before);
+});

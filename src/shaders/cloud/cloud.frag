@@ -119,9 +119,10 @@ void main() {
   vec3 light = vec3(0.0);
   float transmittance = 1.0;
   float start = uAdaptive ? jitter() : 0.5;
-  float t = box.x + dt * start;
   int marched = 0;
   for (int i = 0; i < MAX_STEPS; i++) {
+    // From the entry each time, not summed step by step: no drift past the exit on grazing rays.
+    float t = box.x + dt * (start + float(i));
     if (i >= uSteps || t >= tEnd) break;
     if (uAdaptive && transmittance < 0.01) break;
     marched++;
@@ -139,7 +140,6 @@ void main() {
       light += transmittance * (1.0 - stepT) * inscatter;
       transmittance *= stepT;
     }
-    t += dt;
   }
 #ifdef MARCH_STATS
   // What the march did, in place of the colour: samples, skipped noise, start offset in steps.

@@ -1,0 +1,50 @@
+import { expect, test, type Page } from '@playwright/test';
+import { openApp } from './helpers';
+
+interface MarchStats {
+  /** Pixels whose ray entered the box. */
+  rays: number;
+  steps: number;
+  /** Rays that marched fewer samples than the level's steps (an early exit). */
+  short: number;
+  /** Rays that skipped the noise somewhere as empty space. */
+  skipping: number;
+  /** Rays that did not start half a step into the box (jittered). */
+  jittered: number;
+}
+
+/** Draw the cloud with the march's own counts in place of its colour (cloud.frag's MARCH_STATS). */
+async function marchStats(page: Page, quality: string): Promise<MarchStats> {
+  // Planet off, so every ray runs through the whole box; a dense cloud, so rays could stop early.
+  await openApp(page, `?t=2&planet.enabled=false&cloud.density=20&cloud.coverage=0.9&cloud.quality=${quality}`);
+  return page.evaluate(async () => {
+    const { app } = window.noiseLab!;
+    const material = app.cloud.mesh.material;
+    material.defines.MARCH_STATS = '';
+    material.needsUpdate = true;
+    await window.noiseLab!.renderAt(2);
+    const { data } = app.readCloudTarget();
+    const steps = app.cloud.uniforms.uSteps.value as number;
+    const s = { rays: 0, steps, short: 0, skipping: 0, jittered: 0 };
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i]! === 0) continue; // the ray missed the box
+      s.rays++;
+      if (data[i]! < steps) s.short++;
+      if (data[i + 1]! > 0) s.skipping++;
+      if (Math.abs(data[i + 2]! - 127.5) > 1) s.jittered++;
+    }
+    return s;
+  });
+}
+
+test('Reference marches every step of every ray, from the same half-step start, evaluating the noise at each', async ({ page }) => {
+  const reference = await marchStats(page, 'reference');
+  expect(reference.steps).toBe(128);
+  expect(reference.rays).toBeGreaterThan(5000);
+  expect([reference.short, reference.skipping, reference.jittered]).toEqual([0, 0, 0]);
+  // The same measure sees all three at High, where they are on: it can fail.
+  const high = await marchStats(page, 'high');
+  expect(high.short / high.rays, 'early exit').toBeGreaterThan(0.05);
+  expect(high.skipping / high.rays, 'empty-space skipping').toBeGreaterThan(0.5);
+  expect(high.jittered / high.rays, 'jitter').toBeGreaterThan(0.5);
+});
