@@ -14,8 +14,12 @@ export default defineConfig({
   timeout: 90_000,
   expect: {
     timeout: 20_000,
-    // Tests hide the overlays before a baseline shot (helpers.hideOverlays): only the canvas is compared.
-    toHaveScreenshot: { maxDiffPixelRatio: 0.02, threshold: 0.2 },
+    // Baselines (boot.spec.ts) are canvas shots of frozen frames, which SwiftShader draws exactly
+    // alike run after run. So the comparison is tight: a pixel counts as changed past a colour
+    // distance of 0.02 (about 5/255 in brightness), and 0.1% of pixels (64 at 320×200) may
+    // change. Low instead of High, another palette, or one octave less changes 0.2–10% of them;
+    // boot.spec.ts checks that each of those fails.
+    toMatchSnapshot: { threshold: 0.02, maxDiffPixelRatio: 0.001 },
   },
   retries: process.env.CI ? 1 : 0,
   reporter: [['list']],

@@ -40,16 +40,23 @@ async function time(page) {
   return { wall: median(r.wallMs.slice(WARMUP)), gpu: r.gpuMs ? median(r.gpuMs.slice(WARMUP)) : null };
 }
 
+/**
+ * Put the panel and the analysis overlay away, as H does, so the scene is framed in the whole
+ * canvas and every measured picture is the scene alone. Through CSSOM: the page's CSP blocks the
+ * inline style Playwright's `style` option injects.
+ */
+async function clearOverlays(page) {
+  await page.evaluate(async () => {
+    window.noiseLab.gui.hide();
+    document.querySelectorAll('#analysis, #stats').forEach((el) => (el.style.display = 'none'));
+    // The framing follows on the next resize observation.
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  });
+}
+
 async function picture(page) {
   await page.evaluate((t) => window.noiseLab.renderAt(t), T);
-  // Hide the overlays through CSSOM: the page's CSP blocks the inline style Playwright's `style` option injects.
-  const show = (on) => page.evaluate((v) => document.querySelectorAll('.lil-gui.lil-root, #analysis, #stats').forEach((el) => (el.style.visibility = v ? '' : 'hidden')), on);
-  await show(false);
-  try {
-    return PNG.sync.read(await page.locator('#scene').screenshot());
-  } finally {
-    await show(true);
-  }
+  return PNG.sync.read(await page.locator('#scene').screenshot());
 }
 
 /** Pixels where the frame with the cloud differs from the one without it. */
@@ -100,6 +107,7 @@ try {
         await page.goto(`${base}?t=${T}&cloud.quality=${quality}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
         await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 600_000 });
       }
+      await clearOverlays(page);
       const level = await page.evaluate(() => window.noiseLab.app.level);
       const renderer = await page.evaluate(() => window.noiseLab.app.rendererName());
       const frame = await time(page);

@@ -15,8 +15,14 @@ try {
   await page.goto(base + query);
   await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 60_000 });
   await page.waitForFunction(() => !document.querySelector('#analysis') || document.querySelector('#analysis').dataset.shown, null, { timeout: 30_000 });
-  // CSSOM, not Playwright's `style` option: the page's CSP blocks injected inline styles.
-  if (!process.env.SHOW_GUI) await page.evaluate(() => document.querySelectorAll('.lil-gui.lil-root').forEach((el) => (el.style.visibility = 'hidden')));
+  // The panel put away as H does, so the scene is framed without it (SHOW_GUI=1 keeps it).
+  if (!process.env.SHOW_GUI) {
+    await page.evaluate(async () => {
+      window.noiseLab.gui.hide();
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      await window.noiseLab.renderAt(window.noiseLab.app.frozenTime ?? 0);
+    });
+  }
   await page.screenshot({ path: out });
   console.log(`wrote ${out}`);
 } finally {

@@ -17,7 +17,20 @@ concurrency:
   cancel-in-progress: false
 
 jobs:
+  # Nothing is published that fails a test. The same script as CI, on the same Debian and its
+  # Chromium: the screenshot baselines are that browser's SwiftShader pictures.
+  test:
+    runs-on: ubuntu-latest
+    container: node:20-bookworm
+    timeout-minutes: 60
+    steps:
+      - uses: actions/checkout@v4
+      - run: bash .ci/run
+        env:
+          CI: 'true'
+
   build:
+    needs: test
     runs-on: ubuntu-latest
     steps:
       - uses: actions/checkout@v4

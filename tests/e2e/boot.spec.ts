@@ -1,4 +1,4 @@
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { hideOverlays, meanLuma, openApp, shoot, watch } from './helpers';
 
 test('boots with no console error, on WebGL2, with every request on the page\'s origin', async ({ page }) => {
@@ -17,17 +17,42 @@ test('boots with no console error, on WebGL2, with every request on the page\'s 
   expect(w.foreignRequests).toEqual([]);
 });
 
-test('a frozen frame matches its baseline', async ({ page }) => {
-  await openApp(page, '?t=2');
+/** The canvas alone, its overlays hidden; the frame at the frozen time is already drawn. */
+async function canvasShot(page: Page): Promise<Buffer> {
   await hideOverlays(page);
-  await expect(page.locator('#scene')).toHaveScreenshot('default-t2.png');
+  try {
+    return await page.locator('#scene').screenshot();
+  } finally {
+    await hideOverlays(page, false);
+  }
+}
+
+// The baselines. After a deliberate visual change: `npx playwright test boot --update-snapshots`,
+// then look at each picture in tests/e2e/__screenshots__ before committing it.
+const BASELINES: readonly (readonly [string, string])[] = [
+  ['default-t2.png', '?t=2&cloud.quality=high'],
+  ...['terrain', 'cosine', 'gas giant', 'lunar'].map((p) => [`palette-${p.replace(' ', '-')}.png`, `?t=2&cloud.enabled=false&planet.palette=${encodeURIComponent(p)}`] as const),
+];
+
+test('frozen frames match their baselines: the default at High, and each palette', async ({ page }) => {
+  for (const [name, query] of BASELINES) {
+    await openApp(page, query);
+    expect(await canvasShot(page), query).toMatchSnapshot(name);
+  }
 });
 
-test('each palette matches its baseline', async ({ page }) => {
-  for (const palette of ['cosine', 'gas giant', 'lunar']) {
-    await openApp(page, `?t=2&cloud.enabled=false&planet.palette=${encodeURIComponent(palette)}`);
-    await hideOverlays(page);
-    await expect(page.locator('#scene')).toHaveScreenshot(`palette-${palette.replace(' ', '-')}.png`);
+test('the baseline comparison fails on changes a user would notice', async ({ page }) => {
+  const noticed: readonly (readonly [string, string, string])[] = [
+    ['Low instead of High', 'default-t2.png', '?t=2&cloud.quality=low'],
+    ['Medium instead of High', 'default-t2.png', '?t=2&cloud.quality=medium'],
+    ['one planet octave less', 'default-t2.png', '?t=2&cloud.quality=high&planet.octaves=5'],
+    ['one cloud octave less', 'default-t2.png', '?t=2&cloud.quality=high&cloud.octaves=4'],
+    ['another palette', 'palette-cosine.png', '?t=2&cloud.enabled=false&planet.palette=lunar'],
+    ['one octave less, cosine palette', 'palette-cosine.png', '?t=2&cloud.enabled=false&planet.palette=cosine&planet.octaves=5'],
+  ];
+  for (const [change, baseline, query] of noticed) {
+    await openApp(page, query);
+    expect(await canvasShot(page), change).not.toMatchSnapshot(baseline);
   }
 });
 

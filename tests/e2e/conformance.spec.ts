@@ -111,8 +111,10 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     // highp (float32): sin(d) * 43758.5 reaches 43758, where float32 numbers are 1/256 apart, so
     // only about 8 bits survive fract(): coarse but spread evenly. float64 keeps all 4096 distinct.
     const dHigh = distinct(high), dMedium = distinct(medium);
-    console.log(`sine hash over 4096 lattice points: ${dHigh} distinct values at highp, ${dMedium} at mediump`);
+    const d64 = distinct(Float64Array.from({ length: 4096 }, (_, i) => sineHash(lattice[i * 3]!, lattice[i * 3 + 1]!)));
+    console.log(`sine hash over 4096 lattice points: ${dHigh} distinct values at highp, ${dMedium} at mediump, ${d64} in float64`);
     expect(dHigh).toBeGreaterThan(500);
+    expect(dHigh).toBeLessThan(d64 / 2);
     const bins = new Array<number>(10).fill(0);
     for (const v of high) bins[Math.min(9, Math.floor(v * 10))]!++;
     for (const b of bins) expect(Math.abs(b - 409.6)).toBeLessThan(100);
