@@ -12,6 +12,7 @@ import type { ParamStore, Unsubscribe } from './store';
 const MAX_PIXEL_RATIO = 2;
 const SPIN_RATE = 0.12; // rad per second of scene time
 const CLOUD_TIME_SCALE = 0.15; // noise units per second of scene time
+const MAX_SEQUENCE = 10_000;
 const CLOUD_BOX = { center: new THREE.Vector3(0.85, -0.15, 0.55), halfSize: new THREE.Vector3(1.0, 0.55, 0.95) };
 
 /**
@@ -169,6 +170,31 @@ export class NoiseLab {
     this.draw();
     this.sync();
     await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+  }
+
+  /**
+   * Draw n frames at times t0, t0 + dt, …, as the animation loop draws them, turning the camera
+   * `orbit` degrees about the planet's vertical axis between frames. Each frame's wall time ends
+   * with a 1-pixel readback. Time stays frozen at the last frame's, so the loop leaves it on the
+   * canvas. Auto holds its level meanwhile, so the frames measure that level.
+   */
+  async renderSequence(t0: number, dt: number, n: number, options: { orbit?: number } | null = {}): Promise<number[]> {
+    const orbit = options?.orbit ?? 0;
+    for (const [name, v] of [['t0', t0], ['dt', dt], ['orbit', orbit]] as const) {
+      if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`renderSequence: ${name} must be a finite number, not ${String(v)}`);
+    }
+    if (!Number.isInteger(n) || n < 1 || n > MAX_SEQUENCE) throw new RangeError(`renderSequence: n must be a whole number of frames from 1 to ${MAX_SEQUENCE}, not ${String(n)}`);
+    const wallMs: number[] = [];
+    for (let i = 0; i < n; i++) {
+      if (i > 0 && orbit !== 0) this.view.orbit(orbit);
+      const start = performance.now();
+      this.frozenTime = t0 + i * dt;
+      this.draw();
+      this.sync();
+      wallMs.push(performance.now() - start);
+    }
+    await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    return wallMs;
   }
 
   /**

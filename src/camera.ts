@@ -4,6 +4,7 @@ import { frameScene, type Extent, type Framing, type Rect } from './framing';
 
 export const CAMERA_START = new THREE.Vector3(0, 0.35, 3.7);
 const FOV = 40;
+const UP = new THREE.Vector3(0, 1, 0);
 /** Bounds of what the framing keeps in view: the planet, a little displaced, and the cloud's body. */
 const PLANET_BOUND = 1.15;
 const CLOUD_WALLS = 0.95; // of the cloud box's half-size: cloud.frag fades its density to zero there
@@ -73,6 +74,13 @@ export class ViewCamera {
     v.setLength(THREE.MathUtils.clamp(v.length(), this.controls.minDistance, this.controls.maxDistance));
     this.camera.position.copy(v);
     this.controls.target.set(0, 0, 0);
+    this.controls.update();
+    this.onChange();
+  }
+
+  /** Turn the camera `degrees` about the planet's vertical axis, as a horizontal drag does. */
+  orbit(degrees: number): void {
+    this.camera.position.applyAxisAngle(UP, THREE.MathUtils.degToRad(degrees));
     this.controls.update();
     this.onChange();
   }

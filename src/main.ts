@@ -15,6 +15,8 @@ export interface NoiseLabApi {
   readonly params: ParamStore['params'];
   set(path: string, value: unknown): boolean;
   renderAt(t: number): Promise<void>;
+  /** Draw n frames from t0, dt apart, as the loop would, orbiting `orbit` degrees between frames; resolves to their wall times in ms. */
+  renderSequence(t0: number, dt: number, n: number, options?: { orbit?: number }): Promise<number[]>;
   /** Evaluate a GLSL noise function on the GPU at x, y, z triples; one value per point. */
   sample(fn: SampleFunction, points: Float32Array, options?: SampleOptions): Promise<Float32Array>;
   /** Apply a built-in look by name (case-insensitive). */
@@ -155,6 +157,7 @@ function boot(): void {
       if (!Number.isFinite(t)) return Promise.reject(new TypeError(`renderAt: ${String(t)} is not a finite time`));
       return app.renderAt(t);
     },
+    renderSequence: async (t0, dt, n, options) => app.renderSequence(t0, dt, n, options),
     sample: async (fn, points, options) => app.sampler.sample(fn, points, options),
     preset: usePreset,
     link,
