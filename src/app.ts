@@ -3,6 +3,7 @@ import Stats from 'three/addons/libs/stats.module.js';
 import { ViewCamera } from './camera';
 import { Cloud } from './cloud';
 import { GpuTimer } from './gpu-timer';
+import { sunDirection } from './light';
 import { Planet } from './planet';
 import { AutoQuality, LEVELS, type Level, type Quality } from './quality';
 import { GpuSampler } from './sampler';
@@ -73,7 +74,9 @@ export class NoiseLab {
     this.target = new THREE.WebGLRenderTarget(1, 1, { depthTexture: new THREE.DepthTexture(1, 1), depthBuffer: true });
     this.cloudTarget = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
 
-    const sun = { value: new THREE.Vector3(1, 0.35, 0.15).normalize() };
+    const sun = { value: new THREE.Vector3() };
+    const aimSun = (): void => void sun.value.fromArray(sunDirection(store.params.light.azimuth as number, store.params.light.elevation as number));
+    aimSun();
     // Baking the planet's height field needs float render targets (EXT_color_buffer_float).
     this.planet = new Planet(store, { uSunDirection: sun }, this.renderer.extensions.has('EXT_color_buffer_float'));
     this.cloud = new Cloud(
@@ -101,6 +104,8 @@ export class NoiseLab {
           uSceneColor: { value: this.target.texture },
           uSceneDepth: { value: this.target.depthTexture },
           uCloud: { value: this.cloudTarget.texture },
+          uSunDirection: sun,
+          uInverseViewProjection: this.cloud.uniforms.uInverseViewProjection,
         },
         depthTest: false,
         depthWrite: false,
@@ -129,6 +134,8 @@ export class NoiseLab {
       store.on('cloud.quality', () => this.applyQuality()),
       store.on('cloud.octaves', () => this.applyQuality()),
       store.on('view.stats', (on) => this.showStats(on as boolean)),
+      store.on('light.azimuth', aimSun),
+      store.on('light.elevation', aimSun),
     );
     canvas.addEventListener('webglcontextrestored', this.onContextRestored);
     window.addEventListener('resize', this.onResize);

@@ -3,7 +3,7 @@ import { SCHEMA, groupOf, keyOf, type Group, type ParamSpec } from './params';
 import { PRESETS } from './presets';
 import type { ParamStore } from './store';
 
-const FOLDERS: Record<Group, string> = { planet: 'Planet', cloud: 'Cloud', animation: 'Animation', view: 'View' };
+const FOLDERS: Record<Group, string> = { planet: 'Planet', cloud: 'Cloud', light: 'Light', animation: 'Animation', view: 'View' };
 // Geometry rebuilds are slow: apply them when the drag ends, not on every step.
 const ON_FINISH = new Set(['planet.detail']);
 const STORAGE_KEY = 'noise-lab:presets';

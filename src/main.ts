@@ -49,9 +49,9 @@ function hasWebGL2(): boolean {
 
 const warn = (w: string | undefined): void => void (w && console.warn(`[noise-lab] ${w}`));
 
-/** Everything a look consists of: planet and cloud (but the quality), and whatever a preset sets. */
+/** Everything a look consists of: planet, cloud (but the quality) and light, and whatever a preset sets. */
 const LOOK = new Set([
-  ...SCHEMA.filter((s) => (groupOf(s) === 'planet' || groupOf(s) === 'cloud') && s.path !== 'cloud.quality').map((s) => s.path),
+  ...SCHEMA.filter((s) => ['planet', 'cloud', 'light'].includes(groupOf(s)) && s.path !== 'cloud.quality').map((s) => s.path),
   ...PRESETS.flatMap((p) => Object.keys(p.values)),
 ]);
 

@@ -4,7 +4,7 @@ import { BASES, FRACTALS } from './noise/fbm';
 import { INTERPOLATIONS } from './noise/value';
 import { QUALITIES } from './quality';
 
-export type Group = 'planet' | 'cloud' | 'animation' | 'view';
+export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view';
 
 interface Base<K extends string, V> {
   /** Dotted path, also the URL key: `planet.octaves`. */
@@ -79,6 +79,10 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('cloud.anisotropy', 'Forward scatter', 0.5, -0.9, 0.9, 0.01, 'uAnisotropy'),
   num('cloud.sunlight', 'Sunlight', 1, 0, 2, 0.01, 'uSunlight'),
 
+  // Where the sun is (src/light.ts): the planet's shading, the cloud's light and the sky follow.
+  num('light.azimuth', 'Azimuth', 8.5, 0, 360, 0.1),
+  num('light.elevation', 'Elevation', 19.1, -90, 90, 0.1),
+
   num('animation.speed', 'Speed', 1, 0, 5, 0.01),
   bool('animation.paused', 'Pause', false),
 
@@ -102,7 +106,7 @@ export function keyOf(spec: ParamSpec): string {
 }
 
 export function defaults(): Params {
-  const p: Params = { planet: {}, cloud: {}, animation: {}, view: {} };
+  const p: Params = { planet: {}, cloud: {}, light: {}, animation: {}, view: {} };
   for (const s of SCHEMA) p[groupOf(s)][keyOf(s)] = s.default;
   return p;
 }

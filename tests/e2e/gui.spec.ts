@@ -8,6 +8,7 @@ test('the panel has the expected folders and controllers', async ({ page }) => {
   const expected: Record<string, string[]> = {
     Planet: ['Show planet', 'Detail', ...NOISE, 'Amplitude', 'Sea level', 'Palette'],
     Cloud: ['Show cloud', 'Quality', ...NOISE, 'Density', 'Coverage', 'Forward scatter', 'Sunlight'],
+    Light: ['Azimuth', 'Elevation'],
     Animation: ['Speed', 'Pause'],
     View: ['Wireframe', 'Auto-rotate', 'Frame time', 'Reset'],
   };

@@ -1,13 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { SCHEMA, SPEC_BY_PATH, coerce, defaults, groupOf, keyOf, type NumberSpec } from '../../src/params';
 import { ParamStore } from '../../src/store';
+import { sunDirection } from '../../src/light';
 
 const spec = (path: string) => SPEC_BY_PATH.get(path)!;
 
 describe('parameter schema', () => {
   it('has unique paths, and names unique within each GUI folder', () => {
     expect(new Set(SCHEMA.map((s) => s.path)).size).toBe(SCHEMA.length);
-    for (const group of ['planet', 'cloud', 'animation', 'view']) {
+    for (const group of ['planet', 'cloud', 'light', 'animation', 'view']) {
       const names = SCHEMA.filter((s) => groupOf(s) === group).map((s) => s.name);
       expect(new Set(names).size, group).toBe(names.length);
     }
@@ -130,5 +131,19 @@ describe('ParamStore', () => {
     store.set('cloud.basis', 'value');
     expect(uniforms.uOctaves!.value).toBe(5);
     expect(material.needsUpdate).toBe(false);
+  });
+});
+
+describe('the sun', () => {
+  it('points where azimuth and elevation say, and its defaults are the direction the scene was lit from', () => {
+    const [x, y, z] = sunDirection(8.5, 19.1);
+    expect(Math.hypot(x, y, z)).toBeCloseTo(1, 12);
+    const old = [1, 0.35, 0.15].map((v) => v / Math.hypot(1, 0.35, 0.15));
+    expect(Math.acos(x * old[0]! + y * old[1]! + z * old[2]!) * (180 / Math.PI)).toBeLessThan(0.1);
+    expect(sunDirection(0, 90)[1]).toBeCloseTo(1, 12);
+    const west = sunDirection(180, 0);
+    expect(west[0]).toBeCloseTo(-1, 12);
+    expect(sunDirection(90, 0)[2]).toBeCloseTo(1, 12);
+    expect([SPEC_BY_PATH.get('light.azimuth')!.default, SPEC_BY_PATH.get('light.elevation')!.default]).toEqual([8.5, 19.1]);
   });
 });
