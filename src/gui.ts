@@ -83,7 +83,7 @@ function addController(folder: GUI, store: ParamStore, spec: ParamSpec): Control
   return c;
 }
 
-/** Copy link, Save PNG, and named presets kept in localStorage through lil-gui's save/load. */
+/** Copy link, Save PNG, and named looks kept in localStorage in lil-gui's save() format. */
 function addShareFolder(gui: GUI, store: ParamStore, actions: GuiActions): void {
   const folder = gui.addFolder(SHARE_FOLDER);
   folder.add(actions, 'copyLink').name('Copy link');

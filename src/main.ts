@@ -57,7 +57,9 @@ const LOOK = new Set([
 
 /** Back to the defaults for the look, then the preset's values. */
 function applyPreset(store: ParamStore, preset: Preset): void {
-  for (const spec of SCHEMA) if (LOOK.has(spec.path)) store.set(spec.path, spec.default);
+  // Each parameter is written once, straight to its final value: no detour through the default
+  // that would rebuild the planet or recompile a variant twice.
+  for (const spec of SCHEMA) if (LOOK.has(spec.path) && !(spec.path in preset.values)) store.set(spec.path, spec.default);
   for (const [path, value] of Object.entries(preset.values)) warn(store.set(path, value).warning);
 }
 
