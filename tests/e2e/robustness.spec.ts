@@ -48,7 +48,7 @@ test('the pixel ratio is clamped to 2', async ({ browser }) => {
   await context.close();
 });
 
-test('dispose() lets go of everything it listened to: the store, the window, the document, the panels\' observer', async ({ page }) => {
+test('dispose() lets go of everything it listened to: the store, the window and the document', async ({ page }) => {
   await page.addInitScript(() => {
     // Which listeners window and document hold, as they come and go (removing an absent one is a no-op).
     const live = new Map<string, Set<unknown>>();
