@@ -8,7 +8,7 @@ import { Planet } from './planet';
 import { AutoQuality, LEVELS, type Level, type Quality } from './quality';
 import { GpuSampler } from './sampler';
 import { shaders } from './shaders';
-import type { ParamStore, Unsubscribe } from './store';
+import { all, type ParamStore, type Unsubscribe } from './store';
 
 const MAX_PIXEL_RATIO = 2;
 const SPIN_RATE = 0.12; // rad per second of scene time
@@ -173,10 +173,7 @@ export class NoiseLab {
 
   /** Draw one frame at frozen time t; resolves once the GPU has finished it. */
   async renderAt(t: number): Promise<void> {
-    this.frozenTime = t;
-    this.draw();
-    this.sync();
-    await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    await this.renderSequence(t, 0, 1);
   }
 
   /**
@@ -194,11 +191,8 @@ export class NoiseLab {
     const wallMs: number[] = [];
     for (let i = 0; i < n; i++) {
       if (i > 0 && orbit !== 0) this.view.orbit(orbit);
-      const start = performance.now();
       this.frozenTime = t0 + i * dt;
-      this.draw();
-      this.sync();
-      wallMs.push(performance.now() - start);
+      wallMs.push(this.timedDraw());
     }
     await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
     return wallMs;
@@ -212,14 +206,7 @@ export class NoiseLab {
   async profile(frames: number): Promise<{ wallMs: number[]; gpuMs: number[] | null }> {
     const timer = new GpuTimer<null>(this.renderer.getContext() as WebGL2RenderingContext);
     const wallMs: number[] = [];
-    for (let i = 0; i < frames; i++) {
-      timer.begin(null);
-      const start = performance.now();
-      this.draw();
-      timer.end();
-      this.sync();
-      wallMs.push(performance.now() - start);
-    }
+    for (let i = 0; i < frames; i++) wallMs.push(this.timedDraw(timer));
     if (!timer.available) return { wallMs, gpuMs: null };
     const gpuMs = await timer.settle();
     return { wallMs, gpuMs: gpuMs.every((ms) => ms === null) ? null : gpuMs.map((ms) => ms ?? NaN) };
@@ -331,6 +318,16 @@ export class NoiseLab {
     this.canvas.dataset.frame = String(this.frame);
   }
 
+  /** Draw a frame and wait for it; its wall time in ms, and its GPU time on `timer` if given. */
+  private timedDraw(timer?: GpuTimer<null>): number {
+    timer?.begin(null);
+    const start = performance.now();
+    this.draw();
+    timer?.end();
+    this.sync();
+    return performance.now() - start;
+  }
+
   /** Wait for the GPU: a 1-pixel readback, since gl.finish returns early on SwiftShader. */
   private sync(): void {
     const gl = this.renderer.getContext();
@@ -339,7 +336,7 @@ export class NoiseLab {
 
   dispose(): void {
     this.renderer.setAnimationLoop(null);
-    this.listening.splice(0).forEach((off) => off());
+    all(this.listening)();
     window.removeEventListener('resize', this.onResize);
     this.canvas.removeEventListener('webglcontextrestored', this.onContextRestored);
     this.timer.dispose();

@@ -129,17 +129,11 @@ function addShareFolder(gui: GUI, store: ParamStore, actions: GuiActions): void 
   folder.close();
 }
 
-/**
- * Every parameter from the look, through the store's validation; one the look does not hold (a
- * control added since it was saved) or holds a bad value for goes back to its default.
- */
+/** Every parameter from the look; one it does not hold (a control added since it was saved) goes back to its default. */
 function applyLook(store: ParamStore, look: Saved): void {
-  for (const spec of SCHEMA) {
-    const saved = look.folders[FOLDERS[groupOf(spec)]]?.controllers[spec.name];
-    const r = saved === undefined ? store.set(spec.path, spec.default) : store.set(spec.path, saved);
-    if (r.warning) console.warn(`[noise-lab] saved look: ${r.warning}`);
-    if (!r.ok) store.set(spec.path, spec.default);
-  }
+  const values: Record<string, unknown> = {};
+  for (const spec of SCHEMA) values[spec.path] = look.folders[FOLDERS[groupOf(spec)]]?.controllers[spec.name];
+  store.assign(values).forEach((w) => console.warn(`[noise-lab] saved look: ${w}`));
 }
 
 /** lil-gui's save(), without the Preset picker and this folder: a look is the parameters only. */

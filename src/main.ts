@@ -55,12 +55,9 @@ const LOOK = new Set([
   ...PRESETS.flatMap((p) => Object.keys(p.values)),
 ]);
 
-/** Back to the defaults for the look, then the preset's values. */
+/** The preset's values, and the defaults for the rest of the look. */
 function applyPreset(store: ParamStore, preset: Preset): void {
-  // Each parameter is written once, straight to its final value: no detour through the default
-  // that would rebuild the planet or recompile a variant twice.
-  for (const spec of SCHEMA) if (LOOK.has(spec.path) && !(spec.path in preset.values)) store.set(spec.path, spec.default);
-  for (const [path, value] of Object.entries(preset.values)) warn(store.set(path, value).warning);
+  store.assign(preset.values, (spec) => LOOK.has(spec.path)).forEach(warn);
 }
 
 function download(blob: Blob, name: string): void {

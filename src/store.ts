@@ -34,7 +34,24 @@ export class ParamStore {
   }
 
   reset(): void {
-    for (const spec of SCHEMA) this.set(spec.path, spec.default);
+    this.assign({});
+  }
+
+  /**
+   * Give every parameter `within` scope the value `values` holds for its path, or its default:
+   * each written once, straight to its final value. A value that does not validate warns and
+   * leaves the default. Returns the warnings. Reset, presets and saved looks all come here.
+   */
+  assign(values: Readonly<Record<string, unknown>>, within: (spec: ParamSpec) => boolean = () => true): string[] {
+    const warnings: string[] = [];
+    for (const spec of SCHEMA) {
+      if (!within(spec)) continue;
+      const given = Object.hasOwn(values, spec.path) ? values[spec.path] : undefined;
+      const r = this.set(spec.path, given === undefined ? spec.default : given);
+      if (r.warning) warnings.push(r.warning);
+      if (!r.ok) this.set(spec.path, spec.default);
+    }
+    return warnings;
   }
 
   on(path: string, fn: Listener): Unsubscribe {
@@ -94,7 +111,6 @@ export class ParamStore {
 function named(group: Group, field: 'uniform' | 'define'): [ParamSpec, string][] {
   return SCHEMA.filter((s) => groupOf(s) === group && s[field]).map((s) => [s, s[field]!]);
 }
-
 
 /** One handle for many: what a component keeps to let go of everything it listened to. */
 export function all(unsubscribers: Unsubscribe[]): Unsubscribe {

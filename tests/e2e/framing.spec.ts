@@ -1,6 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import type { PNG } from 'pngjs';
-import { openApp, openPanel, shoot } from './helpers';
+import { differenceMask, openApp, openPanel, shoot, toScreen } from './helpers';
 
 interface Box {
   left: number;
@@ -14,13 +13,6 @@ const rectOf = (page: Page, selector: string): Promise<Box> =>
     const r = el.getBoundingClientRect();
     return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
   });
-
-/** Pixels where two frames differ: what the scene drew over empty space. */
-function drawn(a: PNG, b: PNG): Uint8Array {
-  const mask = new Uint8Array(a.width * a.height);
-  for (let i = 0; i < mask.length; i++) mask[i] = [0, 1, 2].some((c) => Math.abs(a.data[i * 4 + c]! - b.data[i * 4 + c]!) > 3) ? 1 : 0;
-  return mask;
-}
 
 const inside = (mask: Uint8Array, width: number, box: Box): number => {
   let n = 0;
@@ -38,7 +30,7 @@ async function masks(page: Page): Promise<{ planet: Uint8Array; cloud: Uint8Arra
     return shoot(page);
   };
   const both = await frame(true, true), planet = await frame(true, false), empty = await frame(false, false);
-  return { planet: drawn(planet, empty), cloud: drawn(both, planet), width: both.width };
+  return { planet: differenceMask(planet, empty, 3), cloud: differenceMask(both, planet, 3), width: both.width };
 }
 
 for (const [width, height] of [[1280, 720], [1600, 900], [1920, 1080]] as const) {
@@ -65,14 +57,7 @@ for (const [width, height] of [[1280, 720], [1600, 900], [1920, 1080]] as const)
 test('orbiting turns about the planet\'s centre, which stays where the framing put it; closing the panel reframes', async ({ page }) => {
   await page.setViewportSize({ width: 1280, height: 720 });
   await openApp(page, '?t=2&cloud.quality=low');
-  const centre = () =>
-    page.evaluate(() => {
-      const { app } = window.noiseLab!;
-      app.camera.updateMatrixWorld();
-      const p = app.camera.position.clone().set(0, 0, 0).project(app.camera);
-      const r = app.canvas.getBoundingClientRect();
-      return { x: ((p.x + 1) / 2) * r.width, y: ((1 - p.y) / 2) * r.height, framing: { ...app.view.framing } };
-    });
+  const centre = async () => ({ ...(await toScreen(page, [[0, 0, 0]]))[0]!, framing: await page.evaluate(() => ({ ...window.noiseLab!.app.view.framing })) });
   const start = await centre();
   // Off the canvas's middle: the panel's side is given up.
   expect(start.x).toBeLessThan(640 - 60);

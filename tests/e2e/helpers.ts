@@ -66,14 +66,35 @@ export async function shoot(page: Page): Promise<PNG> {
   }
 }
 
+/** 1 where the two shots' RGB differs by more than `tolerance` (0–255) in any channel: what one drew that the other did not. */
+export function differenceMask(a: PNG, b: PNG, tolerance = 2): Uint8Array {
+  expect([a.width, a.height]).toEqual([b.width, b.height]);
+  const mask = new Uint8Array(a.width * a.height);
+  for (let i = 0; i < mask.length; i++) mask[i] = [0, 1, 2].some((c) => Math.abs(a.data[i * 4 + c]! - b.data[i * 4 + c]!) > tolerance) ? 1 : 0;
+  return mask;
+}
+
 /** Fraction of pixels whose RGB differs by more than `tolerance` (0–255) in any channel. */
 export function diffFraction(a: PNG, b: PNG, tolerance = 2): number {
-  expect([a.width, a.height]).toEqual([b.width, b.height]);
-  let differ = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    if (Math.abs(a.data[i]! - b.data[i]!) > tolerance || Math.abs(a.data[i + 1]! - b.data[i + 1]!) > tolerance || Math.abs(a.data[i + 2]! - b.data[i + 2]!) > tolerance) differ++;
-  }
-  return differ / (a.width * a.height);
+  return differenceMask(a, b, tolerance).reduce((n, m) => n + m, 0) / (a.width * a.height);
+}
+
+/**
+ * Where world points land on the canvas, in CSS px, through the app's camera (view offset
+ * included). With `far`, each is a direction, taken 50 units out from the camera (inside the far plane).
+ */
+export function toScreen(page: Page, points: readonly (readonly number[])[], { far = false } = {}): Promise<{ x: number; y: number; inFront: boolean }[]> {
+  return page.evaluate(([list, asDirection]) => {
+    const { app } = window.noiseLab!;
+    app.camera.updateMatrixWorld();
+    const r = app.canvas.getBoundingClientRect();
+    return list.map((p) => {
+      const w = app.camera.position.clone().set(p[0]!, p[1]!, p[2]!);
+      if (asDirection) w.multiplyScalar(50).add(app.camera.position);
+      const n = w.project(app.camera);
+      return { x: ((n.x + 1) / 2) * r.width, y: ((1 - n.y) / 2) * r.height, inFront: n.z > -1 && n.z < 1 };
+    });
+  }, [points, far] as const);
 }
 
 /** Mean brightness 0–255, to tell a drawn frame from a blank one. */

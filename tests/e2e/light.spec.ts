@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { diffFraction, openApp, shoot } from './helpers';
+import { diffFraction, openApp, shoot, toScreen } from './helpers';
 
 /** Mean brightness of the 5×5 pixels around (x, y). */
 const luma = (png: PNG, x: number, y: number): number => {
@@ -14,17 +14,7 @@ const luma = (png: PNG, x: number, y: number): number => {
   return sum / 25;
 };
 
-/** Where a world point, or a direction far away, lands on the canvas (CSS px). */
-const onScreen = (page: Page, p: number[], direction = false) =>
-  page.evaluate(([v, far]) => {
-    const { app } = window.noiseLab!;
-    app.camera.updateMatrixWorld();
-    const w = app.camera.position.clone().set(v[0]!, v[1]!, v[2]!);
-    if (far) w.multiplyScalar(50).add(app.camera.position); // well inside the far plane
-    const n = w.project(app.camera);
-    const r = app.canvas.getBoundingClientRect();
-    return { x: ((n.x + 1) / 2) * r.width, y: ((1 - n.y) / 2) * r.height, inFront: n.z > -1 && n.z < 1 };
-  }, [p, direction] as const);
+const onScreen = async (page: Page, p: readonly number[], far = false) => (await toScreen(page, [p], { far }))[0]!;
 
 test('Light: the planet is lit from the azimuth and elevation set, and the cloud follows', async ({ page }) => {
   // The planet alone, the sun on the horizon: lit from the right, then from the left.

@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { fbmD } from '../../src/noise/fbm';
-import { diffFraction, meanLuma, openApp, shoot } from './helpers';
+import { diffFraction, differenceMask, meanLuma, openApp, shoot, toScreen } from './helpers';
 
 test('at Detail 128 every vertex gets the full fBm and its analytic gradient', async ({ page }) => {
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=128&planet.octaves=8');
@@ -79,28 +79,23 @@ test('without EXT_color_buffer_float the vertex shader computes the heights each
 async function planetMask(page: Page, query: string): Promise<{ mask: Uint8Array; width: number; centre: number[]; radius: (r: number) => number; core: number }> {
   await openApp(page, `?t=0&cloud.enabled=false&view.autoRotate=false&${query}`);
   // Light the face the camera sees, so the night side does not pass for empty space.
-  const geometry = await page.evaluate(async () => {
+  const { camera, core } = await page.evaluate(async () => {
     const { app } = window.noiseLab!;
     app.planet.mesh.material.uniforms.uSunDirection!.value.copy(app.camera.position).normalize();
     await window.noiseLab!.renderAt(0);
-    const rect = app.canvas.getBoundingClientRect();
-    const toPx = (v: { x: number; y: number }) => [((v.x + 1) / 2) * rect.width, ((1 - v.y) / 2) * rect.height];
-    const centre = toPx(app.camera.position.clone().set(0, 0, 0).project(app.camera));
-    // A point on the silhouette of a sphere of radius 1 seen from the camera, and its distance on screen.
-    const d = app.camera.position.length();
-    const side = app.camera.up.clone().cross(app.camera.position).normalize();
-    const edge = toPx(side.multiplyScalar(d / Math.sqrt(d * d - 1)).project(app.camera));
-    return { centre, unit: Math.hypot(edge[0]! - centre[0]!, edge[1]! - centre[1]!), d, core: Number(app.planet.mesh.material.defines.CORE_RADIUS) };
+    return { camera: app.camera.position.toArray(), core: Number(app.planet.mesh.material.defines.CORE_RADIUS) };
   });
+  // A point on the silhouette of a sphere of radius 1 seen from the camera (up × camera, scaled).
+  const d = Math.hypot(...camera);
+  const k = d / Math.sqrt(d * d - 1) / Math.hypot(camera[2]!, camera[0]!);
+  const [centre, edge] = await toScreen(page, [[0, 0, 0], [camera[2]! * k, 0, -camera[0]! * k]]);
+  const unit = Math.hypot(edge!.x - centre!.x, edge!.y - centre!.y);
   const on = await shoot(page);
   await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(0)));
-  const off = await shoot(page);
-  const mask = new Uint8Array(on.width * on.height);
-  for (let i = 0; i < mask.length; i++) mask[i] = [0, 1, 2].some((c) => Math.abs(on.data[i * 4 + c]! - off.data[i * 4 + c]!) > 8) ? 1 : 0;
+  const mask = differenceMask(on, await shoot(page), 8);
   // A sphere of radius r subtends asin(r / d): its silhouette is that much wider on screen.
-  const { d, unit } = geometry;
   const radius = (r: number) => (unit * Math.tan(Math.asin(Math.min(r / d, 0.999)))) / Math.tan(Math.asin(1 / d));
-  return { mask, width: on.width, centre: geometry.centre, radius, core: geometry.core };
+  return { mask, width: on.width, centre: [centre!.x, centre!.y], radius, core };
 }
 
 test('at the schema\'s extreme corners the planet stays a body: solid to the core, no spike past its amplitude', async ({ page }) => {

@@ -48,3 +48,20 @@ test('Reference marches every step of every ray, from the same half-step start, 
   expect(high.skipping / high.rays, 'empty-space skipping').toBeGreaterThan(0.5);
   expect(high.jittered / high.rays, 'jitter').toBeGreaterThan(0.5);
 });
+
+test('while time runs on Auto, the loop hands Auto each frame\'s interval and the GPU time of its level', async ({ page }) => {
+  await openApp(page, '?cloud.quality=auto&view.autoRotate=false');
+  const samples = await page.evaluate(async () => {
+    const { app } = window.noiseLab!;
+    const seen: { intervalMs: number; gpuMs?: number | null }[] = [];
+    const observe = app.auto.observe.bind(app.auto);
+    app.auto.observe = (frame, now) => (seen.push({ ...frame }), observe(frame, now));
+    await new Promise((r) => setTimeout(r, 2500));
+    return seen;
+  });
+  expect(samples.length).toBeGreaterThan(5);
+  for (const s of samples) expect(s.intervalMs).toBeGreaterThan(0);
+  // SwiftShader offers the timer extension here: Auto is judging by GPU time, not by the interval.
+  const timed = samples.filter((s) => typeof s.gpuMs === 'number' && s.gpuMs > 0);
+  expect(timed.length / samples.length).toBeGreaterThan(0.5);
+});

@@ -147,3 +147,19 @@ describe('the sun', () => {
     expect([SPEC_BY_PATH.get('light.azimuth')!.default, SPEC_BY_PATH.get('light.elevation')!.default]).toEqual([8.5, 19.1]);
   });
 });
+
+describe('ParamStore.assign', () => {
+  it('writes each parameter in scope once, straight to its value or its default, and a bad value leaves the default', () => {
+    const store = new ParamStore();
+    store.set('planet.detail', 96);
+    store.set('cloud.density', 3);
+    const heard: string[] = [];
+    store.onAny((v, spec) => heard.push(`${spec.path}=${String(v)}`));
+    const warnings = store.assign({ 'planet.detail': 96, 'planet.octaves': 'lots', 'planet.palette': 'lunar' }, (s) => s.path.startsWith('planet.'));
+    // Detail stays at 96 with no detour through 40; octaves falls back to its default.
+    expect(heard).toEqual(['planet.palette=lunar']);
+    expect(warnings).toHaveLength(1);
+    expect(warnings[0]).toMatch(/planet\.octaves/);
+    expect([store.params.planet.detail, store.params.planet.octaves, store.params.cloud.density]).toEqual([96, 6, 3]);
+  });
+});
