@@ -8,11 +8,10 @@ import { Planet } from './planet';
 import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, type Level, type Quality } from './quality';
 import { GpuSampler } from './sampler';
 import { shaders } from './shaders';
+import { CLOUD_TIME_SCALE, spinRate } from './clock';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
 const MAX_PIXEL_RATIO = 2;
-const SPIN_RATE = 0.12; // rad per second of scene time
-const CLOUD_TIME_SCALE = 0.15; // noise units per second of scene time
 const MAX_SEQUENCE = 10_000;
 const CLOUD_BOX = { center: new THREE.Vector3(0.85, -0.15, 0.55), halfSize: new THREE.Vector3(1.0, 0.55, 0.95) };
 
@@ -44,7 +43,7 @@ export class NoiseLab {
   private readonly target: THREE.WebGLRenderTarget;
   private readonly composite: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
   private readonly resolution = new THREE.Vector2(1, 1);
-  private readonly spin = { base: 0, since: 0 };
+  private readonly spin = { base: 0, since: 0, rate: 0 };
   private dirty = true;
   private lastFrameAt: number | null = null;
   /** Times the loop's frames on the GPU, tagged with the level they were drawn at, for Auto. */
@@ -118,6 +117,7 @@ export class NoiseLab {
     this.auto = new AutoQuality('high', software ? SOFTWARE_BUDGET_MS : BUDGET_MS);
     this.level = this.auto.level;
 
+    this.spin.rate = spinRate(store.params.animation.loop as number);
     this.listening.push(
       store.onAny(() => this.invalidate()),
       // The store reports only real changes, so this runs once per start or stop: the planet
@@ -125,6 +125,13 @@ export class NoiseLab {
       store.on('view.autoRotate', (on) => {
         this.spin.base = this.spinAngle(!on);
         this.spin.since = this.time;
+      }),
+      // A new loop changes the spin's rate: it goes on from where the planet is.
+      store.on('animation.loop', () => {
+        const on = this.store.params.view.autoRotate as boolean;
+        this.spin.base = this.spinAngle(on, this.spin.rate);
+        this.spin.since = this.time;
+        this.spin.rate = spinRate(this.store.params.animation.loop as number);
       }),
       store.on('cloud.quality', () => this.applyQuality()),
       store.on('cloud.octaves', () => this.applyQuality()),
@@ -292,8 +299,8 @@ export class NoiseLab {
     this.stats?.update();
   }
 
-  private spinAngle(autoRotate: boolean): number {
-    return autoRotate ? this.spin.base + (this.time - this.spin.since) * SPIN_RATE : this.spin.base;
+  private spinAngle(autoRotate: boolean, rate = this.spin.rate): number {
+    return autoRotate ? this.spin.base + (this.time - this.spin.since) * rate : this.spin.base;
   }
 
   private draw(reuse: boolean): void {
@@ -302,7 +309,7 @@ export class NoiseLab {
     this.dirty = false;
 
     this.planet.mesh.rotation.y = this.spinAngle(this.store.params.view.autoRotate as boolean);
-    this.cloud.uniforms.uTime.value = this.time * CLOUD_TIME_SCALE;
+    this.cloud.setTime(this.time * CLOUD_TIME_SCALE, (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE);
     this.camera.updateMatrixWorld();
     this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(this.camera.matrixWorld, this.camera.projectionMatrixInverse);
 

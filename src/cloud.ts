@@ -1,9 +1,9 @@
 import * as THREE from 'three';
 import { MULTI_SCATTER } from './light';
-import { PERIODIC_BASES } from './noise/fbm';
-import { GABOR_CONTROLS, type Params } from './params';
+import { PERIODIC_BASES, octaveOffset } from './noise/fbm';
+import { GABOR_CONTROLS, tilePeriod, type Params } from './params';
 import { gaborUniforms } from './gabor-uniforms';
-import { PermTextures } from './perm-texture';
+import { PermTextures, setPeriodDefines } from './perm-texture';
 import { shaders } from './shaders';
 import type { LevelSettings } from './quality';
 import { all, type ParamStore, type Unsubscribe } from './store';
@@ -16,21 +16,28 @@ const SHADOW_SIZE = 48;
 const SHADOW_STEPS = 24;
 
 /**
- * Baked noise: the basis over BAKE_PERIOD lattice cells at BAKE_TEXELS_PER_CELL texels a cell,
- * in one half-float channel: 192³ × 2 bytes = 13.5 MiB, twice that while a re-bake is under way
- * (27 MiB, within a phone's 32). The cloud's noise repeats after BAKE_PERIOD cells either way,
- * computed or baked, so the two are the same noise (at frequency 1.6, every 20 units; the box
- * is 2 across).
+ * Baked noise: the basis over one period of its lattice at BAKE_TEXELS_PER_CELL texels a cell, in
+ * one half-float channel, at most BAKE_MAX_SIZE a side: 192³ × 2 bytes = 13.5 MiB, twice that
+ * while a re-bake is under way (27 MiB, within a phone's 32). The cloud's noise repeats after
+ * that period either way, computed or baked, so the two are the same noise: the cloud's Period
+ * where set, else BAKE_PERIOD (at frequency 1.6, every 20 units; the box is 2 across).
  */
 export const BAKE_PERIOD = 32;
 export const BAKE_TEXELS_PER_CELL = 6;
-const BAKE_SIZE = BAKE_PERIOD * BAKE_TEXELS_PER_CELL;
-/** A re-bake's share of each frame: the whole takes BAKE_SIZE / this many frames. */
+const BAKE_MAX_SIZE = 192;
+/**
+ * Gabor is always baked: its 27 cells of impulses cost a software renderer minutes at every
+ * sample of a march. Over 8 cells (so 64³ texels) at 8 texels a cell (4 a cycle at F0 = 2), the
+ * bake takes about a second there.
+ */
+const GABOR_BAKE_PERIOD = 8;
+const GABOR_TEXELS_PER_CELL = 8;
+/** A re-bake's share of each frame, in slices. */
 const BAKE_SLICES_PER_FRAME = 24;
 
 /** A tileable 3D texture for the baked noise, filtered trilinearly. */
-function bakeTarget(): THREE.WebGL3DRenderTarget {
-  const target = new THREE.WebGL3DRenderTarget(BAKE_SIZE, BAKE_SIZE, BAKE_SIZE, {
+function bakeTarget(size: number): THREE.WebGL3DRenderTarget {
+  const target = new THREE.WebGL3DRenderTarget(size, size, size, {
     type: THREE.HalfFloatType,
     format: THREE.RedFormat,
     depthBuffer: false,
@@ -44,8 +51,16 @@ function bakeTarget(): THREE.WebGL3DRenderTarget {
   target.texture.name = 'cloud-noise';
   return target;
 }
+
+/** The cloud's noise lattice: the cells it repeats after, and the bake's size a side. */
+export function cloudLattice(values: Params['cloud']): { period: number; size: number } {
+  const gabor = values.basis === 'gabor';
+  const period = tilePeriod(values) || (gabor ? GABOR_BAKE_PERIOD : BAKE_PERIOD);
+  return { period, size: Math.min(BAKE_MAX_SIZE, period * (gabor ? GABOR_TEXELS_PER_CELL : BAKE_TEXELS_PER_CELL)) };
+}
 /** The cloud parameters its baked basis depends on; the fractal's are applied when it is read. */
-const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS].map((k) => `cloud.${k}`);
+const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS].map((k) => `cloud.${k}`);
+const MAX_OCTAVES = 10;
 
 const X_AXIS = new THREE.Vector3(1, 0, 0), Y_AXIS = new THREE.Vector3(0, 1, 0);
 
@@ -129,6 +144,9 @@ export class Cloud {
   /** The cloud's live parameters (the store's own object), read where a choice depends on them. */
   private readonly controls: Params['cloud'];
   private cycle = 0;
+  private lattice: { period: number; size: number };
+  private time = 0;
+  private loop = 0;
   private historyValid = false;
   /** A setting changed since the last frame: the history is no longer exact. */
   private changed = true;
@@ -136,8 +154,9 @@ export class Cloud {
 
   constructor(store: ParamStore, inputs: CloudInputs, center: THREE.Vector3, halfSize: THREE.Vector3, floatTargets: boolean) {
     this.canReuse = floatTargets;
-    // The cloud's noise repeats every BAKE_PERIOD cells, computed or baked alike.
-    this.perm = new PermTextures(store.params.cloud.seed as number, BAKE_PERIOD);
+    // The cloud's noise repeats every lattice period, computed or baked alike.
+    this.lattice = cloudLattice(store.params.cloud);
+    this.perm = new PermTextures(store.params.cloud.seed as number, this.lattice.period);
     const resolution = { value: new THREE.Vector2(1, 1) };
     const stride = { value: 1 };
     const offset = { value: new THREE.Vector2(0, 0) };
@@ -146,7 +165,7 @@ export class Cloud {
     const noise = {
       ...controls,
       ...this.perm.uniforms,
-      uTime: { value: 0 },
+      uOctaveOffset: { value: Array.from({ length: MAX_OCTAVES }, () => new THREE.Vector3()) },
       uCenter: { value: center.clone() },
       uHalfSize: { value: halfSize.clone() },
       uAdaptive: { value: true },
@@ -169,7 +188,7 @@ export class Cloud {
       MS_CONTRIBUTION: MULTI_SCATTER.contribution.toFixed(4),
       MS_ECCENTRICITY: MULTI_SCATTER.eccentricity.toFixed(4),
     };
-    this.mesh = fullscreen('cloud', shaders.cloud.march, this.uniforms, { ...defines, ...scatter, NOISE_PERIOD: BAKE_PERIOD });
+    this.mesh = fullscreen('cloud', shaders.cloud.march, this.uniforms, { ...defines, ...scatter });
 
     const type = floatTargets ? THREE.HalfFloatType : THREE.UnsignedByteType;
     const options = { type, depthBuffer: false, generateMipmaps: false, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter };
@@ -192,18 +211,18 @@ export class Cloud {
 
     this.shadowTarget = floatTargets ? new THREE.WebGLRenderTarget(SHADOW_SIZE, SHADOW_SIZE, options) : null;
     const axes = { uShadowRight: { value: new THREE.Vector3() }, uShadowUp: { value: new THREE.Vector3() }, uShadowToSun: { value: new THREE.Vector3() }, uShadowRadius: { value: halfSize.length() } };
-    this.shadow = fullscreen('cloud-shadow', shaders.cloud.shadow, { ...noise, ...axes, uShadowSteps: { value: SHADOW_STEPS }, uShadowOctaves: { value: 4 } }, { ...defines, NOISE_PERIOD: BAKE_PERIOD });
+    this.shadow = fullscreen('cloud-shadow', shaders.cloud.shadow, { ...noise, ...axes, uShadowSteps: { value: SHADOW_STEPS }, uShadowOctaves: { value: 4 } }, { ...defines });
     this.shadowUniforms = {
       ...axes,
       uCloudShadow: { value: this.shadowTarget?.texture ?? null },
       uCloudShadows: { value: false },
       uCloudCenter: { value: center.clone() },
     };
-    this.bake = fullscreen('cloud-bake', shaders.cloud.bake, { ...this.perm.uniforms, ...gabor.uniforms, uSeed: controls.uSeed!, uJitter: controls.uJitter!, uGaborFrequency: controls.uGaborFrequency!, uGaborBandwidth: controls.uGaborBandwidth!, uSlice: { value: 0 }, uTexelsPerCell: { value: BAKE_TEXELS_PER_CELL } }, { ...defines, NOISE_PERIOD: BAKE_PERIOD });
+    this.bake = fullscreen('cloud-bake', shaders.cloud.bake, { ...this.perm.uniforms, ...gabor.uniforms, uSeed: controls.uSeed!, uJitter: controls.uJitter!, uGaborFrequency: controls.uGaborFrequency!, uGaborBandwidth: controls.uGaborBandwidth!, uSlice: { value: 0 }, uTexelsPerCell: { value: 1 } }, { ...defines });
     for (const m of [this.mesh, this.shadow, this.bake]) listening.push(store.bindDefines('cloud', m.material));
     for (const path of BAKE_INPUTS) listening.push(store.on(path, () => (this.bakeDirty = true)));
     this.controls = store.params.cloud;
-    for (const path of ['cloud.noiseSource', 'cloud.basis']) listening.push(store.on(path, () => this.chooseNoise()));
+    for (const path of ['cloud.noiseSource', 'cloud.basis', 'cloud.period']) listening.push(store.on(path, () => this.chooseNoise()));
 
     this.mesh.visible = store.params.cloud.enabled as boolean;
     this.chooseNoise();
@@ -266,7 +285,7 @@ export class Cloud {
     r.uBlocks!.value.copy(blocks);
     r.uHistory!.value = read.texture;
     r.uHistoryValid!.value = this.historyValid;
-    r.uStill!.value = this.historyValid && !this.changed && this.previousTime === u.uTime.value && r.uPreviousViewProjection!.value.equals(this.viewProjection);
+    r.uStill!.value = this.historyValid && !this.changed && this.previousTime === this.time && r.uPreviousViewProjection!.value.equals(this.viewProjection);
     renderer.setRenderTarget(write);
     this.draw(renderer, this.resolve, camera);
     renderer.setRenderTarget(null);
@@ -274,7 +293,7 @@ export class Cloud {
     this.output.value = write.texture;
 
     r.uPreviousViewProjection!.value.copy(this.viewProjection);
-    this.previousTime = u.uTime.value;
+    this.previousTime = this.time;
     this.changed = false;
     this.historyValid = this.canReuse;
   }
@@ -300,9 +319,20 @@ export class Cloud {
   }
 
   /** Whether the march reads baked noise now: asked for, possible (float targets, a basis that
-   * tiles), and not Reference. */
+   * tiles), and not Reference; Gabor wherever possible, even for Reference (GABOR_BAKE_PERIOD). */
   get baked(): boolean {
-    return this.controls.noiseSource === 'baked' && this.canReuse && !this.reference && PERIODIC_BASES.includes(this.controls.basis as string);
+    if (!this.canReuse) return false;
+    if (this.controls.basis === 'gabor') return true;
+    return this.controls.noiseSource === 'baked' && !this.reference && PERIODIC_BASES.includes(this.controls.basis as string);
+  }
+
+  /** The noise's time (in noise units) and its loop (0: none): each octave's offset follows. */
+  setTime(time: number, loop: number): void {
+    if (time === this.time && loop === this.loop) return;
+    this.time = time;
+    this.loop = loop;
+    const offsets = this.uniforms.uOctaveOffset.value;
+    offsets.forEach((o, i) => o.fromArray(octaveOffset(i, time, loop)));
   }
 
   /**
@@ -319,9 +349,10 @@ export class Cloud {
       this.bakeMs = 0;
     }
     if (this.bakeSlice === null) return;
+    const size = this.lattice.size;
     const [front, back] = this.bakeTargets;
-    const target = (this.bakeTargets[front ? 1 : 0] = back ?? bakeTarget());
-    const until = finish || !front ? BAKE_SIZE : Math.min(BAKE_SIZE, this.bakeSlice + BAKE_SLICES_PER_FRAME);
+    const target = (this.bakeTargets[front ? 1 : 0] = back ?? bakeTarget(size));
+    const until = finish || !front ? size : Math.min(size, this.bakeSlice + BAKE_SLICES_PER_FRAME);
     const start = performance.now();
     const slice = this.bake.material.uniforms.uSlice!;
     for (let z = this.bakeSlice; z < until; z++) {
@@ -334,13 +365,13 @@ export class Cloud {
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
     this.bakeMs += performance.now() - start;
     this.bakeSlice = until;
-    if (until < BAKE_SIZE) return;
+    if (until < size) return;
     // Done: read the new one, bake the next into the old.
     this.bakeTargets = [target, front];
     this.uniforms.uBakedNoise.value = target.texture;
     this.bakeSlice = null;
     this.changed = true;
-    const bytes = this.bakeTargets.reduce((n, t) => n + (t ? BAKE_SIZE ** 3 * 2 : 0), 0);
+    const bytes = this.bakeTargets.reduce((n, t) => n + (t ? size ** 3 * 2 : 0), 0);
     this.lastBake = { ms: this.bakeMs, bytes };
   }
 
@@ -359,13 +390,31 @@ export class Cloud {
     renderer.setRenderTarget(null);
   }
 
-  /** Compile the march and the shadow map to read the baked texture, or to compute the noise. */
+  /**
+   * Compile the march and the shadow map to read the baked texture, or to compute the noise, over
+   * the lattice's period. A new period (or size) drops the bakes: the next is made at once, so
+   * the march never reads a texture of another period.
+   */
   private chooseNoise(): void {
+    const lattice = cloudLattice(this.controls);
+    if (lattice.period !== this.lattice.period || lattice.size !== this.lattice.size) {
+      for (const t of this.bakeTargets) t?.dispose();
+      this.bakeTargets = [null, null];
+      this.uniforms.uBakedNoise.value = null;
+      this.bakeDirty = true;
+    }
+    this.lattice = lattice;
+    this.perm.setPeriod(lattice.period);
+    this.bake.material.uniforms.uTexelsPerCell!.value = lattice.size / lattice.period;
+    const tile = tilePeriod(this.controls) > 0;
     const baked = this.baked;
-    for (const m of [this.mesh.material, this.shadow.material]) {
-      if (baked === 'BAKED_NOISE' in m.defines) continue;
-      if (baked) m.defines.BAKED_NOISE = BAKE_PERIOD;
-      else delete m.defines.BAKED_NOISE;
+    for (const m of [this.mesh.material, this.shadow.material, this.bake.material]) {
+      setPeriodDefines(m, lattice.period, tile);
+      if (m === this.bake.material) continue;
+      const want = baked ? lattice.period : undefined;
+      if (m.defines.BAKED_NOISE === want) continue;
+      if (want === undefined) delete m.defines.BAKED_NOISE;
+      else m.defines.BAKED_NOISE = want;
       m.needsUpdate = true;
     }
     this.changed = true;

@@ -40,7 +40,8 @@ export function createGui(store: ParamStore, actions: GuiActions, preset = PRESE
   folders.get('view')!.add(actions, 'reset').name('Reset');
 
   // Interpolation only shapes value noise: grey it out for the others. Only a basis that tiles
-  // can be baked (simplex's skewed lattice does not): grey out the cloud's Noise source for it.
+  // can be baked or given a period (simplex's skewed lattice does not), and Gabor is always
+  // baked: grey out the cloud's Noise source for those, and Period for simplex.
   const follow = (group: 'planet' | 'cloud', property: string, shown: (basis: string) => boolean): void => {
     const controller = folders.get(group)!.controllers.find((c) => c.property === property);
     const sync = (): void => void controller?.enable(shown(store.params[group].basis as string));
@@ -51,8 +52,9 @@ export function createGui(store: ParamStore, actions: GuiActions, preset = PRESE
     follow(group, 'interpolation', (basis) => basis === 'value');
     for (const property of ['worleyReturn', 'distance', 'jitter']) follow(group, property, (basis) => basis === 'worley');
     for (const property of GABOR_CONTROLS) follow(group, property, (basis) => basis === 'gabor');
+    follow(group, 'period', (basis) => PERIODIC_BASES.includes(basis));
   }
-  follow('cloud', 'noiseSource', (basis) => PERIODIC_BASES.includes(basis));
+  follow('cloud', 'noiseSource', (basis) => PERIODIC_BASES.includes(basis) && basis !== 'gabor');
 
   addShareFolder(gui, store, actions);
   // Writes from the URL, presets or the console API show in the panel too.

@@ -1,9 +1,9 @@
 // The one parameter schema. GUI ranges, shader uniforms and URL parsing all read it:
 // adding a control is one entry here.
-import { BASES, FRACTALS } from './noise/fbm';
-import { INTERPOLATIONS } from './noise/value';
+import { BASES, FRACTALS, PERIODIC_BASES, type Basis, type Fbm, type Fractal } from './noise/fbm';
+import { INTERPOLATIONS, type Interpolation } from './noise/value';
 import { GABOR_DIRECTIONS } from './noise/gabor';
-import { WORLEY_DISTANCES, WORLEY_RETURNS } from './noise/worley';
+import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from './noise/worley';
 import { QUALITIES } from './quality';
 
 export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view';
@@ -55,9 +55,7 @@ export const PALETTES = ['terrain', 'cosine', 'gas giant', 'lunar'] as const;
 /** The noise controls planet and cloud share, each with its own values. */
 function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number }): ParamSpec[] {
   return [
-    // Not Gabor for the cloud yet: its 27 cells of impulses at every sample (or texel of the bake)
-    // cost minutes a frame on a software renderer. Last in BASES, so the indices still agree.
-    variant(`${g}.basis`, 'Basis', g === 'cloud' ? BASES.filter((b) => b !== 'gabor') : BASES, 'perlin', 'NOISE_BASIS'),
+    variant(`${g}.basis`, 'Basis', BASES, 'perlin', 'NOISE_BASIS'),
     variant(`${g}.interpolation`, 'Interpolation', INTERPOLATIONS, 'quintic', 'NOISE_INTERPOLATION'),
     // Worley only: f1 the nearest feature point's distance, f2 the second's, f2-f1 the borders.
     variant(`${g}.worleyReturn`, 'Cells: f1 near, f2 next', WORLEY_RETURNS, 'f1', 'WORLEY_RETURN'),
@@ -77,6 +75,8 @@ function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence:
     num(`${g}.lacunarity`, 'Lacunarity', d.lacunarity, 1, 4, 0.01, 'uLacunarity'),
     num(`${g}.warp`, 'Warp', 0, 0, 2, 0.01, 'uWarp'),
     num(`${g}.seed`, 'Seed', d.seed, 0, 9999, 1, 'uSeed'),
+    // Tileable noise: repeats every period / frequency along each axis (src/noise/fbm.ts).
+    num(`${g}.period`, 'Period (cells, 0 off)', 0, 0, 256, 1),
   ];
 }
 
@@ -107,6 +107,8 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('light.elevation', 'Elevation', 19.1, -90, 90, 0.1),
 
   num('animation.speed', 'Speed', 1, 0, 5, 0.01),
+  // Time that loops: what moves comes back to where it was every `loop` seconds of scene time.
+  num('animation.loop', 'Loop (s, 0 off)', 0, 0, 120, 0.5),
   bool('animation.paused', 'Pause', false),
 
   bool('view.wireframe', 'Wireframe', false),
@@ -118,7 +120,37 @@ export const SCHEMA: readonly ParamSpec[] = [
 export const GABOR_CONTROLS: readonly string[] = ['gaborDirections', 'gaborFrequency', 'orientation', 'bandwidth', 'impulses'];
 
 /** The planet parameters its height field depends on (the bake and the analysis both follow these). */
-export const PLANET_HEIGHT_INPUTS: readonly string[] = ['octaves', 'persistence', 'frequency', 'lacunarity', 'warp', 'seed', 'basis', 'interpolation', 'fractal', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS].map((k) => `planet.${k}`);
+export const NOISE_INPUTS: readonly string[] = ['octaves', 'persistence', 'frequency', 'lacunarity', 'warp', 'seed', 'period', 'basis', 'interpolation', 'fractal', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS];
+export const PLANET_HEIGHT_INPUTS: readonly string[] = NOISE_INPUTS.map((k) => `planet.${k}`);
+
+/** The period an object's noise repeats with: its Period where its basis can tile (simplex cannot), else 0. */
+export function tilePeriod(values: Params['planet']): number {
+  return PERIODIC_BASES.includes(values.basis as string) ? (values.period as number) : 0;
+}
+
+/** An object's noise controls as the twins' settings (src/noise/fbm.ts); Gabor's orientation in radians. */
+export function fbmOf(values: Params['planet']): Omit<Fbm, 'perm'> {
+  return {
+    octaves: values.octaves as number,
+    persistence: values.persistence as number,
+    lacunarity: values.lacunarity as number,
+    frequency: values.frequency as number,
+    basis: values.basis as Basis,
+    interpolation: values.interpolation as Interpolation,
+    fractal: values.fractal as Fractal,
+    warp: values.warp as number,
+    seed: values.seed as number,
+    worleyReturn: values.worleyReturn as WorleyReturn,
+    distance: values.distance as WorleyDistance,
+    jitter: values.jitter as number,
+    gaborFrequency: values.gaborFrequency as number,
+    orientation: ((values.orientation as number) * Math.PI) / 180,
+    bandwidth: values.bandwidth as number,
+    impulses: values.impulses as number,
+    isotropic: values.gaborDirections === 'isotropic',
+    period: tilePeriod(values),
+  };
+}
 
 export const SPEC_BY_PATH: ReadonlyMap<string, ParamSpec> = new Map(SCHEMA.map((s) => [s.path, s]));
 

@@ -13,21 +13,41 @@ import { permutationTable } from './noise/perlin';
  */
 export class PermTextures {
   readonly cell = texture(new Uint8Array(256 * 256 * 4), 256, 256, THREE.RGBAFormat);
-  readonly pair: THREE.DataTexture;
+  private pairTexture!: THREE.DataTexture;
+  private periodCells = -1;
+  private seed: number;
+  /** The materials' uniforms: they follow a change of period. */
+  readonly uniforms: { uPermCell: { value: THREE.DataTexture }; uPermPair: { value: THREE.DataTexture } };
 
-  constructor(seed = 0, readonly period = 0) {
-    if (period !== 0 && !(Number.isInteger(period) && period >= 1 && period <= 256)) throw new RangeError(`PermTextures: the period must be a whole number of cells from 1 to 256, not ${period}`);
-    this.pair = period ? texture(new Uint8Array(256 * period * 2), 256, period, THREE.RGFormat) : texture(new Uint8Array(512 * 2), 512, 1, THREE.RGFormat);
-    this.reseed(seed);
+  constructor(seed = 0, period = 0) {
+    this.seed = seed;
+    this.uniforms = { uPermCell: { value: this.cell }, uPermPair: { value: this.cell } };
+    this.setPeriod(period);
   }
 
-  get uniforms(): { uPermCell: { value: THREE.DataTexture }; uPermPair: { value: THREE.DataTexture } } {
-    return { uPermCell: { value: this.cell }, uPermPair: { value: this.pair } };
+  get period(): number {
+    return this.periodCells;
+  }
+
+  get pair(): THREE.DataTexture {
+    return this.pairTexture;
+  }
+
+  /** Lay the tables out for another period (0 for none). */
+  setPeriod(period: number): void {
+    if (period !== 0 && !(Number.isInteger(period) && period >= 1 && period <= 256)) throw new RangeError(`PermTextures: the period must be a whole number of cells from 1 to 256, not ${period}`);
+    if (period === this.periodCells) return;
+    this.pairTexture?.dispose();
+    this.periodCells = period;
+    this.pairTexture = period ? texture(new Uint8Array(256 * period * 2), 256, period, THREE.RGFormat) : texture(new Uint8Array(512 * 2), 512, 1, THREE.RGFormat);
+    this.uniforms.uPermPair.value = this.pairTexture;
+    this.reseed(this.seed);
   }
 
   reseed(seed: number): void {
+    this.seed = seed;
     const p = permutationTable(seed);
-    const P = this.period || 256;
+    const P = this.periodCells || 256;
     const cell = this.cell.image.data as Uint8Array;
     for (let Y = 0; Y < 256; Y++) {
       for (let X = 0; X < 256; X++) {
@@ -35,13 +55,13 @@ export class PermTextures {
         const a = p[x]!, b = p[(x + 1) % P]!, o = (Y * 256 + X) * 4;
         // Unwrapped (P = 256) these are p[A], p[A + 1], p[B], p[B + 1] as Perlin indexes them.
         cell[o] = p[a + y]!;
-        cell[o + 1] = p[a + (this.period ? y1 : y + 1)]!;
+        cell[o + 1] = p[a + y1]!;
         cell[o + 2] = p[b + y]!;
-        cell[o + 3] = p[b + (this.period ? y1 : y + 1)]!;
+        cell[o + 3] = p[b + y1]!;
       }
     }
-    const pair = this.pair.image.data as Uint8Array;
-    if (this.period) {
+    const pair = this.pairTexture.image.data as Uint8Array;
+    if (this.periodCells) {
       for (let Z = 0; Z < P; Z++) {
         for (let i = 0; i < 256; i++) {
           pair[2 * (Z * 256 + i)] = p[i + Z]!;
@@ -55,12 +75,12 @@ export class PermTextures {
       }
     }
     this.cell.needsUpdate = true;
-    this.pair.needsUpdate = true;
+    this.pairTexture.needsUpdate = true;
   }
 
   dispose(): void {
     this.cell.dispose();
-    this.pair.dispose();
+    this.pairTexture.dispose();
   }
 }
 
@@ -69,4 +89,20 @@ function texture(data: Uint8Array, width: number, height: number, format: THREE.
   t.name = 'permutation';
   t.unpackAlignment = 1;
   return t;
+}
+
+/**
+ * Set a material's period defines: NOISE_PERIOD, the cells the basis's lattice wraps after (0:
+ * none), and TILE_OCTAVES, which makes every octave a whole multiple of the first so the fractal
+ * repeats too (src/shaders/noise/fbm.glsl). Recompiles only on a change.
+ */
+export function setPeriodDefines(material: { defines: Record<string, unknown>; needsUpdate: boolean }, lattice: number, tileOctaves: boolean): void {
+  const d = material.defines;
+  const want: Record<string, unknown> = { NOISE_PERIOD: lattice || undefined, TILE_OCTAVES: tileOctaves ? '' : undefined };
+  for (const [name, value] of Object.entries(want)) {
+    if (d[name] === value) continue;
+    if (value === undefined) delete d[name];
+    else d[name] = value;
+    material.needsUpdate = true;
+  }
 }

@@ -1,8 +1,8 @@
 import * as THREE from 'three';
 import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
-import { PLANET_HEIGHT_INPUTS } from './params';
+import { PLANET_HEIGHT_INPUTS, tilePeriod } from './params';
 import { gaborUniforms } from './gabor-uniforms';
-import { PermTextures } from './perm-texture';
+import { PermTextures, setPeriodDefines } from './perm-texture';
 import { shaders } from './shaders';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
@@ -24,6 +24,8 @@ export class Planet {
   readonly baked: boolean;
   private detail: number;
   private readonly perm: PermTextures;
+  /** The material that computes the noise: the bake's, or the planet's own when nothing is baked. */
+  private readonly noiseMaterial: THREE.ShaderMaterial;
   private readonly bakeScene = new THREE.Scene();
   private readonly bakeCamera = new THREE.Camera();
   private readonly bakePoints: THREE.Points<THREE.BufferGeometry, THREE.ShaderMaterial> | null = null;
@@ -33,7 +35,7 @@ export class Planet {
 
   constructor(store: ParamStore, shared: { uSunDirection: { value: THREE.Vector3 } } & Record<string, THREE.IUniform>, canBake: boolean) {
     this.baked = canBake;
-    this.perm = new PermTextures(store.params.planet.seed as number);
+    this.perm = new PermTextures(store.params.planet.seed as number, tilePeriod(store.params.planet));
     const gabor = gaborUniforms(store, 'planet');
     const noise = { ...store.uniforms('planet'), ...this.perm.uniforms, ...gabor.uniforms };
     this.listening.push(store.bindUniforms('planet', noise), gabor.stop);
@@ -65,13 +67,23 @@ export class Planet {
         blending: THREE.NoBlending,
       });
       this.listening.push(store.bindDefines('planet', bake));
+      this.noiseMaterial = bake;
       this.bakePoints = new THREE.Points(pointsOf(this.mesh.geometry), bake);
       this.bakePoints.frustumCulled = false;
       this.bakeScene.add(this.bakePoints);
       for (const path of [...PLANET_HEIGHT_INPUTS, 'planet.detail']) this.listening.push(store.on(path, () => (this.bakeDirty = true)));
     } else {
       this.listening.push(store.bindDefines('planet', material));
+      this.noiseMaterial = material;
     }
+    // The period: Perlin's tables and the defines follow it, and the basis (simplex does not tile).
+    const period = (): void => {
+      const p = tilePeriod(store.params.planet);
+      this.perm.setPeriod(p);
+      setPeriodDefines(this.noiseMaterial, p, p > 0);
+    };
+    period();
+    this.listening.push(store.on('planet.period', period), store.on('planet.basis', period));
 
     this.listening.push(
       store.on('planet.seed', (seed) => this.perm.reseed(seed as number)),

@@ -31,7 +31,8 @@ export interface SampleOptions {
   isotropic?: boolean;
   /** Gabor's F0 when it is the basis of 'fbm' (whose `frequency` is the fractal's). */
   gaborFrequency?: number;
-  /** Lattice cells after which Perlin, value and Worley noise repeat along each axis (1–256); 0 or absent for none. */
+  /** Lattice cells after which the noise repeats along each axis (1–256; 0 or absent for none): a
+   * basis every `period`, a fractal every period / frequency (its octaves whole multiples). */
   period?: number;
   /** 'mediump' applies to the sine hash only: it is the function whose precision story matters. */
   precision?: 'highp' | 'mediump';
@@ -52,7 +53,7 @@ export class GpuSampler {
   private readonly camera = new THREE.Camera();
   private readonly quad: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
   private readonly materials: Record<'highp' | 'mediump', THREE.ShaderMaterial>;
-  private perm = new PermTextures(0);
+  private readonly perm = new PermTextures(0);
   private permSeed = 0;
 
   constructor(private readonly renderer: THREE.WebGLRenderer) {
@@ -114,6 +115,7 @@ export class GpuSampler {
       WORLEY_RETURN: indexOf(WORLEY_RETURNS, options.return, 'f1', 'return'),
       WORLEY_DISTANCE: indexOf(WORLEY_DISTANCES, options.distance, 'euclidean', 'distance'),
       NOISE_PERIOD: period || undefined,
+      TILE_OCTAVES: period ? '' : undefined,
       GABOR_DIRECTIONS: (options.isotropic ?? GABOR_DEFAULTS.isotropic) ? 0 : 1,
     };
     // F0 is `frequency` for the Gabor function itself, `gaborFrequency` under a fractal (whose own frequency that is).
@@ -131,16 +133,9 @@ export class GpuSampler {
     u.uJitter!.value = jitter;
     const seed = Math.trunc(options.seed ?? 0);
     u.uSeed!.value = seed;
-    if (period !== this.perm.period) {
-      // Perlin's tables are laid out for the period (src/perm-texture.ts).
-      this.perm.dispose();
-      this.perm = new PermTextures(seed, period);
-      this.permSeed = seed;
-      for (const m of Object.values(this.materials)) {
-        m.uniforms.uPermCell!.value = this.perm.cell;
-        m.uniforms.uPermPair!.value = this.perm.pair;
-      }
-    } else if (seed !== this.permSeed) {
+    // Perlin's tables are laid out for the period (src/perm-texture.ts).
+    this.perm.setPeriod(period);
+    if (seed !== this.permSeed) {
       this.perm.reseed(seed);
       this.permSeed = seed;
     }

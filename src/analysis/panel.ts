@@ -1,7 +1,5 @@
-import type { Basis, Fbm, Fractal } from '../noise/fbm';
-import type { WorleyDistance, WorleyReturn } from '../noise/worley';
-import type { Interpolation } from '../noise/value';
-import { PLANET_HEIGHT_INPUTS } from '../params';
+import type { Fbm } from '../noise/fbm';
+import { PLANET_HEIGHT_INPUTS, fbmOf } from '../params';
 import { narrowScreen } from '../layout';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import type { Analysis } from './spectrum';
@@ -53,26 +51,7 @@ export class AnalysisPanel {
   }
 
   private spec(): Omit<Fbm, 'perm'> {
-    const p = this.store.params.planet;
-    return {
-      octaves: p.octaves as number,
-      persistence: p.persistence as number,
-      lacunarity: p.lacunarity as number,
-      frequency: p.frequency as number,
-      basis: p.basis as Basis,
-      interpolation: p.interpolation as Interpolation,
-      fractal: p.fractal as Fractal,
-      warp: p.warp as number,
-      seed: p.seed as number,
-      worleyReturn: p.worleyReturn as WorleyReturn,
-      distance: p.distance as WorleyDistance,
-      jitter: p.jitter as number,
-      gaborFrequency: p.gaborFrequency as number,
-      orientation: ((p.orientation as number) * Math.PI) / 180,
-      bandwidth: p.bandwidth as number,
-      impulses: p.impulses as number,
-      isotropic: p.gaborDirections === 'isotropic',
-    };
+    return fbmOf(this.store.params.planet);
   }
 
   /** Send the latest parameters; while a job runs, remember that newer ones wait. */

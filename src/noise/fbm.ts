@@ -34,7 +34,9 @@ export interface Fbm {
   bandwidth?: number;
   impulses?: number;
   isotropic?: boolean;
-  /** Lattice cells after which each octave's basis repeats (Perlin, value and Worley); 0 for none. */
+  /** Lattice cells after which the noise repeats at the first octave's frequency (0 for none). Each
+   * octave's frequency is then a whole multiple of the first's (octaveFrequency), so the whole sum
+   * repeats every period / frequency along each axis. Simplex wraps its hashes but does not tile. */
   period?: number;
   /** Perlin's table, permutationTable(seed); the reference table when absent. */
   perm?: Uint8Array;
@@ -46,6 +48,39 @@ export function octaveDrift(i: number): [number, number, number] {
   return [Math.sin(1.7 * i + 0.3) * speed, Math.cos(2.3 * i + 0.1) * speed, Math.sin(0.9 * i + 1.3) * speed];
 }
 
+/**
+ * Octave i's offset in its own lattice at `time`: the drift times time, or with a loop (> 0, in
+ * the same units) a circle of the drift's speed that closes every `loop`, so the noise at time t
+ * and t + loop is the same and nothing jumps. The circle leaves along the drift, as the line does.
+ */
+export function octaveOffset(i: number, time: number, loop = 0): [number, number, number] {
+  const d = octaveDrift(i);
+  if (!(loop > 0)) return [d[0] * time, d[1] * time, d[2] * time];
+  const speed = Math.hypot(...d);
+  const u = d.map((c) => c / speed);
+  // The circle's other axis: perpendicular to the drift, level (no drift is straight up).
+  const e = normalize([u[1]!, -u[0]!, 0]);
+  const phase = (2 * Math.PI * (time - loop * Math.floor(time / loop))) / loop;
+  const r = (speed * loop) / (2 * Math.PI);
+  const a = r * Math.sin(phase), b = r * (1 - Math.cos(phase));
+  return [a * u[0]! + b * e[0], a * u[1]! + b * e[1], a * u[2]! + b * e[2]];
+}
+
+function normalize(v: [number, number, number]): [number, number, number] {
+  const n = Math.hypot(...v);
+  return [v[0] / n, v[1] / n, v[2] / n];
+}
+
+/**
+ * Octave i's frequency. Without a period, frequency × lacunarity^i. With one, the multiple is
+ * rounded to a whole number (at least 1), so each octave's lattice repeats a whole number of
+ * times within the first octave's period, whatever the lacunarity.
+ */
+export function octaveFrequency(s: Pick<Fbm, 'frequency' | 'lacunarity' | 'period'>, i: number): number {
+  const multiple = s.lacunarity ** i;
+  return s.frequency * (s.period ? Math.max(1, Math.floor(multiple + 0.5)) : multiple);
+}
+
 const gaborOf = (s: Fbm) => ({ frequency: s.gaborFrequency, orientation: s.orientation, bandwidth: s.bandwidth, impulses: s.impulses, isotropic: s.isotropic, seed: s.seed, period: s.period });
 const worleyOf = (s: Fbm) => ({ return: s.worleyReturn, distance: s.distance, jitter: s.jitter, seed: s.seed, period: s.period });
 
@@ -53,14 +88,14 @@ export function basisNoise3d(x: number, y: number, z: number, s: Fbm): Jet {
   if (s.basis === 'value') return valueNoise3d(x, y, z, s.interpolation ?? 'quintic', s.seed ?? 0, s.period);
   if (s.basis === 'worley') return worleyNoise3d(x, y, z, worleyOf(s));
   if (s.basis === 'gabor') return gaborNoise3d(x, y, z, gaborOf(s));
-  return s.basis === 'simplex' ? simplexNoise3d(x, y, z, s.perm) : improvedNoise3d(x, y, z, s.perm, s.period);
+  return s.basis === 'simplex' ? simplexNoise3d(x, y, z, s.perm, s.period) : improvedNoise3d(x, y, z, s.perm, s.period);
 }
 
 export function basisNoise3(x: number, y: number, z: number, s: Fbm): number {
   if (s.basis === 'value') return valueNoise3(x, y, z, s.interpolation ?? 'quintic', s.seed ?? 0, s.period);
   if (s.basis === 'worley') return worleyNoise3(x, y, z, worleyOf(s));
   if (s.basis === 'gabor') return gaborNoise3(x, y, z, gaborOf(s));
-  return s.basis === 'simplex' ? simplexNoise3(x, y, z, s.perm) : improvedNoise3(x, y, z, s.perm, s.period);
+  return s.basis === 'simplex' ? simplexNoise3(x, y, z, s.perm, s.period) : improvedNoise3(x, y, z, s.perm, s.period);
 }
 
 export function shapeOctave(n: number, fractal: Fractal = 'fbm'): number {
@@ -78,13 +113,16 @@ export function shapeOctaveD(n: Jet, fractal: Fractal = 'fbm'): Jet {
   return [(1 - a) * (1 - a), k * n[1], k * n[2], k * n[3]];
 }
 
-export function fbmSum(x: number, y: number, z: number, s: Fbm, time = 0): number {
-  let sum = 0, norm = 0, amp = 1, freq = s.frequency;
+/** Each octave's offset in its lattice: none, or octaveOffset(i, time, loop) for moving noise. */
+export type Offsets = readonly (readonly [number, number, number])[];
+
+export function fbmSum(x: number, y: number, z: number, s: Fbm, offsets: Offsets = []): number {
+  let sum = 0, norm = 0, amp = 1;
   for (let i = 0; i < s.octaves; i++) {
-    const [dx, dy, dz] = octaveDrift(i);
-    sum += amp * shapeOctave(basisNoise3(x * freq + time * dx, y * freq + time * dy, z * freq + time * dz, s), s.fractal);
+    const freq = octaveFrequency(s, i);
+    const [dx, dy, dz] = offsets[i] ?? [0, 0, 0];
+    sum += amp * shapeOctave(basisNoise3(x * freq + dx, y * freq + dy, z * freq + dz, s), s.fractal);
     norm += amp;
-    freq *= s.lacunarity;
     amp *= s.persistence;
   }
   return sum / norm;
@@ -92,29 +130,29 @@ export function fbmSum(x: number, y: number, z: number, s: Fbm, time = 0): numbe
 
 export function fbmSumD(x: number, y: number, z: number, s: Fbm): Jet {
   const sum: Jet = [0, 0, 0, 0];
-  let norm = 0, amp = 1, freq = s.frequency;
+  let norm = 0, amp = 1;
   for (let i = 0; i < s.octaves; i++) {
+    const freq = octaveFrequency(s, i);
     const n = shapeOctaveD(basisNoise3d(x * freq, y * freq, z * freq, s), s.fractal);
     sum[0] += amp * n[0];
     for (let a = 1; a < 4; a++) sum[a]! += amp * n[a]! * freq;
     norm += amp;
-    freq *= s.lacunarity;
     amp *= s.persistence;
   }
   return sum.map((v) => v / norm) as Jet;
 }
 
 /** The fractal sum at (x, y, z), domain-warped when s.warp is non-zero: f(p + k f(p)). */
-export function fbm(x: number, y: number, z: number, s: Fbm, time = 0): number {
+export function fbm(x: number, y: number, z: number, s: Fbm, offsets: Offsets = []): number {
   const k = s.warp ?? 0;
   if (k !== 0) {
-    const w = k * fbmSum(x, y, z, s, time);
+    const w = k * fbmSum(x, y, z, s, offsets);
     x += w; y += w; z += w;
   }
-  return fbmSum(x, y, z, s, time);
+  return fbmSum(x, y, z, s, offsets);
 }
 
-/** fbm and its gradient (time 0). */
+/** fbm and its gradient (still). */
 export function fbmD(x: number, y: number, z: number, s: Fbm): Jet {
   const k = s.warp ?? 0;
   if (k === 0) return fbmSumD(x, y, z, s);

@@ -37,8 +37,9 @@ export function simplexCorners(x0: number, y0: number, z0: number): [[number, nu
   return [[0, 1, 0], [1, 1, 0]];
 }
 
-/** Simplex noise and its analytic gradient: [n, dn/dx, dn/dy, dn/dz]. */
-export function simplexNoise3d(x: number, y: number, z: number, p: Uint8Array = REFERENCE): Jet {
+/** Simplex noise and its analytic gradient: [n, dn/dx, dn/dy, dn/dz]. With a period the corner
+ * hashes wrap as Perlin's do (the GLSL shares their tables); that does not make it tile. */
+export function simplexNoise3d(x: number, y: number, z: number, p: Uint8Array = REFERENCE, period = 0): Jet {
   // Skewed in parts, p = P + f with P on the cube lattice: P's skew is m whole cells and r thirds,
   // so only small numbers meet f, and float32 (in the GLSL) keeps the offsets exact far out.
   const X = Math.floor(x), Y = Math.floor(y), Z = Math.floor(z);
@@ -52,7 +53,7 @@ export function simplexNoise3d(x: number, y: number, z: number, p: Uint8Array = 
   const i = X + m + cx, j = Y + m + cy, k = Z + m + cz;
   const [o1, o2] = simplexCorners(x0, y0, z0);
   // The cube's 8 corner hashes, 000, 100, 010, 110, 001, 101, 011, 111: a simplex uses 4.
-  const h = cornerHashes(i & 255, j & 255, k & 255, p);
+  const h = period ? cornerHashes(i, j, k, p, period) : cornerHashes(i & 255, j & 255, k & 255, p);
   const out: Jet = [0, 0, 0, 0];
   const offsets: [number, number, number][] = [[0, 0, 0], o1, o2, [1, 1, 1]];
   offsets.forEach((o, n) => {
@@ -71,6 +72,6 @@ export function simplexNoise3d(x: number, y: number, z: number, p: Uint8Array = 
   return out.map((v) => v * SIMPLEX_SCALE) as Jet;
 }
 
-export function simplexNoise3(x: number, y: number, z: number, p: Uint8Array = REFERENCE): number {
-  return simplexNoise3d(x, y, z, p)[0];
+export function simplexNoise3(x: number, y: number, z: number, p: Uint8Array = REFERENCE, period = 0): number {
+  return simplexNoise3d(x, y, z, p, period)[0];
 }

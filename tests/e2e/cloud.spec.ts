@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { differenceMask, diffFraction, openApp, shoot } from './helpers';
+import { differenceMask, diffFraction, meanLuma, openApp, shoot } from './helpers';
 
 /** Largest channel difference at each pixel, over the pixels in `mask` (all if none). */
 function errors(a: PNG, b: PNG, mask?: Uint8Array): { mean: number; over: (level: number) => number } {
@@ -196,5 +196,41 @@ test.describe('baked noise', () => {
     expect(progress.slice(0, 7)).toEqual([1, 2, 3, 4, 5, 6, 7].map((k) => [24 * k, true]));
     expect(progress[7]).toEqual([null, false]);
     expect(progress[8]).toEqual([null, false]);
+  });
+
+  test('Gabor is baked over 8 cells, even for Reference, and draws a cloud of its own', async ({ page }) => {
+    await openApp(page, '?t=2&planet.enabled=false&cloud.quality=low');
+    const perlin = await shoot(page);
+    await page.evaluate(() => (window.noiseLab!.set('cloud.basis', 'gabor'), window.noiseLab!.renderAt(2)));
+    const state = () => page.evaluate(() => {
+      const { cloud } = window.noiseLab!.app;
+      return { baked: cloud.baked, define: cloud.mesh.material.defines.BAKED_NOISE, bytes: cloud.lastBake?.bytes };
+    });
+    // 8 cells at 8 texels a cell: 64³ half floats.
+    expect(await state()).toEqual({ baked: true, define: 8, bytes: 64 ** 3 * 2 });
+    const gabor = await shoot(page);
+    expect(diffFraction(perlin, gabor, 24)).toBeGreaterThan(0.02);
+    // Still a cloud: something drawn over the sky's dark background.
+    expect(meanLuma(gabor)).toBeGreaterThan(meanLuma(perlin) * 0.5);
+    await page.evaluate(() => (window.noiseLab!.set('cloud.quality', 'reference'), window.noiseLab!.renderAt(2)));
+    expect((await state()).baked).toBe(true);
+  });
+
+  test("the cloud's Period sets the lattice it bakes and computes over", async ({ page }) => {
+    await openApp(page, '?t=2&planet.enabled=false&cloud.quality=low&cloud.period=4');
+    const state = () => page.evaluate(() => {
+      const { cloud } = window.noiseLab!.app;
+      const d = cloud.mesh.material.defines;
+      return { period: d.NOISE_PERIOD, tile: 'TILE_OCTAVES' in d, baked: d.BAKED_NOISE, bytes: cloud.lastBake?.bytes };
+    });
+    // 4 cells at 6 texels a cell.
+    expect(await state()).toEqual({ period: 4, tile: true, baked: 4, bytes: 24 ** 3 * 2 });
+    const four = await shoot(page);
+    await page.evaluate(() => (window.noiseLab!.set('cloud.period', 0), window.noiseLab!.renderAt(2)));
+    expect(await state()).toEqual({ period: 32, tile: false, baked: 32, bytes: 192 ** 3 * 2 });
+    expect(diffFraction(four, await shoot(page), 24)).toBeGreaterThan(0.01);
+    // Simplex does not tile: its Period is ignored (and greyed out in the panel).
+    await page.evaluate(() => (window.noiseLab!.set('cloud.basis', 'simplex'), window.noiseLab!.set('cloud.period', 4), window.noiseLab!.renderAt(2)));
+    expect(await page.evaluate(() => 'TILE_OCTAVES' in window.noiseLab!.app.cloud.mesh.material.defines)).toBe(false);
   });
 });

@@ -122,6 +122,30 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     expect(Math.max(...Array.from(a, (v, i) => Math.abs(v - b[i]!)))).toBeGreaterThan(0.3);
   });
 
+  test('a tileable fractal (a period set) matches its twin and repeats after period / frequency, every basis that tiles', async ({ page }) => {
+    // Lacunarity 2.3 rounds to octaves at 1, 2, 5 and 12 times the first: whole multiples, so
+    // each octave repeats inside the first's period. |x| ≤ 4, where float32 holds p · 12 to 4e-6.
+    const near = points.filter((_, i) => i < 1024 * 3);
+    const forms = [{ basis: 'perlin' }, { basis: 'value', interpolation: 'cubic', fractal: 'ridged' }, { basis: 'worley', worleyReturn: 'f2-f1', warp: 0.3 }, { basis: 'gabor', gaborFrequency: 1.5, impulses: 4, fractal: 'turbulence' }] as const;
+    for (const extra of forms) {
+      const s: Fbm = { octaves: 4, persistence: 0.6, lacunarity: 2.3, frequency: 1, seed: 3, perm: permutationTable(3), period: 8, ...extra };
+      const options = { ...s, return: s.worleyReturn };
+      const at = await gpu(page, 'fbm', near, options);
+      const r = maxError(near, at, (x, y, z) => fbm(x, y, z, s));
+      expect(r.max, `${JSON.stringify(extra)}, worst at ${r.at}`).toBeLessThanOrEqual(1e-4);
+      let differ = 0;
+      for (let axis = 0; axis < 3; axis++) {
+        const there = await gpu(page, 'fbm', near.map((v, i) => (i % 3 === axis ? v + 8 : v)), options);
+        const worst = Math.max(...Array.from(at, (v, i) => Math.abs(v - there[i]!)));
+        expect(worst, `${JSON.stringify(extra)} along axis ${axis}`).toBeLessThanOrEqual(5e-5);
+        const half = await gpu(page, 'fbm', near.map((v, i) => (i % 3 === axis ? v + 4 : v)), options);
+        differ += Array.from(at, (v, i) => Math.abs(v - half[i]!)).filter((d) => d > 1e-3).length;
+      }
+      // Half a period on is another noise.
+      expect(differ, JSON.stringify(extra)).toBeGreaterThan(0.9 * at.length * 3);
+    }
+  });
+
   test('value noise with each interpolation, in 3D and 2D', async ({ page }) => {
     for (const interpolation of INTERPOLATIONS) {
       const r3 = maxError(points, await gpu(page, 'value', points, { interpolation, seed: 3 }), (x, y, z) => valueNoise3(x, y, z, interpolation, 3));

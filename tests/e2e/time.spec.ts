@@ -76,3 +76,38 @@ test('renderSequence refuses bad arguments with a clear error', async ({ page })
   expect(errors[3]).toMatch(/dt must be a finite number/);
   expect(errors[4]).toMatch(/orbit must be a finite number/);
 });
+
+test.describe('time that loops', () => {
+  test('with a loop, the frame at t and at t + loop are the same, the spinning planet too; half a loop on differs', async ({ page }) => {
+    await openApp(page, '?t=1.3&animation.loop=4&cloud.quality=low');
+    const a = await shoot(page);
+    await page.evaluate(() => window.noiseLab!.renderAt(5.3));
+    expect(diffFraction(a, await shoot(page), 1)).toBe(0);
+    await page.evaluate(() => window.noiseLab!.renderAt(13.3));
+    expect(diffFraction(a, await shoot(page), 1)).toBe(0);
+    await page.evaluate(() => window.noiseLab!.renderAt(3.3));
+    expect(diffFraction(a, await shoot(page))).toBeGreaterThan(0.01);
+    // Without the loop, t + 4 is another picture.
+    await page.evaluate(() => (window.noiseLab!.set('animation.loop', 0), window.noiseLab!.renderAt(1.3)));
+    const b = await shoot(page);
+    await page.evaluate(() => window.noiseLab!.renderAt(5.3));
+    expect(diffFraction(b, await shoot(page))).toBeGreaterThan(0.01);
+  });
+
+  test('no frame jumps: across the loop’s end the cloud changes no more than between any two frames', async ({ page }) => {
+    await openApp(page, '?t=0&animation.loop=3&planet.enabled=false&cloud.quality=low');
+    const frames = [];
+    for (const t of [2.2, 2.4, 2.6, 2.8, 3.0, 3.2, 3.4]) {
+      await page.evaluate((time) => window.noiseLab!.renderAt(time), t);
+      frames.push(await shoot(page));
+    }
+    const steps = frames.slice(1).map((f, i) => diffFraction(frames[i]!, f, 4));
+    const wrap = steps[3]!; // 2.8 to 3.0, where the loop comes round
+    const others = steps.filter((_, i) => i !== 3);
+    for (const s of steps) expect(s).toBeGreaterThan(0);
+    expect(wrap).toBeLessThan(1.5 * Math.max(...others));
+    // A jump for scale: from 2.8 straight back to the loop's middle.
+    await page.evaluate(() => window.noiseLab!.renderAt(1.5));
+    expect(diffFraction(frames[3]!, await shoot(page), 4)).toBeGreaterThan(3 * Math.max(...others));
+  });
+});

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { SCHEMA, SPEC_BY_PATH, coerce, defaults, groupOf, keyOf, type NumberSpec } from '../../src/params';
+import { SCHEMA, SPEC_BY_PATH, coerce, defaults, fbmOf, groupOf, keyOf, tilePeriod, type NumberSpec } from '../../src/params';
 import { ParamStore } from '../../src/store';
 import { MULTI_SCATTER, sunDirection } from '../../src/light';
 
@@ -182,12 +182,25 @@ describe('the cloud\'s light', () => {
 });
 
 describe('bases', () => {
-  it('the planet takes every basis; the cloud all but Gabor, with the same define indices', () => {
-    const planet = SPEC_BY_PATH.get('planet.basis')!, cloud = SPEC_BY_PATH.get('cloud.basis')!;
-    expect(planet.kind === 'enum' && planet.options).toEqual(['perlin', 'value', 'simplex', 'worley', 'gabor']);
-    expect(cloud.kind === 'enum' && cloud.options).toEqual(['perlin', 'value', 'simplex', 'worley']);
+  it('planet and cloud both take every basis, with the same define indices', () => {
+    for (const path of ['planet.basis', 'cloud.basis']) {
+      const spec = SPEC_BY_PATH.get(path)!;
+      expect(spec.kind === 'enum' && spec.options).toEqual(['perlin', 'value', 'simplex', 'worley', 'gabor']);
+      expect(new ParamStore().set(path, 'gabor').ok).toBe(true);
+    }
+  });
+
+  it("an object's period holds where its basis tiles, and reaches the twins' settings", () => {
     const store = new ParamStore();
-    expect(store.set('cloud.basis', 'gabor').ok).toBe(false);
-    expect(store.set('planet.basis', 'gabor').ok).toBe(true);
+    store.set('planet.period', 12);
+    expect(tilePeriod(store.params.planet)).toBe(12);
+    expect(fbmOf(store.params.planet).period).toBe(12);
+    store.set('planet.basis', 'simplex');
+    expect(tilePeriod(store.params.planet)).toBe(0);
+    store.set('planet.basis', 'worley');
+    expect(fbmOf(store.params.planet)).toMatchObject({ basis: 'worley', period: 12, octaves: 6, frequency: 1.4 });
+    expect(store.set('cloud.period', 300).warning).toMatch(/clamped to 256/);
+    expect(store.set('animation.loop', 7.3).ok).toBe(true);
+    expect(store.params.animation.loop).toBe(7.5);
   });
 });

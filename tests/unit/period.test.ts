@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { fbm, type Fbm } from '../../src/noise/fbm';
+import { BASES, PERIODIC_BASES, fbm, octaveFrequency, type Basis, type Fbm } from '../../src/noise/fbm';
 import { improvedNoise3, permutationTable } from '../../src/noise/perlin';
 import { valueNoise3 } from '../../src/noise/value';
 import { worleyNoise3 } from '../../src/noise/worley';
@@ -44,5 +44,42 @@ describe('periodic noise', () => {
       const [x, y, z] = [rnd() * 50, rnd() * 50, rnd() * 50];
       expect(fbm(x + 16, y, z, f)).toBeCloseTo(fbm(x, y, z, f), 12);
     }
+  });
+
+  it('with a period, each octave is a whole multiple of the first (rounded lacunarity^i)', () => {
+    const f = { frequency: 1.6, lacunarity: 2.1, period: 8 };
+    expect([0, 1, 2, 3, 4].map((i) => octaveFrequency(f, i) / 1.6)).toEqual([1, 2, 4, 9, 19]);
+    expect([0, 1, 2, 3].map((i) => octaveFrequency({ ...f, lacunarity: 1.2 }, i) / 1.6)).toEqual([1, 1, 1, 2]);
+    // Without one, the lacunarity as it is.
+    expect(octaveFrequency({ ...f, period: 0 }, 3)).toBeCloseTo(1.6 * 2.1 ** 3, 12);
+  });
+
+  for (const basis of PERIODIC_BASES as Basis[]) {
+    it(`a ${basis} fractal with a period repeats after period / frequency, whatever the lacunarity, warp and fractal`, () => {
+      const f: Fbm = { octaves: 4, persistence: 0.6, lacunarity: 2.3, frequency: 1.3, period: 6, basis, perm, warp: 0.3, fractal: 'ridged', worleyReturn: 'f2-f1', gaborFrequency: 1.5, impulses: 4 };
+      const T = 6 / 1.3;
+      let differ = 0;
+      for (let n = 0; n < 40; n++) {
+        const [x, y, z] = [rnd() * 8 - 4, rnd() * 8 - 4, rnd() * 8 - 4];
+        const v = fbm(x, y, z, f);
+        expect(fbm(x + T, y, z, f)).toBeCloseTo(v, 9);
+        expect(fbm(x, y - T, z, f)).toBeCloseTo(v, 9);
+        expect(fbm(x, y, z + 2 * T, f)).toBeCloseTo(v, 9);
+        if (Math.abs(fbm(x + T / 2, y, z, f) - v) > 1e-3) differ++;
+      }
+      expect(differ).toBeGreaterThan(30);
+    });
+  }
+
+  it('without a period, the same shift lands elsewhere in the noise (and only simplex cannot tile)', () => {
+    const f: Fbm = { octaves: 4, persistence: 0.6, lacunarity: 2.3, frequency: 1.3, period: 0, perm };
+    const T = 6 / 1.3;
+    // No period: the same shift lands elsewhere in the noise.
+    const gaps = Array.from({ length: 20 }, () => {
+      const [x, y, z] = [rnd() * 8, rnd() * 8, rnd() * 8];
+      return Math.abs(fbm(x + T, y, z, f) - fbm(x, y, z, f));
+    });
+    expect(Math.max(...gaps)).toBeGreaterThan(0.05);
+    expect(BASES.filter((b) => !PERIODIC_BASES.includes(b))).toEqual(['simplex']);
   });
 });

@@ -72,8 +72,4 @@ describe('fBm reference', () => {
     expect(d[1]).toBeCloseTo((fbm(x + h, y, z, s) - fbm(x - h, y, z, s)) / (2 * h), 4);
     expect(d[3]).toBeCloseTo((fbm(x, y, z + h, s) - fbm(x, y, z - h, s)) / (2 * h), 4);
   });
-
-  it('moves with time, so an animated cloud changes', () => {
-    expect(fbm(0.4, 0.2, 0.1, s, 1)).not.toBe(fbm(0.4, 0.2, 0.1, s, 0));
-  });
 });

@@ -6,7 +6,6 @@
 #include <noise_controls>
 uniform float uDensity;
 uniform float uCoverage;
-uniform float uTime;
 uniform vec3 uCenter;
 uniform vec3 uHalfSize;
 uniform bool uAdaptive;      // skip noise where it cannot make density; off for Reference
@@ -58,7 +57,7 @@ float density(vec3 p, int octaves) {
 #endif
     return 0.0;
   }
-  float n = fbm(p, controlledFbm(octaves), uTime);
+  float n = fbm(p, controlledFbm(octaves));
   return uDensity * walls * smoothstep(0.0, 0.35, base + reach * n);
 }
 

@@ -45,11 +45,18 @@ struct Fbm {
   int seed;
 };
 
-// Each octave drifts its own way, finer ones faster: animated fBm billows instead of sliding.
-vec3 octaveDrift(int i) {
-  float k = float(i);
-  float speed = 0.35 + 0.25 * k;
-  return vec3(sin(1.7 * k + 0.3), cos(2.3 * k + 0.1), sin(0.9 * k + 1.3)) * speed;
+// Each octave's offset in its own lattice (src/noise/fbm.ts octaveOffset, set each frame by what
+// moves); GL's default, zero, for whatever does not.
+uniform vec3 uOctaveOffset[MAX_OCTAVES];
+
+// Octave i's frequency (src/noise/fbm.ts octaveFrequency): with TILE_OCTAVES (a period is set) a
+// whole multiple of the first's, so every octave repeats within the first octave's period.
+float octaveFrequency(Fbm s, float multiple) {
+#ifdef TILE_OCTAVES
+  return s.frequency * max(1.0, floor(multiple + 0.5));
+#else
+  return s.frequency * multiple;
+#endif
 }
 
 vec4 basisNoise3d(vec3 p, Fbm s) {
@@ -113,13 +120,13 @@ float shapeOctave(float n) {
 #endif
 }
 
-float fbmSum(vec3 p, Fbm s, float time) {
-  float sum = 0.0, norm = 0.0, amp = 1.0, freq = s.frequency;
+float fbmSum(vec3 p, Fbm s) {
+  float sum = 0.0, norm = 0.0, amp = 1.0, multiple = 1.0;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
-    sum += amp * shapeOctave(basisNoise3(p * freq + time * octaveDrift(i), s));
+    sum += amp * shapeOctave(basisNoise3(p * octaveFrequency(s, multiple) + uOctaveOffset[i], s));
     norm += amp;
-    freq *= s.lacunarity;
+    multiple *= s.lacunarity;
     amp *= s.persistence;
   }
   return sum / norm;
@@ -127,24 +134,25 @@ float fbmSum(vec3 p, Fbm s, float time) {
 
 vec4 fbmSumD(vec3 p, Fbm s) {
   vec4 sum = vec4(0.0);
-  float norm = 0.0, amp = 1.0, freq = s.frequency;
+  float norm = 0.0, amp = 1.0, multiple = 1.0;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
+    float freq = octaveFrequency(s, multiple);
     vec4 n = shapeOctave(basisNoise3d(p * freq, s));
     sum += amp * vec4(n.x, n.yzw * freq);
     norm += amp;
-    freq *= s.lacunarity;
+    multiple *= s.lacunarity;
     amp *= s.persistence;
   }
   return sum / norm;
 }
 
-float fbm(vec3 p, Fbm s, float time) {
-  if (s.warp != 0.0) p += vec3(s.warp * fbmSum(p, s, time));
-  return fbmSum(p, s, time);
+float fbm(vec3 p, Fbm s) {
+  if (s.warp != 0.0) p += vec3(s.warp * fbmSum(p, s));
+  return fbmSum(p, s);
 }
 
-// fBm and its gradient (time 0): vec4(f, df/dx, df/dy, df/dz). With warp, the chain rule:
+// fBm and its gradient (still): vec4(f, df/dx, df/dy, df/dz). With warp, the chain rule:
 // grad f(q(p)) = grad F + k grad w (1 . grad F), where q = p + k w(p) (1, 1, 1).
 vec4 fbmD(vec3 p, Fbm s) {
   if (s.warp == 0.0) return fbmSumD(p, s);

@@ -30,7 +30,7 @@ float evaluate(vec3 p) {
 #elif SAMPLE_FUNCTION == 2
   return valueNoise2(p.xy, uSeed);
 #elif SAMPLE_FUNCTION == 3
-  return fbm(p, controlledFbm(uOctaves), 0.0);
+  return fbm(p, controlledFbm(uOctaves));
 #elif SAMPLE_FUNCTION == 4 && defined(MEDIUMP_HASH)
   return sineHashMediump(p.xy);
 #elif SAMPLE_FUNCTION == 4

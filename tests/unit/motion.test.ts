@@ -1,0 +1,52 @@
+import { describe, expect, it } from 'vitest';
+import { fbm, octaveDrift, octaveOffset, type Fbm } from '../../src/noise/fbm';
+
+const s: Fbm = { octaves: 5, persistence: 0.5, lacunarity: 2.1, frequency: 1.6 };
+const offsets = (time: number, loop = 0) => Array.from({ length: s.octaves }, (_, i) => octaveOffset(i, time, loop));
+const dist = (a: readonly number[], b: readonly number[]) => Math.hypot(...a.map((v, k) => v - b[k]!));
+
+describe('octave motion', () => {
+  it('without a loop, each octave drifts in a line: its drift times time', () => {
+    for (let i = 0; i < 6; i++) {
+      const d = octaveDrift(i);
+      expect(octaveOffset(i, 2.5)).toEqual(d.map((c) => c * 2.5));
+    }
+    expect(fbm(0.4, 0.2, 0.1, s, offsets(1))).not.toBe(fbm(0.4, 0.2, 0.1, s, offsets(0)));
+  });
+
+  it('with a loop, the offsets at t and t + loop are the same, and differ within the loop', () => {
+    const loop = 1.5;
+    for (const t of [0, 0.3, 1.49, 2.2, 17.9]) {
+      for (let i = 0; i < 6; i++) {
+        const a = octaveOffset(i, t, loop), b = octaveOffset(i, t + loop, loop), c = octaveOffset(i, t + 3 * loop, loop);
+        for (let k = 0; k < 3; k++) {
+          expect(b[k]).toBeCloseTo(a[k]!, 12);
+          expect(c[k]).toBeCloseTo(a[k]!, 12);
+        }
+        expect(dist(octaveOffset(i, t + loop / 2, loop), a)).toBeGreaterThan(0.1);
+      }
+    }
+  });
+
+  it('with a loop, moves at the drift speed and never jumps, across the wrap too', () => {
+    const loop = 2, dt = 1e-3;
+    for (let i = 0; i < 6; i++) {
+      const speed = Math.hypot(...octaveDrift(i));
+      let worst = 0;
+      for (let t = -0.05; t < 2 * loop; t += 0.0371) worst = Math.max(worst, dist(octaveOffset(i, t + dt, loop), octaveOffset(i, t, loop)) / dt);
+      // A circle at constant speed: every step is the speed times dt (a jump would be far more).
+      expect(worst).toBeCloseTo(speed, 3);
+      // It leaves along the drift, as the line does.
+      const start = octaveOffset(i, dt, loop).map((c) => c / dt);
+      expect(dist(start, octaveDrift(i))).toBeLessThan(1e-2);
+    }
+  });
+
+  it('makes the noise itself periodic in time', () => {
+    const loop = 3;
+    for (const [x, y, z] of [[0.1, 0.2, 0.3], [-0.7, 0.4, 0.9], [0.5, -0.5, 0.05]] as const) {
+      expect(fbm(x, y, z, s, offsets(0.8 + loop, loop))).toBeCloseTo(fbm(x, y, z, s, offsets(0.8, loop)), 10);
+      expect(Math.abs(fbm(x, y, z, s, offsets(0.8 + loop / 2, loop)) - fbm(x, y, z, s, offsets(0.8, loop)))).toBeGreaterThan(1e-3);
+    }
+  });
+});
