@@ -96,7 +96,7 @@ test.describe('time that loops', () => {
 
   test('no frame jumps: across the loop’s end the cloud changes no more than between any two frames', async ({ page }) => {
     await openApp(page, '?t=0&animation.loop=3&planet.enabled=false&cloud.quality=low');
-    const frames = [];
+    const frames: Awaited<ReturnType<typeof shoot>>[] = [];
     for (const t of [2.2, 2.4, 2.6, 2.8, 3.0, 3.2, 3.4]) {
       await page.evaluate((time) => window.noiseLab!.renderAt(time), t);
       frames.push(await shoot(page));
