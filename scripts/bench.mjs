@@ -6,11 +6,13 @@
 //             loop draws them (temporal reuse included): the median of the last 12 frame times,
 //             and the last frame against Reference drawn still at that frame's time and camera.
 // High is measured with baked and with procedural noise; Auto runs live first and the level it
-// holds is measured. Prints tables and writes bench/results.json and each picture to bench/.
+// holds is measured. And each basis's cost per sample, all in one page (src/sampler.ts time()).
+// Prints tables and writes bench/results.json and each picture to bench/.
 //
 //   npm run bench                          SwiftShader (software WebGL2), 640x360 and 1280x720
 //   npm run bench -- --sizes 640x360 --frames 10
 //   npm run bench -- --gpu                 a real GPU's flags instead of SwiftShader's
+//   npm run bench -- --bases-only          the basis costs alone
 import { chromium } from '@playwright/test';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
@@ -32,6 +34,8 @@ const REFERENCE_FRAMES = 3;
 const T = 2;
 // The animated run: 24 frames 0.1 s apart (the 100 ms budget's frame interval), 0.5° a frame.
 const SEQUENCE = { frames: 24, dt: 0.1, orbit: 0.5, measured: 12 };
+const BASES_ONLY = process.argv.includes('--bases-only');
+const BASES = ['perlin', 'value', 'simplex', 'worley', 'gabor'];
 const RUNS = [
   { quality: 'high', noise: 'baked' },
   { quality: 'high', noise: 'procedural' },
@@ -116,6 +120,26 @@ function maskedSsim(a, b, mask) {
   return n ? sum / n : null;
 }
 
+/**
+ * Each basis's GPU cost per sample, in ns: one octave of it through the sampler's shader, timed at
+ * 1 and 5 evaluations a point, the median of 5 tries each; the slope leaves out the fixed costs.
+ */
+async function basisCosts(page) {
+  return page.evaluate((bases) => {
+    const sampler = window.noiseLab.app.sampler;
+    const count = 1 << 15, lo = 1, hi = 5;
+    const med = (f) => {
+      const xs = Array.from({ length: 5 }, f).sort((a, b) => a - b);
+      return xs[2];
+    };
+    return bases.map((basis) => {
+      const at = (repeat) => med(() => sampler.time('fbm', { basis, octaves: 1 }, count, repeat));
+      const a = at(lo), b = at(hi);
+      return { basis, nsPerSample: ((b - a) / ((hi - lo) * count)) * 1e6 };
+    });
+  }, BASES);
+}
+
 async function open(page, base, query) {
   await page.goto(`${base}?${query}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
   await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 600_000 });
@@ -134,6 +158,13 @@ try {
     page.setDefaultTimeout(1_800_000);
     page.on('console', (m) => m.type() === 'error' && console.error(`  console: ${m.text()}`));
     const t0 = Date.now();
+    if (!results.bases) {
+      await open(page, base, `t=${T}&cloud.enabled=false&planet.enabled=false`);
+      results.bases = await basisCosts(page);
+      const perlin = results.bases[0].nsPerSample;
+      for (const b of results.bases) console.log(`basis ${b.basis.padEnd(8)} ${b.nsPerSample.toFixed(1)} ns a sample, ${(b.nsPerSample / perlin).toFixed(2)} × Perlin`);
+      if (BASES_ONLY) break;
+    }
 
     // Reference: the still and the animated run's last frame, and its own cost.
     await open(page, base, `t=${T}&cloud.quality=reference`);

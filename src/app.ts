@@ -9,6 +9,8 @@ import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, type Level, type Qu
 import { GpuSampler } from './sampler';
 import { shaders } from './shaders';
 import { CLOUD_TIME_SCALE, spinRate } from './clock';
+import { Explorer } from './explorer';
+import type { Source } from './object-noise';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
 const MAX_PIXEL_RATIO = 2;
@@ -44,6 +46,9 @@ export class NoiseLab {
   private readonly composite: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
   private readonly resolution = new THREE.Vector2(1, 1);
   private readonly spin = { base: 0, since: 0, rate: 0 };
+  private readonly bufferSize = new THREE.Vector2();
+  /** The noise view (view.mode 'noise'). */
+  readonly explorer: Explorer;
   private dirty = true;
   private lastFrameAt: number | null = null;
   /** Times the loop's frames on the GPU, tagged with the level they were drawn at, for Auto. */
@@ -56,8 +61,15 @@ export class NoiseLab {
   private readonly onContextRestored = (): void => {
     this.planet.invalidate();
     this.cloud.invalidate();
+    this.explorer.invalidate();
     this.invalidate();
   };
+
+  /** One strip of an image export: the source's noise at a grid of slice points (src/explorer.ts). */
+  renderRegion(source: Source, origin: readonly [number, number], step: number, width: number, rows: number): Float32Array {
+    this.cloud.setTime(this.time * CLOUD_TIME_SCALE, (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE);
+    return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);
+  }
 
   /** Called with a readable message when a shader fails to compile. */
   onShaderError: (message: string) => void = () => {};
@@ -85,6 +97,7 @@ export class NoiseLab {
       floatTargets,
     );
     this.planet = new Planet(store, { uSunDirection: sun, ...this.cloud.shadowUniforms }, floatTargets);
+    this.explorer = new Explorer(store, this.cloud.uniforms.uOctaveOffset, floatTargets && this.renderer.extensions.has('OES_texture_float_linear'));
     this.opaque.add(this.planet.mesh);
 
     this.composite = new THREE.Mesh(
@@ -109,6 +122,10 @@ export class NoiseLab {
     this.screen.add(this.composite);
 
     this.view = new ViewCamera(canvas, CLOUD_BOX, () => this.invalidate());
+    // The noise view pans and zooms its slice (src/explorer-input.ts): the orbit rests meanwhile.
+    const showMode = (): void => void (this.view.controls.enabled = store.params.view.mode === 'scene');
+    showMode();
+    this.listening.push(store.on('view.mode', showMode));
     this.camera = this.view.camera;
     this.frameTimer = new GpuTimer(this.renderer.getContext() as WebGL2RenderingContext);
 
@@ -281,7 +298,7 @@ export class NoiseLab {
       this.lastFrameAt = null;
       return;
     }
-    const auto = live && this.store.params.cloud.quality === 'auto';
+    const auto = live && this.store.params.cloud.quality === 'auto' && this.store.params.view.mode === 'scene';
     if (auto) this.frameTimer.begin(this.level);
     // Temporal reuse only while time runs; a still frame is the full march.
     this.draw(live && this.reuse);
@@ -314,6 +331,14 @@ export class NoiseLab {
     this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(this.camera.matrixWorld, this.camera.projectionMatrixInverse);
 
     const r = this.renderer;
+    if (this.store.params.view.mode === 'noise') {
+      r.setRenderTarget(null);
+      r.getDrawingBufferSize(this.bufferSize);
+      this.explorer.render(r, this.bufferSize.x, this.bufferSize.y, this.time);
+      this.frame++;
+      this.canvas.dataset.frame = String(this.frame);
+      return;
+    }
     this.planet.update(r);
     this.cloud.prepare(r, !reuse);
     this.cloud.renderShadow(r);
@@ -356,6 +381,7 @@ export class NoiseLab {
     this.showStats(false);
     this.planet.dispose();
     this.cloud.dispose();
+    this.explorer.dispose();
     this.composite.geometry.dispose();
     this.composite.material.dispose();
     this.target.dispose();

@@ -4,7 +4,7 @@ import { GABOR_CONTROLS, SCHEMA, groupOf, keyOf, type Group, type ParamSpec } fr
 import { PRESETS } from './presets';
 import type { ParamStore } from './store';
 
-const FOLDERS: Record<Group, string> = { planet: 'Planet', cloud: 'Cloud', light: 'Light', animation: 'Animation', view: 'View' };
+const FOLDERS: Record<Group, string> = { planet: 'Planet', cloud: 'Cloud', light: 'Light', animation: 'Animation', view: 'View', explorer: 'Noise view', export: 'Export' };
 // Geometry rebuilds are slow: apply them when the drag ends, not on every step.
 const ON_FINISH = new Set(['planet.detail']);
 const STORAGE_KEY = 'noise-lab:presets';
@@ -15,6 +15,9 @@ export interface GuiActions {
   applyPreset(name: string): void;
   copyLink(): void;
   savePng(): void;
+  /** The noise view's source as a PNG (export.size, .bits, .tile), and as GLSL on the clipboard. */
+  exportPng(): void;
+  copyGlsl(): void;
 }
 
 /** What lil-gui's save() returns. */
@@ -38,6 +41,8 @@ export function createGui(store: ParamStore, actions: GuiActions, preset = PRESE
   for (const [group, title] of Object.entries(FOLDERS) as [Group, string][]) folders.set(group, gui.addFolder(title));
   for (const spec of SCHEMA) addController(folders.get(groupOf(spec))!, store, spec);
   folders.get('view')!.add(actions, 'reset').name('Reset');
+  folders.get('export')!.add(actions, 'exportPng').name('Save noise PNG');
+  folders.get('export')!.add(actions, 'copyGlsl').name('Copy GLSL');
 
   // Interpolation only shapes value noise: grey it out for the others. Only a basis that tiles
   // can be baked or given a period (simplex's skewed lattice does not), and Gabor is always

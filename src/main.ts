@@ -8,6 +8,10 @@ import { createGui } from './gui';
 import { SCHEMA, groupOf, type Value } from './params';
 import { findPreset, PRESETS, type Preset } from './presets';
 import type { SampleFunction, SampleOptions } from './sampler';
+import { objectNoise, type Source } from './object-noise';
+import { exportGlsl } from './export-glsl';
+import { LARGE_EXPORT, exportImage, type ExportImageOptions } from './export-image';
+import { ExplorerInfo, bindExplorerInput } from './explorer-input';
 import { ParamStore } from './store';
 import { parseQuery, toQuery } from './url';
 
@@ -17,8 +21,18 @@ export interface NoiseLabApi {
   renderAt(t: number): Promise<void>;
   /** Draw n frames from t0, dt apart, as the loop would, orbiting `orbit` degrees between frames; resolves to their wall times in ms. */
   renderSequence(t0: number, dt: number, n: number, options?: { orbit?: number }): Promise<number[]>;
-  /** Evaluate a GLSL noise function on the GPU at x, y, z triples; one value per point. */
-  sample(fn: SampleFunction, points: Float32Array, options?: SampleOptions): Promise<Float32Array>;
+  /**
+   * Evaluate a GLSL noise function on the GPU at x, y, z triples; one value per point. 'planet'
+   * and 'cloud' are that object's noise as it is now (its controls, and the cloud's drift).
+   */
+  sample(fn: SampleFunction | Source, points: Float32Array, options?: SampleOptions): Promise<Float32Array>;
+  /**
+   * The noise view's source as a greyscale PNG: `size` 64–4096 pixels square, 8 or 16 bits, its
+   * value range in the text chunk `noise-lab:range`; tiled (a period needed), exactly one period.
+   */
+  exportImage(options?: ExportImageOptions): Promise<Blob>;
+  /** The object's noise as one self-contained GLSL ES 3.00 function, float noiseLab(vec3 p). */
+  exportGlsl(source: Source): string;
   /** Apply a built-in look by name (case-insensitive). */
   preset(name: string): boolean;
   /** The address that reproduces the current look. */
@@ -136,11 +150,28 @@ function boot(): void {
       navigator.clipboard?.writeText(href).catch(() => warn(`could not reach the clipboard; the link is in the address bar: ${href}`));
     },
     savePng,
+    exportPng: () => {
+      const button = gui.controllersRecursive().find((c) => c.property === 'exportPng');
+      const large = (store.params.export.size as number) >= LARGE_EXPORT;
+      const progress = (f: number): void => void (large && button?.name(`Saving… ${Math.round(f * 100)}%`));
+      exportImage(app, {}, progress)
+        .then(({ blob }) => download(blob, `noise-lab-${store.params.explorer.source as string}.png`), (err: unknown) => {
+          console.warn(`[noise-lab] ${err instanceof Error ? err.message : String(err)}`);
+          showMessage(err instanceof Error ? err.message : String(err));
+        })
+        .finally(() => button?.name('Save noise PNG'));
+    },
+    copyGlsl: () => {
+      const text = exportGlsl(store.params, store.params.explorer.source as Source, app.time);
+      navigator.clipboard?.writeText(text).catch(() => warn('could not reach the clipboard; noiseLab.exportGlsl(source) returns the same text'));
+    },
   }, url.preset?.name);
   bindKeys(store, gui, savePng);
   const analysis = new AnalysisPanel(store, document.body);
   // A narrow screen starts with the panel closed (its title bar stays; one tap opens it).
   if (narrowScreen()) gui.close();
+  const info = new ExplorerInfo(document.body);
+  bindExplorerInput(canvas, store, app, info);
   app.view.avoid([gui.domElement, analysis.element]);
 
   window.noiseLab = {
@@ -157,7 +188,16 @@ function boot(): void {
       return app.renderAt(t);
     },
     renderSequence: async (t0, dt, n, options) => app.renderSequence(t0, dt, n, options),
-    sample: async (fn, points, options) => app.sampler.sample(fn, points, options),
+    exportGlsl: (source) => {
+      if (source !== 'planet' && source !== 'cloud') throw new TypeError(`exportGlsl: the source is 'planet' or 'cloud', not ${JSON.stringify(source)}`);
+      return exportGlsl(store.params, source, app.time);
+    },
+    exportImage: async (options) => (await exportImage(app, options)).blob,
+    sample: async (fn, points, options) => {
+      if (fn !== 'planet' && fn !== 'cloud') return app.sampler.sample(fn, points, options);
+      if (options !== undefined) throw new TypeError(`sample: '${fn}' is that object's noise as its controls set it, and takes no options`);
+      return app.sampler.sampleNoise(objectNoise(store.params, fn, app.time), points);
+    },
     preset: usePreset,
     link,
   };

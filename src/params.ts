@@ -6,7 +6,7 @@ import { GABOR_DIRECTIONS } from './noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from './noise/worley';
 import { QUALITIES } from './quality';
 
-export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view';
+export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view' | 'explorer' | 'export';
 
 interface Base<K extends string, V> {
   /** Dotted path, also the URL key: `planet.octaves`. */
@@ -51,6 +51,10 @@ const variant = (path: EnumSpec['path'], name: string, options: readonly string[
 export const NOISE_SOURCES = ['procedural', 'baked'] as const;
 
 export const PALETTES = ['terrain', 'cosine', 'gas giant', 'lunar'] as const;
+export const VIEW_MODES = ['scene', 'noise'] as const;
+export const COLORMAPS = ['grey', 'viridis', 'palette'] as const;
+export const LAYERS = ['noise', 'hash'] as const;
+export const STORAGES = ['procedural', 'baked'] as const;
 
 /** The noise controls planet and cloud share, each with its own values. */
 function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number }): ParamSpec[] {
@@ -111,9 +115,30 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('animation.loop', 'Loop (s, 0 off)', 0, 0, 120, 0.5),
   bool('animation.paused', 'Pause', false),
 
+  // The scene, or a 2D slice of one object's noise (src/explorer.ts).
+  choice('view.mode', 'Show', VIEW_MODES, 'scene'),
   bool('view.wireframe', 'Wireframe', false),
   bool('view.autoRotate', 'Auto-rotate', true),
   bool('view.stats', 'Frame time', false),
+
+  // The noise view: which object's noise, where the slice is, and how it is drawn.
+  choice('explorer.source', 'Noise of', ['planet', 'cloud'], 'planet'),
+  // The lattice hash alone (one random value a cell, the lecture's white noise), or the noise.
+  choice('explorer.layer', 'Layer', LAYERS, 'noise', 'uLayer'),
+  num('explorer.x', 'Centre x', 0, -1000, 1000, 0.001, 'uViewX'),
+  num('explorer.y', 'Centre y', 0, -1000, 1000, 0.001, 'uViewY'),
+  num('explorer.z', 'Slice z', 0, -1000, 1000, 0.001, 'uSliceZ'),
+  num('explorer.width', 'Width (units)', 4, 0.05, 400, 0.01, 'uViewWidth'),
+  bool('explorer.lattice', 'Lattice lines', false, 'uLattice'),
+  choice('explorer.colormap', 'Colours', COLORMAPS, 'grey', 'uColormap'),
+  // The lecture's explicit noise: the slice stored over one period in a texture, read back filtered.
+  choice('explorer.storage', 'Storage', STORAGES, 'procedural'),
+  num('explorer.texels', 'Texels a cell', 8, 2, 64, 1),
+
+  // Exports of the noise view's source (src/export-image.ts, src/export-glsl.ts).
+  num('export.size', 'Size (px)', 1024, 64, 4096, 1),
+  choice('export.bits', 'Bits', ['8', '16'], '16'),
+  bool('export.tile', 'Tile (needs a Period)', false),
 ];
 
 /** The Gabor controls, by key (planet and cloud each have them). */
@@ -164,7 +189,7 @@ export function keyOf(spec: ParamSpec): string {
 }
 
 export function defaults(): Params {
-  const p: Params = { planet: {}, cloud: {}, light: {}, animation: {}, view: {} };
+  const p: Params = { planet: {}, cloud: {}, light: {}, animation: {}, view: {}, explorer: {}, export: {} };
   for (const s of SCHEMA) p[groupOf(s)][keyOf(s)] = s.default;
   return p;
 }

@@ -1,5 +1,6 @@
 import * as THREE from 'three';
-import { BASES, FRACTALS, type Basis, type Fractal } from './noise/fbm';
+import { BASES, FRACTALS, type Basis, type Fractal, type Offsets } from './noise/fbm';
+import type { ObjectNoise } from './object-noise';
 import { INTERPOLATIONS, type Interpolation } from './noise/value';
 import { GABOR_DEFAULTS, MAX_IMPULSES, gaborShaderValues } from './noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from './noise/worley';
@@ -79,6 +80,7 @@ export class GpuSampler {
           uGaborThreshold: { value: 0 },
           uGaborScale: { value: 1 },
           uGaborDirection: { value: new THREE.Vector3(1, 0, 0) },
+          uOctaveOffset: { value: Array.from({ length: 10 }, () => new THREE.Vector3()) },
         },
         depthTest: false,
         depthWrite: false,
@@ -90,7 +92,33 @@ export class GpuSampler {
     this.scene.add(this.quad);
   }
 
-  sample(fn: SampleFunction, points: Float32Array, options: SampleOptions = {}): Float32Array {
+  /**
+   * Wall ms to evaluate `fn` `repeat` times at each of `count` points, a readback included: the
+   * bench's cost per sample is the slope between two repeats, so fixed costs cancel.
+   */
+  time(fn: SampleFunction, options: SampleOptions, count: number, repeat: number): number {
+    let s = 7;
+    const points = Float32Array.from({ length: count * 3 }, () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296) * 64 - 32);
+    this.sample(fn, points, options, repeat);
+    const start = performance.now();
+    this.sample(fn, points, options, repeat);
+    return performance.now() - start;
+  }
+
+  sample(fn: SampleFunction, points: Float32Array, options: SampleOptions = {}, repeat = 1): Float32Array {
+    const period = options.period ?? 0;
+    if (typeof period !== 'number' || !Number.isInteger(period) || period < 0 || period > 256) throw new RangeError(`sample: period must be a whole number of lattice cells from 0 (none) to 256, not ${String(period)}`);
+    if (period && (fn === 'simplex' || options.basis === 'simplex')) throw new RangeError('sample: simplex noise does not tile (its skewed lattice does not repeat along the axes), so it takes no period');
+    return this.run(fn, points, options, { lattice: period, tile: period > 0, offsets: [], repeat });
+  }
+
+  /** An object's noise (src/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
+  sampleNoise(noise: ObjectNoise, points: Float32Array): Float32Array {
+    const s = noise.settings;
+    return this.run('fbm', points, { ...s, return: s.worleyReturn }, noise);
+  }
+
+  private run(fn: SampleFunction, points: Float32Array, options: SampleOptions, how: { lattice: number; tile: boolean; offsets: Offsets; repeat?: number }): Float32Array {
     const f = SAMPLE_FUNCTIONS.indexOf(fn);
     if (f < 0) throw new RangeError(`sample: unknown function ${JSON.stringify(fn)}; expected one of ${SAMPLE_FUNCTIONS.join(', ')}`);
     if (!(points instanceof Float32Array) || points.length % 3 !== 0) throw new TypeError('sample: points must be a Float32Array of x, y, z triples');
@@ -98,9 +126,7 @@ export class GpuSampler {
     if (count === 0) return new Float32Array(0);
     if (count > MAX_POINTS) throw new RangeError(`sample: at most ${MAX_POINTS} points at a time`);
 
-    const period = options.period ?? 0;
-    if (typeof period !== 'number' || !Number.isInteger(period) || period < 0 || period > 256) throw new RangeError(`sample: period must be a whole number of lattice cells from 0 (none) to 256, not ${String(period)}`);
-    if (period && (fn === 'simplex' || options.basis === 'simplex')) throw new RangeError('sample: simplex noise does not tile (its skewed lattice does not repeat along the axes), so it takes no period');
+    const { lattice: period, tile, repeat = 1 } = how;
     const material = this.materials[options.precision === 'mediump' ? 'mediump' : 'highp'];
     const u = material.uniforms;
     u.uOctaves!.value = options.octaves ?? 8;
@@ -115,8 +141,9 @@ export class GpuSampler {
       WORLEY_RETURN: indexOf(WORLEY_RETURNS, options.return, 'f1', 'return'),
       WORLEY_DISTANCE: indexOf(WORLEY_DISTANCES, options.distance, 'euclidean', 'distance'),
       NOISE_PERIOD: period || undefined,
-      TILE_OCTAVES: period ? '' : undefined,
+      TILE_OCTAVES: tile ? '' : undefined,
       GABOR_DIRECTIONS: (options.isotropic ?? GABOR_DEFAULTS.isotropic) ? 0 : 1,
+      SAMPLE_REPEAT: repeat > 1 ? repeat : undefined,
     };
     // F0 is `frequency` for the Gabor function itself, `gaborFrequency` under a fractal (whose own frequency that is).
     if (fn === 'gabor' || options.basis === 'gabor') this.setGabor(u, { ...options, frequency: fn === 'gabor' ? options.frequency : options.gaborFrequency });
@@ -128,6 +155,7 @@ export class GpuSampler {
       }
     }
     u.uWarp!.value = options.warp ?? 0;
+    (u.uOctaveOffset!.value as THREE.Vector3[]).forEach((o, i) => o.fromArray(how.offsets[i] ?? [0, 0, 0]));
     const jitter = options.jitter ?? 1;
     if (typeof jitter !== 'number' || !(jitter >= 0 && jitter <= 1)) throw new RangeError(`sample: jitter must be a number from 0 to 1, not ${String(jitter)}`);
     u.uJitter!.value = jitter;

@@ -38,6 +38,9 @@ export interface Fbm {
    * octave's frequency is then a whole multiple of the first's (octaveFrequency), so the whole sum
    * repeats every period / frequency along each axis. Simplex wraps its hashes but does not tile. */
   period?: number;
+  /** Whether the octaves are whole multiples (default: when a period is set). The cloud's lattice
+   * always wraps, for its bake, but its fractal tiles only when its Period is set. */
+  tile?: boolean;
   /** Perlin's table, permutationTable(seed); the reference table when absent. */
   perm?: Uint8Array;
 }
@@ -76,9 +79,9 @@ function normalize(v: [number, number, number]): [number, number, number] {
  * rounded to a whole number (at least 1), so each octave's lattice repeats a whole number of
  * times within the first octave's period, whatever the lacunarity.
  */
-export function octaveFrequency(s: Pick<Fbm, 'frequency' | 'lacunarity' | 'period'>, i: number): number {
+export function octaveFrequency(s: Pick<Fbm, 'frequency' | 'lacunarity' | 'period' | 'tile'>, i: number): number {
   const multiple = s.lacunarity ** i;
-  return s.frequency * (s.period ? Math.max(1, Math.floor(multiple + 0.5)) : multiple);
+  return s.frequency * ((s.tile ?? !!s.period) ? Math.max(1, Math.floor(multiple + 0.5)) : multiple);
 }
 
 const gaborOf = (s: Fbm) => ({ frequency: s.gaborFrequency, orientation: s.orientation, bandwidth: s.bandwidth, impulses: s.impulses, isotropic: s.isotropic, seed: s.seed, period: s.period });

@@ -3,6 +3,9 @@
 import { ShaderChunk } from 'three';
 import hash from './noise/hash.glsl?raw';
 import perlin from './noise/perlin.glsl?raw';
+import permTextures from './noise/perm-textures.glsl?raw';
+import permArray from './noise/perm-array.glsl?raw';
+import baked from './noise/baked.glsl?raw';
 import value from './noise/value.glsl?raw';
 import simplex from './noise/simplex.glsl?raw';
 import worley from './noise/worley.glsl?raw';
@@ -12,6 +15,8 @@ import controls from './noise/controls.glsl?raw';
 import planetVert from './planet/planet.vert?raw';
 import planetFrag from './planet/planet.frag?raw';
 import planetHeight from './planet/height.glsl?raw';
+import planetPalette from './planet/palette.glsl?raw';
+import explorerFrag from './explorer/explorer.frag?raw';
 import bakeVert from './planet/bake.vert?raw';
 import bakeFrag from './planet/bake.frag?raw';
 import cloudDensity from './cloud/density.glsl?raw';
@@ -26,6 +31,8 @@ import sampleFrag from './sample/sample.frag?raw';
 Object.assign(ShaderChunk as Record<string, string>, {
   noise_hash: hash,
   noise_perlin: perlin,
+  noise_perm: permTextures,
+  noise_baked: baked,
   noise_value: value,
   noise_simplex: simplex,
   noise_worley: worley,
@@ -33,6 +40,7 @@ Object.assign(ShaderChunk as Record<string, string>, {
   noise_fbm: fbm,
   noise_controls: controls,
   planet_height: planetHeight,
+  planet_palette: planetPalette,
   cloud_density: cloudDensity,
 });
 
@@ -43,4 +51,8 @@ export const shaders = {
   screen: { vertex: screenVert },
   composite: { vertex: screenVert, fragment: compositeFrag },
   sample: { vertex: screenVert, fragment: sampleFrag },
+  explorer: { vertex: screenVert, fragment: explorerFrag },
 } as const;
+
+/** Chunks an export (src/export-glsl.ts) swaps in: Perlin's table as a const array, not textures. */
+export const exportChunks: Readonly<Record<string, string>> = { noise_perm: permArray };

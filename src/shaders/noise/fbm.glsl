@@ -74,14 +74,12 @@ vec4 basisNoise3d(vec3 p, Fbm s) {
 }
 
 #ifdef BAKED_NOISE
-// Explicit noise (src/cloud.ts): the basis baked over BAKED_NOISE lattice cells, which it
-// repeats after, into a 3D texture read back with trilinear filtering.
-uniform highp sampler3D uBakedNoise;
+#include <noise_baked>
 #endif
 
 float basisNoise3(vec3 p, Fbm s) {
 #if defined(BAKED_NOISE)
-  return texture(uBakedNoise, p / float(BAKED_NOISE)).r;
+  return bakedNoise(p);
 #elif NOISE_BASIS == BASIS_VALUE
   return valueNoise3(p, s.seed);
 #elif NOISE_BASIS == BASIS_SIMPLEX

@@ -1,16 +1,12 @@
 // Ken Perlin's Improved Noise (2002) in 3D: his permutation table, the 12 cube-edge gradients,
 // the quintic fade. Range about [-1, 1]; 0 on lattice points. Needs highp.
-// Mirrors src/noise/perlin.ts. The table p[] lives in two textures (src/perm-texture.ts), so the
-// 14 dependent lookups of a cell take 5 texelFetches:
-//   uPermCell, 256x256 RGBA8: texel (X, Y) = p[A], p[A+1], p[B], p[B+1], A = p[X] + Y, B = p[X+1] + Y
-//   uPermPair, 512x1 RG8:     texel i = p[i], p[i+1]
+// Mirrors src/noise/perlin.ts. A cell's 8 corner hashes come from noise_perm: in the app the
+// table p[] in two textures (perm-textures.glsl), in an export a const array (perm-array.glsl).
 #ifndef NOISE_PERLIN
 #define NOISE_PERLIN
 
 #include <noise_hash>
-
-uniform highp sampler2D uPermCell;
-uniform highp sampler2D uPermPair;
+#include <noise_perm>
 
 float fade(float t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
 vec3 fade(vec3 t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
@@ -31,35 +27,6 @@ vec3 gradVec(int hash) {
 }
 
 float grad(int hash, float x, float y, float z) { return dot(gradVec(hash), vec3(x, y, z)); }
-
-ivec2 permPair(int i) { return ivec2(texelFetch(uPermPair, ivec2(i, 0), 0).rg * 255.0 + 0.5); }
-
-#ifdef NOISE_PERIOD
-// The same hashes with each corner's lattice point wrapped (mod NOISE_PERIOD) first, from tables
-// laid out for that period (src/perm-texture.ts): uPermPair is 256xP, texel (i, Z) = p[i + Z],
-// p[i + (Z + 1) mod P].
-void cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
-  ivec3 w = wrapCell(c);
-  ivec4 k = ivec4(texelFetch(uPermCell, w.xy, 0) * 255.0 + 0.5);
-  ivec2 aa = ivec2(texelFetch(uPermPair, ivec2(k.x, w.z), 0).rg * 255.0 + 0.5);
-  ivec2 ab = ivec2(texelFetch(uPermPair, ivec2(k.y, w.z), 0).rg * 255.0 + 0.5);
-  ivec2 ba = ivec2(texelFetch(uPermPair, ivec2(k.z, w.z), 0).rg * 255.0 + 0.5);
-  ivec2 bb = ivec2(texelFetch(uPermPair, ivec2(k.w, w.z), 0).rg * 255.0 + 0.5);
-  lo = ivec4(aa.x, ba.x, ab.x, bb.x);
-  hi = ivec4(aa.y, ba.y, ab.y, bb.y);
-}
-#define LATTICE_CELL(cell) ivec3(cell)
-#else
-// Corner hashes: lo = 000, 100, 010, 110 and hi = 001, 101, 011, 111.
-void cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
-  // AA, AB, BA, BB
-  ivec4 k = ivec4(texelFetch(uPermCell, c.xy, 0) * 255.0 + 0.5) + c.z;
-  ivec2 aa = permPair(k.x), ba = permPair(k.z), ab = permPair(k.y), bb = permPair(k.w);
-  lo = ivec4(aa.x, ba.x, ab.x, bb.x);
-  hi = ivec4(aa.y, ba.y, ab.y, bb.y);
-}
-#define LATTICE_CELL(cell) (ivec3(cell) & 255)
-#endif
 
 float improvedNoise3(vec3 p) {
   vec3 cell = floor(p);

@@ -1,8 +1,7 @@
 // Planet colour from the noise height, lit by the sun with the rebuilt normal.
 precision highp float;
 
-uniform int uPalette;      // 0 terrain bands, 1 cosine palette, 2 banded gas giant, 3 lunar greys
-uniform float uSeaLevel;
+#include <planet_palette>
 uniform vec3 uSunDirection;
 
 // The cloud's shadow map (shadow.frag), in the sun's frame around the cloud's centre.
@@ -21,22 +20,6 @@ in float vHeight;
 
 out vec4 fragColor;
 
-// a + b cos(2 pi (c t + d)): a smooth periodic palette in four vectors.
-vec3 cosinePalette(float t, vec3 a, vec3 b, vec3 c, vec3 d) {
-  return a + b * cos(6.2831853 * (c * t + d));
-}
-
-// Heights are normalised fBm (mostly within ±0.5): bands from beach to snow over that range.
-vec3 terrain(float h, out float wet) {
-  float e = h - uSeaLevel;
-  wet = e < 0.0 ? 1.0 : 0.0;
-  if (e < 0.0) return mix(vec3(0.01, 0.05, 0.18), vec3(0.03, 0.22, 0.42), smoothstep(-0.25, 0.0, e));
-  vec3 c = mix(vec3(0.76, 0.70, 0.50), vec3(0.18, 0.42, 0.12), smoothstep(0.0, 0.025, e));
-  c = mix(c, vec3(0.30, 0.26, 0.18), smoothstep(0.075, 0.175, e));
-  c = mix(c, vec3(0.45, 0.42, 0.40), smoothstep(0.175, 0.25, e));
-  return mix(c, vec3(0.95), smoothstep(0.25, 0.3, e));
-}
-
 // Sunlight left after the cloud: the map gives where the cloud begins along the sun's ray, its
 // mean extinction and its whole optical depth.
 float cloudShadow(vec3 world) {
@@ -54,19 +37,7 @@ void main() {
   vec3 V = normalize(cameraPosition - vWorld);
   vec3 L = normalize(uSunDirection);
   float wet = 0.0;
-  vec3 albedo;
-  if (uPalette == 0) {
-    albedo = terrain(vHeight, wet);
-  } else if (uPalette == 1) {
-    albedo = cosinePalette(vHeight * 1.2 + 0.5, vec3(0.5), vec3(0.5), vec3(1.0, 1.0, 0.5), vec3(0.8, 0.9, 0.3));
-  } else if (uPalette == 3) {
-    // Dust and bare rock: greys, darker in the low maria.
-    albedo = mix(vec3(0.22, 0.21, 0.2), vec3(0.62, 0.6, 0.57), smoothstep(-0.1, 0.45, vHeight));
-  } else {
-    // Latitude bands, bent by the noise.
-    float band = vSurface.y * 4.0 + vHeight * 1.8;
-    albedo = cosinePalette(band, vec3(0.62, 0.50, 0.38), vec3(0.28, 0.22, 0.16), vec3(1.0), vec3(0.0, 0.08, 0.16));
-  }
+  vec3 albedo = planetAlbedo(vHeight, vSurface, wet);
   albedo = pow(albedo, vec3(2.2));
 
   float shadow = cloudShadow(vWorld);

@@ -1,0 +1,225 @@
+import * as THREE from 'three';
+import { cloudLattice } from './cloud';
+import { gaborUniforms } from './gabor-uniforms';
+import { NOISE_INPUTS, tilePeriod } from './params';
+import { PermTextures, setPeriodDefines } from './perm-texture';
+import { SOURCES, type Source } from './object-noise';
+import { shaders } from './shaders';
+import { all, type ParamStore, type Unsubscribe } from './store';
+
+/** The largest stored slice a side, in texels (64 texels a cell × 32 cells would be 2048). */
+const MAX_STORED = 2048;
+
+/** What storing the slice costs and loses, for the readout; null when nothing is stored. */
+export interface StoredInfo {
+  texels: number;
+  bytes: number;
+  maxError: number;
+}
+
+/**
+ * The noise view: a 2D slice of the planet's or the cloud's noise, drawn by explorer.frag with
+ * that object's own uniforms, defines, period and Perlin tables, so it is exactly that noise. The
+ * cloud's drifts with time: its material reads the cloud's octave offsets.
+ *
+ * With Storage `baked` and a period set, the slice over one period is stored in a float texture
+ * (explorer.texels a cell) and read back filtered, and its largest error is measured once a bake.
+ */
+export class Explorer {
+  private readonly materials: Record<Source, THREE.ShaderMaterial>;
+  private readonly perms: PermTextures[] = [];
+  private readonly mesh: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
+  private readonly scene = new THREE.Scene();
+  private readonly camera = new THREE.Camera();
+  private readonly shared: Record<string, THREE.IUniform>;
+  private readonly listening: Unsubscribe[] = [];
+  private storedTarget: THREE.WebGLRenderTarget | null = null;
+  private storeDirty = true;
+  /** The stored slice's size and error, once measured. */
+  stored: StoredInfo | null = null;
+  onStored: ((info: StoredInfo) => void) | null = null;
+  private lastTime = NaN;
+
+  constructor(private readonly store: ParamStore, cloudOffsets: { value: THREE.Vector3[] }, readonly canStore: boolean) {
+    this.shared = { ...store.uniforms('explorer'), uResolution: { value: new THREE.Vector2(1, 1) }, uStored: { value: null }, uStoredCells: { value: 1 }, uRegionOrigin: { value: new THREE.Vector2() }, uRegionStep: { value: 1 } };
+    this.listening.push(store.bindUniforms('explorer', this.shared));
+    const palette = store.uniforms('planet');
+    this.listening.push(store.bindUniforms('planet', palette));
+    const make = (source: Source): THREE.ShaderMaterial => {
+      const perm = new PermTextures(store.params[source].seed as number);
+      this.perms.push(perm);
+      const gabor = gaborUniforms(store, source);
+      const own = { ...store.uniforms(source), ...gabor.uniforms, ...perm.uniforms };
+      this.listening.push(store.bindUniforms(source, own), gabor.stop, store.on(`${source}.seed`, (seed) => perm.reseed(seed as number)));
+      const material = new THREE.ShaderMaterial({
+        name: `explorer-${source}`,
+        glslVersion: THREE.GLSL3,
+        vertexShader: shaders.explorer.vertex,
+        fragmentShader: shaders.explorer.fragment,
+        uniforms: {
+          ...this.shared,
+          uPalette: palette.uPalette!,
+          uSeaLevel: palette.uSeaLevel!,
+          ...own,
+          uOctaveOffset: source === 'cloud' ? cloudOffsets : { value: Array.from({ length: 10 }, () => new THREE.Vector3()) },
+        },
+        defines: store.defines(source),
+        depthTest: false,
+        depthWrite: false,
+      });
+      this.listening.push(store.bindDefines(source, material));
+      // The object's period, as its own passes have it (the cloud's lattice always wraps).
+      const period = (): void => {
+        const values = store.params[source];
+        const lattice = source === 'cloud' ? cloudLattice(values).period : tilePeriod(values);
+        perm.setPeriod(lattice);
+        setPeriodDefines(material, lattice, tilePeriod(values) > 0);
+      };
+      period();
+      this.listening.push(store.on(`${source}.period`, period), store.on(`${source}.basis`, period));
+      return material;
+    };
+    this.materials = { planet: make('planet'), cloud: make('cloud') };
+    this.mesh = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), this.materials.planet);
+    this.mesh.frustumCulled = false;
+    this.scene.add(this.mesh);
+    const restore = (): void => void (this.storeDirty = true);
+    for (const source of SOURCES) for (const k of NOISE_INPUTS) this.listening.push(store.on(`${source}.${k}`, restore));
+    for (const path of ['explorer.source', 'explorer.z', 'explorer.texels', 'explorer.storage', 'explorer.layer', 'animation.loop']) this.listening.push(store.on(path, restore));
+  }
+
+  get source(): Source {
+    return this.store.params.explorer.source as Source;
+  }
+
+  /** The period the source's noise tiles with, in cells; 0 when it does not tile. */
+  get period(): number {
+    return tilePeriod(this.store.params[this.source]);
+  }
+
+  /** Whether the slice is read from the stored texture: asked for, a period set, float targets. */
+  get storing(): boolean {
+    return this.store.params.explorer.storage === 'baked' && this.period > 0 && this.canStore;
+  }
+
+  /** The slice point under a canvas position (CSS pixels from the top left). */
+  pointAt(x: number, y: number, width: number, height: number): [number, number, number] {
+    const e = this.store.params.explorer;
+    const w = e.width as number;
+    return [(e.x as number) + (x / width - 0.5) * w, (e.y as number) - (y / height - 0.5) * w * (height / width), e.z as number];
+  }
+
+  /** Draw the slice at scene time `time` into the current render target (the canvas), `width` × `height` pixels. */
+  render(renderer: THREE.WebGLRenderer, width: number, height: number, time: number): void {
+    const moving = time !== this.lastTime && !Number.isNaN(this.lastTime);
+    this.lastTime = time;
+    const material = this.materials[this.source];
+    (this.shared.uResolution!.value as THREE.Vector2).set(width, height);
+    const storing = this.storing;
+    // The cloud's noise drifts: while it moves the store follows, measured again once it stops.
+    if (storing && (this.storeDirty || (moving && this.source === 'cloud'))) this.storeSlice(renderer, material, !moving);
+    if (!storing) this.stored = null;
+    this.setVariant(material, storing ? 'STORED' : null);
+    this.mesh.material = material;
+    renderer.render(this.scene, this.camera);
+  }
+
+  /** Store one period of the slice, then measure its largest error at points between the texels. */
+  private storeSlice(renderer: THREE.WebGLRenderer, material: THREE.ShaderMaterial, measure: boolean): void {
+    this.storeDirty = !measure;
+    const period = this.period;
+    const perCell = Math.min(this.store.params.explorer.texels as number, Math.floor(MAX_STORED / period));
+    const size = Math.max(1, period * perCell);
+    if (!this.storedTarget || this.storedTarget.width !== size) {
+      this.storedTarget?.dispose();
+      this.storedTarget = new THREE.WebGLRenderTarget(size, size, {
+        type: THREE.FloatType, format: THREE.RedFormat, depthBuffer: false, generateMipmaps: false,
+        minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, wrapS: THREE.RepeatWrapping, wrapT: THREE.RepeatWrapping,
+      });
+      this.storedTarget.texture.name = 'explorer-stored';
+    }
+    const u = this.shared;
+    const frequency = this.store.params[this.source].frequency as number;
+    u.uStoredCells!.value = period;
+    // Texel centres: (i + ½) / perCell cells, over one period from the origin.
+    (u.uRegionOrigin!.value as THREE.Vector2).set(0, 0);
+    u.uRegionStep!.value = 1 / (perCell * frequency);
+    const previous = renderer.getRenderTarget();
+    u.uStored!.value = null;
+    this.setVariant(material, 'STORE_SLICE');
+    this.mesh.material = material;
+    renderer.setRenderTarget(this.storedTarget);
+    renderer.render(this.scene, this.camera);
+    u.uStored!.value = this.storedTarget.texture;
+    if (!measure) {
+      renderer.setRenderTarget(previous);
+      return;
+    }
+
+    // The error at 3 points a texel along each axis (so between texels too), over one period.
+    const perCellError = Math.min(perCell * 3, Math.floor(1024 / period));
+    const errorSize = Math.max(1, period * perCellError);
+    const errors = new THREE.WebGLRenderTarget(errorSize, errorSize, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false });
+    u.uRegionStep!.value = 1 / (perCellError * frequency);
+    this.setVariant(material, 'STORE_ERROR');
+    renderer.setRenderTarget(errors);
+    renderer.render(this.scene, this.camera);
+    const pixels = new Float32Array(errorSize * errorSize * 4);
+    renderer.readRenderTargetPixels(errors, 0, 0, errorSize, errorSize, pixels);
+    errors.dispose();
+    renderer.setRenderTarget(previous);
+    let maxError = 0;
+    for (let i = 0; i < pixels.length; i += 4) maxError = Math.max(maxError, pixels[i]!);
+    this.stored = { texels: size, bytes: size * size * 4, maxError };
+    this.onStored?.(this.stored);
+  }
+
+  private setVariant(material: THREE.ShaderMaterial, variant: 'STORED' | 'STORE_SLICE' | 'STORE_ERROR' | null): void {
+    for (const name of ['STORED', 'STORE_SLICE', 'STORE_ERROR']) {
+      if ((name === variant) === name in material.defines) continue;
+      if (name === variant) material.defines[name] = '';
+      else delete material.defines[name];
+      material.needsUpdate = true;
+    }
+  }
+
+  /**
+   * The source's noise over `width` × `rows` points from `origin` (fragment centres at
+   * origin + (i + ½, j + ½) × step), as floats: one strip of an image export.
+   */
+  renderRegion(renderer: THREE.WebGLRenderer, source: Source, origin: readonly [number, number], step: number, width: number, rows: number): Float32Array {
+    const material = this.materials[source];
+    const u = this.shared;
+    (u.uRegionOrigin!.value as THREE.Vector2).set(origin[0], origin[1]);
+    u.uRegionStep!.value = step;
+    this.setVariant(material, 'STORE_SLICE');
+    this.mesh.material = material;
+    const target = new THREE.WebGLRenderTarget(width, rows, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false });
+    const previous = renderer.getRenderTarget();
+    try {
+      renderer.setRenderTarget(target);
+      renderer.render(this.scene, this.camera);
+      const rgba = new Float32Array(width * rows * 4);
+      renderer.readRenderTargetPixels(target, 0, 0, width, rows, rgba);
+      const out = new Float32Array(width * rows);
+      for (let i = 0; i < out.length; i++) out[i] = rgba[i * 4]!;
+      return out;
+    } finally {
+      renderer.setRenderTarget(previous);
+      target.dispose();
+    }
+  }
+
+  /** After a context loss the stored slice is gone. */
+  invalidate(): void {
+    this.storeDirty = true;
+  }
+
+  dispose(): void {
+    all(this.listening)();
+    this.mesh.geometry.dispose();
+    for (const m of Object.values(this.materials)) m.dispose();
+    for (const p of this.perms) p.dispose();
+    this.storedTarget?.dispose();
+  }
+}

@@ -1,0 +1,87 @@
+// "Copy GLSL": an object's noise as one self-contained GLSL ES 3.00 function, float noiseLab(vec3 p).
+// It is the app's own GLSL: the chunks inlined, every uniform turned into a constant at its current
+// value, every code-path define written out, and Perlin's table a const array (perm-array.glsl)
+// instead of the app's textures.
+import { ShaderChunk } from 'three';
+import { gaborShaderValues } from './noise/gabor';
+import { permutationTable } from './noise/perlin';
+import { objectNoise, type Source } from './object-noise';
+import { SCHEMA, groupOf, keyOf, uniformValue, type Params } from './params';
+import { exportChunks } from './shaders';
+
+const MAX_OCTAVES = 10;
+
+/** A float32 as a GLSL literal that reads back as the same float32. */
+function float(v: number): string {
+  const s = Math.fround(v).toPrecision(9);
+  return /[.e]/.test(s) ? s : `${s}.0`;
+}
+
+const vec3 = (v: readonly number[]): string => `vec3(${v.map(float).join(', ')})`;
+
+/** The chunk's text with its includes inlined, each chunk once (they carry include guards anyway). */
+function inline(name: string, seen: Set<string>): string {
+  if (seen.has(name)) return '';
+  seen.add(name);
+  // The cloud's baked texture is never part of an export.
+  if (name === 'noise_baked') return '';
+  const text = exportChunks[name] ?? (ShaderChunk as Record<string, string>)[name];
+  if (text === undefined) throw new Error(`exportGlsl: no chunk <${name}>`);
+  return text.replace(/^[ \t]*#include +<(\w+)>[^\n]*$/gm, (_, inner: string) => inline(inner, seen));
+}
+
+/**
+ * The GLSL for `source`'s noise as `params` set it, at scene time `time` (the cloud drifts).
+ * Throws if a uniform of the chunks has no constant here: then the export would not compile.
+ */
+export function exportGlsl(params: Params, source: Source, time = 0): string {
+  const noise = objectNoise(params, source, time);
+  const s = noise.settings;
+  const values = params[source];
+  const gabor = gaborShaderValues({ frequency: s.gaborFrequency, bandwidth: s.bandwidth, impulses: s.impulses, orientation: s.orientation });
+  const offsets = Array.from({ length: MAX_OCTAVES }, (_, i) => noise.offsets[i] ?? [0, 0, 0]);
+  const constants: Record<string, string> = {
+    uOctaves: `const int uOctaves = ${s.octaves};`,
+    uPersistence: `const float uPersistence = ${float(s.persistence)};`,
+    uFrequency: `const float uFrequency = ${float(s.frequency)};`,
+    uLacunarity: `const float uLacunarity = ${float(s.lacunarity)};`,
+    uWarp: `const float uWarp = ${float(s.warp ?? 0)};`,
+    uSeed: `const int uSeed = ${s.seed ?? 0};`,
+    uJitter: `const float uJitter = ${float(s.jitter ?? 1)};`,
+    uGaborFrequency: `const float uGaborFrequency = ${float(s.gaborFrequency ?? 2)};`,
+    uGaborBandwidth: `const float uGaborBandwidth = ${float(s.bandwidth ?? 2)};`,
+    uGaborThreshold: `const float uGaborThreshold = ${float(gabor.threshold)};`,
+    uGaborScale: `const float uGaborScale = ${float(gabor.scale)};`,
+    uGaborDirection: `const vec3 uGaborDirection = ${vec3(gabor.direction)};`,
+    uOctaveOffset: `const vec3 uOctaveOffset[MAX_OCTAVES] = vec3[MAX_OCTAVES](${offsets.map(vec3).join(', ')});`,
+  };
+  const body = inline('noise_controls', new Set()).replace(/^[ \t]*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)[^;]*;[^\n]*$/gm, (line, name: string) => {
+    const c = constants[name];
+    if (c === undefined) throw new Error(`exportGlsl: the uniform ${name} has no constant (${line.trim()})`);
+    return c;
+  });
+
+  const defines: string[] = [];
+  for (const spec of SCHEMA) if (groupOf(spec) === source && spec.define) defines.push(`#define ${spec.define} ${uniformValue(spec, values[keyOf(spec)]!) as number}`);
+  if (noise.lattice) defines.push(`#define NOISE_PERIOD ${noise.lattice}`);
+  if (noise.tile) defines.push('#define TILE_OCTAVES');
+  const perm = Array.from(permutationTable(s.seed ?? 0)).join(', ');
+
+  const summary = `${source}: ${s.basis ?? 'perlin'} ${s.fractal ?? 'fbm'}, ${s.octaves} octaves, frequency ${s.frequency}, lacunarity ${s.lacunarity}, persistence ${s.persistence}, warp ${s.warp ?? 0}, seed ${s.seed ?? 0}${noise.tile ? `, repeats every ${noise.lattice} cells` : ''}`;
+  return `// Noise Lab — ${summary}.
+// float noiseLab(vec3 p): about -1 to 1 (the basis's range), the same numbers the app computes.
+// GLSL ES 3.00, self-contained: no uniforms, textures or includes; the settings are constants.
+//   three.js: new THREE.ShaderMaterial({ glslVersion: THREE.GLSL3, fragmentShader: this text +
+//             'out vec4 color; in vec3 vPosition; void main() { float n = noiseLab(vPosition); color = vec4(vec3(0.5 + 0.5 * n), 1.0); }', ... })
+//   Shadertoy: paste it above mainImage, then
+//             void mainImage(out vec4 c, in vec2 f) { float n = noiseLab(vec3(4.0 * f / iResolution.y, 0.0)); c = vec4(vec3(0.5 + 0.5 * n), 1.0); }
+// Its helpers (fade, grad, fbm, ...) share the global namespace: rename them if yours clash.
+precision highp float;
+precision highp int;
+
+${defines.join('\n')}
+const int PERM[512] = int[512](${perm});
+${body}
+float noiseLab(vec3 p) { return fbm(p, controlledFbm(uOctaves)); }
+`;
+}

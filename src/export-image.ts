@@ -1,0 +1,70 @@
+// "Save noise PNG": the noise view's source as a greyscale PNG, 8 or 16 bits, of the slice on
+// screen (a square as wide as the view) or, tiled, of exactly one period, which then repeats
+// seamlessly. Computed by the same GLSL in strips, encoded in a worker (src/export-worker.ts).
+import type { NoiseLab } from './app';
+import { SOURCES, objectNoise, type Source } from './object-noise';
+import type { EncodeRequest, EncodeResult } from './export-worker';
+
+export interface ExportImageOptions {
+  source?: Source;
+  size?: number;
+  bits?: 8 | 16;
+  tile?: boolean;
+}
+
+/** Exports of this many pixels a side and up report their progress. */
+export const LARGE_EXPORT = 2048;
+/** Points a strip: 16 MiB of float RGBA read back at a time. */
+const STRIP_POINTS = 1 << 20;
+
+/** The options, checked, with the panel's Export settings for what is not given. */
+export function exportSettings(app: NoiseLab, options: ExportImageOptions = {}): Required<ExportImageOptions> {
+  const p = app.store.params;
+  const source = options.source ?? (p.explorer.source as Source);
+  const size = options.size ?? (p.export.size as number);
+  const bits = options.bits ?? (Number(p.export.bits) as 8 | 16);
+  const tile = options.tile ?? (p.export.tile as boolean);
+  if (!SOURCES.includes(source)) throw new RangeError(`exportImage: source must be 'planet' or 'cloud', not ${JSON.stringify(source)}`);
+  if (typeof size !== 'number' || !Number.isInteger(size) || size < 64 || size > 4096) throw new RangeError(`exportImage: size must be a whole number of pixels from 64 to 4096, not ${String(size)}`);
+  if (bits !== 8 && bits !== 16) throw new RangeError(`exportImage: bits must be 8 or 16, not ${String(bits)}`);
+  if (typeof tile !== 'boolean') throw new TypeError(`exportImage: tile must be true or false, not ${String(tile)}`);
+  if (tile && objectNoise(p, source).tile === false) throw new RangeError(`exportImage: a tiled image needs a period: set ${source}.period above 0 (with a basis that tiles, not simplex)`);
+  return { source, size, bits, tile };
+}
+
+/** The PNG, and the value range its 0 and its top (255 or 65535) stand for. */
+export async function exportImage(app: NoiseLab, options: ExportImageOptions = {}, onProgress?: (fraction: number) => void): Promise<{ blob: Blob; min: number; max: number }> {
+  const { source, size, bits, tile } = exportSettings(app, options);
+  const p = app.store.params;
+  const noise = objectNoise(p, source, app.time);
+  const s = noise.settings;
+  // Tiled: one period, [0, period / frequency)²; else the square as wide as the view, on its centre.
+  const extent = tile ? noise.lattice / s.frequency : (p.explorer.width as number);
+  const origin: [number, number] = tile ? [0, 0] : [(p.explorer.x as number) - extent / 2, (p.explorer.y as number) - extent / 2];
+  const step = extent / size;
+  const values = new Float32Array(size * size);
+  const rows = Math.max(1, Math.floor(STRIP_POINTS / size));
+  for (let row = 0; row < size; row += rows) {
+    const n = Math.min(rows, size - row);
+    values.set(app.renderRegion(source, [origin[0], origin[1] + row * step], step, size, n), row * size);
+    onProgress?.((row + n) / size);
+    // Let the page breathe between strips.
+    await new Promise((r) => setTimeout(r, 0));
+  }
+  const text = {
+    Software: 'Noise Lab',
+    Description: `${source} noise (${s.basis} ${s.fractal}, ${s.octaves} octaves, frequency ${s.frequency}, seed ${s.seed}) over x ${origin[0]} to ${origin[0] + extent}, y ${origin[1]} to ${origin[1] + extent}, z ${p.explorer.z}${tile ? `; tiles every ${extent}` : ''}`,
+  };
+  const worker = new Worker(new URL('./export-worker.ts', import.meta.url), { type: 'module' });
+  try {
+    const result = await new Promise<EncodeResult>((resolve, reject) => {
+      worker.onmessage = (e: MessageEvent<EncodeResult>) => resolve(e.data);
+      worker.onerror = (e) => reject(new Error(`exportImage: the encoder failed: ${e.message}`));
+      worker.postMessage({ values, size, bits, text } satisfies EncodeRequest, [values.buffer]);
+    });
+    if (result.error || !result.png) throw new Error(`exportImage: ${result.error ?? 'no image'}`);
+    return { blob: new Blob([result.png as Uint8Array<ArrayBuffer>], { type: 'image/png' }), min: result.min!, max: result.max! };
+  } finally {
+    worker.terminate();
+  }
+}

@@ -1,0 +1,32 @@
+// What "the planet's noise" and "the cloud's noise" are, in one place: the sampler, the noise
+// view and the exports all ask here, so each shows exactly what the object's shaders compute.
+import { cloudLattice } from './cloud';
+import { CLOUD_TIME_SCALE } from './clock';
+import { octaveOffset, type Fbm, type Offsets } from './noise/fbm';
+import { fbmOf, tilePeriod, type Params } from './params';
+
+export const SOURCES = ['planet', 'cloud'] as const;
+export type Source = (typeof SOURCES)[number];
+
+export interface ObjectNoise {
+  /** The twins' settings: the object's controls. */
+  settings: Omit<Fbm, 'perm'>;
+  /** The cells its lattice wraps after (0: none); the cloud's always wraps, for its bake. */
+  lattice: number;
+  /** Whether its octaves are whole multiples, so the whole fractal tiles (a Period is set). */
+  tile: boolean;
+  /** Each octave's offset now (the cloud's drift; none for the planet). */
+  offsets: Offsets;
+}
+
+/** The object's noise at scene time `time` (seconds). */
+export function objectNoise(params: Params, source: Source, time = 0): ObjectNoise {
+  const values = params[source];
+  const settings = fbmOf(values);
+  if (source === 'planet') return { settings: { ...settings, tile: settings.period! > 0 }, lattice: settings.period!, tile: settings.period! > 0, offsets: [] };
+  const loop = (params.animation.loop as number) * CLOUD_TIME_SCALE;
+  const offsets = Array.from({ length: values.octaves as number }, (_, i) => octaveOffset(i, time * CLOUD_TIME_SCALE, loop));
+  const { period } = cloudLattice(values);
+  const tile = tilePeriod(values) > 0;
+  return { settings: { ...settings, period, tile }, lattice: period, tile, offsets };
+}

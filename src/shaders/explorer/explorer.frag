@@ -1,0 +1,91 @@
+// The noise view (src/explorer.ts): the slice z = uSliceZ through one object's noise, computed by
+// the same fbm with that object's uniforms and defines, coloured, with the lattice's cell lines at
+// the first octave's frequency. Variants:
+//   STORED:      read the noise from uStored, the slice stored over one period (the lecture's
+//                explicit noise), filtered bilinearly, instead of computing it;
+//   STORE_SLICE: write the noise at uRegionOrigin + fragment × uRegionStep, one texel a fragment:
+//                the stored slice, and the image exports (src/export-image.ts);
+//   STORE_ERROR: write |stored - computed| there, for the largest-error readout.
+precision highp float;
+
+#include <noise_controls>
+#include <planet_palette>
+
+uniform vec2 uResolution;
+uniform float uViewX;
+uniform float uViewY;
+uniform float uViewWidth;
+uniform float uSliceZ;
+uniform bool uLattice;
+uniform int uColormap;   // 0 grey, 1 viridis, 2 the planet's palette
+uniform int uLayer;      // 0 the noise, 1 the lattice hash alone: one random value a cell
+#if defined(STORED) || defined(STORE_ERROR)
+uniform highp sampler2D uStored;
+uniform float uStoredCells;   // the period, in lattice cells at the first octave's frequency
+#endif
+#if defined(STORE_SLICE) || defined(STORE_ERROR)
+uniform vec2 uRegionOrigin;
+uniform float uRegionStep;
+#endif
+
+in vec2 vUv;
+out vec4 fragColor;
+
+float computed(vec3 p) {
+  if (uLayer == 1) return latticeValue(ivec3(floor(p * uFrequency)), uSeed);
+  return fbm(p, controlledFbm(uOctaves));
+}
+
+#if defined(STORED) || defined(STORE_ERROR)
+float stored(vec3 p) { return texture(uStored, p.xy * uFrequency / uStoredCells).r; }
+#endif
+
+// Viridis (matplotlib's perceptually uniform map) at nine stops, linearly between them.
+const vec3 VIRIDIS[9] = vec3[9](
+  vec3(0.267, 0.005, 0.329), vec3(0.278, 0.176, 0.482), vec3(0.231, 0.322, 0.545),
+  vec3(0.173, 0.447, 0.557), vec3(0.129, 0.569, 0.549), vec3(0.157, 0.682, 0.502),
+  vec3(0.369, 0.788, 0.384), vec3(0.678, 0.863, 0.188), vec3(0.992, 0.906, 0.145));
+
+vec3 viridis(float t) {
+  float x = clamp(t, 0.0, 1.0) * 8.0;
+  int i = min(int(x), 7);
+  return mix(VIRIDIS[i], VIRIDIS[i + 1], x - float(i));
+}
+
+vec3 colour(float v, vec3 p) {
+  if (uColormap == 1) return viridis(0.5 + 0.5 * v);
+  if (uColormap == 2) {
+    float wet;
+    return planetAlbedo(v, normalize(p + vec3(0.0, 0.0, 1e-6)), wet);
+  }
+  return vec3(clamp(0.5 + 0.5 * v, 0.0, 1.0));
+}
+
+void main() {
+#if defined(STORE_SLICE) || defined(STORE_ERROR)
+  vec3 p = vec3(uRegionOrigin + gl_FragCoord.xy * uRegionStep, uSliceZ);
+#ifdef STORE_SLICE
+  fragColor = vec4(computed(p), 0.0, 0.0, 1.0);
+#else
+  fragColor = vec4(abs(stored(p) - computed(p)), 0.0, 0.0, 1.0);
+#endif
+#else
+  vec2 half_ = 0.5 * vec2(uViewWidth, uViewWidth * uResolution.y / uResolution.x);
+  vec3 p = vec3(vec2(uViewX, uViewY) + (2.0 * vUv - 1.0) * half_, uSliceZ);
+#ifdef STORED
+  float v = uLayer == 1 ? computed(p) : stored(p);
+#else
+  float v = computed(p);
+#endif
+  vec3 c = colour(v, p);
+  if (uLattice) {
+    // Lattice lines where p · frequency is whole, about a pixel wide; gone when cells are a few pixels.
+    vec2 q = p.xy * uFrequency;
+    float perPixel = uViewWidth / uResolution.x * uFrequency;
+    vec2 d = abs(fract(q + 0.5) - 0.5) / perPixel;
+    float line = (1.0 - smoothstep(0.5, 1.5, min(d.x, d.y))) * (1.0 - smoothstep(0.15, 0.3, perPixel));
+    c = mix(c, vec3(1.0, 0.42, 0.1), 0.85 * line);
+  }
+  fragColor = vec4(c, 1.0);
+#endif
+}
