@@ -2,6 +2,7 @@ import GUI, { type Controller } from 'lil-gui';
 import { PERIODIC_BASES } from './noise/fbm';
 import { GABOR_CONTROLS, SCHEMA, groupOf, keyOf, type Group, type ParamSpec } from './params';
 import { PRESETS } from './presets';
+import { STEPS } from './steps';
 import type { ParamStore } from './store';
 
 const FOLDERS: Record<Group, string> = { planet: 'Planet', cloud: 'Cloud', light: 'Light', animation: 'Animation', view: 'View', explorer: 'Noise view', export: 'Export' };
@@ -18,6 +19,7 @@ export interface GuiActions {
   /** The noise view's source as a PNG (export.size, .bits, .tile), and as GLSL on the clipboard. */
   exportPng(): void;
   copyGlsl(): void;
+  applyStep(name: string): void;
 }
 
 /** What lil-gui's save() returns. */
@@ -39,6 +41,9 @@ export function createGui(store: ParamStore, actions: GuiActions, preset = PRESE
 
   const folders = new Map<Group, GUI>();
   for (const [group, title] of Object.entries(FOLDERS) as [Group, string][]) folders.set(group, gui.addFolder(title));
+  // The lecture's steps head the noise view's folder (src/steps.ts).
+  const step = { step: '' };
+  folders.get('explorer')!.add(step, 'step', STEPS.map((s) => s.name)).name('Step').onChange((name: string) => actions.applyStep(name));
   for (const spec of SCHEMA) addController(folders.get(groupOf(spec))!, store, spec);
   folders.get('view')!.add(actions, 'reset').name('Reset');
   folders.get('export')!.add(actions, 'exportPng').name('Save noise PNG');

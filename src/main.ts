@@ -5,7 +5,8 @@ import { AnalysisPanel } from './analysis/panel';
 import { narrowScreen } from './layout';
 import { NoiseLab } from './app';
 import { createGui } from './gui';
-import { SCHEMA, groupOf, type Value } from './params';
+import { NOISE_INPUTS, SCHEMA, groupOf, type Value } from './params';
+import { findStep, type Step } from './steps';
 import { findPreset, PRESETS, type Preset } from './presets';
 import type { SampleFunction, SampleOptions } from './sampler';
 import { objectNoise, type Source } from './object-noise';
@@ -74,6 +75,14 @@ function applyPreset(store: ParamStore, preset: Preset): void {
   store.assign(preset.values, (spec) => LOOK.has(spec.path)).forEach(warn);
 }
 
+/** The planet's noise controls and the noise view that a step of the lecture sets (the rest stays). */
+const STEP_SCOPE = new Set(['view.mode', ...NOISE_INPUTS.map((k) => `planet.${k}`), ...SCHEMA.filter((s) => groupOf(s) === 'explorer').map((s) => s.path)]);
+
+/** A step: its values over the defaults, in the noise view of the planet's noise. */
+function applyStep(store: ParamStore, step: Step): void {
+  store.assign({ 'view.mode': 'noise', 'explorer.source': 'planet', ...step.values }, (spec) => STEP_SCOPE.has(spec.path)).forEach(warn);
+}
+
 function download(blob: Blob, name: string): void {
   const a = document.createElement('a');
   a.href = URL.createObjectURL(blob);
@@ -111,7 +120,9 @@ function boot(): void {
   if (url.preset) applyPreset(store, url.preset);
   // Reduced motion starts paused, unless the link says otherwise.
   if (matchMedia('(prefers-reduced-motion: reduce)').matches) store.set('animation.paused', true);
+  if (url.step) applyStep(store, url.step);
   for (const [path, value] of url.values) store.set(path, value as Value);
+  let showStep: (step: Step) => void = () => {};
 
   const app = new NoiseLab(canvas, store, url.frozenTime);
   if (url.camera) app.view.lookFrom(url.camera);
@@ -161,17 +172,34 @@ function boot(): void {
         })
         .finally(() => button?.name('Save noise PNG'));
     },
+    applyStep: (name) => {
+      const step = findStep(name);
+      if (!step) return;
+      applyStep(store, step);
+      showStep(step);
+    },
     copyGlsl: () => {
       const text = exportGlsl(store.params, store.params.explorer.source as Source, app.time);
       navigator.clipboard?.writeText(text).catch(() => warn('could not reach the clipboard; noiseLab.exportGlsl(source) returns the same text'));
     },
   }, url.preset?.name);
   bindKeys(store, gui, savePng);
-  const analysis = new AnalysisPanel(store, document.body);
+  const analysis = new AnalysisPanel(store, document.body, () => app.time);
   // A narrow screen starts with the panel closed (its title bar stays; one tap opens it).
   if (narrowScreen()) gui.close();
   const info = new ExplorerInfo(document.body);
   bindExplorerInput(canvas, store, app, info);
+  showStep = (step) => {
+    info.showStep(`${step.name}. ${step.text}`);
+    if (step.spectrum) analysis.element.open = true;
+    const c = gui.controllersRecursive().find((x) => x.property === 'step');
+    if (c) {
+      (c.object as { step: string }).step = step.name;
+      c.updateDisplay();
+    }
+    document.body.dataset.step = step.name;
+  };
+  if (url.step) showStep(url.step);
   app.view.avoid([gui.domElement, analysis.element]);
 
   window.noiseLab = {

@@ -1,5 +1,6 @@
 import { SCHEMA, SPEC_BY_PATH, coerce, groupOf, keyOf, type Params, type Value } from './params';
 import { findPreset, PRESETS, type Preset } from './presets';
+import { findStep, STEPS, type Step } from './steps';
 
 export interface UrlState {
   /** Schema values the query sets, already validated. */
@@ -8,6 +9,8 @@ export interface UrlState {
   readonly frozenTime: number | null;
   /** `?preset=NAME`: a built-in look, applied before the other parameters. */
   readonly preset: Preset | null;
+  /** `?step=NAME`: a step of the lecture in the noise view, applied after the preset. */
+  readonly step: Step | null;
   /** `?cam=X,Y,Z`: where the camera looks from (at the planet's centre). */
   readonly camera: readonly [number, number, number] | null;
   /** One line per ignored or clamped entry, for console.warn. */
@@ -25,6 +28,7 @@ export function parseQuery(search: string): UrlState {
   const warnings: string[] = [];
   let frozenTime: number | null = null;
   let preset: Preset | null = null;
+  let step: Step | null = null;
   let camera: [number, number, number] | null = null;
   let count = 0;
 
@@ -50,6 +54,11 @@ export function parseQuery(search: string): UrlState {
       if (!preset) warnings.push(`preset: ${JSON.stringify(raw.slice(0, 64))} is not one of ${PRESETS.map((p) => p.name).join(', ')}; ignored`);
       continue;
     }
+    if (key === 'step') {
+      step = findStep(raw.slice(0, 64)) ?? null;
+      if (!step) warnings.push(`step: ${JSON.stringify(raw.slice(0, 64))} is not one of ${STEPS.map((s) => s.name).join(', ')}; ignored`);
+      continue;
+    }
     const path = ALIASES[key] ?? key;
     const spec = SPEC_BY_PATH.get(path);
     if (!spec) {
@@ -60,7 +69,7 @@ export function parseQuery(search: string): UrlState {
     if (c.warning) warnings.push(c.warning);
     if (c.ok) values.set(path, c.value);
   }
-  return { values, frozenTime, preset, camera, warnings };
+  return { values, frozenTime, preset, step, camera, warnings };
 }
 
 /**

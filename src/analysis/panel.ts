@@ -1,5 +1,6 @@
 import type { Fbm } from '../noise/fbm';
-import { PLANET_HEIGHT_INPUTS, fbmOf } from '../params';
+import { NOISE_INPUTS, SCHEMA } from '../params';
+import { objectNoise, type Source } from '../object-noise';
 import { narrowScreen } from '../layout';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import type { Analysis } from './spectrum';
@@ -10,8 +11,9 @@ const EXTENT = 2;
 const W = 240, H = 130, HIST_H = 48;
 
 /**
- * A small overlay: the radially averaged power spectrum of a slice of the planet's noise on
- * log–log axes with its fitted and predicted slopes, and a histogram of the values.
+ * A small overlay: the radially averaged power spectrum of a slice of noise on log–log axes with
+ * its fitted and predicted slopes, and a histogram of the values. In the scene, a slice of what the
+ * planet sees; in the noise view, the slice on screen.
  */
 export class AnalysisPanel {
   readonly element: HTMLDetailsElement;
@@ -25,8 +27,11 @@ export class AnalysisPanel {
   private pending = false;
   private changedAt = 0;
   private readonly stopListening: Unsubscribe;
+  private readonly summary: HTMLElement;
+  /** The slice's width in units, of the request shown. */
+  private extent = EXTENT;
 
-  constructor(private readonly store: ParamStore, parent: HTMLElement) {
+  constructor(private readonly store: ParamStore, parent: HTMLElement, private readonly timeNow: () => number = () => 0) {
     this.element = document.createElement('details');
     this.element.id = 'analysis';
     this.element.open = !narrowScreen();
@@ -40,18 +45,26 @@ export class AnalysisPanel {
     this.hist = this.element.querySelector('.histogram')!;
     this.text = this.element.querySelector('.slope')!;
     this.stats = this.element.querySelector('.stats')!;
+    this.summary = this.element.querySelector('summary')!;
 
     this.worker.onmessage = (e: MessageEvent<{ id: number; result?: Analysis; error?: string }>) => this.receive(e.data);
     this.worker.onerror = (e) => {
       this.busy = this.pending = false;
       this.text.textContent = `Analysis unavailable: ${e.message}`;
     };
-    this.stopListening = all(PLANET_HEIGHT_INPUTS.map((path) => store.on(path, () => this.request(true))));
+    const inputs = [...(['planet', 'cloud'] as const).flatMap((g) => NOISE_INPUTS.map((k) => `${g}.${k}`)), 'view.mode', ...SCHEMA.filter((s) => s.path.startsWith('explorer.')).map((s) => s.path)];
+    this.stopListening = all(inputs.map((path) => store.on(path, () => this.request(true))));
     this.request(true);
   }
 
-  private spec(): Omit<Fbm, 'perm'> {
-    return fbmOf(this.store.params.planet);
+  /** What to analyse: the planet's noise around the origin, or the noise view's slice on screen. */
+  private slice(): Omit<AnalysisRequest, 'id' | 'n'> & { title: string } {
+    const p = this.store.params;
+    if (p.view.mode !== 'noise') return { spec: objectNoise(p, 'planet').settings, extent: EXTENT, origin: [0, 0, 0], offsets: [], title: 'Planet noise: spectrum and histogram' };
+    const source = p.explorer.source as Source;
+    const noise = objectNoise(p, source, this.timeNow());
+    const e = p.explorer;
+    return { spec: noise.settings, extent: e.width as number, origin: [e.x as number, e.y as number, e.z as number], offsets: noise.offsets, title: `Noise view (${source}): spectrum and histogram` };
   }
 
   /** Send the latest parameters; while a job runs, remember that newer ones wait. */
@@ -63,11 +76,14 @@ export class AnalysisPanel {
       return;
     }
     this.busy = true;
-    const spec = this.spec();
+    const { title, ...slice } = this.slice();
+    const spec = slice.spec;
+    this.summary.textContent = title;
     // Value noise (cubic above all) and Worley (27 cells) cost more per sample: a coarser slice keeps them quick.
     const n = spec.basis === 'value' || spec.basis === 'worley' || spec.basis === 'gabor' || (spec.warp ?? 0) > 0 ? 128 : 256;
-    const message: AnalysisRequest = { id: ++this.sent, spec, n, extent: EXTENT };
+    const message: AnalysisRequest = { id: ++this.sent, n, ...slice };
     this.element.dataset.requested = JSON.stringify(spec);
+    this.element.dataset.requestedExtent = String(slice.extent);
     this.worker.postMessage(message);
   }
 
@@ -83,9 +99,10 @@ export class AnalysisPanel {
       return;
     }
     const spec = JSON.parse(this.element.dataset.requested ?? '{}') as Omit<Fbm, 'perm'>;
+    this.extent = Number(this.element.dataset.requestedExtent ?? EXTENT);
     this.draw(msg.result, spec);
     this.element.dataset.shown = this.element.dataset.requested;
-    this.element.dataset.peak = String(peakFrequency(msg.result));
+    this.element.dataset.peak = String(peakFrequency(msg.result, this.extent));
     this.element.dataset.latencyMs = String(Math.round(performance.now() - this.changedAt));
     this.element.dataset.slope = String(msg.result.slope);
   }
@@ -143,13 +160,13 @@ export class AnalysisPanel {
       ctx.strokeStyle = '#ffcc66';
       ctx.setLineDash([2, 2]);
       ctx.beginPath();
-      ctx.moveTo(X(Math.log10(f0 * EXTENT)), 0);
-      ctx.lineTo(X(Math.log10(f0 * EXTENT)), H);
+      ctx.moveTo(X(Math.log10(f0 * this.extent)), 0);
+      ctx.lineTo(X(Math.log10(f0 * this.extent)), H);
       ctx.stroke();
       ctx.setLineDash([]);
       const band = document.createElement('span');
       band.className = 'theory';
-      band.textContent = `peak ${fmt(peakFrequency(a))} · F0 × frequency ${fmt(f0)} cycles a unit`;
+      band.textContent = `peak ${fmt(peakFrequency(a, this.extent))} · F0 × frequency ${fmt(f0)} cycles a unit`;
       this.text.replaceChildren(band);
     }
 
@@ -174,8 +191,8 @@ export class AnalysisPanel {
 }
 
 /** The frequency, in cycles per unit, of the strongest ring of the spectrum. */
-function peakFrequency(a: Analysis): number {
+function peakFrequency(a: Analysis, extent: number): number {
   let best = 0;
   for (let i = 1; i < a.power.length; i++) if (a.power[i]! > a.power[best]!) best = i;
-  return a.k[best]! / EXTENT;
+  return a.k[best]! / extent;
 }

@@ -1,7 +1,7 @@
 // Power spectrum and histogram of a 2D slice of the planet's noise. Pure functions: the analysis
 // worker runs them off the main thread, and the unit tests check them against the theory.
 import FFT from 'fft.js';
-import { fbm, type Fbm } from '../noise/fbm';
+import { fbm, type Fbm, type Offsets } from '../noise/fbm';
 
 export interface Analysis {
   /** Radial frequency bins (cycles across the slice) and the mean power in each. */
@@ -14,12 +14,12 @@ export interface Analysis {
   histogram: { counts: Uint32Array; min: number; max: number; mean: number };
 }
 
-/** fbm on the plane z = 0 over [-extent/2, extent/2]^2, n x n samples. */
-export function sampleSlice(s: Fbm, n: number, extent: number): Float64Array {
+/** fbm on the plane z = origin z over origin + [-extent/2, extent/2]^2, n x n samples. */
+export function sampleSlice(s: Fbm, n: number, extent: number, origin: readonly [number, number, number] = [0, 0, 0], offsets: Offsets = []): Float64Array {
   const out = new Float64Array(n * n);
   for (let j = 0; j < n; j++) {
-    const y = (j / n - 0.5) * extent;
-    for (let i = 0; i < n; i++) out[j * n + i] = fbm((i / n - 0.5) * extent, y, 0, s);
+    const y = origin[1] + (j / n - 0.5) * extent;
+    for (let i = 0; i < n; i++) out[j * n + i] = fbm(origin[0] + (i / n - 0.5) * extent, y, origin[2], s, offsets);
   }
   return out;
 }
@@ -119,8 +119,8 @@ export function histogram(data: Float64Array, bins: number): Analysis['histogram
   return { counts, min, max, mean };
 }
 
-export function analyse(s: Fbm, n: number, extent: number): Analysis {
-  const slice = sampleSlice(s, n, extent);
+export function analyse(s: Fbm, n: number, extent: number, origin?: readonly [number, number, number], offsets?: Offsets): Analysis {
+  const slice = sampleSlice(s, n, extent, origin, offsets);
   const { k, power } = radialAverage(powerSpectrum2D(slice, n), n);
   const band = octaveBand(s, extent, n);
   return { k, power, band, slope: fitSlope(k, power, band[0], band[1]), theory: theorySlope(s.persistence, s.lacunarity), histogram: histogram(slice, 32) };

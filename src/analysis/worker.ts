@@ -1,5 +1,5 @@
 // Runs the spectrum analysis off the main thread, so rendering never waits for it.
-import type { Fbm } from '../noise/fbm';
+import type { Fbm, Offsets } from '../noise/fbm';
 import { permutationTable } from '../noise/perlin';
 import { analyse } from './spectrum';
 
@@ -8,12 +8,15 @@ export interface AnalysisRequest {
   spec: Omit<Fbm, 'perm'>;
   n: number;
   extent: number;
+  /** The slice's centre (its z the plane's), and the octaves' offsets (the cloud's drift). */
+  origin: [number, number, number];
+  offsets: Offsets;
 }
 
 self.onmessage = (e: MessageEvent<AnalysisRequest>) => {
-  const { id, spec, n, extent } = e.data;
+  const { id, spec, n, extent, origin, offsets } = e.data;
   try {
-    const result = analyse({ ...spec, perm: permutationTable(spec.seed ?? 0) }, n, extent);
+    const result = analyse({ ...spec, perm: permutationTable(spec.seed ?? 0) }, n, extent, origin, offsets);
     self.postMessage({ id, result });
   } catch (err) {
     self.postMessage({ id, error: err instanceof Error ? err.message : String(err) });
