@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { decode } from 'fast-png';
 import { openApp } from './helpers';
 
 /** Random points in [-8, 8]³ and a few far out, as the GPU sees them. */
@@ -7,7 +8,7 @@ function points(): number[] {
   const rnd = (): number => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
   const out: number[] = [];
   for (let i = 0; i < 1536; i++) out.push(Math.fround((rnd() * 2 - 1) * 8));
-  for (let i = 0; i < 512; i++) out.push(Math.fround((rnd() * 2 - 1) * 60));
+  for (let i = 0; i < 513; i++) out.push(Math.fround((rnd() * 2 - 1) * 60));
   return out;
 }
 
@@ -69,7 +70,8 @@ test.describe('Copy GLSL', () => {
       await openApp(page, `?t=2.5&cloud.quality=low&${query}`);
       const glsl = await page.evaluate((s) => window.noiseLab!.exportGlsl(s as 'planet' | 'cloud'), source);
       // Self-contained: nothing for the caller to bind or include.
-      expect(glsl).not.toMatch(/\buniform\b|\btexture\w*\s*\(|#include|sampler/);
+      const code = glsl.replace(/\/\/[^\n]*/g, '');
+      expect(code).not.toMatch(/\buniform\b|\btexture\w*\s*\(|#include|sampler/);
       expect(glsl).toMatch(/float noiseLab\(vec3 p\)/);
       expect(glsl).toMatch(/ShaderMaterial/);
       expect(glsl).toMatch(/mainImage/);
@@ -99,5 +101,96 @@ test.describe('Copy GLSL', () => {
       }
     });
     expect(error).toMatch(/'planet' or 'cloud'/);
+  });
+});
+
+/** An image export, decoded here with fast-png, and the slice points of its pixels' centres. */
+async function exported(page: Page, options: Record<string, unknown>): Promise<{ png: ReturnType<typeof decode>; range: [number, number] }> {
+  const bytes = await page.evaluate(async (o) => Array.from(new Uint8Array(await (await window.noiseLab!.exportImage(o)).arrayBuffer())), options);
+  const png = decode(new Uint8Array(bytes));
+  const range = png.text['noise-lab:range']!.split(' ').map(Number) as [number, number];
+  return { png, range };
+}
+
+/** Mean |difference| between neighbours across the wrap (last column to first, last row to first) and inside. */
+function seams(png: ReturnType<typeof decode>): { wrap: number; inside: number } {
+  const n = png.width, d = png.data;
+  let wrap = 0, inside = 0;
+  for (let k = 0; k < n; k++) {
+    wrap += Math.abs(d[k * n + n - 1]! - d[k * n]!) + Math.abs(d[(n - 1) * n + k]! - d[k]!);
+    inside += Math.abs(d[k * n + n / 2 - 1]! - d[k * n + n / 2]!) + Math.abs(d[(n / 2 - 1) * n + k]! - d[(n / 2) * n + k]!);
+  }
+  return { wrap: wrap / (2 * n), inside: inside / (2 * n) };
+}
+
+test.describe('Save noise PNG', () => {
+  test('16 bits: a 16-bit greyscale PNG whose values, mapped back through the range it states, are the noise', async ({ page }) => {
+    await openApp(page, '?t=0&explorer.x=0.3&explorer.y=-0.2&explorer.z=0.4&explorer.width=3');
+    const size = 64;
+    const { png, range } = await exported(page, { source: 'planet', size, bits: 16 });
+    expect([png.width, png.height, png.depth, png.channels]).toEqual([size, size, 16, 1]);
+    expect(range[1]).toBeGreaterThan(range[0]);
+    // The range is the data's: some pixel is 0 and some 65535.
+    expect(Math.min(...png.data)).toBe(0);
+    expect(Math.max(...png.data)).toBe(65535);
+    // Pixel (i, j), top row first, is at x = 0.3 - 1.5 + (i + ½) × 3/64, y = -0.2 - 1.5 + (63 - j + ½) × 3/64.
+    const step = 3 / size, pts: number[] = [], at: number[] = [];
+    for (let j = 0; j < size; j += 7) for (let i = 0; i < size; i += 5) {
+      pts.push(0.3 - 1.5 + (i + 0.5) * step, -0.2 - 1.5 + (size - 1 - j + 0.5) * step, 0.4);
+      at.push(j * size + i);
+    }
+    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('planet', new Float32Array(p))), pts);
+    const q = (range[1] - range[0]) / 65535;
+    let worst = 0;
+    at.forEach((k, n) => (worst = Math.max(worst, Math.abs(range[0] + png.data[k]! * q - values[n]!))));
+    expect(worst).toBeLessThanOrEqual(q + 1e-5);
+  });
+
+  test('8 bits, the cloud: an 8-bit greyscale PNG', async ({ page }) => {
+    await openApp(page, '?t=0&explorer.source=cloud');
+    const { png } = await exported(page, { size: 96, bits: 8 });
+    expect([png.width, png.depth, png.channels]).toEqual([96, 8, 1]);
+    expect(png.text.Description).toMatch(/^cloud noise/);
+  });
+
+  test('tiled, with a period: no seam across the wrap-around edges; untiled, the same edges do not meet', async ({ page }) => {
+    await openApp(page, '?t=0&planet.period=3&planet.lacunarity=2.4&planet.basis=worley');
+    const tiled = seams((await exported(page, { source: 'planet', size: 128, bits: 16, tile: true })).png);
+    expect(tiled.wrap).toBeLessThan(1.5 * tiled.inside);
+    const untiled = seams((await exported(page, { source: 'planet', size: 128, bits: 16, tile: false })).png);
+    expect(untiled.wrap).toBeGreaterThan(2 * untiled.inside);
+  });
+
+  test('bad requests are refused with a clear message', async ({ page }) => {
+    await openApp(page, '?t=0');
+    const messages = await page.evaluate(async () => {
+      const out: string[] = [];
+      for (const o of [{ tile: true }, { size: 32 }, { size: 5000 }, { size: 100.5 }, { bits: 12 }, { source: 'moon' }]) {
+        try {
+          await window.noiseLab!.exportImage(o as never);
+          out.push('no error');
+        } catch (e) {
+          out.push((e as Error).message);
+        }
+      }
+      return out;
+    });
+    expect(messages[0]).toMatch(/a tiled image needs a period: set planet.period above 0/);
+    expect(messages[1]).toMatch(/size must be a whole number of pixels from 64 to 4096/);
+    expect(messages[2]).toMatch(/from 64 to 4096/);
+    expect(messages[3]).toMatch(/whole number/);
+    expect(messages[4]).toMatch(/bits must be 8 or 16/);
+    expect(messages[5]).toMatch(/source must be 'planet' or 'cloud'/);
+  });
+
+  test('a large export from the panel shows its progress and downloads a PNG', async ({ page }) => {
+    await openApp(page, '?t=0&export.size=2048&planet.octaves=2', { panel: true });
+    const button = page.locator('.lil-controller', { hasText: /Save noise PNG|Saving/ });
+    const download = page.waitForEvent('download', { timeout: 120_000 });
+    await page.evaluate(() => window.noiseLab!.gui.controllersRecursive().find((c) => c.property === 'exportPng')!.domElement.querySelector('button')!.click());
+    await expect(button).toContainText('Saving…');
+    const file = await download;
+    expect(file.suggestedFilename()).toBe('noise-lab-planet.png');
+    await expect(button).toContainText('Save noise PNG');
   });
 });

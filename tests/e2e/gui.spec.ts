@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { controller, diffFraction, folder, frameCount, nextFrame, openApp, shoot } from './helpers';
 
-const NOISE = ['Basis', 'Interpolation', 'Cells: f1 near, f2 next', 'Cells: distance', 'Cells: jitter', 'Gabor: directions', 'Gabor: F0 (cycles a cell)', 'Gabor: orientation (°)', 'Gabor: bandwidth', 'Gabor: impulses a cell', 'Fractal', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Warp', 'Seed'];
+const NOISE = ['Basis', 'Interpolation', 'Cells: f1 near, f2 next', 'Cells: distance', 'Cells: jitter', 'Gabor: directions', 'Gabor: F0 (cycles a cell)', 'Gabor: orientation (°)', 'Gabor: bandwidth', 'Gabor: impulses a cell', 'Fractal', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Warp', 'Seed', 'Period (cells, 0 off)'];
 
 test('the panel has the expected folders and controllers', async ({ page }) => {
   await openApp(page, '?t=1', { panel: true });
@@ -9,8 +9,10 @@ test('the panel has the expected folders and controllers', async ({ page }) => {
     Planet: ['Show planet', 'Detail', ...NOISE, 'Amplitude', 'Sea level', 'Palette'],
     Cloud: ['Show cloud', 'Quality', 'Temporal reuse', 'Noise source', ...NOISE, 'Density', 'Coverage', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
     Light: ['Azimuth', 'Elevation'],
-    Animation: ['Speed', 'Pause'],
-    View: ['Wireframe', 'Auto-rotate', 'Frame time', 'Reset'],
+    Animation: ['Speed', 'Loop (s, 0 off)', 'Pause'],
+    View: ['Show', 'Wireframe', 'Auto-rotate', 'Frame time', 'Reset'],
+    'Noise view': ['Step', 'Noise of', 'Layer', 'Centre x', 'Centre y', 'Slice z', 'Width (units)', 'Lattice lines', 'Colours', 'Storage', 'Texels a cell'],
+    Export: ['Size (px)', 'Bits', 'Tile (needs a Period)', 'Save noise PNG', 'Copy GLSL'],
   };
   for (const [title, names] of Object.entries(expected)) {
     const shown = await folder(page, title).locator('.lil-controller .lil-name').allTextContents();

@@ -1,0 +1,156 @@
+import { expect, test, type Page } from '@playwright/test';
+import { diffFraction, openApp, shoot } from './helpers';
+
+/** The slice point at the centre of canvas pixel (i, j), counted from the top left. */
+async function pointsAt(page: Page, pixels: [number, number][]): Promise<number[]> {
+  return page.evaluate((px) => {
+    const { explorer } = window.noiseLab!.app;
+    const c = document.querySelector<HTMLCanvasElement>('#scene')!;
+    return px.flatMap(([i, j]) => explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth, c.clientHeight));
+  }, pixels);
+}
+
+test.describe('the noise view', () => {
+  test("draws exactly the source's noise: each pixel's grey is noiseLab.sample at its point", async ({ page }) => {
+    for (const query of ['explorer.source=planet&planet.basis=worley&planet.fractal=ridged', 'explorer.source=cloud&cloud.warp=0.4']) {
+      await openApp(page, `?t=2&view.mode=noise&${query}`);
+      const shot = await shoot(page);
+      const pixels: [number, number][] = [];
+      for (let j = 5; j < shot.height; j += 23) for (let i = 3; i < shot.width; i += 19) pixels.push([i, j]);
+      const pts = await pointsAt(page, pixels);
+      const source = query.includes('cloud') ? 'cloud' : 'planet';
+      const values = await page.evaluate(async ([s, p]) => Array.from(await window.noiseLab!.sample(s as 'planet', new Float32Array(p))), [source, pts] as const);
+      let worst = 0;
+      pixels.forEach(([i, j], k) => {
+        const expected = Math.min(255, Math.max(0, (0.5 + 0.5 * values[k]!) * 255));
+        worst = Math.max(worst, Math.abs(shot.data[(j * shot.width + i) * 4]! - expected));
+      });
+      // 8-bit rounding only.
+      expect(worst, query).toBeLessThanOrEqual(1);
+      expect(Math.max(...values) - Math.min(...values)).toBeGreaterThan(0.3);
+    }
+  });
+
+  test('changes when each control of its source changes, and the cloud’s with time', async ({ page }) => {
+    await openApp(page, '?t=2&view.mode=noise&planet.period=4');
+    const changes: [string, unknown][] = [
+      ['planet.octaves', 3], ['planet.persistence', 0.8], ['planet.frequency', 2.2], ['planet.lacunarity', 2.6], ['planet.warp', 0.3],
+      ['planet.seed', 4], ['planet.fractal', 'turbulence'], ['planet.period', 3], ['planet.basis', 'value'], ['planet.interpolation', 'linear'],
+      ['planet.basis', 'worley'], ['planet.worleyReturn', 'f2'], ['planet.distance', 'chebyshev'], ['planet.jitter', 0.5],
+      ['planet.basis', 'gabor'], ['planet.gaborFrequency', 3], ['planet.gaborDirections', 'anisotropic'], ['planet.orientation', 60], ['planet.bandwidth', 3], ['planet.impulses', 3],
+      ['planet.basis', 'simplex'], ['explorer.z', 0.7], ['explorer.width', 9], ['explorer.x', 1.5], ['explorer.colormap', 'viridis'], ['explorer.colormap', 'palette'], ['explorer.lattice', true], ['explorer.layer', 'hash'],
+    ];
+    let previous = await shoot(page);
+    for (const [path, value] of changes) {
+      await page.evaluate(([p, v]) => (window.noiseLab!.set(p as string, v), window.noiseLab!.renderAt(2)), [path, value] as const);
+      const now = await shoot(page);
+      expect(diffFraction(previous, now), `${path} = ${String(value)}`).toBeGreaterThan(0.01);
+      previous = now;
+    }
+    // The cloud's noise drifts with time, as in the cloud; the planet's does not.
+    await page.evaluate(() => (window.noiseLab!.set('explorer.layer', 'noise'), window.noiseLab!.set('explorer.source', 'cloud'), window.noiseLab!.renderAt(2)));
+    const cloud = await shoot(page);
+    await page.evaluate(() => window.noiseLab!.renderAt(6));
+    expect(diffFraction(cloud, await shoot(page))).toBeGreaterThan(0.01);
+    await page.evaluate(() => (window.noiseLab!.set('explorer.source', 'planet'), window.noiseLab!.renderAt(2)));
+    const planet = await shoot(page);
+    await page.evaluate(() => window.noiseLab!.renderAt(6));
+    expect(diffFraction(planet, await shoot(page), 0)).toBe(0);
+  });
+
+  test('lattice lines fall where p × frequency is whole', async ({ page }) => {
+    await openApp(page, '?t=0&view.mode=noise&explorer.lattice=true&planet.frequency=1&explorer.width=6.4&explorer.x=0.05&explorer.y=0.05');
+    const shot = await shoot(page);
+    // 320 px over 6.4 units: 50 px a cell. x = 0 (a line) is at pixel 160 - 0.05 × 50 = 157.5.
+    const orange = (i: number, j: number): boolean => {
+      const o = (j * shot.width + i) * 4;
+      return shot.data[o]! > 200 && shot.data[o + 1]! < 160 && shot.data[o + 2]! < 90;
+    };
+    const column = (i: number): number => Array.from({ length: shot.height }, (_, j) => orange(i, j)).filter(Boolean).length / shot.height;
+    expect(column(157) + column(158)).toBeGreaterThan(0.9);
+    expect(column(182)).toBeLessThan(0.1);
+    expect(column(207) + column(208)).toBeGreaterThan(0.9);
+  });
+
+  test('drag pans, the wheel zooms about the pointer, and the readout gives the value under the cursor', async ({ page }) => {
+    await openApp(page, '?t=0&view.mode=noise');
+    const box = (await page.locator('#scene').boundingBox())!;
+    await page.mouse.move(box.x + 100, box.y + 100);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 180, box.y + 60, { steps: 4 });
+    await page.mouse.up();
+    const e = await page.evaluate(() => ({ ...window.noiseLab!.params.explorer }));
+    // 80 px right and 40 up at 4 units over 320 px: the view's centre moves 1 left and 0.5 down.
+    expect(e.x).toBeCloseTo(-1, 2);
+    expect(e.y).toBeCloseTo(-0.5, 2);
+    const before = await pointsAt(page, [[240, 50]]);
+    await page.mouse.move(box.x + 240, box.y + 50);
+    await page.mouse.wheel(0, -400);
+    await expect.poll(() => page.evaluate(() => window.noiseLab!.params.explorer.width as number)).toBeLessThan(3);
+    // The point under the pointer stays put.
+    const after = await pointsAt(page, [[240, 50]]);
+    expect(after[0]).toBeCloseTo(before[0]!, 2);
+    expect(after[1]).toBeCloseTo(before[1]!, 2);
+    await page.mouse.move(box.x + 200, box.y + 120);
+    await expect.poll(() => page.evaluate(() => document.querySelector<HTMLElement>('#scene')!.dataset.readout ?? '')).not.toBe('');
+    const shown = Number(await page.evaluate(() => document.querySelector<HTMLElement>('#scene')!.dataset.readout));
+    const p = await pointsAt(page, [[200, 120]]);
+    const expected = await page.evaluate(async (q) => (await window.noiseLab!.sample('planet', new Float32Array(q)))[0]!, p);
+    expect(shown).toBeCloseTo(expected, 2);
+    await expect(page.locator('#explorer-info .cursor')).toContainText(`${shown.toFixed(4)}`);
+  });
+
+  test('stored noise: its memory and largest error, less error with more texels; without a period it says what is needed', async ({ page }) => {
+    await openApp(page, '?t=0&view.mode=noise&explorer.storage=baked');
+    await expect(page.locator('#explorer-info .storage')).toContainText('needs a Period');
+    const stored = async (texels: number) => {
+      await page.evaluate((t) => (window.noiseLab!.set('planet.period', 4), window.noiseLab!.set('explorer.texels', t), window.noiseLab!.renderAt(0)), texels);
+      return page.evaluate(() => window.noiseLab!.app.explorer.stored);
+    };
+    const coarse = await stored(4);
+    expect(coarse).toEqual({ texels: 16, bytes: 16 * 16 * 4, maxError: expect.any(Number) });
+    const fine = await stored(32);
+    expect(fine!.texels).toBe(128);
+    expect(coarse!.maxError).toBeGreaterThan(0.05);
+    expect(fine!.maxError).toBeLessThan(coarse!.maxError / 4);
+    await expect(page.locator('#explorer-info .storage')).toContainText('128×128');
+    // What is drawn is the stored noise: close to the computed, and not the same.
+    const baked = await shoot(page);
+    await page.evaluate(() => (window.noiseLab!.set('explorer.storage', 'procedural'), window.noiseLab!.renderAt(0)));
+    const computed = await shoot(page);
+    expect(diffFraction(baked, computed, 0)).toBeGreaterThan(0.01);
+    expect(diffFraction(baked, computed, Math.ceil(fine!.maxError * 128) + 1)).toBe(0);
+  });
+
+  test('the analysis panel shows the slice on screen', async ({ page }) => {
+    await openApp(page, '?t=0&view.mode=noise&explorer.source=cloud&explorer.width=12');
+    const panel = page.locator('#analysis');
+    await expect(panel.locator('summary')).toContainText('Noise view (cloud)');
+    await expect.poll(() => panel.evaluate((el) => el.dataset.shown ?? '')).toContain('"frequency":1.6');
+    expect(await panel.evaluate((el) => el.dataset.requestedExtent)).toBe('12');
+  });
+});
+
+test.describe('the lecture, step by step', () => {
+  test('?step= opens a step by its name, any case: it sets the controls and says what changed', async ({ page }) => {
+    await openApp(page, '?t=0&step=VALUE%20NOISE,%20CUBIC');
+    const p = await page.evaluate(() => ({ mode: window.noiseLab!.params.view.mode, basis: window.noiseLab!.params.planet.basis, interpolation: window.noiseLab!.params.planet.interpolation, octaves: window.noiseLab!.params.planet.octaves }));
+    expect(p).toEqual({ mode: 'noise', basis: 'value', interpolation: 'cubic', octaves: 1 });
+    await expect(page.locator('#explorer-info .step')).toContainText('Value noise, cubic. The cubic reads four lattice values');
+  });
+
+  test('the Step dropdown walks every step in order, each a different picture', async ({ page }) => {
+    await openApp(page, '?t=0', { panel: true });
+    const names = await page.locator('.lil-controller', { hasText: 'Step' }).locator('option').allTextContents();
+    expect(names.slice(0, 3)).toEqual(['White noise', 'Value noise, linear', 'Value noise, cosine']);
+    expect(names).toContain('Gabor');
+    let previous = await shoot(page);
+    for (const name of names) {
+      await page.evaluate((n) => (window.noiseLab!.app.store.set('view.mode', 'noise'), (window.noiseLab!.gui.controllersRecursive().find((c) => c.property === 'step')!.setValue(n)), window.noiseLab!.renderAt(0)), name);
+      const now = await shoot(page);
+      expect(diffFraction(previous, now), name).toBeGreaterThan(0.01);
+      previous = now;
+      await expect(page.locator('#explorer-info .step')).toContainText(name);
+    }
+  });
+});
