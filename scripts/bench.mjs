@@ -160,6 +160,7 @@ try {
     const t0 = Date.now();
     if (!results.bases) {
       await open(page, base, `t=${T}&cloud.enabled=false&planet.enabled=false`);
+      results.renderer ??= await page.evaluate(() => window.noiseLab.app.rendererName());
       results.bases = await basisCosts(page);
       const perlin = results.bases[0].nsPerSample;
       for (const b of results.bases) console.log(`basis ${b.basis.padEnd(8)} ${b.nsPerSample.toFixed(1)} ns a sample, ${(b.nsPerSample / perlin).toFixed(2)} × Perlin`);
