@@ -89,7 +89,12 @@ export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, 
 
   canvas.addEventListener('pointerdown', (e) => {
     if (!active()) return;
-    canvas.setPointerCapture(e.pointerId);
+    // Synthetic pointers (scripts, tests) have nothing to capture.
+    try {
+      canvas.setPointerCapture(e.pointerId);
+    } catch {
+      /* keep tracking it without capture */
+    }
     pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
     if (pointers.size === 2) {
       const [a, b] = [...pointers.values()];

@@ -1,9 +1,9 @@
 // The one parameter schema. GUI ranges, shader uniforms and URL parsing all read it:
 // adding a control is one entry here.
-import { BASES, FRACTALS, PERIODIC_BASES, type Basis, type Fbm, type Fractal } from './noise/fbm';
-import { INTERPOLATIONS, type Interpolation } from './noise/value';
+import { BASES, FRACTALS, PERIODIC_BASES, type Fbm } from './noise/fbm';
+import { INTERPOLATIONS } from './noise/value';
 import { GABOR_DIRECTIONS } from './noise/gabor';
-import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from './noise/worley';
+import { WORLEY_DISTANCES, WORLEY_RETURNS } from './noise/worley';
 import { QUALITIES } from './quality';
 
 export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view' | 'explorer' | 'export';
@@ -153,25 +153,15 @@ export function tilePeriod(values: Params['planet']): number {
   return PERIODIC_BASES.includes(values.basis as string) ? (values.period as number) : 0;
 }
 
+/** The noise controls whose twin setting has the same name and value. */
+const SAME_KEYS = ['octaves', 'persistence', 'lacunarity', 'frequency', 'basis', 'interpolation', 'fractal', 'warp', 'seed', 'worleyReturn', 'distance', 'jitter', 'gaborFrequency', 'bandwidth', 'impulses'] as const;
+
 /** An object's noise controls as the twins' settings (src/noise/fbm.ts); Gabor's orientation in radians. */
 export function fbmOf(values: Params['planet']): Omit<Fbm, 'perm'> {
+  const same = Object.fromEntries(SAME_KEYS.map((k) => [k, values[k]])) as Pick<Fbm, (typeof SAME_KEYS)[number]>;
   return {
-    octaves: values.octaves as number,
-    persistence: values.persistence as number,
-    lacunarity: values.lacunarity as number,
-    frequency: values.frequency as number,
-    basis: values.basis as Basis,
-    interpolation: values.interpolation as Interpolation,
-    fractal: values.fractal as Fractal,
-    warp: values.warp as number,
-    seed: values.seed as number,
-    worleyReturn: values.worleyReturn as WorleyReturn,
-    distance: values.distance as WorleyDistance,
-    jitter: values.jitter as number,
-    gaborFrequency: values.gaborFrequency as number,
+    ...same,
     orientation: ((values.orientation as number) * Math.PI) / 180,
-    bandwidth: values.bandwidth as number,
-    impulses: values.impulses as number,
     isotropic: values.gaborDirections === 'isotropic',
     period: tilePeriod(values),
   };

@@ -14,6 +14,11 @@ export interface Step {
 
 const ONE_OCTAVE = { 'planet.octaves': 1, 'explorer.lattice': true, 'explorer.width': 6 };
 
+/** One octave of value noise with the lattice drawn, by its interpolation. */
+function valueStep(interpolation: string, text: string): Step {
+  return { name: `Value noise, ${interpolation}`, values: { ...ONE_OCTAVE, 'planet.basis': 'value', 'planet.interpolation': interpolation }, text };
+}
+
 export const STEPS: readonly Step[] = [
   {
     name: 'White noise',
@@ -21,26 +26,10 @@ export const STEPS: readonly Step[] = [
     text: 'The integer hash gives each lattice cell one random value, unrelated to its neighbours: white noise. Its spectrum is flat, every frequency as strong as any other, so it has no features at any scale. Everything that follows smooths this.',
     spectrum: true,
   },
-  {
-    name: 'Value noise, linear',
-    values: { ...ONE_OCTAVE, 'planet.basis': 'value', 'planet.interpolation': 'linear' },
-    text: 'Value noise keeps the hash on the lattice points and interpolates in between. Linear interpolation is continuous, but its slope jumps at every cell line (orange): the creases draw the grid.',
-  },
-  {
-    name: 'Value noise, cosine',
-    values: { ...ONE_OCTAVE, 'planet.basis': 'value', 'planet.interpolation': 'cosine' },
-    text: 'A cosine weight has zero slope at each lattice point, so the creases go. But the slope is zero there in every direction: the noise flattens at the lattice points, and the grid still shows as plateaus.',
-  },
-  {
-    name: 'Value noise, cubic',
-    values: { ...ONE_OCTAVE, 'planet.basis': 'value', 'planet.interpolation': 'cubic' },
-    text: 'The cubic reads four lattice values along each axis, so the slope at a lattice point follows its neighbours instead of vanishing. It is smoother, at 64 hashes a point instead of 8, and it overshoots the lattice values.',
-  },
-  {
-    name: 'Value noise, quintic',
-    values: { ...ONE_OCTAVE, 'planet.basis': 'value', 'planet.interpolation': 'quintic' },
-    text: 'The quintic fade 6t⁵ − 15t⁴ + 10t³ has zero first and second derivatives at the cell lines: no creases, and no kinks in shading or normals. Value noise still looks blocky, because every extreme sits on a lattice point.',
-  },
+  valueStep('linear', 'Value noise keeps the hash on the lattice points and interpolates in between. Linear interpolation is continuous, but its slope jumps at every cell line (orange): the creases draw the grid.'),
+  valueStep('cosine', 'A cosine weight has zero slope at each lattice point, so the creases go. But the slope is zero there in every direction: the noise flattens at the lattice points, and the grid still shows as plateaus.'),
+  valueStep('cubic', 'The cubic reads four lattice values along each axis, so the slope at a lattice point follows its neighbours instead of vanishing. It is smoother, at 64 hashes a point instead of 8, and it overshoots the lattice values.'),
+  valueStep('quintic', 'The quintic fade 6t⁵ − 15t⁴ + 10t³ has zero first and second derivatives at the cell lines: no creases, and no kinks in shading or normals. Value noise still looks blocky, because every extreme sits on a lattice point.'),
   {
     name: 'Perlin noise',
     values: { ...ONE_OCTAVE, 'planet.basis': 'perlin' },
@@ -73,7 +62,7 @@ export const STEPS: readonly Step[] = [
   {
     name: 'Lacunarity',
     values: { 'planet.octaves': 6, 'planet.lacunarity': 3, 'explorer.width': 6 },
-    text: 'Lacunarity 3 spaces the octaves further apart in frequency: the same octaves reach finer detail, and the gaps between their bands can show as distinct scales.',
+    text: 'Lacunarity 3 spaces the octaves further apart in frequency, so the same number of octaves reaches finer detail. Too far apart, and the gaps between their bands show as distinct scales instead of one continuous roughness.',
     spectrum: true,
   },
   {

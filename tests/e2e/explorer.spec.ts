@@ -154,3 +154,23 @@ test.describe('the lecture, step by step', () => {
     }
   });
 });
+
+test('a pinch zooms the noise view about the fingers’ midpoint', async ({ page }) => {
+  await openApp(page, '?t=0&view.mode=noise');
+  const width = await page.evaluate(async () => {
+    const c = document.querySelector<HTMLCanvasElement>('#scene')!;
+    const r = c.getBoundingClientRect();
+    const fire = (type: string, id: number, x: number, y: number): void => void c.dispatchEvent(new PointerEvent(type, { pointerId: id, clientX: r.left + x, clientY: r.top + y, bubbles: true, pointerType: 'touch' }));
+    fire('pointerdown', 1, 140, 100);
+    fire('pointerdown', 2, 180, 100);
+    // The fingers spread from 40 px apart to 160: four times closer in.
+    for (let k = 1; k <= 4; k++) {
+      fire('pointermove', 1, 140 - 15 * k, 100);
+      fire('pointermove', 2, 180 + 15 * k, 100);
+    }
+    fire('pointerup', 1, 80, 100);
+    fire('pointerup', 2, 240, 100);
+    return window.noiseLab!.params.explorer.width as number;
+  });
+  expect(width).toBeCloseTo(1, 1);
+});
