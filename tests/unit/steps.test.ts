@@ -6,7 +6,7 @@ describe('the lecture steps', () => {
   it('walk the lecture in order, each name unique', () => {
     const names = STEPS.map((s) => s.name);
     expect(new Set(names).size).toBe(names.length);
-    const order = ['White noise', 'Value noise, linear', 'Value noise, cosine', 'Value noise, cubic', 'Value noise, quintic', 'Perlin noise', 'fBm, 2 octaves', 'fBm, 4 octaves', 'fBm, 8 octaves', 'Persistence', 'Lacunarity', 'Ridged', 'Turbulence', 'Domain warp', 'Simplex', 'Cellular', 'Gabor'];
+    const order = ['White noise', 'Value noise, linear', 'Value noise, cosine', 'Value noise, cubic', 'Value noise, quintic', 'Perlin noise', 'fBm, 2 octaves', 'fBm, 3 octaves', 'fBm, 4 octaves', 'fBm, 5 octaves', 'fBm, 6 octaves', 'Persistence', 'Lacunarity', 'Ridged', 'Turbulence', 'Domain warp', 'Simplex', 'Cellular', 'Gabor'];
     expect(names).toEqual(order);
   });
 
@@ -26,7 +26,7 @@ describe('the lecture steps', () => {
 
   it('are found by name in any case', () => {
     expect(findStep('  pERLIN noise ')?.name).toBe('Perlin noise');
-    expect(findStep('fbm, 8 octaves')?.name).toBe('fBm, 8 octaves');
+    expect(findStep('fbm, 6 octaves')?.name).toBe('fBm, 6 octaves');
     expect(findStep('curl noise')).toBeUndefined();
   });
 });
