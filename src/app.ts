@@ -97,7 +97,7 @@ export class NoiseLab {
       floatTargets,
     );
     this.planet = new Planet(store, { uSunDirection: sun, ...this.cloud.shadowUniforms }, floatTargets);
-    this.explorer = new Explorer(store, this.cloud.uniforms.uOctaveOffset, floatTargets && this.renderer.extensions.has('OES_texture_float_linear'));
+    this.explorer = new Explorer(store, this.cloud.uniforms.uOctaveOffset, floatTargets && this.renderer.extensions.has('OES_texture_float_linear'), () => this.view.framing);
     this.opaque.add(this.planet.mesh);
 
     this.composite = new THREE.Mesh(

@@ -61,7 +61,7 @@ export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, 
   const zoomAbout = (factor: number, x: number, y: number): void => {
     const e = store.params.explorer;
     const rect = canvas.getBoundingClientRect();
-    const [px, py] = app.explorer.pointAt(x, y, rect.width, rect.height);
+    const [px, py] = app.explorer.pointAt(x, y, rect.width);
     const width = Math.min(400, Math.max(0.05, (e.width as number) * factor));
     const k = width / (e.width as number);
     // Keep the point under the pointer where it is.
@@ -76,7 +76,7 @@ export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, 
     pending = null;
     if (!at || !active()) return;
     const rect = canvas.getBoundingClientRect();
-    const p = app.explorer.pointAt(at.x, at.y, rect.width, rect.height);
+    const p = app.explorer.pointAt(at.x, at.y, rect.width);
     const source = app.explorer.source;
     const noise = objectNoise(store.params, source, app.time);
     const s = noise.settings;

@@ -40,8 +40,12 @@ export class Explorer {
   onStored: ((info: StoredInfo) => void) | null = null;
   private lastTime = NaN;
 
-  constructor(private readonly store: ParamStore, cloudOffsets: { value: THREE.Vector3[] }, readonly canStore: boolean) {
-    this.shared = { ...store.uniforms('explorer'), uResolution: { value: new THREE.Vector2(1, 1) }, uStored: { value: null }, uStoredCells: { value: 1 }, uRegionOrigin: { value: new THREE.Vector2() }, uRegionStep: { value: 1 } };
+  /**
+   * `centre` says where on the canvas (CSS pixels from the top left) the view's centre goes: the
+   * scene's framing, clear of the panel and the overlays.
+   */
+  constructor(private readonly store: ParamStore, cloudOffsets: { value: THREE.Vector3[] }, readonly canStore: boolean, private readonly centre: () => { x: number; y: number }) {
+    this.shared = { ...store.uniforms('explorer'), uResolution: { value: new THREE.Vector2(1, 1) }, uCentre: { value: new THREE.Vector2() }, uStored: { value: null }, uStoredCells: { value: 1 }, uRegionOrigin: { value: new THREE.Vector2() }, uRegionStep: { value: 1 } };
     this.listening.push(store.bindUniforms('explorer', this.shared));
     const palette = store.uniforms('planet');
     this.listening.push(store.bindUniforms('planet', palette));
@@ -102,11 +106,12 @@ export class Explorer {
     return this.store.params.explorer.storage === 'baked' && this.period > 0 && this.canStore;
   }
 
-  /** The slice point under a canvas position (CSS pixels from the top left). */
-  pointAt(x: number, y: number, width: number, height: number): [number, number, number] {
+  /** The slice point under a canvas position (CSS pixels from the top left of a canvas `width` wide). */
+  pointAt(x: number, y: number, width: number): [number, number, number] {
     const e = this.store.params.explorer;
-    const w = e.width as number;
-    return [(e.x as number) + (x / width - 0.5) * w, (e.y as number) - (y / height - 0.5) * w * (height / width), e.z as number];
+    const perPixel = (e.width as number) / width;
+    const c = this.centre();
+    return [(e.x as number) + (x - c.x) * perPixel, (e.y as number) - (y - c.y) * perPixel, e.z as number];
   }
 
   /** Draw the slice at scene time `time` into the current render target (the canvas), `width` × `height` pixels. */
@@ -115,6 +120,9 @@ export class Explorer {
     this.lastTime = time;
     const material = this.materials[this.source];
     (this.shared.uResolution!.value as THREE.Vector2).set(width, height);
+    // CSS pixels from the top left to drawing-buffer pixels from the bottom left.
+    const c = this.centre(), k = width / Math.max(1, renderer.domElement.clientWidth);
+    (this.shared.uCentre!.value as THREE.Vector2).set(c.x * k, height - c.y * k);
     const storing = this.storing;
     // The cloud's noise drifts: while it moves the store follows, measured again once it stops.
     if (storing && (this.storeDirty || (moving && this.source === 'cloud'))) this.storeSlice(renderer, material, !moving);

@@ -6,7 +6,7 @@ async function pointsAt(page: Page, pixels: [number, number][]): Promise<number[
   return page.evaluate((px) => {
     const { explorer } = window.noiseLab!.app;
     const c = document.querySelector<HTMLCanvasElement>('#scene')!;
-    return px.flatMap(([i, j]) => explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth, c.clientHeight));
+    return px.flatMap(([i, j]) => explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth));
   }, pixels);
 }
 
@@ -61,15 +61,28 @@ test.describe('the noise view', () => {
   test('lattice lines fall where p × frequency is whole', async ({ page }) => {
     await openApp(page, '?t=0&view.mode=noise&explorer.lattice=true&planet.frequency=1&explorer.width=6.4&explorer.x=0.05&explorer.y=0.05');
     const shot = await shoot(page);
-    // 320 px over 6.4 units: 50 px a cell. x = 0 (a line) is at pixel 160 - 0.05 × 50 = 157.5.
+    // 320 px over 6.4 units: 50 px a cell.
     const orange = (i: number, j: number): boolean => {
       const o = (j * shot.width + i) * 4;
       return shot.data[o]! > 200 && shot.data[o + 1]! < 160 && shot.data[o + 2]! < 90;
     };
     const column = (i: number): number => Array.from({ length: shot.height }, (_, j) => orange(i, j)).filter(Boolean).length / shot.height;
-    expect(column(157) + column(158)).toBeGreaterThan(0.9);
-    expect(column(182)).toBeLessThan(0.1);
-    expect(column(207) + column(208)).toBeGreaterThan(0.9);
+    const xs = (await pointsAt(page, Array.from({ length: shot.width }, (_, i) => [i, 100] as [number, number]))).filter((_, k) => k % 3 === 0);
+    let lines = 0, mids = 0;
+    for (let i = 1; i < shot.width - 1; i++) {
+      // A whole x between this column's centre and the next: a line there, in one or the other.
+      if (Math.floor(xs[i]!) !== Math.floor(xs[i + 1]!)) {
+        expect(column(i) + column(i + 1), `line after column ${i}`).toBeGreaterThan(0.9);
+        lines++;
+      }
+      // Half a cell from any line: none.
+      if (Math.abs((xs[i]! - Math.floor(xs[i]!)) - 0.5) < 0.01) {
+        expect(column(i), `mid-cell column ${i}`).toBeLessThan(0.1);
+        mids++;
+      }
+    }
+    expect(lines).toBeGreaterThanOrEqual(6);
+    expect(mids).toBeGreaterThanOrEqual(5);
   });
 
   test('drag pans, the wheel zooms about the pointer, and the readout gives the value under the cursor', async ({ page }) => {
@@ -91,13 +104,14 @@ test.describe('the noise view', () => {
     const after = await pointsAt(page, [[240, 50]]);
     expect(after[0]).toBeCloseTo(before[0]!, 2);
     expect(after[1]).toBeCloseTo(before[1]!, 2);
-    await page.mouse.move(box.x + 200, box.y + 120);
-    await expect.poll(() => page.evaluate(() => document.querySelector<HTMLElement>('#scene')!.dataset.readout ?? '')).not.toBe('');
-    const shown = Number(await page.evaluate(() => document.querySelector<HTMLElement>('#scene')!.dataset.readout));
-    const p = await pointsAt(page, [[200, 120]]);
+    // pointsAt takes pixel corners and adds ½; the mouse is at (200, 120) itself.
+    const p = await pointsAt(page, [[199.5, 119.5]]);
     const expected = await page.evaluate(async (q) => (await window.noiseLab!.sample('planet', new Float32Array(q)))[0]!, p);
-    expect(shown).toBeCloseTo(expected, 2);
-    await expect(page.locator('#explorer-info .cursor')).toContainText(`${shown.toFixed(4)}`);
+    await page.mouse.move(box.x + 200, box.y + 120);
+    // The readout follows the pointer on the next frame (earlier moves left theirs).
+    await expect.poll(() => page.evaluate(() => Number(document.querySelector<HTMLElement>('#scene')!.dataset.readout))).toBeCloseTo(expected, 4);
+    await expect(page.locator('#explorer-info .cursor')).toContainText(`${expected.toFixed(4)}`);
+    await expect(page.locator('#explorer-info .cursor')).toContainText(`x ${p[0]!.toFixed(3)}, y ${p[1]!.toFixed(3)}`);
   });
 
   test('stored noise: its memory and largest error, less error with more texels; without a period it says what is needed', async ({ page }) => {
@@ -148,7 +162,8 @@ test.describe('the lecture, step by step', () => {
     for (const name of names) {
       await page.evaluate((n) => (window.noiseLab!.app.store.set('view.mode', 'noise'), (window.noiseLab!.gui.controllersRecursive().find((c) => c.property === 'step')!.setValue(n)), window.noiseLab!.renderAt(0)), name);
       const now = await shoot(page);
-      expect(diffFraction(previous, now), name).toBeGreaterThan(0.01);
+      // Any change counts: a sixth octave is a level or two of grey at this size.
+      expect(diffFraction(previous, now, 0), name).toBeGreaterThan(0.01);
       previous = now;
       await expect(page.locator('#explorer-info .step')).toContainText(name);
     }

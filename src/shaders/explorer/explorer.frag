@@ -12,6 +12,7 @@ precision highp float;
 #include <planet_palette>
 
 uniform vec2 uResolution;
+uniform vec2 uCentre;     // where the view's centre is drawn, in pixels: clear of the panels
 uniform float uViewX;
 uniform float uViewY;
 uniform float uViewWidth;
@@ -28,7 +29,6 @@ uniform vec2 uRegionOrigin;
 uniform float uRegionStep;
 #endif
 
-in vec2 vUv;
 out vec4 fragColor;
 
 float computed(vec3 p) {
@@ -70,8 +70,7 @@ void main() {
   fragColor = vec4(abs(stored(p) - computed(p)), 0.0, 0.0, 1.0);
 #endif
 #else
-  vec2 half_ = 0.5 * vec2(uViewWidth, uViewWidth * uResolution.y / uResolution.x);
-  vec3 p = vec3(vec2(uViewX, uViewY) + (2.0 * vUv - 1.0) * half_, uSliceZ);
+  vec3 p = vec3(vec2(uViewX, uViewY) + (gl_FragCoord.xy - uCentre) * (uViewWidth / uResolution.x), uSliceZ);
 #ifdef STORED
   float v = uLayer == 1 ? computed(p) : stored(p);
 #else
