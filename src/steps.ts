@@ -14,6 +14,11 @@ export interface Step {
 
 const ONE_OCTAVE = { 'planet.octaves': 1, 'explorer.lattice': true, 'explorer.width': 6 };
 
+/** fBm with `octaves` octaves, about its spectrum. */
+function fbmStep(octaves: number, text: string): Step {
+  return { name: `fBm, ${octaves} octaves`, values: { 'planet.octaves': octaves, 'explorer.width': 6 }, text, spectrum: true };
+}
+
 /** One octave of value noise with the lattice drawn, by its interpolation. */
 function valueStep(interpolation: string, text: string): Step {
   return { name: `Value noise, ${interpolation}`, values: { ...ONE_OCTAVE, 'planet.basis': 'value', 'planet.interpolation': interpolation }, text };
@@ -35,36 +40,11 @@ export const STEPS: readonly Step[] = [
     values: { ...ONE_OCTAVE, 'planet.basis': 'perlin' },
     text: 'Gradient noise hashes a direction, not a value, at each lattice point, and is zero there. Its hills and valleys fall between the lattice points, so the grid is much harder to see. This is Perlin\u2019s Improved Noise (2002), with his permutation table.',
   },
-  {
-    name: 'fBm, 2 octaves',
-    values: { 'planet.octaves': 2, 'explorer.width': 6 },
-    text: 'Fractal Brownian motion adds octaves: copies of the noise at twice the frequency (the lacunarity) and half the amplitude (the persistence). The second octave adds detail inside each first-octave feature.',
-    spectrum: true,
-  },
-  {
-    name: 'fBm, 3 octaves',
-    values: { 'planet.octaves': 3, 'explorer.width': 6 },
-    text: 'A third octave, at four times the first frequency and a quarter of its amplitude. Each octave fills the next band of the spectrum: watch the shaded band grow to the right.',
-    spectrum: true,
-  },
-  {
-    name: 'fBm, 4 octaves',
-    values: { 'planet.octaves': 4, 'explorer.width': 6 },
-    text: 'Four octaves. With each band filled the spectrum turns into a straight line on log–log axes: a power law, so the noise looks the same at every zoom within the band.',
-    spectrum: true,
-  },
-  {
-    name: 'fBm, 5 octaves',
-    values: { 'planet.octaves': 5, 'explorer.width': 6 },
-    text: 'Five octaves. The finest now has 1/16 of the first one’s amplitude: it changes the texture more than the shapes, and zooming in shows it.',
-    spectrum: true,
-  },
-  {
-    name: 'fBm, 6 octaves',
-    values: { 'planet.octaves': 6, 'explorer.width': 6 },
-    text: 'Six octaves, the planet’s default: detail down to a few pixels. The fitted slope follows the theory, −(2H + 2) with H = −log(persistence) / log(lacunarity): 1/f⁴ in power at persistence ½ and lacunarity 2, as the lecture derives.',
-    spectrum: true,
-  },
+  fbmStep(2, 'Fractal Brownian motion adds octaves: copies of the noise at twice the frequency (the lacunarity) and half the amplitude (the persistence). The second octave adds detail inside each first-octave feature.'),
+  fbmStep(3, 'A third octave, at four times the first frequency and a quarter of its amplitude. Each octave fills the next band of the spectrum: watch the shaded band grow to the right.'),
+  fbmStep(4, 'Four octaves. With each band filled the spectrum turns into a straight line on log–log axes: a power law, so the noise looks the same at every zoom within the band.'),
+  fbmStep(5, 'Five octaves. The finest now has 1/16 of the first one’s amplitude: it changes the texture more than the shapes, and zooming in shows it.'),
+  fbmStep(6, 'Six octaves, the planet’s default: detail down to a few pixels. The fitted slope follows the theory, −(2H + 2) with H = −log(persistence) / log(lacunarity): 1/f⁴ in power at persistence ½ and lacunarity 2, as the lecture derives.'),
   {
     name: 'Persistence',
     values: { 'planet.persistence': 0.75, 'explorer.width': 6 },
