@@ -67,7 +67,7 @@ export class NoiseLab {
 
   /** One strip of an image export: the source's noise at a grid of slice points (src/explorer.ts). */
   renderRegion(source: Source, origin: readonly [number, number], step: number, width: number, rows: number): Float32Array {
-    this.cloud.setTime(this.time * CLOUD_TIME_SCALE, (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE);
+    this.syncCloudTime();
     return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);
   }
 
@@ -316,6 +316,11 @@ export class NoiseLab {
     this.stats?.update();
   }
 
+  /** The cloud's noise (and the noise view's, which reads its offsets) at the scene's time. */
+  private syncCloudTime(): void {
+    this.cloud.setTime(this.time * CLOUD_TIME_SCALE, (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE);
+  }
+
   private spinAngle(autoRotate: boolean, rate = this.spin.rate): number {
     return autoRotate ? this.spin.base + (this.time - this.spin.since) * rate : this.spin.base;
   }
@@ -326,7 +331,7 @@ export class NoiseLab {
     this.dirty = false;
 
     this.planet.mesh.rotation.y = this.spinAngle(this.store.params.view.autoRotate as boolean);
-    this.cloud.setTime(this.time * CLOUD_TIME_SCALE, (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE);
+    this.syncCloudTime();
     this.camera.updateMatrixWorld();
     this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(this.camera.matrixWorld, this.camera.projectionMatrixInverse);
 

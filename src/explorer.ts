@@ -1,9 +1,8 @@
 import * as THREE from 'three';
-import { cloudLattice } from './cloud';
 import { gaborUniforms } from './gabor-uniforms';
 import { NOISE_INPUTS, tilePeriod } from './params';
-import { PermTextures, setPeriodDefines } from './perm-texture';
-import { SOURCES, type Source } from './object-noise';
+import { PermTextures } from './perm-texture';
+import { SOURCES, followPeriod, type Source } from './object-noise';
 import { shaders } from './shaders';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
@@ -72,15 +71,7 @@ export class Explorer {
         depthWrite: false,
       });
       this.listening.push(store.bindDefines(source, material));
-      // The object's period, as its own passes have it (the cloud's lattice always wraps).
-      const period = (): void => {
-        const values = store.params[source];
-        const lattice = source === 'cloud' ? cloudLattice(values).period : tilePeriod(values);
-        perm.setPeriod(lattice);
-        setPeriodDefines(material, lattice, tilePeriod(values) > 0);
-      };
-      period();
-      this.listening.push(store.on(`${source}.period`, period), store.on(`${source}.basis`, period));
+      this.listening.push(followPeriod(store, source, perm, material));
       return material;
     };
     this.materials = { planet: make('planet'), cloud: make('cloud') };

@@ -4,6 +4,8 @@ import { cloudLattice } from './cloud';
 import { CLOUD_TIME_SCALE } from './clock';
 import { octaveOffset, type Fbm, type Offsets } from './noise/fbm';
 import { fbmOf, tilePeriod, type Params } from './params';
+import { setPeriodDefines, type PermTextures } from './perm-texture';
+import { all, type ParamStore, type Unsubscribe } from './store';
 
 export const SOURCES = ['planet', 'cloud'] as const;
 export type Source = (typeof SOURCES)[number];
@@ -29,4 +31,19 @@ export function objectNoise(params: Params, source: Source, time = 0): ObjectNoi
   const { period } = cloudLattice(values);
   const tile = tilePeriod(values) > 0;
   return { settings: { ...settings, period, tile }, lattice: period, tile, offsets };
+}
+
+/**
+ * Keep Perlin's tables and a material's period defines on the object's lattice as its Period and
+ * Basis change (simplex does not tile; the cloud's lattice always wraps). The cloud's own passes
+ * do this in Cloud.chooseNoise, with their bake.
+ */
+export function followPeriod(store: ParamStore, source: Source, perm: PermTextures, material: { defines: Record<string, unknown>; needsUpdate: boolean }): Unsubscribe {
+  const follow = (): void => {
+    const { lattice, tile } = objectNoise(store.params, source);
+    perm.setPeriod(lattice);
+    setPeriodDefines(material, lattice, tile);
+  };
+  follow();
+  return all([store.on(`${source}.period`, follow), store.on(`${source}.basis`, follow)]);
 }

@@ -2,7 +2,8 @@ import * as THREE from 'three';
 import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 import { PLANET_HEIGHT_INPUTS, tilePeriod } from './params';
 import { gaborUniforms } from './gabor-uniforms';
-import { PermTextures, setPeriodDefines } from './perm-texture';
+import { PermTextures } from './perm-texture';
+import { followPeriod } from './object-noise';
 import { shaders } from './shaders';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
@@ -76,14 +77,7 @@ export class Planet {
       this.listening.push(store.bindDefines('planet', material));
       this.noiseMaterial = material;
     }
-    // The period: Perlin's tables and the defines follow it, and the basis (simplex does not tile).
-    const period = (): void => {
-      const p = tilePeriod(store.params.planet);
-      this.perm.setPeriod(p);
-      setPeriodDefines(this.noiseMaterial, p, p > 0);
-    };
-    period();
-    this.listening.push(store.on('planet.period', period), store.on('planet.basis', period));
+    this.listening.push(followPeriod(store, 'planet', this.perm, this.noiseMaterial));
 
     this.listening.push(
       store.on('planet.seed', (seed) => this.perm.reseed(seed as number)),
