@@ -6,19 +6,28 @@
 //             loop draws them (temporal reuse included): the median of the last 12 frame times,
 //             and the last frame against Reference drawn still at that frame's time and camera.
 // High is measured with baked and with procedural noise; Auto runs live first and the level it
-// holds is measured. And each basis's cost per sample, all in one page (src/sampler.ts time()).
-// Prints tables and writes bench/results.json and each picture to bench/.
+// holds is measured. Low, Medium and High also run the animated sequence with the planet off at
+// each of MOTION_DTS (motion); High also orbits with time paused, then stops (paused). The look
+// (planet off, High, still at T): how far the silhouette moves with seed, basis and octaves, the
+// edge, the light from three suns, powder, and each preset's clipping (cloud-metrics.mjs). And each
+// basis's cost per sample, all in one page (src/sampler.ts time()).
+// Prints tables, writes bench/results.json and each picture to bench/, and rewrites README.md's
+// tables between its <!-- bench:NAME --> and <!-- /bench:NAME --> markers.
 //
 //   npm run bench                          SwiftShader (software WebGL2), 640x360 and 1280x720
 //   npm run bench -- --sizes 640x360 --frames 10
 //   npm run bench -- --gpu                 a real GPU's flags instead of SwiftShader's
 //   npm run bench -- --bases-only          the basis costs alone
+//   npm run bench -- --no-readme           leave README.md as it is
+//   node scripts/bench.mjs --readme-from bench/results.json   only rewrite README.md's tables
+//   node scripts/bench.mjs --sizes 320x180 --frames 3 --runs high,low --no-bases --out /tmp/b.json --pictures /tmp/b --no-readme
 import { chromium } from '@playwright/test';
-import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import { PNG } from 'pngjs';
 import ssimModule from 'ssim.js';
 import { preview } from 'vite';
+import { clippedShare, count, differingPixels, edgeWidth, flipRows, lightRatios, meanAbsDifference, opacityMask, rimOverCore, silhouetteChange } from './cloud-metrics.mjs';
 
 const arg = (name, fallback) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -35,6 +44,10 @@ const T = 2;
 // The animated run: 24 frames 0.1 s apart (the 100 ms budget's frame interval), 0.5° a frame.
 const SEQUENCE = { frames: 24, dt: 0.1, orbit: 0.5, measured: 12 };
 const BASES_ONLY = process.argv.includes('--bases-only');
+const NO_BASES = process.argv.includes('--no-bases');
+const NO_README = process.argv.includes('--no-readme');
+const README_FROM = arg('readme-from', null);
+const PICTURES = arg('pictures', 'bench');
 const BASES = ['perlin', 'value', 'simplex', 'worley', 'gabor'];
 const RUNS = [
   { quality: 'high', noise: 'baked' },
@@ -43,6 +56,44 @@ const RUNS = [
   { quality: 'low', noise: 'baked' },
   { quality: 'auto', noise: 'baked' },
 ];
+const runName = ({ quality, noise }) => `${quality}${noise === 'procedural' ? '-procedural' : ''}`;
+// `--runs high,low`: only these (by runName), for a short run.
+const ONLY = arg('runs', null)?.split(',');
+const RUN_LIST = RUNS.filter((r) => !ONLY || ONLY.includes(runName(r)));
+
+// Motion, planet off: the animated run at each frame interval, for these baked levels. Each
+// interval costs one Reference frame a size (about 45 s at 1280x720 on 2 cores).
+const MOTION_LEVELS = ['low', 'medium', 'high'];
+const MOTION_DTS = [0.1, 0.2];
+// Paused: time frozen while the camera orbits, then 16 frames with it stopped (a full 4×4 cycle).
+const PAUSED = { frames: 24, orbit: 0.5, measured: 12, stopped: 16 };
+// The look: still frames at T, planet off, High. A pixel is cloud where it differs by more than
+// OPACITY_LEVEL (0–255) from the frame without it.
+const LOOK_QUERY = `t=${T}&planet.enabled=false&cloud.quality=high`;
+const OPACITY_LEVEL = 25;
+const SILHOUETTES = [
+  { key: 'seed', a: {}, b: { 'cloud.seed': 7 } },
+  { key: 'basis', a: { 'cloud.basis': 'perlin' }, b: { 'cloud.basis': 'worley' } },
+  { key: 'octaves', a: { 'cloud.octaves': 2 }, b: { 'cloud.octaves': 6 } },
+];
+// Behind: within 15° of the view from the start camera to the box centre (the angle is printed).
+const SUNS = [
+  { key: 'side', azimuth: 0, elevation: 5 },
+  { key: 'high', azimuth: 0, elevation: 80 },
+  { key: 'behind', azimuth: 285, elevation: -3, within: 15 },
+];
+// src/app.ts's CLOUD_BOX, where the page does not say.
+const CLOUD_CENTRE = [0.85, -0.15, 0.55];
+
+const sizeName = (size) => size.replace('x', '×');
+// Issue 16's targets; `at`: at those sizes only.
+const ISSUE_SIZES = ['640x360', '1280x720'];
+const goal = (op, value, { at = null, text = `${op} ${value}` } = {}) => ({ op, value, at, text: at ? `${text} at ${at.map(sizeName).join(' and ')}` : text });
+const MET = { '≥': (v, t) => v >= t, '≤': (v, t) => v <= t, '<': (v, t) => v < t, '=': (v, t) => v === t };
+const MOTION_TARGETS = {
+  0.1: { low: goal('≥', 0.97, { at: ISSUE_SIZES }), medium: goal('≥', 0.975, { at: ISSUE_SIZES }), high: goal('≥', 0.98, { at: ISSUE_SIZES }) },
+  0.2: { low: goal('≥', 0.96, { at: ['640x360'] }), medium: goal('≥', 0.96, { at: ['640x360'] }), high: goal('≥', 0.96, { at: ['640x360'] }) },
+};
 
 const flags = GPU
   ? ['--enable-gpu', '--ignore-gpu-blocklist', '--use-angle=vulkan', '--enable-features=Vulkan', '--disable-vulkan-surface']
@@ -52,6 +103,7 @@ const median = (xs) => {
   const s = xs.filter(Number.isFinite).sort((a, b) => a - b);
   return s.length ? (s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : null;
 };
+const seconds = (since) => Math.round((Date.now() - since) / 1000);
 
 /** Median wall and GPU ms of `frames` still frames after `warmup`, for the app's current state. */
 async function time(page, frames = FRAMES, warmup = WARMUP) {
@@ -74,10 +126,24 @@ async function clearOverlays(page) {
 }
 
 const shot = async (page) => PNG.sync.read(await page.locator('#scene').screenshot());
+const save = (name, picture) => writeFileSync(`${PICTURES}/${name}.png`, PNG.sync.write(picture));
 
 async function still(page, t = T) {
   await page.evaluate((t) => window.noiseLab.renderAt(t), t);
   return shot(page);
+}
+
+/** Set parameters by path; resolves to their values before, to put them back with. */
+async function assign(page, values) {
+  return page.evaluate((values) => {
+    const before = {};
+    for (const [path, value] of Object.entries(values)) {
+      const [group, key] = path.split('.');
+      before[path] = window.noiseLab.params[group][key];
+      if (!window.noiseLab.set(path, value)) throw new Error(`bench: could not set ${path} to ${value}`);
+    }
+    return before;
+  }, values);
 }
 
 /** The camera where the animated run ends: the start view turned by all its orbits. */
@@ -150,107 +216,417 @@ async function open(page, base, query) {
   await clearOverlays(page);
 }
 
-const server = await preview({ preview: { port: 0, host: '127.0.0.1' } });
-const base = server.resolvedUrls.local[0];
-const browser = await chromium.launch({ executablePath, args: [...flags, '--disable-background-networking'] });
-const results = { date: new Date().toISOString(), machine: `${os.cpus().length} × ${os.cpus()[0]?.model ?? 'CPU'}, ${Math.round(os.totalmem() / 2 ** 30)} GiB`, browser: browser.version(), flags, frames: FRAMES, warmup: WARMUP, referenceFrames: REFERENCE_FRAMES, t: T, sequence: SEQUENCE, reference: [], runs: [] };
-try {
-  mkdirSync('bench', { recursive: true });
-  for (const [width, height] of SIZES) {
-    const size = `${width}x${height}`;
-    const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
-    page.setDefaultTimeout(1_800_000);
-    page.on('console', (m) => m.type() === 'error' && console.error(`  console: ${m.text()}`));
-    const t0 = Date.now();
-    if (!results.bases) {
-      await open(page, base, `t=${T}&cloud.enabled=false&planet.enabled=false`);
-      results.renderer ??= await page.evaluate(() => window.noiseLab.app.rendererName());
-      results.bases = await basisCosts(page);
-      const perlin = results.bases[0].nsPerSample;
-      for (const b of results.bases) console.log(`basis ${b.basis.padEnd(8)} ${b.nsPerSample.toFixed(1)} ns a sample, ${(b.nsPerSample / perlin).toFixed(2)} × Perlin`);
-      if (BASES_ONLY) break;
+/** The still at T with the cloud and without it, and the cloud's opacity mask. */
+async function cloudFrames(page) {
+  const withCloud = await still(page);
+  await page.evaluate(() => window.noiseLab.set('cloud.enabled', false));
+  const without = await still(page);
+  await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
+  return { withCloud, without, mask: opacityMask(withCloud, without, OPACITY_LEVEL) };
+}
+
+/** The cloud pass's own target after a still at T, top row first. */
+async function cloudTarget(page) {
+  return flipRows(await page.evaluate(async (t) => {
+    await window.noiseLab.renderAt(t);
+    const { width, height, data } = window.noiseLab.app.readCloudTarget();
+    return { width, height, data: Array.from(data) };
+  }, T));
+}
+
+/** The unit vector toward the sun, as src/light.ts sunDirection gives it. */
+function sunDirection(azimuthDeg, elevationDeg) {
+  const az = (azimuthDeg * Math.PI) / 180, el = (elevationDeg * Math.PI) / 180;
+  return [Math.cos(el) * Math.cos(az), Math.sin(el), Math.cos(el) * Math.sin(az)];
+}
+
+/** Degrees between the sun and the view from the camera to the cloud box's centre. */
+async function sunFromView(page, sun) {
+  const { camera, centre } = await page.evaluate(() => ({
+    camera: window.noiseLab.app.view.camera.position.toArray(),
+    centre: window.noiseLab.app.cloud.uniforms?.uCenter?.value?.toArray() ?? null,
+  }));
+  const view = (centre ?? CLOUD_CENTRE).map((c, i) => c - camera[i]);
+  const s = sunDirection(sun.azimuth, sun.elevation);
+  const cos = view.reduce((a, v, i) => a + v * s[i], 0) / Math.hypot(...view);
+  return (Math.acos(Math.min(1, Math.max(-1, cos))) * 180) / Math.PI;
+}
+
+/** The look at one size: silhouettes, edge, light, powder (planet off), then each preset's clipping. */
+async function measureLook(page, base, size) {
+  await open(page, base, LOOK_QUERY);
+  const defaults = await page.evaluate(() => JSON.parse(JSON.stringify(window.noiseLab.params)));
+  const valueOf = (path) => defaults[path.split('.')[0]][path.split('.')[1]];
+  // A setting the defaults already have is the defaults' frames: drawn once.
+  const drawn = new Map();
+  const framesWith = async (values) => {
+    const key = JSON.stringify(Object.entries(values).filter(([p, v]) => valueOf(p) !== v));
+    if (!drawn.has(key)) {
+      const before = await assign(page, values);
+      drawn.set(key, await cloudFrames(page));
+      await assign(page, before);
     }
+    return drawn.get(key);
+  };
 
-    // Reference: the still and the animated run's last frame, and its own cost.
-    await open(page, base, `t=${T}&cloud.quality=reference`);
-    results.renderer ??= await page.evaluate(() => window.noiseLab.app.rendererName());
-    const ref = await referencePicture(page, T);
-    const refFrame = await time(page, REFERENCE_FRAMES, 1);
-    await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
-    const refCloud = await time(page, REFERENCE_FRAMES, 1);
-    await page.evaluate(() => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)));
-    const refPlanet = await time(page, REFERENCE_FRAMES, 1);
-    await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
-    const tEnd = T + SEQUENCE.dt * (SEQUENCE.frames - 1);
-    await toSequenceEnd(page);
-    const refEnd = await referencePicture(page, tEnd);
-    writeFileSync(`bench/${size}-reference.png`, PNG.sync.write(ref.picture));
-    writeFileSync(`bench/${size}-reference-animated.png`, PNG.sync.write(refEnd.picture));
-    results.reference.push({ size, frameMs: refFrame.wall, cloudMs: refCloud.wall, planetMs: refPlanet.wall, gpu: { frameMs: refFrame.gpu, cloudMs: refCloud.gpu, planetMs: refPlanet.gpu }, cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels });
-    console.log(`${size} reference: frame ${refFrame.wall.toFixed(0)} ms, cloud ${refCloud.wall.toFixed(0)} ms, planet ${refPlanet.wall.toFixed(1)} ms  [${((Date.now() - t0) / 1000).toFixed(0)} s]`);
+  const plain = await framesWith({});
+  const silhouette = {};
+  for (const { key, a, b } of SILHOUETTES) silhouette[key] = silhouetteChange((await framesWith(a)).mask, (await framesWith(b)).mask);
+  const edge = edgeWidth(plain.withCloud, plain.without, plain.mask);
 
-    for (const { quality, noise } of RUNS) {
-      const t1 = Date.now();
-      let levelsSeen = null;
-      if (quality === 'auto') {
-        // Auto adapts only while time runs: watch it live for 12 s, then freeze; it holds its level.
-        await open(page, base, `cloud.quality=auto&cloud.noiseSource=${noise}`);
-        levelsSeen = await page.evaluate(async () => {
-          const seen = [];
-          for (let i = 0; i < 24; i++) {
-            seen.push(window.noiseLab.app.level);
-            await new Promise((r) => setTimeout(r, 500));
-          }
-          return seen;
-        });
-        await page.evaluate((t) => (window.noiseLab.app.view.reset(), window.noiseLab.renderAt(t)), T);
-      } else {
-        await open(page, base, `t=${T}&cloud.quality=${quality}&cloud.noiseSource=${noise}`);
-      }
-      const { level, bake, baked } = await page.evaluate(() => ({ level: window.noiseLab.app.level, bake: window.noiseLab.app.cloud.lastBake, baked: window.noiseLab.app.cloud.baked }));
-
-      const frame = await time(page);
-      const picture = await still(page);
-      await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
-      const cloud = await time(page);
-      await page.evaluate(() => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)));
-      const planet = await time(page);
-      await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
-
-      // Animated, from the converged still at T and the start view.
-      const sequenceMs = await page.evaluate(async ({ t, s }) => {
-        window.noiseLab.app.view.reset();
-        await window.noiseLab.renderAt(t);
-        return window.noiseLab.app.renderSequence(t, s.dt, s.frames, { orbit: s.orbit });
-      }, { t: T, s: SEQUENCE });
-      const last = await shot(page);
-
-      const name = `${size}-${quality}${noise === 'procedural' ? '-procedural' : ''}`;
-      writeFileSync(`bench/${name}.png`, PNG.sync.write(picture));
-      writeFileSync(`bench/${name}-animated.png`, PNG.sync.write(last));
-      const run = {
-        size, quality, noise: baked ? 'baked' : 'procedural', level, levelsSeen,
-        still: { frameMs: frame.wall, cloudMs: cloud.wall, planetMs: planet.wall, gpu: { frameMs: frame.gpu, cloudMs: cloud.gpu, planetMs: planet.gpu }, ssim: maskedSsim(picture, ref.picture, ref.mask) },
-        animated: { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), wallMs: sequenceMs, ssim: maskedSsim(last, refEnd.picture, refEnd.mask) },
-        bake: baked ? bake : null,
-      };
-      results.runs.push(run);
-      console.log(`${size} ${quality.padEnd(6)} ${run.noise.padEnd(10)} (${level}) still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}; animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}${bake && baked ? `; bake ${bake.ms.toFixed(0)} ms` : ''}  [${((Date.now() - t1) / 1000).toFixed(0)} s]`);
-    }
-    await page.close();
+  const light = {};
+  for (const sun of SUNS) {
+    const before = await assign(page, { 'light.azimuth': sun.azimuth, 'light.elevation': sun.elevation });
+    const target = await cloudTarget(page);
+    light[sun.key] = { azimuth: sun.azimuth, elevation: sun.elevation, angleDeg: await sunFromView(page, sun), ...lightRatios(target), rimOverCore: rimOverCore(target) };
+    if (light[sun.key].angleDeg > sun.within) console.warn(`  the ${sun.key} sun is ${light[sun.key].angleDeg.toFixed(1)}° from the view, not within ${sun.within}°`);
+    await assign(page, before);
   }
-} finally {
-  await browser.close();
-  await server.close();
+
+  const powder = {};
+  for (const p of [0, 1]) {
+    const before = await assign(page, { 'cloud.powder': p });
+    powder[p] = await still(page);
+    await assign(page, before);
+  }
+
+  const presets = await page.evaluate(() => [...window.noiseLab.gui.controllers.find((c) => c.property === 'preset').$select.options].map((o) => o.textContent));
+  const clipping = [];
+  for (const preset of presets) {
+    await open(page, base, `preset=${encodeURIComponent(preset)}&t=${T}&cloud.quality=high`);
+    if (!(await page.evaluate(() => window.noiseLab.params.cloud.enabled))) {
+      clipping.push({ preset, cloud: false });
+      continue;
+    }
+    const f = await cloudFrames(page);
+    clipping.push({ preset, cloud: true, pixels: count(f.mask), share: clippedShare(f.withCloud, f.mask) });
+  }
+
+  return {
+    size, opacityLevel: OPACITY_LEVEL, cloudPixels: count(plain.mask), silhouette, edgePx: edge.px, edgeInterior: edge.interior, light,
+    powder: { meanDifference: meanAbsDifference(powder[0], powder[1], plain.mask) }, clipping,
+  };
 }
 
-const out = arg('out', 'bench/results.json');
-writeFileSync(out, JSON.stringify(results, null, 2) + '\n');
+async function measure() {
+  const started = Date.now();
+  const server = await preview({ preview: { port: 0, host: '127.0.0.1' } });
+  const base = server.resolvedUrls.local[0];
+  const browser = await chromium.launch({ executablePath, args: [...flags, '--disable-background-networking'] });
+  const results = {
+    date: new Date().toISOString(), machine: `${os.cpus().length} × ${os.cpus()[0]?.model ?? 'CPU'}, ${Math.round(os.totalmem() / 2 ** 30)} GiB`, browser: browser.version(), flags,
+    frames: FRAMES, warmup: WARMUP, referenceFrames: REFERENCE_FRAMES, t: T, sequence: SEQUENCE, sizes: SIZES.map(([w, h]) => `${w}x${h}`),
+    motionDts: MOTION_DTS, pausedSequence: PAUSED, reference: [], runs: [], motion: [], paused: [], look: [], seconds: { sizes: {} },
+  };
+  try {
+    mkdirSync(PICTURES, { recursive: true });
+    for (const [width, height] of SIZES) {
+      const size = `${width}x${height}`;
+      const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
+      page.setDefaultTimeout(1_800_000);
+      page.on('console', (m) => m.type() === 'error' && console.error(`  console: ${m.text()}`));
+      const t0 = Date.now();
+      if (!results.bases && !NO_BASES) {
+        await open(page, base, `t=${T}&cloud.enabled=false&planet.enabled=false`);
+        results.renderer ??= await page.evaluate(() => window.noiseLab.app.rendererName());
+        results.bases = await basisCosts(page);
+        const perlin = results.bases[0].nsPerSample;
+        for (const b of results.bases) console.log(`basis ${b.basis.padEnd(8)} ${b.nsPerSample.toFixed(1)} ns a sample, ${(b.nsPerSample / perlin).toFixed(2)} × Perlin`);
+        if (BASES_ONLY) break;
+      }
+      const phases = (results.seconds.sizes[size] = { bases: seconds(t0) });
 
-const pad = (s, n) => String(s).padStart(n);
-console.log(`\nRenderer: ${results.renderer}\nMachine: ${results.machine}; Chromium ${results.browser}`);
-console.log('\nsize      quality  noise       level    still ms  SSIM    animated ms  SSIM    bake ms');
-for (const r of results.runs) {
-  console.log(`${r.size.padEnd(9)} ${r.quality.padEnd(8)} ${r.noise.padEnd(11)} ${r.level.padEnd(8)} ${pad(r.still.frameMs.toFixed(0), 8)}  ${r.still.ssim.toFixed(4)} ${pad(r.animated.frameMs.toFixed(1), 11)}  ${r.animated.ssim.toFixed(4)} ${pad(r.bake ? r.bake.ms.toFixed(0) : '', 8)}`);
+      // Reference: the still and the animated run's last frame, and its own cost.
+      const t1 = Date.now();
+      await open(page, base, `t=${T}&cloud.quality=reference`);
+      results.renderer ??= await page.evaluate(() => window.noiseLab.app.rendererName());
+      const ref = await referencePicture(page, T);
+      const refFrame = await time(page, REFERENCE_FRAMES, 1);
+      await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
+      const refCloud = await time(page, REFERENCE_FRAMES, 1);
+      await page.evaluate(() => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)));
+      const refPlanet = await time(page, REFERENCE_FRAMES, 1);
+      await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
+      const tEnd = T + SEQUENCE.dt * (SEQUENCE.frames - 1);
+      await toSequenceEnd(page);
+      const refEnd = await referencePicture(page, tEnd);
+      save(`${size}-reference`, ref.picture);
+      save(`${size}-reference-animated`, refEnd.picture);
+      // The motion runs end at the same camera, planet off, at each interval's last time.
+      await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
+      const refMotion = new Map();
+      for (const dt of MOTION_DTS) {
+        const r = await referencePicture(page, T + dt * (SEQUENCE.frames - 1));
+        refMotion.set(dt, r);
+        save(`${size}-reference-motion-${dt}s`, r.picture);
+      }
+      await page.evaluate(() => window.noiseLab.set('planet.enabled', true));
+      results.reference.push({
+        size, frameMs: refFrame.wall, cloudMs: refCloud.wall, planetMs: refPlanet.wall, gpu: { frameMs: refFrame.gpu, cloudMs: refCloud.gpu, planetMs: refPlanet.gpu },
+        cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels, motionCloudPixels: Object.fromEntries([...refMotion].map(([dt, r]) => [dt, r.pixels])),
+      });
+      phases.reference = seconds(t1);
+      console.log(`${size} reference: frame ${refFrame.wall.toFixed(0)} ms, cloud ${refCloud.wall.toFixed(0)} ms, planet ${refPlanet.wall.toFixed(1)} ms  [${phases.reference} s]`);
+
+      const t2 = Date.now();
+      for (const { quality, noise } of RUN_LIST) {
+        const t3 = Date.now();
+        let levelsSeen = null;
+        if (quality === 'auto') {
+          // Auto adapts only while time runs: watch it live for 12 s, then freeze; it holds its level.
+          await open(page, base, `cloud.quality=auto&cloud.noiseSource=${noise}`);
+          levelsSeen = await page.evaluate(async () => {
+            const seen = [];
+            for (let i = 0; i < 24; i++) {
+              seen.push(window.noiseLab.app.level);
+              await new Promise((r) => setTimeout(r, 500));
+            }
+            return seen;
+          });
+          await page.evaluate((t) => (window.noiseLab.app.view.reset(), window.noiseLab.renderAt(t)), T);
+        } else {
+          await open(page, base, `t=${T}&cloud.quality=${quality}&cloud.noiseSource=${noise}`);
+        }
+        const { level, bake, baked } = await page.evaluate(() => ({ level: window.noiseLab.app.level, bake: window.noiseLab.app.cloud.lastBake, baked: window.noiseLab.app.cloud.baked }));
+
+        const frame = await time(page);
+        const picture = await still(page);
+        await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
+        const cloud = await time(page);
+        await page.evaluate(() => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)));
+        const planet = await time(page);
+        await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
+
+        // Animated, from the converged still at T and the start view.
+        const sequence = async (dt, frames, orbit) => page.evaluate(async ({ t, dt, frames, orbit }) => {
+          window.noiseLab.app.view.reset();
+          await window.noiseLab.renderAt(t);
+          return window.noiseLab.app.renderSequence(t, dt, frames, { orbit });
+        }, { t: T, dt, frames, orbit });
+        const sequenceMs = await sequence(SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit);
+        const last = await shot(page);
+
+        const name = `${size}-${runName({ quality, noise })}`;
+        save(name, picture);
+        save(`${name}-animated`, last);
+        const run = {
+          size, quality, noise: baked ? 'baked' : 'procedural', level, levelsSeen,
+          still: { frameMs: frame.wall, cloudMs: cloud.wall, planetMs: planet.wall, gpu: { frameMs: frame.gpu, cloudMs: cloud.gpu, planetMs: planet.gpu }, ssim: maskedSsim(picture, ref.picture, ref.mask) },
+          animated: { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), wallMs: sequenceMs, ssim: maskedSsim(last, refEnd.picture, refEnd.mask) },
+          bake: baked ? bake : null,
+        };
+        results.runs.push(run);
+        console.log(`${size} ${quality.padEnd(6)} ${run.noise.padEnd(10)} (${level}) still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}; animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}${bake && baked ? `; bake ${bake.ms.toFixed(0)} ms` : ''}`);
+        if (noise !== 'baked' || !MOTION_LEVELS.includes(quality)) {
+          console.log(`  [${seconds(t3)} s]`);
+          continue;
+        }
+
+        if (quality === 'high') {
+          // Time paused, the camera orbiting, against the animated run just measured (planet on
+          // for both); then the camera stopped for a full cycle: the history must be exact.
+          const orbitMs = await sequence(0, PAUSED.frames, PAUSED.orbit);
+          const stoppedMs = await page.evaluate(({ t, n }) => window.noiseLab.app.renderSequence(t, 0, n), { t: T, n: PAUSED.stopped });
+          const stopped = await shot(page);
+          const converged = await still(page);
+          const orbitMedian = median(orbitMs.slice(-PAUSED.measured));
+          const paused = {
+            size, quality, orbit: { frameMs: orbitMedian, wallMs: orbitMs }, animatedMs: run.animated.frameMs, ratio: orbitMedian / run.animated.frameMs,
+            stopped: { frames: PAUSED.stopped, wallMs: stoppedMs, differingPixels: differingPixels(stopped, converged) },
+          };
+          results.paused.push(paused);
+          console.log(`${size} paused orbit ${orbitMedian.toFixed(1)} ms, ${paused.ratio.toFixed(2)} × animated; stopped ${PAUSED.stopped} frames: ${paused.stopped.differingPixels} pixels differ from renderAt`);
+        }
+
+        // Motion: the animated run with the planet off at each interval, against Reference there.
+        await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
+        for (const dt of MOTION_DTS) {
+          const wallMs = await sequence(dt, SEQUENCE.frames, SEQUENCE.orbit);
+          const end = await shot(page);
+          const r = refMotion.get(dt);
+          save(`${name}-motion-${dt}s`, end);
+          const motion = { size, quality, level, dt, frameMs: median(wallMs.slice(-SEQUENCE.measured)), wallMs, ssim: maskedSsim(end, r.picture, r.mask) };
+          results.motion.push(motion);
+          console.log(`${size} ${quality.padEnd(6)} motion at ${dt} s a frame, planet off: ${motion.frameMs.toFixed(1)} ms, SSIM ${motion.ssim.toFixed(4)}`);
+        }
+        await page.evaluate(() => (window.noiseLab.set('planet.enabled', true), window.noiseLab.app.view.reset()));
+        console.log(`  [${seconds(t3)} s]`);
+      }
+      phases.levels = seconds(t2);
+
+      const t4 = Date.now();
+      const look = await measureLook(page, base, size);
+      results.look.push(look);
+      phases.look = seconds(t4);
+      const behind = look.light.behind;
+      console.log(`${size} look: silhouette ${Object.entries(look.silhouette).map(([k, v]) => `${k} ${v.toFixed(3)}`).join(', ')}; edge ${look.edgePx} px; side ${look.light.side.litOverShaded.toFixed(2)}, high ${look.light.high.topOverBase.toFixed(2)}, behind ${behind.rimOverCore.ratio.toFixed(2)} (the sun ${behind.angleDeg.toFixed(1)}° from the view); powder ${look.powder.meanDifference.toFixed(2)}/255  [${phases.look} s]`);
+      for (const c of look.clipping) console.log(`  ${c.preset.padEnd(12)} ${c.cloud ? `${(c.share * 100).toFixed(3)}% of ${c.pixels} cloud pixels clipped` : 'no cloud'}`);
+      await page.close();
+    }
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+  results.seconds.total = seconds(started);
+  return results;
 }
-console.log(`\nwrote ${out}`);
+
+// Tables: the README's, and the console's.
+const cap = (s) => s[0].toUpperCase() + s.slice(1);
+const fixed = (digits, unit = '') => (v) => `${v.toFixed(digits)}${unit}`;
+const sizesOf = (results) => results.sizes ?? [...new Set(results.reference.map((r) => r.size))];
+
+function levelsTables(results) {
+  const mib = (bytes) => `${(bytes / 2 ** 20).toFixed(1)} MiB`;
+  return results.reference.map((ref) => {
+    const rows = results.runs.filter((r) => r.size === ref.size).map((r) => {
+      // Auto's levels in the order it went through them.
+      const level = r.levelsSeen?.length ? r.levelsSeen.filter((l, i, all) => i === 0 || all[i - 1] !== l).join(' → ') : r.level;
+      const bake = r.bake ? `${r.bake.ms.toFixed(0)} ms, ${mib(r.bake.bytes)}` : '';
+      return `| ${cap(r.quality)} | ${r.noise} | ${level} | ${r.still.frameMs.toFixed(0)} ms | ${r.still.ssim.toFixed(3)} | ${r.animated.frameMs.toFixed(1)} ms | ${r.animated.ssim.toFixed(3)} | ${bake} |`;
+    });
+    return [
+      `**${sizeName(ref.size)}**: Reference takes ${ref.frameMs.toFixed(0)} ms a frame (the cloud alone ${ref.cloudMs.toFixed(0)} ms); the cloud covers ${ref.cloudPixels.toLocaleString('en-US')} pixels at t = ${results.t} and ${ref.animatedCloudPixels.toLocaleString('en-US')} where the animated run ends.`,
+      '',
+      '| Quality | Noise | Level | Still: whole frame | Still: SSIM | Animated: whole frame | Animated: SSIM of the last frame | Bake |',
+      '| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |',
+      ...rows,
+    ].join('\n');
+  }).join('\n\n');
+}
+
+function basesTable(results) {
+  const perlin = results.bases[0].nsPerSample;
+  return [
+    '| Basis | Cost a sample | Against Perlin | Spread over 7 rounds |',
+    '| --- | ---: | ---: | ---: |',
+    ...results.bases.map((b) => `| ${b.basis} | ${b.nsPerSample.toFixed(0)} ns | ${(b.nsPerSample / perlin).toFixed(2)} × | ${b.spread[0].toFixed(0)}–${b.spread[1].toFixed(0)} ns |`),
+  ].join('\n');
+}
+
+/** Rows of a target table: a measure, its value at a size (a number, a word, or nothing), its target. */
+function lookRows(results) {
+  const at = (size) => results.look.find((l) => l.size === size);
+  const first = results.look[0];
+  const sun = (key) => first.light[key];
+  const deg = (v) => `${v < 0 ? '−' : ''}${Math.abs(v)}°`;
+  const place = (key) => `azimuth ${deg(sun(key).azimuth)}, elevation ${deg(sun(key).elevation)}`;
+  return [
+    { measure: 'Silhouette change (1 − IoU), the defaults against seed 7', value: (s) => at(s)?.silhouette.seed, target: goal('≥', 0.35), format: fixed(3) },
+    { measure: 'Silhouette change, Perlin against Worley', value: (s) => at(s)?.silhouette.basis, target: goal('≥', 0.35), format: fixed(3) },
+    { measure: 'Silhouette change, 2 octaves against 6', value: (s) => at(s)?.silhouette.octaves, target: goal('≥', 0.1, { text: '≥ 0.10' }), format: fixed(3) },
+    { measure: 'Edge: pixels in from the silhouette to 80% of the inside\'s light', value: (s) => at(s)?.edgePx, target: goal('≤', 5, { at: ['640x360'], text: '≤ 5 px' }), format: (v) => `${v} px` },
+    { measure: `Sun to the side (${place('side')}): lit third over shaded third`, value: (s) => at(s)?.light.side.litOverShaded, target: goal('≥', 2), format: fixed(2) },
+    { measure: `Sun high (${place('high')}): top third over base third`, value: (s) => at(s)?.light.high.topOverBase, target: goal('≥', 1.5), format: fixed(2) },
+    { measure: `Sun behind (${place('behind')}, ${sun('behind').angleDeg.toFixed(1)}° from the view): rim over core`, value: (s) => at(s)?.light.behind.rimOverCore.ratio, target: goal('≥', 1.25), format: fixed(2) },
+    { measure: 'Powder 0 against 1: mean difference over the cloud', value: (s) => at(s)?.powder.meanDifference, target: null, format: fixed(1, ' /255') },
+    ...first.clipping.map(({ preset }) => ({
+      measure: `${preset}, planet on: cloud pixels clipped`,
+      value: (s) => {
+        const c = at(s)?.clipping.find((x) => x.preset === preset);
+        return c && !c.cloud ? 'no cloud' : c?.share;
+      },
+      target: goal('<', 0.005, { text: '< 0.5%' }),
+      format: (v) => `${(v * 100).toFixed(2)}%`,
+    })),
+  ];
+}
+
+function motionRows(results) {
+  const paused = (size) => results.paused.find((p) => p.size === size);
+  const dts = [...new Set(results.motion.map((m) => m.dt))];
+  const levels = MOTION_LEVELS.filter((q) => results.motion.some((m) => m.quality === q));
+  return [
+    ...dts.flatMap((dt) => levels.map((q) => ({
+      measure: `${cap(q)}, ${dt} s a frame, planet off: SSIM of the last frame`,
+      value: (s) => results.motion.find((m) => m.size === s && m.quality === q && m.dt === dt)?.ssim,
+      target: MOTION_TARGETS[dt]?.[q] ?? null,
+      format: fixed(4),
+    }))),
+    { measure: 'High, 0.1 s a frame, planet on: whole frame', value: (s) => results.runs.find((r) => r.size === s && r.quality === 'high' && r.noise === 'baked')?.animated.frameMs, target: goal('≤', 65, { at: ['640x360'], text: '≤ 65 ms' }), format: fixed(1, ' ms') },
+    { measure: 'High, time paused, orbiting: frame time over the animated one\'s', value: (s) => paused(s)?.ratio, target: goal('≤', 1.2), format: fixed(2, ' ×') },
+    { measure: `High, then ${PAUSED.stopped} frames with the camera stopped: pixels that differ from renderAt`, value: (s) => paused(s)?.stopped.differingPixels, target: goal('=', 0, { text: '0' }), format: String },
+  ];
+}
+
+/**
+ * The value at a size, and whether it meets the row's target there (null: no target there, or not
+ * measured). A measure that gave no number (NaN, null in the JSON: nothing to measure) misses it.
+ */
+function judge(row, size) {
+  const value = row.value(size);
+  const applies = row.target && (!row.target.at || row.target.at.includes(size)) && (typeof value === 'number' || value === null);
+  return { value, met: applies ? Number.isFinite(value) && MET[row.target.op](value, row.target.value) : null };
+}
+
+function targetTable(rows, sizes) {
+  const cell = (row, size) => {
+    const { value, met } = judge(row, size);
+    if (typeof value === 'string') return value;
+    const mark = met === null ? '' : met ? ' ✓' : ' ✗';
+    return Number.isFinite(value) ? `${row.format(value)}${mark}` : `—${mark}`;
+  };
+  return [
+    `| Measure | Target | ${sizes.map(sizeName).join(' | ')} |`,
+    `| --- | --- |${' ---: |'.repeat(sizes.length)}`,
+    ...rows.map((row) => `| ${row.measure} | ${row.target?.text ?? ''} | ${sizes.map((s) => cell(row, s)).join(' | ')} |`),
+  ].join('\n');
+}
+
+/** Each README block this run has data for, by marker name. */
+function blocks(results) {
+  const sizes = sizesOf(results);
+  return {
+    levels: results.runs?.length ? levelsTables(results) : null,
+    bases: results.bases ? basesTable(results) : null,
+    look: results.look?.length ? targetTable(lookRows(results), sizes) : null,
+    motion: results.motion?.length || results.paused?.length ? targetTable(motionRows(results), sizes) : null,
+  };
+}
+
+/** Every target measured, and whether it is met. */
+function checks(results) {
+  const groups = { look: results.look?.length ? lookRows(results) : [], motion: results.motion?.length || results.paused?.length ? motionRows(results) : [] };
+  return Object.entries(groups).flatMap(([group, rows]) => rows.flatMap((row) => sizesOf(results).map((size) => ({ group, size, measure: row.measure, target: row.target?.text, ...judge(row, size) })).filter((c) => c.met !== null)));
+}
+
+/** Replace what lies between each <!-- bench:NAME --> and <!-- /bench:NAME --> in the README. */
+function rewriteReadme(results, path = 'README.md') {
+  let text = readFileSync(path, 'utf8');
+  const written = [];
+  for (const [name, body] of Object.entries(blocks(results))) {
+    if (body === null) continue;
+    // Markers on lines of their own, so prose can name them.
+    const block = new RegExp(`^(<!-- bench:${name} -->\\n)[^]*?^(<!-- /bench:${name} -->)$`, 'm');
+    if (!block.test(text)) {
+      console.warn(`${path} has no <!-- bench:${name} --> … <!-- /bench:${name} --> lines: its table is not written`);
+      continue;
+    }
+    text = text.replace(block, (_, open, close) => `${open}\n${body}\n\n${close}`);
+    written.push(name);
+  }
+  writeFileSync(path, text);
+  console.log(`rewrote ${path}: ${written.join(', ') || 'nothing'}`);
+}
+
+const results = README_FROM ? JSON.parse(readFileSync(README_FROM, 'utf8')) : await measure();
+if (!README_FROM) {
+  results.checks = checks(results);
+  const out = arg('out', 'bench/results.json');
+  writeFileSync(out, JSON.stringify(results, null, 2) + '\n');
+
+  const pad = (s, n) => String(s).padStart(n);
+  console.log(`\nRenderer: ${results.renderer}\nMachine: ${results.machine}; Chromium ${results.browser}`);
+  console.log('\nsize      quality  noise       level    still ms  SSIM    animated ms  SSIM    bake ms');
+  for (const r of results.runs) {
+    console.log(`${r.size.padEnd(9)} ${r.quality.padEnd(8)} ${r.noise.padEnd(11)} ${r.level.padEnd(8)} ${pad(r.still.frameMs.toFixed(0), 8)}  ${r.still.ssim.toFixed(4)} ${pad(r.animated.frameMs.toFixed(1), 11)}  ${r.animated.ssim.toFixed(4)} ${pad(r.bake ? r.bake.ms.toFixed(0) : '', 8)}`);
+  }
+  const { look, motion } = blocks(results);
+  if (look) console.log(`\nLook\n${look}`);
+  if (motion) console.log(`\nMotion\n${motion}`);
+  const missed = results.checks.filter((c) => !c.met);
+  console.log(`\n${results.checks.length - missed.length} of ${results.checks.length} targets met${missed.length ? `; missed: ${missed.map((c) => `${c.measure} at ${c.size}`).join('; ')}` : ''}`);
+  const phase = Object.entries(results.seconds.sizes).map(([size, p]) => `${size}: ${Object.entries(p).map(([k, s]) => `${k} ${s} s`).join(', ')}`);
+  console.log(`\nwrote ${out}; the run took ${(results.seconds.total / 60).toFixed(1)} min (${phase.join('; ')})`);
+}
+if (!NO_README) rewriteReadme(results);

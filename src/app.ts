@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import Stats from 'three/addons/libs/stats.module.js';
 import { ViewCamera } from './camera';
-import { Cloud } from './cloud';
+import { Cloud, STRIDE } from './cloud';
 import { GpuTimer } from './gpu-timer';
 import { sunDirection } from './light';
 import { Planet } from './planet';
@@ -50,6 +50,9 @@ export class NoiseLab {
   /** The noise view (view.mode 'noise'). */
   readonly explorer: Explorer;
   private dirty = true;
+  /** Frames still to draw after the last change, so a picture drawn with temporal reuse
+   * converges to the full march (every pixel marched once) when things stop moving. */
+  private settle = 0;
   private lastFrameAt: number | null = null;
   /** Times the loop's frames on the GPU, tagged with the level they were drawn at, for Auto. */
   private readonly frameTimer: GpuTimer<Level>;
@@ -294,14 +297,18 @@ export class NoiseLab {
       this.time += dt * (speed as number);
       this.dirty = true;
     }
-    if (!this.dirty) {
+    const changed = this.dirty;
+    if (!changed && this.settle === 0) {
       this.lastFrameAt = null;
       return;
     }
     const auto = live && this.store.params.cloud.quality === 'auto' && this.store.params.view.mode === 'scene';
     if (auto) this.frameTimer.begin(this.level);
-    // Temporal reuse only while time runs; a still frame is the full march.
-    this.draw(live && this.reuse);
+    // Temporal reuse while time runs or the camera moves; once both stop, STRIDE² more frames
+    // march every pixel once, and the picture is the full march. Frozen time (?t=) draws it at once.
+    const reuse = this.frozenTime === null && this.reuse && this.store.params.view.mode === 'scene';
+    this.draw(reuse);
+    this.settle = reuse ? (changed ? STRIDE * STRIDE : this.settle - 1) : 0;
     this.frameTimer.end();
     // Auto adapts only while frames run back to back; frozen time holds its level. It judges a
     // frame by its GPU time where the browser measures it (the latest for the current level).

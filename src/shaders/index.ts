@@ -20,6 +20,7 @@ import explorerFrag from './explorer/explorer.frag?raw';
 import bakeVert from './planet/bake.vert?raw';
 import bakeFrag from './planet/bake.frag?raw';
 import cloudDensity from './cloud/density.glsl?raw';
+import cloudErosion from './cloud/erosion.glsl?raw';
 import cloudMarch from './cloud/cloud.frag?raw';
 import cloudResolve from './cloud/resolve.frag?raw';
 import cloudShadow from './cloud/shadow.frag?raw';
@@ -42,6 +43,7 @@ Object.assign(ShaderChunk as Record<string, string>, {
   planet_height: planetHeight,
   planet_palette: planetPalette,
   cloud_density: cloudDensity,
+  cloud_erosion: cloudErosion,
 });
 
 export const shaders = {

@@ -38,7 +38,7 @@ const vec3 PLANET_ALBEDO = vec3(0.22, 0.27, 0.2);
 const float POWDER_DEPTH = 0.25;
 // Exposure of the tone curve, set for the default four scattering octaves: lower than single
 // scattering would want, so their extra light still shades instead of clipping to white.
-const float EXPOSURE = 0.6;
+const float EXPOSURE = 0.35;
 
 float henyeyGreenstein(float cosTheta, float g) {
   float g2 = g * g;
@@ -104,12 +104,12 @@ void main() {
     if (uAdaptive && transmittance < 0.01) break;
     marched++;
     vec3 p = ro + rd * t;
-    float sigma = density(p, uOctaves);
+    float sigma = density(p, uOctaves, true);
     if (sigma > 0.0) {
       float tau = 0.0;
       for (int j = 0; j < MAX_LIGHT_STEPS; j++) {
         if (j >= uLightSteps) break;
-        tau += density(p + sun * lightDt * (float(j) + 0.5), uLightOctaves);
+        tau += density(p + sun * lightDt * (float(j) + 0.5), uLightOctaves, false);
       }
       tau *= lightDt;
       float direct = 0.0, a = 1.0, b = 1.0;
@@ -124,7 +124,7 @@ void main() {
       vec3 up = normalize(uCenter + p);
       float h = clamp(p.y / uHalfSize.y * 0.5 + 0.5, 0.0, 1.0);
       float day = max(dot(up, sun), 0.0);
-      vec3 ambient = SKY * (0.4 + 0.6 * h) * (0.3 + 0.7 * day) + PLANET_ALBEDO * sunColor * (0.004 * (1.0 - h) * day);
+      vec3 ambient = SKY * (0.15 + 0.85 * h) * (0.3 + 0.7 * day) + PLANET_ALBEDO * sunColor * (0.004 * (1.0 - h) * day);
       vec3 inscatter = sunColor * direct + ambient;
       float stepT = exp(-sigma * dt);
       // Scattering integrated exactly over the step, so thin and thick steps both conserve energy.

@@ -15,50 +15,78 @@ uniform bool uAdaptive;      // skip noise where it cannot make density; off for
 int skippedNoise = 0;
 #endif
 
-// The largest |fBm| can be, whatever the octaves (the sum is divided by its octave amplitudes):
-// Perlin, simplex and two-point value noise stay within about 1.05, ridged and turbulence within
-// 1; value noise's 4-point cubic overshoots its lattice values, up to 1.5 per axis. Worley's 2r - 1
-// is bounded by its largest distance: the own cell's point is in the cell (f1 ≤ √3, 3 or 1 by
-// metric), the next nearest no further than a neighbour's (twice that); ridged squares 1 - |n|.
-#if NOISE_BASIS == BASIS_VALUE && NOISE_INTERPOLATION == INTERP_CUBIC
-const float FBM_BOUND = 3.4;
-#elif NOISE_BASIS == BASIS_GABOR
-// Three standard deviations make 1; sparse impulses leave rare peaks past 2.
-const float FBM_BOUND = 3.0;
-#elif NOISE_BASIS == BASIS_WORLEY
-#if WORLEY_DISTANCE == WORLEY_MANHATTAN
-const float WORLEY_REACH = 3.0;
-#elif WORLEY_DISTANCE == WORLEY_CHEBYSHEV
-const float WORLEY_REACH = 1.0;
-#else
-const float WORLEY_REACH = 1.7321;
-#endif
-const float WORLEY_BOUND = 2.0 * WORLEY_REACH * (WORLEY_RETURN == WORLEY_F1 ? 1.0 : 2.0) - 1.0;
-const float FBM_BOUND = max(WORLEY_BOUND, (WORLEY_BOUND - 1.0) * (WORLEY_BOUND - 1.0));
-#else
-const float FBM_BOUND = 1.05;
+// The cumulus model, after Schneider (Nubis): the noise decides the silhouette and the box only
+// bounds it. The cloud's fractal, in [0, 1], is remapped by coverage, so only its highest
+// 1 - (1 - coverage) survives; a vertical profile shapes it (a flat base, tops that thin out);
+// then a higher-frequency inverted Worley fBm erodes it: wisps where it thins near the base,
+// billows on the tops.
+uniform float uProfile;           // 0: a flat stratus sheet; 1: a tall cumulus
+uniform float uErosion;           // the erosion's strength (0: none)
+uniform float uErosionFrequency;  // its cells per unit
+#include <cloud_erosion>
+#ifdef BAKED_EROSION
+uniform highp sampler3D uBakedErosion;
 #endif
 
-// Density at p, relative to the box centre: an ellipsoid whose surface fBm eats into.
-// Where even FBM_BOUND of noise could not make density, skip the noise.
-float density(vec3 p, int octaves) {
+float remap(float v, float lo, float hi, float newLo, float newHi) {
+  return newLo + (v - lo) * (newHi - newLo) / (hi - lo);
+}
+
+// The profile over the box's height h in [0, 1]: where the base and the top are, and how density
+// falls toward the top (its shoulder). A stratus is a thin low sheet; a cumulus rises from a
+// flat base almost to the top of the box and thins out over most of its height.
+float heightProfile(float h) {
+  float base = mix(0.3, 0.08, uProfile), top = mix(0.5, 0.98, uProfile);
+  float x = (h - base) / (top - base);
+  return smoothstep(0.0, 0.06, x) * (1.0 - smoothstep(mix(0.55, 0.15, uProfile), 1.0, x));
+}
+
+// The bounds: zero before the box's walls, so the box never shows, narrower toward a cumulus's top.
+float bounds(vec3 q, float h) {
+  float r = length(q.xz) / mix(1.0, 0.7, uProfile * h);
+  return 1.0 - smoothstep(0.55, 0.95, r);
+}
+
+// The base noise, fBm about 0 within about ±NOISE_SPAN, as [0, 1].
+const float NOISE_SPAN = 0.35;
+float baseNoise(vec3 p, int octaves) {
+  return clamp(0.5 + 0.5 * fbm(p, controlledFbm(octaves)) / NOISE_SPAN, 0.0, 1.0);
+}
+
+// The erosion noise at p: it drifts with the base's first octave, so the detail moves with the cloud.
+float detailNoise(vec3 p) {
+  vec3 s = (p + uOctaveOffset[0] / uFrequency) * uErosionFrequency;
+#ifdef BAKED_EROSION
+  return texture(uBakedErosion, s / float(EROSION_PERIOD)).r;
+#else
+  return erosionNoise(s, uSeed);
+#endif
+}
+
+// Density at p, relative to the box centre. With uAdaptive, noise is skipped where the profile
+// and bounds leave nothing for it to carve. The light march and the shadow map leave out the
+// erosion (`eroded` false): fine detail barely changes the light that reaches a point, and it is
+// the costliest noise.
+float density(vec3 p, int octaves, bool eroded) {
   vec3 q = p / uHalfSize;
-  // A cumulus: round on top, flattened underneath.
-  float body = (1.0 - smoothstep(0.25, 1.0, length(q))) * smoothstep(-0.8, -0.35, q.y);
-  // Zero before the box walls, so the box never shows.
-  vec3 a = abs(q);
-  float walls = 1.0 - smoothstep(0.6, 0.95, max(max(a.x, a.y), a.z));
-  float base = body - (1.0 - uCoverage);
-  // How far the noise moves the surface, deeper inside the body.
-  float reach = 1.55 * (0.3 + 0.7 * body);
-  if (uAdaptive && (walls <= 0.0 || base + reach * FBM_BOUND <= 0.0)) {
+  float h = 0.5 + 0.5 * q.y;
+  float envelope = heightProfile(h) * bounds(q, h);
+  if (uAdaptive && envelope <= 0.0) {
 #ifdef MARCH_STATS
     skippedNoise++;
 #endif
     return 0.0;
   }
-  float n = fbm(p, controlledFbm(octaves));
-  return uDensity * walls * smoothstep(0.0, 0.35, base + reach * n);
+  // Coverage thins toward the bounds, as a weather map would, so one cumulus stands in the middle.
+  float r = length(q.xz);
+  float coverage = uCoverage * (1.0 - 0.45 * r * r);
+  float d = clamp(remap(baseNoise(p, octaves), 1.0 - coverage, 1.0, 0.0, 1.0), 0.0, 1.0) * envelope;
+  if (d <= 0.0 || !eroded || uErosion <= 0.0) return uDensity * d;
+  float detail = detailNoise(p);
+  // Near the base the erosion takes the cells (leaving wisps between them), higher up the gaps
+  // between them (leaving billows).
+  float erode = mix(detail, 1.0 - detail, clamp(h * 4.0, 0.0, 1.0));
+  return uDensity * clamp(remap(d, uErosion * erode, 1.0, 0.0, 1.0), 0.0, 1.0);
 }
 
 // Ray/box slab test, the ray relative to the box centre; x = entry, y = exit (y < x: miss).

@@ -27,7 +27,7 @@ void main() {
   for (int i = 0; i < MAX_SHADOW_STEPS; i++) {
     if (i >= uShadowSteps) break;
     float t = dt * (float(i) + 0.5);
-    float sigma = density(origin - uShadowToSun * t, uShadowOctaves);
+    float sigma = density(origin - uShadowToSun * t, uShadowOctaves, false);
     if (sigma > 0.0) {
       if (front < 0.0) front = t - 0.5 * dt;
       back = t + 0.5 * dt;

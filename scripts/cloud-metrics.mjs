@@ -1,0 +1,172 @@
+// How the cloud looks, in numbers: the measures the bench reports and the e2e tests assert on.
+// Pure functions of RGBA pictures ({ width, height, data }, top row first).
+
+/** Rec. 709 luma of pixel i, 0–255. */
+export const luma = (p, i) => 0.2126 * p.data[i * 4] + 0.7152 * p.data[i * 4 + 1] + 0.0722 * p.data[i * 4 + 2];
+
+const median = (xs) => {
+  if (xs.length === 0) return NaN;
+  const s = Float64Array.from(xs).sort();
+  return s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+
+/** 1 where the frame with the cloud differs from the one without by more than `level` (0–255) in a channel. */
+export function opacityMask(withCloud, without, level = 25) {
+  const mask = new Uint8Array(withCloud.width * withCloud.height);
+  for (let i = 0; i < mask.length; i++) {
+    for (let c = 0; c < 3; c++) {
+      if (Math.abs(withCloud.data[i * 4 + c] - without.data[i * 4 + c]) > level) {
+        mask[i] = 1;
+        break;
+      }
+    }
+  }
+  return mask;
+}
+
+export const count = (mask) => mask.reduce((n, m) => n + m, 0);
+
+/** 1 − IoU of two masks: the share of their union that only one of them covers. */
+export function silhouetteChange(a, b) {
+  let both = 0, either = 0;
+  for (let i = 0; i < a.length; i++) {
+    both += a[i] & b[i];
+    either += a[i] | b[i];
+  }
+  return either ? 1 - both / either : 0;
+}
+
+/**
+ * Each masked pixel's distance, in whole pixels (chessboard metric), to the nearest pixel outside
+ * the mask (the picture's border counts as outside): 1 on the silhouette's edge. 0 outside.
+ */
+export function edgeDistance(mask, width, height) {
+  const d = new Int32Array(mask.length);
+  let frontier = [];
+  for (let i = 0; i < mask.length; i++) {
+    if (!mask[i]) continue;
+    const x = i % width, y = (i / width) | 0;
+    let edge = x === 0 || y === 0 || x === width - 1 || y === height - 1;
+    for (let dy = -1; dy <= 1 && !edge; dy++) for (let dx = -1; dx <= 1 && !edge; dx++) edge = !mask[i + dy * width + dx];
+    if (edge) {
+      d[i] = 1;
+      frontier.push(i);
+    }
+  }
+  for (let k = 2; frontier.length; k++) {
+    const next = [];
+    for (const i of frontier) {
+      const x = i % width, y = (i / width) | 0;
+      for (let dy = -1; dy <= 1; dy++) {
+        for (let dx = -1; dx <= 1; dx++) {
+          const j = (y + dy) * width + x + dx;
+          if (mask[j] && d[j] === 0) {
+            d[j] = k;
+            next.push(j);
+          }
+        }
+      }
+    }
+    frontier = next;
+  }
+  return d;
+}
+
+/**
+ * How crisp the silhouette's edge is: the distance in from the edge (px) at which the median
+ * brightness of the pixels at that distance first reaches `share` of the interior's (the pixels
+ * `interior` px or more from the edge). Brightness is the luma the cloud adds to the frame.
+ */
+export function edgeWidth(withCloud, without, mask, { share = 0.8, interior = 12 } = {}) {
+  const d = edgeDistance(mask, withCloud.width, withCloud.height);
+  const added = (i) => luma(withCloud, i) - luma(without, i);
+  const rings = [];
+  const inner = [];
+  for (let i = 0; i < mask.length; i++) {
+    if (!d[i]) continue;
+    if (d[i] >= interior) inner.push(added(i));
+    else (rings[d[i]] ??= []).push(added(i));
+  }
+  const full = median(inner);
+  for (let k = 1; k < interior; k++) if (rings[k] && median(rings[k]) >= share * full) return { px: k, interior: full };
+  return { px: interior, interior: full };
+}
+
+/**
+ * The cloud's own light, from its premultiplied march target (RGBA bytes, top row first): over the
+ * opaque pixels (alpha ≥ `opaque`), the median luma of the brightest third against the darkest
+ * third, and of the top third of the rows they span against the bottom third.
+ */
+export function lightRatios(cloud, opaque = 0.9) {
+  const pixels = [];
+  let top = Infinity, bottom = -Infinity;
+  for (let i = 0; i < cloud.width * cloud.height; i++) {
+    if (cloud.data[i * 4 + 3] < opaque * 255) continue;
+    const y = (i / cloud.width) | 0;
+    pixels.push({ y, l: luma(cloud, i) });
+    top = Math.min(top, y);
+    bottom = Math.max(bottom, y);
+  }
+  const byLight = pixels.map((p) => p.l).sort((a, b) => a - b);
+  const third = Math.floor(byLight.length / 3);
+  const span = bottom - top + 1;
+  const tops = pixels.filter((p) => p.y < top + span / 3).map((p) => p.l);
+  const bases = pixels.filter((p) => p.y >= bottom + 1 - span / 3).map((p) => p.l);
+  return {
+    opaquePixels: pixels.length,
+    litOverShaded: median(byLight.slice(-third)) / median(byLight.slice(0, third)),
+    topOverBase: median(tops) / median(bases),
+  };
+}
+
+/**
+ * A silver lining: in the cloud's march target, the median luma of the thin rim (alpha from 0.1
+ * to 0.6) against that of the thick core (alpha ≥ 0.98), each as light per unit of coverage.
+ */
+export function rimOverCore(cloud) {
+  const rim = [], core = [];
+  for (let i = 0; i < cloud.width * cloud.height; i++) {
+    const a = cloud.data[i * 4 + 3] / 255;
+    if (a >= 0.1 && a <= 0.6) rim.push(luma(cloud, i) / a);
+    else if (a >= 0.98) core.push(luma(cloud, i));
+  }
+  return { rim: median(rim), core: median(core), ratio: median(rim) / median(core) };
+}
+
+/** Share of the masked pixels whose brightest channel is clipped (≥ 254). */
+export function clippedShare(picture, mask) {
+  let n = 0, clipped = 0;
+  for (let i = 0; i < mask.length; i++) {
+    if (!mask[i]) continue;
+    n++;
+    if (Math.max(picture.data[i * 4], picture.data[i * 4 + 1], picture.data[i * 4 + 2]) >= 254) clipped++;
+  }
+  return n ? clipped / n : 0;
+}
+
+/** The march target as it is read (bottom row first) turned into a picture, top row first. */
+export function flipRows({ width, height, data }) {
+  const src = Uint8Array.from(data), out = new Uint8Array(src.length);
+  for (let y = 0; y < height; y++) out.set(src.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+  return { width, height, data: out };
+}
+
+/** Mean absolute difference per channel (R, G, B), 0–255, of two pictures over the masked pixels. */
+export function meanAbsDifference(a, b, mask) {
+  let sum = 0, n = 0;
+  for (let i = 0; i < mask.length; i++) {
+    if (!mask[i]) continue;
+    for (let c = 0; c < 3; c++) sum += Math.abs(a.data[i * 4 + c] - b.data[i * 4 + c]);
+    n += 3;
+  }
+  return n ? sum / n : 0;
+}
+
+/** How many pixels of two same-sized pictures differ in any channel (R, G, B). */
+export function differingPixels(a, b) {
+  let n = 0;
+  for (let i = 0; i < a.width * a.height; i++) {
+    if (a.data[i * 4] !== b.data[i * 4] || a.data[i * 4 + 1] !== b.data[i * 4 + 1] || a.data[i * 4 + 2] !== b.data[i * 4 + 2]) n++;
+  }
+  return n;
+}

@@ -1,0 +1,267 @@
+// The raymarched cloud: its march (cloud.frag) and how its passes fit together. The temporal
+// resolve, the shadow map and the baked noise are beside this file.
+import * as THREE from 'three';
+import { MULTI_SCATTER } from '../light';
+import { PERIODIC_BASES, octaveOffset } from '../noise/fbm';
+import { GABOR_CONTROLS, tilePeriod, type Params } from '../params';
+import { gaborUniforms } from '../gabor-uniforms';
+import { PermTextures, setPeriodDefines } from '../perm-texture';
+import { shaders } from '../shaders';
+import type { LevelSettings } from '../quality';
+import { all, type ParamStore, type Unsubscribe } from '../store';
+import { EROSION_PERIOD, NoiseBake, cloudLattice } from './bake';
+import { draw, fullscreen, disposePass, type Pass } from './pass';
+import { ShadowMap } from './shadow';
+import { TemporalResolve } from './temporal';
+
+export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from './bake';
+export { STRIDE } from './temporal';
+
+/** The cloud parameters its baked noise depends on; the fractal's are applied when it is read. */
+const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS].map((k) => `cloud.${k}`);
+const MAX_OCTAVES = 10;
+
+export interface CloudInputs {
+  uSunDirection: { value: THREE.Vector3 };
+  uSceneDepth: { value: THREE.Texture | null };
+  uInverseViewProjection: { value: THREE.Matrix4 };
+}
+
+/**
+ * The raymarched volume, in three passes: the sun's shadow map of it (which the planet reads),
+ * the march, and the resolve, which combines the march with the last frame's result.
+ *
+ * Under temporal reuse the march covers one pixel of each STRIDE×STRIDE block, in a cycle that
+ * visits every pixel in STRIDE² frames; the resolve reprojects the rest from the history with
+ * the camera's motion. Otherwise the march covers every pixel and the resolve
+ * copies it. That needs float colour targets (the history and the depths); without them the cloud
+ * marches every pixel every frame and casts no shadow.
+ */
+export class Cloud {
+  /** The march. */
+  readonly mesh: Pass;
+  readonly uniforms;
+  /** What the planet reads to darken what lies under the cloud toward the sun. */
+  readonly shadowUniforms;
+  /** The cloud this frame, premultiplied, at the cloud resolution: the composite's input. */
+  readonly output: { value: THREE.Texture | null } = { value: null };
+  /** False without float colour targets: then every frame is a full march. */
+  readonly canReuse: boolean;
+  /** The temporal resolve (tests instrument its material). */
+  readonly resolve: TemporalResolve;
+  private readonly shadow: ShadowMap;
+  private readonly bake: NoiseBake;
+  private readonly marchTarget: THREE.WebGLRenderTarget;
+  private readonly perm: PermTextures;
+  private readonly stopListening: Unsubscribe;
+  /** Reference always marches procedural noise. */
+  private reference = false;
+  /** The cloud's live parameters (the store's own object), read where a choice depends on them. */
+  private readonly controls: Params['cloud'];
+  private time = 0;
+  private loop = 0;
+  /** A setting changed since the last frame: the history is no longer exact. */
+  private changed = true;
+  private previousTime = NaN;
+
+  constructor(store: ParamStore, inputs: CloudInputs, center: THREE.Vector3, halfSize: THREE.Vector3, floatTargets: boolean) {
+    this.canReuse = floatTargets;
+    this.controls = store.params.cloud;
+    // The cloud's noise repeats every lattice period, computed or baked alike.
+    const lattice = cloudLattice(this.controls);
+    this.perm = new PermTextures(this.controls.seed as number, lattice.period);
+    const resolution = { value: new THREE.Vector2(1, 1) };
+    const gabor = gaborUniforms(store, 'cloud');
+    const controls: Record<string, THREE.IUniform> = { ...store.uniforms('cloud'), ...gabor.uniforms };
+    const defines = { ...store.defines('cloud'), EROSION_PERIOD };
+    this.bake = new NoiseBake(lattice, { ...this.perm.uniforms, ...gabor.uniforms, uSeed: controls.uSeed!, uJitter: controls.uJitter!, uGaborFrequency: controls.uGaborFrequency!, uGaborBandwidth: controls.uGaborBandwidth! }, defines);
+    const noise = {
+      ...controls,
+      ...this.perm.uniforms,
+      ...this.bake.uniforms,
+      uOctaveOffset: { value: Array.from({ length: MAX_OCTAVES }, () => new THREE.Vector3()) },
+      uCenter: { value: center.clone() },
+      uHalfSize: { value: halfSize.clone() },
+      uAdaptive: { value: true },
+    };
+
+    const type = floatTargets ? THREE.HalfFloatType : THREE.UnsignedByteType;
+    const options = { type, depthBuffer: false, generateMipmaps: false, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter };
+    this.marchTarget = new THREE.WebGLRenderTarget(1, 1, { ...options, count: 2 });
+    this.marchTarget.textures[1]!.minFilter = this.marchTarget.textures[1]!.magFilter = THREE.NearestFilter;
+    this.resolve = new TemporalResolve(this.marchTarget, resolution, inputs.uInverseViewProjection, options, floatTargets);
+
+    this.uniforms = {
+      ...noise,
+      ...inputs,
+      uResolution: resolution,
+      uStride: this.resolve.stride,
+      uOffset: this.resolve.offset,
+      uSteps: { value: 64 },
+      uLightSteps: { value: 6 },
+      uLightOctaves: { value: 4 },
+    };
+    const listening = [store.bindUniforms('cloud', this.uniforms), gabor.stop];
+    const scatter = {
+      MS_ATTENUATION: MULTI_SCATTER.attenuation.toFixed(4),
+      MS_CONTRIBUTION: MULTI_SCATTER.contribution.toFixed(4),
+      MS_ECCENTRICITY: MULTI_SCATTER.eccentricity.toFixed(4),
+    };
+    this.mesh = fullscreen('cloud', shaders.cloud.march, this.uniforms, { ...defines, ...scatter });
+    this.shadow = new ShadowMap(noise, inputs.uSunDirection, center, halfSize, defines, floatTargets ? options : null);
+    this.shadowUniforms = this.shadow.uniforms;
+
+    for (const m of this.materials(true)) listening.push(store.bindDefines('cloud', m));
+    for (const path of BAKE_INPUTS) listening.push(store.on(path, () => this.bake.invalidate()));
+    for (const path of ['cloud.noiseSource', 'cloud.basis', 'cloud.period']) listening.push(store.on(path, () => this.chooseNoise()));
+
+    this.mesh.visible = this.controls.enabled as boolean;
+    this.chooseNoise();
+    listening.push(
+      store.on('cloud.seed', (seed) => this.perm.reseed(seed as number)),
+      store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean)),
+      store.onAny(() => (this.changed = true)),
+    );
+    this.stopListening = all(listening);
+  }
+
+  /** The last finished bake of the basis: its time and the memory the baked textures hold. */
+  get lastBake(): { ms: number; bytes: number } | null {
+    return this.bake.lastBake;
+  }
+
+  /** Apply a quality level's march settings (its resolution is the app's business). */
+  setLevel(level: LevelSettings, octaves: number, reference = false): void {
+    this.reference = reference;
+    this.chooseNoise();
+    const u = this.uniforms;
+    u.uSteps.value = level.steps;
+    u.uLightSteps.value = level.lightSteps;
+    u.uLightOctaves.value = Math.max(1, octaves - level.lightOctaveDrop);
+    u.uAdaptive.value = level.adaptive;
+    this.shadow.octaves = u.uLightOctaves.value;
+    this.changed = true;
+  }
+
+  /** The cloud target's size, in pixels. The history starts over. */
+  setSize(width: number, height: number): void {
+    this.uniforms.uResolution.value.set(width, height);
+    this.marchTarget.setSize(width, height);
+    this.resolve.setSize(width, height);
+  }
+
+  /**
+   * Draw the cloud for `camera` (its matrices up to date), marching a part of the pixels when
+   * `reuse` is asked for and possible, all of them otherwise.
+   */
+  render(renderer: THREE.WebGLRenderer, camera: THREE.Camera, reuse: boolean): void {
+    const res = this.uniforms.uResolution.value;
+    this.resolve.plan(res, reuse && this.canReuse);
+    const blocks = this.resolve.blocks;
+
+    renderer.setClearColor(0x000000, 0);
+    renderer.setRenderTarget(this.marchTarget);
+    renderer.clear();
+    if (this.mesh.visible) {
+      this.marchTarget.viewport.set(0, 0, blocks.x, blocks.y);
+      renderer.setRenderTarget(this.marchTarget);
+      draw(renderer, this.mesh, camera);
+      this.marchTarget.viewport.set(0, 0, res.x, res.y);
+    }
+
+    const still = !this.changed && this.previousTime === this.time;
+    this.output.value = this.resolve.resolve(renderer, camera, still);
+    this.previousTime = this.time;
+    this.changed = false;
+  }
+
+  /** The march's own target as RGBA bytes (0–255), bottom row first; tests read the march from it. */
+  readMarch(renderer: THREE.WebGLRenderer): { width: number; height: number; data: Uint8Array } {
+    const { width, height } = this.marchTarget;
+    const data = new Uint8Array(width * height * 4);
+    if (this.marchTarget.texture.type === THREE.UnsignedByteType) {
+      renderer.readRenderTargetPixels(this.marchTarget, 0, 0, width, height, data);
+    } else {
+      const half = new Uint16Array(width * height * 4);
+      renderer.readRenderTargetPixels(this.marchTarget, 0, 0, width, height, half);
+      for (let i = 0; i < half.length; i++) data[i] = Math.round(Math.min(1, Math.max(0, THREE.DataUtils.fromHalfFloat(half[i]!))) * 255);
+    }
+    return { width, height, data };
+  }
+
+  /** After a context loss the baked noise and the history are gone. */
+  invalidate(): void {
+    this.bake.invalidate();
+    this.resolve.invalidate();
+  }
+
+  /** Whether the march reads baked noise now: asked for, possible (float targets, a basis that
+   * tiles), and not Reference; Gabor wherever possible, even for Reference (its bake period). */
+  get baked(): boolean {
+    if (!this.canReuse) return false;
+    if (this.controls.basis === 'gabor') return true;
+    return this.controls.noiseSource === 'baked' && !this.reference && PERIODIC_BASES.includes(this.controls.basis as string);
+  }
+
+  /** The noise's time (in noise units) and its loop (0: none): each octave's offset follows. */
+  setTime(time: number, loop: number): void {
+    if (time === this.time && loop === this.loop) return;
+    this.time = time;
+    this.loop = loop;
+    const offsets = this.uniforms.uOctaveOffset.value;
+    offsets.forEach((o, i) => o.fromArray(octaveOffset(i, time, loop)));
+  }
+
+  /** Bake the noise where it is read and its inputs changed (all of it when `finish`). Draw before the shadow map and the march. */
+  prepare(renderer: THREE.WebGLRenderer, finish: boolean): void {
+    if (!this.baked || !this.mesh.visible) return;
+    if (this.bake.update(renderer, finish)) this.changed = true;
+  }
+
+  /** The sun's shadow map of the cloud, for the planet's pass: draw it before that. */
+  renderShadow(renderer: THREE.WebGLRenderer): void {
+    this.shadow.render(renderer, this.mesh.visible);
+  }
+
+  /** The materials that read the cloud's noise: the march, the shadow map and (with `bakes`) the bakes. */
+  private materials(bakes: boolean): THREE.ShaderMaterial[] {
+    return [this.mesh, this.shadow.pass, ...(bakes ? this.bake.passes : [])].map((p) => p.material);
+  }
+
+  /**
+   * Compile the march and the shadow map to read the baked textures, or to compute the noise,
+   * over the lattice's period.
+   */
+  private chooseNoise(): void {
+    const lattice = cloudLattice(this.controls);
+    this.bake.setLattice(lattice);
+    this.perm.setPeriod(lattice.period);
+    const tile = tilePeriod(this.controls) > 0;
+    const baked = this.baked;
+    for (const m of this.materials(true)) setPeriodDefines(m, lattice.period, tile);
+    for (const m of this.materials(false)) {
+      // Gabor's erosion is computed where its basis is baked for Reference too: it is the basis that is too slow.
+      const erosionBaked = baked && !this.reference;
+      setDefine(m, 'BAKED_NOISE', baked ? lattice.period : undefined);
+      setDefine(m, 'BAKED_EROSION', erosionBaked ? '' : undefined);
+    }
+    this.changed = true;
+  }
+
+  dispose(): void {
+    this.stopListening();
+    disposePass(this.mesh);
+    this.resolve.dispose();
+    this.shadow.dispose();
+    this.bake.dispose();
+    this.marchTarget.dispose();
+    this.perm.dispose();
+  }
+}
+
+function setDefine(m: THREE.ShaderMaterial, name: string, value: unknown): void {
+  if (m.defines[name] === value) return;
+  if (value === undefined) delete m.defines[name];
+  else m.defines[name] = value;
+  m.needsUpdate = true;
+}
