@@ -99,10 +99,10 @@ export const SCHEMA: readonly ParamSpec[] = [
   // The basis computed at every sample, or baked once into a tileable 3D texture (src/cloud.ts).
   choice('cloud.noiseSource', 'Noise source', NOISE_SOURCES, 'baked'),
   ...noiseControls('cloud', { octaves: 5, persistence: 0.5, frequency: 1.2, lacunarity: 2.1, seed: 0 }),
-  num('cloud.density', 'Density', 30, 0, 100, 0.1, 'uDensity'),
+  num('cloud.density', 'Density', 40, 0, 100, 0.1, 'uDensity'),
   // The cumulus model (src/shaders/cloud/density.glsl): how much of the noise becomes cloud, the
   // vertical profile, and the detail that erodes its edges.
-  num('cloud.coverage', 'Coverage', 0.65, 0, 1, 0.01, 'uCoverage'),
+  num('cloud.coverage', 'Coverage', 0.6, 0, 1, 0.01, 'uCoverage'),
   num('cloud.profile', 'Profile (stratus–cumulus)', 0.75, 0, 1, 0.01, 'uProfile'),
   num('cloud.erosion', 'Erosion', 0.4, 0, 1, 0.01, 'uErosion'),
   num('cloud.erosionFrequency', 'Erosion frequency', 6, 1, 16, 0.1, 'uErosionFrequency'),

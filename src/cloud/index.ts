@@ -3,7 +3,8 @@
 import * as THREE from 'three';
 import { MULTI_SCATTER } from '../light';
 import { PERIODIC_BASES, octaveOffset } from '../noise/fbm';
-import { GABOR_CONTROLS, tilePeriod, type Params } from '../params';
+import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../params';
+import { fbmStats } from '../noise/stats';
 import { gaborUniforms } from '../gabor-uniforms';
 import { PermTextures, setPeriodDefines } from '../perm-texture';
 import { shaders } from '../shaders';
@@ -20,6 +21,8 @@ export { STRIDE } from './temporal';
 /** The cloud parameters its baked noise depends on; the fractal's are applied when it is read. */
 const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS].map((k) => `cloud.${k}`);
 const MAX_OCTAVES = 10;
+/** The cloud's fractal is mapped to [0, 1] as 0.5 ± this many standard deviations of its own. */
+const NOISE_SIGMAS = 2.2;
 
 export interface CloudInputs {
   uSunDirection: { value: THREE.Vector3 };
@@ -83,6 +86,8 @@ export class Cloud {
       uCenter: { value: center.clone() },
       uHalfSize: { value: halfSize.clone() },
       uAdaptive: { value: true },
+      uNoiseMean: { value: 0 },
+      uNoiseSpread: { value: 1 },
     };
 
     const type = floatTargets ? THREE.HalfFloatType : THREE.UnsignedByteType;
@@ -113,6 +118,8 @@ export class Cloud {
 
     for (const m of this.materials(true)) listening.push(store.bindDefines('cloud', m));
     for (const path of BAKE_INPUTS) listening.push(store.on(path, () => this.bake.invalidate()));
+    for (const key of NOISE_INPUTS) listening.push(store.on(`cloud.${key}`, () => this.standardise()));
+    this.standardise();
     for (const path of ['cloud.noiseSource', 'cloud.basis', 'cloud.period']) listening.push(store.on(path, () => this.chooseNoise()));
 
     this.mesh.visible = this.controls.enabled as boolean;
@@ -221,6 +228,14 @@ export class Cloud {
   /** The sun's shadow map of the cloud, for the planet's pass: draw it before that. */
   renderShadow(renderer: THREE.WebGLRenderer): void {
     this.shadow.render(renderer, this.mesh.visible);
+  }
+
+  /** Measure the cloud's fractal on its float64 twin, so density.glsl maps it to [0, 1] by its own spread. */
+  private standardise(): void {
+    const settings = fbmOf(this.controls);
+    const { mean, std } = fbmStats(settings, settings.basis === 'gabor' ? 128 : 512);
+    this.uniforms.uNoiseMean.value = mean;
+    this.uniforms.uNoiseSpread.value = Math.max(1e-3, NOISE_SIGMAS * std);
   }
 
   /** The materials that read the cloud's noise: the march, the shadow map and (with `bakes`) the bakes. */

@@ -2,6 +2,9 @@ import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { differenceMask, diffFraction, meanLuma, openApp, shoot } from './helpers';
 
+/** The erosion's baked texture: 64³ half floats, alongside the basis's. */
+const EROSION_BYTES = 64 ** 3 * 2;
+
 /** Largest channel difference at each pixel, over the pixels in `mask` (all if none). */
 function errors(a: PNG, b: PNG, mask?: Uint8Array): { mean: number; over: (level: number) => number } {
   const d: number[] = [];
@@ -65,6 +68,39 @@ test.describe('temporal reuse', () => {
     };
     expect(diffFraction(await after(15), converged, 0)).toBeGreaterThan(0);
     expect(diffFraction(await after(16), converged, 0)).toBe(0);
+  });
+
+  test('with time paused, a moving camera reuses the march as animation does, and 16 frames after it stops the picture is the full march', async ({ page }) => {
+    // The live loop: no ?t=, time paused.
+    await openApp(page, '?animation.paused=true&view.autoRotate=false&planet.enabled=false&cloud.quality=high');
+    const settled = () => page.waitForFunction(async () => {
+      const frame = () => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame);
+      const before = frame();
+      await new Promise((r) => setTimeout(r, 600));
+      return frame() === before;
+    }, null, { timeout: 60_000 });
+    await settled();
+    // Orbit as a drag does, a frame at a time: each frame marches one pixel of each 4×4 block.
+    const strides = await page.evaluate(async () => {
+      const { app } = window.noiseLab!;
+      const seen: number[] = [];
+      for (let i = 0; i < 6; i++) {
+        app.view.orbit(1);
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+        seen.push((app.cloud as unknown as { resolve: { stride: { value: number } } }).resolve.stride.value);
+      }
+      return { seen, frame: Number(app.canvas.dataset.frame) };
+    });
+    expect(strides.seen).toEqual([4, 4, 4, 4, 4, 4]);
+    // Stopped: the loop draws 16 more frames, then rests.
+    await settled();
+    const drawn = await page.evaluate(() => Number(window.noiseLab!.app.canvas.dataset.frame));
+    expect(drawn - strides.frame).toBeGreaterThanOrEqual(16);
+    expect(drawn - strides.frame).toBeLessThanOrEqual(18);
+    const live = await shoot(page);
+    await page.evaluate(() => window.noiseLab!.renderAt(window.noiseLab!.app.time));
+    const full = await shoot(page);
+    expect(diffFraction(live, full, 0)).toBe(0);
   });
 
   test('renderAt gives the converged picture whatever came before: after a moving sequence, the same pixels', async ({ page }) => {
@@ -168,9 +204,10 @@ test.describe('baked noise', () => {
     await page.evaluate(() => (window.noiseLab!.set('cloud.noiseSource', 'baked'), window.noiseLab!.renderAt(2)));
     const reseeded = await state();
     expect(reseeded.bake).not.toEqual(first.bake);
-    // Two textures once a re-bake has run: the one read, and the one the next bake goes into.
-    expect(first.bake!.bytes).toBe(192 ** 3 * 2);
-    expect(reseeded.bake!.bytes).toBe(2 * 192 ** 3 * 2);
+    // Two textures once a re-bake has run: the one read, and the one the next bake goes into;
+    // and the erosion's, 64³.
+    expect(first.bake!.bytes).toBe(192 ** 3 * 2 + EROSION_BYTES);
+    expect(reseeded.bake!.bytes).toBe(2 * 192 ** 3 * 2 + EROSION_BYTES);
     expect(reseeded.bake!.bytes).toBeLessThanOrEqual(32 * 2 ** 20);
     // Octaves are applied when the texture is read: no bake.
     const before = await page.evaluate(() => window.noiseLab!.app.cloud.lastBake);
@@ -182,13 +219,13 @@ test.describe('baked noise', () => {
     await openApp(page, '?t=2&cloud.quality=low');
     const progress = await page.evaluate(async () => {
       const { app } = window.noiseLab!;
-      const cloud = app.cloud as unknown as { bakeSlice: number | null; uniforms: { uBakedNoise: { value: unknown } } };
+      const cloud = app.cloud as unknown as { bake: { slice: number | null }; uniforms: { uBakedNoise: { value: unknown } } };
       const read = cloud.uniforms.uBakedNoise.value;
       window.noiseLab!.set('cloud.seed', 3);
       const seen: [number | null, boolean][] = [];
       for (let i = 0; i < 9; i++) {
         await app.renderSequence(2 + i * 0.05, 0, 1);
-        seen.push([cloud.bakeSlice, cloud.uniforms.uBakedNoise.value === read]);
+        seen.push([cloud.bake.slice, cloud.uniforms.uBakedNoise.value === read]);
       }
       return seen;
     });
@@ -206,8 +243,8 @@ test.describe('baked noise', () => {
       const { cloud } = window.noiseLab!.app;
       return { baked: cloud.baked, define: cloud.mesh.material.defines.BAKED_NOISE, bytes: cloud.lastBake?.bytes };
     });
-    // 8 cells at 8 texels a cell: 64³ half floats.
-    expect(await state()).toEqual({ baked: true, define: 8, bytes: 64 ** 3 * 2 });
+    // 8 cells at 8 texels a cell: 64³ half floats, and the erosion's.
+    expect(await state()).toEqual({ baked: true, define: 8, bytes: 64 ** 3 * 2 + EROSION_BYTES });
     const gabor = await shoot(page);
     expect(diffFraction(perlin, gabor, 24)).toBeGreaterThan(0.02);
     // Still a cloud: something drawn over the sky's dark background.
@@ -224,10 +261,10 @@ test.describe('baked noise', () => {
       return { period: d.NOISE_PERIOD, tile: 'TILE_OCTAVES' in d, baked: d.BAKED_NOISE, bytes: cloud.lastBake?.bytes };
     });
     // 4 cells at 6 texels a cell.
-    expect(await state()).toEqual({ period: 4, tile: true, baked: 4, bytes: 24 ** 3 * 2 });
+    expect(await state()).toEqual({ period: 4, tile: true, baked: 4, bytes: 24 ** 3 * 2 + EROSION_BYTES });
     const four = await shoot(page);
     await page.evaluate(() => (window.noiseLab!.set('cloud.period', 0), window.noiseLab!.renderAt(2)));
-    expect(await state()).toEqual({ period: 32, tile: false, baked: 32, bytes: 192 ** 3 * 2 });
+    expect(await state()).toEqual({ period: 32, tile: false, baked: 32, bytes: 192 ** 3 * 2 + EROSION_BYTES });
     expect(diffFraction(four, await shoot(page), 24)).toBeGreaterThan(0.01);
     // Simplex does not tile: its Period is ignored (and greyed out in the panel).
     await page.evaluate(() => (window.noiseLab!.set('cloud.basis', 'simplex'), window.noiseLab!.set('cloud.period', 4), window.noiseLab!.renderAt(2)));

@@ -140,7 +140,7 @@ test.describe('the noise view', () => {
     await openApp(page, '?t=0&view.mode=noise&explorer.source=cloud&explorer.width=12');
     const panel = page.locator('#analysis');
     await expect(panel.locator('summary')).toContainText('Noise view (cloud)');
-    await expect.poll(() => panel.evaluate((el) => el.dataset.shown ?? '')).toContain('"frequency":1.6');
+    await expect.poll(() => panel.evaluate((el) => el.dataset.shown ?? '')).toContain('"frequency":1.2');
     expect(await panel.evaluate((el) => el.dataset.requestedExtent)).toBe('12');
   });
 });

@@ -7,7 +7,7 @@ test('the panel has the expected folders and controllers', async ({ page }) => {
   await openApp(page, '?t=1', { panel: true });
   const expected: Record<string, string[]> = {
     Planet: ['Show planet', 'Detail', ...NOISE, 'Amplitude', 'Sea level', 'Palette'],
-    Cloud: ['Show cloud', 'Quality', 'Temporal reuse', 'Noise source', ...NOISE, 'Density', 'Coverage', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
+    Cloud: ['Show cloud', 'Quality', 'Temporal reuse', 'Noise source', ...NOISE, 'Density', 'Coverage', 'Profile (stratus–cumulus)', 'Erosion', 'Erosion frequency', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
     Light: ['Azimuth', 'Elevation'],
     Animation: ['Speed', 'Loop (s, 0 off)', 'Pause'],
     View: ['Show', 'Wireframe', 'Auto-rotate', 'Frame time', 'Reset'],

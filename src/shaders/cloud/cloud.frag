@@ -90,7 +90,11 @@ void main() {
     c *= MS_ECCENTRICITY;
   }
   float dt = (box.y - box.x) / float(uSteps);
-  float lightDt = 0.8 * length(uHalfSize) / float(uLightSteps);
+  // The light march's steps grow with the square of the distance: in dense cloud the light is
+  // decided within the first few tenths of a unit, where the short steps are, so a few steps
+  // agree with many.
+  float lightLength = 0.8 * length(uHalfSize);
+  float lightSteps = float(uLightSteps);
 
   vec3 sunColor = vec3(1.0, 0.95, 0.85) * 30.0 * uSunlight;
   vec3 light = vec3(0.0);
@@ -109,9 +113,9 @@ void main() {
       float tau = 0.0;
       for (int j = 0; j < MAX_LIGHT_STEPS; j++) {
         if (j >= uLightSteps) break;
-        tau += density(p + sun * lightDt * (float(j) + 0.5), uLightOctaves, false);
+        float a0 = float(j) / lightSteps, a1 = float(j + 1) / lightSteps, am = (float(j) + 0.5) / lightSteps;
+        tau += density(p + sun * (lightLength * am * am), uLightOctaves, false) * lightLength * (a1 * a1 - a0 * a0);
       }
-      tau *= lightDt;
       float direct = 0.0, a = 1.0, b = 1.0;
       for (int k = 0; k < MAX_SCATTER_OCTAVES; k++) {
         if (k >= uMultiScatter) break;

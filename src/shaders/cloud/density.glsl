@@ -47,10 +47,12 @@ float bounds(vec3 q, float h) {
   return 1.0 - smoothstep(0.55, 0.95, r);
 }
 
-// The base noise, fBm about 0 within about ±NOISE_SPAN, as [0, 1].
-const float NOISE_SPAN = 0.35;
+// The base noise as [0, 1]: the fractal standardised by its own mean and spread (measured on its
+// float64 twin, src/noise/stats.ts), since the bases' and fractals' ranges differ.
+uniform float uNoiseMean;
+uniform float uNoiseSpread;
 float baseNoise(vec3 p, int octaves) {
-  return clamp(0.5 + 0.5 * fbm(p, controlledFbm(octaves)) / NOISE_SPAN, 0.0, 1.0);
+  return clamp(0.5 + 0.5 * (fbm(p, controlledFbm(octaves)) - uNoiseMean) / uNoiseSpread, 0.0, 1.0);
 }
 
 // The erosion noise at p: it drifts with the base's first octave, so the detail moves with the cloud.
@@ -86,7 +88,7 @@ float density(vec3 p, int octaves, bool eroded) {
   // Near the base the erosion takes the cells (leaving wisps between them), higher up the gaps
   // between them (leaving billows).
   float erode = mix(detail, 1.0 - detail, clamp(h * 4.0, 0.0, 1.0));
-  return uDensity * clamp(remap(d, uErosion * erode, 1.0, 0.0, 1.0), 0.0, 1.0);
+  return uDensity * sqrt(clamp(remap(d, uErosion * erode, 1.0, 0.0, 1.0), 0.0, 1.0));
 }
 
 // Ray/box slab test, the ray relative to the box centre; x = entry, y = exit (y < x: miss).

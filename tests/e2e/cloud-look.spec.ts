@@ -1,0 +1,131 @@
+// The cloud's look in numbers (issue 16): the noise carves its silhouette, the light models it.
+// At 640×360, the size the targets are set at; still frames (renderAt), planet off.
+import { expect, test, type Page } from '@playwright/test';
+import type { PNG } from 'pngjs';
+import { clippedShare, edgeWidth, flipRows, lightRatios, meanAbsDifference, opacityMask, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import { openApp, shoot } from './helpers';
+import { PRESETS } from '../../src/presets';
+
+test.use({ viewport: { width: 640, height: 360 } });
+
+type Value = number | string | boolean;
+
+/** The still frame at t = 2 with `values` set (and left set), the frame without the cloud, and the opacity mask. */
+async function look(page: Page, values: Record<string, Value> = {}): Promise<{ frame: PNG; without: PNG; mask: Uint8Array }> {
+  await page.evaluate(async (v) => {
+    for (const [k, x] of Object.entries(v)) window.noiseLab!.set(k, x);
+    await window.noiseLab!.renderAt(2);
+  }, values);
+  const frame = await shoot(page);
+  await page.evaluate(() => (window.noiseLab!.set('cloud.enabled', false), window.noiseLab!.renderAt(2)));
+  const without = await shoot(page);
+  await page.evaluate(() => window.noiseLab!.set('cloud.enabled', true));
+  return { frame, without, mask: opacityMask(frame, without, 25) };
+}
+
+/** The cloud's own march target (premultiplied), top row first, drawn at t = 2 with the sun set. */
+async function march(page: Page, azimuth: number, elevation: number): Promise<ReturnType<typeof flipRows>> {
+  const target = await page.evaluate(async ([az, el]) => {
+    window.noiseLab!.set('light.azimuth', az);
+    window.noiseLab!.set('light.elevation', el);
+    await window.noiseLab!.renderAt(2);
+    const t = window.noiseLab!.app.readCloudTarget();
+    return { width: t.width, height: t.height, data: Array.from(t.data) };
+  }, [azimuth, elevation] as const);
+  return flipRows(target);
+}
+
+const DEFAULTS = '?t=2&planet.enabled=false&cloud.quality=high';
+
+test('the noise carves the silhouette: another seed alters over 35% of it, Worley for Perlin over 35%, octaves 2 for 6 over 10%', async ({ page }) => {
+  await openApp(page, DEFAULTS);
+  const base = (await look(page)).mask;
+  const seed = (await look(page, { 'cloud.seed': 7 })).mask;
+  expect(silhouetteChange(base, seed)).toBeGreaterThan(0.35);
+  await page.evaluate(() => window.noiseLab!.set('cloud.seed', 0));
+  const worley = (await look(page, { 'cloud.basis': 'worley' })).mask;
+  expect(silhouetteChange(base, worley)).toBeGreaterThan(0.35);
+  await page.evaluate(() => window.noiseLab!.set('cloud.basis', 'perlin'));
+  const two = (await look(page, { 'cloud.octaves': 2 })).mask;
+  const six = (await look(page, { 'cloud.octaves': 6 })).mask;
+  expect(silhouetteChange(two, six)).toBeGreaterThan(0.1);
+  // The same settings give the same silhouette: the measure is not noise itself.
+  expect(silhouetteChange(six, (await look(page)).mask)).toBe(0);
+});
+
+test('Profile runs from a low flat sheet to a tall cumulus; Erosion and its frequency change the cloud', async ({ page }) => {
+  await openApp(page, DEFAULTS);
+  const rows = (mask: Uint8Array): number => {
+    let top = Infinity, bottom = -Infinity;
+    mask.forEach((m, i) => {
+      if (!m) return;
+      top = Math.min(top, Math.floor(i / 640));
+      bottom = Math.max(bottom, Math.floor(i / 640));
+    });
+    return bottom - top + 1;
+  };
+  const sheet = await look(page, { 'cloud.profile': 0 });
+  const tall = await look(page, { 'cloud.profile': 1 });
+  expect(rows(sheet.mask)).toBeGreaterThan(10);
+  expect(rows(sheet.mask)).toBeLessThan(0.6 * rows(tall.mask));
+  await page.evaluate(() => window.noiseLab!.set('cloud.profile', 0.75));
+  const eroded = await look(page);
+  const whole = await look(page, { 'cloud.erosion': 0 });
+  // Erosion only takes cloud away.
+  expect(silhouetteChange(eroded.mask, whole.mask)).toBeGreaterThan(0.1);
+  expect(eroded.mask.reduce((n, m) => n + m, 0)).toBeLessThan(whole.mask.reduce((n, m) => n + m, 0));
+  await page.evaluate(() => window.noiseLab!.set('cloud.erosion', 0.4));
+  const fine = await look(page, { 'cloud.erosionFrequency': 16 });
+  expect(meanAbsDifference(fine.frame, eroded.frame, eroded.mask)).toBeGreaterThan(4);
+});
+
+test('the erosion is baked for High and computed for Reference, and the two draw the same cloud', async ({ page }) => {
+  await openApp(page, DEFAULTS);
+  const defines = () => page.evaluate(() => {
+    const d = window.noiseLab!.app.cloud.mesh.material.defines;
+    return { noise: 'BAKED_NOISE' in d, erosion: 'BAKED_EROSION' in d };
+  });
+  const high = await look(page);
+  expect(await defines()).toEqual({ noise: true, erosion: true });
+  const reference = await look(page, { 'cloud.quality': 'reference' });
+  expect(await defines()).toEqual({ noise: false, erosion: false });
+  expect(silhouetteChange(high.mask, reference.mask)).toBeLessThan(0.06);
+  // Reference erodes too.
+  const plain = await look(page, { 'cloud.erosion': 0 });
+  expect(silhouetteChange(reference.mask, plain.mask)).toBeGreaterThan(0.1);
+});
+
+test('the light models it: a side sun lights one side twice as bright as the other, a high sun the tops, and a sun behind it lines the rim', async ({ page }) => {
+  await openApp(page, DEFAULTS);
+  // The sun low, to the right of the view.
+  const side = lightRatios(await march(page, 0, 5));
+  expect(side.opaquePixels).toBeGreaterThan(500);
+  expect(side.litOverShaded).toBeGreaterThan(2);
+  const high = lightRatios(await march(page, 0, 80));
+  expect(high.topOverBase).toBeGreaterThan(1.5);
+  // Behind the cloud, 6° from the view: the thin rim brighter than the thick core.
+  const behind = rimOverCore(await march(page, 285, -3));
+  expect(behind.ratio).toBeGreaterThan(1.25);
+  // The sun in front of the cloud instead: no silver lining.
+  expect(rimOverCore(await march(page, 105, 3)).ratio).toBeLessThan(behind.ratio / 1.25);
+});
+
+test('Powder still shows, and no preset clips its whites', async ({ page }) => {
+  await openApp(page, DEFAULTS);
+  const off = await look(page, { 'cloud.powder': 0 });
+  const on = await look(page, { 'cloud.powder': 1 });
+  expect(meanAbsDifference(off.frame, on.frame, off.mask)).toBeGreaterThan(2);
+  for (const preset of PRESETS) {
+    if (preset.values['cloud.enabled'] === false) continue;
+    await openApp(page, `?preset=${encodeURIComponent(preset.name)}&t=2&cloud.quality=high`);
+    const { frame, mask } = await look(page);
+    expect(mask.reduce((n, m) => n + m, 0), preset.name).toBeGreaterThan(1000);
+    expect(clippedShare(frame, mask), preset.name).toBeLessThan(0.005);
+  }
+});
+
+test('the edge is crisp: within 5 px of the silhouette the cloud reaches 80% of its brightness', async ({ page }) => {
+  await openApp(page, DEFAULTS);
+  const { frame, without, mask } = await look(page);
+  expect(edgeWidth(frame, without, mask).px).toBeLessThanOrEqual(5);
+});

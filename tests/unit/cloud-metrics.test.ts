@@ -1,0 +1,64 @@
+import { describe, expect, test } from 'vitest';
+import { clippedShare, edgeWidth, lightRatios, opacityMask, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+
+const W = 64, H = 48;
+/** A grey picture from a function of the pixel: (x, y) → [luma 0–255, alpha 0–1]. */
+function picture(f: (x: number, y: number) => [number, number]): { width: number; height: number; data: Uint8Array } {
+  const data = new Uint8Array(W * H * 4);
+  for (let y = 0; y < H; y++) {
+    for (let x = 0; x < W; x++) {
+      const [l, a] = f(x, y);
+      data.set([l, l, l, Math.round(a * 255)], (y * W + x) * 4);
+    }
+  }
+  return { width: W, height: H, data };
+}
+const black = picture(() => [0, 1]);
+const disc = (r: number, cx = 32) => (x: number, y: number) => Math.hypot(x - cx, y - 24) - r;
+
+describe('cloud metrics', () => {
+  test('silhouette change is 1 − IoU: 0 for the same mask, 1 for disjoint ones, 1/2 for a mask against its half', () => {
+    const a = Uint8Array.from([1, 1, 0, 0]), b = Uint8Array.from([0, 0, 1, 1]), half = Uint8Array.from([1, 0, 0, 0]);
+    expect(silhouetteChange(a, a)).toBe(0);
+    expect(silhouetteChange(a, b)).toBe(1);
+    expect(silhouetteChange(a, half)).toBe(0.5);
+  });
+
+  test('the opacity mask counts a pixel past the level only', () => {
+    const faint = picture(() => [25, 1]), seen = picture(() => [26, 1]);
+    expect(opacityMask(faint, black, 25).every((m) => m === 0)).toBe(true);
+    expect(opacityMask(seen, black, 25).every((m) => m === 1)).toBe(true);
+  });
+
+  test('edge width: a hard-edged disc reaches its brightness on its edge, a disc that ramps up over 8 px takes 7', () => {
+    const hard = picture((x, y) => [disc(18)(x, y) <= 0 ? 200 : 0, 1]);
+    const soft = picture((x, y) => [Math.round(200 * Math.min(1, Math.max(0, -disc(20)(x, y) / 8))), 1]);
+    expect(edgeWidth(hard, black, opacityMask(hard, black, 25)).px).toBe(1);
+    const w = edgeWidth(soft, black, opacityMask(soft, black, 25)).px;
+    expect(w).toBeGreaterThanOrEqual(5);
+    expect(w).toBeLessThanOrEqual(7);
+  });
+
+  test('light ratios: a disc lit from the left has a bright and a dark third; one lit from the top has bright tops', () => {
+    const side = picture((x, y) => (disc(20)(x, y) <= 0 ? [x < 28 ? 180 : x < 36 ? 120 : 60, 1] : [0, 0]));
+    const top = picture((x, y) => (disc(20)(x, y) <= 0 ? [y < 18 ? 150 : y < 30 ? 100 : 50, 1] : [0, 0]));
+    expect(lightRatios(side).litOverShaded).toBeCloseTo(3, 5);
+    expect(lightRatios(top).topOverBase).toBeCloseTo(3, 5);
+    expect(lightRatios(side).topOverBase).toBeCloseTo(1, 5);
+  });
+
+  test('rim over core compares light per coverage: a thin rim twice as bright as the core, premultiplied, reads 2', () => {
+    const lined = picture((x, y) => {
+      const d = disc(20)(x, y);
+      return d > 0 ? [0, 0] : d > -3 ? [Math.round(200 * 0.5), 0.5] : [100, 1];
+    });
+    expect(rimOverCore(lined).ratio).toBeCloseTo(2, 1);
+  });
+
+  test('clipped share counts only saturated pixels inside the mask', () => {
+    const p = picture((x) => [x < 16 ? 255 : 200, 1]);
+    const all = new Uint8Array(W * H).fill(1);
+    expect(clippedShare(p, all)).toBeCloseTo(0.25, 5);
+    expect(clippedShare(picture(() => [253, 1]), all)).toBe(0);
+  });
+});

@@ -1,0 +1,29 @@
+import { describe, expect, test } from 'vitest';
+import { fbmStats } from '../../src/noise/stats';
+import type { Fbm } from '../../src/noise/fbm';
+
+const base: Fbm = { octaves: 5, persistence: 0.5, lacunarity: 2.1, frequency: 1.2, seed: 0 };
+
+describe('fbmStats', () => {
+  test("Perlin's fBm is centred on 0 with a spread of about 0.16; ridged sits high, turbulence low", () => {
+    const perlin = fbmStats(base);
+    expect(Math.abs(perlin.mean)).toBeLessThan(0.02);
+    expect(perlin.std).toBeGreaterThan(0.13);
+    expect(perlin.std).toBeLessThan(0.19);
+    expect(fbmStats({ ...base, fractal: 'ridged' }).mean).toBeGreaterThan(0.5);
+    const turbulence = fbmStats({ ...base, fractal: 'turbulence' });
+    expect(turbulence.mean).toBeGreaterThan(0.15);
+    expect(turbulence.mean).toBeLessThan(0.3);
+  });
+
+  test("Worley's returns and metrics sit where their distances put them", () => {
+    const worley = (worleyReturn: Fbm['worleyReturn'], distance: Fbm['distance']) => fbmStats({ ...base, basis: 'worley', worleyReturn, distance, jitter: 1 }).mean;
+    expect(worley('f2', 'manhattan')).toBeGreaterThan(0.9);
+    expect(worley('f2-f1', 'euclidean')).toBeLessThan(-0.4);
+    expect(Math.abs(worley('f1', 'euclidean'))).toBeLessThan(0.15);
+  });
+
+  test('more octaves averaged narrow the spread: one octave of Perlin spreads wider than six', () => {
+    expect(fbmStats({ ...base, octaves: 1 }).std).toBeGreaterThan(1.2 * fbmStats({ ...base, octaves: 6 }).std);
+  });
+});
