@@ -51,8 +51,39 @@ float bounds(vec3 q, float h) {
 // float64 twin, src/noise/stats.ts), since the bases' and fractals' ranges differ.
 uniform float uNoiseMean;
 uniform float uNoiseSpread;
-float baseNoise(vec3 p, int octaves) {
-  return clamp(0.5 + 0.5 * (fbm(p, controlledFbm(octaves)) - uNoiseMean) / uNoiseSpread, 0.0, 1.0);
+
+// The largest one octave can be, after the fractal shapes it: Perlin, simplex and two-point value
+// noise stay within about 1.05, ridged and turbulence within 1; value noise's 4-point cubic
+// overshoots its lattice values, up to 1.5 per axis. Worley's 2r - 1 is bounded by its largest
+// distance: the own cell's point is in the cell (f1 ≤ √3, 3 or 1 by metric), the next nearest no
+// further than a neighbour's (twice that); ridged squares 1 - |n|.
+#if NOISE_BASIS == BASIS_VALUE && NOISE_INTERPOLATION == INTERP_CUBIC
+const float OCTAVE_BOUND = 3.4;
+#elif NOISE_BASIS == BASIS_GABOR
+// Three standard deviations make 1; sparse impulses leave rare peaks past 2.
+const float OCTAVE_BOUND = 3.0;
+#elif NOISE_BASIS == BASIS_WORLEY
+#if WORLEY_DISTANCE == WORLEY_MANHATTAN
+const float WORLEY_REACH = 3.0;
+#elif WORLEY_DISTANCE == WORLEY_CHEBYSHEV
+const float WORLEY_REACH = 1.0;
+#else
+const float WORLEY_REACH = 1.7321;
+#endif
+const float WORLEY_BOUND = 2.0 * WORLEY_REACH * (WORLEY_RETURN == WORLEY_F1 ? 1.0 : 2.0) - 1.0;
+const float OCTAVE_BOUND = max(WORLEY_BOUND, (WORLEY_BOUND - 1.0) * (WORLEY_BOUND - 1.0));
+#else
+const float OCTAVE_BOUND = 1.05;
+#endif
+
+// `threshold`: where, in [0, 1], the noise begins to make cloud. With uAdaptive the octaves stop
+// once the ones left could not reach it (the sample is empty either way).
+float baseNoise(vec3 p, int octaves, float threshold) {
+  Fbm s = controlledFbm(octaves);
+  if (s.warp != 0.0) p += vec3(s.warp * fbmSum(p, s));
+  float floorValue = uAdaptive ? uNoiseMean + uNoiseSpread * (2.0 * threshold - 1.0) : -1e30;
+  float f = fbmSumAbove(p, s, floorValue, OCTAVE_BOUND);
+  return clamp(0.5 + 0.5 * (f - uNoiseMean) / uNoiseSpread, 0.0, 1.0);
 }
 
 // The erosion noise at p: it drifts with the base's first octave, so the detail moves with the cloud.
@@ -82,7 +113,7 @@ float density(vec3 p, int octaves, bool eroded) {
   // Coverage thins toward the bounds, as a weather map would, so one cumulus stands in the middle.
   float r = length(q.xz);
   float coverage = uCoverage * (1.0 - 0.45 * r * r);
-  float d = clamp(remap(baseNoise(p, octaves), 1.0 - coverage, 1.0, 0.0, 1.0), 0.0, 1.0) * envelope;
+  float d = clamp(remap(baseNoise(p, octaves, 1.0 - coverage), 1.0 - coverage, 1.0, 0.0, 1.0), 0.0, 1.0) * envelope;
   if (d <= 0.0 || !eroded || uErosion <= 0.0) return uDensity * d;
   float detail = detailNoise(p);
   // Near the base the erosion takes the cells (leaving wisps between them), higher up the gaps

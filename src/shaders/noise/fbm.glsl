@@ -118,17 +118,30 @@ float shapeOctave(float n) {
 #endif
 }
 
-float fbmSum(vec3 p, Fbm s) {
-  float sum = 0.0, norm = 0.0, amp = 1.0, multiple = 1.0;
+// The fractal sum, stopping as soon as the octaves left, each at most octaveBound in size, can no
+// longer lift it above `floorValue`: then it returns what it has, which is below that. The cloud
+// skips most of its empty space this way; fbmSum never stops early.
+float fbmSumAbove(vec3 p, Fbm s, float floorValue, float octaveBound) {
+  float norm = 0.0, amp = 1.0;
+  for (int i = 0; i < MAX_OCTAVES; i++) {
+    if (i >= s.octaves) break;
+    norm += amp;
+    amp *= s.persistence;
+  }
+  float sum = 0.0, left = norm, multiple = 1.0;
+  amp = 1.0;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
     sum += amp * shapeOctave(basisNoise3(p * octaveFrequency(s, multiple) + uOctaveOffset[i], s));
-    norm += amp;
+    left -= amp;
+    if (sum + left * octaveBound < floorValue * norm) break;
     multiple *= s.lacunarity;
     amp *= s.persistence;
   }
   return sum / norm;
 }
+
+float fbmSum(vec3 p, Fbm s) { return fbmSumAbove(p, s, -1e30, 0.0); }
 
 vec4 fbmSumD(vec3 p, Fbm s) {
   vec4 sum = vec4(0.0);
