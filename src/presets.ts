@@ -19,7 +19,7 @@ export const PRESETS: readonly Preset[] = [
     name: 'Ocean world',
     values: {
       'planet.seaLevel': 0.16, 'planet.amplitude': 0.12, 'planet.frequency': 2.4, 'planet.octaves': 7,
-      'planet.seed': 3, 'cloud.coverage': 0.65, 'cloud.density': 6,
+      'planet.seed': 3, 'cloud.coverage': 0.5, 'cloud.density': 25, 'cloud.profile': 0.45,
     },
   },
   {
@@ -32,8 +32,8 @@ export const PRESETS: readonly Preset[] = [
   {
     name: 'Storm cloud',
     values: {
-      'cloud.density': 16, 'cloud.coverage': 0.9, 'cloud.octaves': 6, 'cloud.persistence': 0.58,
-      'cloud.warp': 1.1, 'cloud.anisotropy': 0.2, 'cloud.frequency': 2.2, 'cloud.sunlight': 0.25,
+      'cloud.density': 90, 'cloud.coverage': 0.75, 'cloud.profile': 1, 'cloud.erosion': 0.3, 'cloud.octaves': 6, 'cloud.persistence': 0.58,
+      'cloud.warp': 1.1, 'cloud.anisotropy': 0.2, 'cloud.frequency': 2.2, 'cloud.sunlight': 0.15,
       'planet.palette': 'cosine', 'animation.speed': 2.5,
     },
   },

@@ -1,5 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { hideOverlays, meanLuma, openApp, shoot, watch } from './helpers';
+import { PRESETS } from '../../src/presets';
 
 test('boots with no console error, on WebGL2, with every request on the page\'s origin', async ({ page }) => {
   const w = watch(page);
@@ -32,9 +33,10 @@ async function canvasShot(page: Page): Promise<Buffer> {
 const BASELINES: readonly (readonly [string, string])[] = [
   ['default-t2.png', '?t=2&cloud.quality=high'],
   ...['terrain', 'cosine', 'gas giant', 'lunar'].map((p) => [`palette-${p.replace(' ', '-')}.png`, `?t=2&cloud.enabled=false&planet.palette=${encodeURIComponent(p)}`] as const),
+  ...PRESETS.map((p) => [`preset-${p.name.toLowerCase().replace(' ', '-')}.png`, `?t=2&cloud.quality=high&preset=${encodeURIComponent(p.name)}`] as const),
 ];
 
-test('frozen frames match their baselines: the default at High, and each palette', async ({ page }) => {
+test('frozen frames match their baselines: the default at High, each palette and each preset', async ({ page }) => {
   for (const [name, query] of BASELINES) {
     await openApp(page, query);
     expect(await canvasShot(page), query).toMatchSnapshot(name);

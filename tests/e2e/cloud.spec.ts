@@ -92,11 +92,12 @@ test.describe('temporal reuse', () => {
       return { seen, frame: Number(app.canvas.dataset.frame) };
     });
     expect(strides.seen).toEqual([4, 4, 4, 4, 4, 4]);
-    // Stopped: the loop draws 16 more frames, then rests.
+    // Stopped: the loop draws 16 frames after the last change (the first one or two of them
+    // already drawn while the last turn was read), then rests.
     await settled();
     const drawn = await page.evaluate(() => Number(window.noiseLab!.app.canvas.dataset.frame));
-    expect(drawn - strides.frame).toBeGreaterThanOrEqual(16);
-    expect(drawn - strides.frame).toBeLessThanOrEqual(18);
+    expect(drawn - strides.frame).toBeGreaterThanOrEqual(14);
+    expect(drawn - strides.frame).toBeLessThanOrEqual(16);
     const live = await shoot(page);
     await page.evaluate(() => window.noiseLab!.renderAt(window.noiseLab!.app.time));
     const full = await shoot(page);

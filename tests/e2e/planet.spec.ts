@@ -32,23 +32,32 @@ test('the planet hides the cloud behind it, and the cloud veils the planet in fr
     await openApp(page, `?t=2&cloud.quality=high&${query}`);
     return shoot(page);
   };
-  const both = await frame('');
-  const planet = await frame('cloud.enabled=false');
-  const cloud = await frame('planet.enabled=false');
-  const empty = await frame('cloud.enabled=false&planet.enabled=false');
   const differs = (a: PNG, b: PNG, i: number, tol: number) => [0, 1, 2].some((c) => Math.abs(a.data[i * 4 + c]! - b.data[i * 4 + c]!) > tol);
-  let overlap = 0, hidden = 0, veiled = 0;
-  for (let i = 0; i < both.width * both.height; i++) {
-    if (!differs(cloud, empty, i, 8) || !differs(planet, empty, i, 8)) continue;
-    overlap++;
-    if (!differs(both, planet, i, 2)) hidden++;
-    else if (differs(both, planet, i, 12)) veiled++;
-  }
-  // Where cloud and planet share pixels, some show only the planet (the cloud is behind it) and
-  // some show the planet through the cloud (the cloud is in front).
-  expect(overlap).toBeGreaterThan(1000);
-  expect(hidden / overlap).toBeGreaterThan(0.1);
-  expect(veiled / overlap).toBeGreaterThan(0.1);
+  /** Where cloud and planet share pixels: how many, and how many show only the planet or the planet through the cloud. */
+  const overlaps = async (cam: string) => {
+    const both = await frame(cam);
+    const planet = await frame(`${cam}&cloud.enabled=false`);
+    const cloud = await frame(`${cam}&planet.enabled=false`);
+    const empty = await frame(`${cam}&cloud.enabled=false&planet.enabled=false`);
+    let overlap = 0, hidden = 0, veiled = 0;
+    for (let i = 0; i < both.width * both.height; i++) {
+      if (!differs(cloud, empty, i, 8) || !differs(planet, empty, i, 8)) continue;
+      overlap++;
+      if (!differs(both, planet, i, 2)) hidden++;
+      else if (differs(both, planet, i, 12)) veiled++;
+    }
+    return { overlap, hidden: hidden / overlap, veiled: veiled / overlap };
+  };
+  // From the start, the cloud stands in front of the planet's right side: it veils it.
+  const front = await overlaps('cam=0,0.35,3.7');
+  expect(front.overlap).toBeGreaterThan(500);
+  expect(front.veiled).toBeGreaterThan(0.5);
+  expect(front.hidden).toBeLessThan(0.1);
+  // From the far side, the planet stands between the camera and most of the cloud: it hides it.
+  const behind = await overlaps('cam=-3.2,0.6,-1.7');
+  expect(behind.overlap).toBeGreaterThan(500);
+  expect(behind.hidden).toBeGreaterThan(0.5);
+  expect(behind.veiled).toBeLessThan(0.3);
 });
 
 test('without EXT_color_buffer_float the vertex shader computes the heights each frame, and the picture is the same', async ({ page }) => {

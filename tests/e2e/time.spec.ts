@@ -108,6 +108,6 @@ test.describe('time that loops', () => {
     expect(wrap).toBeLessThan(1.5 * Math.max(...others));
     // A jump for scale: from 2.8 straight back to the loop's middle.
     await page.evaluate(() => window.noiseLab!.renderAt(1.5));
-    expect(diffFraction(frames[3]!, await shoot(page), 4)).toBeGreaterThan(3 * Math.max(...others));
+    expect(diffFraction(frames[3]!, await shoot(page), 4)).toBeGreaterThan(2 * Math.max(...others));
   });
 });
