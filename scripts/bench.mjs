@@ -38,8 +38,9 @@ const GPU = process.argv.includes('--gpu');
 const SIZES = arg('sizes', '640x360,1280x720').split(',').map((s) => s.split('x').map(Number));
 const FRAMES = Math.max(3, Number(arg('frames', 10)));
 const WARMUP = 2;
-// Reference takes seconds a frame on software: fewer of them, and it varies least.
-const REFERENCE_FRAMES = 3;
+// Reference takes 30 s to 2 min a frame on software: one, after the picture it has just drawn
+// (which warms it up), and it varies least.
+const REFERENCE_FRAMES = 1;
 const T = 2;
 // The animated run: 24 frames 0.1 s apart (the 100 ms budget's frame interval), 0.5° a frame.
 const SEQUENCE = { frames: 24, dt: 0.1, orbit: 0.5, measured: 12 };
@@ -341,11 +342,11 @@ async function measure() {
       await open(page, base, `t=${T}&cloud.quality=reference`);
       results.renderer ??= await page.evaluate(() => window.noiseLab.app.rendererName());
       const ref = await referencePicture(page, T);
-      const refFrame = await time(page, REFERENCE_FRAMES, 1);
+      const refFrame = await time(page, REFERENCE_FRAMES, 0);
       await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
-      const refCloud = await time(page, REFERENCE_FRAMES, 1);
+      const refCloud = await time(page, REFERENCE_FRAMES, 0);
       await page.evaluate(() => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)));
-      const refPlanet = await time(page, REFERENCE_FRAMES, 1);
+      const refPlanet = await time(page, REFERENCE_FRAMES, 0);
       await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
       const tEnd = T + SEQUENCE.dt * (SEQUENCE.frames - 1);
       await toSequenceEnd(page);

@@ -18,7 +18,7 @@ const MAX_SEQUENCE = 10_000;
 const CLOUD_BOX = { center: new THREE.Vector3(0.85, -0.15, 0.55), halfSize: new THREE.Vector3(1.0, 0.55, 0.95) };
 
 /**
- * Renderer, passes and clock. The cloud's shadow map first (src/cloud.ts), then the planet into
+ * Renderer, passes and clock. The cloud's shadow map first (src/cloud/), then the planet into
  * an offscreen target with a depth texture; the cloud at the quality level's resolution, marching
  * up to that depth (all of it, or with temporal reuse a part, the rest reprojected); then to the
  * screen the background, the planet and the cloud over them.

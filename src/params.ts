@@ -94,9 +94,9 @@ export const SCHEMA: readonly ParamSpec[] = [
 
   bool('cloud.enabled', 'Show cloud', true),
   choice('cloud.quality', 'Quality', QUALITIES, 'auto'),
-  // While time runs, march a sixteenth of the pixels a frame and reproject the rest (src/cloud.ts).
+  // While time runs, march a sixteenth of the pixels a frame and reproject the rest (src/cloud/temporal.ts).
   bool('cloud.temporal', 'Temporal reuse', true),
-  // The basis computed at every sample, or baked once into a tileable 3D texture (src/cloud.ts).
+  // The basis computed at every sample, or baked once into a tileable 3D texture (src/cloud/bake.ts).
   choice('cloud.noiseSource', 'Noise source', NOISE_SOURCES, 'baked'),
   ...noiseControls('cloud', { octaves: 5, persistence: 0.5, frequency: 1.2, lacunarity: 2.1, seed: 0 }),
   num('cloud.density', 'Density', 40, 0, 100, 0.1, 'uDensity'),

@@ -114,12 +114,15 @@ float density(vec3 p, int octaves, bool eroded) {
   float r = length(q.xz);
   float coverage = uCoverage * (1.0 - 0.45 * r * r);
   float d = clamp(remap(baseNoise(p, octaves, 1.0 - coverage), 1.0 - coverage, 1.0, 0.0, 1.0), 0.0, 1.0) * envelope;
-  if (d <= 0.0 || !eroded || uErosion <= 0.0) return uDensity * d;
-  float detail = detailNoise(p);
-  // Near the base the erosion takes the cells (leaving wisps between them), higher up the gaps
-  // between them (leaving billows).
-  float erode = mix(detail, 1.0 - detail, clamp(h * 4.0, 0.0, 1.0));
-  return uDensity * sqrt(clamp(remap(d, uErosion * erode, 1.0, 0.0, 1.0), 0.0, 1.0));
+  if (d > 0.0 && eroded && uErosion > 0.0) {
+    float detail = detailNoise(p);
+    // Near the base the erosion takes the cells (leaving wisps between them), higher up the gaps
+    // between them (leaving billows).
+    float erode = mix(detail, 1.0 - detail, clamp(h * 4.0, 0.0, 1.0));
+    d = clamp(remap(d, uErosion * erode, 1.0, 0.0, 1.0), 0.0, 1.0);
+  }
+  // The square root steepens density's rise from the silhouette inward, so edges are crisp.
+  return uDensity * sqrt(d);
 }
 
 // Ray/box slab test, the ray relative to the box centre; x = entry, y = exit (y < x: miss).

@@ -1,4 +1,4 @@
-// Explicit noise (src/cloud.ts): the basis baked over BAKED_NOISE lattice cells, which it
+// Explicit noise (src/cloud/bake.ts): the basis baked over BAKED_NOISE lattice cells, which it
 // repeats after, into a 3D texture read back with trilinear filtering.
 #ifndef NOISE_BAKED
 #define NOISE_BAKED
