@@ -17,6 +17,7 @@ export function silhouetteChange(a: Mask, b: Mask): number;
 export function edgeDistance(mask: Mask, width: number, height: number): Int32Array;
 export function edgeWidth(withCloud: Picture, without: Picture, mask: Mask, options?: { share?: number; interior?: number }): { px: number; interior: number };
 export function lightRatios(cloud: Picture, opaque?: number): { opaquePixels: number; litOverShaded: number; topOverBase: number };
+export function rightOverLeft(cloud: Picture, opaque?: number): number;
 export function rimOverCore(cloud: Picture): { rim: number; core: number; ratio: number };
 export function clippedShare(picture: Picture, mask: Mask): number;
 export function flipRows(target: Picture): { width: number; height: number; data: Uint8Array };

@@ -120,6 +120,17 @@ export function lightRatios(cloud, opaque = 0.9) {
 }
 
 /**
+ * Which side the light comes from: over the opaque pixels of the march target, the median luma of
+ * those right of their median column against those left of it.
+ */
+export function rightOverLeft(cloud, opaque = 0.9) {
+  const pixels = [];
+  for (let i = 0; i < cloud.width * cloud.height; i++) if (cloud.data[i * 4 + 3] >= opaque * 255) pixels.push({ x: i % cloud.width, l: luma(cloud, i) });
+  const mid = median(pixels.map((p) => p.x));
+  return median(pixels.filter((p) => p.x > mid).map((p) => p.l)) / median(pixels.filter((p) => p.x < mid).map((p) => p.l));
+}
+
+/**
  * A silver lining: in the cloud's march target, the median luma of the thin rim (alpha from 0.1
  * to 0.6) against that of the thick core (alpha ≥ 0.98), each as light per unit of coverage.
  */

@@ -2,8 +2,8 @@
 // At 640×360, the size the targets are set at; still frames (renderAt), planet off.
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { clippedShare, edgeWidth, flipRows, lightRatios, meanAbsDifference, opacityMask, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
-import { openApp, shoot } from './helpers';
+import { clippedShare, count, edgeWidth, flipRows, lightRatios, luma, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import { diffFraction, openApp, shoot } from './helpers';
 import { PRESETS } from '../../src/presets';
 
 test.use({ viewport: { width: 640, height: 360 } });
@@ -49,6 +49,11 @@ test('the noise carves the silhouette: another seed alters over 35% of it, Worle
   const two = (await look(page, { 'cloud.octaves': 2 })).mask;
   const six = (await look(page, { 'cloud.octaves': 6 })).mask;
   expect(silhouetteChange(two, six)).toBeGreaterThan(0.1);
+  // Each is a cloud of about the same size, not an empty or a filled box.
+  for (const m of [seed, worley, two, six]) {
+    expect(count(m)).toBeGreaterThan(0.5 * count(base));
+    expect(count(m)).toBeLessThan(2 * count(base));
+  }
   // The same settings give the same silhouette: the measure is not noise itself.
   expect(silhouetteChange(six, (await look(page)).mask)).toBe(0);
 });
@@ -64,10 +69,17 @@ test('Profile runs from a low flat sheet to a tall cumulus; Erosion and its freq
     });
     return bottom - top + 1;
   };
+  const meanRow = (mask: Uint8Array): number => {
+    let sum = 0;
+    mask.forEach((m, i) => (sum += m * Math.floor(i / 640)));
+    return sum / count(mask);
+  };
   const sheet = await look(page, { 'cloud.profile': 0 });
   const tall = await look(page, { 'cloud.profile': 1 });
   expect(rows(sheet.mask)).toBeGreaterThan(10);
   expect(rows(sheet.mask)).toBeLessThan(0.6 * rows(tall.mask));
+  // The sheet lies low, where the cumulus has its base.
+  expect(meanRow(sheet.mask)).toBeGreaterThan(meanRow(tall.mask));
   await page.evaluate(() => window.noiseLab!.set('cloud.profile', 0.75));
   const eroded = await look(page);
   const whole = await look(page, { 'cloud.erosion': 0 });
@@ -93,18 +105,40 @@ test('the erosion is baked for High and computed for Reference, and the two draw
   // Reference erodes too.
   const plain = await look(page, { 'cloud.erosion': 0 });
   expect(silhouetteChange(reference.mask, plain.mask)).toBeGreaterThan(0.1);
+  // What each reads: put another texture where the baked erosion was. Reference, which computes
+  // it, draws the same frame; High, which reads it, does not.
+  const swapped = async (quality: string) => {
+    const before = (await look(page, { 'cloud.erosion': 0.4, 'cloud.quality': quality })).frame;
+    await page.evaluate(async () => {
+      const u = window.noiseLab!.app.cloud.uniforms;
+      const erosion = u.uBakedErosion.value;
+      u.uBakedErosion.value = u.uBakedNoise.value;
+      await window.noiseLab!.renderAt(2);
+      (window as unknown as { erosion: unknown }).erosion = erosion;
+    });
+    const after = await shoot(page);
+    await page.evaluate(() => (window.noiseLab!.app.cloud.uniforms.uBakedErosion.value = (window as unknown as { erosion: never }).erosion));
+    return diffFraction(before, after, 0);
+  };
+  expect(await swapped('reference')).toBe(0);
+  expect(await swapped('high')).toBeGreaterThan(0.01);
 });
 
 test('the light models it: a side sun lights one side twice as bright as the other, a high sun the tops, and a sun behind it lines the rim', async ({ page }) => {
   await openApp(page, DEFAULTS);
   // The sun low, to the right of the view.
-  const side = lightRatios(await march(page, 0, 5));
+  const right = await march(page, 0, 5);
+  const side = lightRatios(right);
   expect(side.opaquePixels).toBeGreaterThan(500);
   expect(side.litOverShaded).toBeGreaterThan(2);
+  // The lit side is the sun's: the right, then with the sun on the left, the left.
+  expect(rightOverLeft(right)).toBeGreaterThan(1.3);
+  expect(rightOverLeft(await march(page, 180, 5))).toBeLessThan(1 / 1.3);
   const high = lightRatios(await march(page, 0, 80));
   expect(high.topOverBase).toBeGreaterThan(1.5);
   // Behind the cloud, 6° from the view: the thin rim brighter than the thick core.
   const behind = rimOverCore(await march(page, 285, -3));
+  expect(behind.core).toBeGreaterThan(5);
   expect(behind.ratio).toBeGreaterThan(1.25);
   // The sun in front of the cloud instead: no silver lining.
   expect(rimOverCore(await march(page, 105, 3)).ratio).toBeLessThan(behind.ratio / 1.25);
@@ -115,13 +149,19 @@ test('Powder still shows, and no preset clips its whites', async ({ page }) => {
   const off = await look(page, { 'cloud.powder': 0 });
   const on = await look(page, { 'cloud.powder': 1 });
   expect(meanAbsDifference(off.frame, on.frame, off.mask)).toBeGreaterThan(2);
+  const brightness = new Map<string, number>();
   for (const preset of PRESETS) {
     if (preset.values['cloud.enabled'] === false) continue;
     await openApp(page, `?preset=${encodeURIComponent(preset.name)}&t=2&cloud.quality=high`);
-    const { frame, mask } = await look(page);
-    expect(mask.reduce((n, m) => n + m, 0), preset.name).toBeGreaterThan(1000);
+    const { frame, without, mask } = await look(page);
+    expect(count(mask), preset.name).toBeGreaterThan(1000);
     expect(clippedShare(frame, mask), preset.name).toBeLessThan(0.005);
+    let added = 0;
+    mask.forEach((m, i) => (added += m * (luma(frame, i) - luma(without, i))));
+    brightness.set(preset.name, added / count(mask));
   }
+  // Storm cloud stays dark and heavy.
+  expect(brightness.get('Storm cloud')!).toBeLessThan(0.6 * brightness.get('Blue marble')!);
 });
 
 test('the edge is crisp: within 5 px of the silhouette the cloud reaches 80% of its brightness', async ({ page }) => {

@@ -80,24 +80,37 @@ test.describe('temporal reuse', () => {
       return frame() === before;
     }, null, { timeout: 60_000 });
     await settled();
-    // Orbit as a drag does, a frame at a time: each frame marches one pixel of each 4×4 block.
-    const strides = await page.evaluate(async () => {
-      const { app } = window.noiseLab!;
-      const seen: number[] = [];
-      for (let i = 0; i < 6; i++) {
-        app.view.orbit(1);
-        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-        seen.push((app.cloud as unknown as { resolve: { stride: { value: number } } }).resolve.stride.value);
-      }
-      return { seen, frame: Number(app.canvas.dataset.frame) };
+    // Every draw of the cloud from here on: its stride, whether the resolve took the history as
+    // it is (nothing changed), and whether a turn of the camera came just before it.
+    await page.evaluate(() => {
+      const cloud = window.noiseLab!.app.cloud as unknown as { render: (...a: unknown[]) => void; resolve: { stride: { value: number }; material: { uniforms: { uStill: { value: boolean } } } } };
+      const log: { stride: number; still: boolean; turned: boolean }[] = [];
+      (window as unknown as { draws: typeof log }).draws = log;
+      const render = cloud.render.bind(cloud);
+      cloud.render = (...args) => {
+        render(...args);
+        log.push({ stride: cloud.resolve.stride.value, still: cloud.resolve.material.uniforms.uStill.value, turned: (window as unknown as { turned: boolean }).turned });
+        (window as unknown as { turned: boolean }).turned = false;
+      };
     });
-    expect(strides.seen).toEqual([4, 4, 4, 4, 4, 4]);
-    // Stopped: the loop draws 16 frames after the last change (the first one or two of them
-    // already drawn while the last turn was read), then rests.
+    // Orbit as a drag does, a turn a frame.
+    await page.evaluate(async () => {
+      for (let i = 0; i < 6; i++) {
+        window.noiseLab!.app.view.orbit(1);
+        (window as unknown as { turned: boolean }).turned = true;
+        await new Promise((r) => requestAnimationFrame(r));
+      }
+    });
     await settled();
-    const drawn = await page.evaluate(() => Number(window.noiseLab!.app.canvas.dataset.frame));
-    expect(drawn - strides.frame).toBeGreaterThanOrEqual(14);
-    expect(drawn - strides.frame).toBeLessThanOrEqual(16);
+    const draws = await page.evaluate(() => (window as unknown as { draws: { stride: number; still: boolean; turned: boolean }[] }).draws);
+    const moving = draws.filter((d) => d.turned);
+    // Each frame after a turn marched one pixel of each 4×4 block, with the camera's motion.
+    expect(moving.length).toBe(6);
+    expect(moving.every((d) => d.stride === 4 && !d.still)).toBe(true);
+    // Stopped: 16 more frames, each adding exact pixels to the history as it is, then the loop rests.
+    const after = draws.slice(draws.lastIndexOf(moving[5]!) + 1);
+    expect(after.length).toBe(16);
+    expect(after.every((d) => d.stride === 4 && d.still)).toBe(true);
     const live = await shoot(page);
     await page.evaluate(() => window.noiseLab!.renderAt(window.noiseLab!.app.time));
     const full = await shoot(page);

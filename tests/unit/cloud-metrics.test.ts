@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { clippedShare, edgeWidth, lightRatios, opacityMask, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import { clippedShare, edgeWidth, lightRatios, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
 
 const W = 64, H = 48;
 /** A grey picture from a function of the pixel: (x, y) → [luma 0–255, alpha 0–1]. */
@@ -37,6 +37,10 @@ describe('cloud metrics', () => {
     const w = edgeWidth(soft, black, opacityMask(soft, black, 25)).px;
     expect(w).toBeGreaterThanOrEqual(5);
     expect(w).toBeLessThanOrEqual(7);
+    // Over a grey background it measures what the cloud adds: a 10 px ramp reaches 80% at 9 px in.
+    const grey = picture(() => [60, 1]);
+    const ramp = picture((x, y) => [Math.round(60 + 150 * Math.min(1, Math.max(0, -disc(22)(x, y) / 10))), 1]);
+    expect(edgeWidth(ramp, grey, opacityMask(ramp, grey, 25)).px).toBe(6);
   });
 
   test('light ratios: a disc lit from the left has a bright and a dark third; one lit from the top has bright tops', () => {
@@ -45,6 +49,14 @@ describe('cloud metrics', () => {
     expect(lightRatios(side).litOverShaded).toBeCloseTo(3, 5);
     expect(lightRatios(top).topOverBase).toBeCloseTo(3, 5);
     expect(lightRatios(side).topOverBase).toBeCloseTo(1, 5);
+    // Thin pixels (alpha under 0.9) and a lone outlier leave the thirds' medians as they are.
+    const rimmed = picture((x, y) => {
+      const d = disc(20)(x, y);
+      if (d > 0) return d < 2 ? [10, 0.5] : [0, 0];
+      return [x === 20 && y === 24 ? 255 : x < 28 ? 180 : x < 36 ? 120 : 60, 1];
+    });
+    expect(lightRatios(rimmed).litOverShaded).toBeCloseTo(3, 5);
+    expect(rightOverLeft(side)).toBeCloseTo(60 / 180, 5);
   });
 
   test('rim over core compares light per coverage: a thin rim twice as bright as the core, premultiplied, reads 2', () => {
@@ -60,5 +72,15 @@ describe('cloud metrics', () => {
     const all = new Uint8Array(W * H).fill(1);
     expect(clippedShare(p, all)).toBeCloseTo(0.25, 5);
     expect(clippedShare(picture(() => [253, 1]), all)).toBe(0);
+    // Only inside the mask: its left half, of which half is clipped.
+    const left = new Uint8Array(W * H).map((_, i) => (i % W < 32 ? 1 : 0));
+    expect(clippedShare(p, left)).toBeCloseTo(0.5, 5);
+  });
+
+  test('mean absolute difference averages the channels\' differences over the mask alone', () => {
+    const a = picture((x) => [x < 32 ? 100 : 0, 1]), b = picture(() => [90, 1]);
+    const left = new Uint8Array(W * H).map((_, i) => (i % W < 32 ? 1 : 0));
+    expect(meanAbsDifference(a, b, left)).toBeCloseTo(10, 5);
+    expect(meanAbsDifference(a, a, left)).toBe(0);
   });
 });

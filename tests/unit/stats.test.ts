@@ -10,7 +10,10 @@ describe('fbmStats', () => {
     expect(Math.abs(perlin.mean)).toBeLessThan(0.02);
     expect(perlin.std).toBeGreaterThan(0.13);
     expect(perlin.std).toBeLessThan(0.19);
-    expect(fbmStats({ ...base, fractal: 'ridged' }).mean).toBeGreaterThan(0.5);
+    const ridged = fbmStats({ ...base, fractal: 'ridged' });
+    expect(ridged.mean).toBeGreaterThan(0.5);
+    expect(ridged.std).toBeGreaterThan(0.08);
+    expect(ridged.std).toBeLessThan(0.2);
     const turbulence = fbmStats({ ...base, fractal: 'turbulence' });
     expect(turbulence.mean).toBeGreaterThan(0.15);
     expect(turbulence.mean).toBeLessThan(0.3);
