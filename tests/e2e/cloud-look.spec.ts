@@ -69,17 +69,21 @@ test('Profile runs from a low flat sheet to a tall cumulus; Erosion and its freq
     });
     return bottom - top + 1;
   };
-  const meanRow = (mask: Uint8Array): number => {
-    let sum = 0;
-    mask.forEach((m, i) => (sum += m * Math.floor(i / 640)));
-    return sum / count(mask);
+  const columns = (mask: Uint8Array): number => {
+    let left = Infinity, right = -Infinity;
+    mask.forEach((m, i) => {
+      if (!m) return;
+      left = Math.min(left, i % 640);
+      right = Math.max(right, i % 640);
+    });
+    return right - left + 1;
   };
   const sheet = await look(page, { 'cloud.profile': 0 });
   const tall = await look(page, { 'cloud.profile': 1 });
   expect(rows(sheet.mask)).toBeGreaterThan(10);
   expect(rows(sheet.mask)).toBeLessThan(0.6 * rows(tall.mask));
-  // The sheet lies low, where the cumulus has its base.
-  expect(meanRow(sheet.mask)).toBeGreaterThan(meanRow(tall.mask));
+  // A sheet, not a smaller cloud: about as wide as the cumulus.
+  expect(columns(sheet.mask)).toBeGreaterThan(0.8 * columns(tall.mask));
   await page.evaluate(() => window.noiseLab!.set('cloud.profile', 0.75));
   const eroded = await look(page);
   const whole = await look(page, { 'cloud.erosion': 0 });

@@ -133,7 +133,9 @@ test('multiple scattering lights the cloud\'s shadowed side, and powder darkens 
   const powder = await shoot(page);
   const kept = (px: number[]) => mean(lumas(powder, px)) / mean(lumas(multi, px));
   expect(kept(inCloud)).toBeLessThan(0.99);
-  expect(kept(thin)).toBeLessThan(kept(inCloud) - 0.06);
+  // The thin parts lose at least half as much again as the whole (a powder that ignored the
+  // density would take the same share everywhere).
+  expect(1 - kept(thin)).toBeGreaterThan(1.5 * (1 - kept(inCloud)));
 });
 
 test('ambient light comes from the sky above and the lit planet below: without the sun the cloud still shows, brighter on top, and it follows the sun', async ({ page }) => {

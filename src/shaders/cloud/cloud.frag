@@ -35,7 +35,7 @@ const int MAX_SCATTER_OCTAVES = 8;
 const vec3 SKY = vec3(0.35, 0.45, 0.65) * 0.2;
 const vec3 PLANET_ALBEDO = vec3(0.22, 0.27, 0.2);
 // The powder term's depth scale: how much cloud it takes before in-scattered light builds up.
-const float POWDER_DEPTH = 0.04;
+const float POWDER_DEPTH = 0.1;
 // Exposure of the tone curve, set for the default four scattering octaves: lower than single
 // scattering would want, so their extra light still shades instead of clipping to white.
 const float EXPOSURE = 0.35;
