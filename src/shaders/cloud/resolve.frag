@@ -44,9 +44,14 @@ void main() {
     fragColor = fallback;
     return;
   }
+  // Nothing changed: the history's own texel, fetched, not filtered, so it stays exact.
+  if (uStill) {
+    fragColor = texelFetch(uHistory, pixel, 0);
+    return;
+  }
   vec2 uv = gl_FragCoord.xy / uResolution;
   vec2 previous = uv;
-  if (!uStill) {
+  {
     vec4 far = uInverseViewProjection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
     vec3 rd = normalize(far.xyz / far.w - cameraPosition);
     float depth = texelFetch(uCurrentDepth, clamp(near, ivec2(0), uBlocks - 1), 0).x;
@@ -62,6 +67,6 @@ void main() {
   // Test instrumentation (tests/e2e/cloud.spec.ts): the history as it is, to show what the clamp prevents.
   fragColor = history;
 #else
-  fragColor = uStill ? history : clamp(history, lo, hi);
+  fragColor = clamp(history, lo, hi);
 #endif
 }
