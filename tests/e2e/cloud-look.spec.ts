@@ -96,6 +96,8 @@ test('Profile runs from a low flat sheet to a tall cumulus; Erosion and its freq
 });
 
 test('the erosion is baked for High and computed for Reference, and the two draw the same cloud', async ({ page }) => {
+  // Reference computes the erosion at every sample: a smaller canvas keeps its frames to seconds.
+  await page.setViewportSize({ width: 320, height: 180 });
   await openApp(page, DEFAULTS);
   const defines = () => page.evaluate(() => {
     const d = window.noiseLab!.app.cloud.mesh.material.defines;

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { controller, diffFraction, folder, openApp, openPanel, shoot, watch } from './helpers';
+import { controller, diffFraction, folder, meanLuma, openApp, openPanel, shoot, watch } from './helpers';
 
 /** Collect CSP violations from the first script on. */
 test.beforeEach(async ({ page }) => {
@@ -154,8 +154,9 @@ test('S and the Save PNG button download the frame at the canvas size', async ({
   expect(download.suggestedFilename()).toBe('noise-lab.png');
   const png = PNG.sync.read(readFileSync((await download.path())!));
   expect([png.width, png.height]).toEqual([320, 200]);
-  const mid = png.data.slice((100 * 320 + 160) * 4, (100 * 320 + 160) * 4 + 3);
-  expect(Math.max(...mid)).toBeGreaterThan(20); // the planet, not an empty buffer
+  // The frame, not an empty buffer: lit planet and cloud somewhere, and more than stars on average.
+  expect(meanLuma(png)).toBeGreaterThan(10);
+  expect(png.data.reduce((m, v, i) => (i % 4 === 3 ? m : Math.max(m, v)), 0)).toBeGreaterThan(150);
 
   await openPanel(page);
   await folder(page, 'Share & save').locator('.lil-title').first().click();
