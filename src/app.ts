@@ -7,6 +7,8 @@ import { sunDirection } from './light';
 import { Planet } from './planet';
 import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, type Level, type Quality } from './quality';
 import { GpuSampler } from './sampler';
+import { CustomBasis } from './custom';
+import { provideGpuNoise } from './custom/gpu';
 import { shaders } from './shaders';
 import { CLOUD_TIME_SCALE, spinRate } from './clock';
 import { Explorer } from './explorer';
@@ -74,13 +76,20 @@ export class NoiseLab {
     return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);
   }
 
+  /** The user's GLSL for the custom basis: its checks and its recovery. */
+  readonly custom: CustomBasis;
+
   /** Called with a readable message when a shader fails to compile. */
   onShaderError: (message: string) => void = () => {};
 
   constructor(readonly canvas: HTMLCanvasElement, readonly store: ParamStore, frozenTime: number | null) {
     this.frozenTime = frozenTime;
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, powerPreference: 'high-performance' });
-    this.renderer.debug.onShaderError = (gl, program, vertex, fragment) => this.onShaderError(describeShaderError(gl, program, vertex, fragment));
+    this.custom = new CustomBasis(store, this.renderer);
+    provideGpuNoise((noise, points) => this.sampler.sampleNoise(noise, points));
+    this.renderer.debug.onShaderError = (gl, program, vertex, fragment) => {
+      if (!this.custom.shaderFailed(gl, vertex, fragment)) this.onShaderError(describeShaderError(gl, program, vertex, fragment));
+    };
     this.renderer.autoClear = false;
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
 
@@ -394,6 +403,8 @@ export class NoiseLab {
     this.planet.dispose();
     this.cloud.dispose();
     this.explorer.dispose();
+    this.custom.dispose();
+    provideGpuNoise(null);
     this.composite.geometry.dispose();
     this.composite.material.dispose();
     this.target.dispose();

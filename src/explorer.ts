@@ -4,6 +4,7 @@ import { NOISE_INPUTS, tilePeriod } from './params';
 import { paletteLevels } from './palette-levels';
 import { PermTextures } from './perm-texture';
 import { SOURCES, followPeriod, type Source } from './object-noise';
+import { followCode } from './custom/glsl';
 import { shaders } from './shaders';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
@@ -39,6 +40,7 @@ export class Explorer {
   stored: StoredInfo | null = null;
   onStored: ((info: StoredInfo) => void) | null = null;
   private lastTime = NaN;
+  private readonly prepareLevels = {} as Record<Source, () => void>;
 
   /**
    * `centre` says where on the canvas (CSS pixels from the top left) the view's centre goes: the
@@ -54,6 +56,7 @@ export class Explorer {
       this.perms.push(perm);
       const gabor = gaborUniforms(store, source);
       const levels = paletteLevels(store, source);
+      this.prepareLevels[source] = levels.prepare;
       const own = { ...store.uniforms(source), ...gabor.uniforms, ...perm.uniforms, ...levels.uniforms };
       this.listening.push(store.bindUniforms(source, own), gabor.stop, levels.stop, store.on(`${source}.seed`, (seed) => perm.reseed(seed as number)));
       const material = new THREE.ShaderMaterial({
@@ -73,7 +76,7 @@ export class Explorer {
         depthWrite: false,
       });
       this.listening.push(store.bindDefines(source, material));
-      this.listening.push(followPeriod(store, source, perm, material));
+      this.listening.push(followPeriod(store, source, perm, material), followCode(store, source, material));
       return material;
     };
     this.materials = { planet: make('planet'), cloud: make('cloud') };
@@ -112,6 +115,7 @@ export class Explorer {
     const moving = time !== this.lastTime && !Number.isNaN(this.lastTime);
     this.lastTime = time;
     const material = this.materials[this.source];
+    this.prepareLevels[this.source]();
     (this.shared.uResolution!.value as THREE.Vector2).set(width, height);
     // CSS pixels from the top left to drawing-buffer pixels from the bottom left.
     const c = this.centre(), k = width / Math.max(1, renderer.domElement.clientWidth);

@@ -6,6 +6,7 @@ import { octaveOffset, type Fbm, type Offsets } from './noise/fbm';
 import { fbmOf, tilePeriod, type Params } from './params';
 import { setPeriodDefines, type PermTextures } from './perm-texture';
 import { all, type ParamStore, type Unsubscribe } from './store';
+import { codeOf } from './custom/glsl';
 
 export const SOURCES = ['planet', 'cloud'] as const;
 export type Source = (typeof SOURCES)[number];
@@ -19,18 +20,21 @@ export interface ObjectNoise {
   tile: boolean;
   /** Each octave's offset now (the cloud's drift; none for the planet). */
   offsets: Offsets;
+  /** The user's GLSL while the basis is custom (src/custom), else null. */
+  code: string | null;
 }
 
 /** The object's noise at scene time `time` (seconds). */
 export function objectNoise(params: Params, source: Source, time = 0): ObjectNoise {
   const values = params[source];
   const settings = fbmOf(values);
-  if (source === 'planet') return { settings: { ...settings, tile: settings.period! > 0 }, lattice: settings.period!, tile: settings.period! > 0, offsets: [] };
+  const code = codeOf(values);
+  if (source === 'planet') return { settings: { ...settings, tile: settings.period! > 0 }, lattice: settings.period!, tile: settings.period! > 0, offsets: [], code };
   const loop = (params.animation.loop as number) * CLOUD_TIME_SCALE;
   const offsets = Array.from({ length: values.octaves as number }, (_, i) => octaveOffset(i, time * CLOUD_TIME_SCALE, loop));
   const { period } = cloudLattice(values);
   const tile = tilePeriod(values) > 0;
-  return { settings: { ...settings, period, tile }, lattice: period, tile, offsets };
+  return { settings: { ...settings, period, tile }, lattice: period, tile, offsets, code };
 }
 
 /**

@@ -1,6 +1,7 @@
 import { permutationTable } from './noise/perlin';
 import { LEVEL_SHARES, surfaceLevels } from './noise/stats';
 import { objectNoise } from './object-noise';
+import { gpuNoise } from './custom/gpu';
 import { NOISE_INPUTS } from './params';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
@@ -8,23 +9,34 @@ export { LEVEL_SHARES };
 
 /**
  * `uHeightLevels` for the palettes (src/shaders/planet/levels.glsl): the object's height at each
- * sixteenth of the planet's surface, from its float64 twin. Measured when a frame first needs it
+ * sixteenth of the planet's surface, from its float64 twin (the custom basis: from the GPU). Measured when a frame first needs it
  * after a noise control changed, so a preset that sets ten controls measures once.
  */
-export function paletteLevels(store: ParamStore, source: 'planet' | 'cloud'): { uniforms: { uHeightLevels: { readonly value: number[] } }; stop: Unsubscribe } {
+export function paletteLevels(store: ParamStore, source: 'planet' | 'cloud'): { uniforms: { uHeightLevels: { readonly value: number[] } }; prepare: () => void; stop: Unsubscribe } {
   let levels: number[] | null = null;
+  /** The last levels measured: what a custom basis shows until prepare() measures it. */
+  let last: number[] = Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => (2 * i) / LEVEL_SHARES - 1);
+  const custom = (): boolean => objectNoise(store.params, source).code !== null;
   const measure = (): number[] => {
-    const { settings } = objectNoise(store.params, source);
+    const noise = objectNoise(store.params, source);
+    const { settings } = noise;
+    if (noise.code !== null) return surfaceLevels(gpuNoise(noise), 512);
     // Gabor's kernels cost twenty times a lattice noise's: fewer points keep a change within about 50 ms.
     return surfaceLevels({ ...settings, perm: permutationTable(settings.seed) }, settings.basis === 'gabor' ? 128 : 512);
   };
   const uniforms = {
     uHeightLevels: {
       get value(): number[] {
-        return (levels ??= measure());
+        // Read while three uploads uniforms: the GPU cannot be asked then, so a custom basis waits for prepare().
+        if (levels === null && !custom()) last = levels = measure();
+        return levels ?? last;
       },
     },
   };
+  /** Measure a custom basis on the GPU: call it before a frame is drawn, not during. */
+  const prepare = (): void => {
+    if (levels === null && custom()) last = levels = measure();
+  };
   const stop = all(NOISE_INPUTS.map((k) => store.on(`${source}.${k}`, () => (levels = null))));
-  return { uniforms, stop };
+  return { uniforms, prepare, stop };
 }

@@ -5,6 +5,8 @@ import { INTERPOLATIONS } from './noise/value';
 import { GABOR_DIRECTIONS } from './noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS } from './noise/worley';
 import { QUALITIES } from './quality';
+import { DEFAULT_CODE } from './custom/templates';
+import { MAX_CODE_BYTES, codeBytes } from './custom/codec';
 
 export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view' | 'explorer' | 'export';
 
@@ -38,7 +40,11 @@ export interface EnumSpec extends Base<string, string> {
   readonly kind: 'enum';
   readonly options: readonly string[];
 }
-export type ParamSpec = NumberSpec | BoolSpec | EnumSpec;
+/** GLSL source: the custom basis's code (src/custom), edited in its own editor, not a panel row. */
+export interface CodeSpec extends Base<string, string> {
+  readonly kind: 'code';
+}
+export type ParamSpec = NumberSpec | BoolSpec | EnumSpec | CodeSpec;
 export type Value = number | boolean | string;
 
 const num = (path: NumberSpec['path'], name: string, help: string, def: number, min: number, max: number, step: number, uniform?: string): NumberSpec =>
@@ -61,7 +67,8 @@ export const STORAGES = ['procedural', 'baked'] as const;
 /** The noise controls planet and cloud share, each with its own values. */
 function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number }): ParamSpec[] {
   return [
-    variant(`${g}.basis`, 'Basis', 'The noise each octave is made of: Perlin\'s gradients, value noise, simplex, Worley\'s cells or Gabor\'s kernels.', BASES, 'perlin', 'NOISE_BASIS'),
+    variant(`${g}.basis`, 'Basis', 'The noise each octave is made of: Perlin\'s gradients, value noise, simplex, Worley\'s cells, Gabor\'s kernels, or your own GLSL (custom).', BASES, 'perlin', 'NOISE_BASIS'),
+    { kind: 'code', path: `${g}.code`, name: 'Code', help: 'Your own noise, a GLSL function float userNoise(vec3 p): the custom basis.', default: DEFAULT_CODE },
     variant(`${g}.interpolation`, 'Interpolation', 'How value noise blends the random values at a cell\'s corners: linear shows the lattice, the smoother curves hide it.', INTERPOLATIONS, 'quintic', 'NOISE_INTERPOLATION'),
     // Worley only: f1 the nearest feature point's distance, f2 the second's, f2-f1 the borders.
     variant(`${g}.worleyReturn`, 'Cells: f1 near, f2 next', 'What Worley noise returns: the distance to the nearest feature point (f1), to the next nearest (f2), or their difference, which traces the cells\' borders.', WORLEY_RETURNS, 'f1', 'WORLEY_RETURN'),
@@ -152,7 +159,7 @@ export const SCHEMA: readonly ParamSpec[] = [
 export const GABOR_CONTROLS: readonly string[] = ['gaborDirections', 'gaborFrequency', 'orientation', 'bandwidth', 'impulses'];
 
 /** The planet parameters its height field depends on (the bake and the analysis both follow these). */
-export const NOISE_INPUTS: readonly string[] = ['octaves', 'persistence', 'frequency', 'lacunarity', 'warp', 'seed', 'period', 'basis', 'interpolation', 'fractal', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS];
+export const NOISE_INPUTS: readonly string[] = ['octaves', 'persistence', 'frequency', 'lacunarity', 'warp', 'seed', 'period', 'basis', 'interpolation', 'fractal', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS, 'code'];
 export const PLANET_HEIGHT_INPUTS: readonly string[] = NOISE_INPUTS.map((k) => `planet.${k}`);
 
 /** The period an object's noise repeats with: its Period where its basis can tile (simplex cannot), else 0. */
@@ -209,6 +216,11 @@ const FALSE_WORDS = new Set(['false', '0', 'off', 'no']);
  */
 export function coerce(spec: ParamSpec, raw: unknown): Coerced {
   const bad = (why: string): Coerced => ({ ok: false, warning: `${spec.path}: ${why}; keeping the current value` });
+  if (spec.kind === 'code') {
+    if (typeof raw !== 'string') return bad(`${String(raw).slice(0, 32)} is not GLSL text`);
+    const bytes = codeBytes(raw);
+    return bytes > MAX_CODE_BYTES ? bad(`the code is ${bytes} bytes, over the ${MAX_CODE_BYTES / 1024} KB limit`) : { ok: true, value: raw };
+  }
   if (typeof raw === 'string' && raw.length > MAX_INPUT_LENGTH) return bad(`value is ${raw.length} characters long`);
   const shown = typeof raw === 'string' ? JSON.stringify(raw) : String(raw);
 

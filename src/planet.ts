@@ -4,6 +4,7 @@ import { PLANET_HEIGHT_INPUTS, tilePeriod } from './params';
 import { gaborUniforms } from './gabor-uniforms';
 import { PermTextures } from './perm-texture';
 import { followPeriod } from './object-noise';
+import { followCode } from './custom/glsl';
 import { paletteLevels } from './palette-levels';
 import { shaders } from './shaders';
 import { all, type ParamStore, type Unsubscribe } from './store';
@@ -34,6 +35,7 @@ export class Planet {
   private bakeTarget: THREE.WebGLRenderTarget | null = null;
   private bakeDirty = true;
   private readonly listening: Unsubscribe[] = [];
+  private readonly prepareLevels: () => void;
 
   constructor(store: ParamStore, shared: { uSunDirection: { value: THREE.Vector3 } } & Record<string, THREE.IUniform>, canBake: boolean) {
     this.baked = canBake;
@@ -42,6 +44,7 @@ export class Planet {
     const noise = { ...store.uniforms('planet'), ...this.perm.uniforms, ...gabor.uniforms };
     this.listening.push(store.bindUniforms('planet', noise), gabor.stop);
     const levels = paletteLevels(store, 'planet');
+    this.prepareLevels = levels.prepare;
     this.listening.push(levels.stop);
     const bakeUniforms = { uBaked: { value: null as THREE.Texture | null }, uBakeWidth: { value: BAKE_WIDTH }, uBakeSize: { value: new THREE.Vector2(BAKE_WIDTH, 1) } };
     const material = new THREE.ShaderMaterial({
@@ -80,7 +83,7 @@ export class Planet {
       this.listening.push(store.bindDefines('planet', material));
       this.noiseMaterial = material;
     }
-    this.listening.push(followPeriod(store, 'planet', this.perm, this.noiseMaterial));
+    this.listening.push(followPeriod(store, 'planet', this.perm, this.noiseMaterial), followCode(store, 'planet', this.noiseMaterial));
 
     this.listening.push(
       store.on('planet.seed', (seed) => this.perm.reseed(seed as number)),
@@ -92,6 +95,7 @@ export class Planet {
 
   /** Re-bake the height field if its inputs changed (or the GPU lost it). Call before drawing. */
   update(renderer: THREE.WebGLRenderer): void {
+    if (this.mesh.visible) this.prepareLevels();
     if (!this.bakePoints || !this.bakeDirty || !this.mesh.visible) return;
     this.bakeDirty = false;
     const count = this.mesh.geometry.getAttribute('position').count;

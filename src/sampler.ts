@@ -6,6 +6,7 @@ import { GABOR_DEFAULTS, MAX_IMPULSES, gaborShaderValues } from './noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from './noise/worley';
 import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
+import { setUserCode } from './custom/glsl';
 
 export const SAMPLE_FUNCTIONS = ['perlin', 'value', 'value2', 'fbm', 'sineHash', 'integerHash', 'simplex', 'worley', 'gabor'] as const;
 export type SampleFunction = (typeof SAMPLE_FUNCTIONS)[number];
@@ -111,6 +112,7 @@ export class GpuSampler {
   sample(fn: SampleFunction, points: Float32Array, options: SampleOptions = {}, repeat = 1): Float32Array {
     const period = options.period ?? 0;
     if (typeof period !== 'number' || !Number.isInteger(period) || period < 0 || period > 256) throw new RangeError(`sample: period must be a whole number of lattice cells from 0 (none) to 256, not ${String(period)}`);
+    if ((options.basis as string) === 'custom') throw new RangeError("sample: the custom basis is an object's own code: sample 'planet' or 'cloud' with their basis custom");
     if (period && (fn === 'simplex' || options.basis === 'simplex')) throw new RangeError('sample: simplex noise does not tile (its skewed lattice does not repeat along the axes), so it takes no period');
     return this.run(fn, points, options, { lattice: period, tile: period > 0, offsets: [], repeat });
   }
@@ -118,7 +120,12 @@ export class GpuSampler {
   /** An object's noise (src/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
   sampleNoise(noise: ObjectNoise, points: Float32Array): Float32Array {
     const s = noise.settings;
-    return this.run('fbm', points, { ...s, return: s.worleyReturn }, noise);
+    setUserCode(this.materials.highp, noise.code);
+    try {
+      return this.run('fbm', points, { ...s, return: s.worleyReturn }, noise);
+    } finally {
+      setUserCode(this.materials.highp, null);
+    }
   }
 
   private run(fn: SampleFunction, points: Float32Array, options: SampleOptions, how: { lattice: number; tile: boolean; offsets: Offsets; repeat?: number }): Float32Array {

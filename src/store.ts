@@ -1,6 +1,7 @@
 import { SCHEMA, SPEC_BY_PATH, coerce, defaults, groupOf, keyOf, uniformValue, type Group, type ParamSpec, type Params, type Value } from './params';
 
 type Listener = (value: Value, spec: ParamSpec) => void;
+type Guard = (value: Value) => string | null;
 export type Uniforms = Record<string, { value: unknown }>;
 /** Call it to stop listening. */
 export type Unsubscribe = () => void;
@@ -10,6 +11,7 @@ export class ParamStore {
   readonly params: Params = defaults();
   private readonly listeners = new Map<string, Set<Listener>>();
   private readonly anyListeners = new Set<Listener>();
+  private readonly guards = new Map<string, Guard>();
 
   get(path: string): Value | undefined {
     const spec = SPEC_BY_PATH.get(path);
@@ -27,6 +29,8 @@ export class ParamStore {
     if (!c.ok) return { ok: false, changed: false, warning: c.warning };
     const values = this.params[groupOf(spec)];
     if (values[keyOf(spec)] === c.value) return { ok: true, changed: false, warning: c.warning };
+    const refused = this.guards.get(path)?.(c.value);
+    if (refused) return { ok: false, changed: false, warning: `${path}: ${refused}; keeping the current value` };
     values[keyOf(spec)] = c.value;
     this.listeners.get(path)?.forEach((fn) => fn(c.value, spec));
     this.anyListeners.forEach((fn) => fn(c.value, spec));
@@ -52,6 +56,15 @@ export class ParamStore {
       if (!r.ok) this.set(spec.path, spec.default);
     }
     return warnings;
+  }
+
+  /**
+   * A check a value must pass before it is applied, beyond the schema's: the custom basis's code
+   * must compile. It returns why it refuses, or null.
+   */
+  guard(path: string, check: Guard): Unsubscribe {
+    this.guards.set(path, check);
+    return () => void (this.guards.get(path) === check && this.guards.delete(path));
   }
 
   on(path: string, fn: Listener): Unsubscribe {

@@ -5,6 +5,9 @@ import { MULTI_SCATTER } from '../light';
 import { PERIODIC_BASES, octaveOffset } from '../noise/fbm';
 import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../params';
 import { fbmStats } from '../noise/stats';
+import { objectNoise } from '../object-noise';
+import { followCode } from '../custom/glsl';
+import { gpuNoise } from '../custom/gpu';
 import { gaborUniforms } from '../gabor-uniforms';
 import { PermTextures, setPeriodDefines } from '../perm-texture';
 import { shaders } from '../shaders';
@@ -19,7 +22,7 @@ export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from './bake';
 export { STRIDE } from './temporal';
 
 /** The cloud parameters its baked noise depends on; the fractal's are applied when it is read. */
-const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS].map((k) => `cloud.${k}`);
+const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn', 'distance', 'jitter', 'code', ...GABOR_CONTROLS].map((k) => `cloud.${k}`);
 const MAX_OCTAVES = 10;
 /** The cloud's fractal is mapped to [0, 1] as 0.5 ± this many standard deviations of its own. */
 const NOISE_SIGMAS = 2.2;
@@ -67,7 +70,7 @@ export class Cloud {
   private changed = true;
   private previousTime = NaN;
 
-  constructor(store: ParamStore, inputs: CloudInputs, center: THREE.Vector3, halfSize: THREE.Vector3, floatTargets: boolean) {
+  constructor(private readonly store: ParamStore, inputs: CloudInputs, center: THREE.Vector3, halfSize: THREE.Vector3, floatTargets: boolean) {
     this.canReuse = floatTargets;
     this.controls = store.params.cloud;
     // The cloud's noise repeats every lattice period, computed or baked alike.
@@ -116,7 +119,7 @@ export class Cloud {
     this.shadow = new ShadowMap(noise, inputs.uSunDirection, center, halfSize, defines, floatTargets ? options : null);
     this.shadowUniforms = this.shadow.uniforms;
 
-    for (const m of this.materials(true)) listening.push(store.bindDefines('cloud', m));
+    for (const m of this.materials(true)) listening.push(store.bindDefines('cloud', m), followCode(store, 'cloud', m));
     for (const path of BAKE_INPUTS) listening.push(store.on(path, () => this.bake.invalidate()));
     for (const key of NOISE_INPUTS) listening.push(store.on(`cloud.${key}`, () => this.standardise()));
     this.standardise();
@@ -207,6 +210,8 @@ export class Cloud {
   get baked(): boolean {
     if (!this.canReuse) return false;
     if (this.controls.basis === 'gabor') return true;
+    // The user's noise is baked only where they say it repeats.
+    if (this.controls.basis === 'custom' && tilePeriod(this.controls) === 0) return false;
     return this.controls.noiseSource === 'baked' && !this.reference && PERIODIC_BASES.includes(this.controls.basis as string);
   }
 
@@ -230,10 +235,11 @@ export class Cloud {
     this.shadow.render(renderer, this.mesh.visible);
   }
 
-  /** Measure the cloud's fractal on its float64 twin, so density.glsl maps it to [0, 1] by its own spread. */
+  /** Measure the cloud's fractal on its float64 twin (the custom basis: on the GPU), so density.glsl maps it to [0, 1] by its own spread. */
   private standardise(): void {
     const settings = fbmOf(this.controls);
-    const { mean, std } = fbmStats(settings, settings.basis === 'gabor' ? 128 : 512);
+    const noise = objectNoise(this.store.params, 'cloud');
+    const { mean, std } = noise.code !== null ? fbmStats(gpuNoise({ ...noise, offsets: [] }), 512, settings.frequency) : fbmStats(settings, settings.basis === 'gabor' ? 128 : 512);
     this.uniforms.uNoiseMean.value = mean;
     this.uniforms.uNoiseSpread.value = Math.max(1e-3, NOISE_SIGMAS * std);
   }

@@ -6,10 +6,13 @@ import { simplexNoise3, simplexNoise3d } from './simplex';
 import { valueNoise3, valueNoise3d, type Interpolation } from './value';
 import { worleyNoise3, worleyNoise3d, type WorleyDistance, type WorleyReturn } from './worley';
 
-export const BASES = ['perlin', 'value', 'simplex', 'worley', 'gabor'] as const;
+export const BASES = ['perlin', 'value', 'simplex', 'worley', 'gabor', 'custom'] as const;
+/** The bases with a float64 twin here; 'custom' is the user's GLSL (src/custom), which only the GPU runs. */
+export const TWIN_BASES: readonly string[] = ['perlin', 'value', 'simplex', 'worley', 'gabor'];
 export const FRACTALS = ['fbm', 'ridged', 'turbulence'] as const;
-/** The bases that can repeat with a period (a wrapped lattice); simplex's skewed lattice cannot. */
-export const PERIODIC_BASES: readonly string[] = ['perlin', 'value', 'worley', 'gabor'];
+/** The bases that can repeat with a period (a wrapped lattice); simplex's skewed lattice cannot.
+ * 'custom' repeats when its author says so, with the object's Period. */
+export const PERIODIC_BASES: readonly string[] = ['perlin', 'value', 'worley', 'gabor', 'custom'];
 export type Basis = (typeof BASES)[number];
 export type Fractal = (typeof FRACTALS)[number];
 type Jet = [number, number, number, number];
@@ -87,7 +90,12 @@ export function octaveFrequency(s: Pick<Fbm, 'frequency' | 'lacunarity' | 'perio
 const gaborOf = (s: Fbm) => ({ frequency: s.gaborFrequency, orientation: s.orientation, bandwidth: s.bandwidth, impulses: s.impulses, isotropic: s.isotropic, seed: s.seed, period: s.period });
 const worleyOf = (s: Fbm) => ({ return: s.worleyReturn, distance: s.distance, jitter: s.jitter, seed: s.seed, period: s.period });
 
+function noTwin(s: Fbm): never {
+  throw new RangeError(`the ${String(s.basis)} basis has no float64 twin: it runs on the GPU only (noiseLab.sample)`);
+}
+
 export function basisNoise3d(x: number, y: number, z: number, s: Fbm): Jet {
+  if (s.basis === 'custom') noTwin(s);
   if (s.basis === 'value') return valueNoise3d(x, y, z, s.interpolation ?? 'quintic', s.seed ?? 0, s.period);
   if (s.basis === 'worley') return worleyNoise3d(x, y, z, worleyOf(s));
   if (s.basis === 'gabor') return gaborNoise3d(x, y, z, gaborOf(s));
@@ -95,6 +103,7 @@ export function basisNoise3d(x: number, y: number, z: number, s: Fbm): Jet {
 }
 
 export function basisNoise3(x: number, y: number, z: number, s: Fbm): number {
+  if (s.basis === 'custom') noTwin(s);
   if (s.basis === 'value') return valueNoise3(x, y, z, s.interpolation ?? 'quintic', s.seed ?? 0, s.period);
   if (s.basis === 'worley') return worleyNoise3(x, y, z, worleyOf(s));
   if (s.basis === 'gabor') return gaborNoise3(x, y, z, gaborOf(s));

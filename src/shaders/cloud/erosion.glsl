@@ -21,7 +21,7 @@ float invertedWorley(vec3 p, int period, int seed) {
       for (int i = -1; i <= 1; i++) {
         ivec3 o = ivec3(i, j, k), n = c + o;
         ivec3 wrapped = n - period * ivec3(floor(vec3(n) / float(period)));
-        vec3 d = f - (vec3(o) + featurePoint(wrapped, seed));
+        vec3 d = f - (vec3(o) + nl_featurePoint(wrapped, seed));
         nearest = min(nearest, dot(d, d));
       }
     }

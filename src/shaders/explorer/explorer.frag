@@ -32,7 +32,7 @@ uniform float uRegionStep;
 out vec4 fragColor;
 
 float computed(vec3 p) {
-  if (uLayer == 1) return latticeValue(ivec3(floor(p * uFrequency)), uSeed);
+  if (uLayer == 1) return nl_latticeValue(ivec3(floor(p * uFrequency)), uSeed);
   return fbm(p, controlledFbm(uOctaves));
 }
 

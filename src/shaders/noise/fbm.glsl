@@ -8,7 +8,7 @@
 //   fractal 2 turbulence: sum a_i |n_i|           (creases where it crosses zero)
 //   warp k:  f(p + k f(p)), the lecture's perturbation (k = 0: none).
 // Basis (0 Perlin and 2 simplex, seeded through Perlin's tables; 1 value noise, 3 Worley and
-// 4 Gabor, seeded through Fbm.seed) and fractal
+// 4 Gabor, seeded through Fbm.seed; 5 the user's own userNoise, src/custom) and fractal
 // type are the defines NOISE_BASIS and NOISE_FRACTAL, for the reason value.glsl gives.
 // Mirrors src/noise/fbm.ts.
 #ifndef NOISE_FBM
@@ -26,6 +26,7 @@ const int MAX_OCTAVES = 10;
 #define BASIS_SIMPLEX 2
 #define BASIS_WORLEY 3
 #define BASIS_GABOR 4
+#define BASIS_CUSTOM 5
 #define FRACTAL_FBM 0
 #define FRACTAL_RIDGED 1
 #define FRACTAL_TURBULENCE 2
@@ -59,8 +60,23 @@ float octaveFrequency(Fbm s, float multiple) {
 #endif
 }
 
+#if NOISE_BASIS == BASIS_CUSTOM
+// The user's function, appended after main by src/custom/code.ts.
+float userNoise(vec3 p);
+// No analytic gradient: central differences, a step well under any lattice cell.
+vec4 userNoise3d(vec3 p) {
+  const float h = 1e-3;
+  vec3 g = vec3(userNoise(p + vec3(h, 0, 0)) - userNoise(p - vec3(h, 0, 0)),
+                userNoise(p + vec3(0, h, 0)) - userNoise(p - vec3(0, h, 0)),
+                userNoise(p + vec3(0, 0, h)) - userNoise(p - vec3(0, 0, h))) / (2.0 * h);
+  return vec4(userNoise(p), g);
+}
+#endif
+
 vec4 basisNoise3d(vec3 p, Fbm s) {
-#if NOISE_BASIS == BASIS_VALUE
+#if NOISE_BASIS == BASIS_CUSTOM
+  return userNoise3d(p);
+#elif NOISE_BASIS == BASIS_VALUE
   return valueNoise3d(p, s.seed);
 #elif NOISE_BASIS == BASIS_SIMPLEX
   return simplexNoise3d(p);
@@ -80,6 +96,8 @@ vec4 basisNoise3d(vec3 p, Fbm s) {
 float basisNoise3(vec3 p, Fbm s) {
 #if defined(BAKED_NOISE)
   return bakedNoise(p);
+#elif NOISE_BASIS == BASIS_CUSTOM
+  return userNoise(p);
 #elif NOISE_BASIS == BASIS_VALUE
   return valueNoise3(p, s.seed);
 #elif NOISE_BASIS == BASIS_SIMPLEX

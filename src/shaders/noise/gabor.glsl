@@ -25,9 +25,9 @@ const int MAX_IMPULSES = 32;
 const uint GABOR_STRIDE = 0x27d4eb2du;
 
 // cos(2π c) from the accurate cos(π t) on [0, 1] (value.glsl): the built-in may be off by 3e-4.
-float cos2pi(float c) {
+float nl_cos2pi(float c) {
   float u = 2.0 * (c - floor(c));
-  return cosPi(u <= 1.0 ? u : 2.0 - u);
+  return nl_cosPi(u <= 1.0 ? u : 2.0 - u);
 }
 
 vec4 gaborNoise3d(vec3 p, int seed) {
@@ -40,7 +40,7 @@ vec4 gaborNoise3d(vec3 p, int seed) {
     for (int j = -1; j <= 1; j++) {
       for (int i = -1; i <= 1; i++) {
         // The cell's random numbers: its lattice bits plus a counter, hashed.
-        uint base = latticeBits(c + ivec3(i, j, k), seed);
+        uint base = nl_latticeBits(c + ivec3(i, j, k), seed);
         uint counter = 0u;
 #define GABOR_NEXT (float(integerHashBits(base + (++counter) * GABOR_STRIDE)) / 2147483648.0)
         float product = GABOR_NEXT;
@@ -53,11 +53,11 @@ vec4 gaborNoise3d(vec3 p, int seed) {
 #if GABOR_DIRECTIONS == GABOR_ISOTROPIC
           float z = 2.0 * GABOR_NEXT - 1.0, phi = GABOR_NEXT;
           float r = sqrt(max(0.0, 1.0 - z * z));
-          omega = vec3(r * cos2pi(phi), r * cos2pi(phi - 0.25), z);
+          omega = vec3(r * nl_cos2pi(phi), r * nl_cos2pi(phi - 0.25), z);
 #endif
           float gauss = exp(-a2 * dot(d, d));
           float phase = uGaborFrequency * dot(omega, d);
-          float cs = cos2pi(phase), sn = cos2pi(phase - 0.25);
+          float cs = nl_cos2pi(phase), sn = nl_cos2pi(phase - 0.25);
           float g = w * gauss;
           sum += g * vec4(cs, -2.0 * a2 * d * cs - 6.28318530717959 * uGaborFrequency * omega * sn);
           product *= GABOR_NEXT;

@@ -19,7 +19,7 @@ float sineHash(vec2 p) { return fract(sin(dot(p, vec2(12.9898, 78.233))) * 43758
 // With NOISE_PERIOD (lattice cells) set, lattice noise repeats with that period along each axis:
 // its lattice points are wrapped before they are hashed. The cloud's baked noise needs it.
 #ifdef NOISE_PERIOD
-ivec3 wrapCell(ivec3 c) {
+ivec3 nl_wrapCell(ivec3 c) {
   // Floor division: % is undefined for negative operands in GLSL ES.
   return c - NOISE_PERIOD * ivec3(floor(vec3(c) / float(NOISE_PERIOD)));
 }
@@ -27,9 +27,9 @@ ivec3 wrapCell(ivec3 c) {
 
 // A lattice point's 31 hash bits: the integer hash nested per axis (no x + 57 y style
 // collisions), the point wrapped first where a period is set.
-uint latticeBits(ivec3 c, int seed) {
+uint nl_latticeBits(ivec3 c, int seed) {
 #ifdef NOISE_PERIOD
-  c = wrapCell(c);
+  c = nl_wrapCell(c);
 #endif
   uint h = integerHashBits(uint(c.z) + uint(seed));
   h = integerHashBits(uint(c.y) + h);
@@ -37,6 +37,6 @@ uint latticeBits(ivec3 c, int seed) {
 }
 
 // Lattice value in (-1, 1].
-float latticeValue(ivec3 c, int seed) { return 1.0 - float(latticeBits(c, seed)) / 1073741824.0; }
+float nl_latticeValue(ivec3 c, int seed) { return 1.0 - float(nl_latticeBits(c, seed)) / 1073741824.0; }
 
 #endif

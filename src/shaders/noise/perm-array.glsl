@@ -4,18 +4,18 @@
 #ifndef NOISE_PERM
 #define NOISE_PERM
 
-int permHash(int x, int y, int z) { return PERM[PERM[PERM[x] + y] + z]; }
+int nl_permHash(int x, int y, int z) { return PERM[PERM[PERM[x] + y] + z]; }
 
 // Corner hashes: lo = 000, 100, 010, 110 and hi = 001, 101, 011, 111.
-void cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
+void nl_cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
 #ifdef NOISE_PERIOD
-  ivec3 a = wrapCell(c), b = wrapCell(c + 1);
+  ivec3 a = nl_wrapCell(c), b = nl_wrapCell(c + 1);
 #else
   // c is within 0-255 and p[256 + i] = p[i], so c + 1 needs no wrap.
   ivec3 a = c, b = c + 1;
 #endif
-  lo = ivec4(permHash(a.x, a.y, a.z), permHash(b.x, a.y, a.z), permHash(a.x, b.y, a.z), permHash(b.x, b.y, a.z));
-  hi = ivec4(permHash(a.x, a.y, b.z), permHash(b.x, a.y, b.z), permHash(a.x, b.y, b.z), permHash(b.x, b.y, b.z));
+  lo = ivec4(nl_permHash(a.x, a.y, a.z), nl_permHash(b.x, a.y, a.z), nl_permHash(a.x, b.y, a.z), nl_permHash(b.x, b.y, a.z));
+  hi = ivec4(nl_permHash(a.x, a.y, b.z), nl_permHash(b.x, a.y, b.z), nl_permHash(a.x, b.y, b.z), nl_permHash(b.x, b.y, b.z));
 }
 
 #ifdef NOISE_PERIOD

@@ -9,14 +9,14 @@
 uniform highp sampler2D uPermCell;
 uniform highp sampler2D uPermPair;
 
-ivec2 permPair(int i) { return ivec2(texelFetch(uPermPair, ivec2(i, 0), 0).rg * 255.0 + 0.5); }
+ivec2 nl_permPair(int i) { return ivec2(texelFetch(uPermPair, ivec2(i, 0), 0).rg * 255.0 + 0.5); }
 
 #ifdef NOISE_PERIOD
 // The same hashes with each corner's lattice point wrapped (mod NOISE_PERIOD) first, from tables
 // laid out for that period (src/perm-texture.ts): uPermPair is 256xP, texel (i, Z) = p[i + Z],
 // p[i + (Z + 1) mod P].
-void cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
-  ivec3 w = wrapCell(c);
+void nl_cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
+  ivec3 w = nl_wrapCell(c);
   ivec4 k = ivec4(texelFetch(uPermCell, w.xy, 0) * 255.0 + 0.5);
   ivec2 aa = ivec2(texelFetch(uPermPair, ivec2(k.x, w.z), 0).rg * 255.0 + 0.5);
   ivec2 ab = ivec2(texelFetch(uPermPair, ivec2(k.y, w.z), 0).rg * 255.0 + 0.5);
@@ -28,10 +28,10 @@ void cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
 #define LATTICE_CELL(cell) ivec3(cell)
 #else
 // Corner hashes: lo = 000, 100, 010, 110 and hi = 001, 101, 011, 111.
-void cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
+void nl_cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
   // AA, AB, BA, BB
   ivec4 k = ivec4(texelFetch(uPermCell, c.xy, 0) * 255.0 + 0.5) + c.z;
-  ivec2 aa = permPair(k.x), ba = permPair(k.z), ab = permPair(k.y), bb = permPair(k.w);
+  ivec2 aa = nl_permPair(k.x), ba = nl_permPair(k.z), ab = nl_permPair(k.y), bb = nl_permPair(k.w);
   lo = ivec4(aa.x, ba.x, ab.x, bb.x);
   hi = ivec4(aa.y, ba.y, ab.y, bb.y);
 }

@@ -19,23 +19,23 @@
 #define NOISE_INTERPOLATION INTERP_QUINTIC
 #endif
 
-float linearInterpolate(float a, float b, float t) { return a * (1.0 - t) + b * t; }
+float nl_linearInterpolate(float a, float b, float t) { return a * (1.0 - t) + b * t; }
 
 // cos(pi t) on [0, 1] as -sin(pi (t - 1/2)), by its Taylor series to x^11 (error < 1e-7).
 // Built-in cos is not required to be accurate: SwiftShader's is off by about 3e-4.
-float cosPi(float t) {
+float nl_cosPi(float t) {
   float x = 3.14159265358979 * (t - 0.5);
   float x2 = x * x;
   return -x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 - x2 / 39916800.0)))));
 }
 
-float cosineInterpolate(float a, float b, float t) {
-  float cosT = (1.0 - cosPi(t)) * 0.5;
-  return linearInterpolate(a, b, cosT);
+float nl_cosineInterpolate(float a, float b, float t) {
+  float cosT = (1.0 - nl_cosPi(t)) * 0.5;
+  return nl_linearInterpolate(a, b, cosT);
 }
 
 // The lecture's cubic_interpolate, with its P read as (v0 - v1) - A.
-float cubicInterpolate(float v0, float v1, float v2, float v3, float t) {
+float nl_cubicInterpolate(float v0, float v1, float v2, float v3, float t) {
   float A = (v3 - v2) - (v0 - v1);
   float B = (v0 - v1) - A;
   float C = v2 - v0;
@@ -44,26 +44,26 @@ float cubicInterpolate(float v0, float v1, float v2, float v3, float t) {
 }
 
 // The two-point weight of the interpolation, and its derivative.
-vec2 weight(float t) {
+vec2 nl_weight(float t) {
 #if NOISE_INTERPOLATION == INTERP_COSINE
-  return vec2((1.0 - cosPi(t)) * 0.5, sin(t * 3.14159265358979) * 1.5707963267949);
+  return vec2((1.0 - nl_cosPi(t)) * 0.5, sin(t * 3.14159265358979) * 1.5707963267949);
 #elif NOISE_INTERPOLATION == INTERP_QUINTIC
-  return vec2(fade(t), 30.0 * t * t * (t - 1.0) * (t - 1.0));
+  return vec2(nl_fade(t), 30.0 * t * t * (t - 1.0) * (t - 1.0));
 #else
   return vec2(t, 1.0);
 #endif
 }
 
 // Two-point interpolation of jets along axis `axis`.
-vec4 interpolate2(vec4 a, vec4 b, float t, int axis) {
-  vec2 w = weight(t);
+vec4 nl_interpolate2(vec4 a, vec4 b, float t, int axis) {
+  vec2 w = nl_weight(t);
   vec4 r = a * (1.0 - w.x) + b * w.x;
   r[axis + 1] += w.y * (b.x - a.x);
   return r;
 }
 
 // cubicInterpolate on jets along `axis`.
-vec4 interpolate4(vec4 v0, vec4 v1, vec4 v2, vec4 v3, float t, int axis) {
+vec4 nl_interpolate4(vec4 v0, vec4 v1, vec4 v2, vec4 v3, float t, int axis) {
   vec4 A = (v3 - v2) - (v0 - v1);
   vec4 B = (v0 - v1) - A;
   vec4 C = v2 - v0;
@@ -81,16 +81,16 @@ float valueNoise2(vec2 p, int seed) {
     float row[4];
     for (int j = 0; j < 4; j++) {
       ivec3 q = ivec3(c.x, c.y + j - 1, 0);
-      row[j] = cubicInterpolate(latticeValue(q + ivec3(-1, 0, 0), seed), latticeValue(q, seed),
-                                latticeValue(q + ivec3(1, 0, 0), seed), latticeValue(q + ivec3(2, 0, 0), seed), f.x);
+      row[j] = nl_cubicInterpolate(nl_latticeValue(q + ivec3(-1, 0, 0), seed), nl_latticeValue(q, seed),
+                                nl_latticeValue(q + ivec3(1, 0, 0), seed), nl_latticeValue(q + ivec3(2, 0, 0), seed), f.x);
     }
-    return cubicInterpolate(row[0], row[1], row[2], row[3], f.y);
+    return nl_cubicInterpolate(row[0], row[1], row[2], row[3], f.y);
   }
 #else
-  float w0 = weight(f.x).x, w1 = weight(f.y).x;
-  float a = linearInterpolate(latticeValue(ivec3(c, 0), seed), latticeValue(ivec3(c + ivec2(1, 0), 0), seed), w0);
-  float b = linearInterpolate(latticeValue(ivec3(c + ivec2(0, 1), 0), seed), latticeValue(ivec3(c + ivec2(1, 1), 0), seed), w0);
-  return linearInterpolate(a, b, w1);
+  float w0 = nl_weight(f.x).x, w1 = nl_weight(f.y).x;
+  float a = nl_linearInterpolate(nl_latticeValue(ivec3(c, 0), seed), nl_latticeValue(ivec3(c + ivec2(1, 0), 0), seed), w0);
+  float b = nl_linearInterpolate(nl_latticeValue(ivec3(c + ivec2(0, 1), 0), seed), nl_latticeValue(ivec3(c + ivec2(1, 1), 0), seed), w0);
+  return nl_linearInterpolate(a, b, w1);
 #endif
 }
 
@@ -106,12 +106,12 @@ vec4 valueNoise3d(vec3 p, int seed) {
       vec4 row[4];
       for (int j = 0; j < 4; j++) {
         ivec3 q = c + ivec3(0, j - 1, k - 1);
-        row[j] = interpolate4(vec4(latticeValue(q + ivec3(-1, 0, 0), seed), 0, 0, 0), vec4(latticeValue(q, seed), 0, 0, 0),
-                              vec4(latticeValue(q + ivec3(1, 0, 0), seed), 0, 0, 0), vec4(latticeValue(q + ivec3(2, 0, 0), seed), 0, 0, 0), f.x, 0);
+        row[j] = nl_interpolate4(vec4(nl_latticeValue(q + ivec3(-1, 0, 0), seed), 0, 0, 0), vec4(nl_latticeValue(q, seed), 0, 0, 0),
+                              vec4(nl_latticeValue(q + ivec3(1, 0, 0), seed), 0, 0, 0), vec4(nl_latticeValue(q + ivec3(2, 0, 0), seed), 0, 0, 0), f.x, 0);
       }
-      plane[k] = interpolate4(row[0], row[1], row[2], row[3], f.y, 1);
+      plane[k] = nl_interpolate4(row[0], row[1], row[2], row[3], f.y, 1);
     }
-    return interpolate4(plane[0], plane[1], plane[2], plane[3], f.z, 2);
+    return nl_interpolate4(plane[0], plane[1], plane[2], plane[3], f.z, 2);
   }
 #else
   vec4 face[2];
@@ -119,11 +119,11 @@ vec4 valueNoise3d(vec3 p, int seed) {
     vec4 edge[2];
     for (int j = 0; j < 2; j++) {
       ivec3 q = c + ivec3(0, j, k);
-      edge[j] = interpolate2(vec4(latticeValue(q, seed), 0, 0, 0), vec4(latticeValue(q + ivec3(1, 0, 0), seed), 0, 0, 0), f.x, 0);
+      edge[j] = nl_interpolate2(vec4(nl_latticeValue(q, seed), 0, 0, 0), vec4(nl_latticeValue(q + ivec3(1, 0, 0), seed), 0, 0, 0), f.x, 0);
     }
-    face[k] = interpolate2(edge[0], edge[1], f.y, 1);
+    face[k] = nl_interpolate2(edge[0], edge[1], f.y, 1);
   }
-  return interpolate2(face[0], face[1], f.z, 2);
+  return nl_interpolate2(face[0], face[1], f.z, 2);
 #endif
 }
 

@@ -25,13 +25,13 @@ uniform float uJitter;
 #endif
 
 // The cell's feature point offset, each coordinate in [0, 1): its lattice bits, hashed on twice.
-vec3 featurePoint(ivec3 c, int seed) {
-  uint hx = latticeBits(c, seed), hy = integerHashBits(hx), hz = integerHashBits(hy);
+vec3 nl_featurePoint(ivec3 c, int seed) {
+  uint hx = nl_latticeBits(c, seed), hy = integerHashBits(hx), hz = integerHashBits(hy);
   return vec3(float(hx), float(hy), float(hz)) / 2147483648.0;
 }
 
 // |d| in the metric, and its gradient with respect to p (d = p - q).
-vec4 worleyMetric(vec3 d) {
+vec4 nl_worleyMetric(vec3 d) {
 #if WORLEY_DISTANCE == WORLEY_MANHATTAN
   return vec4(abs(d.x) + abs(d.y) + abs(d.z), sign(d));
 #elif WORLEY_DISTANCE == WORLEY_CHEBYSHEV
@@ -53,9 +53,9 @@ vec4 worleyDistance3d(vec3 p, int seed) {
   for (int k = -1; k <= 1; k++) {
     for (int j = -1; j <= 1; j++) {
       for (int i = -1; i <= 1; i++) {
-        vec3 h = featurePoint(c + ivec3(i, j, k), seed);
+        vec3 h = nl_featurePoint(c + ivec3(i, j, k), seed);
         vec3 q = vec3(i, j, k) + 0.5 + uJitter * (h - 0.5);
-        vec4 d = worleyMetric(f - q);
+        vec4 d = nl_worleyMetric(f - q);
         if (d.x < f1.x) {
           f2 = f1;
           f1 = d;

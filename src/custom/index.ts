@@ -1,0 +1,165 @@
+// The custom basis: the user's GLSL for the planet and the cloud. A code reaches the shaders only
+// through the store, and the store takes it only once it compiles (the guard below), so the last
+// working code stays on screen while the user types. A GPU that gives up on it falls back.
+import type * as THREE from 'three';
+import { SPEC_BY_PATH } from '../params';
+import type { Source } from '../object-noise';
+import { all, type ParamStore, type Unsubscribe } from '../store';
+import { checkCode, parseLog, userBlock, type CodeError } from './glsl';
+import { DEFAULT_CODE } from './templates';
+
+export { DEFAULT_CODE, REFERENCE, TEMPLATES } from './templates';
+export { decodeCode, encodeCode, MAX_CODE_BYTES } from './codec';
+
+/** What became of the latest code given to an object. */
+export interface CodeReport {
+  source: Source;
+  /** The code it was about: running now when ok, else refused (the last working code runs). */
+  code: string;
+  ok: boolean;
+  errors: readonly CodeError[];
+  /** One line for the editor's status. */
+  message: string;
+}
+
+/** The basis an object goes back to when the GPU gives up on its code. */
+const FALLBACK_BASIS = SPEC_BY_PATH.get('planet.basis')!.default as string;
+const GAVE_UP_KEY = 'noise-lab:gave-up';
+
+export class CustomBasis {
+  /** The latest report for each object, for an editor opened later. */
+  readonly reports: Partial<Record<Source, CodeReport>> = {};
+  onReport: (report: CodeReport) => void = () => {};
+  private readonly stop: Unsubscribe;
+  private readonly running: Record<Source, string> = { planet: '', cloud: '' };
+  private readonly previous: Record<Source, string> = { planet: DEFAULT_CODE, cloud: DEFAULT_CODE };
+  /** The code the guard last checked. */
+  private checked: string | null = null;
+
+  constructor(private readonly store: ParamStore, private readonly renderer: THREE.WebGLRenderer) {
+    const listening: Unsubscribe[] = [];
+    for (const source of ['planet', 'cloud'] as const) {
+      listening.push(store.guard(`${source}.code`, (code) => this.check(source, code as string)));
+      this.running[source] = store.params[source].code as string;
+      listening.push(store.on(`${source}.code`, (code) => {
+        this.previous[source] = this.running[source];
+        this.running[source] = code as string;
+        this.report({ source, code: code as string, ok: true, errors: [], message: 'Compiled: your noise is running.' });
+      }));
+    }
+    const canvas = renderer.domElement;
+    canvas.addEventListener('webglcontextlost', this.onLost);
+    canvas.addEventListener('webglcontextrestored', this.onRestored);
+    listening.push(() => {
+      canvas.removeEventListener('webglcontextlost', this.onLost);
+      canvas.removeEventListener('webglcontextrestored', this.onRestored);
+    });
+    this.stop = all(listening);
+  }
+
+  /**
+   * Give an object a code: it runs if it compiles, else it is refused with its errors reported.
+   * Returns whether it runs. `run` also chooses the custom basis (the editor's Run).
+   */
+  submit(source: Source, code: string, run = false): boolean {
+    this.checked = null;
+    const r = this.store.set(`${source}.code`, code);
+    // Refused before the guard (too long): say so. Unchanged (back to the running code): it runs.
+    if (!r.ok && this.checked !== code) this.report({ source, code, ok: false, errors: [{ line: null, message: r.warning ?? 'refused' }], message: `${r.warning ?? 'refused'}.` });
+    if (r.ok && !r.changed) this.report({ source, code, ok: true, errors: [], message: 'Compiled: your noise is running.' });
+    if (r.ok && run) {
+      forgetGaveUp(source, code);
+      this.store.set(`${source}.basis`, 'custom');
+    }
+    return r.ok;
+  }
+
+  /**
+   * three's report of a shader that failed: if it holds an object's code (which compiled on its
+   * own but not in this material, a name the material uses), that object goes back to its code
+   * before, with the errors reported. Returns whether it was the user's code.
+   */
+  shaderFailed(gl: WebGLRenderingContext, vertex: WebGLShader, fragment: WebGLShader): boolean {
+    const text = `${gl.getShaderSource(vertex) ?? ''}${gl.getShaderSource(fragment) ?? ''}`;
+    const source = (['planet', 'cloud'] as const).find((s) => this.store.params[s].basis === 'custom' && text.includes(userBlock(this.running[s])));
+    if (!source) return false;
+    const failed = this.running[source];
+    const log = [vertex, fragment].filter((sh) => !gl.getShaderParameter(sh, gl.COMPILE_STATUS)).map((sh) => gl.getShaderInfoLog(sh) ?? '').join('\n');
+    const errors = parseLog(log || 'the program did not link with the app\'s shader');
+    const back = this.previous[source] !== failed ? this.previous[source] : DEFAULT_CODE;
+    this.store.set(`${source}.code`, back);
+    const first = errors[0]!;
+    this.report({ source, code: failed, ok: false, errors, message: `${first.line === null ? '' : `Line ${first.line}: `}${first.message} (in the app's ${source} shader: a name there may clash with yours); the code before runs.` });
+    return true;
+  }
+
+  /** Whether this code made the GPU give up earlier in this tab's session (it is then not run until asked). */
+  gaveUp(source: Source, code: string): boolean {
+    return readGaveUp()[source] === code;
+  }
+
+  private check(source: Source, code: string): string | null {
+    this.checked = code;
+    const gl = this.renderer.getContext() as WebGL2RenderingContext;
+    const errors = checkCode(gl, code);
+    if (errors.length === 0) return null;
+    const first = errors[0]!;
+    const message = `${first.line === null ? '' : `Line ${first.line}: `}${first.message}`;
+    this.report({ source, code, ok: false, errors, message: `${message}${errors.length > 1 ? ` (and ${errors.length - 1} more)` : ''}; the last working code runs.` });
+    return `the code does not compile: ${message}`;
+  }
+
+  private report(r: CodeReport): void {
+    this.reports[r.source] = r;
+    this.onReport(r);
+  }
+
+  /** The GPU gave up (an endless or huge loop, most likely): back to the built-in basis, the code kept. */
+  private readonly onLost = (): void => {
+    const given: Partial<Record<Source, string>> = readGaveUp();
+    for (const source of ['planet', 'cloud'] as const) {
+      const values = this.store.params[source];
+      if (values.basis !== 'custom') continue;
+      given[source] = values.code as string;
+      this.store.set(`${source}.basis`, FALLBACK_BASIS);
+      this.report({ source, code: values.code as string, ok: false, errors: [], message: `The GPU gave up on this code (the WebGL context was lost), so the ${source} went back to ${FALLBACK_BASIS}. Your code is kept: press Run to try it again.` });
+    }
+    try {
+      sessionStorage.setItem(GAVE_UP_KEY, JSON.stringify(given));
+    } catch {
+      // Storage can be off; the fallback still holds for this page.
+    }
+    // A context lost by WEBGL_lose_context comes back only when asked; a real loss comes back by itself.
+    setTimeout(() => this.renderer.getContext().isContextLost() && this.renderer.forceContextRestore(), 500);
+  };
+
+  private readonly onRestored = (): void => {
+    for (const source of ['planet', 'cloud'] as const) {
+      const r = this.reports[source];
+      if (r && !r.ok && r.errors.length === 0) this.onReport({ ...r, message: `${r.message} The WebGL context is back.` });
+    }
+  };
+
+  dispose(): void {
+    this.stop();
+  }
+}
+
+function readGaveUp(): Partial<Record<Source, string>> {
+  try {
+    return JSON.parse(sessionStorage.getItem(GAVE_UP_KEY) ?? '{}') as Partial<Record<Source, string>>;
+  } catch {
+    return {};
+  }
+}
+
+function forgetGaveUp(source: Source, code: string): void {
+  const given = readGaveUp();
+  if (given[source] !== code) return;
+  delete given[source];
+  try {
+    sessionStorage.setItem(GAVE_UP_KEY, JSON.stringify(given));
+  } catch {
+    // As above.
+  }
+}
