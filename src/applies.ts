@@ -20,6 +20,7 @@ const BASIS_OWN: Readonly<Record<string, string>> = {
   worleyReturn: 'worley',
   distance: 'worley',
   jitter: 'worley',
+  code: 'custom',
   ...Object.fromEntries(GABOR_CONTROLS.map((k) => [k, 'gabor'])),
 };
 const NOISE = new Set(NOISE_INPUTS);
@@ -33,7 +34,10 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
   switch (group) {
     case 'planet':
     case 'cloud': {
-      if (NOISE.has(key) && !noiseApplies(key, p[group])) return false;
+      // The difference layer sets the basis beside a built-in function, in the noise view only.
+      const comparing = !scene && p.explorer.source === group && p.explorer.layer === 'difference';
+      if (key === 'compare') return comparing;
+      if (NOISE.has(key) && !noiseApplies(key, p[group], comparing ? (p[group].compare as string) : null)) return false;
       if (!scene) {
         // The slice shows one object's noise; the planet's palette colours it on request.
         if (p.explorer.source === group && NOISE.has(key)) return true;
@@ -42,7 +46,8 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
       if (key === 'enabled') return true;
       if (!p[group].enabled) return false;
       if (group === 'planet') return key !== 'seaLevel' || p.planet.palette === 'terrain';
-      if (key === 'noiseSource') return can.floatTargets && p.cloud.quality !== 'reference' && PERIODIC_BASES.includes(p.cloud.basis as string) && p.cloud.basis !== 'gabor';
+      // The user's noise is baked only where they say it repeats (Cloud.baked).
+      if (key === 'noiseSource') return can.floatTargets && p.cloud.quality !== 'reference' && PERIODIC_BASES.includes(p.cloud.basis as string) && p.cloud.basis !== 'gabor' && (p.cloud.basis !== 'custom' || tilePeriod(p.cloud) > 0);
       if (key === 'temporal') return can.floatTargets && p.cloud.quality !== 'reference';
       if (key === 'erosionFrequency') return (p.cloud.erosion as number) > 0;
       return true;
@@ -69,15 +74,15 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
   }
 }
 
-/** A noise control applies when the object's basis reads it. */
-function noiseApplies(key: string, values: Params['planet']): boolean {
+/** A noise control applies when the object's basis reads it, or the function it is compared with (value noise's interpolation, Worley's cells). */
+function noiseApplies(key: string, values: Params['planet'], compare: string | null): boolean {
   const basis = values.basis as string;
   // One octave has no next one to weigh or to scale.
   if (key === 'persistence' || key === 'lacunarity') return (values.octaves as number) > 1;
   if (key === 'period') return PERIODIC_BASES.includes(basis);
   if (key === 'orientation') return basis === 'gabor' && values.gaborDirections === 'anisotropic';
   const own = BASIS_OWN[key];
-  return own === undefined || own === basis;
+  return own === undefined || own === basis || (compare !== null && compare.startsWith(own));
 }
 
 /** What acts only as time passes: reuse between frames, the clock, the spin (which turns on or off from where the planet is). */

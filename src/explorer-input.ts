@@ -80,9 +80,12 @@ export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, 
     const source = app.explorer.source;
     const noise = objectNoise(store.params, source, app.time);
     const s = noise.settings;
-    const value = store.params.explorer.layer === 'hash'
+    const layer = store.params.explorer.layer;
+    const value = layer === 'hash'
       ? latticeValue(Math.floor(p[0] * s.frequency), Math.floor(p[1] * s.frequency), Math.floor(p[2] * s.frequency), s.seed ?? 0, noise.lattice)
-      : app.sampler.sampleNoise(noise, new Float32Array(p))[0]!;
+      : layer === 'difference'
+        ? app.sampler.sampleDifference(noise, store.params[source].compare as 'perlin', new Float32Array(p.map((c) => c * s.frequency)))[0]!
+        : app.sampler.sampleNoise(noise, new Float32Array(p))[0]!;
     info.showCursor(`x ${p[0].toFixed(3)}, y ${p[1].toFixed(3)}, z ${p[2].toFixed(3)}: ${value.toFixed(4)}`);
     canvas.dataset.readout = String(value);
   };

@@ -1,8 +1,8 @@
 import * as THREE from 'three';
 import { gaborUniforms } from './gabor-uniforms';
-import { NOISE_INPUTS, tilePeriod } from './params';
+import { COMPARES, NOISE_INPUTS, tilePeriod } from './params';
 import { paletteLevels } from './palette-levels';
-import { PermTextures } from './perm-texture';
+import { PermTextures, setDefine } from './perm-texture';
 import { SOURCES, followPeriod, type Source } from './object-noise';
 import { followCode } from './custom/glsl';
 import { shaders } from './shaders';
@@ -83,9 +83,18 @@ export class Explorer {
     this.mesh = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), this.materials.planet);
     this.mesh.frustumCulled = false;
     this.scene.add(this.mesh);
+    // The difference layer compiles the function compared with into the source's material.
+    const compare = (): void => {
+      for (const source of SOURCES) {
+        const on = store.params.explorer.layer === 'difference';
+        setDefine(this.materials[source], 'COMPARE_BASIS', on ? COMPARES.indexOf(store.params[source].compare as (typeof COMPARES)[number]) : undefined);
+      }
+    };
+    compare();
+    this.listening.push(store.on('explorer.layer', compare), ...SOURCES.map((s) => store.on(`${s}.compare`, compare)));
     const restore = (): void => void (this.storeDirty = true);
     for (const source of SOURCES) for (const k of NOISE_INPUTS) this.listening.push(store.on(`${source}.${k}`, restore));
-    for (const path of ['explorer.source', 'explorer.z', 'explorer.texels', 'explorer.storage', 'explorer.layer', 'animation.loop']) this.listening.push(store.on(path, restore));
+    for (const path of ['explorer.source', 'explorer.z', 'explorer.texels', 'explorer.storage', 'explorer.layer', 'planet.compare', 'cloud.compare', 'animation.loop']) this.listening.push(store.on(path, restore));
   }
 
   get source(): Source {

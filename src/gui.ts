@@ -26,6 +26,8 @@ export interface GuiActions {
   exportPng(): void;
   copyGlsl(): void;
   applyStep(name: string): void;
+  /** Open the custom basis's code editor of the planet or the cloud. */
+  editCode(source: 'planet' | 'cloud'): void;
 }
 
 /** What lil-gui's save() returns. */
@@ -52,7 +54,7 @@ export function createGui(store: ParamStore, actions: GuiActions, can: Capabilit
   const step = { step: '' };
   explain(folders.get('explorer')!.add(step, 'step', STEPS.map((s) => s.name)).name('Step').onChange((name: string) => actions.applyStep(name)),
     "One step of the lecture: it sets the planet's noise, opens the noise view and says what to look for.");
-  for (const spec of SCHEMA) explain(addController(folders.get(groupOf(spec))!, store, spec), spec.help);
+  for (const spec of SCHEMA) explain(addController(folders.get(groupOf(spec))!, store, spec, actions), spec.help);
   explain(folders.get('view')!.add(actions, 'reset').name('Reset'), 'Every control back to its default, and the camera to its start.');
   explain(folders.get('export')!.add(actions, 'exportPng').name('Save noise PNG'), "Saves the noise view's source as a greyscale PNG, with the size, bits and tiling above.");
   explain(folders.get('export')!.add(actions, 'copyGlsl').name('Copy GLSL'), "Copies the source's noise as one self-contained GLSL function.");
@@ -104,8 +106,14 @@ function explain(c: Controller, help: string): Controller {
   return c;
 }
 
-function addController(folder: GUI, store: ParamStore, spec: ParamSpec): Controller {
+function addController(folder: GUI, store: ParamStore, spec: ParamSpec, actions: GuiActions): Controller {
   const key = keyOf(spec);
+  // The code is edited in its own editor beside the scene; the panel has the button that opens it.
+  if (spec.kind === 'code') {
+    const c = folder.add({ edit: () => actions.editCode(groupOf(spec) as 'planet' | 'cloud') }, 'edit').name('Edit code…');
+    c.domElement.dataset.path = spec.path;
+    return c;
+  }
   let pending: unknown;
   const deferred = ON_FINISH.has(spec.path);
   const write = (v: unknown): void => {
@@ -156,7 +164,7 @@ function addShareFolder(gui: GUI, store: ParamStore, actions: GuiActions): void 
     save: () => {
       const name = state.name.trim().slice(0, 64);
       if (!name) return;
-      saved = { ...readSaved(), [name]: snapshot(gui) };
+      saved = { ...readSaved(), [name]: snapshot(gui, store) };
       writeSaved(saved);
       state.saved = name;
       refresh();
@@ -191,11 +199,12 @@ function applyLook(store: ParamStore, look: Saved): void {
   store.assign(values).forEach((w) => console.warn(`[noise-lab] saved look: ${w}`));
 }
 
-/** lil-gui's save(), without the Preset picker and this folder: a look is the parameters only. */
-function snapshot(gui: GUI): Saved {
+/** lil-gui's save(), without the Preset picker and this folder: a look is the parameters only. The code, edited outside the panel, is added by its name. */
+function snapshot(gui: GUI, store: ParamStore): Saved {
   const s = gui.save() as Saved;
   delete s.controllers['Preset'];
   delete s.folders[SHARE_FOLDER];
+  for (const spec of SCHEMA) if (spec.kind === 'code') s.folders[FOLDERS[groupOf(spec)]]!.controllers[spec.name] = store.get(spec.path);
   return s;
 }
 

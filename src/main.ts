@@ -5,16 +5,18 @@ import { AnalysisPanel } from './analysis/panel';
 import { narrowScreen } from './layout';
 import { NoiseLab } from './app';
 import { createGui } from './gui';
-import { NOISE_INPUTS, SCHEMA, groupOf, type Value } from './params';
+import { NOISE_INPUTS, SCHEMA, SPEC_BY_PATH, groupOf, type Value } from './params';
 import { findStep, type Step } from './steps';
 import { findPreset, PRESETS, type Preset } from './presets';
 import type { SampleFunction, SampleOptions } from './sampler';
-import { objectNoise, type Source } from './object-noise';
+import { SOURCES, objectNoise, type Source } from './object-noise';
 import { exportGlsl } from './export-glsl';
 import { LARGE_EXPORT, exportImage, type ExportImageOptions } from './export-image';
 import { ExplorerInfo, bindExplorerInput } from './explorer-input';
 import { ParamStore } from './store';
-import { parseQuery, toQuery } from './url';
+import { parseQuery, toHash, toQuery } from './url';
+import { CodeEditors } from './custom/editors';
+import { isEditorEvent } from './custom/editor';
 
 export interface NoiseLabApi {
   readonly params: ParamStore['params'];
@@ -41,6 +43,8 @@ export interface NoiseLabApi {
   link(): string;
   readonly app: NoiseLab;
   readonly gui: GUI;
+  /** The custom basis's code editors (src/custom/editors.ts). */
+  readonly editors: CodeEditors;
 }
 
 declare global {
@@ -96,6 +100,8 @@ function bindKeys(store: ParamStore, gui: GUI, savePng: () => void): void {
   window.addEventListener('keydown', (e) => {
     const t = e.target as HTMLElement | null;
     if (e.repeat || e.ctrlKey || e.metaKey || e.altKey || (t && /^(INPUT|SELECT|TEXTAREA|BUTTON)$/.test(t.tagName))) return;
+    // Typing code is not a shortcut (the editor is in a shadow root: the target is its host).
+    if (isEditorEvent(e)) return;
     if (e.code === 'Space') {
       e.preventDefault();
       store.set('animation.paused', !store.params.animation.paused);
@@ -115,23 +121,36 @@ function boot(): void {
     return;
   }
 
-  const url = parseQuery(location.search);
+  const url = parseQuery(location.search, location.hash);
   const store = new ParamStore();
   url.warnings.forEach(warn);
   if (url.preset) applyPreset(store, url.preset);
   // Reduced motion starts paused, unless the link says otherwise.
   if (matchMedia('(prefers-reduced-motion: reduce)').matches) store.set('animation.paused', true);
   if (url.step) applyStep(store, url.step);
-  for (const [path, value] of url.values) store.set(path, value as Value);
+  // A link's code is applied once the app can compile it (below).
+  const codes = [...url.values].filter(([path]) => SPEC_BY_PATH.get(path)?.kind === 'code');
+  for (const [path, value] of url.values) if (SPEC_BY_PATH.get(path)?.kind !== 'code') store.set(path, value as Value);
   let showStep: (step: Step | null) => void = () => {};
 
   const app = new NoiseLab(canvas, store, url.frozenTime);
   if (url.camera) app.view.lookFrom(url.camera);
+  const editors = new CodeEditors(app);
+  for (const [path, code] of codes) {
+    const source = path.slice(0, path.indexOf('.')) as Source;
+    // Code that made the GPU give up in this tab runs again only when asked.
+    if (app.custom.gaveUp(source, code as string)) {
+      store.set(`${source}.basis`, 'perlin');
+      app.custom.submit(source, code as string);
+      app.custom.warn(source, 'This code made the GPU give up earlier in this tab, so it is not running: press Run to try it again.');
+    } else app.custom.submit(source, code as string);
+  }
+  for (const w of url.warnings) if (/^(planet|cloud)\.code: /.test(w)) app.custom.warn(w.slice(0, w.indexOf('.')) as Source, w);
   app.onShaderError = (message) => {
     console.error(`[noise-lab] ${message}`);
     showMessage(message);
   };
-  const link = (): string => `${location.origin}${location.pathname}${toQuery(store.params, { camera: app.view.position ?? undefined, t: app.frozenTime })}`;
+  const link = (): string => `${location.origin}${location.pathname}${toQuery(store.params, { camera: app.view.position ?? undefined, t: app.frozenTime })}${toHash(store.params)}`;
   const savePng = (): void => {
     app.savePng().then((blob) => download(blob, 'noise-lab.png'), (err: unknown) => console.warn(`[noise-lab] Save PNG: ${String(err)}`));
   };
@@ -179,6 +198,7 @@ function boot(): void {
       applyStep(store, step);
       showStep(step);
     },
+    editCode: (source) => void editors.open(source),
     copyGlsl: () => {
       const text = exportGlsl(store.params, store.params.explorer.source as Source, app.time);
       navigator.clipboard?.writeText(text).catch(() => warn('could not reach the clipboard; noiseLab.exportGlsl(source) returns the same text'));
@@ -211,12 +231,17 @@ function boot(): void {
   if (url.step) showStep(url.step);
   // A step describes the noise view: leaving it, the step's text and name go.
   store.on('view.mode', (mode) => mode === 'scene' && showStep(null));
-  app.view.avoid([gui.domElement, analysis.element]);
+  // The editors first: the scene keeps clear of them before the panel and the overlay.
+  const avoid = (): void => app.view.avoid([...SOURCES.flatMap((s) => editors.get(s)?.element ?? []), gui.domElement, analysis.element]);
+  editors.onCreate = avoid;
+  avoid();
+  for (const source of SOURCES) if (store.params[source].basis === 'custom') editors.open(source);
 
   window.noiseLab = {
     params: store.params,
     app,
     gui,
+    editors,
     set(path, value) {
       const r = store.set(path, value);
       warn(r.warning);

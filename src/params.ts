@@ -61,7 +61,9 @@ export const NOISE_SOURCES = ['procedural', 'baked'] as const;
 export const PALETTES = ['terrain', 'cosine', 'gas giant', 'lunar'] as const;
 export const VIEW_MODES = ['scene', 'noise'] as const;
 export const COLORMAPS = ['grey', 'viridis', 'palette'] as const;
-export const LAYERS = ['noise', 'hash'] as const;
+export const LAYERS = ['noise', 'hash', 'difference'] as const;
+/** What the difference layer and the editor's readout set an object's basis beside (src/custom). */
+export const COMPARES = ['perlin', 'value', 'simplex', 'worley'] as const;
 export const STORAGES = ['procedural', 'baked'] as const;
 
 /** The noise controls planet and cloud share, each with its own values. */
@@ -69,6 +71,7 @@ function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence:
   return [
     variant(`${g}.basis`, 'Basis', 'The noise each octave is made of: Perlin\'s gradients, value noise, simplex, Worley\'s cells, Gabor\'s kernels, or your own GLSL (custom).', BASES, 'perlin', 'NOISE_BASIS'),
     { kind: 'code', path: `${g}.code`, name: 'Code', help: 'Your own noise, a GLSL function float userNoise(vec3 p): the custom basis.', default: DEFAULT_CODE },
+    choice(`${g}.compare`, 'Compare with', 'The built-in function the difference layer and the code editor\'s readout set the basis beside: Perlin, value noise (with the Interpolation above), simplex, or Worley\'s distance (f1 unless the cells\' controls say otherwise).', COMPARES, 'perlin'),
     variant(`${g}.interpolation`, 'Interpolation', 'How value noise blends the random values at a cell\'s corners: linear shows the lattice, the smoother curves hide it.', INTERPOLATIONS, 'quintic', 'NOISE_INTERPOLATION'),
     // Worley only: f1 the nearest feature point's distance, f2 the second's, f2-f1 the borders.
     variant(`${g}.worleyReturn`, 'Cells: f1 near, f2 next', 'What Worley noise returns: the distance to the nearest feature point (f1), to the next nearest (f2), or their difference, which traces the cells\' borders.', WORLEY_RETURNS, 'f1', 'WORLEY_RETURN'),
@@ -138,7 +141,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   // The noise view: which object's noise, where the slice is, and how it is drawn.
   choice('explorer.source', 'Noise of', 'Whose noise the slice shows: the planet\'s or the cloud\'s, each with its own settings.', ['planet', 'cloud'], 'planet'),
   // The lattice hash alone (one random value a cell, the lecture's white noise), or the noise.
-  choice('explorer.layer', 'Layer', 'The noise, or the lattice\'s hash alone: one random value per cell, the lecture\'s white noise.', LAYERS, 'noise', 'uLayer'),
+  choice('explorer.layer', 'Layer', 'The noise; the lattice\'s hash alone, one random value per cell, the lecture\'s white noise; or the difference between the basis and the function it is compared with, black where they agree.', LAYERS, 'noise', 'uLayer'),
   num('explorer.x', 'Centre x', 'Where the slice\'s centre lies along x, in noise units (drag the view to pan).', 0, -1000, 1000, 0.001, 'uViewX'),
   num('explorer.y', 'Centre y', 'Where the slice\'s centre lies along y, in noise units (drag the view to pan).', 0, -1000, 1000, 0.001, 'uViewY'),
   num('explorer.z', 'Slice z', 'The depth of the slice through the 3D noise, in noise units.', 0, -1000, 1000, 0.001, 'uSliceZ'),

@@ -96,13 +96,18 @@ function texture(data: Uint8Array, width: number, height: number, format: THREE.
  * none), and TILE_OCTAVES, which makes every octave a whole multiple of the first so the fractal
  * repeats too (src/shaders/noise/fbm.glsl). Recompiles only on a change.
  */
-export function setPeriodDefines(material: { defines: Record<string, unknown>; needsUpdate: boolean }, lattice: number, tileOctaves: boolean): void {
+export function setPeriodDefines(material: DefinedMaterial, lattice: number, tileOctaves: boolean): void {
+  setDefine(material, 'NOISE_PERIOD', lattice || undefined);
+  setDefine(material, 'TILE_OCTAVES', tileOctaves ? '' : undefined);
+}
+
+type DefinedMaterial = { defines: Record<string, unknown>; needsUpdate: boolean };
+
+/** Set a material's define (undefined removes it); it recompiles only on a change. */
+export function setDefine(material: DefinedMaterial, name: string, value: unknown): void {
   const d = material.defines;
-  const want: Record<string, unknown> = { NOISE_PERIOD: lattice || undefined, TILE_OCTAVES: tileOctaves ? '' : undefined };
-  for (const [name, value] of Object.entries(want)) {
-    if (d[name] === value) continue;
-    if (value === undefined) delete d[name];
-    else d[name] = value;
-    material.needsUpdate = true;
-  }
+  if (d[name] === value) return;
+  if (value === undefined) delete d[name];
+  else d[name] = value;
+  material.needsUpdate = true;
 }

@@ -7,6 +7,7 @@ import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyRetur
 import { PermTextures } from './perm-texture';
 import { shaders } from './shaders';
 import { setUserCode } from './custom/glsl';
+import type { COMPARES } from './params';
 
 export const SAMPLE_FUNCTIONS = ['perlin', 'value', 'value2', 'fbm', 'sineHash', 'integerHash', 'simplex', 'worley', 'gabor'] as const;
 export type SampleFunction = (typeof SAMPLE_FUNCTIONS)[number];
@@ -41,6 +42,10 @@ export interface SampleOptions {
   /** 'mediump' applies to the sine hash only: it is the function whose precision story matters. */
   precision?: 'highp' | 'mediump';
 }
+
+/** The sample function of each built-in a basis can be compared with (params.ts COMPARES). */
+const COMPARE_FUNCTIONS: Readonly<Record<Compare, SampleFunction>> = { perlin: 'perlin', value: 'value', simplex: 'simplex', worley: 'worley' };
+type Compare = (typeof COMPARES)[number];
 
 const WIDTH = 256;
 const MAX_POINTS = 1 << 20;
@@ -120,9 +125,26 @@ export class GpuSampler {
   /** An object's noise (src/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
   sampleNoise(noise: ObjectNoise, points: Float32Array): Float32Array {
     const s = noise.settings;
-    setUserCode(this.materials.highp, noise.code);
+    return this.withCode(noise.code, () => this.run('fbm', points, { ...s, return: s.worleyReturn }, noise));
+  }
+
+  /**
+   * The difference layer's values (src/shaders/explorer/explorer.frag) at lattice points q: the
+   * object's basis alone (its first octave, one frequency), minus the built-in `compare` there.
+   */
+  sampleDifference(noise: ObjectNoise, compare: Compare, points: Float32Array): Float32Array {
+    const s = noise.settings;
+    const how = { lattice: noise.lattice, tile: false, offsets: [] };
+    const basis = this.withCode(noise.code, () => this.run('fbm', points, { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0, return: s.worleyReturn }, how));
+    const options: SampleOptions = { interpolation: s.interpolation, seed: s.seed, return: s.worleyReturn, distance: s.distance, jitter: s.jitter };
+    const built = this.run(COMPARE_FUNCTIONS[compare], points, options, how);
+    return basis.map((v, i) => v - built[i]!);
+  }
+
+  private withCode(code: string | null, fn: () => Float32Array): Float32Array {
+    setUserCode(this.materials.highp, code);
     try {
-      return this.run('fbm', points, { ...s, return: s.worleyReturn }, noise);
+      return fn();
     } finally {
       setUserCode(this.materials.highp, null);
     }

@@ -1,6 +1,7 @@
 import { SCHEMA, SPEC_BY_PATH, coerce, groupOf, keyOf, type Params, type Value } from './params';
 import { findPreset, PRESETS, type Preset } from './presets';
 import { findStep, STEPS, type Step } from './steps';
+import { decodeCode, encodeCode } from './custom/codec';
 
 export interface UrlState {
   /** Schema values the query sets, already validated. */
@@ -22,8 +23,12 @@ const MAX_ENTRIES = 256;
 const ALIASES: Readonly<Record<string, string>> = { stats: 'view.stats' };
 const MAX_TIME = 1e6;
 
-/** Parse `location.search`. Never throws: bad entries become warnings. */
-export function parseQuery(search: string): UrlState {
+/**
+ * Parse `location.search`, and `location.hash`, where links keep the custom basis's code (long
+ * query strings are refused by some servers; the hash never leaves the browser). Never throws:
+ * bad entries become warnings.
+ */
+export function parseQuery(search: string, hash = ''): UrlState {
   const values = new Map<string, Value>();
   const warnings: string[] = [];
   let frozenTime: number | null = null;
@@ -32,7 +37,8 @@ export function parseQuery(search: string): UrlState {
   let camera: [number, number, number] | null = null;
   let count = 0;
 
-  for (const [key, raw] of new URLSearchParams(search)) {
+  const entries = [...new URLSearchParams(search), ...new URLSearchParams(hash.replace(/^#/, ''))];
+  for (const [key, raw] of entries) {
     if (++count > MAX_ENTRIES) {
       warnings.push(`URL has more than ${MAX_ENTRIES} parameters; ignoring the rest`);
       break;
@@ -65,6 +71,12 @@ export function parseQuery(search: string): UrlState {
       warnings.push(`unknown URL parameter ${JSON.stringify(key.slice(0, 64))}; ignored`);
       continue;
     }
+    if (spec.kind === 'code') {
+      const d = decodeCode(raw);
+      if (d.ok) values.set(path, d.code);
+      else warnings.push(`${path}: the link's code ${d.why}; keeping the current code`);
+      continue;
+    }
     const c = coerce(spec, raw);
     if (c.warning) warnings.push(c.warning);
     if (c.ok) values.set(path, c.value);
@@ -82,8 +94,19 @@ export function toQuery(params: Params, view: { camera?: readonly number[]; t?: 
   if (view.camera) q.set('cam', view.camera.map((x) => Number(x.toFixed(3))).join(','));
   for (const spec of SCHEMA) {
     const v = params[groupOf(spec)][keyOf(spec)];
-    if (v !== spec.default && v !== undefined) q.set(spec.path, String(v));
+    if (v !== spec.default && v !== undefined && spec.kind !== 'code') q.set(spec.path, String(v));
   }
   const s = q.toString();
   return s ? `?${s}` : '';
+}
+
+/** The hash that carries the codes that are not the default, compressed: `#planet.code=…`. */
+export function toHash(params: Params): string {
+  const q = new URLSearchParams();
+  for (const spec of SCHEMA) {
+    const v = params[groupOf(spec)][keyOf(spec)];
+    if (spec.kind === 'code' && v !== spec.default) q.set(spec.path, encodeCode(v as string));
+  }
+  const s = q.toString();
+  return s ? `#${s}` : '';
 }

@@ -1,6 +1,8 @@
 import type { Fbm } from '../noise/fbm';
 import { NOISE_INPUTS, SCHEMA } from '../params';
-import { objectNoise, type Source } from '../object-noise';
+import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
+import { gpuNoise } from '../custom/gpu';
+import { slicePoints } from './spectrum';
 import { narrowScreen } from '../layout';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import type { Analysis } from './spectrum';
@@ -62,13 +64,16 @@ export class AnalysisPanel {
   }
 
   /** What to analyse: the planet's noise around the origin, or the noise view's slice on screen. */
-  private slice(): Omit<AnalysisRequest, 'id' | 'n'> & { title: string } {
+  private slice(): Omit<AnalysisRequest, 'id' | 'n'> & { title: string; noise: ObjectNoise } {
     const p = this.store.params;
-    if (p.view.mode !== 'noise') return { spec: objectNoise(p, 'planet').settings, extent: EXTENT, origin: [0, 0, 0], offsets: [], title: 'Planet noise: spectrum and histogram' };
+    if (p.view.mode !== 'noise') {
+      const noise = objectNoise(p, 'planet');
+      return { spec: noise.settings, extent: EXTENT, origin: [0, 0, 0], offsets: [], title: 'Planet noise: spectrum and histogram', noise };
+    }
     const source = p.explorer.source as Source;
     const noise = objectNoise(p, source, this.timeNow());
     const e = p.explorer;
-    return { spec: noise.settings, extent: e.width as number, origin: [e.x as number, e.y as number, e.z as number], offsets: noise.offsets, title: `Noise view (${source}): spectrum and histogram` };
+    return { spec: noise.settings, extent: e.width as number, origin: [e.x as number, e.y as number, e.z as number], offsets: noise.offsets, title: `Noise view (${source}): spectrum and histogram`, noise };
   }
 
   /** Send the latest parameters; while a job runs, remember that newer ones wait. */
@@ -79,15 +84,25 @@ export class AnalysisPanel {
       this.pending = true;
       return;
     }
-    const { title, ...slice } = this.slice();
+    const { title, noise, ...slice } = this.slice();
     this.summary.textContent = title;
     this.stale = !this.element.open;
     if (this.stale) return;
     this.busy = true;
     const spec = slice.spec;
     // Value noise (cubic above all) and Worley (27 cells) cost more per sample: a coarser slice keeps them quick.
-    const n = spec.basis === 'value' || spec.basis === 'worley' || spec.basis === 'gabor' || (spec.warp ?? 0) > 0 ? 128 : 256;
+    const n = spec.basis === 'value' || spec.basis === 'worley' || spec.basis === 'gabor' || spec.basis === 'custom' || (spec.warp ?? 0) > 0 ? 128 : 256;
     const message: AnalysisRequest = { id: ++this.sent, n, ...slice };
+    // No twin for the user's code: the GPU samples the slice here, the worker analyses it.
+    if (noise.code !== null) {
+      try {
+        message.samples = Float64Array.from(gpuNoise(noise)(slicePoints(n, slice.extent, slice.origin)));
+      } catch (err) {
+        this.busy = false;
+        this.text.textContent = `Analysis failed: ${err instanceof Error ? err.message : String(err)}`;
+        return;
+      }
+    }
     this.element.dataset.requested = JSON.stringify(spec);
     this.element.dataset.requestedExtent = String(slice.extent);
     this.worker.postMessage(message);

@@ -9,7 +9,7 @@ import { objectNoise } from '../object-noise';
 import { followCode } from '../custom/glsl';
 import { gpuNoise } from '../custom/gpu';
 import { gaborUniforms } from '../gabor-uniforms';
-import { PermTextures, setPeriodDefines } from '../perm-texture';
+import { PermTextures, setDefine, setPeriodDefines } from '../perm-texture';
 import { shaders } from '../shaders';
 import type { LevelSettings } from '../quality';
 import { all, type ParamStore, type Unsubscribe } from '../store';
@@ -278,11 +278,4 @@ export class Cloud {
     this.marchTarget.dispose();
     this.perm.dispose();
   }
-}
-
-function setDefine(m: THREE.ShaderMaterial, name: string, value: unknown): void {
-  if (m.defines[name] === value) return;
-  if (value === undefined) delete m.defines[name];
-  else m.defines[name] = value;
-  m.needsUpdate = true;
 }

@@ -28,15 +28,12 @@ import { shader } from '@codemirror/legacy-modes/mode/clike';
 // @codemirror/language's own dependency: HighlightStyle is defined in terms of its tags.
 import { tags as t } from '@lezer/highlight';
 import panelCss from './editor.css?raw';
+import type { Template } from './templates';
 
 export interface Diagnostic {
   /** 1-based line in the user's text. */
   line: number;
   message: string;
-}
-export interface Template {
-  name: string;
-  code: string;
 }
 export type StatusKind = 'ok' | 'error' | 'warning' | 'info';
 export interface EditorOptions {

@@ -20,6 +20,8 @@ export interface CodeReport {
   errors: readonly CodeError[];
   /** One line for the editor's status. */
   message: string;
+  /** The GPU gave up on it: it runs again only when the user asks. */
+  lost?: boolean;
 }
 
 /** The basis an object goes back to when the GPU gives up on its code. */
@@ -33,6 +35,8 @@ export class CustomBasis {
   private readonly stop: Unsubscribe;
   private readonly running: Record<Source, string> = { planet: '', cloud: '' };
   private readonly previous: Record<Source, string> = { planet: DEFAULT_CODE, cloud: DEFAULT_CODE };
+  /** True while the store goes back to an earlier code, which the editors must not take as the user's. */
+  reverting = false;
   /** The code the guard last checked. */
   private checked: string | null = null;
 
@@ -87,10 +91,20 @@ export class CustomBasis {
     const log = [vertex, fragment].filter((sh) => !gl.getShaderParameter(sh, gl.COMPILE_STATUS)).map((sh) => gl.getShaderInfoLog(sh) ?? '').join('\n');
     const errors = parseLog(log || 'the program did not link with the app\'s shader');
     const back = this.previous[source] !== failed ? this.previous[source] : DEFAULT_CODE;
-    this.store.set(`${source}.code`, back);
+    this.reverting = true;
+    try {
+      this.store.set(`${source}.code`, back);
+    } finally {
+      this.reverting = false;
+    }
     const first = errors[0]!;
     this.report({ source, code: failed, ok: false, errors, message: `${first.line === null ? '' : `Line ${first.line}: `}${first.message} (in the app's ${source} shader: a name there may clash with yours); the code before runs.` });
     return true;
+  }
+
+  /** Say why an object's code was not taken (a link's that does not decode, say), for its editor. */
+  warn(source: Source, message: string): void {
+    this.report({ source, code: this.store.params[source].code as string, ok: false, errors: [], message });
   }
 
   /** Whether this code made the GPU give up earlier in this tab's session (it is then not run until asked). */
@@ -122,7 +136,7 @@ export class CustomBasis {
       if (values.basis !== 'custom') continue;
       given[source] = values.code as string;
       this.store.set(`${source}.basis`, FALLBACK_BASIS);
-      this.report({ source, code: values.code as string, ok: false, errors: [], message: `The GPU gave up on this code (the WebGL context was lost), so the ${source} went back to ${FALLBACK_BASIS}. Your code is kept: press Run to try it again.` });
+      this.report({ source, code: values.code as string, ok: false, errors: [], lost: true, message: `The GPU gave up on this code (the WebGL context was lost), so the ${source} went back to ${FALLBACK_BASIS}. Your code is kept: press Run to try it again.` });
     }
     try {
       sessionStorage.setItem(GAVE_UP_KEY, JSON.stringify(given));
@@ -136,7 +150,7 @@ export class CustomBasis {
   private readonly onRestored = (): void => {
     for (const source of ['planet', 'cloud'] as const) {
       const r = this.reports[source];
-      if (r && !r.ok && r.errors.length === 0) this.onReport({ ...r, message: `${r.message} The WebGL context is back.` });
+      if (r?.lost) this.onReport({ ...r, message: `${r.message} The WebGL context is back.` });
     }
   };
 

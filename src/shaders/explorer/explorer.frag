@@ -19,7 +19,8 @@ uniform float uViewWidth;
 uniform float uSliceZ;
 uniform bool uLattice;
 uniform int uColormap;   // 0 grey, 1 viridis, 2 the planet's palette
-uniform int uLayer;      // 0 the noise, 1 the lattice hash alone: one random value a cell
+uniform int uLayer;      // 0 the noise, 1 the lattice hash alone: one random value a cell,
+                         // 2 the basis minus the function COMPARE_BASIS names (src/explorer.ts)
 #if defined(STORED) || defined(STORE_ERROR)
 uniform highp sampler2D uStored;
 uniform float uStoredCells;   // the period, in lattice cells at the first octave's frequency
@@ -31,8 +32,27 @@ uniform float uRegionStep;
 
 out vec4 fragColor;
 
+#ifdef COMPARE_BASIS
+// The built-in function the basis is compared with, at lattice coordinates q (src/custom).
+float compared(vec3 q) {
+#if COMPARE_BASIS == 0
+  return improvedNoise3(q);
+#elif COMPARE_BASIS == 1
+  return valueNoise3(q, uSeed);
+#elif COMPARE_BASIS == 2
+  return simplexNoise3(q);
+#else
+  return worleyDistance3(q, uSeed);
+#endif
+}
+#endif
+
 float computed(vec3 p) {
   if (uLayer == 1) return nl_latticeValue(ivec3(floor(p * uFrequency)), uSeed);
+#ifdef COMPARE_BASIS
+  // The first octave's basis alone, against the built-in, both at the first octave's lattice.
+  if (uLayer == 2) return basisNoise3(p * uFrequency, controlledFbm(1)) - compared(p * uFrequency);
+#endif
   return fbm(p, controlledFbm(uOctaves));
 }
 
@@ -53,6 +73,8 @@ vec3 viridis(float t) {
 }
 
 vec3 colour(float v, vec3 p) {
+  // A difference: black where the two agree, brighter the more they differ (0.01 already shows).
+  if (uLayer == 2) return vec3(1.0, 0.62, 0.24) * min(1.0, sqrt(10.0 * abs(v)));
   if (uColormap == 1) return viridis(0.5 + 0.5 * v);
   if (uColormap == 2) {
     float wet;

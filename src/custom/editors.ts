@@ -1,0 +1,146 @@
+// The planet's and the cloud's code editors, made when first opened: what the user types goes to
+// the custom basis (src/custom/index.ts), and what it says of the code comes back to the status
+// line and the error markers. The Compare with readout is measured here, on the GPU.
+import type { NoiseLab } from '../app';
+import { objectNoise, SOURCES, type Source } from '../object-noise';
+import { COMPARES } from '../params';
+import { all, type Unsubscribe } from '../store';
+import { CodeEditor } from './editor';
+import { REFERENCE, TEMPLATES, type CodeReport } from './index';
+
+const TITLES: Record<Source, string> = { planet: 'Planet noise', cloud: 'Cloud noise' };
+/** The readout's grid over the noise view, a side. */
+const READOUT_GRID = 96;
+/** What moves the readout: the object's noise, its comparison, and the view it is taken over. */
+const READOUT_INPUTS = ['code', 'basis', 'compare', 'seed', 'interpolation', 'worleyReturn', 'distance', 'jitter', 'frequency', 'period'];
+const VIEW_INPUTS = ['explorer.x', 'explorer.y', 'explorer.z', 'explorer.width'];
+
+export interface Difference {
+  largest: number;
+  mean: number;
+  points: number;
+}
+
+export class CodeEditors {
+  private readonly editors: Partial<Record<Source, CodeEditor>> = {};
+  private readonly timers: Partial<Record<Source, ReturnType<typeof setTimeout>>> = {};
+  private readonly stop: Unsubscribe;
+  /** Called when an editor is made, so the framing can keep clear of it. */
+  onCreate: (editor: CodeEditor) => void = () => {};
+
+  constructor(private readonly app: NoiseLab) {
+    const { store, custom } = app;
+    custom.onReport = (r) => this.show(r);
+    const listening: Unsubscribe[] = [];
+    for (const source of SOURCES) {
+      listening.push(
+        // A code from elsewhere (a preset, Reset, a saved look) shows in the editor; a revert does not overwrite what the user typed.
+        store.on(`${source}.code`, (code) => {
+          const e = this.editors[source];
+          if (e && !custom.reverting && e.code !== code) e.setCode(code as string);
+        }),
+        store.on(`${source}.basis`, (basis) => basis === 'custom' && this.open(source)),
+        store.on(`${source}.compare`, (c) => this.editors[source]?.setCompare(c as string)),
+        ...[...READOUT_INPUTS.map((k) => `${source}.${k}`), ...VIEW_INPUTS].map((path) => store.on(path, () => this.measureSoon(source))),
+      );
+    }
+    this.stop = all(listening);
+  }
+
+  get(source: Source): CodeEditor | undefined {
+    return this.editors[source];
+  }
+
+  /** Show the object's editor, making it the first time. */
+  open(source: Source): CodeEditor {
+    let e = this.editors[source];
+    if (!e) {
+      const { store, custom } = this.app;
+      const report = custom.reports[source];
+      e = new CodeEditor({
+        title: TITLES[source],
+        // A refused code (a link's that did not compile) is what the user wants to see and mend.
+        code: report && !report.ok && !report.lost ? report.code : (store.params[source].code as string),
+        templates: TEMPLATES,
+        reference: REFERENCE,
+        compareOptions: COMPARES,
+        onChange: (code) => custom.submit(source, code),
+        onRun: () => custom.submit(source, this.editors[source]!.code, true),
+        onCompare: (choice) => store.set(`${source}.compare`, choice),
+        onClose: () => {},
+      });
+      e.setCompare(store.params[source].compare as string);
+      this.editors[source] = e;
+      if (report) this.show(report);
+      else e.setStatus('Your noise runs as you type: it compiles after a pause, and errors show at their lines.', 'info');
+      this.onCreate(e);
+    }
+    e.open = true;
+    this.measureSoon(source);
+    return e;
+  }
+
+  private show(r: CodeReport): void {
+    const e = this.editors[r.source];
+    if (!e) return;
+    e.setStatus(r.message, r.ok ? 'ok' : r.lost ? 'warning' : 'error');
+    e.setDiagnostics(r.errors.filter((x) => x.line !== null).map((x) => ({ line: x.line!, message: x.message })));
+    e.element.dataset.ok = String(r.ok);
+  }
+
+  /** Measure the readout after the changes settle (a drag of the view sets many). */
+  private measureSoon(source: Source): void {
+    if (!this.editors[source]?.open) return;
+    clearTimeout(this.timers[source]);
+    this.timers[source] = setTimeout(() => this.measure(source), 120);
+  }
+
+  private measure(source: Source): void {
+    const e = this.editors[source];
+    if (!e?.open) return;
+    const compare = this.app.store.params[source].compare as string;
+    try {
+      const d = this.difference(source);
+      e.setCompareReadout(`Against ${compare} over the noise view (${d.points} points): largest difference ${format(d.largest)}, mean ${format(d.mean)}.`);
+      e.element.dataset.largest = String(d.largest);
+      e.element.dataset.mean = String(d.mean);
+    } catch (err) {
+      e.setCompareReadout(`No comparison: ${err instanceof Error ? err.message : String(err)}`);
+    }
+  }
+
+  /**
+   * The object's basis against the function it is compared with, over the noise view's slice (at
+   * the first octave's lattice, as the difference layer shows it): the largest and the mean |difference|.
+   */
+  difference(source: Source): Difference {
+    const { app } = this;
+    const p = app.store.params;
+    const noise = objectNoise(p, source);
+    const canvas = app.renderer.domElement;
+    const w = Math.max(1, canvas.clientWidth), h = Math.max(1, canvas.clientHeight);
+    const [x0, y0, z] = app.explorer.pointAt(0, h, w);
+    const [x1, y1] = app.explorer.pointAt(w, 0, w);
+    const n = READOUT_GRID, f = noise.settings.frequency;
+    const points = new Float32Array(3 * n * n);
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+      points.set([(x0 + ((i + 0.5) / n) * (x1 - x0)) * f, (y0 + ((j + 0.5) / n) * (y1 - y0)) * f, z * f], 3 * (j * n + i));
+    }
+    const d = app.sampler.sampleDifference(noise, p[source].compare as (typeof COMPARES)[number], points);
+    let largest = 0, sum = 0;
+    for (const v of d) {
+      const a = Math.abs(v);
+      if (!(a <= largest)) largest = a;
+      sum += a;
+    }
+    return { largest, mean: sum / d.length, points: d.length };
+  }
+
+  dispose(): void {
+    this.stop();
+    for (const t of Object.values(this.timers)) clearTimeout(t);
+    for (const e of Object.values(this.editors)) e.dispose();
+  }
+}
+
+const format = (v: number): string => (v === 0 ? '0' : Number.isNaN(v) ? 'NaN' : v >= 0.01 ? v.toFixed(3) : v.toExponential(1));
