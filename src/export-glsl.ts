@@ -52,7 +52,11 @@ const BASIS_RANGES: Record<string, string> = {
   value: '-1 to 1',
   simplex: 'about -1 to 1',
   gabor: 'about -1 to 1, with rare peaks towards ±2',
+  custom: 'what your userNoise returns (the templates: about -1 to 1)',
 };
+
+/** Where the user's own code starts in an export of the custom basis (it keeps its comments). */
+export const USER_CODE_MARK = '// userNoise: your code, as written in Noise Lab\'s editor.';
 
 /** What noiseLab() returns: one octave's range, which the normalised sum keeps; and the basis's, where that differs. */
 function rangeOf(s: ObjectNoise['settings']): string[] {
@@ -70,6 +74,7 @@ function settingsOf(source: Source, values: Params['planet'], noise: ObjectNoise
   const own =
     basis === 'value' ? `, interpolation ${values.interpolation}`
     : basis === 'worley' ? `, return ${values.worleyReturn}, distance ${values.distance}, jitter ${values.jitter}`
+    : basis === 'custom' ? ': your own float userNoise(vec3 p), below'
     : basis === 'gabor' ? `, ${values.gaborDirections}, F0 ${values.gaborFrequency} cycles a cell, orientation ${values.orientation}°, bandwidth ${values.bandwidth}, impulses ${values.impulses} a cell`
     : '';
   const lines = [
@@ -140,13 +145,13 @@ ${settingsOf(source, values, noise, time).map((l) => `//   ${l}`).join('\n')}
 //             'out vec4 color; in vec3 vPosition; void main() { float n = noiseLab(vPosition); color = vec4(vec3(0.5 + 0.5 * n), 1.0); }', ... })
 //   Shadertoy: paste it above mainImage, then
 //             void mainImage(out vec4 c, in vec2 f) { float n = noiseLab(vec3(4.0 * f / iResolution.y, 0.0)); c = vec4(vec3(0.5 + 0.5 * n), 1.0); }
-// Its helpers (fade, grad, fbm, ...) share the global namespace: rename them if yours clash.
+// Its helpers (nl_fade, nl_grad, fbm, ...) share the global namespace: rename them if yours clash.
 precision highp float;
 precision highp int;
 
 ${defines.join('\n')}
 const int PERM[512] = int[512](${perm});
 ${body}
-float noiseLab(vec3 p) { return fbm(p, controlledFbm(uOctaves)); }
+${noise.code === null ? '' : `${USER_CODE_MARK}\n${noise.code.trimEnd()}\n`}float noiseLab(vec3 p) { return fbm(p, controlledFbm(uOctaves)); }
 `;
 }

@@ -1,7 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { ShaderChunk } from 'three';
 import { describe, expect, it } from 'vitest';
-import { exportGlsl, stripComments } from '../../src/export-glsl';
+import { USER_CODE_MARK, exportGlsl, stripComments } from '../../src/export-glsl';
+import { DEFAULT_CODE } from '../../src/custom/templates';
 import { BASES } from '../../src/noise/fbm';
 import { defaults, type Params } from '../../src/params';
 import '../../src/shaders';
@@ -59,8 +60,12 @@ describe('Copy GLSL, as a library file', () => {
         for (const extra of [{}, { fractal: 'ridged', warp: 0.5 }, { fractal: 'turbulence', period: basis === 'simplex' ? 0 : 4 }] as Record<string, string | number>[]) {
           const glsl = exportGlsl(params(source, { basis, ...extra }), source, 1);
           const what = `${source} ${basis} ${JSON.stringify(extra)}`;
-          expect(glsl, what).not.toMatch(INTERNAL);
-          expect(glsl.slice(header(glsl).length), what).not.toMatch(/\/\/|\/\*/);
+          // The custom basis's own code keeps the user's comments; the rest is the app's, stripped.
+          const own = basis === 'custom' ? glsl.slice(glsl.indexOf(USER_CODE_MARK), glsl.indexOf('float noiseLab(vec3 p) {')) : '';
+          if (basis === 'custom') expect(own, what).toBe(`${USER_CODE_MARK}\n${DEFAULT_CODE.trimEnd()}\n`);
+          const app = glsl.replace(own, '');
+          expect(app, what).not.toMatch(INTERNAL);
+          expect(app.slice(header(app).length), what).not.toMatch(/\/\/|\/\*/);
         }
       }
     }

@@ -198,7 +198,7 @@ describe('bases', () => {
   it('planet and cloud both take every basis, with the same define indices', () => {
     for (const path of ['planet.basis', 'cloud.basis']) {
       const spec = SPEC_BY_PATH.get(path)!;
-      expect(spec.kind === 'enum' && spec.options).toEqual(['perlin', 'value', 'simplex', 'worley', 'gabor']);
+      expect(spec.kind === 'enum' && spec.options).toEqual(['perlin', 'value', 'simplex', 'worley', 'gabor', 'custom']);
       expect(new ParamStore().set(path, 'gabor').ok).toBe(true);
     }
   });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { BASES, PERIODIC_BASES, fbm, octaveFrequency, type Basis, type Fbm } from '../../src/noise/fbm';
+import { BASES, PERIODIC_BASES, TWIN_BASES, fbm, octaveFrequency, type Basis, type Fbm } from '../../src/noise/fbm';
 import { improvedNoise3, permutationTable } from '../../src/noise/perlin';
 import { valueNoise3 } from '../../src/noise/value';
 import { worleyNoise3 } from '../../src/noise/worley';
@@ -54,7 +54,8 @@ describe('periodic noise', () => {
     expect(octaveFrequency({ ...f, period: 0 }, 3)).toBeCloseTo(1.6 * 2.1 ** 3, 12);
   });
 
-  for (const basis of PERIODIC_BASES as Basis[]) {
+  // The custom basis has no twin: its period is its author's word, baked as they say (e2e custom.spec.ts).
+  for (const basis of PERIODIC_BASES.filter((b) => TWIN_BASES.includes(b)) as Basis[]) {
     it(`a ${basis} fractal with a period repeats after period / frequency, whatever the lacunarity, warp and fractal`, () => {
       const f: Fbm = { octaves: 4, persistence: 0.6, lacunarity: 2.3, frequency: 1.3, period: 6, basis, perm, warp: 0.3, fractal: 'ridged', worleyReturn: 'f2-f1', gaborFrequency: 1.5, impulses: 4 };
       const T = 6 / 1.3;
