@@ -112,6 +112,7 @@ export function exportGlsl(params: Params, source: Source, time = 0): string {
     uGaborThreshold: `const float uGaborThreshold = ${float(gabor.threshold)};`,
     uGaborScale: `const float uGaborScale = ${float(gabor.scale)};`,
     uGaborDirection: `const vec3 uGaborDirection = ${vec3(gabor.direction)};`,
+    uTapsExtra: 'const int uTapsExtra = 0;',
     uOctaveOffset: `const vec3 uOctaveOffset[MAX_OCTAVES] = vec3[MAX_OCTAVES](${offsets.map(vec3).join(', ')});`,
   };
   const body = stripComments(inline('noise_controls', new Set())).replace(/^[ \t]*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)[^;]*;[^\n]*$/gm, (line, name: string) => {

@@ -83,7 +83,7 @@ export class CodeEditors {
   private show(r: CodeReport): void {
     const e = this.editors[r.source];
     if (!e) return;
-    e.setStatus(r.message, r.ok ? 'ok' : r.lost ? 'warning' : 'error');
+    e.setStatus(r.message, r.ok ? 'ok' : r.errors.length > 0 ? 'error' : 'warning');
     e.setDiagnostics(r.errors.filter((x) => x.line !== null).map((x) => ({ line: x.line!, message: x.message })));
     e.element.dataset.ok = String(r.ok);
   }

@@ -37,6 +37,7 @@ export class CustomBasis {
   private readonly previous: Record<Source, string> = { planet: DEFAULT_CODE, cloud: DEFAULT_CODE };
   /** True while the store goes back to an earlier code, which the editors must not take as the user's. */
   reverting = false;
+  private readonly loseContext: WEBGL_lose_context | null;
   /** The code the guard last checked. */
   private checked: string | null = null;
 
@@ -51,6 +52,8 @@ export class CustomBasis {
         this.report({ source, code: code as string, ok: true, errors: [], message: 'Compiled: your noise is running.' });
       }));
     }
+    // Asked for now: a lost context offers no extensions.
+    this.loseContext = renderer.getContext().getExtension('WEBGL_lose_context');
     const canvas = renderer.domElement;
     canvas.addEventListener('webglcontextlost', this.onLost);
     canvas.addEventListener('webglcontextrestored', this.onRestored);
@@ -144,7 +147,7 @@ export class CustomBasis {
       // Storage can be off; the fallback still holds for this page.
     }
     // A context lost by WEBGL_lose_context comes back only when asked; a real loss comes back by itself.
-    setTimeout(() => this.renderer.getContext().isContextLost() && this.renderer.forceContextRestore(), 500);
+    setTimeout(() => this.renderer.getContext().isContextLost() && this.loseContext?.restoreContext(), 500);
   };
 
   private readonly onRestored = (): void => {

@@ -10,6 +10,10 @@ const VALUE = `// Value noise: a random value at each lattice point, blended by 
 // integerHashBits is the lecture's integer hash (31 bits); nesting it per axis keeps
 // neighbouring corners apart, where x + 57 y would repeat.
 float cornerValue(ivec3 c) {
+#ifdef NOISE_PERIOD
+  // With the object's Period set, the lattice wraps, so the noise tiles.
+  c -= NOISE_PERIOD * ivec3(floor(vec3(c) / float(NOISE_PERIOD)));
+#endif
   uint h = integerHashBits(uint(c.z));
   h = integerHashBits(uint(c.y) + h);
   return 1.0 - float(integerHashBits(uint(c.x) + h)) / 1073741824.0;
@@ -89,6 +93,7 @@ export const REFERENCE: readonly string[] = [
   'float integerHash(int x): the same, scaled to (-1, 1]',
   'float sineHash(vec2 p): fract(sin(dot(p, (12.9898, 78.233))) · 43758.5453), in [0, 1)',
   'float improvedNoise3(vec3 p): Perlin\'s Improved Noise (the object\'s seed)',
+  'int perlinPermutation(int i): Perlin\'s table p[i & 255] (the object\'s seed); faster than a const array of your own',
   'float valueNoise3(vec3 p, int seed): value noise, the object\'s Interpolation',
   'float valueNoise2(vec2 p, int seed): 2D value noise',
   'float simplexNoise3(vec3 p): simplex noise',

@@ -63,13 +63,22 @@ float octaveFrequency(Fbm s, float multiple) {
 #if NOISE_BASIS == BASIS_CUSTOM
 // The user's function, appended after main by src/custom/code.ts.
 float userNoise(vec3 p);
+// Never set, so 0: the loop below runs 6 + 0 times, a count the compiler cannot see, so it keeps
+// the loop and compiles the user's function twice, not seven times (a software renderer compiles
+// a long shader for minutes).
+uniform int uTapsExtra;
 // No analytic gradient: central differences, a step well under any lattice cell.
 vec4 userNoise3d(vec3 p) {
   const float h = 1e-3;
-  vec3 g = vec3(userNoise(p + vec3(h, 0, 0)) - userNoise(p - vec3(h, 0, 0)),
-                userNoise(p + vec3(0, h, 0)) - userNoise(p - vec3(0, h, 0)),
-                userNoise(p + vec3(0, 0, h)) - userNoise(p - vec3(0, 0, h))) / (2.0 * h);
-  return vec4(userNoise(p), g);
+  vec3 g = vec3(0.0);
+  for (int k = 0; k < 6 + uTapsExtra; k++) {
+    int axis = k / 2;
+    float side = k % 2 == 0 ? 1.0 : -1.0;
+    vec3 e = vec3(0.0);
+    e[axis] = side * h;
+    g[axis] += side * userNoise(p + e);
+  }
+  return vec4(userNoise(p), g / (2.0 * h));
 }
 #endif
 

@@ -4,6 +4,8 @@
 #ifndef NOISE_PERM
 #define NOISE_PERM
 
+int perlinPermutation(int i) { return PERM[i & 255]; }
+
 int nl_permHash(int x, int y, int z) { return PERM[PERM[PERM[x] + y] + z]; }
 
 // Corner hashes: lo = 000, 100, 010, 110 and hi = 001, 101, 011, 111.

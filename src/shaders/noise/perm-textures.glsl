@@ -9,6 +9,9 @@
 uniform highp sampler2D uPermCell;
 uniform highp sampler2D uPermPair;
 
+// p[i & 255], for the user's own code (src/custom): texel (i, 0) is p[i] in either layout below.
+int perlinPermutation(int i) { return int(texelFetch(uPermPair, ivec2(i & 255, 0), 0).r * 255.0 + 0.5); }
+
 ivec2 nl_permPair(int i) { return ivec2(texelFetch(uPermPair, ivec2(i, 0), 0).rg * 255.0 + 0.5); }
 
 #ifdef NOISE_PERIOD

@@ -1,0 +1,261 @@
+// The custom basis (issue 18): the user's GLSL in the planet, the cloud, the noise view, the
+// spectrum, the exports and links, checked against the app's own noise.
+import { readFileSync } from 'node:fs';
+import { expect, test, type Page } from '@playwright/test';
+import { DEFAULT_CODE, TEMPLATES } from '../../src/custom/templates';
+import { encodeCode } from '../../src/custom/codec';
+import { diffFraction, openApp, shoot, watch } from './helpers';
+
+const IMPROVED = readFileSync(new URL('./fixtures/improved-noise.glsl', import.meta.url), 'utf8');
+const WHITE = TEMPLATES.find((t) => t.name === 'White noise')!.code;
+
+/** The editor's parts, inside its shadow root. */
+const editor = (page: Page, source = 'planet') => {
+  const host = page.locator(`#editor-${source}`);
+  return { host, content: host.locator('.cm-content'), status: host.locator('.status'), readout: host.locator('.readout'), run: host.locator('button.run') };
+};
+
+/** Submit code as the editor does after a pause in typing; resolves to whether it runs. */
+const submit = (page: Page, code: string, source = 'planet'): Promise<boolean> =>
+  page.evaluate(([c, s]) => window.noiseLab!.app.custom.submit(s as 'planet', c!), [code, source] as const);
+
+const render = (page: Page, t = 1): Promise<void> => page.evaluate((time) => window.noiseLab!.renderAt(time), t);
+
+/** A grid of points in [-2, 2]³. */
+function grid(n = 12): Float32Array {
+  const out: number[] = [];
+  for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) for (let k = 0; k < 3; k++) out.push(-2 + (4 * (i + 0.31)) / n, -2 + (4 * (j + 0.17)) / n, -2 + (4 * (k * 4 + i % 4 + 0.5)) / 12);
+  return new Float32Array(out);
+}
+
+const sample = async (page: Page, source: 'planet' | 'cloud', points: Float32Array): Promise<number[]> =>
+  page.evaluate(async ([s, p]) => Array.from(await window.noiseLab!.sample(s as 'planet', new Float32Array(p))), [source, Array.from(points)] as const);
+
+const largest = (a: number[], b: number[]): number => a.reduce((m, v, i) => Math.max(m, Math.abs(v - b[i]!)), 0);
+
+test.describe('custom basis', () => {
+  test('a compile error shows at its line in the user\'s text, with the driver\'s message, while the last working code stays on screen; typing fires no shortcut', async ({ page }) => {
+    const w = watch(page);
+    await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
+    const { content, status, host } = editor(page);
+    await expect(host).toBeVisible();
+    await render(page);
+    const before = await shoot(page);
+    // Type, as a user does, a function that calls what does not exist, on the code's last line.
+    const line = DEFAULT_CODE.split('\n').length;
+    expect(line).toBeGreaterThan(20);
+    const typed = 'float broken(float s) { return notDeclared * s; }';
+    await content.click();
+    await page.keyboard.press('Control+End');
+    await page.keyboard.type(typed);
+    await expect(status).toHaveAttribute('data-kind', 'error');
+    await expect(status).toContainText(`Line ${line}: `);
+    await expect(status).toContainText('notDeclared');
+    const report = await page.evaluate(() => window.noiseLab!.app.custom.reports.planet!);
+    expect(report.errors[0]!.line).toBe(line);
+    expect(report.code.split('\n')[line - 1]).toBe(typed);
+    // The marker sits on that line in the editor.
+    await expect(host.locator('.cm-lintRange-error')).toHaveText(typed);
+    // Space, H and S typed in the editor are text, not the page's shortcuts.
+    await page.keyboard.type(' hs');
+    expect(await page.evaluate(() => [window.noiseLab!.params.animation.paused, window.noiseLab!.gui._hidden])).toEqual([false, false]);
+    // The store kept the working code, so the planet is as it was.
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
+    await render(page);
+    expect(diffFraction(before, await shoot(page), 0)).toBe(0);
+    // Mend it: it compiles, runs, and the store holds the editor's text. (The shot hid the editor, which took its focus.)
+    await content.click();
+    await page.keyboard.press('Control+End');
+    for (let i = 0; i < ' hs'.length + 'notDeclared * s; }'.length; i++) await page.keyboard.press('Backspace');
+    await page.keyboard.type('0.0 * s; }');
+    await expect(status).toHaveAttribute('data-kind', 'ok');
+    await expect(host.locator('.cm-lintRange-error')).toHaveCount(0);
+    const code = await page.evaluate(() => window.noiseLab!.params.planet.code as string);
+    expect(code.split('\n')[line - 1]).toBe('float broken(float s) { return 0.0 * s; }');
+    expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
+  });
+
+  test('an error past the first lines, a missing userNoise, and a clash with a name of the app are all reported, and nothing throws', async ({ page }) => {
+    const w = watch(page);
+    await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
+    const lines = DEFAULT_CODE.split('\n');
+    const at = lines.findIndex((l) => l.includes('vec3 f = p - floor(p);'));
+    lines[at] = '  vec3 f = p - floor(p) + undeclaredOffset;';
+    expect(await submit(page, lines.join('\n'))).toBe(false);
+    expect(await page.evaluate(() => window.noiseLab!.app.custom.reports.planet!.errors[0]!.line)).toBe(at + 1);
+    expect(await submit(page, 'float myNoise(vec3 p) { return 0.0; }')).toBe(false);
+    await expect(editor(page).status).toContainText('userNoise');
+    // improvedNoise3 is the app's own, with this very signature: a redefinition.
+    expect(await submit(page, 'float improvedNoise3(vec3 p) { return 0.0; }\nfloat userNoise(vec3 p) { return improvedNoise3(p); }')).toBe(false);
+    expect(await page.evaluate(() => window.noiseLab!.app.custom.reports.planet!.errors[0]!.line)).toBe(1);
+    // An endless loop compiles; it is the GPU that must give up on it (the context-loss test).
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
+    await render(page);
+    expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
+  });
+
+  test('the default template drives the planet, the cloud and the noise view: each is the built-in value noise with cosine interpolation it writes out, and not Perlin', async ({ page }) => {
+    test.setTimeout(180_000);
+    await openApp(page, '?t=1&cloud.noiseSource=procedural&cloud.quality=low');
+    await page.evaluate(() => window.noiseLab!.editors.open('planet'));
+    const points = grid();
+    const shots: Record<string, Awaited<ReturnType<typeof shoot>>> = {};
+    const states: [string, Record<string, unknown>][] = [
+      ['planet', { 'cloud.enabled': false, 'planet.enabled': true, 'view.mode': 'scene' }],
+      ['cloud', { 'cloud.enabled': true, 'planet.enabled': false, 'view.mode': 'scene' }],
+      ['noise view', { 'cloud.enabled': true, 'planet.enabled': true, 'view.mode': 'noise' }],
+    ];
+    for (const basis of ['custom', 'value', 'perlin']) {
+      await page.evaluate((b) => {
+        for (const s of ['planet', 'cloud']) {
+          window.noiseLab!.set(`${s}.basis`, b);
+          window.noiseLab!.set(`${s}.interpolation`, 'cosine');
+        }
+      }, basis);
+      for (const [name, state] of states) {
+        await page.evaluate((st) => Object.entries(st).forEach(([k, v]) => window.noiseLab!.set(k, v)), state);
+        await render(page);
+        shots[`${basis} ${name}`] = await shoot(page);
+      }
+      shots[`${basis} samples`] = { data: [...(await sample(page, 'planet', points)), ...(await sample(page, 'cloud', points))] } as never;
+    }
+    const values = (b: string) => (shots[`${b} samples`] as unknown as { data: number[] }).data;
+    // The numbers: the template is the built-in, to float rounding; Perlin is another noise.
+    expect(largest(values('custom'), values('value'))).toBeLessThan(1e-3);
+    expect(largest(values('custom'), values('perlin'))).toBeGreaterThan(0.2);
+    for (const [name] of states) {
+      const same = diffFraction(shots[`custom ${name}`]!, shots[`value ${name}`]!, 8);
+      const other = diffFraction(shots[`custom ${name}`]!, shots[`perlin ${name}`]!, 8);
+      expect(same, `${name}: custom against value`).toBeLessThan(0.02);
+      expect(other, `${name}: custom against perlin`).toBeGreaterThan(0.05);
+    }
+  });
+
+  test('a copy of Improved Noise, named fade, lerp and grad as Perlin named them, compared with the built-in Perlin: 0 difference; without the fade, the difference layer shows where', async ({ page }) => {
+    test.setTimeout(120_000);
+    await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false&view.mode=noise&explorer.layer=difference&explorer.width=3');
+    const { readout } = editor(page);
+    expect(await submit(page, IMPROVED)).toBe(true);
+    await expect(readout).toContainText('largest difference 0,');
+    await expect(readout).toContainText('mean 0.');
+    const host = editor(page).host;
+    expect(Number(await host.getAttribute('data-largest'))).toBe(0);
+    await render(page);
+    const same = await shoot(page);
+    // Black where they agree: everywhere.
+    const lit = (png: typeof same): number => { let n = 0; for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 12) n++; return n / (png.width * png.height); };
+    expect(lit(same)).toBe(0);
+    // Forget the fade: the readout says how much, the layer where (all but the lattice's planes).
+    expect(await submit(page, IMPROVED.replace('return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);', 'return t;'))).toBe(true);
+    await expect(readout).not.toContainText('largest difference 0,');
+    expect(Number(await host.getAttribute('data-largest'))).toBeGreaterThan(0.05);
+    await render(page);
+    expect(lit(await shoot(page))).toBeGreaterThan(0.3);
+  });
+
+  test('white noise: the spectrum of the white-noise template is flat, its fitted slope within ±0.3 of 0', async ({ page }) => {
+    await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
+    await page.evaluate(() => void (document.querySelector<HTMLDetailsElement>('#analysis')!.open = true));
+    const slope = async (): Promise<number> => {
+      const shown = await page.locator('#analysis').getAttribute('data-shown');
+      await page.waitForFunction((s) => document.querySelector<HTMLElement>('#analysis')!.dataset.shown !== s || document.querySelector<HTMLElement>('#analysis')!.dataset.requested === s, shown);
+      await page.waitForFunction(() => document.querySelector<HTMLElement>('#analysis')!.dataset.shown === document.querySelector<HTMLElement>('#analysis')!.dataset.requested);
+      return Number(await page.locator('#analysis').getAttribute('data-slope'));
+    };
+    // The value template first: a steep spectrum, so the measure can tell.
+    expect(await slope()).toBeLessThan(-2.5);
+    expect(await submit(page, WHITE)).toBe(true);
+    await page.waitForFunction(() => document.querySelector<HTMLElement>('#analysis')!.dataset.shown === document.querySelector<HTMLElement>('#analysis')!.dataset.requested && Math.abs(Number(document.querySelector<HTMLElement>('#analysis')!.dataset.slope)) < 1);
+    expect(Math.abs(await slope())).toBeLessThanOrEqual(0.3);
+  });
+
+  test('a link carries the code exactly, and opens with it in the editor and running; saved looks keep it', async ({ page, context }) => {
+    await openApp(page, '?t=1&cloud.enabled=false');
+    await page.evaluate(() => window.noiseLab!.set('planet.basis', 'custom'));
+    expect(await submit(page, IMPROVED)).toBe(true);
+    const link = await page.evaluate(() => window.noiseLab!.link());
+    expect(link).toMatch(/#planet\.code=[A-Za-z0-9_-]+$/);
+    expect(link).toContain('planet.basis=custom');
+    const other = await context.newPage();
+    await other.goto(link.replace(/^https?:\/\/[^/]+/, ''));
+    await other.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
+    expect(await other.evaluate(() => window.noiseLab!.params.planet.code)).toBe(IMPROVED);
+    expect(await other.evaluate(() => window.noiseLab!.params.planet.basis)).toBe('custom');
+    await expect(other.locator('#editor-planet .cm-content')).toContainText('Ken Perlin');
+    expect(await other.locator('#editor-planet').evaluate((el) => el.shadowRoot!.querySelector('.cm-content')!.textContent)).toBe(IMPROVED.replace(/\n/g, ''));
+    await other.close();
+    // A saved look, then Reset, then Load: the code comes back.
+    await page.evaluate(() => {
+      const share = window.noiseLab!.gui.folders.find((f) => f._title === 'Share & save')!;
+      share.controllers.find((c) => c.property === 'save')!.domElement.querySelector('button')!.click();
+      window.noiseLab!.gui.folders.find((f) => f._title === 'View')!.controllers.find((c) => c.property === 'reset')!.domElement.querySelector('button')!.click();
+    });
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
+    await page.evaluate(() => window.noiseLab!.gui.folders.find((f) => f._title === 'Share & save')!.controllers.find((c) => c.property === 'load')!.domElement.querySelector('button')!.click());
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(IMPROVED);
+  });
+
+  test('the code\'s length limit: over 16 KB, or a parameter that does not decode, is refused with a warning and a status line, and the rest of the link applies', async ({ page }) => {
+    const warnings: string[] = [];
+    page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
+    // 16 KB and one byte, compressed to a short parameter.
+    const long = `${DEFAULT_CODE}\n//${'x'.repeat(16 * 1024 - DEFAULT_CODE.length - 2)}`;
+    expect(new TextEncoder().encode(long).length).toBe(16 * 1024 + 1);
+    const fits = long.slice(0, -1);
+    await openApp(page, `?t=1&planet.basis=custom&planet.octaves=3&cloud.enabled=false#planet.code=${encodeCode(long)}&cloud.code=@@not-base64`);
+    expect(await page.evaluate(() => [window.noiseLab!.params.planet.octaves, window.noiseLab!.params.planet.code])).toEqual([3, DEFAULT_CODE]);
+    expect(warnings.some((w) => /planet\.code: the link's code holds more than the 16 KB/.test(w))).toBe(true);
+    expect(warnings.some((w) => /cloud\.code: the link's code is not URL-safe base64/.test(w))).toBe(true);
+    await expect(editor(page).status).toContainText('16 KB');
+    // Set directly: the same limit; one byte less is taken.
+    expect(await page.evaluate((c) => window.noiseLab!.set('planet.code', c), long)).toBe(false);
+    expect(await page.evaluate((c) => window.noiseLab!.set('planet.code', c), fits)).toBe(true);
+  });
+
+  test('the GPU gives up (the WebGL context is lost) while the custom basis runs: the app restores it, goes back to the built-in basis, keeps the code and says so; the code runs again only on Run', async ({ page }) => {
+    // Room for the editor's buttons beside the panel.
+    await page.setViewportSize({ width: 960, height: 600 });
+    await openApp(page, '?t=1&planet.basis=custom&cloud.basis=custom&cloud.quality=low');
+    expect(await submit(page, IMPROVED)).toBe(true);
+    const { status, run, content } = editor(page);
+    await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose = window.noiseLab!.app.renderer.getContext().getExtension('WEBGL_lose_context')!);
+    await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.loseContext());
+    // Restored by the app, and drawing again.
+    await page.waitForFunction(() => !window.noiseLab!.app.renderer.getContext().isContextLost());
+    expect(await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.cloud.basis])).toEqual(['perlin', 'perlin']);
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(IMPROVED);
+    await expect(content).toContainText('Ken Perlin');
+    await expect(status).toContainText('gave up');
+    await expect(status).toHaveAttribute('data-kind', 'warning');
+    // It draws again: the planet, lit, on the restored context.
+    await render(page);
+    const shot = await shoot(page);
+    let bright = 0;
+    for (let i = 0; i < shot.data.length; i += 4) if (shot.data[i]! + shot.data[i + 1]! + shot.data[i + 2]! > 150) bright++;
+    expect(bright / (shot.width * shot.height)).toBeGreaterThan(0.01);
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.basis)).toBe('perlin');
+    // A reload of the same link in this tab does not run it either.
+    const link = await page.evaluate(() => window.noiseLab!.link().replace('?t=1&', '?t=1&planet.basis=custom&'));
+    expect(link).toContain('planet.basis=custom');
+    await page.goto(link.replace(/^https?:\/\/[^/]+/, ''));
+    await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
+    expect(await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.planet.code])).toEqual(['perlin', IMPROVED]);
+    await page.evaluate(() => window.noiseLab!.editors.open('planet'));
+    await expect(status).toContainText('give up earlier');
+    await expect(status).toHaveAttribute('data-kind', 'warning');
+    // Run: it is the user's call.
+    await run.click();
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.basis)).toBe('custom');
+    await expect(status).toHaveAttribute('data-kind', 'ok');
+  });
+
+  test('the cloud computes the custom basis in the march, and bakes it where its Period says it repeats; Copy GLSL carries the code', async ({ page }) => {
+    await openApp(page, '?t=1&cloud.basis=custom&planet.basis=custom&explorer.z=0.4');
+    expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(false);
+    await page.evaluate(() => window.noiseLab!.set('cloud.period', 4));
+    expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(true);
+    // Exported GLSL holds the code and compiles alone (export.spec.ts runs it against sample).
+    const glsl = await page.evaluate(() => window.noiseLab!.exportGlsl('planet'));
+    expect(glsl).toContain(DEFAULT_CODE.trimEnd());
+  });
+});
