@@ -69,9 +69,12 @@ function hasWebGL2(): boolean {
 
 const warn = (w: string | undefined): void => void (w && console.warn(`[noise-lab] ${w}`));
 
-/** Everything a look consists of: planet, cloud (but the quality) and light, and whatever a preset sets. */
+/**
+ * Everything a look consists of: planet, cloud (but the quality) and light, and whatever a preset
+ * sets. Not the custom basis's code: that is the user's own, and a preset leaves it alone.
+ */
 const LOOK = new Set([
-  ...SCHEMA.filter((s) => ['planet', 'cloud', 'light'].includes(groupOf(s)) && s.path !== 'cloud.quality').map((s) => s.path),
+  ...SCHEMA.filter((s) => ['planet', 'cloud', 'light'].includes(groupOf(s)) && s.path !== 'cloud.quality' && s.kind !== 'code').map((s) => s.path),
   ...PRESETS.flatMap((p) => Object.keys(p.values)),
 ]);
 
@@ -81,7 +84,7 @@ function applyPreset(store: ParamStore, preset: Preset): void {
 }
 
 /** The planet's noise controls and the noise view that a step of the lecture sets (the rest stays). */
-const STEP_SCOPE = new Set(['view.mode', ...NOISE_INPUTS.map((k) => `planet.${k}`), ...SCHEMA.filter((s) => groupOf(s) === 'explorer').map((s) => s.path)]);
+const STEP_SCOPE = new Set(['view.mode', ...NOISE_INPUTS.filter((k) => k !== 'code').map((k) => `planet.${k}`), ...SCHEMA.filter((s) => groupOf(s) === 'explorer').map((s) => s.path)]);
 
 /** A step: its values over the defaults, in the noise view of the planet's noise. */
 function applyStep(store: ParamStore, step: Step): void {

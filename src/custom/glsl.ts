@@ -72,9 +72,10 @@ export function parseLog(log: string): CodeError[] {
   for (const raw of log.split('\n')) {
     const line = raw.trim();
     if (!line || /^WARNING/i.test(line)) continue;
-    const m = /^(?:ERROR:\s*)?(\d+):(\d+):\s*(.*)$/i.exec(line);
+    const text = line.replace(/^ERROR:\s*/i, '');
+    const m = /^(\d+):(\d+):\s*(.*)$/.exec(text);
     if (m) errors.push({ line: Number(m[1]) === USER_STRING ? Number(m[2]) : null, message: m[3]!.trim() });
-    else if (!/^\d+ compilation errors?/i.test(line)) errors.push({ line: null, message: line.replace(/^ERROR:\s*/i, '') });
+    else if (!/^\d+ compilation errors?/i.test(text)) errors.push({ line: null, message: text });
   }
   return errors;
 }

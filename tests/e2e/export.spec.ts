@@ -55,6 +55,9 @@ async function runExport(page: Page, glsl: string, pts: number[]): Promise<numbe
   }, [glsl, pts] as const);
 }
 
+/** How many of two images' samples differ. */
+const diffCount = (a: ArrayLike<number>, b: ArrayLike<number>): number => Array.from(a).filter((v, i) => v !== b[i]).length;
+
 const { version } = JSON.parse(readFileSync('package.json', 'utf8')) as { version: string };
 
 const CASES: [string, string][] = [
@@ -65,6 +68,9 @@ const CASES: [string, string][] = [
   ['planet', 'planet.basis=gabor&planet.gaborDirections=anisotropic&planet.orientation=30&planet.impulses=6&planet.fractal=ridged&planet.octaves=3'],
   ['cloud', ''],
   ['cloud', 'cloud.basis=value&cloud.interpolation=linear&cloud.fractal=turbulence&cloud.period=5&animation.loop=6'],
+  // The user's own code (the default template) goes out with the export.
+  ['planet', 'planet.basis=custom&planet.octaves=4&planet.fractal=ridged'],
+  ['cloud', 'cloud.basis=custom&cloud.period=4'],
 ];
 
 test.describe('Copy GLSL', () => {
@@ -121,65 +127,84 @@ async function exported(page: Page, options: Record<string, unknown>): Promise<{
 }
 
 test.describe('Save noise PNG', () => {
-  test('16 bits: a 16-bit greyscale PNG whose values, mapped back through the range it states, are the noise', async ({ page }) => {
-    await openApp(page, '?t=0&explorer.x=0.3&explorer.y=-0.2&explorer.z=0.4&explorer.width=3');
-    const size = 64;
-    const { png, range } = await exported(page, { source: 'planet', size, bits: 16 });
-    expect([png.width, png.height, png.depth, png.channels]).toEqual([size, size, 16, 1]);
-    expect(range[1]).toBeGreaterThan(range[0]);
-    // The range is the data's: some pixel is 0 and some 65535.
-    expect(Math.min(...png.data)).toBe(0);
-    expect(Math.max(...png.data)).toBe(65535);
-    // Pixel (i, j), top row first, is at x = 0.3 - 1.5 + (i + ½) × 3/64, y = -0.2 - 1.5 + (63 - j + ½) × 3/64.
-    const step = 3 / size, pts: number[] = [], at: number[] = [];
-    for (let j = 0; j < size; j += 7) for (let i = 0; i < size; i += 5) {
-      pts.push(0.3 - 1.5 + (i + 0.5) * step, -0.2 - 1.5 + (size - 1 - j + 0.5) * step, 0.4);
-      at.push(j * size + i);
-    }
-    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('planet', new Float32Array(p))), pts);
-    const q = (range[1] - range[0]) / 65535;
-    let worst = 0;
-    at.forEach((k, n) => (worst = Math.max(worst, Math.abs(range[0] + png.data[k]! * q - values[n]!))));
-    expect(worst).toBeLessThanOrEqual(q + 1e-5);
-  });
+  for (const basis of ['perlin', 'custom']) {
+    test(`16 bits (${basis}): a 16-bit greyscale PNG whose values, mapped back through the range it states, are the noise`, async ({ page }) => {
+      await openApp(page, `?t=0&explorer.x=0.3&explorer.y=-0.2&explorer.z=0.4&explorer.width=3&planet.basis=${basis}`);
+      const size = 64;
+      const { png, range } = await exported(page, { source: 'planet', size, bits: 16 });
+      expect([png.width, png.height, png.depth, png.channels]).toEqual([size, size, 16, 1]);
+      expect(range[1]).toBeGreaterThan(range[0]);
+      // The range is the data's: some pixel is 0 and some 65535.
+      expect(Math.min(...png.data)).toBe(0);
+      expect(Math.max(...png.data)).toBe(65535);
+      // Pixel (i, j), top row first, is at x = 0.3 - 1.5 + (i + ½) × 3/64, y = -0.2 - 1.5 + (63 - j + ½) × 3/64.
+      const step = 3 / size, pts: number[] = [], at: number[] = [];
+      for (let j = 0; j < size; j += 7) for (let i = 0; i < size; i += 5) {
+        pts.push(0.3 - 1.5 + (i + 0.5) * step, -0.2 - 1.5 + (size - 1 - j + 0.5) * step, 0.4);
+        at.push(j * size + i);
+      }
+      const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('planet', new Float32Array(p))), pts);
+      const q = (range[1] - range[0]) / 65535;
+      let worst = 0;
+      at.forEach((k, n) => (worst = Math.max(worst, Math.abs(range[0] + png.data[k]! * q - values[n]!))));
+      expect(worst).toBeLessThanOrEqual(q + 1e-5);
+    });
+  }
 
-  test('8 bits, the cloud: an 8-bit greyscale PNG', async ({ page }) => {
+  test('8 bits, the cloud: an 8-bit greyscale PNG, also of the custom basis', async ({ page }) => {
     await openApp(page, '?t=0&explorer.source=cloud');
     const { png } = await exported(page, { size: 96, bits: 8 });
     expect([png.width, png.depth, png.channels]).toEqual([96, 8, 1]);
     expect(png.text.Description).toMatch(/^cloud noise/);
+    // The cloud's own code: its pixels are its noise (the view 4 units wide about 0, at t = 0).
+    await page.evaluate(() => window.noiseLab!.set('cloud.basis', 'custom'));
+    const custom = await exported(page, { size: 96, bits: 8 });
+    const step = 4 / 96, pts: number[] = [], at: number[] = [];
+    for (let j = 0; j < 96; j += 11) for (let i = 0; i < 96; i += 7) {
+      pts.push(-2 + (i + 0.5) * step, -2 + (95 - j + 0.5) * step, 0);
+      at.push(j * 96 + i);
+    }
+    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('cloud', new Float32Array(p))), pts);
+    const q = (custom.range[1] - custom.range[0]) / 255;
+    let worst = 0;
+    at.forEach((k, n) => (worst = Math.max(worst, Math.abs(custom.range[0] + custom.png.data[k]! * q - values[n]!))));
+    expect(worst).toBeLessThanOrEqual(q / 2 + 1e-5);
+    expect(diffCount(png.data, custom.png.data)).toBeGreaterThan(96 * 96 * 0.5);
   });
 
-  test('tiled, with a period: its pixels are the noise at their centres over [0, period / frequency)², and the column and row after the last are the first again', async ({ page }) => {
-    // Period 3 at frequency 1.5: one tile is 2 units, not 3.
-    await openApp(page, '?t=0&planet.period=3&planet.frequency=1.5&planet.lacunarity=2.4&planet.basis=worley&planet.octaves=4&explorer.z=0.4');
-    const n = 64, extent = 3 / 1.5, step = extent / n;
-    const { png, range } = await exported(page, { source: 'planet', size: n, bits: 16, tile: true });
-    expect(png.text.Description).toMatch(/over x 0 to 2, y 0 to 2, z 0\.4; tiles every 2$/);
-    const q = (range[1] - range[0]) / 65535;
-    expect(range[1] - range[0]).toBeGreaterThan(0.3);
-    // Pixel (i, j), top row first, is the noise at x = (i + ½) step, y = (n - 1 - j + ½) step.
-    const pixel = (i: number, j: number): number => range[0] + png.data[j * n + i]! * q;
-    const pts: number[] = [];
-    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) pts.push((i + 0.5) * step, (n - 1 - j + 0.5) * step, 0.4);
-    // One past the last column (x = extent + ½ step) and one past the top row (y = extent + ½ step).
-    for (let k = 0; k < n; k++) pts.push(extent + 0.5 * step, (n - 1 - k + 0.5) * step, 0.4);
-    for (let k = 0; k < n; k++) pts.push((k + 0.5) * step, extent + 0.5 * step, 0.4);
-    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('planet', new Float32Array(p))), pts);
-    let worst = 0, worstLast = 0, worstWrap = 0;
-    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
-      const e = Math.abs(pixel(i, j) - values[j * n + i]!);
-      worst = Math.max(worst, e);
-      if (i === n - 1 || j === 0) worstLast = Math.max(worstLast, e);
-    }
-    // The wrap: past the last column is column 0 again, past the top row (j = 0) the bottom one.
-    for (let k = 0; k < n; k++) {
-      worstWrap = Math.max(worstWrap, Math.abs(values[n * n + k]! - pixel(0, k)), Math.abs(values[n * n + n + k]! - pixel(k, n - 1)));
-    }
-    expect(worstLast, 'the last column and the top row').toBeLessThanOrEqual(q + 1e-5);
-    expect(worst, 'every pixel').toBeLessThanOrEqual(q + 1e-5);
-    expect(worstWrap, 'one past the edges').toBeLessThanOrEqual(q + 1e-5);
-  });
+  // Worley, and the custom basis's template, which wraps its lattice with the Period it is given.
+  for (const basis of ['worley', 'custom']) {
+    test(`tiled, with a period (${basis}): its pixels are the noise at their centres over [0, period / frequency)², and the column and row after the last are the first again`, async ({ page }) => {
+      // Period 3 at frequency 1.5: one tile is 2 units, not 3.
+      await openApp(page, `?t=0&planet.period=3&planet.frequency=1.5&planet.lacunarity=2.4&planet.basis=${basis}&planet.octaves=4&explorer.z=0.4`);
+      const n = 64, extent = 3 / 1.5, step = extent / n;
+      const { png, range } = await exported(page, { source: 'planet', size: n, bits: 16, tile: true });
+      expect(png.text.Description).toMatch(/over x 0 to 2, y 0 to 2, z 0\.4; tiles every 2$/);
+      const q = (range[1] - range[0]) / 65535;
+      expect(range[1] - range[0]).toBeGreaterThan(0.3);
+      // Pixel (i, j), top row first, is the noise at x = (i + ½) step, y = (n - 1 - j + ½) step.
+      const pixel = (i: number, j: number): number => range[0] + png.data[j * n + i]! * q;
+      const pts: number[] = [];
+      for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) pts.push((i + 0.5) * step, (n - 1 - j + 0.5) * step, 0.4);
+      // One past the last column (x = extent + ½ step) and one past the top row (y = extent + ½ step).
+      for (let k = 0; k < n; k++) pts.push(extent + 0.5 * step, (n - 1 - k + 0.5) * step, 0.4);
+      for (let k = 0; k < n; k++) pts.push((k + 0.5) * step, extent + 0.5 * step, 0.4);
+      const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('planet', new Float32Array(p))), pts);
+      let worst = 0, worstLast = 0, worstWrap = 0;
+      for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+        const e = Math.abs(pixel(i, j) - values[j * n + i]!);
+        worst = Math.max(worst, e);
+        if (i === n - 1 || j === 0) worstLast = Math.max(worstLast, e);
+      }
+      // The wrap: past the last column is column 0 again, past the top row (j = 0) the bottom one.
+      for (let k = 0; k < n; k++) {
+        worstWrap = Math.max(worstWrap, Math.abs(values[n * n + k]! - pixel(0, k)), Math.abs(values[n * n + n + k]! - pixel(k, n - 1)));
+      }
+      expect(worstLast, 'the last column and the top row').toBeLessThanOrEqual(q + 1e-5);
+      expect(worst, 'every pixel').toBeLessThanOrEqual(q + 1e-5);
+      expect(worstWrap, 'one past the edges').toBeLessThanOrEqual(q + 1e-5);
+    });
+  }
 
   test('bad requests are refused with a clear message', async ({ page }) => {
     await openApp(page, '?t=0');
