@@ -16,7 +16,7 @@ export function paletteLevels(store: ParamStore, source: 'planet' | 'cloud'): { 
   let levels: number[] | null = null;
   /** The last levels measured: what a custom basis shows until prepare() measures it. */
   let last: number[] = Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => (2 * i) / LEVEL_SHARES - 1);
-  const custom = (): boolean => objectNoise(store.params, source).code !== null;
+  const custom = (): boolean => store.params[source].basis === 'custom';
   const measure = (): number[] => {
     const noise = objectNoise(store.params, source);
     const { settings } = noise;

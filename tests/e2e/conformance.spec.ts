@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { PERIODIC_BASES, fbm, type Basis, type Fbm } from '../../src/noise/fbm';
+import { PERIODIC_BASES, TWIN_BASES, fbm, type Basis, type Fbm } from '../../src/noise/fbm';
 import { integerHash, integerHashBits, sineHash } from '../../src/noise/hash';
 import { improvedNoise3, permutationTable } from '../../src/noise/perlin';
 import { gaborNoise3 } from '../../src/noise/gabor';
@@ -137,8 +137,10 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     const own: Record<string, Partial<Fbm>> = { perlin: {}, value: { interpolation: 'cubic' }, worley: { worleyReturn: 'f2-f1' }, gabor: { gaborFrequency: 1.5, impulses: 4 } };
     // The README's list: fBm, ridged, turbulence, and warp (over fBm).
     const forms: Partial<Fbm>[] = [{ fractal: 'fbm' }, { fractal: 'ridged' }, { fractal: 'turbulence' }, { fractal: 'fbm', warp: 0.3 }];
-    expect(PERIODIC_BASES).toEqual(Object.keys(own));
-    for (const basis of PERIODIC_BASES as Basis[]) {
+    // The custom basis has no twin to match: custom.spec.ts and export.spec.ts test its tiling.
+    const twinned = PERIODIC_BASES.filter((b) => TWIN_BASES.includes(b));
+    expect(twinned).toEqual(Object.keys(own));
+    for (const basis of twinned as Basis[]) {
       for (const form of forms) {
         const s: Fbm = { octaves: 4, persistence: 0.6, lacunarity: 2.3, frequency, seed: 3, perm: permutationTable(3), period, basis, ...own[basis], ...form };
         const name = JSON.stringify({ basis, ...form });

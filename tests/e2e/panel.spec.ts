@@ -210,7 +210,8 @@ test('no dead controls: in the scene and in the noise view, every shown control,
   expect(slice).not.toContain('cloud.density');
 
   // Together they moved every control of the schema, the Step, the Preset, and each option of each choice.
-  for (const spec of SCHEMA) expect(scene.has(spec.path) || slice.has(spec.path), spec.path).toBe(true);
+  // (A code is not a panel row: its button opens the editor, and custom.spec.ts checks that the code draws.)
+  for (const spec of SCHEMA.filter((s) => s.kind !== 'code')) expect(scene.has(spec.path) || slice.has(spec.path), spec.path).toBe(true);
   for (const id of ['preset', 'step']) expect(scene.has(id) || slice.has(id), id).toBe(true);
   const moves = (id: string): number => [...log, ...sliceLog].filter((l) => l.startsWith(`${id} → `)).length;
   for (const spec of SCHEMA.filter((s) => s.kind === 'enum')) expect(moves(spec.path), spec.path).toBeGreaterThanOrEqual((spec as { options: readonly string[] }).options.length - 1);
