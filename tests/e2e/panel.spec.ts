@@ -208,6 +208,15 @@ test('no dead controls: in the scene and in the noise view, every shown control,
   await walk(page, slice, sliceLog).finally(() => console.log(sliceLog.join('\n')));
   expect(slice).not.toContain('light.azimuth');
   expect(slice).not.toContain('cloud.density');
+  // Compare with is each source's own: the cloud's shows with the cloud's noise in the difference
+  // layer, a state two moves away. Walk it there, the rest being walked already.
+  await openApp(page, `${WALK}&view.mode=noise&explorer.source=cloud&explorer.layer=difference`, { panel: true });
+  await page.evaluate(() => window.noiseLab!.renderAt(2));
+  const shownThere = await ids();
+  expect(shownThere).toContain('cloud.compare');
+  const cloudCompare = new Set(shownThere.filter((id) => id !== 'cloud.compare'));
+  await walk(page, cloudCompare, sliceLog).finally(() => console.log(sliceLog.filter((l) => l.startsWith('cloud.compare')).join('\n')));
+  if (cloudCompare.has('cloud.compare')) slice.add('cloud.compare');
 
   // Together they moved every control of the schema, the Step, the Preset, and each option of each choice.
   // (A code is not a panel row: its button opens the editor, and custom.spec.ts checks that the code draws.)
