@@ -191,8 +191,12 @@ test.describe('custom basis', () => {
       window.noiseLab!.gui.folders.find((f) => f._title === 'View')!.controllers.find((c) => c.property === 'reset')!.domElement.querySelector('button')!.click();
     });
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
+    // The editor shows what runs: a code from elsewhere (Reset, a saved look) replaces its text.
+    const shown = (): Promise<string> => page.evaluate(() => window.noiseLab!.editors.get('planet')!.code);
+    expect(await shown()).toBe(DEFAULT_CODE);
     await page.evaluate(() => window.noiseLab!.gui.folders.find((f) => f._title === 'Share & save')!.controllers.find((c) => c.property === 'load')!.domElement.querySelector('button')!.click());
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(IMPROVED);
+    expect(await shown()).toBe(IMPROVED);
   });
 
   test('the code\'s length limit: over 16 KB, or a parameter that does not decode, is refused with a warning and a status line, and the rest of the link applies', async ({ page }) => {
