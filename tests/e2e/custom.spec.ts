@@ -254,12 +254,28 @@ test.describe('custom basis', () => {
   });
 
   test('the cloud computes the custom basis in the march, and bakes it where its Period says it repeats; Copy GLSL carries the code', async ({ page }) => {
+    const w = watch(page);
     await openApp(page, '?t=1&cloud.basis=custom&planet.basis=custom&explorer.z=0.4');
     expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(false);
     await page.evaluate(() => window.noiseLab!.set('cloud.period', 4));
     expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(true);
+    // The bake's passes compile with the code too: the baked cloud draws (the frame is not the
+    // one without it), and no shader fails.
+    await render(page);
+    const baked = await shoot(page);
+    await page.evaluate(() => window.noiseLab!.set('cloud.enabled', false));
+    await render(page);
+    // (About 4.6% of this frame is cloud; a bake that failed leaves none, 0%.)
+    expect(diffFraction(baked, await shoot(page), 8)).toBeGreaterThan(0.02);
+    expect(w.errors).toEqual([]);
+    await page.evaluate(() => window.noiseLab!.set('cloud.enabled', true));
     // Exported GLSL holds the code and compiles alone (export.spec.ts runs it against sample).
     const glsl = await page.evaluate(() => window.noiseLab!.exportGlsl('planet'));
     expect(glsl).toContain(DEFAULT_CODE.trimEnd());
+    // The code that runs, not the template: the user's own goes out.
+    expect(await submit(page, WHITE)).toBe(true);
+    const white = await page.evaluate(() => window.noiseLab!.exportGlsl('planet'));
+    expect(white).toContain(WHITE.trimEnd());
+    expect(white).not.toContain(DEFAULT_CODE.trimEnd());
   });
 });
