@@ -143,7 +143,7 @@ test.describe('custom basis', () => {
     await render(page);
     const same = await shoot(page);
     // Black where they agree: everywhere.
-    const lit = (png: typeof same): number => { let n = 0; for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 12) n++; return n / (png.width * png.height); };
+    const lit = (png: typeof same, level = 12): number => { let n = 0; for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > level) n++; return n / (png.width * png.height); };
     expect(lit(same)).toBe(0);
     // Forget the fade: the readout says how much, the layer where (all but the lattice's planes).
     expect(await submit(page, IMPROVED.replace('return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);', 'return t;'))).toBe(true);
@@ -151,6 +151,20 @@ test.describe('custom basis', () => {
     expect(Number(await host.getAttribute('data-largest'))).toBeGreaterThan(0.05);
     await render(page);
     expect(lit(await shoot(page))).toBeGreaterThan(0.3);
+    // Compare with is the choice it names: the default template is value noise with cosine
+    // interpolation, so against value (cosine) it agrees, against Perlin it does not.
+    await page.evaluate(() => window.noiseLab!.set('planet.interpolation', 'cosine'));
+    expect(await submit(page, DEFAULT_CODE)).toBe(true);
+    await expect.poll(async () => Number(await host.getAttribute('data-largest'))).toBeGreaterThan(0.05);
+    await render(page);
+    // A channel sum over 60 is a difference over about 1.6e-3.
+    expect(lit(await shoot(page), 60)).toBeGreaterThan(0.3);
+    await page.evaluate(() => window.noiseLab!.set('planet.compare', 'value'));
+    await expect(readout).toContainText('Against value');
+    // SwiftShader's cos, which the template calls, is off by about 3e-4; the app's is exact.
+    await expect.poll(async () => Number(await host.getAttribute('data-largest'))).toBeLessThan(1e-3);
+    await render(page);
+    expect(lit(await shoot(page), 60)).toBe(0);
   });
 
   test('white noise: the spectrum of the white-noise template is flat, its fitted slope within ±0.3 of 0', async ({ page }) => {
