@@ -265,6 +265,11 @@ test.describe('custom basis', () => {
     await run.click();
     expect(await page.evaluate(() => window.noiseLab!.params.planet.basis)).toBe('custom');
     await expect(status).toHaveAttribute('data-kind', 'ok');
+    // Run also forgets the loss: the same link, reloaded, now runs the code. (A goto to the same
+    // URL with a hash would not load the page again.)
+    await page.reload();
+    await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
+    expect(await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.planet.code])).toEqual(['custom', IMPROVED]);
   });
 
   test('the cloud computes the custom basis in the march, and bakes it where its Period says it repeats; Copy GLSL carries the code', async ({ page }) => {
