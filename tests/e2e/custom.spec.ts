@@ -94,6 +94,27 @@ test.describe('custom basis', () => {
     expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
   });
 
+  test('a code that compiles alone but clashes with a name in the planet\'s own shader: the code before runs again, the error is at its line, and nothing throws', async ({ page }) => {
+    const w = watch(page);
+    await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
+    await render(page);
+    const before = await shoot(page);
+    // uBakeSize is a uniform of the planet's bake shader only: the probe, which has none, takes the code.
+    const clash = 'float uBakeSize = 0.0;\nfloat userNoise(vec3 p) { return sin(p.x) + uBakeSize; }';
+    expect(await submit(page, clash)).toBe(true);
+    await render(page);
+    const { status } = editor(page);
+    await expect(status).toHaveAttribute('data-kind', 'error');
+    await expect(status).toContainText("in the app's planet shader");
+    const report = await page.evaluate(() => window.noiseLab!.app.custom.reports.planet!);
+    expect([report.ok, report.code, report.errors[0]!.line]).toEqual([false, clash, 1]);
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
+    expect(await page.evaluate(() => window.noiseLab!.editors.get('planet')!.code)).toBe(clash);
+    await render(page);
+    expect(diffFraction(before, await shoot(page), 0)).toBe(0);
+    expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
+  });
+
   test('the default template drives the planet, the cloud and the noise view: each is the built-in value noise with cosine interpolation it writes out, and not Perlin', async ({ page }) => {
     test.setTimeout(180_000);
     await openApp(page, '?t=1&cloud.noiseSource=procedural&cloud.quality=low');
