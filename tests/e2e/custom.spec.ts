@@ -94,6 +94,27 @@ test.describe('custom basis', () => {
     expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
   });
 
+  test('a code that compiles alone but clashes with a name in the planet\'s own shader: the code before runs again, the error is at its line, and nothing throws', async ({ page }) => {
+    const w = watch(page);
+    await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
+    await render(page);
+    const before = await shoot(page);
+    // uBakeSize is a uniform of the planet's bake shader only: the probe, which has none, takes the code.
+    const clash = 'float uBakeSize = 0.0;\nfloat userNoise(vec3 p) { return sin(p.x) + uBakeSize; }';
+    expect(await submit(page, clash)).toBe(true);
+    await render(page);
+    const { status } = editor(page);
+    await expect(status).toHaveAttribute('data-kind', 'error');
+    await expect(status).toContainText("in the app's planet shader");
+    const report = await page.evaluate(() => window.noiseLab!.app.custom.reports.planet!);
+    expect([report.ok, report.code, report.errors[0]!.line]).toEqual([false, clash, 1]);
+    expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
+    expect(await page.evaluate(() => window.noiseLab!.editors.get('planet')!.code)).toBe(clash);
+    await render(page);
+    expect(diffFraction(before, await shoot(page), 0)).toBe(0);
+    expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
+  });
+
   test('the default template drives the planet, the cloud and the noise view: each is the built-in value noise with cosine interpolation it writes out, and not Perlin', async ({ page }) => {
     test.setTimeout(180_000);
     await openApp(page, '?t=1&cloud.noiseSource=procedural&cloud.quality=low');
@@ -143,7 +164,7 @@ test.describe('custom basis', () => {
     await render(page);
     const same = await shoot(page);
     // Black where they agree: everywhere.
-    const lit = (png: typeof same): number => { let n = 0; for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 12) n++; return n / (png.width * png.height); };
+    const lit = (png: typeof same, level = 12): number => { let n = 0; for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > level) n++; return n / (png.width * png.height); };
     expect(lit(same)).toBe(0);
     // Forget the fade: the readout says how much, the layer where (all but the lattice's planes).
     expect(await submit(page, IMPROVED.replace('return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);', 'return t;'))).toBe(true);
@@ -151,6 +172,20 @@ test.describe('custom basis', () => {
     expect(Number(await host.getAttribute('data-largest'))).toBeGreaterThan(0.05);
     await render(page);
     expect(lit(await shoot(page))).toBeGreaterThan(0.3);
+    // Compare with is the choice it names: the default template is value noise with cosine
+    // interpolation, so against value (cosine) it agrees, against Perlin it does not.
+    await page.evaluate(() => window.noiseLab!.set('planet.interpolation', 'cosine'));
+    expect(await submit(page, DEFAULT_CODE)).toBe(true);
+    await expect.poll(async () => Number(await host.getAttribute('data-largest'))).toBeGreaterThan(0.05);
+    await render(page);
+    // A channel sum over 60 is a difference over about 1.6e-3.
+    expect(lit(await shoot(page), 60)).toBeGreaterThan(0.3);
+    await page.evaluate(() => window.noiseLab!.set('planet.compare', 'value'));
+    await expect(readout).toContainText('Against value');
+    // SwiftShader's cos, which the template calls, is off by about 3e-4; the app's is exact.
+    await expect.poll(async () => Number(await host.getAttribute('data-largest'))).toBeLessThan(1e-3);
+    await render(page);
+    expect(lit(await shoot(page), 60)).toBe(0);
   });
 
   test('white noise: the spectrum of the white-noise template is flat, its fitted slope within ±0.3 of 0', async ({ page }) => {
@@ -191,8 +226,12 @@ test.describe('custom basis', () => {
       window.noiseLab!.gui.folders.find((f) => f._title === 'View')!.controllers.find((c) => c.property === 'reset')!.domElement.querySelector('button')!.click();
     });
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
+    // The editor shows what runs: a code from elsewhere (Reset, a saved look) replaces its text.
+    const shown = (): Promise<string> => page.evaluate(() => window.noiseLab!.editors.get('planet')!.code);
+    expect(await shown()).toBe(DEFAULT_CODE);
     await page.evaluate(() => window.noiseLab!.gui.folders.find((f) => f._title === 'Share & save')!.controllers.find((c) => c.property === 'load')!.domElement.querySelector('button')!.click());
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(IMPROVED);
+    expect(await shown()).toBe(IMPROVED);
   });
 
   test('the code\'s length limit: over 16 KB, or a parameter that does not decode, is refused with a warning and a status line, and the rest of the link applies', async ({ page }) => {
@@ -247,15 +286,36 @@ test.describe('custom basis', () => {
     await run.click();
     expect(await page.evaluate(() => window.noiseLab!.params.planet.basis)).toBe('custom');
     await expect(status).toHaveAttribute('data-kind', 'ok');
+    // Run also forgets the loss: the same link, reloaded, now runs the code. (A goto to the same
+    // URL with a hash would not load the page again.)
+    await page.reload();
+    await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
+    expect(await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.planet.code])).toEqual(['custom', IMPROVED]);
   });
 
   test('the cloud computes the custom basis in the march, and bakes it where its Period says it repeats; Copy GLSL carries the code', async ({ page }) => {
+    const w = watch(page);
     await openApp(page, '?t=1&cloud.basis=custom&planet.basis=custom&explorer.z=0.4');
     expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(false);
     await page.evaluate(() => window.noiseLab!.set('cloud.period', 4));
     expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(true);
+    // The bake's passes compile with the code too: the baked cloud draws (the frame is not the
+    // one without it), and no shader fails.
+    await render(page);
+    const baked = await shoot(page);
+    await page.evaluate(() => window.noiseLab!.set('cloud.enabled', false));
+    await render(page);
+    // (About 4.6% of this frame is cloud; a bake that failed leaves none, 0%.)
+    expect(diffFraction(baked, await shoot(page), 8)).toBeGreaterThan(0.02);
+    expect(w.errors).toEqual([]);
+    await page.evaluate(() => window.noiseLab!.set('cloud.enabled', true));
     // Exported GLSL holds the code and compiles alone (export.spec.ts runs it against sample).
     const glsl = await page.evaluate(() => window.noiseLab!.exportGlsl('planet'));
     expect(glsl).toContain(DEFAULT_CODE.trimEnd());
+    // The code that runs, not the template: the user's own goes out.
+    expect(await submit(page, WHITE)).toBe(true);
+    const white = await page.evaluate(() => window.noiseLab!.exportGlsl('planet'));
+    expect(white).toContain(WHITE.trimEnd());
+    expect(white).not.toContain(DEFAULT_CODE.trimEnd());
   });
 });
