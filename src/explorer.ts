@@ -85,8 +85,8 @@ export class Explorer {
     this.scene.add(this.mesh);
     // The difference layer compiles the function compared with into the source's material.
     const compare = (): void => {
+      const on = store.params.explorer.layer === 'difference';
       for (const source of SOURCES) {
-        const on = store.params.explorer.layer === 'difference';
         setDefine(this.materials[source], 'COMPARE_BASIS', on ? COMPARES.indexOf(store.params[source].compare as (typeof COMPARES)[number]) : undefined);
       }
     };

@@ -139,15 +139,7 @@ function boot(): void {
   const app = new NoiseLab(canvas, store, url.frozenTime);
   if (url.camera) app.view.lookFrom(url.camera);
   const editors = new CodeEditors(app);
-  for (const [path, code] of codes) {
-    const source = path.slice(0, path.indexOf('.')) as Source;
-    // Code that made the GPU give up in this tab runs again only when asked.
-    if (app.custom.gaveUp(source, code as string)) {
-      store.set(`${source}.basis`, 'perlin');
-      app.custom.submit(source, code as string);
-      app.custom.warn(source, 'This code made the GPU give up earlier in this tab, so it is not running: press Run to try it again.');
-    } else app.custom.submit(source, code as string);
-  }
+  for (const [path, code] of codes) app.custom.load(path.slice(0, path.indexOf('.')) as Source, code as string);
   for (const w of url.warnings) if (/^(planet|cloud)\.code: /.test(w)) app.custom.warn(w.slice(0, w.indexOf('.')) as Source, w);
   app.onShaderError = (message) => {
     console.error(`[noise-lab] ${message}`);

@@ -3,7 +3,7 @@
 // working code stays on screen while the user types. A GPU that gives up on it falls back.
 import type * as THREE from 'three';
 import { SPEC_BY_PATH } from '../params';
-import type { Source } from '../object-noise';
+import { SOURCES, type Source } from '../object-noise';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import { checkCode, parseLog, userBlock, type CodeError } from './glsl';
 import { DEFAULT_CODE } from './templates';
@@ -27,6 +27,10 @@ export interface CodeReport {
 /** The basis an object goes back to when the GPU gives up on its code. */
 const FALLBACK_BASIS = SPEC_BY_PATH.get('planet.basis')!.default as string;
 const GAVE_UP_KEY = 'noise-lab:gave-up';
+const RUNNING = 'Compiled: your noise is running.';
+
+/** An error as the status line says it: its line first, where it has one. */
+const located = (e: CodeError): string => `${e.line === null ? '' : `Line ${e.line}: `}${e.message}`;
 
 export class CustomBasis {
   /** The latest report for each object, for an editor opened later. */
@@ -43,13 +47,13 @@ export class CustomBasis {
 
   constructor(private readonly store: ParamStore, private readonly renderer: THREE.WebGLRenderer) {
     const listening: Unsubscribe[] = [];
-    for (const source of ['planet', 'cloud'] as const) {
+    for (const source of SOURCES) {
       listening.push(store.guard(`${source}.code`, (code) => this.check(source, code as string)));
       this.running[source] = store.params[source].code as string;
       listening.push(store.on(`${source}.code`, (code) => {
         this.previous[source] = this.running[source];
         this.running[source] = code as string;
-        this.report({ source, code: code as string, ok: true, errors: [], message: 'Compiled: your noise is running.' });
+        this.report({ source, code: code as string, ok: true, errors: [], message: RUNNING });
       }));
     }
     // Asked for now: a lost context offers no extensions.
@@ -73,7 +77,7 @@ export class CustomBasis {
     const r = this.store.set(`${source}.code`, code);
     // Refused before the guard (too long): say so. Unchanged (back to the running code): it runs.
     if (!r.ok && this.checked !== code) this.report({ source, code, ok: false, errors: [{ line: null, message: r.warning ?? 'refused' }], message: `${r.warning ?? 'refused'}.` });
-    if (r.ok && !r.changed) this.report({ source, code, ok: true, errors: [], message: 'Compiled: your noise is running.' });
+    if (r.ok && !r.changed) this.report({ source, code, ok: true, errors: [], message: RUNNING });
     if (r.ok && run) {
       forgetGaveUp(source, code);
       this.store.set(`${source}.basis`, 'custom');
@@ -88,7 +92,7 @@ export class CustomBasis {
    */
   shaderFailed(gl: WebGLRenderingContext, vertex: WebGLShader, fragment: WebGLShader): boolean {
     const text = `${gl.getShaderSource(vertex) ?? ''}${gl.getShaderSource(fragment) ?? ''}`;
-    const source = (['planet', 'cloud'] as const).find((s) => this.store.params[s].basis === 'custom' && text.includes(userBlock(this.running[s])));
+    const source = SOURCES.find((s) => this.store.params[s].basis === 'custom' && text.includes(userBlock(this.running[s])));
     if (!source) return false;
     const failed = this.running[source];
     const log = [vertex, fragment].filter((sh) => !gl.getShaderParameter(sh, gl.COMPILE_STATUS)).map((sh) => gl.getShaderInfoLog(sh) ?? '').join('\n');
@@ -100,8 +104,7 @@ export class CustomBasis {
     } finally {
       this.reverting = false;
     }
-    const first = errors[0]!;
-    this.report({ source, code: failed, ok: false, errors, message: `${first.line === null ? '' : `Line ${first.line}: `}${first.message} (in the app's ${source} shader: a name there may clash with yours); the code before runs.` });
+    this.report({ source, code: failed, ok: false, errors, message: `${located(errors[0]!)} (in the app's ${source} shader: a name there may clash with yours); the code before runs.` });
     return true;
   }
 
@@ -110,9 +113,15 @@ export class CustomBasis {
     this.report({ source, code: this.store.params[source].code as string, ok: false, errors: [], message });
   }
 
-  /** Whether this code made the GPU give up earlier in this tab's session (it is then not run until asked). */
-  gaveUp(source: Source, code: string): boolean {
-    return readGaveUp()[source] === code;
+  /**
+   * A link's code, once the app can compile it. Code that made the GPU give up earlier in this
+   * tab's session is kept but not run: the object stays on the built-in basis until Run.
+   */
+  load(source: Source, code: string): void {
+    const gaveUp = readGaveUp()[source] === code;
+    if (gaveUp) this.store.set(`${source}.basis`, FALLBACK_BASIS);
+    this.submit(source, code);
+    if (gaveUp) this.warn(source, 'This code made the GPU give up earlier in this tab, so it is not running: press Run to try it again.');
   }
 
   private check(source: Source, code: string): string | null {
@@ -120,8 +129,7 @@ export class CustomBasis {
     const gl = this.renderer.getContext() as WebGL2RenderingContext;
     const errors = checkCode(gl, code);
     if (errors.length === 0) return null;
-    const first = errors[0]!;
-    const message = `${first.line === null ? '' : `Line ${first.line}: `}${first.message}`;
+    const message = located(errors[0]!);
     this.report({ source, code, ok: false, errors, message: `${message}${errors.length > 1 ? ` (and ${errors.length - 1} more)` : ''}; the last working code runs.` });
     return `the code does not compile: ${message}`;
   }
@@ -134,7 +142,7 @@ export class CustomBasis {
   /** The GPU gave up (an endless or huge loop, most likely): back to the built-in basis, the code kept. */
   private readonly onLost = (): void => {
     const given: Partial<Record<Source, string>> = readGaveUp();
-    for (const source of ['planet', 'cloud'] as const) {
+    for (const source of SOURCES) {
       const values = this.store.params[source];
       if (values.basis !== 'custom') continue;
       given[source] = values.code as string;
@@ -151,7 +159,7 @@ export class CustomBasis {
   };
 
   private readonly onRestored = (): void => {
-    for (const source of ['planet', 'cloud'] as const) {
+    for (const source of SOURCES) {
       const r = this.reports[source];
       if (r?.lost) this.onReport({ ...r, message: `${r.message} The WebGL context is back.` });
     }

@@ -152,6 +152,25 @@ test.describe('custom basis', () => {
     }
   });
 
+  test('in the noise view the custom basis has the lattice, the colour maps and the readout under the cursor, as any basis', async ({ page }) => {
+    await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false&view.mode=noise');
+    await render(page);
+    const grey = await shoot(page);
+    await page.evaluate(() => window.noiseLab!.set('explorer.colormap', 'viridis'));
+    await render(page);
+    const viridis = await shoot(page);
+    expect(diffFraction(grey, viridis, 8)).toBeGreaterThan(0.5);
+    await page.evaluate(() => window.noiseLab!.set('explorer.lattice', true));
+    await render(page);
+    expect(diffFraction(viridis, await shoot(page), 8)).toBeGreaterThan(0.01);
+    // The readout is the custom noise at the point under the pointer (above the editor's sheet).
+    const box = (await page.locator('#scene').boundingBox())!;
+    const p = await page.evaluate(() => window.noiseLab!.app.explorer.pointAt(60, 40, window.noiseLab!.app.canvas.getBoundingClientRect().width));
+    const expected = (await sample(page, 'planet', new Float32Array(p)))[0]!;
+    await page.mouse.move(box.x + 60, box.y + 40);
+    await expect.poll(() => page.evaluate(() => Number(document.querySelector<HTMLElement>('#scene')!.dataset.readout))).toBeCloseTo(expected, 4);
+  });
+
   test('a copy of Improved Noise, named fade, lerp and grad as Perlin named them, compared with the built-in Perlin: 0 difference; without the fade, the difference layer shows where', async ({ page }) => {
     test.setTimeout(120_000);
     await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false&view.mode=noise&explorer.layer=difference&explorer.width=3');
