@@ -104,8 +104,7 @@ export class NoiseLab {
     this.cloud = new Cloud(
       store,
       { uSunDirection: sun, uSceneDepth: { value: this.target.depthTexture }, uInverseViewProjection: { value: new THREE.Matrix4() } },
-      CLOUD_BOX.center,
-      CLOUD_BOX.halfSize,
+      CLOUD_BOX,
       floatTargets,
     );
     this.planet = new Planet(store, { uSunDirection: sun, ...this.cloud.shadowUniforms }, floatTargets);
@@ -133,7 +132,9 @@ export class NoiseLab {
     this.composite.frustumCulled = false;
     this.screen.add(this.composite);
 
-    this.view = new ViewCamera(canvas, CLOUD_BOX, () => this.invalidate());
+    this.view = new ViewCamera(canvas, this.cloud.volume, () => this.invalidate());
+    // The Cloud has its shell from these first (it listened first): frame what it fills now.
+    for (const path of ['cloud.shape', 'cloud.layerTop', 'cloud.layerBase', 'planet.amplitude', 'planet.enabled']) this.listening.push(store.on(path, () => this.view.setCloud(this.cloud.volume)));
     // The noise view pans and zooms its slice (src/explorer-input.ts): the orbit rests meanwhile.
     const showMode = (): void => void (this.view.controls.enabled = store.params.view.mode === 'scene');
     showMode();
@@ -347,6 +348,7 @@ export class NoiseLab {
     this.dirty = false;
 
     this.planet.mesh.rotation.y = this.spinAngle(this.store.params.view.autoRotate as boolean);
+    this.cloud.setSpin(this.planet.mesh.rotation.y);
     this.syncCloudTime();
     this.camera.updateMatrixWorld();
     this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(this.camera.matrixWorld, this.camera.projectionMatrixInverse);

@@ -50,6 +50,7 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
       if (key === 'noiseSource') return can.floatTargets && p.cloud.quality !== 'reference' && PERIODIC_BASES.includes(p.cloud.basis as string) && p.cloud.basis !== 'gabor' && (p.cloud.basis !== 'custom' || tilePeriod(p.cloud) > 0);
       if (key === 'temporal') return can.floatTargets && p.cloud.quality !== 'reference';
       if (key === 'erosionFrequency') return (p.cloud.erosion as number) > 0;
+      if (key === 'layerBase' || key === 'layerTop') return p.cloud.shape === 'layer';
       return true;
     }
     case 'light':

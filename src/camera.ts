@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { frameScene, type Extent, type Framing, type Rect } from './framing';
+import type { CloudVolume } from './cloud';
 
 export const CAMERA_START = new THREE.Vector3(0, 0.35, 3.7);
 const FOV = 40;
@@ -19,13 +20,13 @@ export class ViewCamera {
   readonly controls: OrbitControls;
   /** Where the orbit centre is drawn and at what scale; tests read it. */
   framing: Framing = { x: 0, y: 0, scale: 1 };
-  private readonly extent: Extent;
+  private extent: Extent;
   private obstacles: readonly Element[] = [];
   private observer: ResizeObserver | null = null;
   private size = { w: 1, h: 1 };
 
-  constructor(private readonly canvas: HTMLCanvasElement, cloudBox: { center: THREE.Vector3; halfSize: THREE.Vector3 }, private readonly onChange: () => void) {
-    this.extent = sceneExtent(cloudBox);
+  constructor(private readonly canvas: HTMLCanvasElement, cloud: CloudVolume, private readonly onChange: () => void) {
+    this.extent = sceneExtent(cloud);
     this.camera.position.copy(CAMERA_START);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.minDistance = 1.8;
@@ -40,6 +41,12 @@ export class ViewCamera {
     this.observer?.disconnect();
     this.observer = new ResizeObserver(() => this.reframe());
     for (const el of elements) this.observer.observe(el);
+    this.reframe();
+  }
+
+  /** The cloud moved into its box or its layer, or the layer's top changed: frame what it fills. */
+  setCloud(cloud: CloudVolume): void {
+    this.extent = sceneExtent(cloud);
     this.reframe();
   }
 
@@ -97,7 +104,7 @@ export class ViewCamera {
 }
 
 /** The scene's extent seen from the start position, on a square view: units of half the height. */
-function sceneExtent(cloud: { center: THREE.Vector3; halfSize: THREE.Vector3 }): Extent {
+function sceneExtent(cloud: CloudVolume): Extent {
   const probe = new THREE.PerspectiveCamera(FOV, 1, 0.1, 100);
   probe.position.copy(CAMERA_START);
   probe.lookAt(0, 0, 0);
@@ -105,8 +112,10 @@ function sceneExtent(cloud: { center: THREE.Vector3; halfSize: THREE.Vector3 }):
   const points: THREE.Vector3[] = [];
   // The planet's silhouette: the outline of a sphere seen from the camera, drawn in the plane
   // through its centre (where it is d / sqrt(d² − R²) times the sphere's radius).
+  // The layer wraps the planet: its top is the outline then.
+  const bound = cloud.shape === 'layer' ? Math.max(PLANET_BOUND, cloud.top) : PLANET_BOUND;
   const d = CAMERA_START.length();
-  const r = (PLANET_BOUND * d) / Math.sqrt(d * d - PLANET_BOUND * PLANET_BOUND);
+  const r = (bound * d) / Math.sqrt(d * d - bound * bound);
   const toCamera = CAMERA_START.clone().normalize();
   const u = new THREE.Vector3(0, 1, 0).cross(toCamera).normalize();
   const v = toCamera.clone().cross(u);
@@ -115,7 +124,7 @@ function sceneExtent(cloud: { center: THREE.Vector3; halfSize: THREE.Vector3 }):
     points.push(u.clone().multiplyScalar(Math.cos(a) * r).addScaledVector(v, Math.sin(a) * r));
   }
   // The cloud's body: an ellipsoid in its box, cut off where the density fades at the walls.
-  for (let i = 0; i < 64; i++) {
+  for (let i = 0; cloud.shape === 'box' && i < 64; i++) {
     const y = 1 - (2 * (i + 0.5)) / 64, ring = Math.sqrt(1 - y * y), a = i * 2.39996;
     const q = new THREE.Vector3(Math.cos(a) * ring, y, Math.sin(a) * ring);
     q.multiplyScalar(Math.min(1, CLOUD_WALLS / Math.max(Math.abs(q.x), Math.abs(q.y), Math.abs(q.z))));

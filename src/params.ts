@@ -65,6 +65,8 @@ export const LAYERS = ['noise', 'hash', 'difference'] as const;
 /** What the difference layer and the editor's readout set an object's basis beside (src/custom). */
 export const COMPARES = ['perlin', 'value', 'simplex', 'worley'] as const;
 export const STORAGES = ['procedural', 'baked'] as const;
+/** The cloud's shape: a cumulus in its box beside the planet, or a layer of weather around it (src/cloud). */
+export const CLOUD_SHAPES = ['box', 'layer'] as const;
 
 /** The noise controls planet and cloud share, each with its own values. */
 function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number }): ParamSpec[] {
@@ -104,7 +106,11 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('planet.seaLevel', 'Sea level', 'The share of the surface under the sea, for any noise: -1 none, 0 half, 1 all.', 0, -1, 1, 0.01, 'uSeaLevel'),
   choice('planet.palette', 'Palette', 'How heights are coloured: terrain with a sea, a cosine palette, a banded gas giant or lunar greys, each spread over the noise\'s own range.', PALETTES, 'terrain', 'uPalette'),
 
-  bool('cloud.enabled', 'Show cloud', 'Draws the cloud beside the planet; off, the planet and the sky remain.', true),
+  bool('cloud.enabled', 'Show cloud', 'Draws the cloud, beside the planet or around it; off, the planet and the sky remain.', true),
+  // The shape picks the march's code path itself (src/cloud/index.ts), on the march and the shadow only.
+  choice('cloud.shape', 'Shape', 'A cumulus in a box beside the planet, or a layer of weather wrapped around it, turning with it.', CLOUD_SHAPES, 'box'),
+  num('cloud.layerBase', 'Layer base (radii)', 'The layer\'s lower edge, in planet radii from the centre; it stays above the highest mountains.', 1.3, 1.02, 1.6, 0.01),
+  num('cloud.layerTop', 'Layer top (radii)', 'The layer\'s upper edge, in planet radii from the centre.', 1.45, 1.05, 1.75, 0.01),
   choice('cloud.quality', 'Quality', 'How finely the cloud is marched: Auto steps down to keep frames smooth; Reference is the full march the others are measured against.', QUALITIES, 'auto'),
   // While time runs, march a sixteenth of the pixels a frame and reproject the rest (src/cloud/temporal.ts).
   bool('cloud.temporal', 'Temporal reuse', 'While anything moves, march a sixteenth of the cloud\'s pixels each frame and reuse the rest from earlier frames.', true),
@@ -114,7 +120,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('cloud.density', 'Density', 'How much light each unit of cloud absorbs and scatters: higher is thicker, darker cloud.', 40, 0, 100, 0.1, 'uDensity'),
   // The cumulus model (src/shaders/cloud/density.glsl): how much of the noise becomes cloud, the
   // vertical profile, and the detail that erodes its edges.
-  num('cloud.coverage', 'Coverage', 'How much of the noise becomes cloud: 0 none, 1 nearly all of its box.', 0.6, 0, 1, 0.01, 'uCoverage'),
+  num('cloud.coverage', 'Coverage', 'How much of the noise becomes cloud: 0 none, 1 nearly all of its box or layer.', 0.6, 0, 1, 0.01, 'uCoverage'),
   num('cloud.profile', 'Profile (stratus–cumulus)', 'The cloud\'s vertical shape: 0 a flat stratus sheet, 1 a tall cumulus with a flat base and billowing top.', 0.75, 0, 1, 0.01, 'uProfile'),
   num('cloud.erosion', 'Erosion', 'How strongly a finer, inverted Worley noise eats the cloud\'s edges into wisps (0 off).', 0.4, 0, 1, 0.01, 'uErosion'),
   num('cloud.erosionFrequency', 'Erosion frequency', 'The eroding noise\'s frequency: higher makes finer wisps.', 6, 1, 16, 0.1, 'uErosionFrequency'),

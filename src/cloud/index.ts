@@ -2,7 +2,7 @@
 // resolve, the shadow map and the baked noise are beside this file.
 import * as THREE from 'three';
 import { MULTI_SCATTER } from '../light';
-import { PERIODIC_BASES, octaveOffset } from '../noise/fbm';
+import { PERIODIC_BASES, octaveOffset, octaveSpin } from '../noise/fbm';
 import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../params';
 import { fbmStats } from '../noise/stats';
 import { objectNoise } from '../object-noise';
@@ -26,6 +26,16 @@ const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn',
 const MAX_OCTAVES = 10;
 /** The cloud's fractal is mapped to [0, 1] as 0.5 ± this many standard deviations of its own. */
 const NOISE_SIGMAS = 2.2;
+/** The layer's base stays this far above the highest terrain: 1 + TERRAIN_REACH × Amplitude, the
+ * planet's fractal reaching about 1.05 at most. */
+const TERRAIN_REACH = 1.05;
+const TERRAIN_CLEARANCE = 0.02;
+/** The thinnest shell the layer keeps, whatever its top says. */
+const MIN_THICKNESS = 0.03;
+const PLANET_CENTRE = new THREE.Vector3(0, 0, 0);
+
+/** Where the cloud is: its box beside the planet, or the layer's shell about the planet's centre. */
+export type CloudVolume = { shape: 'box'; center: THREE.Vector3; halfSize: THREE.Vector3 } | { shape: 'layer'; base: number; top: number };
 
 export interface CloudInputs {
   uSunDirection: { value: THREE.Vector3 };
@@ -66,11 +76,16 @@ export class Cloud {
   private readonly controls: Params['cloud'];
   private time = 0;
   private loop = 0;
+  /** The planet's spin (radians), which the layer turns with, and where it was at the last frame. */
+  private spin = 0;
+  private previousSpin = NaN;
+  private readonly rotation = new THREE.Matrix4();
   /** A setting changed since the last frame: the history is no longer exact. */
   private changed = true;
   private previousTime = NaN;
 
-  constructor(private readonly store: ParamStore, inputs: CloudInputs, center: THREE.Vector3, halfSize: THREE.Vector3, floatTargets: boolean) {
+  constructor(private readonly store: ParamStore, inputs: CloudInputs, private readonly box: { center: THREE.Vector3; halfSize: THREE.Vector3 }, floatTargets: boolean) {
+    const { center, halfSize } = box;
     this.canReuse = floatTargets;
     this.controls = store.params.cloud;
     // The cloud's noise repeats every lattice period, computed or baked alike.
@@ -86,6 +101,8 @@ export class Cloud {
       ...this.perm.uniforms,
       ...this.bake.uniforms,
       uOctaveOffset: { value: Array.from({ length: MAX_OCTAVES }, () => new THREE.Vector3()) },
+      uOctaveSpin: { value: new Array<number>(MAX_OCTAVES).fill(0) },
+      uShell: { value: new THREE.Vector2(1.3, 1.45) },
       uCenter: { value: center.clone() },
       uHalfSize: { value: halfSize.clone() },
       uAdaptive: { value: true },
@@ -108,6 +125,8 @@ export class Cloud {
       uSteps: { value: 64 },
       uLightSteps: { value: 6 },
       uLightOctaves: { value: 4 },
+      uLimbChord: { value: 1 },
+      uPlanetShadow: { value: true },
     };
     const listening = [store.bindUniforms('cloud', this.uniforms), gabor.stop];
     const scatter = {
@@ -127,12 +146,21 @@ export class Cloud {
 
     this.mesh.visible = this.controls.enabled as boolean;
     this.chooseNoise();
+    this.applyShape();
+    for (const path of ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.amplitude', 'planet.enabled']) listening.push(store.on(path, () => this.applyShape()));
     listening.push(
       store.on('cloud.seed', (seed) => this.perm.reseed(seed as number)),
       store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean)),
       store.onAny(() => (this.changed = true)),
     );
     this.stopListening = all(listening);
+  }
+
+  /** Where the cloud is now: the layer's radii as the march uses them (clear of the terrain). */
+  get volume(): CloudVolume {
+    if (this.controls.shape !== 'layer') return { shape: 'box', ...this.box };
+    const shell = this.uniforms.uShell.value;
+    return { shape: 'layer', base: shell.x, top: shell.y };
   }
 
   /** The last finished bake of the basis: its time and the memory the baked textures hold. */
@@ -179,9 +207,14 @@ export class Cloud {
       this.marchTarget.viewport.set(0, 0, res.x, res.y);
     }
 
-    const still = !this.changed && this.previousTime === this.time;
+    const still = !this.changed && this.previousTime === this.time && this.previousSpin === this.spin;
+    // The layer turns with the planet: its history is where the planet's turn since then put it.
+    if (this.controls.shape === 'layer' && Number.isFinite(this.previousSpin)) this.rotation.makeRotationY(this.previousSpin - this.spin);
+    else this.rotation.identity();
+    this.resolve.rotation.value.setFromMatrix4(this.rotation);
     this.output.value = this.resolve.resolve(renderer, camera, still);
     this.previousTime = this.time;
+    this.previousSpin = this.spin;
     this.changed = false;
   }
 
@@ -222,6 +255,43 @@ export class Cloud {
     this.loop = loop;
     const offsets = this.uniforms.uOctaveOffset.value;
     offsets.forEach((o, i) => o.fromArray(octaveOffset(i, time, loop)));
+    this.turnOctaves();
+  }
+
+  /** The planet's spin about its axis (radians): the layer turns with it. */
+  setSpin(angle: number): void {
+    if (angle === this.spin) return;
+    this.spin = angle;
+    this.turnOctaves();
+  }
+
+  /** The layer's octaves: each where the planet's spin and its own drift (octaveSpin) put it. */
+  private turnOctaves(): void {
+    const angles = this.uniforms.uOctaveSpin.value;
+    for (let i = 0; i < angles.length; i++) angles[i] = this.spin + octaveSpin(i, this.time, this.loop);
+  }
+
+  /**
+   * The box, or the layer: its shell clear of the terrain at the planet's Amplitude, and the code
+   * path of the march and the shadow map (not the bakes: the noise is the same).
+   */
+  private applyShape(): void {
+    const layer = this.controls.shape === 'layer';
+    const planet = this.store.params.planet;
+    const clear = planet.enabled ? 1 + TERRAIN_REACH * (planet.amplitude as number) + TERRAIN_CLEARANCE : 0;
+    const base = Math.max(this.controls.layerBase as number, clear);
+    const top = Math.max(this.controls.layerTop as number, base + MIN_THICKNESS);
+    const u = this.uniforms;
+    u.uShell.value.set(base, top);
+    u.uLimbChord.value = 2 * Math.sqrt(top * top - base * base);
+    u.uPlanetShadow.value = planet.enabled as boolean;
+    u.uCenter.value.copy(layer ? PLANET_CENTRE : this.box.center);
+    this.shadow.setVolume(layer ? PLANET_CENTRE : this.box.center, layer ? top : this.box.halfSize.length(), layer);
+    for (const m of this.materials(false)) {
+      setDefine(m, 'CLOUD_LAYER', layer ? '' : undefined);
+      setDefine(m, 'OCTAVE_SPIN', layer ? '' : undefined);
+    }
+    this.changed = true;
   }
 
   /** Bake the noise where it is read and its inputs changed (all of it when `finish`). Draw before the shadow map and the march. */

@@ -7,6 +7,10 @@ import { draw, fullscreen, disposePass, type Pass } from './pass';
 /** Texels a side, and steps through the box per texel. */
 const SHADOW_SIZE = 48;
 const SHADOW_STEPS = 24;
+/** The layer's map spans the whole shell, so it takes more texels for the same detail; its steps
+ * cross the shell's sunward side only. */
+const LAYER_SHADOW_SIZE = 96;
+const LAYER_SHADOW_STEPS = 16;
 
 const X_AXIS = new THREE.Vector3(1, 0, 0), Y_AXIS = new THREE.Vector3(0, 1, 0);
 
@@ -28,6 +32,15 @@ export class ShadowMap {
       uCloudShadows: { value: false },
       uCloudCenter: { value: center.clone() },
     };
+  }
+
+  /** What the map covers: a sphere of `radius` about `center`, the box's or the layer's. */
+  setVolume(center: THREE.Vector3, radius: number, layer: boolean): void {
+    this.uniforms.uCloudCenter.value.copy(center);
+    this.uniforms.uShadowRadius.value = radius;
+    this.pass.material.uniforms.uShadowSteps!.value = layer ? LAYER_SHADOW_STEPS : SHADOW_STEPS;
+    const size = layer ? LAYER_SHADOW_SIZE : SHADOW_SIZE;
+    this.target?.setSize(size, size);
   }
 
   set octaves(n: number) {

@@ -23,6 +23,8 @@ export class TemporalResolve {
   readonly stride = { value: 1 };
   readonly offset = { value: new THREE.Vector2(0, 0) };
   readonly blocks = new THREE.Vector2(1, 1);
+  /** Takes a point where it is now to where it was at the last frame: the layer's turn with the planet. */
+  readonly rotation = { value: new THREE.Matrix3() };
   private readonly pass: Pass;
   private readonly history: [THREE.WebGLRenderTarget, THREE.WebGLRenderTarget];
   private readonly viewProjection = new THREE.Matrix4();
@@ -41,6 +43,7 @@ export class TemporalResolve {
       uResolution: resolution,
       uInverseViewProjection: inverseViewProjection,
       uPreviousViewProjection: { value: new THREE.Matrix4() },
+      uHistoryRotation: this.rotation,
       uHistoryValid: { value: false },
       uStill: { value: false },
     });

@@ -72,6 +72,25 @@ export function octaveOffset(i: number, time: number, loop = 0): [number, number
   return [a * u[0]! + b * e[0], a * u[1]! + b * e[1], a * u[2]! + b * e[2]];
 }
 
+/** The cloud layer's octave i drifts about the planet's axis at this rate (radians per unit of
+ * noise time, against the ground): the octaves take turns east and west, finer ones faster, so the
+ * sum changes as it drifts. */
+export function octaveSpinRate(i: number): number {
+  return (i % 2 === 0 ? 1 : -1) * (0.25 + 0.12 * i);
+}
+
+/**
+ * Octave i's drift angle about the planet's axis at `time`. With a loop (> 0, in the same units)
+ * the nearest whole number of turns a loop (at least one, as the planet's spin does), so the
+ * layer is back where it was when the loop comes round.
+ */
+export function octaveSpin(i: number, time: number, loop = 0): number {
+  const rate = octaveSpinRate(i);
+  if (!(loop > 0)) return rate * time;
+  const turns = Math.max(1, Math.round((Math.abs(rate) * loop) / (2 * Math.PI)));
+  return (Math.sign(rate) * 2 * Math.PI * turns * (time - loop * Math.floor(time / loop))) / loop;
+}
+
 function normalize(v: [number, number, number]): [number, number, number] {
   const n = Math.hypot(...v);
   return [v[0] / n, v[1] / n, v[2] / n];

@@ -23,6 +23,8 @@ uniform ivec2 uOffset;       // which pixel of the block this frame marches
 uniform int uSteps;          // per ray, equal steps from box entry to box exit
 uniform int uLightSteps;
 uniform int uLightOctaves;   // octaves for the light march (its samples only shade)
+uniform float uLimbChord;    // the layer: the longest path through the shell, at the limb
+uniform bool uPlanetShadow;  // the layer: the planet is shown, and shades it
 
 layout(location = 0) out vec4 fragColor;  // premultiplied
 layout(location = 1) out vec4 fragDepth;  // x: the light-weighted distance from the camera
@@ -39,6 +41,8 @@ const float POWDER_DEPTH = 0.1;
 // Exposure of the tone curve, set for the default four scattering octaves: lower than single
 // scattering would want, so their extra light still shades instead of clipping to white.
 const float EXPOSURE = 0.35;
+// The planet's shadow edge on the layer, as a share of the shell's thickness.
+const float SHADOW_SOFTNESS = 0.3;
 
 float henyeyGreenstein(float cosTheta, float g) {
   float g2 = g * g;
@@ -60,6 +64,22 @@ float sceneDistance(vec2 pixel, vec3 ro, vec3 rd) {
   return dot(h.xyz / h.w - uCenter - ro, rd);
 }
 
+// The sunlight the planet leaves at p. The layer beyond the terminator sees the sun only over the
+// planet's edge, through the air below the layer, which the march does not hold: the shadow is
+// cast by the planet with that air, a sphere out to the layer's base, so its base darkens at the
+// terminator and its tops a little further on, as sunset lights them. The box has none.
+float planetShadow(vec3 p, vec3 sun) {
+#ifdef CLOUD_LAYER
+  if (!uPlanetShadow) return 1.0;
+  vec3 q = uCenter + p;
+  float b = dot(q, sun);
+  float edge = uShell.x, soft = SHADOW_SOFTNESS * (uShell.y - uShell.x);
+  return b >= 0.0 ? 1.0 : smoothstep((edge - soft) * (edge - soft), edge * edge, dot(q, q) - b * b);
+#else
+  return 1.0;
+#endif
+}
+
 // Per-pixel start offset: trades step banding for fine grain. A fixed function of the pixel, so
 // frames at one time repeat. Interleaved gradient noise: even, and cheap.
 float jitter(vec2 pixel) {
@@ -71,11 +91,32 @@ void main() {
   vec4 far = uInverseViewProjection * vec4(pixel / uResolution * 2.0 - 1.0, 1.0, 1.0);
   vec3 ro = cameraPosition - uCenter;
   vec3 rd = normalize(far.xyz / far.w - cameraPosition);
+  float tScene = sceneDistance(pixel, ro, rd);
+  // The march covers up to two segments of the ray, [a0, a0 + lenA] and [b0, b0 + lenB], with
+  // equal steps over their joint length; it stops at the scene's depth.
+#ifdef CLOUD_LAYER
+  // The shell: in through the top and down to the base; a ray that passes the base without meeting
+  // the ground (near the limb) goes on through the far side of the shell.
+  vec2 outer = intersectSphere(ro, rd, uShell.y), inner = intersectSphere(ro, rd, uShell.x);
+  float a0 = max(outer.x, 0.0);
+  bool through = inner.y > inner.x && inner.y < tScene;
+  float lenA = (inner.y > inner.x && inner.x > 0.0 ? inner.x : outer.y) - a0;
+  float b0 = through ? max(inner.y, 0.0) : outer.y;
+  float lenB = through ? outer.y - b0 : 0.0;
+  if (outer.y <= outer.x || outer.y <= 0.0) lenA = lenB = 0.0;
+  lenA = max(lenA, 0.0);
+  float span = lenA + lenB;
+  // Steps where density can be: Reference's uSteps whatever the ray; the adaptive levels give a
+  // ray its share of them by its length in the shell, the limb's chord being the longest.
+  int steps = uAdaptive ? int(clamp(ceil(float(uSteps) * span / uLimbChord), float(uSteps / 4), float(uSteps))) : uSteps;
+#else
   vec2 box = intersectBox(ro, rd);
-  box.x = max(box.x, 0.0);
-  float tEnd = min(box.y, sceneDistance(pixel, ro, rd));
+  float a0 = max(box.x, 0.0), lenA = box.y - a0, b0 = box.y, lenB = 0.0, span = lenA;
+  int steps = uSteps;
+#endif
+  float tEnd = min(a0 + span, tScene);
   fragDepth = vec4(0.0);
-  if (tEnd <= box.x) {
+  if (span <= 0.0 || tEnd <= a0) {
     fragColor = vec4(0.0);
     return;
   }
@@ -89,11 +130,15 @@ void main() {
     phases[k] = phase(cosTheta, c);
     c *= MS_ECCENTRICITY;
   }
-  float dt = (box.y - box.x) / float(uSteps);
+  float dt = span / float(steps);
   // The light march's steps grow with the square of the distance: in dense cloud the light is
   // decided within the first few tenths of a unit, where the short steps are, so a few steps
   // agree with many.
+#ifdef CLOUD_LAYER
+  float lightLength = 3.0 * (uShell.y - uShell.x);
+#else
   float lightLength = 0.8 * length(uHalfSize);
+#endif
   float lightSteps = float(uLightSteps);
 
   vec3 sunColor = vec3(1.0, 0.95, 0.85) * 30.0 * uSunlight;
@@ -103,16 +148,18 @@ void main() {
   int marched = 0;
   for (int i = 0; i < MAX_STEPS; i++) {
     // From the entry each time, not summed step by step: no drift past the exit on grazing rays.
-    float t = box.x + dt * (start + float(i));
-    if (i >= uSteps || t >= tEnd) break;
+    float along = dt * (start + float(i));
+    float t = along < lenA ? a0 + along : b0 + (along - lenA);
+    if (i >= steps || t >= tEnd) break;
     if (uAdaptive && transmittance < 0.01) break;
     marched++;
     vec3 p = ro + rd * t;
     float sigma = density(p, uOctaves, true);
     if (sigma > 0.0) {
+      float lit = planetShadow(p, sun);
       float tau = 0.0;
       for (int j = 0; j < MAX_LIGHT_STEPS; j++) {
-        if (j >= uLightSteps) break;
+        if (j >= uLightSteps || lit == 0.0) break;
         float a0 = float(j) / lightSteps, a1 = float(j + 1) / lightSteps, am = (float(j) + 0.5) / lightSteps;
         tau += density(p + sun * (lightLength * am * am), uLightOctaves, false) * lightLength * (a1 * a1 - a0 * a0);
       }
@@ -124,9 +171,9 @@ void main() {
         b *= MS_CONTRIBUTION;
       }
       // Powder: light scattered in needs cloud to scatter in, so thin edges stay darker.
-      direct *= mix(1.0, 1.0 - exp(-2.0 * sigma * POWDER_DEPTH), uPowder);
+      direct *= mix(1.0, 1.0 - exp(-2.0 * sigma * POWDER_DEPTH), uPowder) * lit;
       vec3 up = normalize(uCenter + p);
-      float h = clamp(p.y / uHalfSize.y * 0.5 + 0.5, 0.0, 1.0);
+      float h = clamp(heightFraction(p), 0.0, 1.0);
       float day = max(dot(up, sun), 0.0);
       vec3 ambient = SKY * (0.15 + 0.85 * h) * (0.3 + 0.7 * day) + PLANET_ALBEDO * sunColor * (0.004 * (1.0 - h) * day);
       vec3 inscatter = sunColor * direct + ambient;
@@ -141,7 +188,7 @@ void main() {
   }
   float alpha = 1.0 - transmittance;
   // Where the ray found no cloud, the middle of the box stands in for its depth.
-  fragDepth = vec4(weightSum > 1e-4 ? depthSum / weightSum : 0.5 * (box.x + box.y), 0.0, 0.0, 1.0);
+  fragDepth = vec4(weightSum > 1e-4 ? depthSum / weightSum : a0 + 0.5 * lenA, 0.0, 0.0, 1.0);
 #ifdef MARCH_STATS
   // What the march did, in place of the colour: samples, skipped noise, start offset in steps.
   fragColor = vec4(float(marched), float(min(skippedNoise, 255)), start * 255.0, 255.0) / 255.0;

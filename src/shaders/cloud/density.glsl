@@ -9,6 +9,11 @@ uniform float uCoverage;
 uniform vec3 uCenter;
 uniform vec3 uHalfSize;
 uniform bool uAdaptive;      // skip noise where it cannot make density; off for Reference
+#ifdef CLOUD_LAYER
+// The layer (cloud.shape layer): a shell about the planet's centre (uCenter), from its base to its
+// top radius, kept clear of the terrain (src/cloud/index.ts).
+uniform vec2 uShell;
+#endif
 
 #ifdef MARCH_STATS
 // Test instrumentation (tests/e2e/quality.spec.ts): noise evaluations skipped as empty space.
@@ -39,6 +44,15 @@ float heightProfile(float h) {
   float base = mix(0.3, 0.08, uProfile), top = mix(0.5, 0.98, uProfile);
   float x = (h - base) / (top - base);
   return smoothstep(0.0, 0.06, x) * (1.0 - smoothstep(mix(0.55, 0.15, uProfile), 1.0, x));
+}
+
+// Where p is across the cloud's height, 0 at the bottom and 1 at the top: the box's, or the shell's.
+float heightFraction(vec3 p) {
+#ifdef CLOUD_LAYER
+  return (length(p) - uShell.x) / (uShell.y - uShell.x);
+#else
+  return 0.5 + 0.5 * p.y / uHalfSize.y;
+#endif
 }
 
 // The bounds: zero before the box's walls, so the box never shows, narrower toward a cumulus's top.
@@ -88,7 +102,11 @@ float baseNoise(vec3 p, int octaves, float threshold) {
 
 // The erosion noise at p: it drifts with the base's first octave, so the detail moves with the cloud.
 float detailNoise(vec3 p) {
+#ifdef OCTAVE_SPIN
+  vec3 s = nl_spinY(p, uOctaveSpin[0]) * uErosionFrequency;
+#else
   vec3 s = (p + uOctaveOffset[0] / uFrequency) * uErosionFrequency;
+#endif
 #ifdef BAKED_EROSION
   return texture(uBakedErosion, s / float(EROSION_PERIOD)).r;
 #else
@@ -101,18 +119,27 @@ float detailNoise(vec3 p) {
 // erosion (`eroded` false): fine detail barely changes the light that reaches a point, and it is
 // the costliest noise.
 float density(vec3 p, int octaves, bool eroded) {
+  float h = heightFraction(p);
+#ifdef CLOUD_LAYER
+  // The layer has no walls: the profile across the shell is its only envelope.
+  float envelope = heightProfile(h);
+#else
   vec3 q = p / uHalfSize;
-  float h = 0.5 + 0.5 * q.y;
   float envelope = heightProfile(h) * bounds(q, h);
+#endif
   if (uAdaptive && envelope <= 0.0) {
 #ifdef MARCH_STATS
     skippedNoise++;
 #endif
     return 0.0;
   }
+#ifdef CLOUD_LAYER
+  float coverage = uCoverage;
+#else
   // Coverage thins toward the bounds, as a weather map would, so one cumulus stands in the middle.
   float r = length(q.xz);
   float coverage = uCoverage * (1.0 - 0.45 * r * r);
+#endif
   float d = clamp(remap(baseNoise(p, octaves, 1.0 - coverage), 1.0 - coverage, 1.0, 0.0, 1.0), 0.0, 1.0) * envelope;
   if (d > 0.0 && eroded && uErosion > 0.0) {
     float detail = detailNoise(p);
@@ -131,6 +158,15 @@ vec2 intersectBox(vec3 ro, vec3 rd) {
   vec3 t0 = (-uHalfSize - ro) * inv, t1 = (uHalfSize - ro) * inv;
   vec3 lo = min(t0, t1), hi = max(t0, t1);
   return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+}
+
+// Ray/sphere about the centre, radius r; x = entry, y = exit (y < x: miss).
+vec2 intersectSphere(vec3 ro, vec3 rd, float r) {
+  float b = dot(ro, rd), c = dot(ro, ro) - r * r;
+  float disc = b * b - c;
+  if (disc < 0.0) return vec2(1e9, -1e9);
+  float s = sqrt(disc);
+  return vec2(-b - s, -b + s);
 }
 
 #endif

@@ -1,7 +1,7 @@
 // Temporal reuse: the cloud at full cloud-target resolution from this frame's partial march and
 // the last frame's result. A pixel marched this frame takes its new value. Any other pixel finds
 // where its cloud was last frame (its ray, to the depth the nearest new sample saw, through last
-// frame's camera) and takes the history there, clamped to the range of this frame's nearby new
+// frame's camera, and for the layer back through the planet's turn) and takes the history there, clamped to the range of this frame's nearby new
 // samples around it, so what moved or billowed cannot linger as a ghost. When nothing changed since last
 // frame the history is exact and used as it is: a still scene converges to the full march.
 precision highp float;
@@ -15,6 +15,7 @@ uniform ivec2 uBlocks;            // how many march texels are in use
 uniform vec2 uResolution;
 uniform mat4 uInverseViewProjection;
 uniform mat4 uPreviousViewProjection;
+uniform mat3 uHistoryRotation;    // the layer: where the planet's turn since last frame took a point from
 uniform bool uHistoryValid;
 uniform bool uStill;              // same camera, time and settings as last frame
 
@@ -55,7 +56,7 @@ void main() {
     vec4 far = uInverseViewProjection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
     vec3 rd = normalize(far.xyz / far.w - cameraPosition);
     float depth = texelFetch(uCurrentDepth, clamp(near, ivec2(0), uBlocks - 1), 0).x;
-    vec4 clip = uPreviousViewProjection * vec4(cameraPosition + rd * depth, 1.0);
+    vec4 clip = uPreviousViewProjection * vec4(uHistoryRotation * (cameraPosition + rd * depth), 1.0);
     previous = clip.xy / clip.w * 0.5 + 0.5;
   }
   if (any(lessThan(previous, vec2(0.0))) || any(greaterThan(previous, vec2(1.0)))) {

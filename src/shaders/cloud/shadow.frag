@@ -1,5 +1,5 @@
 // The cloud's shadow, seen from the sun: each texel marches one ray along the sunlight through
-// the box and keeps what the planet needs to shade any point on it (a "Beer shadow map"): the
+// the box (or the layer's shell) and keeps what the planet needs to shade any point on it (a "Beer shadow map"): the
 // depth where the cloud begins, its mean extinction beyond, and the whole optical depth. The
 // planet's transmittance at depth d is then exp(-min(total, mean * (d - front))).
 precision highp float;
@@ -22,11 +22,19 @@ void main() {
   vec2 xy = (vUv * 2.0 - 1.0) * uShadowRadius;
   // From the sun's side of the box, away from the sun.
   vec3 origin = uShadowRight * xy.x + uShadowUp * xy.y + uShadowToSun * uShadowRadius;
-  float dt = 2.0 * uShadowRadius / float(uShadowSteps);
+#ifdef CLOUD_LAYER
+  // The layer: only the shell's sunward crossing, down to its base. The ground lies below it, and
+  // what lies beyond the planet is in the planet's own shadow.
+  vec2 outer = intersectSphere(origin, -uShadowToSun, uShell.y), inner = intersectSphere(origin, -uShadowToSun, uShell.x);
+  float t0 = outer.x, span = outer.y > outer.x ? (inner.y > inner.x ? inner.x : outer.y) - t0 : 0.0;
+#else
+  float t0 = 0.0, span = 2.0 * uShadowRadius;
+#endif
+  float dt = span / float(uShadowSteps);
   float front = -1.0, back = 0.0, tau = 0.0;
   for (int i = 0; i < MAX_SHADOW_STEPS; i++) {
-    if (i >= uShadowSteps) break;
-    float t = dt * (float(i) + 0.5);
+    if (i >= uShadowSteps || span <= 0.0) break;
+    float t = t0 + dt * (float(i) + 0.5);
     float sigma = density(origin - uShadowToSun * t, uShadowOctaves, false);
     if (sigma > 0.0) {
       if (front < 0.0) front = t - 0.5 * dt;

@@ -50,6 +50,20 @@ struct Fbm {
 // moves); GL's default, zero, for whatever does not.
 uniform vec3 uOctaveOffset[MAX_OCTAVES];
 
+#ifdef OCTAVE_SPIN
+// The cloud layer (src/cloud): each octave turns about the planet's axis by its own angle (the
+// planet's spin plus its drift, src/noise/fbm.ts octaveSpin) instead of sliding, so its features
+// drift along the lines of latitude, with no seam and no pole.
+uniform float uOctaveSpin[MAX_OCTAVES];
+vec3 nl_spinY(vec3 p, float angle) {
+  float c = cos(angle), s = sin(angle);
+  return vec3(c * p.x - s * p.z, p.y, s * p.x + c * p.z);
+}
+vec3 nl_octavePoint(vec3 p, int i, float freq) { return nl_spinY(p, uOctaveSpin[i]) * freq; }
+#else
+vec3 nl_octavePoint(vec3 p, int i, float freq) { return p * freq + uOctaveOffset[i]; }
+#endif
+
 // Octave i's frequency (src/noise/fbm.ts octaveFrequency): with TILE_OCTAVES (a period is set) a
 // whole multiple of the first's, so every octave repeats within the first octave's period.
 float octaveFrequency(Fbm s, float multiple) {
@@ -159,7 +173,7 @@ float fbmSumAbove(vec3 p, Fbm s, float floorValue, float octaveBound) {
   amp = 1.0;
   for (int i = 0; i < MAX_OCTAVES; i++) {
     if (i >= s.octaves) break;
-    sum += amp * shapeOctave(basisNoise3(p * octaveFrequency(s, multiple) + uOctaveOffset[i], s));
+    sum += amp * shapeOctave(basisNoise3(nl_octavePoint(p, i, octaveFrequency(s, multiple)), s));
     left -= amp;
     if (sum + left * octaveBound < floorValue * norm) break;
     multiple *= s.lacunarity;
