@@ -45,6 +45,8 @@ const T = 2;
 // The animated run: 24 frames 0.1 s apart (the 100 ms budget's frame interval), 0.5° a frame.
 const SEQUENCE = { frames: 24, dt: 0.1, orbit: 0.5, measured: 12 };
 const BASES_ONLY = process.argv.includes('--bases-only');
+// `--layer-only`: the cloud layer's runs alone.
+const LAYER_ONLY = process.argv.includes('--layer-only');
 const NO_BASES = process.argv.includes('--no-bases');
 const NO_README = process.argv.includes('--no-readme');
 const README_FROM = arg('readme-from', null);
@@ -62,6 +64,9 @@ const runName = ({ quality, noise }) => `${quality}${noise === 'procedural' ? '-
 const ONLY = arg('runs', null)?.split(',');
 const RUN_LIST = RUNS.filter((r) => !ONLY || ONLY.includes(runName(r)));
 
+// The cloud layer: the Weather preset, measured at these levels against its own Reference.
+const LAYER_QUERY = 'preset=Weather';
+const LAYER_LEVELS = ['high', 'medium', 'low'];
 // Motion, planet off: the animated run at each frame interval, for these baked levels. Each
 // interval costs one Reference frame a size (about 45 s at 1280x720 on 2 cores).
 const MOTION_LEVELS = ['low', 'medium', 'high'];
@@ -91,6 +96,12 @@ const sizeName = (size) => size.replace('x', '×');
 const ISSUE_SIZES = ['640x360', '1280x720'];
 const goal = (op, value, { at = null, text = `${op} ${value}` } = {}) => ({ op, value, at, text: at ? `${text} at ${at.map(sizeName).join(' and ')}` : text });
 const MET = { '≥': (v, t) => v >= t, '≤': (v, t) => v <= t, '<': (v, t) => v < t, '=': (v, t) => v === t };
+// Issue 19's targets for the layer, at 640×360.
+const LAYER_TARGETS = {
+  stillSsim: goal('≥', 0.97, { at: ['640x360'] }),
+  animatedSsim: goal('≥', 0.95, { at: ['640x360'] }),
+  animatedMs: goal('≤', 100, { at: ['640x360'], text: '≤ 100 ms' }),
+};
 const MOTION_TARGETS = {
   0.1: { low: goal('≥', 0.97, { at: ISSUE_SIZES }), medium: goal('≥', 0.975, { at: ISSUE_SIZES }), high: goal('≥', 0.98, { at: ISSUE_SIZES }) },
   0.2: { low: goal('≥', 0.96, { at: ['640x360'] }), medium: goal('≥', 0.96, { at: ['640x360'] }), high: goal('≥', 0.96, { at: ['640x360'] }) },
@@ -211,6 +222,46 @@ async function basisCosts(page) {
   }, BASES);
 }
 
+/** The animated run: from the converged still at T and the start view, `frames` frames dt apart; their wall times. */
+async function animate(page, dt, frames, orbit) {
+  return page.evaluate(async ({ t, dt, frames, orbit }) => {
+    window.noiseLab.app.view.reset();
+    await window.noiseLab.renderAt(t);
+    return window.noiseLab.app.renderSequence(t, dt, frames, { orbit });
+  }, { t: T, dt, frames, orbit });
+}
+/**
+ * The cloud layer (the Weather preset) at one size: Reference still at T and where the animated
+ * run ends, then each of LAYER_LEVELS still and animated against it, as the box's levels are.
+ */
+async function measureLayer(page, base, size) {
+  await open(page, base, `${LAYER_QUERY}&t=${T}&cloud.quality=reference`);
+  const ref = await referencePicture(page, T);
+  const refFrame = await time(page, REFERENCE_FRAMES, 0);
+  await toSequenceEnd(page);
+  const refEnd = await referencePicture(page, T + SEQUENCE.dt * (SEQUENCE.frames - 1));
+  save(`${size}-layer-reference`, ref.picture);
+  save(`${size}-layer-reference-animated`, refEnd.picture);
+  console.log(`${size} layer reference: frame ${refFrame.wall.toFixed(0)} ms; the layer covers ${ref.pixels} pixels`);
+  const runs = [];
+  for (const quality of LAYER_LEVELS) {
+    await open(page, base, `${LAYER_QUERY}&t=${T}&cloud.quality=${quality}`);
+    const frame = await time(page);
+    const picture = await still(page);
+    const sequenceMs = await animate(page, SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit);
+    const last = await shot(page);
+    save(`${size}-layer-${quality}`, picture);
+    save(`${size}-layer-${quality}-animated`, last);
+    const run = {
+      quality,
+      still: { frameMs: frame.wall, gpuMs: frame.gpu, ssim: maskedSsim(picture, ref.picture, ref.mask) },
+      animated: { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), wallMs: sequenceMs, ssim: maskedSsim(last, refEnd.picture, refEnd.mask) },
+    };
+    runs.push(run);
+    console.log(`${size} layer ${quality.padEnd(6)} still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}; animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}`);
+  }
+  return { size, query: LAYER_QUERY, reference: { frameMs: refFrame.wall, cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels }, runs };
+}
 async function open(page, base, query) {
   await page.goto(`${base}?${query}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
   await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 600_000 });
@@ -317,7 +368,7 @@ async function measure() {
   const results = {
     date: new Date().toISOString(), machine: `${os.cpus().length} × ${os.cpus()[0]?.model ?? 'CPU'}, ${Math.round(os.totalmem() / 2 ** 30)} GiB`, browser: browser.version(), flags,
     frames: FRAMES, warmup: WARMUP, referenceFrames: REFERENCE_FRAMES, t: T, sequence: SEQUENCE, sizes: SIZES.map(([w, h]) => `${w}x${h}`),
-    motionDts: MOTION_DTS, pausedSequence: PAUSED, reference: [], runs: [], motion: [], paused: [], look: [], seconds: { sizes: {} },
+    motionDts: MOTION_DTS, pausedSequence: PAUSED, reference: [], runs: [], motion: [], paused: [], look: [], layer: [], seconds: { sizes: {} },
   };
   try {
     mkdirSync(PICTURES, { recursive: true });
@@ -327,7 +378,7 @@ async function measure() {
       page.setDefaultTimeout(1_800_000);
       page.on('console', (m) => m.type() === 'error' && console.error(`  console: ${m.text()}`));
       const t0 = Date.now();
-      if (!results.bases && !NO_BASES) {
+      if (!results.bases && !NO_BASES && !LAYER_ONLY) {
         await open(page, base, `t=${T}&cloud.enabled=false&planet.enabled=false`);
         results.renderer ??= await page.evaluate(() => window.noiseLab.app.rendererName());
         results.bases = await basisCosts(page);
@@ -336,6 +387,13 @@ async function measure() {
         if (BASES_ONLY) break;
       }
       const phases = (results.seconds.sizes[size] = { bases: seconds(t0) });
+      const tLayer = Date.now();
+      results.layer.push(await measureLayer(page, base, size));
+      phases.layer = seconds(tLayer);
+      if (LAYER_ONLY) {
+        await page.close();
+        continue;
+      }
 
       // Reference: the still and the animated run's last frame, and its own cost.
       const t1 = Date.now();
@@ -398,12 +456,7 @@ async function measure() {
         const planet = await time(page);
         await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
 
-        // Animated, from the converged still at T and the start view.
-        const sequence = async (dt, frames, orbit) => page.evaluate(async ({ t, dt, frames, orbit }) => {
-          window.noiseLab.app.view.reset();
-          await window.noiseLab.renderAt(t);
-          return window.noiseLab.app.renderSequence(t, dt, frames, { orbit });
-        }, { t: T, dt, frames, orbit });
+        const sequence = (dt, frames, orbit) => animate(page, dt, frames, orbit);
         const sequenceMs = await sequence(SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit);
         const last = await shot(page);
 
@@ -496,6 +549,18 @@ function levelsTables(results) {
   }).join('\n\n');
 }
 
+function layerRows(results) {
+  const run = (s, q) => results.layer.find((l) => l.size === s)?.runs.find((r) => r.quality === q);
+  return LAYER_LEVELS.flatMap((q) => [
+    { measure: `${cap(q)}, still: whole frame`, value: (s) => run(s, q)?.still.frameMs, target: null, format: fixed(0, ' ms') },
+    { measure: `${cap(q)}, still: SSIM`, value: (s) => run(s, q)?.still.ssim, target: q === 'high' ? LAYER_TARGETS.stillSsim : null, format: fixed(3) },
+    { measure: `${cap(q)}, animated (0.1 s a frame): whole frame`, value: (s) => run(s, q)?.animated.frameMs, target: q === 'high' ? LAYER_TARGETS.animatedMs : null, format: fixed(1, ' ms') },
+    { measure: `${cap(q)}, animated: SSIM of the last frame`, value: (s) => run(s, q)?.animated.ssim, target: q === 'high' ? LAYER_TARGETS.animatedSsim : null, format: fixed(3) },
+  ]).concat([
+    { measure: 'Reference: whole frame', value: (s) => results.layer.find((l) => l.size === s)?.reference.frameMs, target: null, format: fixed(0, ' ms') },
+    { measure: 'Layer pixels at t = 2 (Reference)', value: (s) => results.layer.find((l) => l.size === s)?.reference.cloudPixels, target: null, format: (v) => v.toLocaleString('en-US') },
+  ]);
+}
 function basesTable(results) {
   const perlin = results.bases[0].nsPerSample;
   return [
@@ -582,12 +647,13 @@ function blocks(results) {
     bases: results.bases ? basesTable(results) : null,
     look: results.look?.length ? targetTable(lookRows(results), sizes) : null,
     motion: results.motion?.length || results.paused?.length ? targetTable(motionRows(results), sizes) : null,
+    layer: results.layer?.length ? targetTable(layerRows(results), sizes) : null,
   };
 }
 
 /** Every target measured, and whether it is met. */
 function checks(results) {
-  const groups = { look: results.look?.length ? lookRows(results) : [], motion: results.motion?.length || results.paused?.length ? motionRows(results) : [] };
+  const groups = { look: results.look?.length ? lookRows(results) : [], motion: results.motion?.length || results.paused?.length ? motionRows(results) : [], layer: results.layer?.length ? layerRows(results) : [] };
   return Object.entries(groups).flatMap(([group, rows]) => rows.flatMap((row) => sizesOf(results).map((size) => ({ group, size, measure: row.measure, target: row.target?.text, ...judge(row, size) })).filter((c) => c.met !== null)));
 }
 
@@ -622,7 +688,8 @@ if (!README_FROM) {
   for (const r of results.runs) {
     console.log(`${r.size.padEnd(9)} ${r.quality.padEnd(8)} ${r.noise.padEnd(11)} ${r.level.padEnd(8)} ${pad(r.still.frameMs.toFixed(0), 8)}  ${r.still.ssim.toFixed(4)} ${pad(r.animated.frameMs.toFixed(1), 11)}  ${r.animated.ssim.toFixed(4)} ${pad(r.bake ? r.bake.ms.toFixed(0) : '', 8)}`);
   }
-  const { look, motion } = blocks(results);
+  const { look, motion, layer } = blocks(results);
+  if (layer) console.log(`\nLayer\n${layer}`);
   if (look) console.log(`\nLook\n${look}`);
   if (motion) console.log(`\nMotion\n${motion}`);
   const missed = results.checks.filter((c) => !c.met);

@@ -66,8 +66,11 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
       if (scene) return false;
       // The slice is stored over one period: it needs its source's.
       const stores = can.storeSlice && tilePeriod(p[p.explorer.source as 'planet' | 'cloud']) > 0;
-      if (key === 'storage') return stores;
-      if (key === 'texels') return stores && p.explorer.storage === 'baked';
+      // A sphere's surface has no depth to slide, no lattice lines to draw and nothing stored.
+      const plane = p.explorer.surface === 'plane';
+      if (key === 'storage') return plane && stores;
+      if (key === 'texels') return plane && stores && p.explorer.storage === 'baked';
+      if (key === 'z' || key === 'lattice') return plane;
       return true;
     }
     case 'export':

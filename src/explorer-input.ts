@@ -61,7 +61,7 @@ export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, 
   const zoomAbout = (factor: number, x: number, y: number): void => {
     const e = store.params.explorer;
     const rect = canvas.getBoundingClientRect();
-    const [px, py] = app.explorer.pointAt(x, y, rect.width);
+    const [px, py] = app.explorer.viewAt(x, y, rect.width);
     const width = Math.min(400, Math.max(0.05, (e.width as number) * factor));
     const k = width / (e.width as number);
     // Keep the point under the pointer where it is.
@@ -77,6 +77,11 @@ export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, 
     if (!at || !active()) return;
     const rect = canvas.getBoundingClientRect();
     const p = app.explorer.pointAt(at.x, at.y, rect.width);
+    if (!p) {
+      info.showCursor('beyond the poles');
+      delete canvas.dataset.readout;
+      return;
+    }
     const source = app.explorer.source;
     const noise = objectNoise(store.params, source, app.time);
     const s = noise.settings;

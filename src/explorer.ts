@@ -47,7 +47,7 @@ export class Explorer {
    * scene's framing, clear of the panel and the overlays.
    */
   constructor(private readonly store: ParamStore, cloudOffsets: { value: THREE.Vector3[] }, readonly canStore: boolean, private readonly centre: () => { x: number; y: number }) {
-    this.shared = { ...store.uniforms('explorer'), uResolution: { value: new THREE.Vector2(1, 1) }, uCentre: { value: new THREE.Vector2() }, uStored: { value: null }, uStoredCells: { value: 1 }, uRegionOrigin: { value: new THREE.Vector2() }, uRegionStep: { value: 1 } };
+    this.shared = { ...store.uniforms('explorer'), uResolution: { value: new THREE.Vector2(1, 1) }, uCentre: { value: new THREE.Vector2() }, uStored: { value: null }, uStoredCells: { value: 1 }, uRegionOrigin: { value: new THREE.Vector2() }, uRegionStep: { value: 1 }, uSurfaceRadius: { value: 1 } };
     this.listening.push(store.bindUniforms('explorer', this.shared));
     const palette = store.uniforms('planet');
     this.listening.push(store.bindUniforms('planet', palette));
@@ -106,17 +106,31 @@ export class Explorer {
     return tilePeriod(this.store.params[this.source]);
   }
 
-  /** Whether the slice is read from the stored texture: asked for, a period set, float targets. */
+  /** Whether the slice is read from the stored texture: asked for, a period set, float targets, a plane. */
   get storing(): boolean {
-    return this.store.params.explorer.storage === 'baked' && this.period > 0 && this.canStore;
+    const e = this.store.params.explorer;
+    return e.storage === 'baked' && e.surface === 'plane' && this.period > 0 && this.canStore;
   }
 
-  /** The slice point under a canvas position (CSS pixels from the top left of a canvas `width` wide). */
-  pointAt(x: number, y: number, width: number): [number, number, number] {
+  /** The radius of the sphere the view unrolls: the planet's surface, or the middle of the cloud layer's shell. */
+  get surfaceRadius(): number {
+    const cloud = this.store.params.cloud;
+    return this.source === 'cloud' && cloud.shape === 'layer' ? 0.5 * ((cloud.layerBase as number) + (cloud.layerTop as number)) : 1;
+  }
+
+  /** The view's own coordinates under a canvas position (CSS pixels from the top left of a canvas `width` wide). */
+  viewAt(x: number, y: number, width: number): [number, number] {
     const e = this.store.params.explorer;
     const perPixel = (e.width as number) / width;
     const c = this.centre();
-    return [(e.x as number) + (x - c.x) * perPixel, (e.y as number) - (y - c.y) * perPixel, e.z as number];
+    return [(e.x as number) + (x - c.x) * perPixel, (e.y as number) - (y - c.y) * perPixel];
+  }
+
+  /** The noise's point under a canvas position: on the slice, or on the unrolled sphere (null beyond its poles). */
+  pointAt(x: number, y: number, width: number): [number, number, number] | null {
+    const [u, v] = this.viewAt(x, y, width);
+    const e = this.store.params.explorer;
+    return e.surface === 'sphere' ? unrollSphere(u, v, this.surfaceRadius) : [u, v, e.z as number];
   }
 
   /** Draw the slice at scene time `time` into the current render target (the canvas), `width` × `height` pixels. */
@@ -126,6 +140,7 @@ export class Explorer {
     const material = this.materials[this.source];
     this.prepareLevels[this.source]();
     (this.shared.uResolution!.value as THREE.Vector2).set(width, height);
+    this.shared.uSurfaceRadius!.value = this.surfaceRadius;
     // CSS pixels from the top left to drawing-buffer pixels from the bottom left.
     const c = this.centre(), k = width / Math.max(1, renderer.domElement.clientWidth);
     (this.shared.uCentre!.value as THREE.Vector2).set(c.x * k, height - c.y * k);
@@ -236,4 +251,15 @@ export class Explorer {
     for (const p of this.perms) p.dispose();
     this.storedTarget?.dispose();
   }
+}
+
+/**
+ * The point of a sphere of radius r about the centre at view coordinates (u, v), read as arc
+ * lengths: longitude u / r from +z toward +x, latitude v / r. Null beyond the poles. Mirrors
+ * explorer.frag's.
+ */
+export function unrollSphere(u: number, v: number, r: number): [number, number, number] | null {
+  const lon = u / r, lat = v / r;
+  if (Math.abs(lat) > Math.PI / 2) return null;
+  return [r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon)];
 }

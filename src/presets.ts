@@ -9,6 +9,14 @@ export interface Preset {
 export const PRESETS: readonly Preset[] = [
   { name: 'Blue marble', values: {} },
   {
+    // Blue marble under a layer of broken cumulus, its warp swirling it into weather systems.
+    name: 'Weather',
+    values: {
+      'cloud.shape': 'layer', 'cloud.layerBase': 1.28, 'cloud.layerTop': 1.38, 'cloud.coverage': 0.5, 'cloud.profile': 0.6,
+      'cloud.frequency': 1.8, 'cloud.warp': 0.6, 'cloud.erosion': 0.35, 'cloud.erosionFrequency': 7, 'cloud.density': 30,
+    },
+  },
+  {
     name: 'Rocky moon',
     values: {
       'planet.palette': 'lunar', 'planet.fractal': 'ridged', 'planet.octaves': 6, 'planet.persistence': 0.45,
@@ -20,6 +28,8 @@ export const PRESETS: readonly Preset[] = [
     values: {
       'planet.seaLevel': 0.5, 'planet.amplitude': 0.12, 'planet.frequency': 2.4, 'planet.octaves': 7,
       'planet.seed': 3, 'cloud.coverage': 0.5, 'cloud.density': 25, 'cloud.profile': 0.45,
+      // Low, thin sheets over the sea: the terrain is low, so the layer can be too.
+      'cloud.shape': 'layer', 'cloud.layerBase': 1.18, 'cloud.layerTop': 1.3, 'cloud.frequency': 2.2, 'cloud.warp': 0.4,
     },
   },
   {
@@ -30,6 +40,7 @@ export const PRESETS: readonly Preset[] = [
     },
   },
   {
+    // A box: one towering storm, lit from the side, is the bench the cloud model grew on.
     name: 'Storm cloud',
     values: {
       'cloud.density': 90, 'cloud.coverage': 0.75, 'cloud.profile': 1, 'cloud.erosion': 0.3, 'cloud.octaves': 6, 'cloud.persistence': 0.58,

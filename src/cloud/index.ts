@@ -2,7 +2,7 @@
 // resolve, the shadow map and the baked noise are beside this file.
 import * as THREE from 'three';
 import { MULTI_SCATTER } from '../light';
-import { PERIODIC_BASES, octaveOffset, octaveSpin } from '../noise/fbm';
+import { PERIODIC_BASES, layerFlow, octaveFrequency, octaveOffset, octaveSpin } from '../noise/fbm';
 import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../params';
 import { fbmStats } from '../noise/stats';
 import { objectNoise } from '../object-noise';
@@ -79,6 +79,7 @@ export class Cloud {
   /** The planet's spin (radians), which the layer turns with, and where it was at the last frame. */
   private spin = 0;
   private previousSpin = NaN;
+  private previousTurn = NaN;
   private readonly rotation = new THREE.Matrix4();
   /** A setting changed since the last frame: the history is no longer exact. */
   private changed = true;
@@ -102,6 +103,7 @@ export class Cloud {
       ...this.bake.uniforms,
       uOctaveOffset: { value: Array.from({ length: MAX_OCTAVES }, () => new THREE.Vector3()) },
       uOctaveSpin: { value: new Array<number>(MAX_OCTAVES).fill(0) },
+      uLayerTurn: { value: 0 },
       uShell: { value: new THREE.Vector2(1.3, 1.45) },
       uCenter: { value: center.clone() },
       uHalfSize: { value: halfSize.clone() },
@@ -140,7 +142,7 @@ export class Cloud {
 
     for (const m of this.materials(true)) listening.push(store.bindDefines('cloud', m), followCode(store, 'cloud', m));
     for (const path of BAKE_INPUTS) listening.push(store.on(path, () => this.bake.invalidate()));
-    for (const key of NOISE_INPUTS) listening.push(store.on(`cloud.${key}`, () => this.standardise()));
+    for (const key of NOISE_INPUTS) listening.push(store.on(`cloud.${key}`, () => (this.standardise(), this.turnOctaves())));
     this.standardise();
     for (const path of ['cloud.noiseSource', 'cloud.basis', 'cloud.period']) listening.push(store.on(path, () => this.chooseNoise()));
 
@@ -208,13 +210,16 @@ export class Cloud {
     }
 
     const still = !this.changed && this.previousTime === this.time && this.previousSpin === this.spin;
-    // The layer turns with the planet: its history is where the planet's turn since then put it.
-    if (this.controls.shape === 'layer' && Number.isFinite(this.previousSpin)) this.rotation.makeRotationY(this.previousSpin - this.spin);
+    // The layer turns with the planet and its flow: its history is where that turn since the last
+    // frame put it.
+    const turn = this.uniforms.uLayerTurn.value;
+    if (this.controls.shape === 'layer' && Number.isFinite(this.previousTurn)) this.rotation.makeRotationY(this.previousTurn - turn);
     else this.rotation.identity();
     this.resolve.rotation.value.setFromMatrix4(this.rotation);
     this.output.value = this.resolve.resolve(renderer, camera, still);
     this.previousTime = this.time;
     this.previousSpin = this.spin;
+    this.previousTurn = turn;
     this.changed = false;
   }
 
@@ -265,10 +270,14 @@ export class Cloud {
     this.turnOctaves();
   }
 
-  /** The layer's octaves: each where the planet's spin and its own drift (octaveSpin) put it. */
+  /** The layer: where the planet's spin and the flow turn it, and each octave's own drift in it. */
   private turnOctaves(): void {
+    this.uniforms.uLayerTurn.value = this.spin + layerFlow(this.time, this.loop);
     const angles = this.uniforms.uOctaveSpin.value;
-    for (let i = 0; i < angles.length; i++) angles[i] = this.spin + octaveSpin(i, this.time, this.loop);
+    const settings = fbmOf(this.controls);
+    const shell = this.uniforms.uShell.value;
+    const radius = 0.5 * (shell.x + shell.y);
+    for (let i = 0; i < angles.length; i++) angles[i] = octaveSpin(i, this.time, this.loop, radius * octaveFrequency(settings, i));
   }
 
   /**
@@ -285,6 +294,7 @@ export class Cloud {
     u.uShell.value.set(base, top);
     u.uLimbChord.value = 2 * Math.sqrt(top * top - base * base);
     u.uPlanetShadow.value = planet.enabled as boolean;
+    this.turnOctaves();
     u.uCenter.value.copy(layer ? PLANET_CENTRE : this.box.center);
     this.shadow.setVolume(layer ? PLANET_CENTRE : this.box.center, layer ? top : this.box.halfSize.length(), layer);
     for (const m of this.materials(false)) {

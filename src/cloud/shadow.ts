@@ -9,8 +9,8 @@ const SHADOW_SIZE = 48;
 const SHADOW_STEPS = 24;
 /** The layer's map spans the whole shell, so it takes more texels for the same detail; its steps
  * cross the shell's sunward side only. */
-const LAYER_SHADOW_SIZE = 96;
-const LAYER_SHADOW_STEPS = 16;
+const LAYER_SHADOW_SIZE = 64;
+const LAYER_SHADOW_STEPS = 12;
 
 const X_AXIS = new THREE.Vector3(1, 0, 0), Y_AXIS = new THREE.Vector3(0, 1, 0);
 

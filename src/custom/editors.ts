@@ -119,8 +119,10 @@ export class CodeEditors {
     const noise = objectNoise(p, source);
     const canvas = app.renderer.domElement;
     const w = Math.max(1, canvas.clientWidth), h = Math.max(1, canvas.clientHeight);
-    const [x0, y0, z] = app.explorer.pointAt(0, h, w);
-    const [x1, y1] = app.explorer.pointAt(w, 0, w);
+    // Over the flat slice the view shows (or would show, when it unrolls a sphere).
+    const [x0, y0] = app.explorer.viewAt(0, h, w);
+    const [x1, y1] = app.explorer.viewAt(w, 0, w);
+    const z = p.explorer.z as number;
     const n = READOUT_GRID, f = noise.settings.frequency;
     const points = new Float32Array(3 * n * n);
     for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {

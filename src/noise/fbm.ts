@@ -72,23 +72,37 @@ export function octaveOffset(i: number, time: number, loop = 0): [number, number
   return [a * u[0]! + b * e[0], a * u[1]! + b * e[1], a * u[2]! + b * e[2]];
 }
 
-/** The cloud layer's octave i drifts about the planet's axis at this rate (radians per unit of
- * noise time, against the ground): the octaves take turns east and west, finer ones faster, so the
- * sum changes as it drifts. */
-export function octaveSpinRate(i: number): number {
-  return (i % 2 === 0 ? 1 : -1) * (0.25 + 0.12 * i);
+/** The cloud layer's weather turns about the planet's axis against the ground at this rate
+ * (radians per unit of noise time), all of it at once, so the systems keep their shape. */
+export const LAYER_FLOW = 0.3;
+/** How fast the layer's octaves drift within the flow, against the box's billowing: weather on a
+ * planet's scale changes more slowly than it travels. */
+export const LAYER_EVOLUTION = 0.25;
+
+/** A looped angle: the nearest whole number of turns a loop (at least one), as the planet's spin
+ * makes. The loop's phase, 0 to 2π. */
+const loopPhase = (time: number, loop: number): number => (2 * Math.PI * (time - loop * Math.floor(time / loop))) / loop;
+
+/**
+ * The cloud layer's flow at `time`: its angle about the planet's axis against the ground. With a
+ * loop (> 0, in the same units), the nearest whole number of turns a loop, at least one.
+ */
+export function layerFlow(time: number, loop = 0): number {
+  if (!(loop > 0)) return LAYER_FLOW * time;
+  return Math.max(1, Math.round((LAYER_FLOW * loop) / (2 * Math.PI))) * loopPhase(time, loop);
 }
 
 /**
- * Octave i's drift angle about the planet's axis at `time`. With a loop (> 0, in the same units)
- * the nearest whole number of turns a loop (at least one, as the planet's spin does), so the
- * layer is back where it was when the loop comes round.
+ * The cloud layer's octave i: its own drift angle about the planet's axis within the flow, at
+ * `time`. It drifts along its lines of latitude at LAYER_EVOLUTION times octaveDrift's speed in its
+ * own lattice cells, east and west in turn, so the sum changes as it goes as the box's does, and
+ * fine octaves do not race through their cells. `cellsPerRadian`: the octave's cells along a radian of the layer's
+ * equator (its radius times its frequency). With a loop, it swings out at that speed and back (a
+ * sine closing every loop).
  */
-export function octaveSpin(i: number, time: number, loop = 0): number {
-  const rate = octaveSpinRate(i);
-  if (!(loop > 0)) return rate * time;
-  const turns = Math.max(1, Math.round((Math.abs(rate) * loop) / (2 * Math.PI)));
-  return (Math.sign(rate) * 2 * Math.PI * turns * (time - loop * Math.floor(time / loop))) / loop;
+export function octaveSpin(i: number, time: number, loop: number, cellsPerRadian: number): number {
+  const rate = (LAYER_EVOLUTION * (i % 2 === 0 ? 1 : -1) * Math.hypot(...octaveDrift(i))) / cellsPerRadian;
+  return loop > 0 ? (rate * loop * Math.sin(loopPhase(time, loop))) / (2 * Math.PI) : rate * time;
 }
 
 function normalize(v: [number, number, number]): [number, number, number] {

@@ -165,7 +165,7 @@ test.describe('custom basis', () => {
     expect(diffFraction(viridis, await shoot(page), 8)).toBeGreaterThan(0.01);
     // The readout is the custom noise at the point under the pointer (above the editor's sheet).
     const box = (await page.locator('#scene').boundingBox())!;
-    const p = await page.evaluate(() => window.noiseLab!.app.explorer.pointAt(60, 40, window.noiseLab!.app.canvas.getBoundingClientRect().width));
+    const p = await page.evaluate(() => window.noiseLab!.app.explorer.pointAt(60, 40, window.noiseLab!.app.canvas.getBoundingClientRect().width)!);
     const expected = (await sample(page, 'planet', new Float32Array(p)))[0]!;
     await page.mouse.move(box.x + 60, box.y + 40);
     await expect.poll(() => page.evaluate(() => Number(document.querySelector<HTMLElement>('#scene')!.dataset.readout))).toBeCloseTo(expected, 4);

@@ -259,7 +259,7 @@ test.describe('no leaks', () => {
       await window.noiseLab!.renderAt(1);
     });
     expect(await memory()).toEqual(start);
-    const names = ['Blue marble', 'Rocky moon', 'Ocean world', 'Gas giant', 'Storm cloud'];
+    const names = ['Blue marble', 'Weather', 'Rocky moon', 'Ocean world', 'Gas giant', 'Storm cloud'];
     await page.evaluate(async (list) => {
       for (let i = 0; i < 50; i++) {
         window.noiseLab!.preset(list[i % list.length]!);

@@ -6,7 +6,7 @@ async function pointsAt(page: Page, pixels: [number, number][]): Promise<number[
   return page.evaluate((px) => {
     const { explorer } = window.noiseLab!.app;
     const c = document.querySelector<HTMLCanvasElement>('#scene')!;
-    return px.flatMap(([i, j]) => explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth));
+    return px.flatMap(([i, j]) => explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth)!);
   }, pixels);
 }
 
@@ -184,7 +184,7 @@ test('a pinch zooms the noise view about the fingers’ midpoint', async ({ page
     const { app, params } = window.noiseLab!;
     const c = document.querySelector<HTMLCanvasElement>('#scene')!;
     const r = c.getBoundingClientRect();
-    const under = () => app.explorer.pointAt(x, y, r.width).slice(0, 2);
+    const under = () => app.explorer.viewAt(x, y, r.width);
     const before = under();
     const fire = (type: string, id: number, px: number): void => void c.dispatchEvent(new PointerEvent(type, { pointerId: id, clientX: r.left + px, clientY: r.top + y, bubbles: true, pointerType: 'touch' }));
     fire('pointerdown', 1, x - 20);

@@ -33,6 +33,14 @@ describe('which controls apply', () => {
     expect(diff({ 'cloud.basis': 'gabor' })).toEqual(['cloud.gaborDirections', 'cloud.gaborFrequency', 'cloud.bandwidth', 'cloud.impulses', '-cloud.noiseSource']);
   });
 
+  it('the layer\'s radii come with the layer: a box has none', () => {
+    expect(shown(defaults())).not.toContain('cloud.layerBase');
+    expect(shown(defaults())).not.toContain('cloud.layerTop');
+    const layer = shown(withValues({ 'cloud.shape': 'layer' }));
+    expect(layer.filter((p) => !shown(defaults()).includes(p))).toEqual(['cloud.layerBase', 'cloud.layerTop']);
+    expect(shown(withValues({ 'cloud.shape': 'layer', 'cloud.enabled': false }))).not.toContain('cloud.layerBase');
+  });
+
   it('Reference marches computed noise, fully: Noise source and Temporal reuse go', () => {
     const paths = shown(withValues({ 'cloud.quality': 'reference' }));
     expect(paths).not.toContain('cloud.noiseSource');

@@ -13,6 +13,9 @@ uniform bool uAdaptive;      // skip noise where it cannot make density; off for
 // The layer (cloud.shape layer): a shell about the planet's centre (uCenter), from its base to its
 // top radius, kept clear of the terrain (src/cloud/index.ts).
 uniform vec2 uShell;
+// The weather's frame: the planet's spin plus the flow (src/noise/fbm.ts layerFlow), the angle
+// about the planet's axis the noise is read at; the octaves drift within it.
+uniform float uLayerTurn;
 #endif
 
 #ifdef MARCH_STATS
@@ -100,10 +103,11 @@ float baseNoise(vec3 p, int octaves, float threshold) {
   return clamp(0.5 + 0.5 * (f - uNoiseMean) / uNoiseSpread, 0.0, 1.0);
 }
 
-// The erosion noise at p: it drifts with the base's first octave, so the detail moves with the cloud.
+// The erosion noise at p: it drifts with the base's first octave (the layer: with its weather), so
+// the detail moves with the cloud.
 float detailNoise(vec3 p) {
-#ifdef OCTAVE_SPIN
-  vec3 s = nl_spinY(p, uOctaveSpin[0]) * uErosionFrequency;
+#ifdef CLOUD_LAYER
+  vec3 s = p * uErosionFrequency;
 #else
   vec3 s = (p + uOctaveOffset[0] / uFrequency) * uErosionFrequency;
 #endif
@@ -140,9 +144,15 @@ float density(vec3 p, int octaves, bool eroded) {
   float r = length(q.xz);
   float coverage = uCoverage * (1.0 - 0.45 * r * r);
 #endif
-  float d = clamp(remap(baseNoise(p, octaves, 1.0 - coverage), 1.0 - coverage, 1.0, 0.0, 1.0), 0.0, 1.0) * envelope;
+#ifdef CLOUD_LAYER
+  // All of the layer's noise, the warp's too, in the weather's frame: it turns as one.
+  vec3 n = nl_spinY(p, uLayerTurn);
+#else
+  vec3 n = p;
+#endif
+  float d = clamp(remap(baseNoise(n, octaves, 1.0 - coverage), 1.0 - coverage, 1.0, 0.0, 1.0), 0.0, 1.0) * envelope;
   if (d > 0.0 && eroded && uErosion > 0.0) {
-    float detail = detailNoise(p);
+    float detail = detailNoise(n);
     // Near the base the erosion takes the cells (leaving wisps between them), higher up the gaps
     // between them (leaving billows).
     float erode = mix(detail, 1.0 - detail, clamp(h * 4.0, 0.0, 1.0));

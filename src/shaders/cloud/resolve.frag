@@ -21,6 +21,31 @@ uniform bool uStill;              // same camera, time and settings as last fram
 
 out vec4 fragColor;
 
+// The history at uv, through a Catmull-Rom spline over its 4×4 nearest texels: a pixel is
+// resampled every frame until it is marched again (up to STRIDE² − 1 times), and bilinear
+// resampling would blur fine detail a little more each time. The spline's lobes can overshoot:
+// the result is clamped after.
+vec4 historyAt(vec2 uv) {
+  vec2 size = vec2(textureSize(uHistory, 0));
+  vec2 x = uv * size - 0.5;
+  vec2 i = floor(x), f = x - i;
+  // Catmull-Rom weights for the texels at -1, 0, 1, 2 from i.
+  vec2 w0 = f * (-0.5 + f * (1.0 - 0.5 * f));
+  vec2 w1 = 1.0 + f * f * (-2.5 + 1.5 * f);
+  vec2 w2 = f * (0.5 + f * (2.0 - 1.5 * f));
+  vec2 w3 = f * f * (-0.5 + 0.5 * f);
+  vec2 wx[4] = vec2[4](w0, w1, w2, w3);
+  ivec2 last = ivec2(size) - 1;
+  vec4 sum = vec4(0.0);
+  for (int y = 0; y < 4; y++) {
+    for (int k = 0; k < 4; k++) {
+      ivec2 at = clamp(ivec2(i) + ivec2(k - 1, y - 1), ivec2(0), last);
+      sum += wx[k].x * wx[y].y * texelFetch(uHistory, at, 0);
+    }
+  }
+  return max(sum, vec4(0.0));
+}
+
 vec4 current(ivec2 block) {
   return texelFetch(uCurrent, clamp(block, ivec2(0), uBlocks - 1), 0);
 }
@@ -56,14 +81,19 @@ void main() {
     vec4 far = uInverseViewProjection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
     vec3 rd = normalize(far.xyz / far.w - cameraPosition);
     float depth = texelFetch(uCurrentDepth, clamp(near, ivec2(0), uBlocks - 1), 0).x;
-    vec4 clip = uPreviousViewProjection * vec4(uHistoryRotation * (cameraPosition + rd * depth), 1.0);
+    vec3 world = cameraPosition + rd * depth;
+#ifndef HISTORY_UNTURNED
+    // Test instrumentation (tests/e2e/layer.spec.ts) leaves the layer's turn out, to show what it does.
+    world = uHistoryRotation * world;
+#endif
+    vec4 clip = uPreviousViewProjection * vec4(world, 1.0);
     previous = clip.xy / clip.w * 0.5 + 0.5;
   }
   if (any(lessThan(previous, vec2(0.0))) || any(greaterThan(previous, vec2(1.0)))) {
     fragColor = fallback;
     return;
   }
-  vec4 history = texture(uHistory, previous);
+  vec4 history = historyAt(previous);
 #ifdef HISTORY_UNCLAMPED
   // Test instrumentation (tests/e2e/cloud.spec.ts): the history as it is, to show what the clamp prevents.
   fragColor = history;

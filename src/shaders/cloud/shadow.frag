@@ -42,5 +42,7 @@ void main() {
       tau += sigma * dt;
     }
   }
-  fragColor = front < 0.0 ? vec4(1e4, 0.0, 0.0, 1.0) : vec4(front, tau / max(back - front, 1e-3), tau, 1.0);
+  // A texel with no cloud keeps front 0 with no extinction: filtered beside a cloudy one it halves
+  // that one's shadow, where a far front would cut it off at the texel's edge.
+  fragColor = front < 0.0 ? vec4(0.0) : vec4(front, tau / max(back - front, 1e-3), tau, 1.0);
 }

@@ -19,6 +19,8 @@ uniform float uViewWidth;
 uniform float uSliceZ;
 uniform bool uLattice;
 uniform int uColormap;   // 0 grey, 1 viridis, 2 the planet's palette
+uniform int uSurface;    // 0 the slice z = uSliceZ, 1 the sphere of radius uSurfaceRadius, unrolled
+uniform float uSurfaceRadius;
 uniform int uLayer;      // 0 the noise, 1 the lattice hash alone: one random value a cell,
                          // 2 the basis minus the function COMPARE_BASIS names (src/explorer.ts)
 #if defined(STORED) || defined(STORE_ERROR)
@@ -93,13 +95,23 @@ void main() {
 #endif
 #else
   vec3 p = vec3(vec2(uViewX, uViewY) + (gl_FragCoord.xy - uCentre) * (uViewWidth / uResolution.x), uSliceZ);
+  if (uSurface == 1) {
+    // The view's units as arc lengths on the sphere: longitude from +z toward +x, latitude up
+    // (src/explorer.ts unrollSphere). Beyond the poles, nothing.
+    float lon = p.x / uSurfaceRadius, lat = p.y / uSurfaceRadius;
+    if (abs(lat) > 1.5707963) {
+      fragColor = vec4(0.04, 0.04, 0.06, 1.0);
+      return;
+    }
+    p = uSurfaceRadius * vec3(cos(lat) * sin(lon), sin(lat), cos(lat) * cos(lon));
+  }
 #ifdef STORED
   float v = uLayer == 1 ? computed(p) : stored(p);
 #else
   float v = computed(p);
 #endif
   vec3 c = colour(v, p);
-  if (uLattice) {
+  if (uLattice && uSurface == 0) {
     // Lattice lines where p · frequency is whole, about a pixel wide; gone when cells are a few pixels.
     vec2 q = p.xy * uFrequency;
     float perPixel = uViewWidth / uResolution.x * uFrequency;

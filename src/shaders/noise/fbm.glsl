@@ -51,9 +51,9 @@ struct Fbm {
 uniform vec3 uOctaveOffset[MAX_OCTAVES];
 
 #ifdef OCTAVE_SPIN
-// The cloud layer (src/cloud): each octave turns about the planet's axis by its own angle (the
-// planet's spin plus its drift, src/noise/fbm.ts octaveSpin) instead of sliding, so its features
-// drift along the lines of latitude, with no seam and no pole.
+// The cloud layer (src/cloud): instead of sliding, each octave turns about the planet's axis by its
+// own drift angle (src/noise/fbm.ts octaveSpin), so its features drift along the lines of
+// latitude, with no seam and no pole.
 uniform float uOctaveSpin[MAX_OCTAVES];
 vec3 nl_spinY(vec3 p, float angle) {
   float c = cos(angle), s = sin(angle);

@@ -1,0 +1,277 @@
+// The cloud layer around the planet (cloud.shape layer, issue 19): where it is, how the planet and
+// the sun light it, the shadow it casts, and how it moves. Still frames (renderAt) at Low, the
+// tests' 320×200 unless a test says otherwise.
+import { expect, test, type Page } from '@playwright/test';
+import type { PNG } from 'pngjs';
+import { count, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import { differenceMask, diffFraction, openApp, shoot, toScreen } from './helpers';
+
+const T = 2;
+const WEATHER = `?t=${T}&preset=Weather&view.autoRotate=false&cloud.quality=low`;
+
+const lumaAt = (png: PNG, i: number): number => 0.2126 * png.data[i * 4]! + 0.7152 * png.data[i * 4 + 1]! + 0.0722 * png.data[i * 4 + 2]!;
+
+/** Set these, draw at t, and shoot. */
+async function frame(page: Page, values: Record<string, number | string | boolean> = {}, t = T): Promise<PNG> {
+  await page.evaluate(async ([v, time]) => {
+    for (const [k, x] of Object.entries(v)) if (!window.noiseLab!.set(k, x)) throw new Error(`could not set ${k}`);
+    await window.noiseLab!.renderAt(time);
+  }, [values, t] as const);
+  return shoot(page);
+}
+
+/** The layer, the planet alone and empty space at t: the planet's pixels, and the cloud's over them and beyond. */
+async function masks(page: Page): Promise<{ on: PNG; planetOnly: PNG; planet: Uint8Array; cloud: Uint8Array }> {
+  const on = await frame(page);
+  const planetOnly = await frame(page, { 'cloud.enabled': false });
+  const empty = await frame(page, { 'planet.enabled': false });
+  await page.evaluate(() => (window.noiseLab!.set('planet.enabled', true), window.noiseLab!.set('cloud.enabled', true)));
+  return { on, planetOnly, planet: differenceMask(planetOnly, empty, 3), cloud: differenceMask(on, planetOnly, 3) };
+}
+
+/** The planet's centre on screen and the radius, in px, of the outline of a sphere of radius r about it. */
+async function outline(page: Page, r: number): Promise<{ x: number; y: number; radius: number }> {
+  const tangent = await page.evaluate((radius) => {
+    const { camera } = window.noiseLab!.app;
+    const d = camera.position.length();
+    // In the plane through the centre, the outline is d / sqrt(d² − r²) times the sphere's radius.
+    const right = camera.position.clone().set(1, 0, 0).applyQuaternion(camera.quaternion);
+    return right.multiplyScalar((radius * d) / Math.sqrt(d * d - radius * radius)).toArray();
+  }, r);
+  const [c, edge] = await toScreen(page, [[0, 0, 0], tangent]);
+  return { x: c!.x, y: c!.y, radius: Math.hypot(edge!.x - c!.x, edge!.y - c!.y) };
+}
+
+/** The cloud's opacity (0–255) over each screen pixel, from the march's own target (half the canvas here). */
+async function cloudCover(page: Page, width: number, height: number): Promise<Uint8Array> {
+  const t = await page.evaluate(() => window.noiseLab!.app.readCloudTarget());
+  const data = Object.values(t.data) as number[];
+  const cover = new Uint8Array(width * height);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      // Any cloud in the texels the composite blends for this pixel.
+      let a = 0;
+      const cx = (x + 0.5) * (t.width / width) - 0.5, cy = (height - 1 - y + 0.5) * (t.height / height) - 0.5;
+      for (const ty of [Math.floor(cy), Math.ceil(cy)]) for (const tx of [Math.floor(cx), Math.ceil(cx)]) {
+        const i = Math.min(t.height - 1, Math.max(0, ty)) * t.width + Math.min(t.width - 1, Math.max(0, tx));
+        a = Math.max(a, data[i * 4 + 3]!);
+      }
+      cover[y * width + x] = a;
+    }
+  }
+  return cover;
+}
+
+test('the layer wraps the planet: cloud over part of its disc, and all round its limb beyond the silhouette, within the shell', async ({ page }) => {
+  await openApp(page, WEATHER);
+  const { on, planet, cloud } = await masks(page);
+  const volume = await page.evaluate(() => window.noiseLab!.app.cloud.volume);
+  expect(volume).toEqual({ shape: 'layer', base: 1.28, top: 1.38 });
+  const c = await outline(page, 1);
+  const top = (await outline(page, 1.38)).radius;
+  // The disc: broken cloud, neither none nor all of it.
+  let disc = 0, covered = 0;
+  for (let i = 0; i < planet.length; i++) if (planet[i]) (disc++, (covered += cloud[i]!));
+  expect(disc).toBeGreaterThan(3000);
+  expect(covered / disc).toBeGreaterThan(0.15);
+  expect(covered / disc).toBeLessThan(0.85);
+  // The limb: beyond the planet, inside the shell's outline, cloud in each quarter round it.
+  const quarters = [0, 0, 0, 0], inQuarter = [0, 0, 0, 0];
+  let outside = 0;
+  for (let i = 0; i < planet.length; i++) {
+    const dx = (i % on.width) + 0.5 - c.x, dy = Math.floor(i / on.width) + 0.5 - c.y, r = Math.hypot(dx, dy);
+    if (r > top + 2) outside += cloud[i]!;
+    if (planet[i] || r > top || r < c.radius) continue;
+    const q = (dx > 0 ? 1 : 0) + (dy > 0 ? 2 : 0);
+    inQuarter[q]!++;
+    quarters[q]! += cloud[i]!;
+  }
+  for (let q = 0; q < 4; q++) {
+    expect(inQuarter[q]).toBeGreaterThan(200);
+    expect(quarters[q]! / inQuarter[q]!, `quarter ${q}`).toBeGreaterThan(0.25);
+  }
+  // Nothing drawn beyond the shell.
+  expect(outside).toBe(0);
+
+  // The box draws none of that ring: the layer is the shape's doing.
+  await page.evaluate(() => window.noiseLab!.set('cloud.shape', 'box'));
+  const box = await masks(page);
+  let ring = 0, boxRing = 0;
+  for (let i = 0; i < planet.length; i++) {
+    const r = Math.hypot((i % on.width) + 0.5 - c.x, Math.floor(i / on.width) + 0.5 - c.y);
+    if (planet[i] || r > top || r < c.radius || (i % on.width) > c.x) continue;
+    ring += cloud[i]!;
+    boxRing += box.cloud[i]!;
+  }
+  expect(boxRing).toBeLessThan(0.1 * ring);
+});
+
+test('the layer\'s base stays clear of the highest terrain, and the top above its base, whatever the controls say', async ({ page }) => {
+  await openApp(page, `${WEATHER}&planet.amplitude=0.5&cloud.layerBase=1.1&cloud.layerTop=1.12`);
+  const v = await page.evaluate(() => window.noiseLab!.app.cloud.volume);
+  expect(v.shape).toBe('layer');
+  if (v.shape !== 'layer') return;
+  expect(v.base).toBeCloseTo(1 + 1.05 * 0.5 + 0.02, 6);
+  expect(v.top).toBeCloseTo(v.base + 0.03, 6);
+  // The controls keep what the user set: lowering the Amplitude brings the shell back down.
+  await page.evaluate(() => window.noiseLab!.set('planet.amplitude', 0.05));
+  expect(await page.evaluate(() => window.noiseLab!.app.cloud.volume)).toEqual({ shape: 'layer', base: 1.1, top: 1.12 });
+  expect(await page.evaluate(() => [window.noiseLab!.params.cloud.layerBase, window.noiseLab!.params.cloud.layerTop])).toEqual([1.1, 1.12]);
+});
+
+test('another seed moves the layer\'s clouds: over 35% of its silhouette changes', async ({ page }) => {
+  await openApp(page, `${WEATHER}&planet.enabled=false`);
+  const silhouette = async (seed: number) => {
+    const on = await frame(page, { 'cloud.seed': seed, 'cloud.enabled': true });
+    return differenceMask(on, await frame(page, { 'cloud.enabled': false }), 25);
+  };
+  const a = await silhouette(0), b = await silhouette(7);
+  expect(silhouetteChange(a, b)).toBeGreaterThan(0.35);
+  expect(count(b)).toBeGreaterThan(0.5 * count(a));
+  expect(silhouetteChange(a, await silhouette(0))).toBe(0);
+});
+
+test('the layer\'s shadow: ground under cloud toward the sun is darker with it on, never brighter, and moves with the sun; the ground under a gap is unchanged', async ({ page }) => {
+  await openApp(page, WEATHER);
+  const shadowed = async (azimuth: number, elevation: number) => {
+    const on = await frame(page, { 'light.azimuth': azimuth, 'light.elevation': elevation, 'cloud.enabled': true });
+    const cover = await cloudCover(page, on.width, on.height);
+    const off = await frame(page, { 'cloud.enabled': false });
+    const space = await frame(page, { 'planet.enabled': false });
+    await page.evaluate(() => (window.noiseLab!.set('planet.enabled', true), window.noiseLab!.set('cloud.enabled', true)));
+    const planet = differenceMask(off, space, 4);
+    const darker: number[] = [], unchanged: number[] = [];
+    let brighter = 0, clear = 0;
+    for (let i = 0; i < planet.length; i++) {
+      if (!planet[i] || cover[i]! > 0) continue;
+      clear++;
+      const d = lumaAt(on, i) - lumaAt(off, i);
+      if (d < -4) darker.push(i);
+      if (Math.abs(d) <= 3) unchanged.push(i);
+      if (d > 1) brighter++;
+    }
+    return { darker, unchanged, brighter, clear, cover, width: on.width };
+  };
+  // The default sun, to the right and a little toward the camera: shadows beside the clouds.
+  const a = await shadowed(8.5, 19.1);
+  expect(a.clear).toBeGreaterThan(1000);
+  expect(a.darker.length).toBeGreaterThan(0.1 * a.clear);
+  expect(a.brighter).toBe(0);
+  // Another sun throws them elsewhere: mostly other pixels.
+  const b = await shadowed(300, 40);
+  expect(b.darker.length).toBeGreaterThan(0.1 * b.clear);
+  expect(b.brighter).toBe(0);
+  const first = new Set(a.darker);
+  expect(b.darker.filter((i) => !first.has(i)).length).toBeGreaterThan(0.4 * b.darker.length);
+
+  // The sun behind the camera: it sees the ground through the same gaps the camera does, so clear
+  // ground well inside a gap (3 px from any cloud, near the disc's centre) is lit as with the layer off.
+  const g = await shadowed(90, 5.4);
+  const c = await outline(page, 1);
+  const unchanged = new Set(g.unchanged);
+  const height = g.cover.length / g.width;
+  const gaps: number[] = [];
+  for (const i of [...g.darker, ...g.unchanged]) {
+    const x = i % g.width, y = Math.floor(i / g.width);
+    if (Math.hypot(x - c.x, y - c.y) > 0.6 * c.radius) continue;
+    let near = false;
+    for (let dy = -3; dy <= 3 && !near; dy++) for (let dx = -3; dx <= 3; dx++) if (g.cover[Math.min(height - 1, Math.max(0, y + dy)) * g.width + Math.min(g.width - 1, Math.max(0, x + dx))]! > 0) near = true;
+    if (!near) gaps.push(i);
+  }
+  expect(gaps.length).toBeGreaterThan(50);
+  expect(gaps.filter((i) => unchanged.has(i)).length).toBeGreaterThan(0.95 * gaps.length);
+});
+
+test('the planet shades the layer: beyond the terminator it is dark, unless the planet is hidden', async ({ page }) => {
+  // The sun from +x: the right half of the disc is day, the left night.
+  await openApp(page, `${WEATHER}&light.azimuth=0&light.elevation=0`);
+  const c = await outline(page, 1);
+  const top = (await outline(page, 1.38)).radius;
+  const sides = async () => {
+    const on = await frame(page);
+    const cover = await cloudCover(page, on.width, on.height);
+    const day: number[] = [], night: number[] = [];
+    for (let i = 0; i < cover.length; i++) {
+      if (cover[i]! < 200) continue;
+      const dx = (i % on.width) + 0.5 - c.x;
+      if (Math.hypot(dx, Math.floor(i / on.width) + 0.5 - c.y) > top) continue;
+      if (dx > 0.35 * top) day.push(lumaAt(on, i));
+      if (dx < -0.35 * top) night.push(lumaAt(on, i));
+    }
+    const mean = (xs: number[]) => xs.reduce((a, b) => a + b, 0) / xs.length;
+    expect(day.length).toBeGreaterThan(300);
+    expect(night.length).toBeGreaterThan(300);
+    return { day: mean(day), night: mean(night) };
+  };
+  const lit = await sides();
+  expect(lit.night).toBeLessThan(0.25 * lit.day);
+  // Without the planet nothing shadows the layer: its far side from the sun is lit through it.
+  await page.evaluate(() => window.noiseLab!.set('planet.enabled', false));
+  const alone = await sides();
+  expect(alone.night).toBeGreaterThan(2 * lit.night);
+});
+
+test('looping time brings the layer back: the frame a loop on is the same, half a loop on it has moved', async ({ page }) => {
+  // The spin on: the planet and the layer turn whole turns a loop.
+  await openApp(page, '?t=1&preset=Weather&animation.loop=8&cloud.quality=low');
+  const a = await frame(page, {}, 1);
+  expect(diffFraction(a, await frame(page, {}, 9), 2)).toBeLessThan(0.001);
+  expect(diffFraction(a, await frame(page, {}, 5), 8)).toBeGreaterThan(0.05);
+});
+
+test('temporal reuse: with time standing still, 16 frames give the full march exactly, the 15th does not', async ({ page }) => {
+  await openApp(page, `?t=2&preset=Weather&cloud.quality=high`);
+  await page.evaluate(() => window.noiseLab!.renderAt(2));
+  const converged = await shoot(page);
+  const after = async (n: number) => {
+    // From another time's history: the planet and the layer turned since.
+    await page.evaluate(async (n) => {
+      await window.noiseLab!.renderAt(7);
+      await window.noiseLab!.renderSequence(2, 0, n);
+    }, n);
+    return shoot(page);
+  };
+  expect(diffFraction(await after(15), converged, 0)).toBeGreaterThan(0);
+  expect(diffFraction(await after(16), converged, 0)).toBe(0);
+});
+
+test('temporal reuse follows the layer\'s turn: its history, turned back with the planet and the flow, is nearer the full march than unturned', async ({ page }) => {
+  await openApp(page, `?t=2&preset=Weather&cloud.quality=high`);
+  const error = async (turned: boolean) => {
+    await page.evaluate(async (turned) => {
+      const resolve = (window.noiseLab!.app.cloud as unknown as { resolve: { material: { defines: Record<string, unknown>; needsUpdate: boolean } } }).resolve.material;
+      if (turned) delete resolve.defines.HISTORY_UNTURNED;
+      else resolve.defines.HISTORY_UNTURNED = '';
+      resolve.needsUpdate = true;
+      await window.noiseLab!.renderAt(2);
+      // 24 frames 0.1 s apart, the planet spinning and the weather flowing.
+      await window.noiseLab!.renderSequence(2, 0.1, 24);
+    }, turned);
+    const last = await shoot(page);
+    const still = await frame(page, {}, 4.3);
+    const cloud = differenceMask(still, await frame(page, { 'cloud.enabled': false }, 4.3), 2);
+    await page.evaluate(() => window.noiseLab!.set('cloud.enabled', true));
+    let sum = 0, n = 0;
+    for (let i = 0; i < cloud.length; i++) {
+      if (!cloud[i]) continue;
+      n++;
+      for (let k = 0; k < 3; k++) sum += Math.abs(last.data[i * 4 + k]! - still.data[i * 4 + k]!) / 3;
+    }
+    return sum / n;
+  };
+  const turned = await error(true), unturned = await error(false);
+  console.log(`layer history: ${turned.toFixed(2)} levels off the full march turned, ${unturned.toFixed(2)} unturned`);
+  expect(turned).toBeLessThan(0.8 * unturned);
+});
+
+test('Reference draws the layer too, as the full march: the same clouds as High', async ({ page }) => {
+  await openApp(page, `${WEATHER}&planet.enabled=false&cloud.quality=reference`);
+  const cloudAt = async (quality: string) => {
+    const on = await frame(page, { 'cloud.quality': quality, 'cloud.enabled': true });
+    return differenceMask(on, await frame(page, { 'cloud.enabled': false }), 25);
+  };
+  const reference = await cloudAt('reference');
+  const high = await cloudAt('high');
+  expect(count(reference)).toBeGreaterThan(3000);
+  expect(silhouetteChange(reference, high)).toBeLessThan(0.15);
+});
