@@ -114,6 +114,8 @@ export function exportGlsl(params: Params, source: Source, time = 0): string {
     uGaborDirection: `const vec3 uGaborDirection = ${vec3(gabor.direction)};`,
     uTapsExtra: 'const int uTapsExtra = 0;',
     uOctaveOffset: `const vec3 uOctaveOffset[MAX_OCTAVES] = vec3[MAX_OCTAVES](${offsets.map(vec3).join(', ')});`,
+    // The cloud layer's octave turns (OCTAVE_SPIN, which an export leaves undefined).
+    uOctaveSpin: `const float uOctaveSpin[MAX_OCTAVES] = float[MAX_OCTAVES](${offsets.map(() => '0.0').join(', ')});`,
   };
   const body = stripComments(inline('noise_controls', new Set())).replace(/^[ \t]*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)[^;]*;[^\n]*$/gm, (line, name: string) => {
     const c = constants[name];
@@ -127,7 +129,11 @@ export function exportGlsl(params: Params, source: Source, time = 0): string {
   if (noise.tile) defines.push('#define TILE_OCTAVES');
   const perm = Array.from(permutationTable(s.seed ?? 0)).join(', ');
 
-  const where = source === 'planet' ? "Noise Lab's planet evaluates it on its unit sphere, p its surface normal" : "Noise Lab's cloud evaluates it at points relative to its box's centre";
+  const where = source === 'planet'
+    ? "Noise Lab's planet evaluates it on its unit sphere, p its surface normal"
+    : values.shape === 'layer'
+      ? "Noise Lab's cloud layer evaluates it at points relative to the planet's centre, turned with the planet and its weather"
+      : "Noise Lab's cloud evaluates it at points relative to its box's centre";
   return `// noiseLab: procedural noise exported from Noise Lab ${version}, the ${source}'s noise.
 //
 // float noiseLab(vec3 p)

@@ -151,7 +151,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   // The lattice hash alone (one random value a cell, the lecture's white noise), or the noise.
   choice('explorer.layer', 'Layer', 'The noise; the lattice\'s hash alone, one random value per cell, the lecture\'s white noise; or the difference between the basis and the function it is compared with, black where they agree.', LAYERS, 'noise', 'uLayer'),
   // Solid texturing: the noise on a sphere about the centre, unrolled (src/explorer.ts).
-  choice('explorer.surface', 'Surface', 'A flat slice through the 3D noise, or the noise on a sphere\'s surface unrolled, longitude across and latitude up, in units of arc: the planet\'s at its radius, the cloud layer\'s at the middle of its shell. No seam, no pinched poles.', SURFACES, 'plane', 'uSurface'),
+  choice('explorer.surface', 'Surface', 'A flat slice through the 3D noise, or the noise on a sphere\'s surface unrolled, longitude across and latitude up, in units of arc: the planet\'s at its radius, the cloud layer\'s at the middle of its shell, with no seam and no pinched poles.', SURFACES, 'plane', 'uSurface'),
   num('explorer.x', 'Centre x', 'Where the slice\'s centre lies along x, in noise units (drag the view to pan).', 0, -1000, 1000, 0.001, 'uViewX'),
   num('explorer.y', 'Centre y', 'Where the slice\'s centre lies along y, in noise units (drag the view to pan).', 0, -1000, 1000, 0.001, 'uViewY'),
   num('explorer.z', 'Slice z', 'The depth of the slice through the 3D noise, in noise units.', 0, -1000, 1000, 0.001, 'uSliceZ'),

@@ -31,6 +31,54 @@ test.describe('the noise view', () => {
     }
   });
 
+  test('unrolls a sphere: each pixel is the noise at its point on the layer\'s sphere; no seam where longitude wraps; beyond the poles, nothing', async ({ page }) => {
+    // The Weather layer's middle radius, 1.33: a turn is 2π · 1.33 units, drawn 160 pixels wide.
+    const r = 1.33, turn = 160;
+    const width = (320 * 2 * Math.PI * r) / turn;
+    await openApp(page, `?t=2&preset=Weather&view.mode=noise&explorer.source=cloud&explorer.surface=sphere&explorer.width=${width}`);
+    expect(await page.evaluate(() => window.noiseLab!.app.explorer.surfaceRadius)).toBeCloseTo(r, 12);
+    const shot = await shoot(page);
+    const pixels: [number, number][] = [];
+    for (let j = 2; j < shot.height; j += 9) for (let i = 3; i < shot.width; i += 13) pixels.push([i, j]);
+    const points = await page.evaluate((px) => {
+      const { explorer } = window.noiseLab!.app;
+      const c = document.querySelector<HTMLCanvasElement>('#scene')!;
+      return px.map(([i, j]) => explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth));
+    }, pixels);
+    const on = points.map((p, k) => [p, pixels[k]!] as const).filter(([p]) => p !== null);
+    const off = pixels.filter((_, k) => points[k] === null);
+    // The view spans both poles and more: some pixels lie beyond them.
+    expect(on.length).toBeGreaterThan(100);
+    expect(off.length).toBeGreaterThan(20);
+    for (const [p] of on) expect(Math.hypot(...p!)).toBeCloseTo(r, 5);
+    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('cloud', new Float32Array(p))), on.flatMap(([p]) => p!));
+    let worst = 0;
+    on.forEach(([, [i, j]], k) => {
+      const expected = Math.min(255, Math.max(0, (0.5 + 0.5 * values[k]!) * 255));
+      worst = Math.max(worst, Math.abs(shot.data[(j * shot.width + i) * 4]! - expected));
+    });
+    expect(worst).toBeLessThanOrEqual(1);
+    expect(Math.max(...values) - Math.min(...values)).toBeGreaterThan(0.3);
+    // Beyond the poles the background, one dark grey.
+    for (const [i, j] of off) expect(Array.from(shot.data.subarray((j * shot.width + i) * 4, (j * shot.width + i) * 4 + 3))).toEqual([10, 10, 15]);
+    // No seam where longitude wraps (u = πr, where a flat map's edges would meet): the step
+    // between the two columns either side of it is like the steps between neighbours anywhere.
+    const wrap = await page.evaluate((edge) => {
+      const { explorer } = window.noiseLab!.app;
+      const c = document.querySelector<HTMLCanvasElement>('#scene')!;
+      for (let i = 0; i < c.clientWidth - 1; i++) if (explorer.viewAt(i + 0.5, 0, c.clientWidth)[0] < edge && explorer.viewAt(i + 1.5, 0, c.clientWidth)[0] >= edge) return i;
+      return -1;
+    }, Math.PI * r);
+    expect(wrap).toBeGreaterThan(0);
+    const step = (i: number) => {
+      let sum = 0;
+      for (let j = 70; j < 130; j++) sum += Math.abs(shot.data[(j * shot.width + i) * 4]! - shot.data[(j * shot.width + i + 1) * 4]!);
+      return sum / 60;
+    };
+    const steps = Array.from({ length: shot.width - 1 }, (_, i) => step(i)).sort((a, b) => a - b);
+    expect(step(wrap)).toBeLessThan(2 * steps[steps.length >> 1]!);
+  });
+
   test('changes when each control of its source changes, and the cloud’s with time', async ({ page }) => {
     await openApp(page, '?t=2&view.mode=noise&planet.period=4');
     const changes: [string, unknown][] = [

@@ -33,10 +33,10 @@ async function masks(page: Page): Promise<{ planet: Uint8Array; cloud: Uint8Arra
   return { planet: differenceMask(planet, empty, 3), cloud: differenceMask(both, planet, 3), width: both.width };
 }
 
-for (const [width, height] of [[1280, 720], [1600, 900], [1920, 1080]] as const) {
-  test(`at ${width}×${height} the planet and the whole cloud lie clear of the panel and the analysis overlay`, async ({ page }) => {
+for (const [width, height, look] of [[1280, 720, ''], [1600, 900, ''], [1920, 1080, ''], [1280, 720, 'Weather']] as const) {
+  test(`at ${width}×${height} the planet and the whole cloud${look ? ` (${look}'s layer)` : ''} lie clear of the panel and the analysis overlay`, async ({ page }) => {
     await page.setViewportSize({ width, height });
-    await openApp(page, '?t=2&cloud.quality=low');
+    await openApp(page, `?t=2&cloud.quality=low${look ? `&preset=${look}` : ''}`);
     // The overlay's size settles once its first analysis is drawn.
     await expect(page.locator('#analysis')).toHaveAttribute('data-shown', /octaves/);
     await expect(page.locator('#analysis')).toHaveAttribute('open', '');

@@ -14,7 +14,7 @@ test('the panel shows the controls that apply: a basis\'s own options only while
   await openApp(page, '?t=1', { panel: true });
   const expected: Record<string, string[]> = {
     Planet: ['Show planet', 'Detail', ...noise(), 'Amplitude', 'Sea level', 'Palette'],
-    Cloud: ['Show cloud', 'Quality', 'Temporal reuse', 'Noise source', ...noise(), 'Density', 'Coverage', 'Profile (stratus–cumulus)', 'Erosion', 'Erosion frequency', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
+    Cloud: ['Show cloud', 'Shape', 'Quality', 'Temporal reuse', 'Noise source', ...noise(), 'Density', 'Coverage', 'Profile (stratus–cumulus)', 'Erosion', 'Erosion frequency', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
     Light: ['Azimuth', 'Elevation'],
     Animation: ['Speed', 'Loop (s, 0 off)', 'Pause'],
     View: ['Show', 'Wireframe', 'Auto-rotate', 'Frame time', 'Reset'],
@@ -38,6 +38,9 @@ test('the panel shows the controls that apply: a basis\'s own options only while
   await page.evaluate(() => window.noiseLab!.set('cloud.basis', 'perlin'));
   await expect(controller(page, 'Cloud', 'Noise source')).toBeVisible();
   expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(true);
+  // The layer brings its radii, just after Shape.
+  await page.evaluate(() => window.noiseLab!.set('cloud.shape', 'layer'));
+  expect((await shown(page, 'Cloud')).slice(0, 5)).toEqual(['Show cloud', 'Shape', 'Layer base (radii)', 'Layer top (radii)', 'Quality']);
   // An object turned off keeps only its switch; the noise view shows its source's noise controls.
   await page.evaluate(() => window.noiseLab!.set('cloud.enabled', false));
   expect(await shown(page, 'Cloud')).toEqual(['Show cloud']);
@@ -45,10 +48,14 @@ test('the panel shows the controls that apply: a basis\'s own options only while
   expect(await shown(page, 'Cloud')).toEqual(noise());
   expect(await shown(page, 'Planet')).toEqual([]);
   await expect(folder(page, 'Light')).toBeHidden();
-  expect(await shown(page, 'Noise view')).toEqual(['Step', 'Noise of', 'Layer', 'Centre x', 'Centre y', 'Slice z', 'Width (units)', 'Lattice lines', 'Colours']);
+  expect(await shown(page, 'Noise view')).toEqual(['Step', 'Noise of', 'Layer', 'Surface', 'Centre x', 'Centre y', 'Slice z', 'Width (units)', 'Lattice lines', 'Colours']);
   // Storing the slice needs its source's period; storing it brings the texels' count.
   await page.evaluate(() => ['cloud.period=4', 'explorer.storage=baked'].forEach((kv) => window.noiseLab!.set(kv.split('=')[0]!, kv.split('=')[1]!)));
   expect((await shown(page, 'Noise view')).slice(-2)).toEqual(['Storage', 'Texels a cell']);
+  // A sphere's surface has no depth, no lattice lines and nothing stored.
+  await page.evaluate(() => window.noiseLab!.set('explorer.surface', 'sphere'));
+  expect(await shown(page, 'Noise view')).toEqual(['Step', 'Noise of', 'Layer', 'Surface', 'Centre x', 'Centre y', 'Width (units)', 'Colours']);
+  await page.evaluate(() => window.noiseLab!.set('explorer.surface', 'plane'));
 
   // A step's text describes the noise view: back in the scene, the step and its text go.
   await controller(page, 'Noise view', 'Step').locator('select').selectOption('Perlin noise');
