@@ -66,7 +66,7 @@ const RUN_LIST = RUNS.filter((r) => !ONLY || ONLY.includes(runName(r)));
 
 // The cloud layer: the Weather preset, measured at these levels against its own Reference.
 const LAYER_QUERY = 'preset=Weather';
-const LAYER_LEVELS = ['high', 'medium', 'low'];
+const LAYER_LEVELS = ['high', 'low'];
 // Motion, planet off: the animated run at each frame interval, for these baked levels. Each
 // interval costs one Reference frame a size (about 45 s at 1280x720 on 2 cores).
 const MOTION_LEVELS = ['low', 'medium', 'high'];

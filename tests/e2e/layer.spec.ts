@@ -280,3 +280,22 @@ test('Reference draws the layer too, as the full march: the same clouds as High'
   // Another seed moves it by over 0.35 (the seed test above); half resolution and fewer steps, by about 0.15.
   expect(change).toBeLessThan(0.22);
 });
+
+test('tiling works for the layer: with a Period its baked noise draws the clouds its computed noise does', async ({ page }) => {
+  await openApp(page, `?t=${T}&preset=Weather&view.autoRotate=false&cloud.quality=high&cloud.period=8&planet.enabled=false`);
+  const cloudWith = async (noiseSource: string) => {
+    const on = await frame(page, { 'cloud.noiseSource': noiseSource, 'cloud.enabled': true });
+    expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(noiseSource === 'baked');
+    return differenceMask(on, await frame(page, { 'cloud.enabled': false }), 25);
+  };
+  const baked = await cloudWith('baked'), computed = await cloudWith('procedural');
+  expect(count(computed)).toBeGreaterThan(3000);
+  // The bake's trilinear texels against the computed noise: a few percent of the silhouette
+  // (another seed moves over 35% of it).
+  const change = silhouetteChange(baked, computed);
+  console.log(`layer, Period 8: baked ${change.toFixed(3)} from computed`);
+  expect(change).toBeLessThan(0.12);
+  // And the Period is there: another Period is another noise.
+  await page.evaluate(() => window.noiseLab!.set('cloud.period', 5));
+  expect(silhouetteChange(baked, await cloudWith('baked'))).toBeGreaterThan(0.3);
+});

@@ -114,7 +114,7 @@ void main() {
   float a0 = max(box.x, 0.0), lenA = box.y - a0, b0 = box.y, lenB = 0.0, span = lenA;
   int steps = uSteps;
 #endif
-  float tEnd = min(a0 + span, tScene);
+  float tEnd = min(lenB > 0.0 ? b0 + lenB : a0 + lenA, tScene);
   fragDepth = vec4(0.0);
   if (span <= 0.0 || tEnd <= a0) {
     fragColor = vec4(0.0);
