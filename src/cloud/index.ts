@@ -76,9 +76,8 @@ export class Cloud {
   private readonly controls: Params['cloud'];
   private time = 0;
   private loop = 0;
-  /** The planet's spin (radians), which the layer turns with, and where it was at the last frame. */
+  /** The planet's spin (radians), which the layer turns with; the layer's turn at the last frame. */
   private spin = 0;
-  private previousSpin = NaN;
   private previousTurn = NaN;
   private readonly rotation = new THREE.Matrix4();
   /** A setting changed since the last frame: the history is no longer exact. */
@@ -209,16 +208,15 @@ export class Cloud {
       this.marchTarget.viewport.set(0, 0, res.x, res.y);
     }
 
-    const still = !this.changed && this.previousTime === this.time && this.previousSpin === this.spin;
+    const turn = this.uniforms.uLayerTurn.value;
+    const still = !this.changed && this.previousTime === this.time && this.previousTurn === turn;
     // The layer turns with the planet and its flow: its history is where that turn since the last
     // frame put it.
-    const turn = this.uniforms.uLayerTurn.value;
     if (this.controls.shape === 'layer' && Number.isFinite(this.previousTurn)) this.rotation.makeRotationY(this.previousTurn - turn);
     else this.rotation.identity();
     this.resolve.rotation.value.setFromMatrix4(this.rotation);
     this.output.value = this.resolve.resolve(renderer, camera, still);
     this.previousTime = this.time;
-    this.previousSpin = this.spin;
     this.previousTurn = turn;
     this.changed = false;
   }

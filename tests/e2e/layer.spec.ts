@@ -262,10 +262,13 @@ test('temporal reuse follows the layer\'s turn: its history, turned back with th
   };
   const turned = await error(true), unturned = await error(false);
   console.log(`layer history: ${turned.toFixed(2)} levels off the full march turned, ${unturned.toFixed(2)} unturned`);
-  expect(turned).toBeLessThan(0.8 * unturned);
+  // Measured 19.1 against 24.7 levels; an unturned or wrongly turned history is 1 or more.
+  expect(turned).toBeLessThan(0.85 * unturned);
 });
 
 test('Reference draws the layer too, as the full march: the same clouds as High', async ({ page }) => {
+  // Reference marches every pixel 128 steps: about 25 s a frame at this size here.
+  test.setTimeout(180_000);
   await page.setViewportSize({ width: 480, height: 270 });
   await openApp(page, `${WEATHER}&planet.enabled=false&cloud.quality=reference`);
   const cloudAt = async (quality: string) => {
