@@ -33,10 +33,13 @@ async function masks(page: Page): Promise<{ planet: Uint8Array; cloud: Uint8Arra
   return { planet: differenceMask(planet, empty, 3), cloud: differenceMask(both, planet, 3), width: both.width };
 }
 
-for (const [width, height, look] of [[1280, 720, ''], [1600, 900, ''], [1920, 1080, ''], [1280, 720, 'Weather']] as const) {
-  test(`at ${width}×${height} the planet and the whole cloud${look ? ` (${look}'s layer)` : ''} lie clear of the panel and the analysis overlay`, async ({ page }) => {
+// Weather twice: from the link (the camera is built with the layer), and chosen after the box was
+// framed (the shape's change must reframe: without it, 305 of the shell's pixels lie under the analysis overlay).
+for (const [width, height, look, later] of [[1280, 720, '', false], [1600, 900, '', false], [1920, 1080, '', false], [1280, 720, 'Weather', false], [1280, 720, 'Weather', true]] as const) {
+  test(`at ${width}×${height} the planet and the whole cloud${look ? ` (${look}'s layer${later ? ', chosen after opening' : ''})` : ''} lie clear of the panel and the analysis overlay`, async ({ page }) => {
     await page.setViewportSize({ width, height });
-    await openApp(page, `?t=2&cloud.quality=low${look ? `&preset=${look}` : ''}`);
+    await openApp(page, `?t=2&cloud.quality=low${look && !later ? `&preset=${look}` : ''}`);
+    if (later) expect(await page.evaluate((name) => window.noiseLab!.preset(name), look)).toBe(true);
     // The overlay's size settles once its first analysis is drawn.
     await expect(page.locator('#analysis')).toHaveAttribute('data-shown', /octaves/);
     await expect(page.locator('#analysis')).toHaveAttribute('open', '');
