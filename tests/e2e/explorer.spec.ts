@@ -43,14 +43,21 @@ test.describe('the noise view', () => {
     const points = await page.evaluate((px) => {
       const { explorer } = window.noiseLab!.app;
       const c = document.querySelector<HTMLCanvasElement>('#scene')!;
-      return px.map(([i, j]) => explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth));
+      return px.map(([i, j]) => ({ p: explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth), uv: explorer.viewAt(i + 0.5, j + 0.5, c.clientWidth) }));
     }, pixels);
-    const on = points.map((p, k) => [p, pixels[k]!] as const).filter(([p]) => p !== null);
-    const off = pixels.filter((_, k) => points[k] === null);
+    const on = points.map(({ p }, k) => [p, pixels[k]!] as const).filter(([p]) => p !== null);
+    const off = pixels.filter((_, k) => points[k]!.p === null);
     // The view spans both poles and more: some pixels lie beyond them.
     expect(on.length).toBeGreaterThan(100);
     expect(off.length).toBeGreaterThan(20);
-    for (const [p] of on) expect(Math.hypot(...p!)).toBeCloseTo(r, 5);
+    // Longitude across (u / r from +z toward +x) and latitude up (v / r): the noise compared below
+    // is read at these points, so a map with the two swapped in both places would pass it.
+    for (const { p, uv: [u, v] } of points) {
+      expect(p === null).toBe(Math.abs(v / r) > Math.PI / 2);
+      if (!p) continue;
+      const lon = u / r, lat = v / r;
+      [r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon)].forEach((x, k) => expect(p[k]).toBeCloseTo(x, 9));
+    }
     const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('cloud', new Float32Array(p))), on.flatMap(([p]) => p!));
     let worst = 0;
     on.forEach(([, [i, j]], k) => {
