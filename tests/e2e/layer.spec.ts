@@ -155,12 +155,15 @@ test('the layer\'s shadow: ground under cloud toward the sun is darker with it o
   // The default sun, to the right and a little toward the camera: shadows beside the clouds.
   const a = await shadowed(8.5, 19.1);
   expect(a.clear).toBeGreaterThan(1000);
-  expect(a.darker.length).toBeGreaterThan(0.1 * a.clear);
+  // Measured 777 of 3130 (25%); a map marching the shell's whole diameter in its 12 steps steps
+  // over the thin shell and darkens 13%.
+  expect(a.darker.length).toBeGreaterThan(0.18 * a.clear);
   expect(a.brighter).toBe(0);
   // Another sun throws them elsewhere: mostly other pixels.
   const b = await shadowed(60, 30);
   console.log(`layer shadow: ${a.darker.length} of ${a.clear} clear ground pixels darkened, then ${b.darker.length} of ${b.clear}`);
-  expect(b.darker.length).toBeGreaterThan(0.1 * b.clear);
+  // Measured 1231 of 3259 (38%); the whole diameter's map, 21%.
+  expect(b.darker.length).toBeGreaterThan(0.28 * b.clear);
   expect(b.brighter).toBe(0);
   const first = new Set(a.darker);
   expect(b.darker.filter((i) => !first.has(i)).length).toBeGreaterThan(0.4 * b.darker.length);
@@ -258,11 +261,20 @@ test('temporal reuse follows the layer\'s turn: its history, turned back with th
       n++;
       for (let k = 0; k < 3; k++) sum += Math.abs(last.data[i * 4 + k]! - still.data[i * 4 + k]!) / 3;
     }
-    return sum / n;
+    // The detail left: steps between neighbours within the cloud, against the full march's.
+    const steps = (png: PNG) => {
+      let g = 0;
+      for (let i = 0; i < cloud.length - png.width; i++) if (cloud[i] && cloud[i + 1] && cloud[i + png.width]) g += Math.abs(lumaAt(png, i) - lumaAt(png, i + 1)) + Math.abs(lumaAt(png, i) - lumaAt(png, i + png.width));
+      return g;
+    };
+    return { error: sum / n, detail: steps(last) / steps(still) };
   };
-  const turned = await error(true), unturned = await error(false);
-  console.log(`layer history: ${turned.toFixed(2)} levels off the full march turned, ${unturned.toFixed(2)} unturned`);
+  const { error: turned, detail } = await error(true), { error: unturned } = await error(false);
+  console.log(`layer history: ${turned.toFixed(2)} levels off the full march turned, ${unturned.toFixed(2)} unturned; ${detail.toFixed(3)} of its detail`);
   expect(turned).toBeLessThan(0.8 * unturned);
+  // Resampled up to 15 times between marches, the history keeps its detail through the Catmull-Rom
+  // read: measured 0.548 of the full march's (bilinear reads blur it to 0.505, and 19.70 levels off).
+  expect(detail).toBeGreaterThan(0.53);
 });
 
 test('Reference draws the layer too, as the full march: the same clouds as High', async ({ page }) => {
