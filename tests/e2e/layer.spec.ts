@@ -106,6 +106,28 @@ test('the layer wraps the planet: cloud over part of its disc, and all round its
   expect(boxRing).toBeLessThan(0.1 * ring);
 });
 
+// Expected to fail until cloud.frag is fixed: its march stops at t >= a0 + lenA + lenB, a distance
+// along the ray, while the far segment's t starts past the gap below the base, so that segment is
+// cut short by the gap's length, and dropped wherever the gap is longer than it (nearly all of the
+// ring). Measured: 0.633 of the ring inside the base's outline clouded, 0.621 with the far segment
+// dropped (lenB = 0); stopping on `along >= span` instead gives 0.825.
+test.fail('the layer\'s far side: rays that pass below the base beside the planet go on through the far side of the shell', async ({ page }) => {
+  await openApp(page, WEATHER);
+  const { on, planet, cloud } = await masks(page);
+  const c = await outline(page, 1);
+  const base = (await outline(page, 1.28)).radius;
+  let ring = 0, clouded = 0;
+  for (let i = 0; i < planet.length; i++) {
+    const r = Math.hypot((i % on.width) + 0.5 - c.x, Math.floor(i / on.width) + 0.5 - c.y);
+    if (planet[i] || r < c.radius + 2 || r > base - 2) continue;
+    ring++;
+    clouded += cloud[i]!;
+  }
+  expect(ring).toBeGreaterThan(2000);
+  // Two crossings of broken cloud (0.59 of the disc's one) cover more than one.
+  expect(clouded / ring).toBeGreaterThan(0.75);
+});
+
 test('the layer\'s base stays clear of the highest terrain, and the top above its base, whatever the controls say', async ({ page }) => {
   await openApp(page, `${WEATHER}&planet.amplitude=0.5&cloud.layerBase=1.1&cloud.layerTop=1.12`);
   const v = await page.evaluate(() => window.noiseLab!.app.cloud.volume);
@@ -117,6 +139,39 @@ test('the layer\'s base stays clear of the highest terrain, and the top above it
   await page.evaluate(() => (window.noiseLab!.set('planet.amplitude', 0.05), window.noiseLab!.set('cloud.layerTop', 1.2)));
   expect(await page.evaluate(() => window.noiseLab!.app.cloud.volume)).toEqual({ shape: 'layer', base: 1.1, top: 1.2 });
   expect(await page.evaluate(() => window.noiseLab!.params.cloud.layerBase)).toBe(1.1);
+});
+
+test('the layer\'s rays march steps by their length in the shell: a quarter of the level\'s across its thin middle, all of them along the limb', async ({ page }) => {
+  // Planet off and a faint cloud: no ray meets the ground or stops for opacity.
+  await openApp(page, `${WEATHER}&planet.enabled=false&cloud.density=0.5&cloud.quality=high`);
+  const c = await outline(page, 1);
+  const { steps, width, height, data } = await page.evaluate(async () => {
+    const { app } = window.noiseLab!;
+    const material = app.cloud.mesh.material;
+    material.defines.MARCH_STATS = '';
+    material.needsUpdate = true;
+    await window.noiseLab!.renderAt(2);
+    const t = app.readCloudTarget();
+    return { steps: app.cloud.uniforms.uSteps.value as number, width: t.width, height: t.height, data: Array.from(t.data) };
+  });
+  // The march's target is half the canvas (320×200 here), drawn from the bottom.
+  const k = width / 320, cx = c.x * k, cy = (200 - c.y) * (height / 200);
+  let middle = 0, most = 0, deepest = 0;
+  for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) {
+    const marched = data[(y * width + x) * 4]!;
+    deepest = Math.max(deepest, marched);
+    if (Math.hypot(x + 0.5 - cx, y + 0.5 - cy) > 0.3 * c.radius * k) continue;
+    middle++;
+    most = Math.max(most, marched);
+  }
+  console.log(`layer steps: at most ${most} of ${steps} across the middle (${middle} rays), ${deepest} somewhere`);
+  expect(steps).toBeGreaterThan(32);
+  expect(middle).toBeGreaterThan(50);
+  // Across the middle, twice 0.1 of shell against the limb's chord of 1.03: the floor, a quarter
+  // (16 of 64). Measured at most 8 (the far side's half is cut off: see the far-side test below);
+  // 64 somewhere. Fixed steps march 32 there.
+  expect(most).toBeLessThanOrEqual(Math.ceil(steps / 4) + 1);
+  expect(deepest).toBeGreaterThanOrEqual(steps - 1);
 });
 
 test('another seed moves the layer\'s clouds: over 35% of its silhouette changes', async ({ page }) => {
