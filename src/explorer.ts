@@ -5,6 +5,7 @@ import { paletteLevels } from './palette-levels';
 import { PermTextures, setDefine } from './perm-texture';
 import { SOURCES, followPeriod, type Source } from './object-noise';
 import { followCode } from './custom/glsl';
+import { layerShell } from './cloud';
 import { shaders } from './shaders';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
@@ -114,8 +115,9 @@ export class Explorer {
 
   /** The radius of the sphere the view unrolls: the planet's surface, or the middle of the cloud layer's shell. */
   get surfaceRadius(): number {
-    const cloud = this.store.params.cloud;
-    return this.source === 'cloud' && cloud.shape === 'layer' ? 0.5 * ((cloud.layerBase as number) + (cloud.layerTop as number)) : 1;
+    if (this.source !== 'cloud' || this.store.params.cloud.shape !== 'layer') return 1;
+    const { base, top } = layerShell(this.store.params);
+    return 0.5 * (base + top);
   }
 
   /** The view's own coordinates under a canvas position (CSS pixels from the top left of a canvas `width` wide). */

@@ -34,6 +34,16 @@ const TERRAIN_CLEARANCE = 0.02;
 const MIN_THICKNESS = 0.03;
 const PLANET_CENTRE = new THREE.Vector3(0, 0, 0);
 
+/**
+ * The layer's shell as the march uses it, in planet radii: its base clear of the highest terrain
+ * (with the planet shown) and its top above the base, whatever the controls say.
+ */
+export function layerShell(p: Params): { base: number; top: number } {
+  const clear = p.planet.enabled ? 1 + TERRAIN_REACH * (p.planet.amplitude as number) + TERRAIN_CLEARANCE : 0;
+  const base = Math.max(p.cloud.layerBase as number, clear);
+  return { base, top: Math.max(p.cloud.layerTop as number, base + MIN_THICKNESS) };
+}
+
 /** Where the cloud is: its box beside the planet, or the layer's shell about the planet's centre. */
 export type CloudVolume = { shape: 'box'; center: THREE.Vector3; halfSize: THREE.Vector3 } | { shape: 'layer'; base: number; top: number };
 
@@ -285,9 +295,7 @@ export class Cloud {
   private applyShape(): void {
     const layer = this.controls.shape === 'layer';
     const planet = this.store.params.planet;
-    const clear = planet.enabled ? 1 + TERRAIN_REACH * (planet.amplitude as number) + TERRAIN_CLEARANCE : 0;
-    const base = Math.max(this.controls.layerBase as number, clear);
-    const top = Math.max(this.controls.layerTop as number, base + MIN_THICKNESS);
+    const { base, top } = layerShell(this.store.params);
     const u = this.uniforms;
     u.uShell.value.set(base, top);
     u.uLimbChord.value = 2 * Math.sqrt(top * top - base * base);

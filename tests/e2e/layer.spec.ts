@@ -106,6 +106,26 @@ test('the layer wraps the planet: cloud over part of its disc, and all round its
   expect(boxRing).toBeLessThan(0.1 * ring);
 });
 
+// Beside the planet, between its outline and the base's, a ray crosses the shell twice. Measured
+// 0.825 of that ring clouded; 0.62 when the march stopped at the joint length as a distance along
+// the ray (cutting the far segment short by the gap below the base), or dropped the far segment.
+test('the layer\'s far side: rays that pass below the base beside the planet go on through the far side of the shell', async ({ page }) => {
+  await openApp(page, WEATHER);
+  const { on, planet, cloud } = await masks(page);
+  const c = await outline(page, 1);
+  const base = (await outline(page, 1.28)).radius;
+  let ring = 0, clouded = 0;
+  for (let i = 0; i < planet.length; i++) {
+    const r = Math.hypot((i % on.width) + 0.5 - c.x, Math.floor(i / on.width) + 0.5 - c.y);
+    if (planet[i] || r < c.radius + 2 || r > base - 2) continue;
+    ring++;
+    clouded += cloud[i]!;
+  }
+  expect(ring).toBeGreaterThan(2000);
+  // Two crossings of broken cloud (0.59 of the disc's one) cover more than one.
+  expect(clouded / ring).toBeGreaterThan(0.75);
+});
+
 test('the layer\'s base stays clear of the highest terrain, and the top above its base, whatever the controls say', async ({ page }) => {
   await openApp(page, `${WEATHER}&planet.amplitude=0.5&cloud.layerBase=1.1&cloud.layerTop=1.12`);
   const v = await page.evaluate(() => window.noiseLab!.app.cloud.volume);
@@ -113,10 +133,45 @@ test('the layer\'s base stays clear of the highest terrain, and the top above it
   if (v.shape !== 'layer') return;
   expect(v.base).toBeCloseTo(1 + 1.05 * 0.5 + 0.02, 6);
   expect(v.top).toBeCloseTo(v.base + 0.03, 6);
+  // The noise view unrolls the shell the march uses, not the controls' radii.
+  await page.evaluate(() => window.noiseLab!.set('explorer.source', 'cloud'));
+  expect(await page.evaluate(() => window.noiseLab!.app.explorer.surfaceRadius)).toBeCloseTo(v.base + 0.015, 6);
   // The controls keep what the user set: lowering the Amplitude brings the shell back down.
   await page.evaluate(() => (window.noiseLab!.set('planet.amplitude', 0.05), window.noiseLab!.set('cloud.layerTop', 1.2)));
   expect(await page.evaluate(() => window.noiseLab!.app.cloud.volume)).toEqual({ shape: 'layer', base: 1.1, top: 1.2 });
   expect(await page.evaluate(() => window.noiseLab!.params.cloud.layerBase)).toBe(1.1);
+});
+
+test('the layer\'s rays march steps by their length in the shell: a quarter of the level\'s across its thin middle, all of them along the limb', async ({ page }) => {
+  // Planet off and a faint cloud: no ray meets the ground or stops for opacity.
+  await openApp(page, `${WEATHER}&planet.enabled=false&cloud.density=0.5&cloud.quality=high`);
+  const c = await outline(page, 1);
+  const { steps, width, height, data } = await page.evaluate(async () => {
+    const { app } = window.noiseLab!;
+    const material = app.cloud.mesh.material;
+    material.defines.MARCH_STATS = '';
+    material.needsUpdate = true;
+    await window.noiseLab!.renderAt(2);
+    const t = app.readCloudTarget();
+    return { steps: app.cloud.uniforms.uSteps.value as number, width: t.width, height: t.height, data: Array.from(t.data) };
+  });
+  // The march's target is half the canvas (320×200 here), drawn from the bottom.
+  const k = width / 320, cx = c.x * k, cy = (200 - c.y) * (height / 200);
+  let middle = 0, most = 0, deepest = 0;
+  for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) {
+    const marched = data[(y * width + x) * 4]!;
+    deepest = Math.max(deepest, marched);
+    if (Math.hypot(x + 0.5 - cx, y + 0.5 - cy) > 0.3 * c.radius * k) continue;
+    middle++;
+    most = Math.max(most, marched);
+  }
+  console.log(`layer steps: at most ${most} of ${steps} across the middle (${middle} rays), ${deepest} somewhere`);
+  expect(steps).toBeGreaterThan(32);
+  expect(middle).toBeGreaterThan(50);
+  // Across the middle, twice 0.1 of shell against the limb's chord of 1.03: the floor, a quarter
+  // (16 of 64), and 64 somewhere. Fixed steps march 32 there.
+  expect(most).toBeLessThanOrEqual(Math.ceil(steps / 4) + 1);
+  expect(deepest).toBeGreaterThanOrEqual(steps - 1);
 });
 
 test('another seed moves the layer\'s clouds: over 35% of its silhouette changes', async ({ page }) => {
@@ -155,12 +210,15 @@ test('the layer\'s shadow: ground under cloud toward the sun is darker with it o
   // The default sun, to the right and a little toward the camera: shadows beside the clouds.
   const a = await shadowed(8.5, 19.1);
   expect(a.clear).toBeGreaterThan(1000);
-  expect(a.darker.length).toBeGreaterThan(0.1 * a.clear);
+  // Measured 777 of 3130 (25%); a map marching the shell's whole diameter in its 12 steps steps
+  // over the thin shell and darkens 13%.
+  expect(a.darker.length).toBeGreaterThan(0.18 * a.clear);
   expect(a.brighter).toBe(0);
   // Another sun throws them elsewhere: mostly other pixels.
   const b = await shadowed(60, 30);
   console.log(`layer shadow: ${a.darker.length} of ${a.clear} clear ground pixels darkened, then ${b.darker.length} of ${b.clear}`);
-  expect(b.darker.length).toBeGreaterThan(0.1 * b.clear);
+  // Measured 1231 of 3259 (38%); the whole diameter's map, 21%.
+  expect(b.darker.length).toBeGreaterThan(0.28 * b.clear);
   expect(b.brighter).toBe(0);
   const first = new Set(a.darker);
   expect(b.darker.filter((i) => !first.has(i)).length).toBeGreaterThan(0.4 * b.darker.length);
@@ -258,12 +316,21 @@ test('temporal reuse follows the layer\'s turn: its history, turned back with th
       n++;
       for (let k = 0; k < 3; k++) sum += Math.abs(last.data[i * 4 + k]! - still.data[i * 4 + k]!) / 3;
     }
-    return sum / n;
+    // The detail left: steps between neighbours within the cloud, against the full march's.
+    const steps = (png: PNG) => {
+      let g = 0;
+      for (let i = 0; i < cloud.length - png.width; i++) if (cloud[i] && cloud[i + 1] && cloud[i + png.width]) g += Math.abs(lumaAt(png, i) - lumaAt(png, i + 1)) + Math.abs(lumaAt(png, i) - lumaAt(png, i + png.width));
+      return g;
+    };
+    return { error: sum / n, detail: steps(last) / steps(still) };
   };
-  const turned = await error(true), unturned = await error(false);
-  console.log(`layer history: ${turned.toFixed(2)} levels off the full march turned, ${unturned.toFixed(2)} unturned`);
-  // Measured 19.1 against 24.7 levels; an unturned or wrongly turned history is 1 or more.
-  expect(turned).toBeLessThan(0.85 * unturned);
+  const { error: turned, detail } = await error(true), { error: unturned } = await error(false);
+  console.log(`layer history: ${turned.toFixed(2)} levels off the full march turned, ${unturned.toFixed(2)} unturned; ${detail.toFixed(3)} of its detail`);
+  // An unturned, wrongly turned, or spin-only history (no flow) is over 0.8 of it.
+  expect(turned).toBeLessThan(0.8 * unturned);
+  // Resampled up to 15 times between marches, the history keeps its detail through the Catmull-Rom
+  // read: measured 0.548 of the full march's (bilinear reads blur it to 0.505, and 19.70 levels off).
+  expect(detail).toBeGreaterThan(0.53);
 });
 
 test('Reference draws the layer too, as the full march: the same clouds as High', async ({ page }) => {
