@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import Stats from 'three/addons/libs/stats.module.js';
 import { ViewCamera } from './camera';
-import { Cloud, STRIDE } from './cloud';
+import { Cloud, STRIDE, VOLUME_INPUTS } from './cloud';
 import { GpuTimer } from './gpu-timer';
 import { sunDirection } from './light';
 import { Planet } from './planet';
@@ -134,7 +134,7 @@ export class NoiseLab {
 
     this.view = new ViewCamera(canvas, this.cloud.volume, () => this.invalidate());
     // The Cloud has its shell from these first (it listened first): frame what it fills now.
-    for (const path of ['cloud.shape', 'cloud.layerTop', 'cloud.layerBase', 'planet.amplitude', 'planet.enabled']) this.listening.push(store.on(path, () => this.view.setCloud(this.cloud.volume)));
+    for (const path of VOLUME_INPUTS) this.listening.push(store.on(path, () => this.view.setCloud(this.cloud.volume)));
     // The noise view pans and zooms its slice (src/explorer-input.ts): the orbit rests meanwhile.
     const showMode = (): void => void (this.view.controls.enabled = store.params.view.mode === 'scene');
     showMode();

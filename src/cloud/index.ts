@@ -44,6 +44,9 @@ export function layerShell(p: Params): { base: number; top: number } {
   return { base, top: Math.max(p.cloud.layerTop as number, base + MIN_THICKNESS) };
 }
 
+/** The parameters the cloud's volume follows: its shape and radii, and the terrain it clears. */
+export const VOLUME_INPUTS: readonly string[] = ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.amplitude', 'planet.enabled'];
+
 /** Where the cloud is: its box beside the planet, or the layer's shell about the planet's centre. */
 export type CloudVolume = { shape: 'box'; center: THREE.Vector3; halfSize: THREE.Vector3 } | { shape: 'layer'; base: number; top: number };
 
@@ -89,6 +92,8 @@ export class Cloud {
   /** The planet's spin (radians), which the layer turns with; the layer's turn at the last frame. */
   private spin = 0;
   private previousTurn = NaN;
+  /** Each octave's lattice cells along a radian of the layer (measureOctaves). */
+  private cellsPerRadian: number[] = [];
   private readonly rotation = new THREE.Matrix4();
   /** A setting changed since the last frame: the history is no longer exact. */
   private changed = true;
@@ -151,14 +156,14 @@ export class Cloud {
 
     for (const m of this.materials(true)) listening.push(store.bindDefines('cloud', m), followCode(store, 'cloud', m));
     for (const path of BAKE_INPUTS) listening.push(store.on(path, () => this.bake.invalidate()));
-    for (const key of NOISE_INPUTS) listening.push(store.on(`cloud.${key}`, () => (this.standardise(), this.turnOctaves())));
+    for (const key of NOISE_INPUTS) listening.push(store.on(`cloud.${key}`, () => (this.standardise(), this.measureOctaves())));
     this.standardise();
     for (const path of ['cloud.noiseSource', 'cloud.basis', 'cloud.period']) listening.push(store.on(path, () => this.chooseNoise()));
 
     this.mesh.visible = this.controls.enabled as boolean;
     this.chooseNoise();
     this.applyShape();
-    for (const path of ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.amplitude', 'planet.enabled']) listening.push(store.on(path, () => this.applyShape()));
+    for (const path of VOLUME_INPUTS) listening.push(store.on(path, () => this.applyShape()));
     listening.push(
       store.on('cloud.seed', (seed) => this.perm.reseed(seed as number)),
       store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean)),
@@ -275,17 +280,23 @@ export class Cloud {
   setSpin(angle: number): void {
     if (angle === this.spin) return;
     this.spin = angle;
-    this.turnOctaves();
+    this.uniforms.uLayerTurn.value = this.spin + layerFlow(this.time, this.loop);
   }
 
   /** The layer: where the planet's spin and the flow turn it, and each octave's own drift in it. */
   private turnOctaves(): void {
     this.uniforms.uLayerTurn.value = this.spin + layerFlow(this.time, this.loop);
     const angles = this.uniforms.uOctaveSpin.value;
+    for (let i = 0; i < angles.length; i++) angles[i] = octaveSpin(i, this.time, this.loop, this.cellsPerRadian[i]!);
+  }
+
+  /** Each octave's cells along a radian of the layer's middle: they change with its frequencies and its shell, not with time. */
+  private measureOctaves(): void {
     const settings = fbmOf(this.controls);
     const shell = this.uniforms.uShell.value;
     const radius = 0.5 * (shell.x + shell.y);
-    for (let i = 0; i < angles.length; i++) angles[i] = octaveSpin(i, this.time, this.loop, radius * octaveFrequency(settings, i));
+    this.cellsPerRadian = Array.from({ length: MAX_OCTAVES }, (_, i) => radius * octaveFrequency(settings, i));
+    this.turnOctaves();
   }
 
   /**
@@ -300,7 +311,7 @@ export class Cloud {
     u.uShell.value.set(base, top);
     u.uLimbChord.value = 2 * Math.sqrt(top * top - base * base);
     u.uPlanetShadow.value = planet.enabled as boolean;
-    this.turnOctaves();
+    this.measureOctaves();
     u.uCenter.value.copy(layer ? PLANET_CENTRE : this.box.center);
     this.shadow.setVolume(layer ? PLANET_CENTRE : this.box.center, layer ? top : this.box.halfSize.length(), layer);
     for (const m of this.materials(false)) {

@@ -95,21 +95,24 @@ test.describe('temporal reuse', () => {
     expect((await marchedPixels(page, 'temporal')).rays).toBe(still.rays);
   });
 
-  test('with time standing still, 16 frames cover every pixel: the 16th matches the full march exactly, the 15th does not', async ({ page }) => {
-    await openApp(page, '?t=2&cloud.quality=high');
-    await page.evaluate(() => window.noiseLab!.renderAt(2));
-    const converged = await shoot(page);
-    const after = async (n: number) => {
-      // Start from another time's history, so only frames at t = 2 can make the picture.
-      await page.evaluate(async (n) => {
-        await window.noiseLab!.renderAt(7);
-        await window.noiseLab!.renderSequence(2, 0, n);
-      }, n);
-      return shoot(page);
-    };
-    expect(diffFraction(await after(15), converged, 0)).toBeGreaterThan(0);
-    expect(diffFraction(await after(16), converged, 0)).toBe(0);
-  });
+  // The box, and the layer (whose history is turned back with the planet between t = 7 and t = 2).
+  for (const look of ['', 'Weather'] as const) {
+    test(`with time standing still, 16 frames cover every pixel: the 16th matches the full march exactly, the 15th does not${look ? ` (${look}'s layer)` : ''}`, async ({ page }) => {
+      await openApp(page, `?t=2&cloud.quality=high${look ? `&preset=${look}` : ''}`);
+      await page.evaluate(() => window.noiseLab!.renderAt(2));
+      const converged = await shoot(page);
+      const after = async (n: number) => {
+        // Start from another time's history, so only frames at t = 2 can make the picture.
+        await page.evaluate(async (n) => {
+          await window.noiseLab!.renderAt(7);
+          await window.noiseLab!.renderSequence(2, 0, n);
+        }, n);
+        return shoot(page);
+      };
+      expect(diffFraction(await after(15), converged, 0)).toBeGreaterThan(0);
+      expect(diffFraction(await after(16), converged, 0)).toBe(0);
+    });
+  }
 
   test('with time paused, a moving camera reuses the march as animation does, and 16 frames after it stops the picture is the full march', async ({ page }) => {
     // The live loop: no ?t=, time paused.

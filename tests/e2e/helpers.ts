@@ -120,3 +120,23 @@ export function folder(page: Page, title: string): Locator {
 export function controller(page: Page, folderTitle: string, name: string): Locator {
   return folder(page, folderTitle).locator('.lil-controller').filter({ has: page.locator('.lil-name', { hasText: exactly(name) }) });
 }
+
+/** The cloud's opacity (0–255) over each screen pixel, from its full march; the cloud target is half the canvas. */
+export async function cloudCover(page: Page, width: number, height: number): Promise<Uint8Array> {
+  const t = await page.evaluate(() => window.noiseLab!.app.readCloudTarget());
+  const data = Object.values(t.data) as number[];
+  const cover = new Uint8Array(width * height);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      // Any cloud in the texels the composite blends for this pixel.
+      let a = 0;
+      const cx = (x + 0.5) * (t.width / width) - 0.5, cy = (height - 1 - y + 0.5) * (t.height / height) - 0.5;
+      for (const ty of [Math.floor(cy), Math.ceil(cy)]) for (const tx of [Math.floor(cx), Math.ceil(cx)]) {
+        const i = Math.min(t.height - 1, Math.max(0, ty)) * t.width + Math.min(t.width - 1, Math.max(0, tx));
+        a = Math.max(a, data[i * 4 + 3]!);
+      }
+      cover[y * width + x] = a;
+    }
+  }
+  return cover;
+}

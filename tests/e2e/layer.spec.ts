@@ -3,13 +3,11 @@
 // tests' 320×200 unless a test says otherwise.
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { count, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
-import { differenceMask, diffFraction, openApp, shoot, toScreen } from './helpers';
+import { count, luma as lumaAt, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import { cloudCover, differenceMask, diffFraction, openApp, shoot, toScreen } from './helpers';
 
 const T = 2;
 const WEATHER = `?t=${T}&preset=Weather&view.autoRotate=false&cloud.quality=low`;
-
-const lumaAt = (png: PNG, i: number): number => 0.2126 * png.data[i * 4]! + 0.7152 * png.data[i * 4 + 1]! + 0.0722 * png.data[i * 4 + 2]!;
 
 /** Set these, draw at t, and shoot. */
 async function frame(page: Page, values: Record<string, number | string | boolean> = {}, t = T): Promise<PNG> {
@@ -40,26 +38,6 @@ async function outline(page: Page, r: number): Promise<{ x: number; y: number; r
   }, r);
   const [c, edge] = await toScreen(page, [[0, 0, 0], tangent]);
   return { x: c!.x, y: c!.y, radius: Math.hypot(edge!.x - c!.x, edge!.y - c!.y) };
-}
-
-/** The cloud's opacity (0–255) over each screen pixel, from the march's own target (half the canvas here). */
-async function cloudCover(page: Page, width: number, height: number): Promise<Uint8Array> {
-  const t = await page.evaluate(() => window.noiseLab!.app.readCloudTarget());
-  const data = Object.values(t.data) as number[];
-  const cover = new Uint8Array(width * height);
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      // Any cloud in the texels the composite blends for this pixel.
-      let a = 0;
-      const cx = (x + 0.5) * (t.width / width) - 0.5, cy = (height - 1 - y + 0.5) * (t.height / height) - 0.5;
-      for (const ty of [Math.floor(cy), Math.ceil(cy)]) for (const tx of [Math.floor(cx), Math.ceil(cx)]) {
-        const i = Math.min(t.height - 1, Math.max(0, ty)) * t.width + Math.min(t.width - 1, Math.max(0, tx));
-        a = Math.max(a, data[i * 4 + 3]!);
-      }
-      cover[y * width + x] = a;
-    }
-  }
-  return cover;
 }
 
 test('the layer wraps the planet: cloud over part of its disc, and all round its limb beyond the silhouette, within the shell', async ({ page }) => {
@@ -276,22 +254,6 @@ test('looping time brings the layer back: the frame a loop on is the same, half 
   const a = await frame(page, {}, 1);
   expect(diffFraction(a, await frame(page, {}, 9), 2)).toBeLessThan(0.001);
   expect(diffFraction(a, await frame(page, {}, 5), 8)).toBeGreaterThan(0.05);
-});
-
-test('temporal reuse: with time standing still, 16 frames give the full march exactly, the 15th does not', async ({ page }) => {
-  await openApp(page, `?t=2&preset=Weather&cloud.quality=high`);
-  await page.evaluate(() => window.noiseLab!.renderAt(2));
-  const converged = await shoot(page);
-  const after = async (n: number) => {
-    // From another time's history: the planet and the layer turned since.
-    await page.evaluate(async (n) => {
-      await window.noiseLab!.renderAt(7);
-      await window.noiseLab!.renderSequence(2, 0, n);
-    }, n);
-    return shoot(page);
-  };
-  expect(diffFraction(await after(15), converged, 0)).toBeGreaterThan(0);
-  expect(diffFraction(await after(16), converged, 0)).toBe(0);
 });
 
 test('temporal reuse follows the layer\'s turn: its history, turned back with the planet and the flow, is nearer the full march than unturned', async ({ page }) => {

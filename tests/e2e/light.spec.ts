@@ -1,6 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { differenceMask, diffFraction, openApp, shoot, toScreen } from './helpers';
+import { luma as lumaAt } from '../../scripts/cloud-metrics.mjs';
+import { cloudCover, differenceMask, diffFraction, openApp, shoot, toScreen } from './helpers';
 
 /** Mean brightness of the 5×5 pixels around (x, y). */
 const luma = (png: PNG, x: number, y: number): number => {
@@ -57,27 +58,6 @@ test('Light: the sky shows the sun where the light comes from', async ({ page })
   expect(luma(await shoot(page), sun.x, sun.y)).toBeLessThan(40);
 });
 
-/** The cloud's opacity (0–255) over each screen pixel, from its full march; the cloud target is half the canvas. */
-async function cloudCover(page: Page, width: number, height: number): Promise<Uint8Array> {
-  const t = await page.evaluate(() => window.noiseLab!.app.readCloudTarget());
-  const data = Object.values(t.data) as number[];
-  const cover = new Uint8Array(width * height);
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      // Any cloud in the texels the composite blends for this pixel.
-      let a = 0;
-      const cx = (x + 0.5) * (t.width / width) - 0.5, cy = (height - 1 - y + 0.5) * (t.height / height) - 0.5;
-      for (const ty of [Math.floor(cy), Math.ceil(cy)]) for (const tx of [Math.floor(cx), Math.ceil(cx)]) {
-        const i = Math.min(t.height - 1, Math.max(0, ty)) * t.width + Math.min(t.width - 1, Math.max(0, tx));
-        a = Math.max(a, data[i * 4 + 3]!);
-      }
-      cover[y * width + x] = a;
-    }
-  }
-  return cover;
-}
-
-const lumaAt = (png: PNG, i: number): number => 0.2126 * png.data[i * 4]! + 0.7152 * png.data[i * 4 + 1]! + 0.0722 * png.data[i * 4 + 2]!;
 
 /** cloud.frag's tone-curve exposure. */
 const EXPOSURE = 0.35;
