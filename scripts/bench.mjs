@@ -10,7 +10,9 @@
 // each of MOTION_DTS (motion); High also orbits with time paused, then stops (paused). The look
 // (planet off, High, still at T): how far the silhouette moves with seed, basis and octaves, the
 // edge, the light from three suns, powder, and each preset's clipping (cloud-metrics.mjs). And each
-// basis's cost per sample, all in one page (src/sampler.ts time()).
+// basis's cost per sample, all in one page (src/sampler.ts time()). The cloud layer (Weather): High
+// and Low still and animated against its own Reference, and at 640x360 what its SSIM targets
+// would take (LAYER_CEILINGS).
 // Prints tables, writes bench/results.json and each picture to bench/, and rewrites README.md's
 // tables between its <!-- bench:NAME --> and <!-- /bench:NAME --> markers.
 //
@@ -18,6 +20,7 @@
 //   npm run bench -- --sizes 640x360 --frames 10
 //   npm run bench -- --gpu                 a real GPU's flags instead of SwiftShader's
 //   npm run bench -- --bases-only          the basis costs alone
+//   npm run bench -- --layer-only          the cloud layer's runs alone
 //   npm run bench -- --no-readme           leave README.md as it is
 //   node scripts/bench.mjs --readme-from bench/results.json   only rewrite README.md's tables
 //   node scripts/bench.mjs --sizes 320x180 --frames 3 --runs high,low --no-bases --out /tmp/b.json --pictures /tmp/b --no-readme
@@ -67,6 +70,15 @@ const RUN_LIST = RUNS.filter((r) => !ONLY || ONLY.includes(runName(r)));
 // The cloud layer: the Weather preset, measured at these levels against its own Reference.
 const LAYER_QUERY = 'preset=Weather';
 const LAYER_LEVELS = ['high', 'low'];
+// What the layer's SSIM targets would take, at the sizes they are set for: runs beside the levels,
+// each measured as they are (still, and animated where `animated`). `scale` resizes the cloud
+// target after opening (the app's levels are all at half resolution but Reference).
+const LAYER_CEILINGS = [
+  { key: 'high-computed', name: 'High, computed noise', query: 'cloud.quality=high&cloud.noiseSource=procedural', animated: true },
+  { key: 'high-no-reuse', name: 'High, every pixel marched every frame (no temporal reuse)', query: 'cloud.quality=high&cloud.temporal=false', animated: true, still: false },
+  { key: 'reference-half', name: 'Reference at half resolution', query: 'cloud.quality=reference', scale: 0.5 },
+  { key: 'high-full-computed', name: 'High at full resolution, computed noise', query: 'cloud.quality=high&cloud.noiseSource=procedural', scale: 1 },
+];
 // Motion, planet off: the animated run at each frame interval, for these baked levels. Each
 // interval costs one Reference frame a size (about 45 s at 1280x720 on 2 cores).
 const MOTION_LEVELS = ['low', 'medium', 'high'];
@@ -230,9 +242,11 @@ async function animate(page, dt, frames, orbit) {
     return window.noiseLab.app.renderSequence(t, dt, frames, { orbit });
   }, { t: T, dt, frames, orbit });
 }
+
 /**
  * The cloud layer (the Weather preset) at one size: Reference still at T and where the animated
- * run ends, then each of LAYER_LEVELS still and animated against it, as the box's levels are.
+ * run ends, then each of LAYER_LEVELS still and animated against it, as the box's levels are, and
+ * where the targets are set, LAYER_CEILINGS.
  */
 async function measureLayer(page, base, size) {
   await open(page, base, `${LAYER_QUERY}&t=${T}&cloud.quality=reference`);
@@ -260,7 +274,31 @@ async function measureLayer(page, base, size) {
     runs.push(run);
     console.log(`${size} layer ${quality.padEnd(6)} still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}; animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}`);
   }
-  return { size, query: LAYER_QUERY, reference: { frameMs: refFrame.wall, cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels }, runs };
+  const ceilings = [];
+  for (const c of LAYER_TARGETS.stillSsim.at.includes(size) ? LAYER_CEILINGS : []) {
+    await open(page, base, `${LAYER_QUERY}&t=${T}&${c.query}`);
+    if (c.scale) {
+      await page.evaluate((scale) => {
+        const canvas = document.querySelector('#scene');
+        window.noiseLab.app.cloud.setSize(Math.round(canvas.width * scale), Math.round(canvas.height * scale));
+      }, c.scale);
+    }
+    const run = { key: c.key, name: c.name };
+    if (c.still !== false) {
+      // These take seconds a frame here: a few frames.
+      const frame = await time(page, 3, 1);
+      const picture = await still(page);
+      save(`${size}-layer-${c.key}`, picture);
+      run.still = { frameMs: frame.wall, ssim: maskedSsim(picture, ref.picture, ref.mask) };
+    }
+    if (c.animated) {
+      const sequenceMs = await animate(page, SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit);
+      run.animated = { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), ssim: maskedSsim(await shot(page), refEnd.picture, refEnd.mask) };
+    }
+    ceilings.push(run);
+    console.log(`${size} layer, ${c.name}:${run.still ? ` still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}` : ''}${run.animated ? ` animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}` : ''}`);
+  }
+  return { size, query: LAYER_QUERY, reference: { frameMs: refFrame.wall, cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels }, runs, ceilings };
 }
 async function open(page, base, query) {
   await page.goto(`${base}?${query}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
@@ -561,6 +599,17 @@ function layerRows(results) {
     { measure: 'Layer pixels at t = 2 (Reference)', value: (s) => results.layer.find((l) => l.size === s)?.reference.cloudPixels, target: null, format: (v) => v.toLocaleString('en-US') },
   ]);
 }
+/** The layer's ceilings, a table for each size they were measured at. */
+function ceilingsTable(results) {
+  const ms = (v, digits) => (Number.isFinite(v) ? `${v.toFixed(digits)} ms` : '');
+  const ssimOf = (v) => (Number.isFinite(v) ? v.toFixed(3) : '');
+  return results.layer.filter((l) => l.ceilings?.length).map((l) => [
+    `| At ${sizeName(l.size)} | Still: whole frame | Still: SSIM | Animated: whole frame | Animated: SSIM of the last frame |`,
+    '| --- | ---: | ---: | ---: | ---: |',
+    ...l.ceilings.map((c) => `| ${c.name} | ${ms(c.still?.frameMs, 0)} | ${ssimOf(c.still?.ssim)} | ${ms(c.animated?.frameMs, 1)} | ${ssimOf(c.animated?.ssim)} |`),
+  ].join('\n')).join('\n\n');
+}
+
 function basesTable(results) {
   const perlin = results.bases[0].nsPerSample;
   return [
@@ -648,6 +697,7 @@ function blocks(results) {
     look: results.look?.length ? targetTable(lookRows(results), sizes) : null,
     motion: results.motion?.length || results.paused?.length ? targetTable(motionRows(results), sizes) : null,
     layer: results.layer?.length ? targetTable(layerRows(results), sizes) : null,
+    'layer-ceilings': results.layer?.some((l) => l.ceilings?.length) ? ceilingsTable(results) : null,
   };
 }
 
@@ -676,10 +726,21 @@ function rewriteReadme(results, path = 'README.md') {
   console.log(`rewrote ${path}: ${written.join(', ') || 'nothing'}`);
 }
 
-const results = README_FROM ? JSON.parse(readFileSync(README_FROM, 'utf8')) : await measure();
+let results = README_FROM ? JSON.parse(readFileSync(README_FROM, 'utf8')) : await measure();
 if (!README_FROM) {
   results.checks = checks(results);
   const out = arg('out', 'bench/results.json');
+  const took = results.seconds;
+  // A layer-only run replaces the layer's figures in an earlier full run's file and keeps the rest.
+  if (LAYER_ONLY && existsSync(out)) {
+    const full = JSON.parse(readFileSync(out, 'utf8'));
+    if (full.runs?.length) {
+      full.layer = results.layer;
+      full.checks = (full.checks ?? []).filter((c) => c.group !== 'layer').concat(results.checks.filter((c) => c.group === 'layer'));
+      full.layerRun = { date: results.date, note: 'results.layer is from this later --layer-only run', seconds: results.seconds };
+      results = full;
+    }
+  }
   writeFileSync(out, JSON.stringify(results, null, 2) + '\n');
 
   const pad = (s, n) => String(s).padStart(n);
@@ -688,13 +749,14 @@ if (!README_FROM) {
   for (const r of results.runs) {
     console.log(`${r.size.padEnd(9)} ${r.quality.padEnd(8)} ${r.noise.padEnd(11)} ${r.level.padEnd(8)} ${pad(r.still.frameMs.toFixed(0), 8)}  ${r.still.ssim.toFixed(4)} ${pad(r.animated.frameMs.toFixed(1), 11)}  ${r.animated.ssim.toFixed(4)} ${pad(r.bake ? r.bake.ms.toFixed(0) : '', 8)}`);
   }
-  const { look, motion, layer } = blocks(results);
+  const { look, motion, layer, 'layer-ceilings': ceilings } = blocks(results);
   if (layer) console.log(`\nLayer\n${layer}`);
+  if (ceilings) console.log(`\nWhat the layer's targets would take\n${ceilings}`);
   if (look) console.log(`\nLook\n${look}`);
   if (motion) console.log(`\nMotion\n${motion}`);
   const missed = results.checks.filter((c) => !c.met);
   console.log(`\n${results.checks.length - missed.length} of ${results.checks.length} targets met${missed.length ? `; missed: ${missed.map((c) => `${c.measure} at ${c.size}`).join('; ')}` : ''}`);
-  const phase = Object.entries(results.seconds.sizes).map(([size, p]) => `${size}: ${Object.entries(p).map(([k, s]) => `${k} ${s} s`).join(', ')}`);
-  console.log(`\nwrote ${out}; the run took ${(results.seconds.total / 60).toFixed(1)} min (${phase.join('; ')})`);
+  const phase = Object.entries(took.sizes).map(([size, p]) => `${size}: ${Object.entries(p).map(([k, s]) => `${k} ${s} s`).join(', ')}`);
+  console.log(`\nwrote ${out}; the run took ${(took.total / 60).toFixed(1)} min (${phase.join('; ')})`);
 }
 if (!NO_README) rewriteReadme(results);
