@@ -70,7 +70,7 @@ export class NoiseLab {
     this.invalidate();
   };
 
-  /** One strip of an image export: the source's noise at a grid of slice points (src/explorer.ts). */
+  /** One strip of an image export: the source's noise at a grid of the view's points (src/explorer.ts). */
   renderRegion(source: Source, origin: readonly [number, number], step: number, width: number, rows: number): Float32Array {
     this.syncCloudTime();
     return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);

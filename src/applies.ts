@@ -74,7 +74,8 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
       return true;
     }
     case 'export':
-      return key !== 'tile' || tilePeriod(p[p.explorer.source as 'planet' | 'cloud']) > 0;
+      // A tile is one period of the slice: it needs a period and the plane.
+      return key !== 'tile' || (p.explorer.surface === 'plane' && tilePeriod(p[p.explorer.source as 'planet' | 'cloud']) > 0);
   }
 }
 

@@ -115,7 +115,12 @@ export class Explorer {
 
   /** The radius of the sphere the view unrolls: the planet's surface, or the middle of the cloud layer's shell. */
   get surfaceRadius(): number {
-    if (this.source !== 'cloud' || this.store.params.cloud.shape !== 'layer') return 1;
+    return this.surfaceRadiusOf(this.source);
+  }
+
+  /** The same for either source. */
+  surfaceRadiusOf(source: Source): number {
+    if (source !== 'cloud' || this.store.params.cloud.shape !== 'layer') return 1;
     const { base, top } = layerShell(this.store.params);
     return 0.5 * (base + top);
   }
@@ -216,13 +221,16 @@ export class Explorer {
 
   /**
    * The source's noise over `width` × `rows` points from `origin` (fragment centres at
-   * origin + (i + ½, j + ½) × step), as floats: one strip of an image export.
+   * origin + (i + ½, j + ½) × step, in view coordinates: on the slice, or on the unrolled
+   * sphere), as floats, NaN where there is no point (beyond the sphere's poles): one strip of an
+   * image export.
    */
   renderRegion(renderer: THREE.WebGLRenderer, source: Source, origin: readonly [number, number], step: number, width: number, rows: number): Float32Array {
     const material = this.materials[source];
     const u = this.shared;
     (u.uRegionOrigin!.value as THREE.Vector2).set(origin[0], origin[1]);
     u.uRegionStep!.value = step;
+    u.uSurfaceRadius!.value = this.surfaceRadiusOf(source);
     this.setVariant(material, 'STORE_SLICE');
     this.mesh.material = material;
     const target = new THREE.WebGLRenderTarget(width, rows, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false });
@@ -233,7 +241,7 @@ export class Explorer {
       const rgba = new Float32Array(width * rows * 4);
       renderer.readRenderTargetPixels(target, 0, 0, width, rows, rgba);
       const out = new Float32Array(width * rows);
-      for (let i = 0; i < out.length; i++) out[i] = rgba[i * 4]!;
+      for (let i = 0; i < out.length; i++) out[i] = rgba[i * 4 + 3]! > 0 ? rgba[i * 4]! : NaN;
       return out;
     } finally {
       renderer.setRenderTarget(previous);

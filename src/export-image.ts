@@ -1,6 +1,7 @@
-// "Save noise PNG": the noise view's source as a greyscale PNG, 8 or 16 bits, of the slice on
-// screen (a square as wide as the view) or, tiled, of exactly one period, which then repeats
-// seamlessly. Computed by the same GLSL in strips, encoded in a worker (src/export-worker.ts).
+// "Save noise PNG": the noise view's source as a greyscale PNG, 8 or 16 bits, of what the view
+// shows (a square as wide as it, on the slice or the unrolled sphere) or, tiled, of exactly one
+// period of the slice, which then repeats seamlessly. Computed by the same GLSL in strips,
+// encoded in a worker (src/export-worker.ts).
 import type { NoiseLab } from './app';
 import { SOURCES, objectNoise, type Source } from './object-noise';
 import type { EncodeRequest, EncodeResult } from './export-worker';
@@ -28,6 +29,7 @@ export function exportSettings(app: NoiseLab, options: ExportImageOptions = {}):
   if (typeof size !== 'number' || !Number.isInteger(size) || size < 64 || size > 4096) throw new RangeError(`exportImage: size must be a whole number of pixels from 64 to 4096, not ${String(size)}`);
   if (bits !== 8 && bits !== 16) throw new RangeError(`exportImage: bits must be 8 or 16, not ${String(bits)}`);
   if (typeof tile !== 'boolean') throw new TypeError(`exportImage: tile must be true or false, not ${String(tile)}`);
+  if (tile && p.explorer.surface !== 'plane') throw new RangeError('exportImage: a tiled image is one period of the slice: set explorer.surface to plane (the unrolled sphere does not tile)');
   if (tile && objectNoise(p, source).tile === false) throw new RangeError(`exportImage: a tiled image needs a period: set ${source}.period above 0 (with a basis that tiles, not simplex)`);
   return { source, size, bits, tile };
 }
@@ -51,10 +53,12 @@ export async function exportImage(app: NoiseLab, options: ExportImageOptions = {
     // Let the page breathe between strips.
     await new Promise((r) => setTimeout(r, 0));
   }
-  const text = {
-    Software: 'Noise Lab',
-    Description: `${source} noise (${s.basis} ${s.fractal}, ${s.octaves} octaves, frequency ${s.frequency}, seed ${s.seed}) over x ${origin[0]} to ${origin[0] + extent}, y ${origin[1]} to ${origin[1] + extent}, z ${p.explorer.z}${tile ? `; tiles every ${extent}` : ''}`,
-  };
+  if (!values.some((v) => !Number.isNaN(v))) throw new RangeError('exportImage: the view shows none of the sphere (it is all beyond the poles): pan back to it');
+  const over = `x ${origin[0]} to ${origin[0] + extent}, y ${origin[1]} to ${origin[1] + extent}`;
+  const where = p.explorer.surface === 'plane'
+    ? `over ${over}, z ${p.explorer.z}${tile ? `; tiles every ${extent}` : ''}`
+    : `on the sphere of radius ${app.explorer.surfaceRadiusOf(source)} unrolled (arc lengths: longitude x / r from +z toward +x, latitude y / r), over ${over}; 0 beyond the poles`;
+  const text = { Software: 'Noise Lab', Description: `${source} noise (${s.basis} ${s.fractal}, ${s.octaves} octaves, frequency ${s.frequency}, seed ${s.seed}) ${where}` };
   const worker = new Worker(new URL('./export-worker.ts', import.meta.url), { type: 'module' });
   try {
     const result = await new Promise<EncodeResult>((resolve, reject) => {

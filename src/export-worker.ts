@@ -1,5 +1,6 @@
 // Encodes an image export off the main thread (src/export-image.ts): the values mapped from their
-// range to 0–255 or 0–65535, greyscale, the range written as a text chunk.
+// range to 0–255 or 0–65535, greyscale, the range written as a text chunk. NaN (no point there:
+// beyond the unrolled sphere's poles) is 0.
 import { encode } from 'fast-png';
 
 export interface EncodeRequest {
@@ -30,7 +31,10 @@ self.onmessage = (e: MessageEvent<EncodeRequest>) => {
     // Row 0 of the values is the slice's lowest y; a PNG's first row is its top.
     for (let j = 0; j < size; j++) {
       const row = (size - 1 - j) * size;
-      for (let i = 0; i < size; i++) data[j * size + i] = Math.round((values[row + i]! - min) * scale);
+      for (let i = 0; i < size; i++) {
+        const v = values[row + i]!;
+        data[j * size + i] = Number.isNaN(v) ? 0 : Math.round((v - min) * scale);
+      }
     }
     const png = encode({ width: size, height: size, data, depth: bits, channels: 1, text: { ...text, 'noise-lab:range': `${min} ${max}` } });
     (self as unknown as Worker).postMessage({ png, min, max } satisfies EncodeResult, [png.buffer]);

@@ -206,6 +206,54 @@ test.describe('Save noise PNG', () => {
     });
   }
 
+  test('on the sphere: its pixels are the noise at their points on the unrolled sphere, 0 beyond the poles, and it does not tile', async ({ page }) => {
+    // 4.5 units of arc about (0.4, 0.3) on the planet's sphere (radius 1): the north pole is 14 rows down from the top.
+    await openApp(page, '?t=0&explorer.surface=sphere&explorer.x=0.4&explorer.y=0.3&explorer.width=4.5&planet.period=4');
+    const n = 64, step = 4.5 / n, left = 0.4 - 2.25, bottom = 0.3 - 2.25;
+    const { png, range } = await exported(page, { source: 'planet', size: n, bits: 16 });
+    expect(png.text.Description).toMatch(/on the sphere of radius 1 unrolled/);
+    const q = (range[1] - range[0]) / 65535;
+    expect(range[1] - range[0]).toBeGreaterThan(0.3);
+    // Pixel (i, j), top row first, is at longitude u = left + (i + ½) step and latitude v = bottom + (n - 1 - j + ½) step.
+    const pts: number[] = [], at: number[] = [], beyond: number[] = [];
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i += 3) {
+      const u = left + (i + 0.5) * step, v = bottom + (n - 1 - j + 0.5) * step;
+      if (Math.abs(v) > Math.PI / 2) beyond.push(png.data[j * n + i]!);
+      else {
+        pts.push(Math.cos(v) * Math.sin(u), Math.sin(v), Math.cos(v) * Math.cos(u));
+        at.push(j * n + i);
+      }
+    }
+    expect(beyond.length).toBeGreaterThan(n / 3 * 15);
+    expect(beyond.every((b) => b === 0), 'beyond the poles').toBe(true);
+    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('planet', new Float32Array(p))), pts);
+    let worst = 0;
+    at.forEach((k, m) => (worst = Math.max(worst, Math.abs(range[0] + png.data[k]! * q - values[m]!))));
+    // The GPU finds each point with its own sin and cos, so not to the 16-bit step (2.4e-5): within
+    // 0.002 (measured 0.001 here), where a flat slice or a turned map is off by tenths.
+    expect(worst, 'on the sphere').toBeLessThanOrEqual(0.002);
+    const messages = await page.evaluate(async () => {
+      const out: string[] = [];
+      const tries: [Record<string, unknown>, [string, string | number][]][] = [
+        [{ tile: true }, []],
+        // Panned past the north pole: nothing to export.
+        [{}, [['explorer.y', 5]]],
+      ];
+      for (const [o, sets] of tries) {
+        for (const [path, value] of sets) window.noiseLab!.set(path, value);
+        try {
+          await window.noiseLab!.exportImage(o as never);
+          out.push('no error');
+        } catch (e) {
+          out.push((e as Error).message);
+        }
+      }
+      return out;
+    });
+    expect(messages[0]).toMatch(/a tiled image is one period of the slice: set explorer.surface to plane/);
+    expect(messages[1]).toMatch(/shows none of the sphere/);
+  });
+
   test('bad requests are refused with a clear message', async ({ page }) => {
     await openApp(page, '?t=0');
     const messages = await page.evaluate(async () => {

@@ -90,6 +90,8 @@ describe('which controls apply', () => {
     expect(coloured).toContain('planet.seaLevel');
     expect(shown(withValues({ 'planet.palette': 'lunar' }))).not.toContain('planet.seaLevel');
     expect(shown(withValues({ 'planet.period': 4 }))).toContain('export.tile');
+    // A tile is one period of the slice: the unrolled sphere has none.
+    expect(shown(withValues({ 'planet.period': 4, 'explorer.surface': 'sphere' }))).not.toContain('export.tile');
     // What has nothing to act on goes: the next octave's weight with one octave, the erosion's scale without erosion.
     expect(shown(withValues({ 'planet.octaves': 1 }))).not.toContain('planet.persistence');
     expect(shown(withValues({ 'planet.octaves': 1 }))).not.toContain('planet.lacunarity');

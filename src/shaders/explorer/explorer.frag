@@ -85,25 +85,32 @@ vec3 colour(float v, vec3 p) {
   return vec3(clamp(0.5 + 0.5 * v, 0.0, 1.0));
 }
 
+// The noise's point at view coordinates uv: on the slice, or with the sphere, uv as arc lengths
+// on it: longitude from +z toward +x, latitude up (src/explorer.ts unrollSphere). False beyond
+// the poles, where the sphere has nothing.
+bool surfacePoint(vec2 uv, out vec3 p) {
+  p = vec3(uv, uSliceZ);
+  if (uSurface == 0) return true;
+  float lon = uv.x / uSurfaceRadius, lat = uv.y / uSurfaceRadius;
+  if (abs(lat) > 1.5707963) return false;
+  p = uSurfaceRadius * vec3(cos(lat) * sin(lon), sin(lat), cos(lat) * cos(lon));
+  return true;
+}
+
 void main() {
+  vec3 p;
 #if defined(STORE_SLICE) || defined(STORE_ERROR)
-  vec3 p = vec3(uRegionOrigin + gl_FragCoord.xy * uRegionStep, uSliceZ);
+  bool on = surfacePoint(uRegionOrigin + gl_FragCoord.xy * uRegionStep, p);
 #ifdef STORE_SLICE
-  fragColor = vec4(computed(p), 0.0, 0.0, 1.0);
+  // Alpha 0: no point there (an export's pixel beyond the poles).
+  fragColor = on ? vec4(computed(p), 0.0, 0.0, 1.0) : vec4(0.0);
 #else
   fragColor = vec4(abs(stored(p) - computed(p)), 0.0, 0.0, 1.0);
 #endif
 #else
-  vec3 p = vec3(vec2(uViewX, uViewY) + (gl_FragCoord.xy - uCentre) * (uViewWidth / uResolution.x), uSliceZ);
-  if (uSurface == 1) {
-    // The view's units as arc lengths on the sphere: longitude from +z toward +x, latitude up
-    // (src/explorer.ts unrollSphere). Beyond the poles, nothing.
-    float lon = p.x / uSurfaceRadius, lat = p.y / uSurfaceRadius;
-    if (abs(lat) > 1.5707963) {
-      fragColor = vec4(0.04, 0.04, 0.06, 1.0);
-      return;
-    }
-    p = uSurfaceRadius * vec3(cos(lat) * sin(lon), sin(lat), cos(lat) * cos(lon));
+  if (!surfacePoint(vec2(uViewX, uViewY) + (gl_FragCoord.xy - uCentre) * (uViewWidth / uResolution.x), p)) {
+    fragColor = vec4(0.04, 0.04, 0.06, 1.0);
+    return;
   }
 #ifdef STORED
   float v = uLayer == 1 ? computed(p) : stored(p);
