@@ -424,6 +424,10 @@ async function measure() {
         for (const b of results.bases) console.log(`basis ${b.basis.padEnd(8)} ${b.nsPerSample.toFixed(1)} ns a sample, ${(b.nsPerSample / perlin).toFixed(2)} × Perlin`);
         if (BASES_ONLY) break;
       }
+      if (LAYER_ONLY && !results.renderer) {
+        await open(page, base, `t=${T}&cloud.enabled=false&planet.enabled=false`);
+        results.renderer = await page.evaluate(() => window.noiseLab.app.rendererName());
+      }
       const phases = (results.seconds.sizes[size] = { bases: seconds(t0) });
       const tLayer = Date.now();
       results.layer.push(await measureLayer(page, base, size));
@@ -727,26 +731,35 @@ function rewriteReadme(results, path = 'README.md') {
 }
 
 let results = README_FROM ? JSON.parse(readFileSync(README_FROM, 'utf8')) : await measure();
+let written = null;
 if (!README_FROM) {
   results.checks = checks(results);
   const out = arg('out', 'bench/results.json');
   const took = results.seconds;
-  // A layer-only run replaces the layer's figures in an earlier full run's file and keeps the rest.
+  written = out;
+  // A layer-only run replaces the layer's figures at its sizes in an earlier full run's file and
+  // keeps the rest; a run under other flags or another browser goes beside it instead.
   if (LAYER_ONLY && existsSync(out)) {
     const full = JSON.parse(readFileSync(out, 'utf8'));
-    if (full.runs?.length) {
-      full.layer = results.layer;
-      full.checks = (full.checks ?? []).filter((c) => c.group !== 'layer').concat(results.checks.filter((c) => c.group === 'layer'));
-      full.layerRun = { date: results.date, note: 'results.layer is from this later --layer-only run', seconds: results.seconds };
+    const same = JSON.stringify(full.flags) === JSON.stringify(results.flags) && full.browser === results.browser && full.renderer === results.renderer;
+    if (full.runs?.length && same) {
+      const sizes = results.layer.map((l) => l.size);
+      full.layer = (full.layer ?? []).filter((l) => !sizes.includes(l.size)).concat(results.layer);
+      const ours = (c) => c.group === 'layer' && sizes.includes(c.size);
+      full.checks = (full.checks ?? []).filter((c) => !ours(c)).concat(results.checks.filter(ours));
+      full.layerRun = { date: results.date, sizes, note: 'these sizes of results.layer are from this later --layer-only run', seconds: results.seconds };
       results = full;
+    } else if (full.runs?.length) {
+      written = out.replace(/(\.json)?$/, '.layer-only.json');
+      console.warn(`${out} was measured under other flags, browser or renderer: this run goes to ${written}`);
     }
   }
-  writeFileSync(out, JSON.stringify(results, null, 2) + '\n');
+  writeFileSync(written, JSON.stringify(results, null, 2) + '\n');
 
   const pad = (s, n) => String(s).padStart(n);
   console.log(`\nRenderer: ${results.renderer}\nMachine: ${results.machine}; Chromium ${results.browser}`);
   console.log('\nsize      quality  noise       level    still ms  SSIM    animated ms  SSIM    bake ms');
-  for (const r of results.runs) {
+  for (const r of LAYER_ONLY ? [] : results.runs) {
     console.log(`${r.size.padEnd(9)} ${r.quality.padEnd(8)} ${r.noise.padEnd(11)} ${r.level.padEnd(8)} ${pad(r.still.frameMs.toFixed(0), 8)}  ${r.still.ssim.toFixed(4)} ${pad(r.animated.frameMs.toFixed(1), 11)}  ${r.animated.ssim.toFixed(4)} ${pad(r.bake ? r.bake.ms.toFixed(0) : '', 8)}`);
   }
   const { look, motion, layer, 'layer-ceilings': ceilings } = blocks(results);
@@ -757,6 +770,7 @@ if (!README_FROM) {
   const missed = results.checks.filter((c) => !c.met);
   console.log(`\n${results.checks.length - missed.length} of ${results.checks.length} targets met${missed.length ? `; missed: ${missed.map((c) => `${c.measure} at ${c.size}`).join('; ')}` : ''}`);
   const phase = Object.entries(took.sizes).map(([size, p]) => `${size}: ${Object.entries(p).map(([k, s]) => `${k} ${s} s`).join(', ')}`);
-  console.log(`\nwrote ${out}; the run took ${(took.total / 60).toFixed(1)} min (${phase.join('; ')})`);
+  console.log(`\nwrote ${written}; the run took ${(took.total / 60).toFixed(1)} min (${phase.join('; ')})`);
 }
-if (!NO_README) rewriteReadme(results);
+// A layer-only run that went beside the full run's file leaves the README to that file's figures.
+if (!NO_README && !(LAYER_ONLY && written !== arg('out', 'bench/results.json'))) rewriteReadme(results);

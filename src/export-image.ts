@@ -24,7 +24,8 @@ export function exportSettings(app: NoiseLab, options: ExportImageOptions = {}):
   const source = options.source ?? (p.explorer.source as Source);
   const size = options.size ?? (p.export.size as number);
   const bits = options.bits ?? (Number(p.export.bits) as 8 | 16);
-  const tile = options.tile ?? (p.export.tile as boolean);
+  // The panel's Tile is hidden with the sphere, and does nothing there; asked for, it is refused.
+  const tile = options.tile ?? ((p.export.tile as boolean) && p.explorer.surface === 'plane');
   if (!SOURCES.includes(source)) throw new RangeError(`exportImage: source must be 'planet' or 'cloud', not ${JSON.stringify(source)}`);
   if (typeof size !== 'number' || !Number.isInteger(size) || size < 64 || size > 4096) throw new RangeError(`exportImage: size must be a whole number of pixels from 64 to 4096, not ${String(size)}`);
   if (bits !== 8 && bits !== 16) throw new RangeError(`exportImage: bits must be 8 or 16, not ${String(bits)}`);

@@ -208,10 +208,11 @@ test.describe('Save noise PNG', () => {
 
   test('on the sphere: its pixels are the noise at their points on the unrolled sphere, 0 beyond the poles, and it does not tile', async ({ page }) => {
     // 4.5 units of arc about (0.4, 0.3) on the planet's sphere (radius 1): the north pole is 14 rows down from the top.
-    await openApp(page, '?t=0&explorer.surface=sphere&explorer.x=0.4&explorer.y=0.3&explorer.width=4.5&planet.period=4');
+    // The panel's Tile is on, but hidden with the sphere: it does nothing.
+    await openApp(page, '?t=0&explorer.surface=sphere&explorer.x=0.4&explorer.y=0.3&explorer.width=4.5&planet.period=4&export.tile=true');
     const n = 64, step = 4.5 / n, left = 0.4 - 2.25, bottom = 0.3 - 2.25;
     const { png, range } = await exported(page, { source: 'planet', size: n, bits: 16 });
-    expect(png.text.Description).toMatch(/on the sphere of radius 1 unrolled/);
+    expect(png.text.Description).toMatch(/ on the sphere of radius 1 unrolled \(arc lengths: longitude x \/ r from \+z toward \+x, latitude y \/ r\), over x -1\.85 to 2\.65, y -1\.95 to 2\.55; 0 beyond the poles$/);
     const q = (range[1] - range[0]) / 65535;
     expect(range[1] - range[0]).toBeGreaterThan(0.3);
     // Pixel (i, j), top row first, is at longitude u = left + (i + ½) step and latitude v = bottom + (n - 1 - j + ½) step.
@@ -252,6 +253,32 @@ test.describe('Save noise PNG', () => {
     });
     expect(messages[0]).toMatch(/a tiled image is one period of the slice: set explorer.surface to plane/);
     expect(messages[1]).toMatch(/shows none of the sphere/);
+  });
+
+  test('on the cloud layer\'s sphere: the middle of its shell, unrolled', async ({ page }) => {
+    // The layer's default shell, 1.3 to 1.45: its noise is shown and exported on radius 1.375.
+    await openApp(page, '?t=0&explorer.surface=sphere&explorer.x=0.4&explorer.y=0.3&explorer.width=5&cloud.shape=layer');
+    const r = 0.5 * (1.3 + 1.45), n = 64, step = 5 / n, left = 0.4 - 2.5, bottom = 0.3 - 2.5;
+    // The view's source is the planet; the export asks for the cloud's.
+    const { png, range } = await exported(page, { source: 'cloud', size: n, bits: 16 });
+    expect(png.text.Description).toMatch(new RegExp(`^cloud noise .* on the sphere of radius ${r} unrolled`));
+    const q = (range[1] - range[0]) / 65535;
+    const pts: number[] = [], at: number[] = [], beyond: number[] = [];
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i += 3) {
+      const lon = (left + (i + 0.5) * step) / r, lat = (bottom + (n - 1 - j + 0.5) * step) / r;
+      if (Math.abs(lat) > Math.PI / 2) beyond.push(png.data[j * n + i]!);
+      else {
+        pts.push(r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon));
+        at.push(j * n + i);
+      }
+    }
+    // At radius 1.375 the poles are 2.16 from the equator: 9 rows are beyond them (24 would be at radius 1).
+    expect(beyond.length).toBe(9 * 22);
+    expect(beyond.every((b) => b === 0), 'beyond the poles').toBe(true);
+    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('cloud', new Float32Array(p))), pts);
+    let worst = 0;
+    at.forEach((k, m) => (worst = Math.max(worst, Math.abs(range[0] + png.data[k]! * q - values[m]!))));
+    expect(worst, 'on the sphere').toBeLessThanOrEqual(0.002);
   });
 
   test('bad requests are refused with a clear message', async ({ page }) => {
