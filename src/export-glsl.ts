@@ -9,7 +9,7 @@ import { gaborShaderValues } from './noise/gabor';
 import { permutationTable } from './noise/perlin';
 import { objectNoise, type ObjectNoise, type Source } from './object-noise';
 import { SCHEMA, groupOf, keyOf, uniformValue, type Params } from './params';
-import { exportChunks } from './shaders';
+import { expandIncludes, exportChunks } from './shaders';
 
 const MAX_OCTAVES = 10;
 
@@ -22,14 +22,15 @@ function float(v: number): string {
 const vec3 = (v: readonly number[]): string => `vec3(${v.map(float).join(', ')})`;
 
 /** The chunk's text with its includes inlined, each chunk once (they carry include guards anyway). */
-function inline(name: string, seen: Set<string>): string {
-  if (seen.has(name)) return '';
-  seen.add(name);
-  // The cloud's baked texture is never part of an export.
-  if (name === 'noise_baked') return '';
-  const text = exportChunks[name] ?? (ShaderChunk as Record<string, string>)[name];
-  if (text === undefined) throw new Error(`exportGlsl: no chunk <${name}>`);
-  return text.replace(/^[ \t]*#include +<(\w+)>[^\n]*$/gm, (_, inner: string) => inline(inner, seen));
+function inline(name: string): string {
+  const seen = new Set<string>();
+  return expandIncludes(`#include <${name}>`, (inner) => {
+    if (seen.has(inner)) return '';
+    seen.add(inner);
+    // The cloud's baked texture is never part of an export.
+    if (inner === 'noise_baked') return '';
+    return exportChunks[inner] ?? (ShaderChunk as Record<string, string>)[inner];
+  });
 }
 
 /** The text without its comments; a line that held only a comment goes, and runs of blank lines close up. */
@@ -117,7 +118,7 @@ export function exportGlsl(params: Params, source: Source, time = 0): string {
     // The cloud layer's octave turns (OCTAVE_SPIN, which an export leaves undefined).
     uOctaveSpin: `const float uOctaveSpin[MAX_OCTAVES] = float[MAX_OCTAVES](${offsets.map(() => '0.0').join(', ')});`,
   };
-  const body = stripComments(inline('noise_controls', new Set())).replace(/^[ \t]*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)[^;]*;[^\n]*$/gm, (line, name: string) => {
+  const body = stripComments(inline('noise_controls')).replace(/^[ \t]*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)[^;]*;[^\n]*$/gm, (line, name: string) => {
     const c = constants[name];
     if (c === undefined) throw new Error(`exportGlsl: the uniform ${name} has no constant (${line.trim()})`);
     return c;

@@ -1,8 +1,8 @@
 // The user's GLSL in the app's shaders: appended after a material's own code, where fbm.glsl's
 // prototype of userNoise finds it, and checked on its own before any material sees it.
-import { ShaderChunk } from 'three';
 import type { ParamStore, Unsubscribe } from '../store';
 import { all } from '../store';
+import { expandIncludes } from '../shaders';
 
 /** The source-string number the user's code compiles as: its errors say `1:LINE`, the app's `0:LINE`. */
 const USER_STRING = 1;
@@ -51,16 +51,6 @@ export interface CodeError {
   message: string;
 }
 
-/** Includes resolved as three resolves them, for the probe (three keeps its resolver private). */
-function resolveIncludes(source: string, depth = 0): string {
-  if (depth > 16) throw new Error('shader includes nest too deep');
-  return source.replace(/^[ \t]*#include +<([\w.]+)>/gm, (_, name: string) => {
-    const chunk = (ShaderChunk as Record<string, string>)[name];
-    if (chunk === undefined) throw new Error(`unknown shader chunk <${name}>`);
-    return resolveIncludes(chunk, depth + 1);
-  });
-}
-
 const PRECISION = 'precision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp sampler3D;\nprecision highp usampler2D;\n';
 const LIBRARY = '#define NOISE_BASIS 5\n#include <noise_controls>\n';
 const PROBE_VERTEX = `${LIBRARY}void main() {\n  gl_Position = vec4(fbmD(vec3(0.5), controlledFbm(uOctaves)).x, userNoise(vec3(0.25)), 0.0, 1.0);\n}\n`;
@@ -97,7 +87,7 @@ export function checkCode(gl: WebGL2RenderingContext, code: string): CodeError[]
     for (const [type, body] of [[gl.VERTEX_SHADER, PROBE_VERTEX], [gl.FRAGMENT_SHADER, PROBE_FRAGMENT]] as const) {
       const shader = gl.createShader(type)!;
       shaders.push(shader);
-      gl.shaderSource(shader, `#version 300 es\n${PRECISION}${resolveIncludes(body)}${block}`);
+      gl.shaderSource(shader, `#version 300 es\n${PRECISION}${expandIncludes(body)}${block}`);
       gl.compileShader(shader);
       if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) errors.push(...parseLog(gl.getShaderInfoLog(shader) ?? 'the shader did not compile'));
       gl.attachShader(program, shader);
