@@ -257,46 +257,38 @@ async function measureLayer(page, base, size) {
   save(`${size}-layer-reference`, ref.picture);
   save(`${size}-layer-reference-animated`, refEnd.picture);
   console.log(`${size} layer reference: frame ${refFrame.wall.toFixed(0)} ms; the layer covers ${ref.pixels} pixels`);
-  const runs = [];
-  for (const quality of LAYER_LEVELS) {
-    await open(page, base, `${LAYER_QUERY}&t=${T}&cloud.quality=${quality}`);
-    const frame = await time(page);
-    const picture = await still(page);
-    const sequenceMs = await animate(page, SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit);
-    const last = await shot(page);
-    save(`${size}-layer-${quality}`, picture);
-    save(`${size}-layer-${quality}-animated`, last);
-    const run = {
-      quality,
-      still: { frameMs: frame.wall, gpuMs: frame.gpu, ssim: maskedSsim(picture, ref.picture, ref.mask) },
-      animated: { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), wallMs: sequenceMs, ssim: maskedSsim(last, refEnd.picture, refEnd.mask) },
-    };
-    runs.push(run);
-    console.log(`${size} layer ${quality.padEnd(6)} still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}; animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}`);
-  }
-  const ceilings = [];
-  for (const c of LAYER_TARGETS.stillSsim.at.includes(size) ? LAYER_CEILINGS : []) {
-    await open(page, base, `${LAYER_QUERY}&t=${T}&${c.query}`);
-    if (c.scale) {
+  // One run: opened with `query` (the cloud target resized by `scale`), its still frame and its
+  // animated run against Reference, each where asked; pictures saved as `name`.
+  const measureRun = async (name, query, { scale = 0, still: stillToo = true, animated = true, frames = FRAMES, warmup = WARMUP } = {}) => {
+    await open(page, base, `${LAYER_QUERY}&t=${T}&${query}`);
+    if (scale) {
       await page.evaluate((scale) => {
         const canvas = document.querySelector('#scene');
         window.noiseLab.app.cloud.setSize(Math.round(canvas.width * scale), Math.round(canvas.height * scale));
-      }, c.scale);
+      }, scale);
     }
-    const run = { key: c.key, name: c.name };
-    if (c.still !== false) {
-      // These take seconds a frame here: a few frames.
-      const frame = await time(page, 3, 1);
+    const run = {};
+    if (stillToo) {
+      const frame = await time(page, frames, warmup);
       const picture = await still(page);
-      save(`${size}-layer-${c.key}`, picture);
-      run.still = { frameMs: frame.wall, ssim: maskedSsim(picture, ref.picture, ref.mask) };
+      save(`${size}-layer-${name}`, picture);
+      run.still = { frameMs: frame.wall, gpuMs: frame.gpu, ssim: maskedSsim(picture, ref.picture, ref.mask) };
     }
-    if (c.animated) {
+    if (animated) {
       const sequenceMs = await animate(page, SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit);
-      run.animated = { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), ssim: maskedSsim(await shot(page), refEnd.picture, refEnd.mask) };
+      const last = await shot(page);
+      save(`${size}-layer-${name}-animated`, last);
+      run.animated = { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), wallMs: sequenceMs, ssim: maskedSsim(last, refEnd.picture, refEnd.mask) };
     }
-    ceilings.push(run);
-    console.log(`${size} layer, ${c.name}:${run.still ? ` still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}` : ''}${run.animated ? ` animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}` : ''}`);
+    console.log(`${size} layer, ${name}:${run.still ? ` still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}` : ''}${run.animated ? ` animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}` : ''}`);
+    return run;
+  };
+  const runs = [];
+  for (const quality of LAYER_LEVELS) runs.push({ quality, ...(await measureRun(quality, `cloud.quality=${quality}`)) });
+  const ceilings = [];
+  for (const c of LAYER_TARGETS.stillSsim.at.includes(size) ? LAYER_CEILINGS : []) {
+    // These take seconds a frame here: a few frames.
+    ceilings.push({ key: c.key, name: c.name, ...(await measureRun(c.key, c.query, { scale: c.scale, still: c.still !== false, animated: c.animated ?? false, frames: 3, warmup: 1 })) });
   }
   return { size, query: LAYER_QUERY, reference: { frameMs: refFrame.wall, cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels }, runs, ceilings };
 }

@@ -126,6 +126,54 @@ async function exported(page: Page, options: Record<string, unknown>): Promise<{
   return { png, range };
 }
 
+/** Each export's error message, tried in turn ('no error' where it succeeds). */
+async function exportErrors(page: Page, options: Record<string, unknown>[]): Promise<string[]> {
+  return page.evaluate(async (list) => {
+    const out: string[] = [];
+    for (const o of list) {
+      try {
+        await window.noiseLab!.exportImage(o as never);
+        out.push('no error');
+      } catch (e) {
+        out.push((e as Error).message);
+      }
+    }
+    return out;
+  }, options);
+}
+
+/**
+ * The GPU finds each point of the sphere with its own sin and cos, so not to the 16-bit step
+ * (2.4e-5): within 0.002 (measured 0.001 here), where a flat slice or a turned map is off by tenths.
+ */
+const SPHERE_TOLERANCE = 0.002;
+
+/**
+ * A 64-pixel 16-bit export of `source` on its unrolled sphere of radius r, the view [x, y, width]:
+ * every third column's pixels beyond the poles, and the largest difference of the others from
+ * sample() at their points. Pixel (i, j), top row first, is at arc lengths u = x - width/2 + (i + ½)
+ * step across and v = y - width/2 + (n - 1 - j + ½) step up: longitude u / r, latitude v / r.
+ */
+async function sphereExport(page: Page, source: 'planet' | 'cloud', r: number, [x, y, width]: [number, number, number]) {
+  const n = 64, step = width / n, left = x - width / 2, bottom = y - width / 2;
+  const { png, range } = await exported(page, { source, size: n, bits: 16 });
+  const q = (range[1] - range[0]) / 65535;
+  expect(range[1] - range[0]).toBeGreaterThan(0.3);
+  const pts: number[] = [], at: number[] = [], beyond: number[] = [];
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i += 3) {
+    const lon = (left + (i + 0.5) * step) / r, lat = (bottom + (n - 1 - j + 0.5) * step) / r;
+    if (Math.abs(lat) > Math.PI / 2) beyond.push(png.data[j * n + i]!);
+    else {
+      pts.push(r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon));
+      at.push(j * n + i);
+    }
+  }
+  const values = await page.evaluate(async ([s, p]) => Array.from(await window.noiseLab!.sample(s as 'planet', new Float32Array(p))), [source, pts] as const);
+  let worst = 0;
+  at.forEach((k, m) => (worst = Math.max(worst, Math.abs(range[0] + png.data[k]! * q - values[m]!))));
+  return { png, beyond, worst };
+}
+
 test.describe('Save noise PNG', () => {
   for (const basis of ['perlin', 'custom']) {
     test(`16 bits (${basis}): a 16-bit greyscale PNG whose values, mapped back through the range it states, are the noise`, async ({ page }) => {
@@ -210,91 +258,35 @@ test.describe('Save noise PNG', () => {
     // 4.5 units of arc about (0.4, 0.3) on the planet's sphere (radius 1): the north pole is 14 rows down from the top.
     // The panel's Tile is on, but hidden with the sphere: it does nothing.
     await openApp(page, '?t=0&explorer.surface=sphere&explorer.x=0.4&explorer.y=0.3&explorer.width=4.5&planet.period=4&export.tile=true');
-    const n = 64, step = 4.5 / n, left = 0.4 - 2.25, bottom = 0.3 - 2.25;
-    const { png, range } = await exported(page, { source: 'planet', size: n, bits: 16 });
+    const { png, beyond, worst } = await sphereExport(page, 'planet', 1, [0.4, 0.3, 4.5]);
     expect(png.text.Description).toMatch(/ on the sphere of radius 1 unrolled \(arc lengths: longitude x \/ r from \+z toward \+x, latitude y \/ r\), over x -1\.85 to 2\.65, y -1\.95 to 2\.55; 0 beyond the poles$/);
-    const q = (range[1] - range[0]) / 65535;
-    expect(range[1] - range[0]).toBeGreaterThan(0.3);
-    // Pixel (i, j), top row first, is at longitude u = left + (i + ½) step and latitude v = bottom + (n - 1 - j + ½) step.
-    const pts: number[] = [], at: number[] = [], beyond: number[] = [];
-    for (let j = 0; j < n; j++) for (let i = 0; i < n; i += 3) {
-      const u = left + (i + 0.5) * step, v = bottom + (n - 1 - j + 0.5) * step;
-      if (Math.abs(v) > Math.PI / 2) beyond.push(png.data[j * n + i]!);
-      else {
-        pts.push(Math.cos(v) * Math.sin(u), Math.sin(v), Math.cos(v) * Math.cos(u));
-        at.push(j * n + i);
-      }
-    }
-    expect(beyond.length).toBeGreaterThan(n / 3 * 15);
+    expect(beyond.length).toBeGreaterThan(64 / 3 * 15);
     expect(beyond.every((b) => b === 0), 'beyond the poles').toBe(true);
-    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('planet', new Float32Array(p))), pts);
-    let worst = 0;
-    at.forEach((k, m) => (worst = Math.max(worst, Math.abs(range[0] + png.data[k]! * q - values[m]!))));
-    // The GPU finds each point with its own sin and cos, so not to the 16-bit step (2.4e-5): within
-    // 0.002 (measured 0.001 here), where a flat slice or a turned map is off by tenths.
-    expect(worst, 'on the sphere').toBeLessThanOrEqual(0.002);
-    const messages = await page.evaluate(async () => {
-      const out: string[] = [];
-      const tries: [Record<string, unknown>, [string, string | number][]][] = [
-        [{ tile: true }, []],
-        // Panned past the north pole: nothing to export.
-        [{}, [['explorer.y', 5]]],
-      ];
-      for (const [o, sets] of tries) {
-        for (const [path, value] of sets) window.noiseLab!.set(path, value);
-        try {
-          await window.noiseLab!.exportImage(o as never);
-          out.push('no error');
-        } catch (e) {
-          out.push((e as Error).message);
-        }
-      }
-      return out;
-    });
-    expect(messages[0]).toMatch(/a tiled image is one period of the slice: set explorer.surface to plane/);
-    expect(messages[1]).toMatch(/shows none of the sphere/);
+    expect(worst, 'on the sphere').toBeLessThanOrEqual(SPHERE_TOLERANCE);
+    const [tiled] = await exportErrors(page, [{ tile: true }]);
+    expect(tiled).toMatch(/a tiled image is one period of the slice: set explorer.surface to plane/);
+    // Panned past the north pole: nothing to export.
+    await page.evaluate(() => window.noiseLab!.set('explorer.y', 5));
+    const [past] = await exportErrors(page, [{}]);
+    expect(past).toMatch(/shows none of the sphere/);
   });
 
   test('on the cloud layer\'s sphere: the middle of its shell, unrolled', async ({ page }) => {
     // The layer's default shell, 1.3 to 1.45: its noise is shown and exported on radius 1.375.
     await openApp(page, '?t=0&explorer.surface=sphere&explorer.x=0.4&explorer.y=0.3&explorer.width=5&cloud.shape=layer');
-    const r = 0.5 * (1.3 + 1.45), n = 64, step = 5 / n, left = 0.4 - 2.5, bottom = 0.3 - 2.5;
+    const r = 0.5 * (1.3 + 1.45);
     // The view's source is the planet; the export asks for the cloud's.
-    const { png, range } = await exported(page, { source: 'cloud', size: n, bits: 16 });
+    const { png, beyond, worst } = await sphereExport(page, 'cloud', r, [0.4, 0.3, 5]);
     expect(png.text.Description).toMatch(new RegExp(`^cloud noise .* on the sphere of radius ${r} unrolled`));
-    const q = (range[1] - range[0]) / 65535;
-    const pts: number[] = [], at: number[] = [], beyond: number[] = [];
-    for (let j = 0; j < n; j++) for (let i = 0; i < n; i += 3) {
-      const lon = (left + (i + 0.5) * step) / r, lat = (bottom + (n - 1 - j + 0.5) * step) / r;
-      if (Math.abs(lat) > Math.PI / 2) beyond.push(png.data[j * n + i]!);
-      else {
-        pts.push(r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon));
-        at.push(j * n + i);
-      }
-    }
     // At radius 1.375 the poles are 2.16 from the equator: 9 rows are beyond them (24 would be at radius 1).
     expect(beyond.length).toBe(9 * 22);
     expect(beyond.every((b) => b === 0), 'beyond the poles').toBe(true);
-    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('cloud', new Float32Array(p))), pts);
-    let worst = 0;
-    at.forEach((k, m) => (worst = Math.max(worst, Math.abs(range[0] + png.data[k]! * q - values[m]!))));
-    expect(worst, 'on the sphere').toBeLessThanOrEqual(0.002);
+    expect(worst, 'on the sphere').toBeLessThanOrEqual(SPHERE_TOLERANCE);
   });
 
   test('bad requests are refused with a clear message', async ({ page }) => {
     await openApp(page, '?t=0');
-    const messages = await page.evaluate(async () => {
-      const out: string[] = [];
-      for (const o of [{ tile: true }, { size: 32 }, { size: 5000 }, { size: 100.5 }, { bits: 12 }, { source: 'moon' }]) {
-        try {
-          await window.noiseLab!.exportImage(o as never);
-          out.push('no error');
-        } catch (e) {
-          out.push((e as Error).message);
-        }
-      }
-      return out;
-    });
+    const messages = await exportErrors(page, [{ tile: true }, { size: 32 }, { size: 5000 }, { size: 100.5 }, { bits: 12 }, { source: 'moon' }]);
     expect(messages[0]).toMatch(/a tiled image needs a period: set planet.period above 0/);
     expect(messages[1]).toMatch(/size must be a whole number of pixels from 64 to 4096/);
     expect(messages[2]).toMatch(/from 64 to 4096/);
