@@ -1,5 +1,7 @@
+import { readFile } from 'node:fs/promises';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vitest/config';
+import { stripComments } from './src/shaders/strip';
 
 /**
  * The built page's Content-Security-Policy. Only the build gets it: the dev server injects inline
@@ -27,10 +29,29 @@ function contentSecurityPolicy(): Plugin {
   };
 }
 
+/**
+ * The build ships the shaders (`src/shaders/**?raw`) without their comments: a third of their
+ * bytes, and nothing the GPU reads. Copy GLSL drops them anyway, so its text is the same in dev.
+ */
+function shadersWithoutComments(): Plugin {
+  const shaderFile = /\/src\/shaders\/.+\.(glsl|frag|vert)\?raw$/;
+  return {
+    name: 'noise-lab-shaders-without-comments',
+    apply: 'build',
+    enforce: 'pre',
+    async load(id) {
+      if (!shaderFile.test(id)) return null;
+      const file = id.slice(0, id.indexOf('?'));
+      this.addWatchFile(file);
+      return `export default ${JSON.stringify(stripComments(await readFile(file, 'utf8')))};`;
+    },
+  };
+}
+
 export default defineConfig({
   // Relative asset URLs, so the build works from any sub-path (GitHub project pages).
   base: './',
-  plugins: [contentSecurityPolicy()],
+  plugins: [contentSecurityPolicy(), shadersWithoutComments()],
   resolve: {
     // lil-gui's package exports do not list its stylesheet; under the CSP it must be a file.
     alias: { 'lil-gui/dist/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)) },

@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import Stats from 'three/addons/libs/stats.module.js';
+import type Stats from 'three/addons/libs/stats.module.js';
 import { ViewCamera } from './camera';
 import { Cloud, STRIDE, VOLUME_INPUTS } from './cloud';
 import { GpuTimer } from './gpu-timer';
@@ -12,6 +12,7 @@ import { provideGpuNoise } from './custom/gpu';
 import { shaders } from './shaders';
 import { CLOUD_TIME_SCALE, spinRate } from './clock';
 import { Explorer } from './explorer';
+import { timedIf } from './boot-timing';
 import type { Source } from './object-noise';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
@@ -79,11 +80,16 @@ export class NoiseLab {
   /** The user's GLSL for the custom basis: its checks and its recovery. */
   readonly custom: CustomBasis;
 
+  /** Resolves once the first frame is drawn: what can wait for it (the analysis) waits. */
+  readonly firstFrame: Promise<void>;
+  private firstDrawn: () => void = () => {};
+
   /** Called with a readable message when a shader fails to compile. */
   onShaderError: (message: string) => void = () => {};
 
   constructor(readonly canvas: HTMLCanvasElement, readonly store: ParamStore, frozenTime: number | null) {
     this.frozenTime = frozenTime;
+    this.firstFrame = new Promise((resolve) => (this.firstDrawn = resolve));
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, powerPreference: 'high-performance' });
     this.custom = new CustomBasis(store, this.renderer);
     provideGpuNoise((noise, points) => this.sampler.sampleNoise(noise, points));
@@ -287,11 +293,15 @@ export class NoiseLab {
     this.cloud.setSize(Math.max(1, Math.round(this.resolution.x * s)), Math.max(1, Math.round(this.resolution.y * s)));
   }
 
+  /** The frame-rate meter (view.stats), fetched the first time it is turned on. */
   private showStats(on: boolean): void {
     if (on && !this.stats) {
-      this.stats = new Stats();
-      this.stats.dom.id = 'stats';
-      document.body.append(this.stats.dom);
+      void import('three/addons/libs/stats.module.js').then(({ default: Meter }) => {
+        if (!this.store.params.view.stats || this.stats) return;
+        this.stats = new Meter();
+        this.stats.dom.id = 'stats';
+        document.body.append(this.stats.dom);
+      }, (err: unknown) => console.warn(`[noise-lab] the frame-rate meter could not load: ${String(err)}`));
     } else if (!on && this.stats) {
       this.stats.dom.remove();
       this.stats = null;
@@ -358,20 +368,30 @@ export class NoiseLab {
       r.setRenderTarget(null);
       r.getDrawingBufferSize(this.bufferSize);
       this.explorer.render(r, this.bufferSize.x, this.bufferSize.y, this.time);
-      this.frame++;
-      this.canvas.dataset.frame = String(this.frame);
+      this.drawn();
       return;
     }
-    this.planet.update(r);
-    this.cloud.prepare(r, !reuse);
-    this.cloud.renderShadow(r);
+    // The first frame's parts are timed (src/boot-timing.ts): it also compiles and bakes.
+    const first = this.frame === 0;
+    timedIf(first, 'planet-bake', () => this.planet.update(r));
+    timedIf(first, 'cloud-bake', () => this.cloud.prepare(r, !reuse));
+    timedIf(first, 'cloud-shadow', () => this.cloud.renderShadow(r));
     r.setClearColor(0x000000, 0);
     r.setRenderTarget(this.target);
     r.clear();
-    r.render(this.opaque, this.camera);
-    this.cloud.render(r, this.camera, reuse);
-    r.render(this.screen, this.camera);
+    timedIf(first, 'planet-draw', () => r.render(this.opaque, this.camera));
+    timedIf(first, 'cloud-march', () => this.cloud.render(r, this.camera, reuse));
+    timedIf(first, 'composite', () => r.render(this.screen, this.camera));
+    if (first) timedIf(true, 'first-frame-finish', () => this.sync());
+    this.drawn();
+  }
 
+  /** Count a frame drawn; the first is marked (`noise-lab:first-frame`) and resolves firstFrame. */
+  private drawn(): void {
+    if (this.frame === 0) {
+      performance.mark('noise-lab:first-frame');
+      this.firstDrawn();
+    }
     this.frame++;
     this.canvas.dataset.frame = String(this.frame);
   }

@@ -10,6 +10,7 @@ import { permutationTable } from './noise/perlin';
 import { objectNoise, type ObjectNoise, type Source } from './object-noise';
 import { SCHEMA, groupOf, keyOf, uniformValue, type Params } from './params';
 import { expandIncludes, exportChunks } from './shaders';
+import { stripComments } from './shaders/strip';
 
 const MAX_OCTAVES = 10;
 
@@ -31,21 +32,6 @@ function inline(name: string): string {
     if (inner === 'noise_baked') return '';
     return exportChunks[inner] ?? (ShaderChunk as Record<string, string>)[inner];
   });
-}
-
-/** The text without its comments; a line that held only a comment goes, and runs of blank lines close up. */
-export function stripComments(text: string): string {
-  return text
-    .replace(/\/\*[\s\S]*?\*\//g, '')
-    .split('\n')
-    .flatMap((line) => {
-      const i = line.indexOf('//');
-      if (i < 0) return [line];
-      const code = line.slice(0, i).trimEnd();
-      return code.trim() ? [code] : [];
-    })
-    .join('\n')
-    .replace(/\n{3,}/g, '\n\n');
 }
 
 const BASIS_RANGES: Record<string, string> = {

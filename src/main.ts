@@ -4,6 +4,7 @@ import type GUI from 'lil-gui';
 import { AnalysisPanel } from './analysis/panel';
 import { narrowScreen } from './layout';
 import { NoiseLab } from './app';
+import { timed } from './boot-timing';
 import { createGui } from './gui';
 import { NOISE_INPUTS, SCHEMA, SPEC_BY_PATH, groupOf, type Value } from './params';
 import { findStep, type Step } from './steps';
@@ -11,12 +12,12 @@ import { findPreset, PRESETS, type Preset } from './presets';
 import type { SampleFunction, SampleOptions } from './sampler';
 import { SOURCES, objectNoise, type Source } from './object-noise';
 import { exportGlsl } from './export-glsl';
-import { LARGE_EXPORT, exportImage, type ExportImageOptions } from './export-image';
+import type { ExportImageOptions } from './export-image';
 import { ExplorerInfo, bindExplorerInput } from './explorer-input';
 import { ParamStore } from './store';
 import { parseQuery, toHash, toQuery } from './url';
 import { CodeEditors } from './custom/editors';
-import { isEditorEvent } from './custom/editor';
+import { isEditorEvent } from './custom/editor-dom';
 
 export interface NoiseLabApi {
   readonly params: ParamStore['params'];
@@ -66,6 +67,9 @@ function hasWebGL2(): boolean {
     return false;
   }
 }
+
+/** The image export, fetched when first used: no first frame needs it. */
+const loadExport = (): Promise<typeof import('./export-image')> => import('./export-image');
 
 const warn = (w: string | undefined): void => void (w && console.warn(`[noise-lab] ${w}`));
 
@@ -117,6 +121,7 @@ function bindKeys(store: ParamStore, gui: GUI, savePng: () => void): void {
 }
 
 function boot(): void {
+  performance.mark('noise-lab:boot');
   const canvas = document.getElementById('scene') as HTMLCanvasElement;
   if (!hasWebGL2()) {
     canvas.remove();
@@ -136,7 +141,8 @@ function boot(): void {
   for (const [path, value] of url.values) if (SPEC_BY_PATH.get(path)?.kind !== 'code') store.set(path, value as Value);
   let showStep: (step: Step | null) => void = () => {};
 
-  const app = new NoiseLab(canvas, store, url.frozenTime);
+  const app = timed('app', () => new NoiseLab(canvas, store, url.frozenTime));
+  const uiStart = performance.now();
   if (url.camera) app.view.lookFrom(url.camera);
   const editors = new CodeEditors(app);
   for (const [path, code] of codes) app.custom.load(path.slice(0, path.indexOf('.')) as Source, code as string);
@@ -178,9 +184,12 @@ function boot(): void {
     savePng,
     exportPng: () => {
       const button = gui.controllersRecursive().find((c) => c.property === 'exportPng');
-      const large = (store.params.export.size as number) >= LARGE_EXPORT;
-      const progress = (f: number): void => void (large && button?.name(`Saving… ${Math.round(f * 100)}%`));
-      exportImage(app, {}, progress)
+      loadExport()
+        .then(({ exportImage, LARGE_EXPORT }) => {
+          const large = (store.params.export.size as number) >= LARGE_EXPORT;
+          const progress = (f: number): void => void (large && button?.name(`Saving… ${Math.round(f * 100)}%`));
+          return exportImage(app, {}, progress);
+        })
         .then(({ blob }) => download(blob, `noise-lab-${store.params.explorer.source as string}.png`), (err: unknown) => {
           console.warn(`[noise-lab] ${err instanceof Error ? err.message : String(err)}`);
           showMessage(err instanceof Error ? err.message : String(err));
@@ -193,7 +202,7 @@ function boot(): void {
       applyStep(store, step);
       showStep(step);
     },
-    editCode: (source) => void editors.open(source),
+    editCode: (source) => editors.openOrSay(source),
     copyGlsl: () => {
       const text = exportGlsl(store.params, store.params.explorer.source as Source, app.time);
       navigator.clipboard?.writeText(text).catch(() => warn('could not reach the clipboard; noiseLab.exportGlsl(source) returns the same text'));
@@ -206,7 +215,7 @@ function boot(): void {
     },
   }, url.preset?.name);
   bindKeys(store, gui, savePng);
-  const analysis = new AnalysisPanel(store, document.body, () => app.time);
+  const analysis = new AnalysisPanel(store, document.body, () => app.time, app.firstFrame);
   // A narrow screen starts with the panel closed (its title bar stays; one tap opens it).
   if (narrowScreen()) gui.close();
   const info = new ExplorerInfo(document.body);
@@ -229,8 +238,12 @@ function boot(): void {
   // The editors first: the scene keeps clear of them before the panel and the overlay.
   const avoid = (): void => app.view.avoid([...SOURCES.flatMap((s) => editors.get(s)?.element ?? []), gui.domElement, analysis.element]);
   editors.onCreate = avoid;
+  editors.onError = (message) => {
+    console.error(`[noise-lab] ${message}`);
+    showMessage(message);
+  };
   avoid();
-  for (const source of SOURCES) if (store.params[source].basis === 'custom') editors.open(source);
+  for (const source of SOURCES) if (store.params[source].basis === 'custom') editors.openOrSay(source);
 
   window.noiseLab = {
     params: store.params,
@@ -251,7 +264,7 @@ function boot(): void {
       if (source !== 'planet' && source !== 'cloud') throw new TypeError(`exportGlsl: the source is 'planet' or 'cloud', not ${JSON.stringify(source)}`);
       return exportGlsl(store.params, source, app.time);
     },
-    exportImage: async (options) => (await exportImage(app, options)).blob,
+    exportImage: async (options) => (await (await loadExport()).exportImage(app, options)).blob,
     sample: async (fn, points, options) => {
       if (fn !== 'planet' && fn !== 'cloud') return app.sampler.sample(fn, points, options);
       if (options !== undefined) throw new TypeError(`sample: '${fn}' is that object's noise as its controls set it, and takes no options`);
@@ -260,6 +273,7 @@ function boot(): void {
     preset: usePreset,
     link,
   };
+  performance.measure('noise-lab:ui', { start: uiStart });
   app.start();
 }
 

@@ -3,6 +3,7 @@ import { LEVEL_SHARES, surfaceLevels } from './noise/stats';
 import { objectNoise } from './object-noise';
 import { gpuNoise } from './custom/gpu';
 import { NOISE_INPUTS } from './params';
+import { timedIf } from './boot-timing';
 import { all, type ParamStore, type Unsubscribe } from './store';
 
 export { LEVEL_SHARES };
@@ -17,7 +18,10 @@ export function paletteLevels(store: ParamStore, source: 'planet' | 'cloud'): { 
   /** The last levels measured: what a custom basis shows until prepare() measures it. */
   let last: number[] = Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => (2 * i) / LEVEL_SHARES - 1);
   const custom = (): boolean => store.params[source].basis === 'custom';
-  const measure = (): number[] => {
+  let measured = false;
+  // The first measurement is timed: it is part of the first frame.
+  const measure = (): number[] => timedIf(!measured, `palette-levels-${source}`, () => ((measured = true), measureNow()));
+  const measureNow = (): number[] => {
     const noise = objectNoise(store.params, source);
     const { settings } = noise;
     if (noise.code !== null) return surfaceLevels(gpuNoise(noise), 512);

@@ -5,7 +5,7 @@ import { INTERPOLATIONS } from './noise/value';
 import { GABOR_DIRECTIONS } from './noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS } from './noise/worley';
 import { QUALITIES } from './quality';
-import { DEFAULT_CODE } from './custom/templates';
+import { DEFAULT_CODE } from './custom/default-code';
 import { MAX_CODE_BYTES, codeBytes } from './custom/codec';
 
 export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view' | 'explorer' | 'export';

@@ -1,5 +1,4 @@
 import * as THREE from 'three';
-import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 import { PLANET_HEIGHT_INPUTS, tilePeriod } from './params';
 import { gaborUniforms } from './gabor-uniforms';
 import { PermTextures } from './perm-texture';
@@ -157,17 +156,67 @@ export class Planet {
   }
 }
 
+/** The icosahedron's 12 corners and 20 faces, in three's order (IcosahedronGeometry). */
+const T = (1 + Math.sqrt(5)) / 2;
+const ICOSAHEDRON = [-1, T, 0, 1, T, 0, -1, -T, 0, 1, -T, 0, 0, -1, T, 0, 1, T, 0, -1, -T, 0, 1, -T, T, 0, -1, T, 0, 1, -T, 0, -1, -T, 0, 1];
+const FACES = [0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1];
+
 /**
- * The icosphere, indexed: three's IcosahedronGeometry repeats each vertex for every triangle
- * that uses it. Only positions are kept: normals come from the shader, and UVs would split the
- * seams.
+ * The unit icosphere, indexed, with positions only (normals come from the shader, and UVs would
+ * split the seams): three's IcosahedronGeometry(1, detail), each face's grid lerped and
+ * normalised as three does, but a vertex shared by faces is made once. Built directly, not by
+ * merging three's unindexed triangles (mergeVertices took about 350 ms of the first frame at detail 40).
  */
 export function icosphere(detail: number): THREE.BufferGeometry {
-  const raw = new THREE.IcosahedronGeometry(1, detail);
-  raw.deleteAttribute('normal');
-  raw.deleteAttribute('uv');
-  const geometry = mergeVertices(raw, 1e-6);
-  raw.dispose();
+  const cols = detail + 1;
+  const positions = new Float32Array(3 * (10 * cols * cols + 2));
+  const index = new Uint32Array(60 * cols * cols);
+  // A point's identity: a corner, a step along an edge (counted from its lower corner), or a face's own.
+  const made = new Map<number, number>();
+  let vertices = 0, triangles = 0;
+  const vertex = (key: number, x: number, y: number, z: number): number => {
+    let n = made.get(key);
+    if (n === undefined) {
+      const s = 1 / (Math.sqrt(x * x + y * y + z * z) || 1);
+      positions.set([x * s, y * s, z * s], 3 * vertices);
+      made.set(key, (n = vertices++));
+    }
+    return n;
+  };
+  const edgeKey = (u: number, v: number, k: number): number => (u < v ? (u * 12 + v) * (cols + 1) + k : (v * 12 + u) * (cols + 1) + cols - k);
+  const lerp = (from: number, to: number, t: number): number => from + (to - from) * t;
+  for (let f = 0; f < 20; f++) {
+    const [a, b, c] = [FACES[3 * f]!, FACES[3 * f + 1]!, FACES[3 * f + 2]!];
+    const grid: number[][] = [];
+    for (let i = 0; i <= cols; i++) {
+      const rows = cols - i;
+      const aj = [0, 1, 2].map((d) => lerp(ICOSAHEDRON[3 * a + d]!, ICOSAHEDRON[3 * c + d]!, i / cols));
+      const bj = [0, 1, 2].map((d) => lerp(ICOSAHEDRON[3 * b + d]!, ICOSAHEDRON[3 * c + d]!, i / cols));
+      grid[i] = [];
+      for (let j = 0; j <= rows; j++) {
+        const p = j === 0 && i === cols ? aj : [0, 1, 2].map((d) => lerp(aj[d]!, bj[d]!, j / rows));
+        let key: number;
+        if (i === cols) key = -1 - c;
+        else if (i === 0 && j === 0) key = -1 - a;
+        else if (i === 0 && j === rows) key = -1 - b;
+        else if (i === 0) key = edgeKey(a, b, j);
+        else if (j === 0) key = edgeKey(a, c, i);
+        else if (j === rows) key = edgeKey(b, c, i);
+        else key = 1e7 + (f * (cols + 1) + i) * (cols + 1) + j;
+        grid[i]![j] = vertex(key, p[0]!, p[1]!, p[2]!);
+      }
+    }
+    for (let i = 0; i < cols; i++) {
+      for (let j = 0; j < 2 * (cols - i) - 1; j++) {
+        const k = Math.floor(j / 2);
+        const tri = j % 2 === 0 ? [grid[i]![k + 1]!, grid[i + 1]![k]!, grid[i]![k]!] : [grid[i]![k + 1]!, grid[i + 1]![k + 1]!, grid[i + 1]![k]!];
+        index.set(tri, 3 * triangles++);
+      }
+    }
+  }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+  geometry.setIndex(new THREE.BufferAttribute(index, 1));
   return geometry;
 }
 

@@ -2,7 +2,7 @@ import type { Fbm } from '../noise/fbm';
 import { NOISE_INPUTS, SCHEMA } from '../params';
 import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
 import { gpuNoise } from '../custom/gpu';
-import { slicePoints } from './spectrum';
+import { slicePoints } from './slice';
 import { narrowScreen } from '../layout';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import type { Analysis } from './spectrum';
@@ -23,7 +23,9 @@ export class AnalysisPanel {
   private readonly hist: HTMLCanvasElement;
   private readonly text: HTMLElement;
   private readonly stats: HTMLElement;
-  private readonly worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+  /** Made with the first request, after the first frame: its script and its sums wait for that. */
+  private worker: Worker | null = null;
+  private started = false;
   private sent = 0;
   private busy = false;
   private pending = false;
@@ -35,7 +37,8 @@ export class AnalysisPanel {
   /** The slice's width in units, of the request shown. */
   private extent = EXTENT;
 
-  constructor(private readonly store: ParamStore, parent: HTMLElement, private readonly timeNow: () => number = () => 0) {
+  /** The panel at once (the scene's framing keeps clear of it); its first analysis once `ready` resolves. */
+  constructor(private readonly store: ParamStore, parent: HTMLElement, private readonly timeNow: () => number = () => 0, ready: Promise<unknown> = Promise.resolve()) {
     this.element = document.createElement('details');
     this.element.id = 'analysis';
     this.element.open = !narrowScreen();
@@ -51,16 +54,26 @@ export class AnalysisPanel {
     this.stats = this.element.querySelector('.stats')!;
     this.summary = this.element.querySelector('summary')!;
 
-    this.worker.onmessage = (e: MessageEvent<{ id: number; result?: Analysis; error?: string }>) => this.receive(e.data);
-    this.worker.onerror = (e) => {
-      this.busy = this.pending = false;
-      this.text.textContent = `Analysis unavailable: ${e.message}`;
-    };
     const inputs = [...(['planet', 'cloud'] as const).flatMap((g) => NOISE_INPUTS.map((k) => `${g}.${k}`)), 'view.mode', ...SCHEMA.filter((s) => s.path.startsWith('explorer.')).map((s) => s.path)];
     this.stopListening = all(inputs.map((path) => store.on(path, () => this.request(true))));
     // Closed, it costs nothing (a phone starts so): it analyses again when opened.
     this.element.addEventListener('toggle', () => this.element.open && this.stale && this.request(true));
-    this.request(true);
+    void ready.then(() => {
+      this.started = true;
+      this.request(true);
+    });
+  }
+
+  private get analyser(): Worker {
+    if (!this.worker) {
+      const worker = (this.worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }));
+      worker.onmessage = (e: MessageEvent<{ id: number; result?: Analysis; error?: string }>) => this.receive(e.data);
+      worker.onerror = (e) => {
+        this.busy = this.pending = false;
+        this.text.textContent = `Analysis unavailable: ${e.message}`;
+      };
+    }
+    return this.worker;
   }
 
   /** What to analyse: the planet's noise around the origin, or the noise view's slice on screen. */
@@ -80,6 +93,7 @@ export class AnalysisPanel {
   private request(changed: boolean): void {
     // Latency counts from the change, including any wait behind the job already running.
     if (changed) this.changedAt = performance.now();
+    if (!this.started) return;
     if (this.busy) {
       this.pending = true;
       return;
@@ -105,7 +119,7 @@ export class AnalysisPanel {
     }
     this.element.dataset.requested = JSON.stringify(spec);
     this.element.dataset.requestedExtent = String(slice.extent);
-    this.worker.postMessage(message);
+    this.analyser.postMessage(message);
   }
 
   private receive(msg: { id: number; result?: Analysis; error?: string }): void {
@@ -206,7 +220,7 @@ export class AnalysisPanel {
 
   dispose(): void {
     this.stopListening();
-    this.worker.terminate();
+    this.worker?.terminate();
     this.element.remove();
   }
 }

@@ -29,6 +29,7 @@ import { shader } from '@codemirror/legacy-modes/mode/clike';
 import { tags as t } from '@lezer/highlight';
 import panelCss from './editor.css?raw';
 import type { Template } from './templates';
+import { EDITOR_CLASS } from './editor-dom';
 
 export interface Diagnostic {
   /** 1-based line in the user's text. */
@@ -67,14 +68,6 @@ function panelSheet(): CSSStyleSheet {
   return sharedSheet;
 }
 
-/** Whether a (keyboard) event came from inside a CodeEditor, or from any editable text, so page shortcuts leave it alone. */
-export function isEditorEvent(e: Event): boolean {
-  const path = e.composedPath();
-  const first = path[0];
-  if (first instanceof HTMLElement && first.isContentEditable) return true;
-  return path.some((node) => node instanceof Element && node.classList.contains('noise-editor'));
-}
-
 export class CodeEditor {
   readonly element: HTMLElement;
   private readonly options: EditorOptions;
@@ -94,7 +87,7 @@ export class CodeEditor {
 
     const host = document.createElement('div');
     host.id = uniqueId(`editor-${slug(options.title)}`);
-    host.className = 'noise-editor';
+    host.className = EDITOR_CLASS;
     host.setAttribute('role', 'region');
     host.setAttribute('aria-label', `${options.title} code editor`);
     this.element = host;

@@ -1,12 +1,25 @@
 // The planet's and the cloud's code editors, made when first opened: what the user types goes to
 // the custom basis (src/custom/index.ts), and what it says of the code comes back to the status
 // line and the error markers. The Compare with readout is measured here, on the GPU.
+// The editor itself (CodeMirror, ./editor.ts) is its own chunk, fetched the first time one opens:
+// most visitors never open it, and a link's code compiles without it (src/custom/index.ts).
 import type { NoiseLab } from '../app';
 import { objectNoise, SOURCES, type Source } from '../object-noise';
 import { COMPARES } from '../params';
 import { all, type Unsubscribe } from '../store';
-import { CodeEditor } from './editor';
-import { REFERENCE, TEMPLATES, type CodeReport } from './index';
+import type { CodeEditor } from './editor';
+import type { CodeReport } from './index';
+
+type EditorChunk = typeof import('./editor') & typeof import('./templates');
+/** The editor's chunk (the editor and its templates), fetched once; a failed fetch is forgotten, so the next open tries again. */
+let editorModule: Promise<EditorChunk> | null = null;
+function loadEditor(): Promise<EditorChunk> {
+  editorModule ??= Promise.all([import('./editor'), import('./templates')]).then(([editor, templates]) => ({ ...editor, ...templates })).catch((err: unknown) => {
+    editorModule = null;
+    throw new Error(`the code editor could not load (${err instanceof Error ? err.message : String(err)}); check the connection and try again`);
+  });
+  return editorModule;
+}
 
 const TITLES: Record<Source, string> = { planet: 'Planet noise', cloud: 'Cloud noise' };
 /** The readout's grid over the noise view, a side. */
@@ -39,7 +52,7 @@ export class CodeEditors {
           const e = this.editors[source];
           if (e && !custom.reverting && e.code !== code) e.setCode(code as string);
         }),
-        store.on(`${source}.basis`, (basis) => basis === 'custom' && this.open(source)),
+        store.on(`${source}.basis`, (basis) => void (basis === 'custom' && this.openOrSay(source))),
         store.on(`${source}.compare`, (c) => this.editors[source]?.setCompare(c as string)),
         ...[...READOUT_INPUTS.map((k) => `${source}.${k}`), ...VIEW_INPUTS].map((path) => store.on(path, () => this.measureSoon(source))),
       );
@@ -47,34 +60,55 @@ export class CodeEditors {
     this.stop = all(listening);
   }
 
+  /** Called with a readable message when an editor cannot open. */
+  onError: (message: string) => void = () => {};
+
+  /** open(), its failure said through onError: for the app's own calls, which no one awaits. */
+  openOrSay(source: Source): void {
+    this.open(source).catch((err: unknown) => this.onError(err instanceof Error ? err.message : String(err)));
+  }
+
   get(source: Source): CodeEditor | undefined {
     return this.editors[source];
   }
 
-  /** Show the object's editor, making it the first time. */
-  open(source: Source): CodeEditor {
-    let e = this.editors[source];
-    if (!e) {
-      const { store, custom } = this.app;
-      const report = custom.reports[source];
-      e = new CodeEditor({
-        title: TITLES[source],
-        // A refused code (a link's that did not compile) is what the user wants to see and mend.
-        code: report && !report.ok && !report.lost ? report.code : (store.params[source].code as string),
-        templates: TEMPLATES,
-        reference: REFERENCE,
-        compareOptions: COMPARES,
-        onChange: (code) => custom.submit(source, code),
-        onRun: () => custom.submit(source, this.editors[source]!.code, true),
-        onCompare: (choice) => store.set(`${source}.compare`, choice),
-        onClose: () => {},
-      });
-      e.setCompare(store.params[source].compare as string);
-      this.editors[source] = e;
-      if (report) this.show(report);
-      else e.setStatus('Your noise runs as you type: it compiles after a pause, and errors show at their lines.', 'info');
-      this.onCreate(e);
-    }
+  /**
+   * Show the object's editor, making it the first time (which fetches the editor's chunk). Rejects
+   * with a readable message when the chunk cannot be had; the noise runs on either way.
+   */
+  async open(source: Source): Promise<CodeEditor> {
+    const made = this.editors[source];
+    if (made) return this.reveal(source, made);
+    const chunk = await loadEditor();
+    // Two opens may have waited for the same fetch: the first makes the editor.
+    const e = this.editors[source] ?? this.create(chunk, source);
+    return this.reveal(source, e);
+  }
+
+  private create({ CodeEditor: Editor, TEMPLATES, REFERENCE }: EditorChunk, source: Source): CodeEditor {
+    const { store, custom } = this.app;
+    const report = custom.reports[source];
+    const e = new Editor({
+      title: TITLES[source],
+      // A refused code (a link's that did not compile) is what the user wants to see and mend.
+      code: report && !report.ok && !report.lost ? report.code : (store.params[source].code as string),
+      templates: TEMPLATES,
+      reference: REFERENCE,
+      compareOptions: COMPARES,
+      onChange: (code) => custom.submit(source, code),
+      onRun: () => custom.submit(source, this.editors[source]!.code, true),
+      onCompare: (choice) => store.set(`${source}.compare`, choice),
+      onClose: () => {},
+    });
+    e.setCompare(store.params[source].compare as string);
+    this.editors[source] = e;
+    if (report) this.show(report);
+    else e.setStatus('Your noise runs as you type: it compiles after a pause, and errors show at their lines.', 'info');
+    this.onCreate(e);
+    return e;
+  }
+
+  private reveal(source: Source, e: CodeEditor): CodeEditor {
     e.open = true;
     this.measureSoon(source);
     return e;

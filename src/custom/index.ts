@@ -6,9 +6,9 @@ import { SPEC_BY_PATH } from '../params';
 import { SOURCES, type Source } from '../object-noise';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import { checkCode, parseLog, userBlock, type CodeError } from './glsl';
-import { DEFAULT_CODE } from './templates';
+import { DEFAULT_CODE } from './default-code';
 
-export { DEFAULT_CODE, REFERENCE, TEMPLATES } from './templates';
+export { DEFAULT_CODE } from './default-code';
 export { decodeCode, encodeCode, MAX_CODE_BYTES } from './codec';
 
 /** What became of the latest code given to an object. */

@@ -1,7 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { ShaderChunk } from 'three';
 import { describe, expect, it } from 'vitest';
-import { USER_CODE_MARK, exportGlsl, stripComments } from '../../src/export-glsl';
+import { USER_CODE_MARK, exportGlsl } from '../../src/export-glsl';
+import { stripComments } from '../../src/shaders/strip';
 import { DEFAULT_CODE } from '../../src/custom/templates';
 import { BASES } from '../../src/noise/fbm';
 import { defaults, type Params } from '../../src/params';
