@@ -21,6 +21,7 @@
 //   npm run bench -- --gpu                 a real GPU's flags instead of SwiftShader's
 //   npm run bench -- --bases-only          the basis costs alone
 //   npm run bench -- --layer-only          the cloud layer's runs alone
+//   npm run bench -- --load-only           the first load alone: chunk sizes, the first frame
 //   npm run bench -- --no-readme           leave README.md as it is
 //   node scripts/bench.mjs --readme-from bench/results.json   only rewrite README.md's tables
 //   node scripts/bench.mjs --sizes 320x180 --frames 3 --runs high,low --no-bases --out /tmp/b.json --pictures /tmp/b --no-readme
@@ -30,6 +31,8 @@ import os from 'node:os';
 import { PNG } from 'pngjs';
 import ssimModule from 'ssim.js';
 import { preview } from 'vite';
+import { executablePath, flags } from './bench/browser.mjs';
+import { loadTable, measureLoad, writeLoad } from './bench/load.mjs';
 import { clippedShare, count, differingPixels, edgeWidth, flipRows, lightRatios, meanAbsDifference, opacityMask, rimOverCore, silhouetteChange } from './cloud-metrics.mjs';
 
 const arg = (name, fallback) => {
@@ -37,7 +40,6 @@ const arg = (name, fallback) => {
   return i > 0 ? process.argv[i + 1] : fallback;
 };
 const ssim = ssimModule.ssim ?? ssimModule.default ?? ssimModule;
-const GPU = process.argv.includes('--gpu');
 const SIZES = arg('sizes', '640x360,1280x720').split(',').map((s) => s.split('x').map(Number));
 const FRAMES = Math.max(3, Number(arg('frames', 10)));
 const WARMUP = 2;
@@ -51,6 +53,8 @@ const BASES_ONLY = process.argv.includes('--bases-only');
 // `--layer-only`: the cloud layer's runs alone.
 const LAYER_ONLY = process.argv.includes('--layer-only');
 const NO_BASES = process.argv.includes('--no-bases');
+// `--load-only`: the first load alone (scripts/bench/load.mjs): chunk sizes and the first frame.
+const LOAD_ONLY = process.argv.includes('--load-only');
 const NO_README = process.argv.includes('--no-readme');
 const README_FROM = arg('readme-from', null);
 const PICTURES = arg('pictures', 'bench');
@@ -119,10 +123,6 @@ const MOTION_TARGETS = {
   0.2: { low: goal('≥', 0.96, { at: ['640x360'] }), medium: goal('≥', 0.96, { at: ['640x360'] }), high: goal('≥', 0.96, { at: ['640x360'] }) },
 };
 
-const flags = GPU
-  ? ['--enable-gpu', '--ignore-gpu-blocklist', '--use-angle=vulkan', '--enable-features=Vulkan', '--disable-vulkan-surface']
-  : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'];
-const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 const median = (xs) => {
   const s = xs.filter(Number.isFinite).sort((a, b) => a - b);
   return s.length ? (s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : null;
@@ -694,6 +694,7 @@ function blocks(results) {
     motion: results.motion?.length || results.paused?.length ? targetTable(motionRows(results), sizes) : null,
     layer: results.layer?.length ? targetTable(layerRows(results), sizes) : null,
     'layer-ceilings': results.layer?.some((l) => l.ceilings?.length) ? ceilingsTable(results) : null,
+    load: results.load ? loadTable(results.load) : null,
   };
 }
 
@@ -722,7 +723,15 @@ function rewriteReadme(results, path = 'README.md') {
   console.log(`rewrote ${path}: ${written.join(', ') || 'nothing'}`);
 }
 
+if (LOAD_ONLY) {
+  const load = await measureLoad();
+  console.log(loadTable(load));
+  writeLoad(load, { out: arg('out', 'bench/results.json'), readme: NO_README ? null : 'README.md' });
+  process.exit(0);
+}
 let results = README_FROM ? JSON.parse(readFileSync(README_FROM, 'utf8')) : await measure();
+// A full run measures the first load too (after the rest, on the same build).
+if (!README_FROM && !LAYER_ONLY && !BASES_ONLY) results.load = { date: new Date().toISOString(), ...(await measureLoad()) };
 let written = null;
 if (!README_FROM) {
   results.checks = checks(results);

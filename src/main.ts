@@ -1,7 +1,7 @@
 // Boot: check for WebGL2, build the app from the URL's state, hand the GUI its params.
 import 'lil-gui/dist/lil-gui.css';
 import type GUI from 'lil-gui';
-import { AnalysisPanel } from './analysis/panel';
+import { analysisShell } from './analysis/shell';
 import { narrowScreen } from './layout';
 import { NoiseLab } from './app';
 import { timed } from './boot-timing';
@@ -215,7 +215,14 @@ function boot(): void {
     },
   }, url.preset?.name);
   bindKeys(store, gui, savePng);
-  const analysis = new AnalysisPanel(store, document.body, () => app.time, app.firstFrame);
+  // The analysis panel now, so the framing keeps clear of it; what fills it after the first frame.
+  const analysis = analysisShell(document.body);
+  void app.firstFrame
+    .then(() => import('./analysis/panel'))
+    .then(({ AnalysisPanel }) => new AnalysisPanel(store, analysis, () => app.time))
+    .catch((err: unknown) => {
+      analysis.querySelector('.slope')!.textContent = `Analysis unavailable: ${err instanceof Error ? err.message : String(err)}`;
+    });
   // A narrow screen starts with the panel closed (its title bar stays; one tap opens it).
   if (narrowScreen()) gui.close();
   const info = new ExplorerInfo(document.body);
@@ -223,7 +230,7 @@ function boot(): void {
   // A step, or none: its text, its name in the picker and on the page.
   showStep = (step) => {
     info.showStep(step ? `${step.name}. ${step.text}` : '');
-    if (step?.spectrum) analysis.element.open = true;
+    if (step?.spectrum) analysis.open = true;
     const c = gui.controllersRecursive().find((x) => x.property === 'step');
     if (c) {
       (c.object as { step: string }).step = step?.name ?? '';
@@ -236,7 +243,7 @@ function boot(): void {
   // A step describes the noise view: leaving it, the step's text and name go.
   store.on('view.mode', (mode) => mode === 'scene' && showStep(null));
   // The editors first: the scene keeps clear of them before the panel and the overlay.
-  const avoid = (): void => app.view.avoid([...SOURCES.flatMap((s) => editors.get(s)?.element ?? []), gui.domElement, analysis.element]);
+  const avoid = (): void => app.view.avoid([...SOURCES.flatMap((s) => editors.get(s)?.element ?? []), gui.domElement, analysis]);
   editors.onCreate = avoid;
   editors.onError = (message) => {
     console.error(`[noise-lab] ${message}`);

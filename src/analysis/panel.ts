@@ -3,29 +3,28 @@ import { NOISE_INPUTS, SCHEMA } from '../params';
 import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
 import { gpuNoise } from '../custom/gpu';
 import { slicePoints } from './slice';
-import { narrowScreen } from '../layout';
+import { HISTOGRAM_HEIGHT as HIST_H, SPECTRUM_SIZE } from './shell';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import type { Analysis } from './spectrum';
 import type { AnalysisRequest } from './worker';
 
 // The planet samples fBm on the unit sphere: a slice through it, 2 units wide, is what it sees.
 const EXTENT = 2;
-const W = 240, H = 130, HIST_H = 48;
+const [W, H] = SPECTRUM_SIZE;
 
 /**
  * A small overlay: the radially averaged power spectrum of a slice of noise on log–log axes with
  * its fitted and predicted slopes, and a histogram of the values. In the scene, a slice of what the
- * planet sees; in the noise view, the slice on screen.
+ * planet sees; in the noise view, the slice on screen. It fills the panel that analysisShell made
+ * at boot (./shell.ts), and is loaded after the first frame: no first frame needs it.
  */
 export class AnalysisPanel {
-  readonly element: HTMLDetailsElement;
   private readonly spectrum: HTMLCanvasElement;
   private readonly hist: HTMLCanvasElement;
   private readonly text: HTMLElement;
   private readonly stats: HTMLElement;
-  /** Made with the first request, after the first frame: its script and its sums wait for that. */
+  /** Made with the first request that the open panel makes. */
   private worker: Worker | null = null;
-  private started = false;
   private sent = 0;
   private busy = false;
   private pending = false;
@@ -37,17 +36,7 @@ export class AnalysisPanel {
   /** The slice's width in units, of the request shown. */
   private extent = EXTENT;
 
-  /** The panel at once (the scene's framing keeps clear of it); its first analysis once `ready` resolves. */
-  constructor(private readonly store: ParamStore, parent: HTMLElement, private readonly timeNow: () => number = () => 0, ready: Promise<unknown> = Promise.resolve()) {
-    this.element = document.createElement('details');
-    this.element.id = 'analysis';
-    this.element.open = !narrowScreen();
-    this.element.innerHTML = `<summary>Planet noise: spectrum and histogram</summary>
-      <canvas class="spectrum" width="${W}" height="${H}" aria-label="Radially averaged power spectrum, log–log"></canvas>
-      <p class="slope"></p>
-      <canvas class="histogram" width="${W}" height="${HIST_H}" aria-label="Histogram of the noise values"></canvas>
-      <p class="stats"></p>`;
-    parent.append(this.element);
+  constructor(private readonly store: ParamStore, readonly element: HTMLDetailsElement, private readonly timeNow: () => number = () => 0) {
     this.spectrum = this.element.querySelector('.spectrum')!;
     this.hist = this.element.querySelector('.histogram')!;
     this.text = this.element.querySelector('.slope')!;
@@ -58,10 +47,7 @@ export class AnalysisPanel {
     this.stopListening = all(inputs.map((path) => store.on(path, () => this.request(true))));
     // Closed, it costs nothing (a phone starts so): it analyses again when opened.
     this.element.addEventListener('toggle', () => this.element.open && this.stale && this.request(true));
-    void ready.then(() => {
-      this.started = true;
-      this.request(true);
-    });
+    this.request(true);
   }
 
   private get analyser(): Worker {
@@ -93,7 +79,6 @@ export class AnalysisPanel {
   private request(changed: boolean): void {
     // Latency counts from the change, including any wait behind the job already running.
     if (changed) this.changedAt = performance.now();
-    if (!this.started) return;
     if (this.busy) {
       this.pending = true;
       return;

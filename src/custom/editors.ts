@@ -4,17 +4,17 @@
 // The editor itself (CodeMirror, ./editor.ts) is its own chunk, fetched the first time one opens:
 // most visitors never open it, and a link's code compiles without it (src/custom/index.ts).
 import type { NoiseLab } from '../app';
-import { objectNoise, SOURCES, type Source } from '../object-noise';
+import { SOURCES, type Source } from '../object-noise';
 import { COMPARES } from '../params';
 import { all, type Unsubscribe } from '../store';
 import type { CodeEditor } from './editor';
 import type { CodeReport } from './index';
 
-type EditorChunk = typeof import('./editor') & typeof import('./templates');
+type EditorChunk = typeof import('./editor') & typeof import('./templates') & typeof import('./readout');
 /** The editor's chunk (the editor and its templates), fetched once; a failed fetch is forgotten, so the next open tries again. */
 let editorModule: Promise<EditorChunk> | null = null;
 function loadEditor(): Promise<EditorChunk> {
-  editorModule ??= Promise.all([import('./editor'), import('./templates')]).then(([editor, templates]) => ({ ...editor, ...templates })).catch((err: unknown) => {
+  editorModule ??= Promise.all([import('./editor'), import('./templates'), import('./readout')]).then(([editor, templates, readout]) => ({ ...editor, ...templates, ...readout })).catch((err: unknown) => {
     editorModule = null;
     throw new Error(`the code editor could not load (${err instanceof Error ? err.message : String(err)}); check the connection and try again`);
   });
@@ -22,22 +22,17 @@ function loadEditor(): Promise<EditorChunk> {
 }
 
 const TITLES: Record<Source, string> = { planet: 'Planet noise', cloud: 'Cloud noise' };
-/** The readout's grid over the noise view, a side. */
-const READOUT_GRID = 96;
 /** What moves the readout: the object's noise, its comparison, and the view it is taken over. */
 const READOUT_INPUTS = ['code', 'basis', 'compare', 'seed', 'interpolation', 'worleyReturn', 'distance', 'jitter', 'frequency', 'period'];
 const VIEW_INPUTS = ['explorer.x', 'explorer.y', 'explorer.z', 'explorer.width'];
 
-export interface Difference {
-  largest: number;
-  mean: number;
-  points: number;
-}
 
 export class CodeEditors {
   private readonly editors: Partial<Record<Source, CodeEditor>> = {};
   private readonly timers: Partial<Record<Source, ReturnType<typeof setTimeout>>> = {};
   private readonly stop: Unsubscribe;
+  /** The editor's chunk, once an editor has opened. */
+  private chunk: EditorChunk | null = null;
   /** Called when an editor is made, so the framing can keep clear of it. */
   onCreate: (editor: CodeEditor) => void = () => {};
 
@@ -79,7 +74,7 @@ export class CodeEditors {
   async open(source: Source): Promise<CodeEditor> {
     const made = this.editors[source];
     if (made) return this.reveal(source, made);
-    const chunk = await loadEditor();
+    const chunk = (this.chunk = await loadEditor());
     // Two opens may have waited for the same fetch: the first makes the editor.
     const e = this.editors[source] ?? this.create(chunk, source);
     return this.reveal(source, e);
@@ -131,45 +126,17 @@ export class CodeEditors {
 
   private measure(source: Source): void {
     const e = this.editors[source];
-    if (!e?.open) return;
+    const chunk = this.chunk;
+    if (!e?.open || !chunk) return;
     const compare = this.app.store.params[source].compare as string;
     try {
-      const d = this.difference(source);
-      e.setCompareReadout(`Against ${compare} over the noise view (${d.points} points): largest difference ${format(d.largest)}, mean ${format(d.mean)}.`);
+      const d = chunk.difference(this.app, source);
+      e.setCompareReadout(`Against ${compare} over the noise view (${d.points} points): largest difference ${chunk.format(d.largest)}, mean ${chunk.format(d.mean)}.`);
       e.element.dataset.largest = String(d.largest);
       e.element.dataset.mean = String(d.mean);
     } catch (err) {
       e.setCompareReadout(`No comparison: ${err instanceof Error ? err.message : String(err)}`);
     }
-  }
-
-  /**
-   * The object's basis against the function it is compared with, over the noise view's slice (at
-   * the first octave's lattice, as the difference layer shows it): the largest and the mean |difference|.
-   */
-  difference(source: Source): Difference {
-    const { app } = this;
-    const p = app.store.params;
-    const noise = objectNoise(p, source);
-    const canvas = app.renderer.domElement;
-    const w = Math.max(1, canvas.clientWidth), h = Math.max(1, canvas.clientHeight);
-    // Over the flat slice the view shows (or would show, when it unrolls a sphere).
-    const [x0, y0] = app.explorer.viewAt(0, h, w);
-    const [x1, y1] = app.explorer.viewAt(w, 0, w);
-    const z = p.explorer.z as number;
-    const n = READOUT_GRID, f = noise.settings.frequency;
-    const points = new Float32Array(3 * n * n);
-    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
-      points.set([(x0 + ((i + 0.5) / n) * (x1 - x0)) * f, (y0 + ((j + 0.5) / n) * (y1 - y0)) * f, z * f], 3 * (j * n + i));
-    }
-    const d = app.sampler.sampleDifference(noise, p[source].compare as (typeof COMPARES)[number], points);
-    let largest = 0, sum = 0;
-    for (const v of d) {
-      const a = Math.abs(v);
-      if (!(a <= largest)) largest = a;
-      sum += a;
-    }
-    return { largest, mean: sum / d.length, points: d.length };
   }
 
   dispose(): void {
@@ -178,5 +145,3 @@ export class CodeEditors {
     for (const e of Object.values(this.editors)) e.dispose();
   }
 }
-
-const format = (v: number): string => (v === 0 ? '0' : Number.isNaN(v) ? 'NaN' : v >= 0.01 ? v.toFixed(3) : v.toExponential(1));
