@@ -148,9 +148,9 @@ export class NoiseLab {
     this.camera = this.view.camera;
     this.frameTimer = new GpuTimer(this.renderer.getContext() as WebGL2RenderingContext);
 
-    // A software renderer cannot reach 30 frames a second at any level: there Auto aims for 10.
+    // A software renderer cannot reach 30 frames a second at any level: there Auto aims for 10, and never climbs to Ultra.
     const software = /swiftshader|llvmpipe|software/i.test(this.rendererName());
-    this.auto = new AutoQuality('high', software ? SOFTWARE_BUDGET_MS : BUDGET_MS);
+    this.auto = new AutoQuality('high', software ? SOFTWARE_BUDGET_MS : BUDGET_MS, software);
     this.level = this.auto.level;
 
     this.spin.rate = spinRate(store.params.animation.loop as number);
@@ -217,7 +217,14 @@ export class NoiseLab {
     if (typeof t !== 'number' || !Number.isFinite(t)) throw new TypeError(`renderAt: t must be a finite number, not ${String(t)}`);
     this.frozenTime = t;
     this.timedDraw(false);
+    this.hold();
     await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+  }
+
+  /** The canvas now shows what the caller drew: the loop draws again only after a change. */
+  private hold(): void {
+    this.dirty = false;
+    this.settle = 0;
   }
 
   /**
@@ -239,6 +246,8 @@ export class NoiseLab {
       this.frozenTime = t0 + i * dt;
       wallMs.push(this.timedDraw(this.reuse));
     }
+    // Else the loop would go on converging a live picture (`settle`) and draw a full march over the last frame.
+    this.hold();
     await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
     return wallMs;
   }
@@ -271,7 +280,7 @@ export class NoiseLab {
 
   /** Whether frames drawn while time runs reuse the last ones: the setting, where the level allows. */
   get reuse(): boolean {
-    return (this.store.params.cloud.temporal as boolean) && this.level !== 'reference' && this.cloud.canReuse;
+    return (this.store.params.cloud.temporal as boolean) && !LEVELS[this.level].plain && this.cloud.canReuse;
   }
 
   /** Made on first use: only scripts and tests ask the GPU for raw noise values. */
@@ -282,7 +291,7 @@ export class NoiseLab {
   private applyQuality(): void {
     const chosen = this.store.params.cloud.quality as Quality;
     this.level = chosen === 'auto' ? this.auto.level : chosen;
-    this.cloud.setLevel(LEVELS[this.level], this.store.params.cloud.octaves as number, this.level === 'reference');
+    this.cloud.setLevel(LEVELS[this.level], this.store.params.cloud.octaves as number);
     this.sizeCloudTarget();
     this.canvas.dataset.quality = this.level;
     this.invalidate();

@@ -3,6 +3,7 @@
 // the noise view, the slice's controls in the scene.
 import { PERIODIC_BASES } from './noise/fbm';
 import { GABOR_CONTROLS, NOISE_INPUTS, tilePeriod, type Params } from './params';
+import { marchesPlain, mayBake, type Quality } from './quality';
 
 /** What the machine and the page allow, which the parameters alone do not say. */
 export interface Capabilities {
@@ -47,8 +48,8 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
       if (!p[group].enabled) return false;
       if (group === 'planet') return key !== 'seaLevel' || p.planet.palette === 'terrain';
       // The user's noise is baked only where they say it repeats (Cloud.baked).
-      if (key === 'noiseSource') return can.floatTargets && p.cloud.quality !== 'reference' && PERIODIC_BASES.includes(p.cloud.basis as string) && p.cloud.basis !== 'gabor' && (p.cloud.basis !== 'custom' || tilePeriod(p.cloud) > 0);
-      if (key === 'temporal') return can.floatTargets && p.cloud.quality !== 'reference';
+      if (key === 'noiseSource') return can.floatTargets && mayBake(p.cloud.quality as Quality) && PERIODIC_BASES.includes(p.cloud.basis as string) && p.cloud.basis !== 'gabor' && (p.cloud.basis !== 'custom' || tilePeriod(p.cloud) > 0);
+      if (key === 'temporal') return can.floatTargets && !marchesPlain(p.cloud.quality as Quality);
       if (key === 'erosionFrequency') return (p.cloud.erosion as number) > 0;
       if (key === 'layerBase' || key === 'layerTop') return p.cloud.shape === 'layer';
       return true;

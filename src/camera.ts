@@ -64,6 +64,11 @@ export class ViewCamera {
       return { left: r.left - origin.left, top: r.top - origin.top, right: r.right - origin.left, bottom: r.bottom - origin.top };
     });
     const f = frameScene(w, h, this.extent, rects);
+    // A panel that changed size without moving the scene (a ResizeObserver's first call, a longer
+    // summary) leaves the picture as it is: no redraw over a frame a caller drew (renderSequence).
+    const view = this.camera.view;
+    const same = view !== null && view.fullWidth === w && view.fullHeight === h && f.x === this.framing.x && f.y === this.framing.y && f.scale === this.framing.scale;
+    if (same) return;
     this.framing = f;
     // The full view is the plain w×h one; the window onto it is moved and scaled so that its
     // centre (the orbit centre) lands at (f.x, f.y) at f.scale.

@@ -1,6 +1,6 @@
 // What "the planet's noise" and "the cloud's noise" are, in one place: the sampler, the noise
 // view and the exports all ask here, so each shows exactly what the object's shaders compute.
-import { cloudLattice } from './cloud';
+import { cloudLattice } from './cloud/lattice';
 import { CLOUD_TIME_SCALE } from './clock';
 import { octaveOffset, type Fbm, type Offsets } from './noise/fbm';
 import { fbmOf, tilePeriod, type Params } from './params';

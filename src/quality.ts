@@ -1,6 +1,6 @@
 // Cloud quality levels, and Auto, which picks one from the frame time.
 
-export const QUALITIES = ['auto', 'low', 'medium', 'high', 'reference'] as const;
+export const QUALITIES = ['auto', 'low', 'medium', 'high', 'ultra', 'reference'] as const;
 export type Quality = (typeof QUALITIES)[number];
 export type Level = Exclude<Quality, 'auto'>;
 
@@ -14,20 +14,42 @@ export interface LevelSettings {
   lightOctaveDrop: number;
   /** Jitter, early exit at 1% transmittance, and skipping noise where it cannot reach. */
   adaptive: boolean;
+  /** Reads the noise as it is computed, whatever Noise source says (not the baked texture). */
+  computed: boolean;
+  /**
+   * Marches every pixel of every frame with computed noise, no temporal reuse: the plain march
+   * every other level is judged against.
+   */
+  plain: boolean;
 }
 
 export const LEVELS: Record<Level, LevelSettings> = {
   // The plain march every other level is judged against.
-  reference: { scale: 1, steps: 128, lightSteps: 8, lightOctaveDrop: 0, adaptive: false },
-  // Half resolution for all three: with temporal reuse a frame marches a sixteenth of it, and
-  // the fixed passes (planet, shadow map, resolve) cost more than the steps a level saves.
-  high: { scale: 0.5, steps: 64, lightSteps: 5, lightOctaveDrop: 2, adaptive: true },
-  medium: { scale: 0.5, steps: 40, lightSteps: 4, lightOctaveDrop: 2, adaptive: true },
-  low: { scale: 0.5, steps: 24, lightSteps: 3, lightOctaveDrop: 2, adaptive: true },
+  reference: { scale: 1, steps: 128, lightSteps: 8, lightOctaveDrop: 0, adaptive: false, computed: true, plain: true },
+  // The cloud at the canvas's resolution, its noise computed and its light marched as Reference's
+  // (the light's octaves and steps are most of what the other levels' stills lose to it): for a
+  // GPU, where Auto finds the room (AutoQuality: never on a software renderer). Temporal reuse as for the others.
+  ultra: { scale: 1, steps: 96, lightSteps: 8, lightOctaveDrop: 0, adaptive: true, computed: true, plain: false },
+  // Half resolution for the next three: with temporal reuse a frame marches a sixteenth of it,
+  // and the fixed passes (planet, shadow map, resolve) cost more than the steps a level saves.
+  high: { scale: 0.5, steps: 64, lightSteps: 5, lightOctaveDrop: 2, adaptive: true, computed: false, plain: false },
+  medium: { scale: 0.5, steps: 40, lightSteps: 4, lightOctaveDrop: 2, adaptive: true, computed: false, plain: false },
+  low: { scale: 0.5, steps: 24, lightSteps: 3, lightOctaveDrop: 2, adaptive: true, computed: false, plain: false },
 };
 
+/** Whether a Quality setting draws the plain march (Reference): no temporal reuse, no baked noise. Auto never does. */
+export const marchesPlain = (quality: Quality): boolean => quality !== 'auto' && LEVELS[quality].plain;
+/** Whether a Quality setting may read the baked noise (Noise source applies): not Ultra or Reference, which compute it. */
+export const mayBake = (quality: Quality): boolean => quality === 'auto' || !LEVELS[quality].computed;
+
 /** The levels Auto moves between, cheapest first. */
-const LADDER: readonly Level[] = ['low', 'medium', 'high'];
+const LADDER: readonly Level[] = ['low', 'medium', 'high', 'ultra'];
+/**
+ * Ultra draws four times High's pixels: Auto climbs to it only on a frame time the GPU timer
+ * measured, when High's times four would still leave this share of the budget free.
+ */
+const ULTRA_COST = 4;
+const ULTRA_ROOM = 0.5;
 /** A frame may cost this much: 30 frames a second. */
 export const BUDGET_MS = 33;
 /** On a software renderer, which no level brings to 30 frames a second: 10. */
@@ -47,6 +69,7 @@ export interface FrameSample {
 }
 
 const median = (xs: readonly number[]): number => [...xs].sort((a, b) => a - b)[xs.length >> 1]!;
+const gpuTimes = (window: readonly FrameSample[]): number[] => window.map((f) => f.gpuMs).filter((ms): ms is number => typeof ms === 'number' && Number.isFinite(ms));
 
 /**
  * Judges each frame by the work it costs, not by how often the display asks for one: a 30 Hz
@@ -67,7 +90,8 @@ export class AutoQuality {
   private lastChange = 0;
   private probing = false;
 
-  constructor(start: Level = 'high', readonly budgetMs = BUDGET_MS) {
+  /** `software`: a software renderer, which is never given Ultra. */
+  constructor(start: Level = 'high', readonly budgetMs = BUDGET_MS, private readonly software = false) {
     this.level = start;
   }
 
@@ -85,7 +109,8 @@ export class AutoQuality {
     }
     this.samples.push(frame);
     if (this.samples.length < WINDOW) return false;
-    const verdict = this.judge(this.samples);
+    const window = this.samples;
+    const verdict = this.judge(window);
     this.samples = [];
     const i = LADDER.indexOf(this.level);
     if (verdict === 'slow' && i > 0) {
@@ -94,15 +119,23 @@ export class AutoQuality {
       return this.change(LADDER[i - 1]!, now);
     }
     this.probing = false;
-    if (verdict === 'headroom' && i < LADDER.length - 1 && now - this.lastChange > this.cooldownMs) {
+    if (verdict === 'headroom' && i < LADDER.length - 1 && now - this.lastChange > this.cooldownMs && this.mayClimb(LADDER[i + 1]!, window)) {
       this.probing = true;
       return this.change(LADDER[i + 1]!, now);
     }
     return false;
   }
 
+  /** Ultra only where the GPU timer measured the frames, and four of them would fit with room to spare. */
+  private mayClimb(to: Level, window: readonly FrameSample[]): boolean {
+    if (to !== 'ultra') return true;
+    if (this.software) return false;
+    const gpu = gpuTimes(window);
+    return gpu.length * 2 > window.length && median(gpu) * ULTRA_COST < this.budgetMs * ULTRA_ROOM;
+  }
+
   private judge(window: readonly FrameSample[]): 'slow' | 'headroom' | 'fine' {
-    const gpu = window.map((f) => f.gpuMs).filter((ms): ms is number => typeof ms === 'number' && Number.isFinite(ms));
+    const gpu = gpuTimes(window);
     if (gpu.length * 2 > window.length) {
       const cost = median(gpu);
       return cost > this.budgetMs ? 'slow' : cost < this.budgetMs * 0.6 ? 'headroom' : 'fine';

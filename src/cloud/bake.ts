@@ -1,27 +1,9 @@
 // The cloud's baked noise (the lecture's explicit noise): its basis, and its erosion's Worley fBm,
 // each over one period of its lattice in a tileable 3D texture, filtered trilinearly.
 import * as THREE from 'three';
-import { tilePeriod, type Params } from '../params';
 import { shaders } from '../shaders';
 import { draw, fullscreen, disposePass, type Pass } from './pass';
 
-/**
- * The basis over one period of its lattice at BAKE_TEXELS_PER_CELL texels a cell, in one
- * half-float channel, at most BAKE_MAX_SIZE a side: 192³ × 2 bytes = 13.5 MiB, twice that while a
- * re-bake is under way (27 MiB, within a phone's 32). The cloud's noise repeats after that period
- * either way, computed or baked, so the two are the same noise: the cloud's Period where set, else
- * BAKE_PERIOD (at frequency 1.2, every 27 units; the box is 2 across).
- */
-export const BAKE_PERIOD = 32;
-export const BAKE_TEXELS_PER_CELL = 6;
-const BAKE_MAX_SIZE = 192;
-/**
- * Gabor is always baked: its 27 cells of impulses cost a software renderer minutes at every
- * sample of a march. Over 8 cells (so 64³ texels) at 8 texels a cell (4 a cycle at F0 = 2), the
- * bake takes about a second there.
- */
-const GABOR_BAKE_PERIOD = 8;
-const GABOR_TEXELS_PER_CELL = 8;
 /** A re-bake's share of each frame, in slices. */
 const BAKE_SLICES_PER_FRAME = 24;
 /**
@@ -46,13 +28,6 @@ function bakeTarget(size: number, name: string): THREE.WebGL3DRenderTarget {
   target.texture.wrapR = THREE.RepeatWrapping;
   target.texture.name = name;
   return target;
-}
-
-/** The cloud's noise lattice: the cells it repeats after, and the bake's size a side. */
-export function cloudLattice(values: Params['cloud']): { period: number; size: number } {
-  const gabor = values.basis === 'gabor';
-  const period = tilePeriod(values) || (gabor ? GABOR_BAKE_PERIOD : BAKE_PERIOD);
-  return { period, size: Math.min(BAKE_MAX_SIZE, period * (gabor ? GABOR_TEXELS_PER_CELL : BAKE_TEXELS_PER_CELL)) };
 }
 
 /**

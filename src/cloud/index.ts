@@ -1,6 +1,7 @@
 // The raymarched cloud: its march (cloud.frag) and how its passes fit together. The temporal
 // resolve, the shadow map and the baked noise are beside this file.
 import * as THREE from 'three';
+import { CLOUD_TIME_SCALE } from '../clock';
 import { MULTI_SCATTER } from '../light';
 import { PERIODIC_BASES, layerFlow, octaveFrequency, octaveOffset, octaveSpin } from '../noise/fbm';
 import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../params';
@@ -13,12 +14,13 @@ import { PermTextures, setDefine, setPeriodDefines } from '../perm-texture';
 import { shaders } from '../shaders';
 import type { LevelSettings } from '../quality';
 import { all, type ParamStore, type Unsubscribe } from '../store';
-import { EROSION_PERIOD, NoiseBake, cloudLattice } from './bake';
+import { EROSION_PERIOD, NoiseBake } from './bake';
+import { cloudLattice } from './lattice';
 import { draw, fullscreen, disposePass, type Pass } from './pass';
 import { ShadowMap } from './shadow';
 import { TemporalResolve } from './temporal';
 
-export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from './bake';
+export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from './lattice';
 export { STRIDE } from './temporal';
 
 /** The cloud parameters its baked noise depends on; the fractal's are applied when it is read. */
@@ -84,7 +86,8 @@ export class Cloud {
   private readonly perm: PermTextures;
   private readonly stopListening: Unsubscribe;
   /** Reference always marches procedural noise. */
-  private reference = false;
+  /** The level computes its noise (Ultra, Reference): no baked texture but Gabor's. */
+  private computed = false;
   /** The cloud's live parameters (the store's own object), read where a choice depends on them. */
   private readonly controls: Params['cloud'];
   private time = 0;
@@ -185,8 +188,8 @@ export class Cloud {
   }
 
   /** Apply a quality level's march settings (its resolution is the app's business). */
-  setLevel(level: LevelSettings, octaves: number, reference = false): void {
-    this.reference = reference;
+  setLevel(level: LevelSettings, octaves: number): void {
+    this.computed = level.computed;
     this.chooseNoise();
     const u = this.uniforms;
     u.uSteps.value = level.steps;
@@ -230,7 +233,7 @@ export class Cloud {
     if (this.controls.shape === 'layer' && Number.isFinite(this.previousTurn)) this.rotation.makeRotationY(this.previousTurn - turn);
     else this.rotation.identity();
     this.resolve.rotation.value.setFromMatrix4(this.rotation);
-    this.output.value = this.resolve.resolve(renderer, camera, still);
+    this.output.value = this.resolve.resolve(renderer, camera, still, (this.time - this.previousTime) / CLOUD_TIME_SCALE);
     this.previousTime = this.time;
     this.previousTurn = turn;
     this.changed = false;
@@ -257,13 +260,13 @@ export class Cloud {
   }
 
   /** Whether the march reads baked noise now: asked for, possible (float targets, a basis that
-   * tiles), and not Reference; Gabor wherever possible, even for Reference (its bake period). */
+   * tiles), and at a level that does not compute it; Gabor wherever possible, even for Reference (its bake period). */
   get baked(): boolean {
     if (!this.canReuse) return false;
     if (this.controls.basis === 'gabor') return true;
     // The user's noise is baked only where they say it repeats.
     if (this.controls.basis === 'custom' && tilePeriod(this.controls) === 0) return false;
-    return this.controls.noiseSource === 'baked' && !this.reference && PERIODIC_BASES.includes(this.controls.basis as string);
+    return this.controls.noiseSource === 'baked' && !this.computed && PERIODIC_BASES.includes(this.controls.basis as string);
   }
 
   /** The noise's time (in noise units) and its loop (0: none): each octave's offset follows. */
@@ -358,8 +361,8 @@ export class Cloud {
     const baked = this.baked;
     for (const m of this.materials(true)) setPeriodDefines(m, lattice.period, tile);
     for (const m of this.materials(false)) {
-      // Gabor's erosion is computed where its basis is baked for Reference too: it is the basis that is too slow.
-      const erosionBaked = baked && !this.reference;
+      // Gabor's erosion is computed where its basis is baked for a computing level too: it is the basis that is too slow.
+      const erosionBaked = baked && !this.computed;
       setDefine(m, 'BAKED_NOISE', baked ? lattice.period : undefined);
       setDefine(m, 'BAKED_EROSION', erosionBaked ? '' : undefined);
     }

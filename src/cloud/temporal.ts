@@ -14,6 +14,21 @@ const OFFSETS: readonly [number, number][] = BAYER_4.map((_, rank) => {
   return [i % STRIDE, Math.floor(i / STRIDE)];
 });
 
+/** Frame intervals, in scene seconds, between which the history's clamp widens (clipExpansion). */
+const FAST_FRAME_S = 1 / 60, STEADY_FRAME_S = 1 / 30;
+
+/**
+ * How far past the range of its new neighbours a pixel's history may stay, at a frame interval of
+ * `stepS` scene seconds (NaN: unknown). A pixel is marched once every STRIDE² frames; at 60 frames
+ * a second its history is fresh, and clamping it to neighbours 4 pixels apart flattens the detail
+ * between them (so the range is widened by half of itself, at 1/60 s and below); from 1/30 s the
+ * history is stale enough for the clamp to earn its keep. Measured: README, Performance.
+ */
+export function clipExpansion(stepS: number): number {
+  const s = Number.isFinite(stepS) ? Math.abs(stepS) : Infinity;
+  return 0.5 * (1 - Math.min(1, Math.max(0, (s - FAST_FRAME_S) / (STEADY_FRAME_S - FAST_FRAME_S))));
+}
+
 /**
  * The march's stride and offset this frame, and the resolve: a pixel marched this frame takes its
  * new value, any other its reprojected history. Its output is the cloud at full cloud resolution.
@@ -46,6 +61,7 @@ export class TemporalResolve {
       uHistoryRotation: this.rotation,
       uHistoryValid: { value: false },
       uStill: { value: false },
+      uClipExpand: { value: 0 },
     });
   }
 
@@ -74,9 +90,9 @@ export class TemporalResolve {
 
   /**
    * Combine this frame's march with the history; returns the result. `still`: nothing changed
-   * since the last frame but maybe the pixels marched.
+   * since the last frame but maybe the pixels marched; `stepS`: the scene time since it.
    */
-  resolve(renderer: THREE.WebGLRenderer, camera: THREE.Camera, still: boolean): THREE.Texture {
+  resolve(renderer: THREE.WebGLRenderer, camera: THREE.Camera, still: boolean, stepS: number): THREE.Texture {
     this.viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
     const u = this.pass.material.uniforms;
     const [read, write] = this.history;
@@ -84,6 +100,7 @@ export class TemporalResolve {
     u.uHistory!.value = read.texture;
     u.uHistoryValid!.value = this.valid;
     u.uStill!.value = this.valid && still && previous.equals(this.viewProjection);
+    u.uClipExpand!.value = clipExpansion(stepS);
     renderer.setRenderTarget(write);
     draw(renderer, this.pass, camera);
     renderer.setRenderTarget(null);

@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import * as THREE from 'three';
-import { differenceMask, diffFraction, meanLuma, openApp, shoot } from './helpers';
+import { differenceMask, diffFraction, meanLuma, openApp, runLive, shoot } from './helpers';
 
 /** The erosion's baked texture: 64³ half floats, alongside the basis's. */
 const EROSION_BYTES = 64 ** 3 * 2;
@@ -83,6 +83,8 @@ test.describe('temporal reuse', () => {
   test('a frame while time runs marches one pixel of each 4×4 block; a still frame marches them all', async ({ page }) => {
     await openApp(page, '?t=2&planet.enabled=false&cloud.quality=high');
     const still = await marchedPixels(page, 'still');
+    // Time ran in the loop before the frame: the march's target must still hold that frame's alone.
+    await runLive(page);
     const partial = await marchedPixels(page, 'temporal');
     expect(still.rays).toBeGreaterThan(3000);
     expect(partial.rays / still.rays).toBeGreaterThan(0.85 / 16);
@@ -102,11 +104,11 @@ test.describe('temporal reuse', () => {
       await page.evaluate(() => window.noiseLab!.renderAt(2));
       const converged = await shoot(page);
       const after = async (n: number) => {
-        // Start from another time's history, so only frames at t = 2 can make the picture.
-        await page.evaluate(async (n) => {
-          await window.noiseLab!.renderAt(7);
-          await window.noiseLab!.renderSequence(2, 0, n);
-        }, n);
+        // Start from another time's history, so only frames at t = 2 can make the picture; and
+        // with time running in the loop, so the sequence's last frame is what the canvas keeps.
+        await page.evaluate(() => window.noiseLab!.renderAt(7));
+        await runLive(page);
+        await page.evaluate((n) => window.noiseLab!.renderSequence(2, 0, n), n);
         return shoot(page);
       };
       expect(diffFraction(await after(15), converged, 0)).toBeGreaterThan(0);
@@ -180,17 +182,22 @@ test.describe('temporal reuse', () => {
   test('orbiting and billowing leave no ghosts: 24 frames in, the picture stays close to the full march at that time and camera', async ({ page }) => {
     await openApp(page, '?t=2&cloud.quality=high&view.autoRotate=false');
     const run = async (dt: number, orbit: number, unclamped = false) => {
-      const t = await page.evaluate(async ([dt, orbit, unclamped]) => {
+      await page.evaluate((unclamped) => {
         const { app } = window.noiseLab!;
         const resolve = (app.cloud as unknown as { resolve: { material: { defines: Record<string, unknown>; needsUpdate: boolean } } }).resolve.material;
         if (unclamped) resolve.defines.HISTORY_UNCLAMPED = '';
         else delete resolve.defines.HISTORY_UNCLAMPED;
         resolve.needsUpdate = true;
         app.view.reset();
-        await window.noiseLab!.renderAt(2);
-        await app.renderSequence(2, dt, 24, { orbit });
+        return window.noiseLab!.renderAt(2);
+      }, unclamped);
+      // From the converged picture, a few frames of the live loop just before t = 2, then the
+      // sequence: the picture read must be the sequence's last, not one the loop drew after it.
+      await runLive(page, 4, 1.9);
+      const t = await page.evaluate(async ([dt, orbit]) => {
+        await window.noiseLab!.app.renderSequence(2, dt, 24, { orbit });
         return 2 + 23 * dt;
-      }, [dt, orbit, unclamped] as const);
+      }, [dt, orbit] as const);
       const last = await shoot(page);
       await page.evaluate((t) => window.noiseLab!.renderAt(t), t);
       const still = await shoot(page);

@@ -56,6 +56,23 @@ export async function openPanel(page: Page): Promise<void> {
   await expect(root.locator('.lil-controller').first()).toBeVisible();
 }
 
+/**
+ * Let time run in the loop for a few frames (temporal reuse converging a live picture), as a user
+ * who has watched the cloud move before a sequence: what a sequence leaves on the canvas must be
+ * its own last frame all the same. `from`: the scene time the loop starts at (else where it is).
+ */
+export async function runLive(page: Page, frames = 4, from?: number): Promise<void> {
+  const start = await page.evaluate((t) => {
+    const { app } = window.noiseLab!;
+    app.frozenTime = null;
+    if (t !== undefined) app.time = t;
+    window.noiseLab!.set('animation.paused', false);
+    app.invalidate();
+    return app.frame;
+  }, from);
+  await page.waitForFunction(([f, n]) => window.noiseLab!.app.frame >= f! + n!, [start, frames]);
+}
+
 /** Wait for the loop to draw a frame after `before`. */
 export async function nextFrame(page: Page, before: number): Promise<void> {
   await page.waitForFunction((b) => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > b, before);

@@ -4,7 +4,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { count, luma as lumaAt, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
-import { cloudCover, differenceMask, diffFraction, openApp, shoot, toScreen } from './helpers';
+import { cloudCover, differenceMask, diffFraction, openApp, runLive, shoot, toScreen } from './helpers';
 
 const T = 2;
 const WEATHER = `?t=${T}&preset=Weather&view.autoRotate=false&cloud.quality=low`;
@@ -259,15 +259,17 @@ test('looping time brings the layer back: the frame a loop on is the same, half 
 test('temporal reuse follows the layer\'s turn: its history, turned back with the planet and the flow, is nearer the full march than unturned', async ({ page }) => {
   await openApp(page, `?t=2&preset=Weather&cloud.quality=high`);
   const error = async (turned: boolean) => {
-    await page.evaluate(async (turned) => {
+    await page.evaluate((turned) => {
       const resolve = (window.noiseLab!.app.cloud as unknown as { resolve: { material: { defines: Record<string, unknown>; needsUpdate: boolean } } }).resolve.material;
       if (turned) delete resolve.defines.HISTORY_UNTURNED;
       else resolve.defines.HISTORY_UNTURNED = '';
       resolve.needsUpdate = true;
-      await window.noiseLab!.renderAt(2);
-      // 24 frames 0.1 s apart, the planet spinning and the weather flowing.
-      await window.noiseLab!.renderSequence(2, 0.1, 24);
+      return window.noiseLab!.renderAt(2);
     }, turned);
+    // A few frames of the live loop just before t = 2, so what is read must be the sequence's last frame, not the loop's.
+    await runLive(page, 4, 1.9);
+    // 24 frames 0.1 s apart, the planet spinning and the weather flowing.
+    await page.evaluate(() => window.noiseLab!.renderSequence(2, 0.1, 24));
     const last = await shoot(page);
     const still = await frame(page, {}, 4.3);
     const cloud = differenceMask(still, await frame(page, { 'cloud.enabled': false }, 4.3), 2);

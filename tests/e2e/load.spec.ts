@@ -14,11 +14,10 @@ function requests(page: Page): string[] {
   return paths;
 }
 
-/** Wait until the work that follows the first frame (the analysis's chunk) has been asked for, and a few frames more. */
+/** Wait until the work that follows the first frame (the analysis's chunk) has been asked for, and the network has rested. */
 async function settled(page: Page, paths: string[]): Promise<void> {
   await expect.poll(() => paths.some((p) => /\/assets\/panel-[\w-]+\.js$/.test(p))).toBe(true);
-  const frame = await page.evaluate(() => window.noiseLab!.app.frame);
-  await page.waitForFunction((f) => window.noiseLab!.app.frame >= f + 3, frame);
+  await page.waitForLoadState('networkidle');
 }
 
 const BUMPS = 'float userNoise(vec3 p) {\n  return sin(3.0 * p.x) * cos(3.0 * p.y);\n}\n';

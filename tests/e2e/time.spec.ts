@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { diffFraction, openApp, shoot } from './helpers';
+import { diffFraction, openApp, runLive, shoot } from './helpers';
 
 test('frames at the same frozen time are identical; another time differs', async ({ page }) => {
   await openApp(page, '?t=3');
@@ -36,14 +36,19 @@ test('the picture moves when time is not frozen', async ({ page }) => {
 });
 
 test('renderSequence draws n frames as the loop would, orbiting between them, and leaves the last one frozen', async ({ page }) => {
-  await openApp(page, '?t=0&cloud.quality=low');
+  // Time running in the loop first: it was converging its own picture, and must not draw over the sequence's.
+  await openApp(page, '?cloud.quality=low');
+  await runLive(page);
   const result = await page.evaluate(async () => {
     const { app } = window.noiseLab!;
     const angle = () => Math.atan2(app.camera.position.x, app.camera.position.z);
     const a0 = angle(), y0 = app.camera.position.y;
+    const before = app.frame;
     const ms = await window.noiseLab!.renderSequence(1, 0.25, 4, { orbit: 5 });
-    return { ms, frozen: app.frozenTime, turned: ((angle() - a0) * 180) / Math.PI, dy: app.camera.position.y - y0, frame: app.frame };
+    return { ms, frozen: app.frozenTime, turned: ((angle() - a0) * 180) / Math.PI, dy: app.camera.position.y - y0, drawn: app.frame - before, frame: app.frame };
   });
+  // Its four frames, and none of the loop's after them.
+  expect(result.drawn).toBe(4);
   expect(result.ms).toHaveLength(4);
   for (const ms of result.ms) expect(ms).toBeGreaterThan(0);
   expect(result.frozen).toBe(1.75);

@@ -1,5 +1,6 @@
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { AutoQuality, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS } from '../../src/quality';
+import { AutoQuality, BUDGET_MS, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS, marchesPlain, mayBake, type Level } from '../../src/quality';
 import { SPEC_BY_PATH } from '../../src/params';
 
 /**
@@ -23,13 +24,21 @@ describe('quality levels', () => {
     expect(spec.default).toBe('auto');
   });
 
-  it('Reference is the plain march the issue fixes', () => {
-    expect(LEVELS.reference).toEqual({ scale: 1, steps: 128, lightSteps: 8, lightOctaveDrop: 0, adaptive: false });
+  it('Reference is the plain march the issue fixes, and the one level that draws it', () => {
+    expect(LEVELS.reference).toEqual({ scale: 1, steps: 128, lightSteps: 8, lightOctaveDrop: 0, adaptive: false, computed: true, plain: true });
+    expect(QUALITIES.filter(marchesPlain)).toEqual(['reference']);
+  });
+
+  it('Ultra draws the cloud at the canvas\'s resolution with its noise computed; Noise source applies to the half-resolution levels and Auto', () => {
+    expect(LEVELS.ultra).toMatchObject({ scale: 1, computed: true, plain: false });
+    for (const l of ['low', 'medium', 'high'] as const) expect(LEVELS[l].scale).toBe(0.5);
+    expect(QUALITIES.filter(mayBake)).toEqual(['auto', 'low', 'medium', 'high']);
   });
 
   it('each faster level does less work than the one above it', () => {
     const cost = (l: (typeof LEVELS)['high']) => l.scale * l.scale * l.steps * (1 + l.lightSteps);
-    expect(cost(LEVELS.high)).toBeLessThan(cost(LEVELS.reference));
+    expect(cost(LEVELS.ultra)).toBeLessThan(cost(LEVELS.reference));
+    expect(cost(LEVELS.high)).toBeLessThan(cost(LEVELS.ultra));
     expect(cost(LEVELS.medium)).toBeLessThan(cost(LEVELS.high));
     expect(cost(LEVELS.low)).toBeLessThan(cost(LEVELS.medium));
   });
@@ -125,5 +134,86 @@ describe('AutoQuality', () => {
     const ups = changes.filter((_, i) => i % 2 === 0);
     for (let i = 1; i < ups.length; i++) expect(ups[i]! - ups[i - 1]!).toBeGreaterThan(3000);
     expect(changes.length).toBeLessThan(8);
+  });
+
+  it('climbs to Ultra only on measured GPU times: not on intervals alone, however short', () => {
+    const auto = new AutoQuality('high');
+    expect(run(auto, 2, 1200, { now: 0 })).toEqual([]);
+    expect(auto.level).toBe('high');
+  });
+});
+
+type Recorded = { intervalMs: number; gpuMs: number | null };
+
+/** Feed Auto `n` frames, each from the recording of the level it is at (in turn), as the loop would. */
+function replay(auto: AutoQuality, frames: Partial<Record<Level, Recorded[]>>, n: number, clock = { now: 0 }, log: Level[] = []): Level[] {
+  const next: Partial<Record<Level, number>> = {};
+  for (let i = 0; i < n; i++) {
+    const pool = frames[auto.level];
+    if (!pool?.length) throw new Error(`no recorded frames at ${auto.level}`);
+    const k = (next[auto.level] = ((next[auto.level] ?? -1) + 1) % pool.length);
+    clock.now += pool[k]!.intervalMs;
+    if (auto.observe(pool[k]!, clock.now)) log.push(auto.level);
+  }
+  return log;
+}
+
+/**
+ * A GPU's frames, modelled (no GPU machine has recorded them yet; scripts/bench/auto-frames.mjs
+ * --gpu records them): a 60 Hz display, GPU times a little noisy around each level's cost.
+ */
+function gpuFrames(ultraMs: number): Record<Level, Recorded[]> {
+  const at = (ms: number): Recorded[] => Array.from({ length: 24 }, (_, i) => ({ intervalMs: 1000 / 60, gpuMs: ms * (1 + 0.15 * Math.sin(i * 2.4)) }));
+  return { low: at(1.2), medium: at(1.6), high: at(2.4), ultra: at(ultraMs), reference: at(40) };
+}
+
+describe('AutoQuality and Ultra, from frame times', () => {
+  const swiftshader = JSON.parse(readFileSync(new URL('./fixtures/auto-frames-swiftshader.json', import.meta.url), 'utf8')) as { renderer: string; frames: Record<Level, Recorded[]> };
+
+  it('a GPU with room climbs from High to Ultra and stays there', () => {
+    const auto = new AutoQuality('high', BUDGET_MS);
+    const log = replay(auto, gpuFrames(8), 3000);
+    expect(log).toEqual(['ultra']);
+    expect(auto.level).toBe('ultra');
+  });
+
+  it('a GPU where Ultra would leave too little room stays at High', () => {
+    // High at 5 ms: four times that is over half the 33 ms budget.
+    const frames = { ...gpuFrames(8), high: gpuFrames(5).ultra };
+    const auto = new AutoQuality('high', BUDGET_MS);
+    expect(replay(auto, frames, 3000)).toEqual([]);
+  });
+
+  it('a GPU that slows down at Ultra steps back to High, and waits longer before it tries again', () => {
+    const auto = new AutoQuality('high', BUDGET_MS);
+    const clock = { now: 0 };
+    expect(replay(auto, gpuFrames(8), 600, clock)).toEqual(['ultra']);
+    // Something else takes the GPU: Ultra's frames now cost 45 ms, over the budget.
+    const log: Level[] = [];
+    replay(auto, gpuFrames(45), 24, clock, log);
+    expect(log).toEqual(['high']);
+    // The next try comes only after the cooldown, and is undone again while Ultra stays slow.
+    const tries: number[] = [];
+    for (let i = 0; i < 40; i++) {
+      const before = auto.level;
+      replay(auto, gpuFrames(45), 60, clock);
+      if (before === 'high' && auto.level !== 'high') tries.push(clock.now);
+    }
+    expect(tries.length).toBeLessThan(6);
+  });
+
+  it('SwiftShader\'s recorded frames keep Auto at High or below, with the software flag or without it', () => {
+    expect(swiftshader.renderer).toMatch(/swiftshader/i);
+    for (const level of ['low', 'medium', 'high', 'ultra'] as const) expect(swiftshader.frames[level].length, level).toBeGreaterThan(8);
+    for (const software of [true, false]) {
+      const auto = new AutoQuality('high', SOFTWARE_BUDGET_MS, software);
+      const log = replay(auto, swiftshader.frames, 1200);
+      expect(log.filter((l) => l === 'ultra' || l === 'reference'), `software ${software}`).toEqual([]);
+    }
+  });
+
+  it('the software flag alone keeps a fast software renderer from Ultra', () => {
+    const auto = new AutoQuality('high', SOFTWARE_BUDGET_MS, true);
+    expect(replay(auto, gpuFrames(8), 3000)).toEqual([]);
   });
 });

@@ -18,6 +18,7 @@ uniform mat4 uPreviousViewProjection;
 uniform mat3 uHistoryRotation;    // the layer: where the planet's turn since last frame took a point from
 uniform bool uHistoryValid;
 uniform bool uStill;              // same camera, time and settings as last frame
+uniform float uClipExpand;        // how far past the new samples' range the history may stay
 
 out vec4 fragColor;
 
@@ -50,6 +51,17 @@ vec4 current(ivec2 block) {
   return texelFetch(uCurrent, clamp(block, ivec2(0), uBlocks - 1), 0);
 }
 
+// The range of the four new samples around the pixel, widened by uClipExpand of itself: at high
+// frame rates the history is fresh, and detail finer than the samples' spacing lies outside it.
+void clipBox(ivec2 block, out vec4 lo, out vec4 hi) {
+  vec4 c00 = current(block), c10 = current(block + ivec2(1, 0)), c01 = current(block + ivec2(0, 1)), c11 = current(block + 1);
+  lo = min(min(c00, c10), min(c01, c11));
+  hi = max(max(c00, c10), max(c01, c11));
+  vec4 margin = uClipExpand * (hi - lo);
+  lo -= margin;
+  hi += margin;
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   ivec2 rel = pixel - uOffset;
@@ -61,8 +73,8 @@ void main() {
   }
   // The nearest block's sample, and the range of the four blocks around this pixel.
   ivec2 near = ivec2(floor(vec2(rel) / float(uStride) + 0.5));
-  vec4 c00 = current(block), c10 = current(block + ivec2(1, 0)), c01 = current(block + ivec2(0, 1)), c11 = current(block + 1);
-  vec4 lo = min(min(c00, c10), min(c01, c11)), hi = max(max(c00, c10), max(c01, c11));
+  vec4 lo, hi;
+  clipBox(block, lo, hi);
   // Where no history holds this pixel: the new samples, bilinear between blocks.
   vec2 blockUv = (vec2(rel) / float(uStride) + 0.5) / vec2(textureSize(uCurrent, 0));
   vec4 fallback = texture(uCurrent, blockUv);

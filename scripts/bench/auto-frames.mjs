@@ -1,0 +1,52 @@
+// Records what Auto sees in the live loop at each level it may choose (each frame's interval and
+// GPU time, `seconds` a level, Auto held there), into tests/unit/fixtures/auto-frames-NAME.json,
+// which the unit test of Auto replays (tests/unit/quality.test.ts). On SwiftShader: NAME
+// swiftshader; with --gpu on a GPU: gpu.
+//
+//   npm run build && node scripts/bench/auto-frames.mjs [--gpu] [--seconds 6] [--name gpu]
+import { chromium } from '@playwright/test';
+import { writeFileSync } from 'node:fs';
+import { preview } from 'vite';
+import { GPU, executablePath, flags } from './browser.mjs';
+
+const arg = (name, fallback) => {
+  const i = process.argv.indexOf(`--${name}`);
+  return i > 0 ? process.argv[i + 1] : fallback;
+};
+const seconds = Number(arg('seconds', 6));
+const LEVELS = ['low', 'medium', 'high', 'ultra'];
+const name = arg('name', GPU ? 'gpu' : 'swiftshader');
+const server = await preview({ preview: { port: 0, host: '127.0.0.1' }, build: { outDir: arg('dist', 'dist') }, base: '/noise-lab/', logLevel: 'silent' });
+const browser = await chromium.launch({ executablePath, args: flags });
+try {
+  const page = await browser.newPage({ viewport: { width: 640, height: 360 }, deviceScaleFactor: 1 });
+  await page.goto(server.resolvedUrls.local[0]);
+  await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0);
+  const recorded = await page.evaluate(async ([ms, levels]) => {
+    const { app } = window.noiseLab;
+    const frames = {};
+    let level = null;
+    // Auto is asked about every frame, as in the loop, but held at the level being recorded.
+    app.auto.observe = (frame) => {
+      if (level) frames[level].push({ intervalMs: +frame.intervalMs.toFixed(3), gpuMs: frame.gpuMs == null ? null : +frame.gpuMs.toFixed(3) });
+      return false;
+    };
+    for (const l of levels) {
+      app.auto.level = l;
+      app.applyQuality();
+      level = null;
+      // The level's first frames compile its shaders: not what Auto judges it by.
+      await new Promise((r) => setTimeout(r, 1500));
+      frames[l] = [];
+      level = l;
+      await new Promise((r) => setTimeout(r, ms));
+    }
+    return { renderer: app.rendererName(), frames };
+  }, [seconds * 1000, LEVELS]);
+  const out = `tests/unit/fixtures/auto-frames-${name}.json`;
+  writeFileSync(out, JSON.stringify({ recorded: new Date().toISOString(), browser: browser.version(), size: '640x360', ...recorded }, null, 1) + '\n');
+  console.log(`${out} on ${recorded.renderer}: ${LEVELS.map((l) => `${l} ${recorded.frames[l].length} frames`).join(', ')}`);
+} finally {
+  await browser.close();
+  await server.close();
+}
