@@ -23,3 +23,7 @@ export function clippedShare(picture: Picture, mask: Mask): number;
 export function flipRows(target: Picture): { width: number; height: number; data: Uint8Array };
 export function meanAbsDifference(a: Picture, b: Picture, mask: Mask): number;
 export function differingPixels(a: Picture, b: Picture): number;
+/** Of the energy in the luma difference over the mask, the share at the harmonics of `period` pixels (a grid of blocks). */
+export function blockEnergyShare(a: Picture, b: Picture, mask: Uint8Array, period: number): number | null;
+/** Mean SSIM over the windows centred in the mask; null where it is empty. */
+export function maskedSsim(a: Picture, b: Picture, mask: Uint8Array): number | null;

@@ -1,5 +1,9 @@
 // How the cloud looks, in numbers: the measures the bench reports and the e2e tests assert on.
 // Pure functions of RGBA pictures ({ width, height, data }, top row first).
+import FFT from 'fft.js';
+import ssimModule from 'ssim.js';
+
+const ssim = ssimModule.ssim ?? ssimModule.default ?? ssimModule;
 
 /** Rec. 709 luma of pixel i, 0–255. */
 export const luma = (p, i) => 0.2126 * p.data[i * 4] + 0.7152 * p.data[i * 4 + 1] + 0.0722 * p.data[i * 4 + 2];
@@ -180,4 +184,75 @@ export function differingPixels(a, b) {
     if (a.data[i * 4] !== b.data[i * 4] || a.data[i * 4 + 1] !== b.data[i * 4 + 1] || a.data[i * 4 + 2] !== b.data[i * 4 + 2]) n++;
   }
   return n;
+}
+
+/** The smallest power of two at least n. */
+const pow2 = (n) => 2 ** Math.ceil(Math.log2(Math.max(2, n)));
+
+/**
+ * The mosaic figure: of the energy in the difference of two pictures (luma, over the masked
+ * pixels' bounding box, the rest zero, its mean removed), the share at the harmonics of `period`
+ * pixels, along either axis: where a grid of blocks that period apart (temporal reuse's, one
+ * pixel of each marched a frame) puts it. A difference without such a grid has about the share of
+ * the spectrum those bins are, (period − 1) (1/W + 1/H).
+ */
+export function blockEnergyShare(a, b, mask, period) {
+  let x0 = Infinity, y0 = Infinity, x1 = -1, y1 = -1;
+  for (let i = 0; i < mask.length; i++) {
+    if (!mask[i]) continue;
+    const x = i % a.width, y = Math.floor(i / a.width);
+    x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+  }
+  if (x1 < 0) return null;
+  const w = pow2(x1 - x0 + 1), h = pow2(y1 - y0 + 1);
+  if (w % period || h % period) throw new Error(`blockEnergyShare: a period of ${period} pixels does not divide ${w}×${h}`);
+  const d = new Float64Array(w * h);
+  let sum = 0, n = 0;
+  for (let y = y0; y <= y1; y++) for (let x = x0; x <= x1; x++) {
+    const i = y * a.width + x;
+    if (!mask[i]) continue;
+    const v = luma(a, i) - luma(b, i);
+    d[(y - y0) * w + (x - x0)] = v;
+    sum += v;
+    n++;
+  }
+  const mean = sum / n;
+  for (let y = y0; y <= y1; y++) for (let x = x0; x <= x1; x++) if (mask[y * a.width + x]) d[(y - y0) * w + (x - x0)] -= mean;
+  // Rows, then columns.
+  const re = new Float64Array(w * h), im = new Float64Array(w * h);
+  const rowFft = new FFT(w), rowOut = rowFft.createComplexArray();
+  for (let y = 0; y < h; y++) {
+    rowFft.realTransform(rowOut, d.subarray(y * w, (y + 1) * w));
+    rowFft.completeSpectrum(rowOut);
+    for (let x = 0; x < w; x++) { re[y * w + x] = rowOut[2 * x]; im[y * w + x] = rowOut[2 * x + 1]; }
+  }
+  const colFft = new FFT(h), col = colFft.createComplexArray(), colOut = colFft.createComplexArray();
+  let total = 0, harmonics = 0;
+  for (let x = 0; x < w; x++) {
+    for (let y = 0; y < h; y++) { col[2 * y] = re[y * w + x]; col[2 * y + 1] = im[y * w + x]; }
+    colFft.transform(colOut, col);
+    for (let y = 0; y < h; y++) {
+      if (x === 0 && y === 0) continue;
+      const p = colOut[2 * y] ** 2 + colOut[2 * y + 1] ** 2;
+      total += p;
+      if ((x !== 0 && x % (w / period) === 0) || (y !== 0 && y % (h / period) === 0)) harmonics += p;
+    }
+  }
+  return total > 0 ? harmonics / total : 0;
+}
+
+/** Mean SSIM (the original, no downsampling) over the windows centred in the mask; null where it is empty. */
+export function maskedSsim(a, b, mask) {
+  const img = (p) => ({ data: new Uint8ClampedArray(p.data), width: p.width, height: p.height });
+  const { ssim_map: map } = ssim(img(a), img(b), { ssim: 'original', downsample: false });
+  const offX = (a.width - map.width) / 2, offY = (a.height - map.height) / 2;
+  let sum = 0, n = 0;
+  for (let y = 0; y < map.height; y++) {
+    for (let x = 0; x < map.width; x++) {
+      if (!mask[Math.round(y + offY) * a.width + Math.round(x + offX)]) continue;
+      sum += map.data[y * map.width + x];
+      n++;
+    }
+  }
+  return n ? sum / n : null;
 }

@@ -241,6 +241,8 @@ export class NoiseLab {
     }
     if (!Number.isInteger(n) || n < 1 || n > MAX_SEQUENCE) throw new RangeError(`renderSequence: n must be a whole number of frames from 1 to ${MAX_SEQUENCE}, not ${String(n)}`);
     const wallMs: number[] = [];
+    // The same sequence whatever the loop drew before it: its pixels in the cycle's order from the first.
+    this.cloud.restartCycle();
     for (let i = 0; i < n; i++) {
       if (i > 0 && orbit !== 0) this.view.orbit(orbit);
       this.frozenTime = t0 + i * dt;

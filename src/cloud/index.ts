@@ -240,6 +240,11 @@ export class Cloud {
   }
 
   /** The march's own target as RGBA bytes (0–255), bottom row first; tests read the march from it. */
+  /** The next frames march the block's pixels from the first of the cycle. */
+  restartCycle(): void {
+    this.resolve.restartCycle();
+  }
+
   readMarch(renderer: THREE.WebGLRenderer): { width: number; height: number; data: Uint8Array } {
     const { width, height } = this.marchTarget;
     const data = new Uint8Array(width * height * 4);

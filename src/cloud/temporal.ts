@@ -80,6 +80,11 @@ export class TemporalResolve {
     this.valid = false;
   }
 
+  /** Start the cycle of marched pixels over, so a sequence of frames is the same whatever the loop drew before. */
+  restartCycle(): void {
+    this.cycle = 0;
+  }
+
   /** Choose this frame's pixels: one of each block when `partial`, else all. */
   plan(resolution: THREE.Vector2, partial: boolean): void {
     const [ox, oy] = partial ? OFFSETS[this.cycle++ % OFFSETS.length]! : [0, 0];

@@ -1,7 +1,8 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import * as THREE from 'three';
-import { differenceMask, diffFraction, meanLuma, openApp, runLive, shoot } from './helpers';
+import { maskedSsim } from '../../scripts/cloud-metrics.mjs';
+import { differenceMask, diffFraction, meanLuma, openApp, runLive, runPaused, shoot } from './helpers';
 
 /** The erosion's baked texture: 64³ half floats, alongside the basis's. */
 const EROSION_BYTES = 64 ** 3 * 2;
@@ -191,9 +192,9 @@ test.describe('temporal reuse', () => {
         app.view.reset();
         return window.noiseLab!.renderAt(2);
       }, unclamped);
-      // From the converged picture, a few frames of the live loop just before t = 2, then the
+      // From the converged picture, with the loop drawing (converging it, paused), then the
       // sequence: the picture read must be the sequence's last, not one the loop drew after it.
-      await runLive(page, 4, 1.9);
+      await runPaused(page);
       const t = await page.evaluate(async ([dt, orbit]) => {
         await window.noiseLab!.app.renderSequence(2, dt, 24, { orbit });
         return 2 + 23 * dt;
@@ -221,6 +222,37 @@ test.describe('temporal reuse', () => {
     // Without the clamp the same run keeps more of the old frames.
     const unclamped = await run(0.3, 3, true);
     expect(unclamped.over(48)).toBeGreaterThan(fast.over(48) * 1.2);
+  });
+
+  test('at 60 frames a second the moving cloud keeps its detail: the last of 1.2 s of frames against its own still', async ({ page }) => {
+    // 320×180, planet off, orbiting 5° a second; the still is drawn at the last frame's time and camera.
+    await page.setViewportSize({ width: 320, height: 180 });
+    await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high');
+    // The panel put away (H) and the analysis hidden: the cloud framed in the whole canvas, as the bench has it.
+    await page.evaluate(async () => {
+      window.noiseLab!.gui.hide();
+      document.querySelector<HTMLElement>('#analysis')!.style.display = 'none';
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    });
+    const dt = 1 / 60, frames = 73;
+    await page.evaluate(async ([dt, frames]) => {
+      const { app } = window.noiseLab!;
+      app.view.reset();
+      await window.noiseLab!.renderAt(2);
+      await app.renderSequence(2, dt!, frames!, { orbit: 5 * dt! });
+    }, [dt, frames]);
+    const last = await shoot(page);
+    const end = 2 + (frames - 1) * dt;
+    await page.evaluate((t) => window.noiseLab!.renderAt(t), end);
+    const still = await shoot(page);
+    await page.evaluate(async (t) => {
+      window.noiseLab!.set('cloud.enabled', false);
+      await window.noiseLab!.renderAt(t);
+    }, end);
+    const cloud = differenceMask(still, await shoot(page), 2);
+    // The history clamped to the range of new samples 4 pixels apart flattened the detail between
+    // them: 0.90 here; widened by half its range at this frame rate, 0.95.
+    expect(maskedSsim(last, still, cloud)).toBeGreaterThan(0.93);
   });
 
   test('Reference and temporal reuse off draw every frame in full: a sequence ends on the still picture', async ({ page }) => {
@@ -343,4 +375,24 @@ test.describe('baked noise', () => {
     await page.evaluate(() => (window.noiseLab!.set('cloud.basis', 'simplex'), window.noiseLab!.set('cloud.period', 4), window.noiseLab!.renderAt(2)));
     expect(await page.evaluate(() => 'TILE_OCTAVES' in window.noiseLab!.app.cloud.mesh.material.defines)).toBe(false);
   });
+});
+
+test('Ultra\'s still is the full march at the canvas\'s resolution: within SSIM 0.97 of Reference, where High is not', async ({ page }) => {
+  await page.setViewportSize({ width: 320, height: 180 });
+  const picture = async (quality: string): Promise<PNG> => {
+    await openApp(page, `?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=${quality}`);
+    await page.evaluate(() => window.noiseLab!.renderAt(2));
+    return shoot(page);
+  };
+  const reference = await picture('reference');
+  await page.evaluate(async () => {
+    window.noiseLab!.set('cloud.enabled', false);
+    await window.noiseLab!.renderAt(2);
+  });
+  const cloud = differenceMask(reference, await shoot(page), 2);
+  const ultra = await picture('ultra');
+  expect(await page.evaluate(() => [window.noiseLab!.app.level, window.noiseLab!.app.cloud.baked])).toEqual(['ultra', false]);
+  // Measured: Ultra 0.995, High 0.86.
+  expect(maskedSsim(ultra, reference, cloud)).toBeGreaterThan(0.97);
+  expect(maskedSsim(await picture('high'), reference, cloud)).toBeLessThan(0.95);
 });

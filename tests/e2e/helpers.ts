@@ -59,17 +59,32 @@ export async function openPanel(page: Page): Promise<void> {
 /**
  * Let time run in the loop for a few frames (temporal reuse converging a live picture), as a user
  * who has watched the cloud move before a sequence: what a sequence leaves on the canvas must be
- * its own last frame all the same. `from`: the scene time the loop starts at (else where it is).
+ * its own last frame all the same.
  */
-export async function runLive(page: Page, frames = 4, from?: number): Promise<void> {
-  const start = await page.evaluate((t) => {
+export async function runLive(page: Page, frames = 4): Promise<void> {
+  const start = await page.evaluate(() => {
     const { app } = window.noiseLab!;
     app.frozenTime = null;
-    if (t !== undefined) app.time = t;
     window.noiseLab!.set('animation.paused', false);
     app.invalidate();
     return app.frame;
-  }, from);
+  });
+  await page.waitForFunction(([f, n]) => window.noiseLab!.app.frame >= f! + n!, [start, frames]);
+}
+
+/**
+ * Let the loop draw a few frames with time paused where it is: it goes on converging the picture
+ * (temporal reuse, as after any change) without changing it, so a sequence that follows starts
+ * from the same history, and what it leaves on the canvas must be its own last frame.
+ */
+export async function runPaused(page: Page, frames = 2): Promise<void> {
+  const start = await page.evaluate(() => {
+    const { app } = window.noiseLab!;
+    app.frozenTime = null;
+    window.noiseLab!.set('animation.paused', true);
+    app.invalidate();
+    return app.frame;
+  });
   await page.waitForFunction(([f, n]) => window.noiseLab!.app.frame >= f! + n!, [start, frames]);
 }
 

@@ -4,7 +4,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { count, luma as lumaAt, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
-import { cloudCover, differenceMask, diffFraction, openApp, runLive, shoot, toScreen } from './helpers';
+import { cloudCover, differenceMask, diffFraction, openApp, runPaused, shoot, toScreen } from './helpers';
 
 const T = 2;
 const WEATHER = `?t=${T}&preset=Weather&view.autoRotate=false&cloud.quality=low`;
@@ -266,8 +266,8 @@ test('temporal reuse follows the layer\'s turn: its history, turned back with th
       resolve.needsUpdate = true;
       return window.noiseLab!.renderAt(2);
     }, turned);
-    // A few frames of the live loop just before t = 2, so what is read must be the sequence's last frame, not the loop's.
-    await runLive(page, 4, 1.9);
+    // The loop drawing first (converging the picture, paused), so what is read must be the sequence's last frame, not the loop's.
+    await runPaused(page);
     // 24 frames 0.1 s apart, the planet spinning and the weather flowing.
     await page.evaluate(() => window.noiseLab!.renderSequence(2, 0.1, 24));
     const last = await shoot(page);

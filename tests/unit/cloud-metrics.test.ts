@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { clippedShare, edgeWidth, lightRatios, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import { blockEnergyShare, clippedShare, edgeWidth, lightRatios, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
 
 const W = 64, H = 48;
 /** A grey picture from a function of the pixel: (x, y) → [luma 0–255, alpha 0–1]. */
@@ -82,5 +82,38 @@ describe('cloud metrics', () => {
     const left = new Uint8Array(W * H).map((_, i) => (i % W < 32 ? 1 : 0));
     expect(meanAbsDifference(a, b, left)).toBeCloseTo(10, 5);
     expect(meanAbsDifference(a, a, left)).toBe(0);
+  });
+});
+
+describe('the mosaic figure', () => {
+  const size = 96;
+  const pic = (f: (x: number, y: number) => number) => {
+    const data = new Uint8Array(size * size * 4);
+    for (let y = 0; y < size; y++) for (let x = 0; x < size; x++) data.set([f(x, y), f(x, y), f(x, y), 255], (y * size + x) * 4);
+    return { width: size, height: size, data };
+  };
+  const all = new Uint8Array(size * size).fill(1);
+  // A deterministic hash, so the noise is the same every run.
+  const hash = (x: number, y: number) => ((Math.imul(x * 73856093 ^ y * 19349663, 83492791) >>> 0) % 1000) / 1000;
+  const base = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13));
+
+  test('a difference that is a grid of 8-pixel blocks has most of its energy at their harmonics', () => {
+    const blocks = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + ((x % 8 === 3 && y % 8 === 5) ? 30 : 0));
+    expect(blockEnergyShare(blocks, base, all, 8)).toBeGreaterThan(0.5);
+  });
+
+  test('noise, or a smooth change, has about the share of the spectrum those bins are', () => {
+    const noisy = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + 20 * hash(x, y));
+    const bins = 7 * (1 / 128 + 1 / 128);
+    expect(blockEnergyShare(noisy, base, all, 8)).toBeLessThan(2 * bins);
+    const smooth = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + 10 * Math.sin(x / 17));
+    expect(blockEnergyShare(smooth, base, all, 8)).toBeLessThan(bins);
+  });
+
+  test('only the masked pixels count, and no mask gives no figure', () => {
+    const half = Uint8Array.from(all, (_, i) => Number(i % size < size / 2));
+    const rightBlocks = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + (x >= size / 2 && x % 8 === 0 && y % 8 === 0 ? 30 : 0));
+    expect(blockEnergyShare(rightBlocks, base, half, 8)).toBe(0);
+    expect(blockEnergyShare(base, base, new Uint8Array(size * size), 8)).toBeNull();
   });
 });
