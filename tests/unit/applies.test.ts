@@ -33,6 +33,33 @@ describe('which controls apply', () => {
     expect(diff({ 'cloud.basis': 'gabor' })).toEqual(['cloud.gaborDirections', 'cloud.gaborFrequency', 'cloud.bandwidth', 'cloud.impulses', '-cloud.noiseSource']);
   });
 
+  it('Compare with shows only for the difference layer of its own object\'s noise view, and brings the options of what it compares with', () => {
+    const difference = { 'view.mode': 'noise', 'explorer.layer': 'difference' };
+    expect(shown(withValues(difference))).toContain('planet.compare');
+    expect(shown(withValues(difference))).not.toContain('cloud.compare');
+    expect(shown(withValues({ ...difference, 'explorer.source': 'cloud' }))).toContain('cloud.compare');
+    expect(shown(withValues({ ...difference, 'explorer.source': 'cloud' }))).not.toContain('planet.compare');
+    // Another layer, or the scene: nothing is compared.
+    expect(shown(withValues({ 'view.mode': 'noise', 'explorer.layer': 'noise' }))).not.toContain('planet.compare');
+    expect(shown(withValues({ 'explorer.layer': 'difference' }))).not.toContain('planet.compare');
+    expect(shown(defaults())).not.toContain('planet.compare');
+    // Compared with value noise its Interpolation applies, with Worley its cells' controls; not otherwise.
+    const custom = { ...difference, 'planet.basis': 'custom' };
+    expect(shown(withValues({ ...custom, 'planet.compare': 'value' }))).toContain('planet.interpolation');
+    expect(shown(withValues({ ...custom, 'planet.compare': 'worley' }))).toEqual(expect.arrayContaining(['planet.worleyReturn', 'planet.distance', 'planet.jitter']));
+    expect(shown(withValues({ ...custom, 'planet.compare': 'perlin' }))).not.toContain('planet.interpolation');
+    expect(shown(withValues({ ...custom, 'planet.compare': 'perlin' }))).not.toContain('planet.worleyReturn');
+    expect(shown(withValues({ ...custom, 'planet.compare': 'value', 'explorer.layer': 'noise' }))).not.toContain('planet.interpolation');
+  });
+
+  it('the custom basis\'s noise is baked only where its Period says it repeats: Noise source shows with a Period, not without', () => {
+    expect(shown(withValues({ 'cloud.basis': 'custom', 'cloud.period': 0 }))).not.toContain('cloud.noiseSource');
+    expect(shown(withValues({ 'cloud.basis': 'custom', 'cloud.period': 4 }))).toContain('cloud.noiseSource');
+    // A built-in lattice basis is baked with or without one.
+    expect(shown(withValues({ 'cloud.basis': 'perlin', 'cloud.period': 0 }))).toContain('cloud.noiseSource');
+    expect(shown(withValues({ 'cloud.basis': 'custom', 'cloud.period': 4 }), { ...can, floatTargets: false })).not.toContain('cloud.noiseSource');
+  });
+
   it('the layer\'s radii come with the layer: a box has none', () => {
     expect(shown(defaults())).not.toContain('cloud.layerBase');
     expect(shown(defaults())).not.toContain('cloud.layerTop');

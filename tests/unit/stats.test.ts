@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { LEVEL_SHARES, fbmStats, surfaceLevels } from '../../src/noise/stats';
+import { LEVEL_SHARES, fbmStats, surfaceLevels, type NoiseAt } from '../../src/noise/stats';
 import { fbm, type Fbm } from '../../src/noise/fbm';
 
 const base: Fbm = { octaves: 5, persistence: 0.5, lacunarity: 2.1, frequency: 1.2, seed: 0 };
@@ -38,7 +38,7 @@ describe('surfaceLevels', () => {
     for (let i = 1; i < levels.length; i++) expect(levels[i]!).toBeGreaterThanOrEqual(levels[i - 1]!);
   });
 
-  test('split the sphere into sixteenths: an independent sample of uniform points lies i/16 below level i, for every basis, return and fractal', () => {
+  test('split the sphere into sixteenths: an independent sample of uniform points lies i/16 below level i, for every basis, return and fractal, at the app\'s counts', () => {
     // Uniform points on the sphere from normalised Gaussian triples (Box–Muller on a seeded LCG), not the spiral.
     let state = 12345;
     const uniform = (): number => ((state = (Math.imul(state, 1664525) + 1013904223) >>> 0) + 0.5) / 2 ** 32;
@@ -53,13 +53,25 @@ describe('surfaceLevels', () => {
       ...(['f1', 'f2', 'f2-f1'] as const).map((worleyReturn) => ({ ...base, octaves: 4, frequency: 1.4, basis: 'worley' as const, worleyReturn, distance: 'euclidean' as const, jitter: 1 })),
       { ...base, octaves: 4, frequency: 1.4, basis: 'value', interpolation: 'quintic' },
       { ...base, octaves: 6, frequency: 1.4, basis: 'simplex', warp: 0.6 },
+      { ...base, octaves: 3, frequency: 1.4, basis: 'gabor', gaborFrequency: 1, bandwidth: 1.5, impulses: 8, isotropic: true },
     ];
-    for (const s of cases) {
-      const levels = surfaceLevels(s);
-      const heights = points.map(([x, y, z]) => fbm(x, y, z, s));
+    // The custom basis is measured through a NoiseAt (the GPU's float32 values): here a stand-in of
+    // the default template's value noise with cosine interpolation.
+    const custom = { ...base, octaves: 5, frequency: 1.4, basis: 'value', interpolation: 'cosine' } satisfies Fbm;
+    const customAt: NoiseAt = (p) => Float32Array.from({ length: p.length / 3 }, (_, k) => fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, custom));
+    const all: { name: string; noise: Fbm | NoiseAt; at: (x: number, y: number, z: number) => number; n: number }[] = [
+      // The app's counts (palette-levels.ts): 512 points, Gabor 128 (its kernels cost twenty times
+      // more), where a sixteenth's level moves further.
+      ...cases.map((s) => ({ name: `${s.basis ?? 'perlin'} ${s.fractal ?? 'fbm'} ${s.worleyReturn ?? ''}`, noise: s, at: (x: number, y: number, z: number) => fbm(x, y, z, s), n: s.basis === 'gabor' ? 128 : 512 })),
+      { name: 'custom', noise: customAt, at: (x, y, z) => Math.fround(fbm(x, y, z, custom)), n: 512 },
+    ];
+    for (const { name, noise, at, n } of all) {
+      const levels = surfaceLevels(noise, n);
+      expect(levels).toHaveLength(LEVEL_SHARES + 1);
+      const heights = points.map(([x, y, z]) => at(x, y, z));
       for (const i of [2, 4, 8, 12, 14]) {
         const below = heights.filter((h) => h < levels[i]!).length / heights.length;
-        expect(Math.abs(below - i / LEVEL_SHARES), `${s.basis ?? 'perlin'} ${s.fractal ?? 'fbm'} ${s.worleyReturn ?? ''} level ${i}`).toBeLessThan(0.035);
+        expect(Math.abs(below - i / LEVEL_SHARES), `${name} level ${i}`).toBeLessThan(0.035);
       }
     }
   });
