@@ -135,20 +135,23 @@ test('the layer\'s rays march steps by their length in the shell: a quarter of t
   });
   // The march's target is half the canvas (320×200 here), drawn from the bottom.
   const k = width / 320, cx = c.x * k, cy = (200 - c.y) * (height / 200);
-  let middle = 0, most = 0, deepest = 0;
+  let middle = 0, most = 0, least = Infinity, deepest = 0;
   for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) {
     const marched = data[(y * width + x) * 4]!;
     deepest = Math.max(deepest, marched);
     if (Math.hypot(x + 0.5 - cx, y + 0.5 - cy) > 0.3 * c.radius * k) continue;
     middle++;
     most = Math.max(most, marched);
+    least = Math.min(least, marched);
   }
-  console.log(`layer steps: at most ${most} of ${steps} across the middle (${middle} rays), ${deepest} somewhere`);
+  console.log(`layer steps: ${least} to ${most} of ${steps} across the middle (${middle} rays), ${deepest} somewhere`);
   expect(steps).toBeGreaterThan(32);
   expect(middle).toBeGreaterThan(50);
   // Across the middle, twice 0.1 of shell against the limb's chord of 1.03: the floor, a quarter
   // (16 of 64), and 64 somewhere. Fixed steps march 32 there.
   expect(most).toBeLessThanOrEqual(Math.ceil(steps / 4) + 1);
+  // The floor holds on every ray there: none marches fewer (a floor of 4 would leave 13).
+  expect(least).toBeGreaterThanOrEqual(Math.floor(steps / 4));
   expect(deepest).toBeGreaterThanOrEqual(steps - 1);
 });
 
@@ -245,7 +248,10 @@ test('the planet shades the layer: beyond the terminator it is dark, unless the 
   // Without the planet nothing shadows the layer: its far side from the sun is lit through it.
   await page.evaluate(() => window.noiseLab!.set('planet.enabled', false));
   const alone = await sides();
+  console.log(`layer light: night ${lit.night.toFixed(1)} of day ${lit.day.toFixed(1)}; planet hidden, ${alone.night.toFixed(1)} of ${alone.day.toFixed(1)}`);
   expect(alone.night).toBeGreaterThan(2 * lit.night);
+  // As bright as the day side (measured 0.99 of it), not a far side barely lit through it.
+  expect(alone.night).toBeGreaterThan(0.85 * alone.day);
 });
 
 test('looping time brings the layer back: the frame a loop on is the same, half a loop on it has moved', async ({ page }) => {
@@ -332,4 +338,18 @@ test('tiling works for the layer: with a Period its baked noise draws the clouds
   // And the Period is there: another Period is another noise.
   await page.evaluate(() => window.noiseLab!.set('cloud.period', 5));
   expect(silhouetteChange(baked, await cloudWith('baked'))).toBeGreaterThan(0.3);
+  // The march reads the bake (cloud.baked only reports the controls): the erosion's texture in its
+  // place draws other clouds (measured 17% of the frame); a march that computes its noise draws the same.
+  const before = await frame(page, { 'cloud.enabled': true });
+  await page.evaluate(async (t) => {
+    const u = window.noiseLab!.app.cloud.uniforms;
+    (window as unknown as { bake: unknown }).bake = u.uBakedNoise.value;
+    u.uBakedNoise.value = u.uBakedErosion.value;
+    await window.noiseLab!.renderAt(t);
+  }, T);
+  const swapped = await shoot(page);
+  await page.evaluate(() => (window.noiseLab!.app.cloud.uniforms.uBakedNoise.value = (window as unknown as { bake: never }).bake));
+  const moved = diffFraction(before, swapped, 8);
+  console.log(`layer, Period 5: ${moved.toFixed(3)} of the frame changed with the bake swapped`);
+  expect(moved).toBeGreaterThan(0.05);
 });
