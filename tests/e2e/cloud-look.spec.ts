@@ -37,6 +37,16 @@ async function march(page: Page, azimuth: number, elevation: number): Promise<Re
 
 const DEFAULTS = '?t=2&planet.enabled=false&cloud.quality=high';
 
+/** Over the march target's opaque pixels, the median luma of the right third of their columns against the left third's. */
+function sideOverSide(cloud: ReturnType<typeof flipRows>, opaque = 0.9): number {
+  const pixels: { x: number; l: number }[] = [];
+  for (let i = 0; i < cloud.width * cloud.height; i++) if (cloud.data[i * 4 + 3]! >= opaque * 255) pixels.push({ x: i % cloud.width, l: luma(cloud, i) });
+  const xs = pixels.map((p) => p.x).sort((a, b) => a - b);
+  const low = xs[Math.floor(xs.length / 3)]!, high = xs[Math.floor((2 * xs.length) / 3)]!;
+  const median = (v: number[]): number => v.sort((a, b) => a - b)[Math.floor(v.length / 2)]!;
+  return median(pixels.filter((p) => p.x > high).map((p) => p.l)) / median(pixels.filter((p) => p.x < low).map((p) => p.l));
+}
+
 test('the noise carves the silhouette: another seed alters over 35% of it, Worley for Perlin over 35%, octaves 2 for 6 over 10%', async ({ page }) => {
   await openApp(page, DEFAULTS);
   const base = (await look(page)).mask;
@@ -87,9 +97,13 @@ test('Profile runs from a low flat sheet to a tall cumulus; Erosion and its freq
   await page.evaluate(() => window.noiseLab!.set('cloud.profile', 0.75));
   const eroded = await look(page);
   const whole = await look(page, { 'cloud.erosion': 0 });
-  // Erosion only takes cloud away.
+  // Erosion only takes cloud away: what it leaves lies inside the whole cloud.
   expect(silhouetteChange(eroded.mask, whole.mask)).toBeGreaterThan(0.1);
-  expect(eroded.mask.reduce((n, m) => n + m, 0)).toBeLessThan(whole.mask.reduce((n, m) => n + m, 0));
+  expect(count(eroded.mask)).toBeLessThan(count(whole.mask));
+  const added = eroded.mask.reduce((n, m, i) => n + (m && !whole.mask[i] ? 1 : 0), 0);
+  console.log(`erosion: ${count(eroded.mask)} of ${count(whole.mask)} pixels left, ${added} outside the whole`);
+  // Measured none; an erosion that thickens a twentieth of its cells adds 23.
+  expect(added).toBeLessThanOrEqual(0.0005 * count(eroded.mask));
   await page.evaluate(() => window.noiseLab!.set('cloud.erosion', 0.4));
   const fine = await look(page, { 'cloud.erosionFrequency': 16 });
   expect(meanAbsDifference(fine.frame, eroded.frame, eroded.mask)).toBeGreaterThan(4);
@@ -139,7 +153,17 @@ test('the light models it: a side sun lights one side twice as bright as the oth
   expect(side.litOverShaded).toBeGreaterThan(2);
   // The lit side is the sun's: the right, then with the sun on the left, the left.
   expect(rightOverLeft(right)).toBeGreaterThan(1.3);
-  expect(rightOverLeft(await march(page, 180, 5))).toBeLessThan(1 / 1.3);
+  const left = await march(page, 180, 5);
+  expect(rightOverLeft(left)).toBeLessThan(1 / 1.3);
+  // Twice as bright side against side: the sun's outer third of the cloud against the far third,
+  // with the sun on either side, and on the two together (their geometric mean) 2.5×: measured
+  // 2.19 and 3.40, 2.73 together; a light march bent a third of the way up draws 2.02 and 2.74,
+  // 2.35 together, passing the brightest third against the darkest (2.06).
+  const lit = sideOverSide(right), litLeft = 1 / sideOverSide(left);
+  console.log(`light: the sun's third of the cloud ${lit.toFixed(2)}× the far third, ${litLeft.toFixed(2)}× with the sun on the left`);
+  expect(lit).toBeGreaterThan(2);
+  expect(litLeft).toBeGreaterThan(2);
+  expect(Math.sqrt(lit * litLeft)).toBeGreaterThan(2.5);
   const high = lightRatios(await march(page, 0, 80));
   expect(high.topOverBase).toBeGreaterThan(1.5);
   // Behind the cloud, 6° from the view: the thin rim brighter than the thick core.
