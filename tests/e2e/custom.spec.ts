@@ -36,6 +36,8 @@ const largest = (a: number[], b: number[]): number => a.reduce((m, v, i) => Math
 test.describe('custom basis', () => {
   test('a compile error shows at its line in the user\'s text, with the driver\'s message, while the last working code stays on screen; typing fires no shortcut', async ({ page }) => {
     const w = watch(page);
+    const downloads: string[] = [];
+    page.on('download', (d) => downloads.push(d.suggestedFilename()));
     await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
     const { content, status, host } = editor(page);
     await expect(host).toBeVisible();
@@ -63,6 +65,13 @@ test.describe('custom basis', () => {
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
     await render(page);
     expect(diffFraction(before, await shoot(page), 0)).toBe(0);
+    // S saves a PNG, a download: none came of the typed s. S outside the editor (the shot took its
+    // focus) does save one, so the check can fail; a save the typed s began would have come first.
+    expect(downloads).toEqual([]);
+    const saved = page.waitForEvent('download');
+    await page.keyboard.press('s');
+    expect((await saved).suggestedFilename()).toBe('noise-lab.png');
+    expect(downloads).toEqual(['noise-lab.png']);
     // Mend it: it compiles, runs, and the store holds the editor's text. (The shot hid the editor, which took its focus.)
     await content.click();
     await page.keyboard.press('Control+End');
@@ -163,12 +172,26 @@ test.describe('custom basis', () => {
     await page.evaluate(() => window.noiseLab!.set('explorer.lattice', true));
     await render(page);
     expect(diffFraction(viridis, await shoot(page), 8)).toBeGreaterThan(0.01);
-    // The readout is the custom noise at the point under the pointer (above the editor's sheet).
+    // The readout is the custom noise at the point under the pointer (above the editor's sheet),
+    // the value the grey picture draws there as 0.5 + 0.5 v: the mean of the four pixels about the
+    // pointer, which sits on their corner. (A flipped axis reads another point.)
+    await page.evaluate(() => (window.noiseLab!.set('explorer.colormap', 'grey'), window.noiseLab!.set('explorer.lattice', false)));
+    await render(page);
+    const shot = await shoot(page);
+    expect(diffFraction(grey, shot, 0)).toBe(0);
     const box = (await page.locator('#scene').boundingBox())!;
-    const p = await page.evaluate(() => window.noiseLab!.app.explorer.pointAt(60, 40, window.noiseLab!.app.canvas.getBoundingClientRect().width)!);
-    const expected = (await sample(page, 'planet', new Float32Array(p)))[0]!;
-    await page.mouse.move(box.x + 60, box.y + 40);
-    await expect.poll(() => page.evaluate(() => Number(document.querySelector<HTMLElement>('#scene')!.dataset.readout))).toBeCloseTo(expected, 4);
+    const readout = () => page.evaluate(() => Number(document.querySelector<HTMLElement>('#scene')!.dataset.readout));
+    for (const [x, y] of [[60, 40], [250, 30], [160, 45]] as const) {
+      const p = await page.evaluate(([px, py]) => window.noiseLab!.app.explorer.pointAt(px, py, window.noiseLab!.app.canvas.getBoundingClientRect().width)!, [x, y] as const);
+      const expected = (await sample(page, 'planet', new Float32Array(p)))[0]!;
+      let drawn = 0;
+      for (const [dx, dy] of [[-1, -1], [0, -1], [-1, 0], [0, 0]]) drawn += ((shot.data[((y + dy!) * shot.width + x + dx!) * 4]! / 255) * 2 - 1) / 4;
+      await page.mouse.move(box.x + x, box.y + y);
+      await expect.poll(readout).toBeCloseTo(expected, 4);
+      console.log(`readout at ${x}, ${y}: ${expected.toFixed(4)}, drawn ${drawn.toFixed(4)}`);
+      // Measured within 0.003; a grey level is 0.008.
+      expect(Math.abs(expected - drawn), `${x}, ${y}`).toBeLessThan(0.01);
+    }
   });
 
   test('a copy of Improved Noise, named fade, lerp and grad as Perlin named them, compared with the built-in Perlin: 0 difference; without the fade, the difference layer shows where', async ({ page }) => {
@@ -322,6 +345,20 @@ test.describe('custom basis', () => {
     // one without it), and no shader fails.
     await render(page);
     const baked = await shoot(page);
+    // The march reads the bake (cloud.baked only reports the controls): the erosion's texture in
+    // its place draws another cloud. (A march that computes its noise draws the same frame.)
+    await page.evaluate(async () => {
+      const u = window.noiseLab!.app.cloud.uniforms;
+      (window as unknown as { bake: unknown }).bake = u.uBakedNoise.value;
+      u.uBakedNoise.value = u.uBakedErosion.value;
+      await window.noiseLab!.renderAt(1);
+    });
+    const swapped = await shoot(page);
+    await page.evaluate(() => (window.noiseLab!.app.cloud.uniforms.uBakedNoise.value = (window as unknown as { bake: never }).bake));
+    const moved = diffFraction(baked, swapped, 8);
+    console.log(`custom cloud, Period 4: ${moved.toFixed(3)} of the frame changed with the bake swapped`);
+    // Measured 17% of the frame.
+    expect(moved).toBeGreaterThan(0.02);
     await page.evaluate(() => window.noiseLab!.set('cloud.enabled', false));
     await render(page);
     // (About 4.6% of this frame is cloud; a bake that failed leaves none, 0%.)
