@@ -52,17 +52,20 @@ test('the terrain follows each noise\'s own range: sea level 0 is about half sea
   const background = await frame(page, {});
   const report: string[] = [];
   try {
-  for (const noise of NOISES) {
-    for (const fractal of FRACTALS) {
+  // One control at a time (the noises back and forth, the fractal at each end), so each of a
+  // basis, a Worley return and a fractal must measure the levels again on its own.
+  for (const [f, fractal] of FRACTALS.entries()) {
+    for (const noise of f % 2 ? [...NOISES].reverse() : NOISES) {
       const name = `${Object.values(noise).join(' ')} ${fractal}`;
       const s = shares(await frame(page, { 'planet.enabled': 'true', ...noise, 'planet.fractal': fractal }), background);
-      report.push(`${name}: sea ${(100 * s.sea).toFixed(0)}%, snow ${(100 * s.snow).toFixed(0)}%`);
+      report.push(`${name}: sea ${(100 * s.sea).toFixed(1)}%, snow ${(100 * s.snow).toFixed(1)}%`);
       expect(s.pixels, name).toBeGreaterThan(4000);
       expect(s.sea, name).toBeGreaterThan(0.15);
       expect(s.sea, name).toBeLessThan(0.85);
-      expect(s.snow, name).toBeLessThan(0.25);
-      // Some peaks: the top of the land is snow, whatever the noise.
-      expect(s.snow, name).toBeGreaterThan(0.005);
+      // The snow is the top tenth of the land (palette.glsl), about 5% of the disc: measured 1.7%
+      // (Worley f2 ridged) to 11.3% (value turbulence) as the disc shows it; the top fifth doubles it.
+      expect(s.snow, name).toBeLessThan(0.14);
+      expect(s.snow, name).toBeGreaterThan(0.01);
     }
   }
   } finally {
@@ -100,18 +103,28 @@ function spread(png: PNG): number {
 
 test('the other palettes spread over each noise\'s own range: the same spread of colours for every fractal and basis', async ({ page }) => {
   // The noise view's palette colours: the palettes unlit, over a slice of the planet's noise.
-  await openApp(page, '?t=2&view.mode=noise&explorer.colormap=palette&explorer.width=8');
-  for (const palette of ['lunar', 'cosine', 'gas giant']) {
+  // Worley's return set first, where Perlin ignores it: from here each step changes one control
+  // (the palettes back and forth), so a basis or a fractal must measure the levels again alone.
+  await openApp(page, '?t=2&view.mode=noise&explorer.colormap=palette&explorer.width=8&planet.worleyReturn=f2-f1');
+  const noises: Record<string, string>[] = [
+    { 'planet.basis': 'perlin', 'planet.fractal': 'ridged' },
+    { 'planet.basis': 'perlin', 'planet.fractal': 'turbulence' },
+    { 'planet.basis': 'perlin', 'planet.fractal': 'fbm' },
+    { 'planet.basis': 'gabor', 'planet.fractal': 'fbm' },
+    { 'planet.basis': 'worley', 'planet.fractal': 'fbm' },
+  ];
+  for (const [k, palette] of ['lunar', 'cosine', 'gas giant'].entries()) {
     const spreads: string[] = [];
     const values: number[] = [];
-    for (const noise of [...FRACTALS.map((f) => ({ 'planet.fractal': f })), { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }, { 'planet.basis': 'gabor' }] as Record<string, string>[]) {
-      const v = spread(await frame(page, { 'planet.palette': palette, 'planet.basis': 'perlin', 'planet.fractal': 'fbm', ...noise }));
+    for (const noise of k % 2 ? [...noises].reverse() : noises) {
+      const v = spread(await frame(page, { 'planet.palette': palette, ...noise }));
       values.push(v);
       spreads.push(`${Object.values(noise).join(' ')} ${v}`);
     }
     console.log(`${palette}: ${spreads.join(', ')}`);
-    // Each noise spans most of the palette: ridged's [0, 1] no longer pushes it to one end.
+    // Each noise spans the same share of the palette: ridged's [0, 1] no longer pushes it to one
+    // end. (Measured within 0.95 of the largest.)
     expect(Math.min(...values), palette).toBeGreaterThan(40);
-    expect(Math.min(...values), palette).toBeGreaterThan(0.6 * Math.max(...values));
+    expect(Math.min(...values), palette).toBeGreaterThan(0.9 * Math.max(...values));
   }
 });
