@@ -1,7 +1,7 @@
 import { readFile } from 'node:fs/promises';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vitest/config';
-import { stripComments } from './src/shaders/strip';
+import { stripComments } from './src/shaders/strip.ts';
 
 /**
  * The built page's Content-Security-Policy. Only the build gets it: the dev server injects inline

@@ -1,5 +1,5 @@
 // The first frame's parts as User Timing measures (`noise-lab:NAME`), which the bench reads
-// (scripts/bench-load.mjs) and DevTools' Performance panel shows.
+// (scripts/bench/load.mjs) and DevTools' Performance panel shows.
 
 /** Run fn and record how long it took as the measure `noise-lab:name`. */
 export function timed<T>(name: string, fn: () => T): T {

@@ -12,6 +12,7 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { preview } from 'vite';
 import { executablePath, flags } from './browser.mjs';
+import { median } from './config.mjs';
 
 /** The budget's size, and the size the 4.8 s was measured at. */
 export const LOAD_SIZES = [[640, 360], [1280, 720]];
@@ -19,10 +20,6 @@ const LOADS = 5;
 /** The first frame's parts, in the order the app draws them. */
 const PARTS = ['app', 'ui', 'planet-bake', 'cloud-bake', 'cloud-shadow', 'planet-draw', 'cloud-march', 'composite', 'first-frame-finish'];
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
 
 /** Each script the build emits, its size raw and gzipped, and whether index.html loads it (or preloads it) first. */
 export function chunkSizes(dist = 'dist') {

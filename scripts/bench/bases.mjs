@@ -1,0 +1,35 @@
+// Each basis's cost per sample (src/sampler.ts time()), all in one page, and its table.
+const BASES = ['perlin', 'value', 'simplex', 'worley', 'gabor'];
+
+/**
+ * Each basis's GPU cost per sample, in ns: one octave of it through the sampler's shader, timed at
+ * 1 and 5 evaluations a point; the slope leaves out the fixed costs. Seven rounds over all the
+ * bases in turn, so a disturbance spreads over all of them, and the median of each. It waits for
+ * the analysis worker's first job, which would share the CPU.
+ */
+export async function basisCosts(page) {
+  await page.waitForFunction(() => document.querySelector('#analysis')?.dataset.shown !== undefined, null, { timeout: 120_000 });
+  return page.evaluate((bases) => {
+    const sampler = window.noiseLab.app.sampler;
+    const count = 1 << 15, lo = 1, hi = 5;
+    const seen = Object.fromEntries(bases.map((b) => [b, []]));
+    for (const basis of bases) sampler.time('fbm', { basis, octaves: 1 }, count, hi);
+    for (let round = 0; round < 7; round++) {
+      for (const basis of bases) {
+        const a = sampler.time('fbm', { basis, octaves: 1 }, count, lo);
+        const b = sampler.time('fbm', { basis, octaves: 1 }, count, hi);
+        seen[basis].push(((b - a) / ((hi - lo) * count)) * 1e6);
+      }
+    }
+    return bases.map((basis) => ({ basis, nsPerSample: seen[basis].sort((x, y) => x - y)[3], spread: [seen[basis][0], seen[basis][6]] }));
+  }, BASES);
+}
+
+export function basesTable(results) {
+  const perlin = results.bases[0].nsPerSample;
+  return [
+    '| Basis | Cost a sample | Against Perlin | Spread over 7 rounds |',
+    '| --- | ---: | ---: | ---: |',
+    ...results.bases.map((b) => `| ${b.basis} | ${b.nsPerSample.toFixed(0)} ns | ${(b.nsPerSample / perlin).toFixed(2)} × | ${b.spread[0].toFixed(0)}–${b.spread[1].toFixed(0)} ns |`),
+  ].join('\n');
+}
