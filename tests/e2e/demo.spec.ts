@@ -249,6 +249,8 @@ test.describe('no leaks', () => {
     test.setTimeout(180_000);
     await openApp(page, '?t=1&cloud.quality=low');
     const memory = () => page.evaluate(() => ({ ...window.noiseLab!.app.renderer.info.memory }));
+    // The second frame makes the last of what every frame uses (the history's other target).
+    await page.evaluate(() => window.noiseLab!.renderAt(1));
     const start = await memory();
     await page.evaluate(async () => {
       for (let i = 0; i < 200; i++) {

@@ -129,7 +129,11 @@ async function effect(page: Page, kind: Effect): Promise<PNG | string> {
       return `${bytes.length}:${h}`;
     });
   }
-  if (kind === 'stats') return page.evaluate(() => String(document.querySelector<HTMLElement>('#stats')?.checkVisibility() ?? false));
+  if (kind === 'stats') {
+    // The meter is fetched the first time it is turned on: wait (a few seconds at most) until it shows what the control says.
+    await page.waitForFunction(() => (document.querySelector<HTMLElement>('#stats')?.checkVisibility() ?? false) === window.noiseLab!.params.view.stats, null, { timeout: 5000 }).catch(() => {});
+    return page.evaluate(() => String(document.querySelector<HTMLElement>('#stats')?.checkVisibility() ?? false));
+  }
   return shoot(page);
 }
 
