@@ -8,11 +8,8 @@ import { chromium } from '@playwright/test';
 import { writeFileSync } from 'node:fs';
 import { preview } from 'vite';
 import { GPU, executablePath, flags } from './browser.mjs';
+import { arg } from './config.mjs';
 
-const arg = (name, fallback) => {
-  const i = process.argv.indexOf(`--${name}`);
-  return i > 0 ? process.argv[i + 1] : fallback;
-};
 const seconds = Number(arg('seconds', 6));
 const LEVELS = ['low', 'medium', 'high', 'ultra'];
 const name = arg('name', GPU ? 'gpu' : 'swiftshader');

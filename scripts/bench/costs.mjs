@@ -2,25 +2,21 @@
 // the levels table has it), at 640x360, for the build in dist/ and another build, measured in
 // turns in one browser, so a disturbance falls on both.
 import { preview } from 'vite';
-import { median } from './config.mjs';
-import { open, time } from './page.mjs';
+import { SEQUENCE, T, median } from './config.mjs';
+import { animate, open, time } from './page.mjs';
 import { goal } from './targets.mjs';
 
 const SIZE = [640, 360];
 const ROUNDS = 3;
-const QUERY = 't=2&cloud.quality=high&view.autoRotate=false';
+const QUERY = `t=${T}&cloud.quality=high&view.autoRotate=false`;
 /** Issue 26: no more than this of the other build's frame. */
 export const COST_LIMIT = 1.1;
 
 async function frames(page, base) {
   await open(page, base, QUERY);
   const still = (await time(page)).wall;
-  const wallMs = await page.evaluate(async () => {
-    window.noiseLab.app.view.reset();
-    await window.noiseLab.renderAt(2);
-    return window.noiseLab.app.renderSequence(2, 0.1, 24, { orbit: 0.5 });
-  });
-  return { still, animated: median(wallMs.slice(-12)) };
+  const wallMs = await animate(page, SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit);
+  return { still, animated: median(wallMs.slice(-SEQUENCE.measured)) };
 }
 
 /** High's still and animated frame for each build, ROUNDS turns each; the medians, and this build's over the other's. */

@@ -5,11 +5,11 @@
 // second) and the same span of cloud time (1.2 s) at every interval, so every sequence ends at the
 // same time and camera: one still a level, one Reference a size.
 import { blockEnergyShare, maskedSsim } from '../cloud-metrics.mjs';
-import { median } from './config.mjs';
-import { cloudMask, open, save, shot, still } from './page.mjs';
+import { T, median } from './config.mjs';
+import { animate, cloudMask, open, save, shot, still } from './page.mjs';
 import { goal, ISSUE_SIZES } from './targets.mjs';
 
-export const MOTION = { dts: [1 / 60, 1 / 30, 0.1], degreesPerSecond: 5, spanS: 1.2, t: 2, levels: ['low', 'medium', 'high', 'ultra'] };
+export const MOTION = { dts: [1 / 60, 1 / 30, 0.1], degreesPerSecond: 5, spanS: 1.2, t: T, levels: ['low', 'medium', 'high', 'ultra'] };
 /** A frame interval as the tables write it. */
 export const dtName = (dt) => (dt < 0.05 ? `1/${Math.round(1 / dt)} s` : `${dt} s`);
 const dtKey = (dt) => (dt < 0.05 ? `1-${Math.round(1 / dt)}s` : `${dt}s`);
@@ -48,11 +48,7 @@ export async function measureMotion(page, base, size, levels = MOTION.levels) {
     const run = { size, level, still: { ssim: maskedSsim(own, reference, mask), mosaic: blockEnergyShare(own, reference, mask, period) }, sequences: [] };
     for (const dt of MOTION.dts) {
       const frames = Math.round(MOTION.spanS / dt) + 1;
-      const wallMs = await page.evaluate(async ({ t, dt, frames, orbit }) => {
-        window.noiseLab.app.view.reset();
-        await window.noiseLab.renderAt(t);
-        return window.noiseLab.app.renderSequence(t, dt, frames, { orbit });
-      }, { t: MOTION.t, dt, frames, orbit: MOTION.degreesPerSecond * dt });
+      const wallMs = await animate(page, dt, frames, MOTION.degreesPerSecond * dt);
       const last = await shot(page);
       save(`${size}-motion-${level}-${dtKey(dt)}`, last);
       run.sequences.push({

@@ -57,36 +57,24 @@ export async function openPanel(page: Page): Promise<void> {
 }
 
 /**
- * Let time run in the loop for a few frames (temporal reuse converging a live picture), as a user
- * who has watched the cloud move before a sequence: what a sequence leaves on the canvas must be
- * its own last frame all the same.
+ * Let the loop draw `frames` frames before a sequence, as after a user watched the cloud: with
+ * time running (live: temporal reuse converging a moving picture), or paused where it is (it goes
+ * on converging the picture without changing it, so the sequence starts from the same history).
+ * What the sequence then leaves on the canvas must be its own last frame all the same.
  */
-export async function runLive(page: Page, frames = 4): Promise<void> {
-  const start = await page.evaluate(() => {
+async function runLoop(page: Page, paused: boolean, frames: number): Promise<void> {
+  const start = await page.evaluate((p) => {
     const { app } = window.noiseLab!;
     app.frozenTime = null;
-    window.noiseLab!.set('animation.paused', false);
+    window.noiseLab!.set('animation.paused', p);
     app.invalidate();
     return app.frame;
-  });
+  }, paused);
   await page.waitForFunction(([f, n]) => window.noiseLab!.app.frame >= f! + n!, [start, frames]);
 }
 
-/**
- * Let the loop draw a few frames with time paused where it is: it goes on converging the picture
- * (temporal reuse, as after any change) without changing it, so a sequence that follows starts
- * from the same history, and what it leaves on the canvas must be its own last frame.
- */
-export async function runPaused(page: Page, frames = 2): Promise<void> {
-  const start = await page.evaluate(() => {
-    const { app } = window.noiseLab!;
-    app.frozenTime = null;
-    window.noiseLab!.set('animation.paused', true);
-    app.invalidate();
-    return app.frame;
-  });
-  await page.waitForFunction(([f, n]) => window.noiseLab!.app.frame >= f! + n!, [start, frames]);
-}
+export const runLive = (page: Page, frames = 4): Promise<void> => runLoop(page, false, frames);
+export const runPaused = (page: Page, frames = 2): Promise<void> => runLoop(page, true, frames);
 
 /** Wait for the loop to draw a frame after `before`. */
 export async function nextFrame(page: Page, before: number): Promise<void> {
