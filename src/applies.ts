@@ -51,7 +51,7 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
       if (key === 'noiseSource') return can.floatTargets && mayBake(p.cloud.quality as Quality) && PERIODIC_BASES.includes(p.cloud.basis as string) && p.cloud.basis !== 'gabor' && (p.cloud.basis !== 'custom' || tilePeriod(p.cloud) > 0);
       if (key === 'temporal') return can.floatTargets && !marchesPlain(p.cloud.quality as Quality);
       if (key === 'erosionFrequency') return (p.cloud.erosion as number) > 0;
-      if (key === 'layerBase' || key === 'layerTop') return p.cloud.shape === 'layer';
+      if (key === 'layerBase' || key === 'layerTop' || key === 'bands') return p.cloud.shape === 'layer';
       return true;
     }
     case 'light':

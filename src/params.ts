@@ -111,8 +111,11 @@ export const SCHEMA: readonly ParamSpec[] = [
   bool('cloud.enabled', 'Show cloud', 'Draws the cloud, beside the planet or around it; off, the planet and the sky remain.', true),
   // The shape picks the march's code path itself (src/cloud/index.ts), on the march and the shadow only.
   choice('cloud.shape', 'Shape', 'A cumulus in a box beside the planet, or a layer of weather wrapped around it, turning with it.', CLOUD_SHAPES, 'box'),
-  num('cloud.layerBase', 'Layer base (radii)', 'The layer\'s lower edge, in planet radii from the centre; it stays above the highest mountains.', 1.3, 1.02, 1.6, 0.01),
-  num('cloud.layerTop', 'Layer top (radii)', 'The layer\'s upper edge, in planet radii from the centre.', 1.45, 1.05, 1.75, 0.01),
+  // A deck a few percent of the radius thick, low enough for the peaks to stand out of it (src/cloud/index.ts).
+  num('cloud.layerBase', 'Layer base (radii)', 'The layer\'s lower edge, in planet radii from the centre: mountains higher than it cut through the deck.', 1.015, 1, 1.5, 0.005),
+  num('cloud.layerTop', 'Layer top (radii)', 'The layer\'s upper edge, in planet radii from the centre.', 1.055, 1.01, 1.6, 0.005),
+  // The layer's coverage by latitude (src/cloud/climate.ts): the ITCZ, the dry subtropics, the storm tracks.
+  num('cloud.bands', 'Climate bands', 'How much the layer\'s coverage follows an Earth-like climate by latitude: 0 the same everywhere, 1 a cloudy equator, clear subtropics, stormy mid-latitudes and thinner poles.', 0, 0, 1, 0.01, 'uBands'),
   choice('cloud.quality', 'Quality', 'How finely the cloud is marched: Auto steps down to keep frames smooth; Reference is the full march the others are measured against.', QUALITIES, 'auto'),
   // While time runs, march a sixteenth of the pixels a frame and reproject the rest (src/cloud/temporal.ts).
   bool('cloud.temporal', 'Temporal reuse', 'While anything moves, march a sixteenth of the cloud\'s pixels each frame and reuse the rest from earlier frames.', true),

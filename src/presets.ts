@@ -9,10 +9,11 @@ export interface Preset {
 export const PRESETS: readonly Preset[] = [
   { name: 'Blue marble', values: {} },
   {
-    // Blue marble under a layer of broken cumulus, its warp swirling it into weather systems.
+    // Blue marble under a deck of broken cumulus in the climate's bands, its warp swirling it into
+    // weather systems; the highest peaks stand out of it.
     name: 'Weather',
     values: {
-      'cloud.shape': 'layer', 'cloud.layerBase': 1.28, 'cloud.layerTop': 1.38, 'cloud.coverage': 0.5, 'cloud.profile': 0.6,
+      'cloud.shape': 'layer', 'cloud.bands': 1, 'cloud.coverage': 0.55, 'cloud.profile': 0.6,
       'cloud.frequency': 1.8, 'cloud.warp': 0.6, 'cloud.erosion': 0.35, 'cloud.erosionFrequency': 7, 'cloud.density': 30,
     },
   },
@@ -28,8 +29,8 @@ export const PRESETS: readonly Preset[] = [
     values: {
       'planet.seaLevel': 0.5, 'planet.amplitude': 0.12, 'planet.frequency': 2.4, 'planet.octaves': 7,
       'planet.seed': 3, 'cloud.coverage': 0.5, 'cloud.density': 25, 'cloud.profile': 0.45,
-      // Low, thin sheets over the sea: the terrain is low, so the layer can be too.
-      'cloud.shape': 'layer', 'cloud.layerBase': 1.18, 'cloud.layerTop': 1.3, 'cloud.frequency': 2.2, 'cloud.warp': 0.4,
+      // Low, thin sheets over the sea, the islands' hills through them.
+      'cloud.shape': 'layer', 'cloud.layerBase': 1.01, 'cloud.layerTop': 1.045, 'cloud.frequency': 2.2, 'cloud.warp': 0.4,
     },
   },
   {

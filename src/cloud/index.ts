@@ -15,6 +15,7 @@ import { shaders } from '../shaders';
 import type { LevelSettings } from '../quality';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import { EROSION_PERIOD, NoiseBake } from './bake';
+import { CLIMATE_TABLE } from './climate';
 import { cloudLattice } from './lattice';
 import { draw, fullscreen, disposePass, type Pass } from './pass';
 import { ShadowMap } from './shadow';
@@ -28,26 +29,21 @@ const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn',
 const MAX_OCTAVES = 10;
 /** The cloud's fractal is mapped to [0, 1] as 0.5 ± this many standard deviations of its own. */
 const NOISE_SIGMAS = 2.2;
-/** The layer's base stays this far above the highest terrain: 1 + TERRAIN_REACH × Amplitude, the
- * planet's fractal reaching about 1.05 at most. */
-const TERRAIN_REACH = 1.05;
-const TERRAIN_CLEARANCE = 0.02;
-/** The thinnest shell the layer keeps, whatever its top says. */
-const MIN_THICKNESS = 0.03;
+/** The thinnest deck the layer keeps, whatever its top says. */
+const MIN_THICKNESS = 0.01;
 const PLANET_CENTRE = new THREE.Vector3(0, 0, 0);
 
 /**
- * The layer's shell as the march uses it, in planet radii: its base clear of the highest terrain
- * (with the planet shown) and its top above the base, whatever the controls say.
+ * The layer's deck as the march uses it, in planet radii: the controls' radii, the top at least
+ * MIN_THICKNESS above the base. The terrain is not cleared: peaks above the base cut through the deck.
  */
 export function layerShell(p: Params): { base: number; top: number } {
-  const clear = p.planet.enabled ? 1 + TERRAIN_REACH * (p.planet.amplitude as number) + TERRAIN_CLEARANCE : 0;
-  const base = Math.max(p.cloud.layerBase as number, clear);
+  const base = p.cloud.layerBase as number;
   return { base, top: Math.max(p.cloud.layerTop as number, base + MIN_THICKNESS) };
 }
 
-/** The parameters the cloud's volume follows: its shape and radii, and the terrain it clears. */
-export const VOLUME_INPUTS: readonly string[] = ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.amplitude', 'planet.enabled'];
+/** The parameters the cloud's volume follows: its shape and radii, and whether the planet shades it. */
+export const VOLUME_INPUTS: readonly string[] = ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.enabled'];
 
 /** Where the cloud is: its box beside the planet, or the layer's shell about the planet's centre. */
 export type CloudVolume = { shape: 'box'; center: THREE.Vector3; halfSize: THREE.Vector3 } | { shape: 'layer'; base: number; top: number };
@@ -122,6 +118,7 @@ export class Cloud {
       uOctaveSpin: { value: new Array<number>(MAX_OCTAVES).fill(0) },
       uLayerTurn: { value: 0 },
       uShell: { value: new THREE.Vector2(1.3, 1.45) },
+      uClimate: { value: [...CLIMATE_TABLE] },
       uCenter: { value: center.clone() },
       uHalfSize: { value: halfSize.clone() },
       uAdaptive: { value: true },
@@ -175,7 +172,7 @@ export class Cloud {
     this.stopListening = all(listening);
   }
 
-  /** Where the cloud is now: the layer's radii as the march uses them (clear of the terrain). */
+  /** Where the cloud is now: the layer's radii as the march uses them. */
   get volume(): CloudVolume {
     if (this.controls.shape !== 'layer') return { shape: 'box', ...this.box };
     const shell = this.uniforms.uShell.value;
@@ -308,8 +305,8 @@ export class Cloud {
   }
 
   /**
-   * The box, or the layer: its shell clear of the terrain at the planet's Amplitude, and the code
-   * path of the march and the shadow map (not the bakes: the noise is the same).
+   * The box, or the layer's deck, and the code path of the march and the shadow map (not the
+   * bakes: the noise is the same).
    */
   private applyShape(): void {
     const layer = this.controls.shape === 'layer';

@@ -32,8 +32,8 @@ test.describe('the noise view', () => {
   });
 
   test('unrolls a sphere: each pixel is the noise at its point on the layer\'s sphere; no seam where longitude wraps; beyond the poles, nothing', async ({ page }) => {
-    // The Weather layer's middle radius, 1.33: a turn is 2π · 1.33 units, drawn 160 pixels wide.
-    const r = 1.33, turn = 160;
+    // The Weather deck's middle radius, 1.035: a turn is 2π · 1.035 units, drawn 160 pixels wide.
+    const r = 1.035, turn = 160;
     const width = (320 * 2 * Math.PI * r) / turn;
     await openApp(page, `?t=2&preset=Weather&view.mode=noise&explorer.source=cloud&explorer.surface=sphere&explorer.width=${width}`);
     expect(await page.evaluate(() => window.noiseLab!.app.explorer.surfaceRadius)).toBeCloseTo(r, 12);

@@ -272,14 +272,15 @@ test.describe('Save noise PNG', () => {
   });
 
   test('on the cloud layer\'s sphere: the middle of its shell, unrolled', async ({ page }) => {
-    // The layer's default shell, 1.3 to 1.45: its noise is shown and exported on radius 1.375.
+    // The layer's default deck, 1.015 to 1.055: its noise is shown and exported on radius 1.035.
     await openApp(page, '?t=0&explorer.surface=sphere&explorer.x=0.4&explorer.y=0.3&explorer.width=5&cloud.shape=layer');
-    const r = 0.5 * (1.3 + 1.45);
+    const r = 0.5 * (1.015 + 1.055);
     // The view's source is the planet; the export asks for the cloud's.
     const { png, beyond, worst } = await sphereExport(page, 'cloud', r, [0.4, 0.3, 5]);
     expect(png.text.Description).toMatch(new RegExp(`^cloud noise .* on the sphere of radius ${r} unrolled`));
-    // At radius 1.375 the poles are 2.16 from the equator: 9 rows are beyond them (24 would be at radius 1).
-    expect(beyond.length).toBe(9 * 22);
+    // At radius 1.035 the poles are 1.63 from the equator: 22 rows are beyond them (24 would be at
+    // radius 1, 9 at the old shell's 1.375).
+    expect(beyond.length).toBe(22 * 22);
     expect(beyond.every((b) => b === 0), 'beyond the poles').toBe(true);
     expect(worst, 'on the sphere').toBeLessThanOrEqual(SPHERE_TOLERANCE);
   });

@@ -38,9 +38,9 @@ test('the panel shows the controls that apply: a basis\'s own options only while
   await page.evaluate(() => window.noiseLab!.set('cloud.basis', 'perlin'));
   await expect(controller(page, 'Cloud', 'Noise source')).toBeVisible();
   expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(true);
-  // The layer brings its radii, just after Shape.
+  // The layer brings its radii and its climate bands, just after Shape.
   await page.evaluate(() => window.noiseLab!.set('cloud.shape', 'layer'));
-  expect((await shown(page, 'Cloud')).slice(0, 5)).toEqual(['Show cloud', 'Shape', 'Layer base (radii)', 'Layer top (radii)', 'Quality']);
+  expect((await shown(page, 'Cloud')).slice(0, 6)).toEqual(['Show cloud', 'Shape', 'Layer base (radii)', 'Layer top (radii)', 'Climate bands', 'Quality']);
   // An object turned off keeps only its switch; the noise view shows its source's noise controls.
   await page.evaluate(() => window.noiseLab!.set('cloud.enabled', false));
   expect(await shown(page, 'Cloud')).toEqual(['Show cloud']);

@@ -60,11 +60,12 @@ describe('which controls apply', () => {
     expect(shown(withValues({ 'cloud.basis': 'custom', 'cloud.period': 4 }), { ...can, floatTargets: false })).not.toContain('cloud.noiseSource');
   });
 
-  it('the layer\'s radii come with the layer: a box has none', () => {
+  it('the layer\'s radii and climate bands come with the layer: a box has none', () => {
     expect(shown(defaults())).not.toContain('cloud.layerBase');
     expect(shown(defaults())).not.toContain('cloud.layerTop');
+    expect(shown(defaults())).not.toContain('cloud.bands');
     const layer = shown(withValues({ 'cloud.shape': 'layer' }));
-    expect(layer.filter((p) => !shown(defaults()).includes(p))).toEqual(['cloud.layerBase', 'cloud.layerTop']);
+    expect(layer.filter((p) => !shown(defaults()).includes(p))).toEqual(['cloud.layerBase', 'cloud.layerTop', 'cloud.bands']);
     expect(shown(withValues({ 'cloud.shape': 'layer', 'cloud.enabled': false }))).not.toContain('cloud.layerBase');
   });
 

@@ -95,16 +95,18 @@ void main() {
   // The march covers up to two segments of the ray, [a0, a0 + lenA] and [b0, b0 + lenB], with
   // equal steps over their joint length; it stops at the scene's depth.
 #ifdef CLOUD_LAYER
-  // The shell: in through the top and down to the base; a ray that passes the base without meeting
-  // the ground (near the limb) goes on through the far side of the shell.
+  // The deck: in through the top and down to the base; a ray that passes the base without meeting
+  // the ground (near the limb) goes on through the far side of the deck. Both segments end at the
+  // ground, so the steps go where cloud can be, and the peaks that rise through the deck cut it.
   vec2 outer = intersectSphere(ro, rd, uShell.y), inner = intersectSphere(ro, rd, uShell.x);
   float a0 = max(outer.x, 0.0);
   bool through = inner.y > inner.x && inner.y < tScene;
-  float lenA = (inner.y > inner.x && inner.x > 0.0 ? inner.x : outer.y) - a0;
+  float lenA = min(inner.y > inner.x && inner.x > 0.0 ? inner.x : outer.y, tScene) - a0;
   float b0 = through ? max(inner.y, 0.0) : outer.y;
-  float lenB = through ? outer.y - b0 : 0.0;
+  float lenB = through ? min(outer.y, tScene) - b0 : 0.0;
   if (outer.y <= outer.x || outer.y <= 0.0) lenA = lenB = 0.0;
   lenA = max(lenA, 0.0);
+  lenB = max(lenB, 0.0);
   float span = lenA + lenB;
   // Steps where density can be: Reference's uSteps whatever the ray; the adaptive levels give a
   // ray its share of them by its length in the shell, the limb's chord being the longest.
@@ -175,7 +177,13 @@ void main() {
       vec3 up = normalize(uCenter + p);
       float h = clamp(heightFraction(p), 0.0, 1.0);
       float day = max(dot(up, sun), 0.0);
-      vec3 ambient = SKY * (0.15 + 0.85 * h) * (0.3 + 0.7 * day) + PLANET_ALBEDO * sunColor * (0.004 * (1.0 - h) * day);
+#ifdef CLOUD_LAYER
+      // The sky's light fades out across the terminator: the night side's air is dark too.
+      float twilight = smoothstep(-0.25, 0.15, dot(up, sun));
+#else
+      float twilight = 1.0;
+#endif
+      vec3 ambient = SKY * (0.15 + 0.85 * h) * (0.3 + 0.7 * day) * twilight + PLANET_ALBEDO * sunColor * (0.004 * (1.0 - h) * day);
       vec3 inscatter = sunColor * direct + ambient;
       float stepT = exp(-sigma * dt);
       // Scattering integrated exactly over the step, so thin and thick steps both conserve energy.

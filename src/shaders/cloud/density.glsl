@@ -10,9 +10,10 @@ uniform vec3 uCenter;
 uniform vec3 uHalfSize;
 uniform bool uAdaptive;      // skip noise where it cannot make density; off for Reference
 #ifdef CLOUD_LAYER
-// The layer (cloud.shape layer): a shell about the planet's centre (uCenter), from its base to its
-// top radius, kept clear of the terrain (src/cloud/index.ts).
+// The layer (cloud.shape layer): a thin deck about the planet's centre (uCenter), from its base to
+// its top radius; the terrain cuts through it (the march ends at the ground).
 uniform vec2 uShell;
+uniform float uBands;  // 0: the same coverage everywhere; 1: the climate's by latitude
 // The weather's frame: the planet's spin plus the flow (src/noise/fbm.ts layerFlow), the angle
 // about the planet's axis the noise is read at; the octaves drift within it.
 uniform float uLayerTurn;
@@ -57,6 +58,17 @@ float heightFraction(vec3 p) {
   return 0.5 + 0.5 * p.y / uHalfSize.y;
 #endif
 }
+
+#ifdef CLOUD_LAYER
+// The climate's coverage multiplier by latitude (src/cloud/climate.ts): every 5° from the equator
+// to the pole, linearly between. Latitude is the planet's (its axis is y), whatever the turn.
+uniform float uClimate[19];
+float climateBands(vec3 p) {
+  float x = degrees(asin(clamp(abs(p.y) / length(p), 0.0, 1.0))) / 5.0;
+  int i = min(int(x), 17);
+  return mix(uClimate[i], uClimate[i + 1], x - float(i));
+}
+#endif
 
 // The bounds: zero before the box's walls, so the box never shows, narrower toward a cumulus's top.
 float bounds(vec3 q, float h) {
@@ -138,12 +150,14 @@ float density(vec3 p, int octaves, bool eroded) {
     return 0.0;
   }
 #ifdef CLOUD_LAYER
-  float coverage = uCoverage;
+  float coverage = min(uCoverage * mix(1.0, climateBands(p), uBands), 1.0);
 #else
   // Coverage thins toward the bounds, as a weather map would, so one cumulus stands in the middle.
   float r = length(q.xz);
   float coverage = uCoverage * (1.0 - 0.45 * r * r);
 #endif
+  // Coverage first: where the climate leaves none, no noise is read.
+  if (coverage <= 0.0) return 0.0;
 #ifdef CLOUD_LAYER
   // All of the layer's noise, the warp's too, in the weather's frame: it turns as one.
   vec3 n = nl_spinY(p, uLayerTurn);
