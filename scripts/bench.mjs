@@ -41,7 +41,7 @@ import { basesTable, basisCosts } from './bench/bases.mjs';
 import { executablePath, flags } from './bench/browser.mjs';
 import { AGAINST, BASES_ONLY, FRAMES, LAYER_ONLY, LOAD_ONLY, MOTION_ONLY, NO_BASES, NO_README, PICTURES, README_FROM, REFERENCE_FRAMES, SEQUENCE, SIZES, T, WARMUP, arg, median, seconds } from './bench/config.mjs';
 import { compareCosts, costRows } from './bench/costs.mjs';
-import { ceilingsTable, layerRows, measureLayer } from './bench/layer.mjs';
+import { ceilingsTable, layerMotionTable, layerRows, measureLayer } from './bench/layer.mjs';
 import { loadTable, measureLoad, writeLoad } from './bench/load.mjs';
 import { lookRows, measureLook } from './bench/look.mjs';
 import { MOTION, measureMotion, motionRows, motionTable } from './bench/motion.mjs';
@@ -271,6 +271,7 @@ function blocks(results) {
     'motion-figures': results.motion?.some((m) => m.runs) ? motionTable(results) : null,
     layer: results.layer?.length ? targetTable(layerRows(results), sizes) : null,
     'layer-ceilings': results.layer?.some((l) => l.ceilings?.length) ? ceilingsTable(results) : null,
+    'layer-motion': results.layer?.some((l) => l.motion) ? layerMotionTable(results) : null,
     load: results.load ? loadTable(results.load) : null,
   };
 }

@@ -1,6 +1,7 @@
 // The cloud layer's runs (measureLayer), and its tables: its targets, and what they would take.
 import { maskedSsim } from '../cloud-metrics.mjs';
 import { FRAMES, REFERENCE_FRAMES, SEQUENCE, T, WARMUP, median } from './config.mjs';
+import { MOTION, measureMotion, motionQuery } from './motion.mjs';
 import { animate, open, referencePicture, save, shot, still, time, toSequenceEnd } from './page.mjs';
 import { cap, fixed, goal, sizeName } from './targets.mjs';
 
@@ -16,12 +17,16 @@ const LAYER_CEILINGS = [
   { key: 'reference-half', name: 'Reference at half resolution', query: 'cloud.quality=reference', scale: 0.5 },
   { key: 'high-full-computed', name: 'High at full resolution, computed noise', query: 'cloud.quality=high&cloud.noiseSource=procedural', scale: 1 },
 ];
-// Issue 19's targets for the layer, at 640×360.
+// Issue 27's targets for the thin deck, at 640×360: High's still against the layer's Reference,
+// and High's animated frame against the box's, measured in the same run (before and after the
+// layer's levels, their mean); issue 19's animated SSIM as it was.
 const LAYER_TARGETS = {
-  stillSsim: goal('≥', 0.97, { at: ['640x360'] }),
+  stillSsim: goal('≥', 0.95, { at: ['640x360'] }),
   animatedSsim: goal('≥', 0.95, { at: ['640x360'] }),
-  animatedMs: goal('≤', 100, { at: ['640x360'], text: '≤ 100 ms' }),
+  againstBox: goal('≤', 1, { at: ['640x360'], text: '≤ 1 (no dearer than the box)' }),
 };
+/** The box's High, animated as the layer's levels are: the default look. */
+const BOX_QUERY = 'cloud.quality=high';
 
 /**
  * The cloud layer (the Weather preset) at one size: Reference still at T and where the animated
@@ -63,14 +68,24 @@ export async function measureLayer(page, base, size) {
     console.log(`${size} layer, ${name}:${run.still ? ` still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}` : ''}${run.animated ? ` animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}` : ''}`);
     return run;
   };
+  const boxAnimated = async () => {
+    await open(page, base, `t=${T}&${BOX_QUERY}`);
+    return median((await animate(page, SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit)).slice(-SEQUENCE.measured));
+  };
+  const boxMs = [await boxAnimated()];
   const runs = [];
   for (const quality of LAYER_LEVELS) runs.push({ quality, ...(await measureRun(quality, `cloud.quality=${quality}`)) });
+  boxMs.push(await boxAnimated());
+  const box = { animatedMs: boxMs, frameMs: boxMs.reduce((a, b) => a + b, 0) / boxMs.length };
+  console.log(`${size} box, High animated: ${boxMs.map((ms) => ms.toFixed(1)).join(' and ')} ms, beside the layer's`);
   const ceilings = [];
   for (const c of LAYER_TARGETS.stillSsim.at.includes(size) ? LAYER_CEILINGS : []) {
     // These take seconds a frame here: a few frames.
     ceilings.push({ key: c.key, name: c.name, ...(await measureRun(c.key, c.query, { scale: c.scale, still: c.still !== false, animated: c.animated ?? false, frames: 3, warmup: 1 })) });
   }
-  return { size, query: LAYER_QUERY, reference: { frameMs: refFrame.wall, cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels }, runs, ceilings };
+  // The deck's motion, judged as the box's is (motion.mjs), where the targets are set.
+  const motion = LAYER_TARGETS.stillSsim.at.includes(size) ? await measureMotion(page, base, size, ['high'], (level) => `${LAYER_QUERY}&${motionQuery(level)}`, 'layer-motion') : null;
+  return { size, query: LAYER_QUERY, reference: { frameMs: refFrame.wall, cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels }, box, runs, ceilings, motion };
 }
 
 export function layerRows(results) {
@@ -78,9 +93,11 @@ export function layerRows(results) {
   return LAYER_LEVELS.flatMap((q) => [
     { measure: `${cap(q)}, still: whole frame`, value: (s) => run(s, q)?.still.frameMs, target: null, format: fixed(0, ' ms') },
     { measure: `${cap(q)}, still: SSIM`, value: (s) => run(s, q)?.still.ssim, target: q === 'high' ? LAYER_TARGETS.stillSsim : null, format: fixed(3) },
-    { measure: `${cap(q)}, animated (0.1 s a frame): whole frame`, value: (s) => run(s, q)?.animated.frameMs, target: q === 'high' ? LAYER_TARGETS.animatedMs : null, format: fixed(1, ' ms') },
+    { measure: `${cap(q)}, animated (0.1 s a frame): whole frame`, value: (s) => run(s, q)?.animated.frameMs, target: null, format: fixed(1, ' ms') },
+    ...(q === 'high' ? [{ measure: 'High, animated: against the box\'s High animated, same run', value: (s) => run(s, q)?.animated.frameMs / results.layer.find((l) => l.size === s)?.box?.frameMs, target: LAYER_TARGETS.againstBox, format: fixed(2, ' ×') }] : []),
     { measure: `${cap(q)}, animated: SSIM of the last frame`, value: (s) => run(s, q)?.animated.ssim, target: q === 'high' ? LAYER_TARGETS.animatedSsim : null, format: fixed(3) },
   ]).concat([
+    { measure: 'The box\'s High, animated: whole frame (same run)', value: (s) => results.layer.find((l) => l.size === s)?.box?.frameMs, target: null, format: fixed(1, ' ms') },
     { measure: 'Reference: whole frame', value: (s) => results.layer.find((l) => l.size === s)?.reference.frameMs, target: null, format: fixed(0, ' ms') },
     { measure: 'Layer pixels at t = 2 (Reference)', value: (s) => results.layer.find((l) => l.size === s)?.reference.cloudPixels, target: null, format: (v) => v.toLocaleString('en-US') },
   ]);
@@ -95,4 +112,14 @@ export function ceilingsTable(results) {
     '| --- | ---: | ---: | ---: | ---: |',
     ...l.ceilings.map((c) => `| ${c.name} | ${ms(c.still?.frameMs, 0)} | ${ssimOf(c.still?.ssim)} | ${ms(c.animated?.frameMs, 1)} | ${ssimOf(c.animated?.ssim)} |`),
   ].join('\n')).join('\n\n');
+}
+
+/** The deck's motion: High's last frame at each interval against its own still, where it was measured. */
+export function layerMotionTable(results) {
+  const lines = ['| Size | Still against Reference | ' + MOTION.dts.map((dt) => (dt < 0.05 ? `1/${Math.round(1 / dt)} s` : `${dt} s`)).join(' | ') + ' |', `| --- | ---: |${' ---: |'.repeat(MOTION.dts.length)}`];
+  for (const l of results.layer) {
+    const high = l.motion?.runs.find((r) => r.level === 'high');
+    if (high) lines.push(`| ${sizeName(l.size)} | ${high.still.ssim.toFixed(3)} | ${high.sequences.map((q) => q.ownSsim.toFixed(3)).join(' | ')} |`);
+  }
+  return lines.length > 2 ? lines.join('\n') : null;
 }

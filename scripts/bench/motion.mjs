@@ -15,7 +15,8 @@ export const dtName = (dt) => (dt < 0.05 ? `1/${Math.round(1 / dt)} s` : `${dt} 
 const dtKey = (dt) => (dt < 0.05 ? `1-${Math.round(1 / dt)}s` : `${dt}s`);
 /** Canvas pixels between the pixels a frame marches: STRIDE (4) cloud-target pixels, at the level's scale. */
 const BLOCK_PX = { low: 8, medium: 8, high: 8, ultra: 4 };
-const QUERY = (level) => `t=${MOTION.t}&planet.enabled=false&view.autoRotate=false&cloud.quality=${level}`;
+/** A level's motion run: the planet off, so the cloud alone is judged. */
+export const motionQuery = (level) => `t=${MOTION.t}&planet.enabled=false&view.autoRotate=false&cloud.quality=${level}`;
 
 // Issue 26's targets: the last frame against the level's own still, at both sizes.
 const ownStill = (high, mid, slow) => ({ [1 / 60]: goal('≥', high, { at: ISSUE_SIZES }), [1 / 30]: goal('≥', mid, { at: ISSUE_SIZES }), [0.1]: goal('≥', slow, { at: ISSUE_SIZES }) });
@@ -32,31 +33,31 @@ async function toEnd(page) {
   return still(page, t);
 }
 
-/** One size: Reference where the sequences end, then each level's still there and its sequences. */
-export async function measureMotion(page, base, size, levels = MOTION.levels) {
-  await open(page, base, QUERY('reference'));
+/** One size: Reference where the sequences end, then each level's still there and its sequences (`query`: each level's page; `name`: its pictures'). */
+export async function measureMotion(page, base, size, levels = MOTION.levels, query = motionQuery, name = 'motion') {
+  await open(page, base, query('reference'));
   const reference = await toEnd(page);
   await page.evaluate(() => window.noiseLab.set('cloud.enabled', false));
   const mask = cloudMask(reference, await toEnd(page));
-  save(`${size}-motion-reference`, reference);
+  save(`${size}-${name}-reference`, reference);
   const runs = [];
   for (const level of levels) {
-    await open(page, base, QUERY(level));
+    await open(page, base, query(level));
     const own = await toEnd(page);
-    save(`${size}-motion-${level}-still`, own);
+    save(`${size}-${name}-${level}-still`, own);
     const period = BLOCK_PX[level];
     const run = { size, level, still: { ssim: maskedSsim(own, reference, mask), mosaic: blockEnergyShare(own, reference, mask, period) }, sequences: [] };
     for (const dt of MOTION.dts) {
       const frames = Math.round(MOTION.spanS / dt) + 1;
       const wallMs = await animate(page, dt, frames, MOTION.degreesPerSecond * dt);
       const last = await shot(page);
-      save(`${size}-motion-${level}-${dtKey(dt)}`, last);
+      save(`${size}-${name}-${level}-${dtKey(dt)}`, last);
       run.sequences.push({
         dt, frames, frameMs: median(wallMs.slice(-12)),
         ownSsim: maskedSsim(last, own, mask), referenceSsim: maskedSsim(last, reference, mask), mosaic: blockEnergyShare(last, reference, mask, period),
       });
     }
-    console.log(`${size} motion ${level.padEnd(6)} still ${run.still.ssim.toFixed(4)} against Reference; ${run.sequences.map((s) => `${dtName(s.dt)}: ${s.ownSsim.toFixed(4)} own, mosaic ${s.mosaic.toFixed(3)} (${run.still.mosaic.toFixed(3)})`).join('; ')}`);
+    console.log(`${size} ${name} ${level.padEnd(6)} still ${run.still.ssim.toFixed(4)} against Reference; ${run.sequences.map((s) => `${dtName(s.dt)}: ${s.ownSsim.toFixed(4)} own, mosaic ${s.mosaic.toFixed(3)} (${run.still.mosaic.toFixed(3)})`).join('; ')}`);
     runs.push(run);
   }
   return { size, cloudPixels: mask.reduce((a, b) => a + b, 0), runs };
