@@ -114,7 +114,8 @@ export class NoiseLab {
       floatTargets,
     );
     this.planet = new Planet(store, { uSunDirection: sun, ...this.cloud.shadowUniforms }, floatTargets);
-    this.explorer = new Explorer(store, this.cloud.uniforms.uOctaveOffset, floatTargets && this.renderer.extensions.has('OES_texture_float_linear'), () => this.view.framing);
+    const { uOctaveOffset, uNoiseMean, uNoiseSpread, uClimate } = this.cloud.uniforms;
+    this.explorer = new Explorer(store, { uOctaveOffset, uNoiseMean, uNoiseSpread, uClimate }, floatTargets && this.renderer.extensions.has('OES_texture_float_linear'), () => this.view.framing);
     this.opaque.add(this.planet.mesh);
 
     this.composite = new THREE.Mesh(

@@ -12,6 +12,14 @@ import { all, type ParamStore, type Unsubscribe } from './store';
 /** The largest stored slice a side, in texels (64 texels a cell × 32 cells would be 2048). */
 const MAX_STORED = 2048;
 
+/** The cloud's uniforms the noise view reads with its noise. */
+export interface CloudShared {
+  uOctaveOffset: { value: THREE.Vector3[] };
+  uNoiseMean: { value: number };
+  uNoiseSpread: { value: number };
+  uClimate: { value: number[] };
+}
+
 /** What storing the slice costs and loses, for the readout; null when nothing is stored. */
 export interface StoredInfo {
   texels: number;
@@ -47,7 +55,8 @@ export class Explorer {
    * `centre` says where on the canvas (CSS pixels from the top left) the view's centre goes: the
    * scene's framing, clear of the panel and the overlays.
    */
-  constructor(private readonly store: ParamStore, cloudOffsets: { value: THREE.Vector3[] }, readonly canStore: boolean, private readonly centre: () => { x: number; y: number }) {
+  /** `cloud`: the cloud's own uniforms the view shares: its octaves' offsets, and for the layer's bands its noise's standardisation and climate table. */
+  constructor(private readonly store: ParamStore, cloud: CloudShared, readonly canStore: boolean, private readonly centre: () => { x: number; y: number }) {
     this.shared = { ...store.uniforms('explorer'), uResolution: { value: new THREE.Vector2(1, 1) }, uCentre: { value: new THREE.Vector2() }, uStored: { value: null }, uStoredCells: { value: 1 }, uRegionOrigin: { value: new THREE.Vector2() }, uRegionStep: { value: 1 }, uSurfaceRadius: { value: 1 } };
     this.listening.push(store.bindUniforms('explorer', this.shared));
     const palette = store.uniforms('planet');
@@ -70,7 +79,7 @@ export class Explorer {
           uPalette: palette.uPalette!,
           uSeaLevel: palette.uSeaLevel!,
           ...own,
-          uOctaveOffset: source === 'cloud' ? cloudOffsets : { value: Array.from({ length: 10 }, () => new THREE.Vector3()) },
+          ...(source === 'cloud' ? cloud : { uOctaveOffset: { value: Array.from({ length: 10 }, () => new THREE.Vector3()) } }),
         },
         defines: store.defines(source),
         depthTest: false,
@@ -93,6 +102,13 @@ export class Explorer {
     };
     compare();
     this.listening.push(store.on('explorer.layer', compare), ...SOURCES.map((s) => store.on(`${s}.compare`, compare)));
+    // The layer's sphere shows its climate bands, as the deck has them, while they are on.
+    const bands = (): void => {
+      const p = store.params;
+      setDefine(this.materials.cloud, 'CLIMATE_BANDS', p.cloud.shape === 'layer' && p.explorer.surface === 'sphere' && (p.cloud.bands as number) > 0 ? '' : undefined);
+    };
+    bands();
+    this.listening.push(...['cloud.shape', 'cloud.bands', 'explorer.surface'].map((path) => store.on(path, bands)));
     const restore = (): void => void (this.storeDirty = true);
     for (const source of SOURCES) for (const k of NOISE_INPUTS) this.listening.push(store.on(`${source}.${k}`, restore));
     for (const path of ['explorer.source', 'explorer.z', 'explorer.texels', 'explorer.storage', 'explorer.layer', 'planet.compare', 'cloud.compare', 'animation.loop']) this.listening.push(store.on(path, restore));

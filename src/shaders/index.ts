@@ -22,6 +22,7 @@ import bakeVert from './planet/bake.vert?raw';
 import bakeFrag from './planet/bake.frag?raw';
 import cloudDensity from './cloud/density.glsl?raw';
 import cloudErosion from './cloud/erosion.glsl?raw';
+import cloudClimate from './cloud/climate.glsl?raw';
 import cloudMarch from './cloud/cloud.frag?raw';
 import cloudResolve from './cloud/resolve.frag?raw';
 import cloudShadow from './cloud/shadow.frag?raw';
@@ -46,6 +47,7 @@ Object.assign(ShaderChunk as Record<string, string>, {
   planet_palette: planetPalette,
   cloud_density: cloudDensity,
   cloud_erosion: cloudErosion,
+  cloud_climate: cloudClimate,
 });
 
 export const shaders = {

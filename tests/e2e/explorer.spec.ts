@@ -1,3 +1,4 @@
+import { bandedCoverage } from '../../src/cloud/climate';
 import { expect, test, type Page } from '@playwright/test';
 import { diffFraction, openApp, shoot } from './helpers';
 
@@ -35,7 +36,7 @@ test.describe('the noise view', () => {
     // The Weather deck's middle radius, 1.035: a turn is 2π · 1.035 units, drawn 160 pixels wide.
     const r = 1.035, turn = 160;
     const width = (320 * 2 * Math.PI * r) / turn;
-    await openApp(page, `?t=2&preset=Weather&view.mode=noise&explorer.source=cloud&explorer.surface=sphere&explorer.width=${width}`);
+    await openApp(page, `?t=2&preset=Weather&cloud.bands=0&view.mode=noise&explorer.source=cloud&explorer.surface=sphere&explorer.width=${width}`);
     expect(await page.evaluate(() => window.noiseLab!.app.explorer.surfaceRadius)).toBeCloseTo(r, 12);
     const shot = await shoot(page);
     const pixels: [number, number][] = [];
@@ -84,6 +85,30 @@ test.describe('the noise view', () => {
     };
     const steps = Array.from({ length: shot.width - 1 }, (_, i) => step(i)).sort((a, b) => a - b);
     expect(step(wrap)).toBeLessThan(2 * steps[steps.length >> 1]!);
+
+    // With Weather's climate bands the view shows the deck's clouds: white where the noise clears
+    // the banded coverage at that latitude (the march's threshold), dimmed where it does not.
+    await page.evaluate(() => (window.noiseLab!.set('cloud.bands', 1), window.noiseLab!.renderAt(2)));
+    const banded = await shoot(page);
+    const { mean, spread, coverage } = await page.evaluate(() => {
+      const u = window.noiseLab!.app.cloud.uniforms;
+      return { mean: u.uNoiseMean.value, spread: u.uNoiseSpread.value, coverage: window.noiseLab!.params.cloud.coverage as number };
+    });
+    let clouds = 0, clear = 0, wrong = 0, judged = 0;
+    on.forEach(([p, [i, j]], k) => {
+      const lat = (Math.asin(p![1]! / r) * 180) / Math.PI;
+      const above = 0.5 + (0.5 * (values[k]! - mean)) / spread - (1 - bandedCoverage(coverage, 1, lat));
+      if (Math.abs(above) < 0.01) return;
+      judged++;
+      const grey = Math.min(1, Math.max(0, 0.5 + 0.5 * values[k]!));
+      const expected = (above > 0 ? grey + 0.75 * (1 - grey) : 0.45 * grey) * 255;
+      if (above > 0) clouds++;
+      else clear++;
+      if (Math.abs(banded.data[(j * banded.width + i) * 4]! - expected) > 2) wrong++;
+    });
+    expect(clouds).toBeGreaterThan(0.2 * judged);
+    expect(clear).toBeGreaterThan(0.2 * judged);
+    expect(wrong).toBe(0);
   });
 
   test('changes when each control of its source changes, and the cloud’s with time', async ({ page }) => {

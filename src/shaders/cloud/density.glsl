@@ -60,14 +60,7 @@ float heightFraction(vec3 p) {
 }
 
 #ifdef CLOUD_LAYER
-// The climate's coverage multiplier by latitude (src/cloud/climate.ts): every 5° from the equator
-// to the pole, linearly between. Latitude is the planet's (its axis is y), whatever the turn.
-uniform float uClimate[19];
-float climateBands(vec3 p) {
-  float x = degrees(asin(clamp(abs(p.y) / length(p), 0.0, 1.0))) / 5.0;
-  int i = min(int(x), 17);
-  return mix(uClimate[i], uClimate[i + 1], x - float(i));
-}
+#include <cloud_climate>
 #endif
 
 // The bounds: zero before the box's walls, so the box never shows, narrower toward a cumulus's top.
@@ -150,7 +143,7 @@ float density(vec3 p, int octaves, bool eroded) {
     return 0.0;
   }
 #ifdef CLOUD_LAYER
-  float coverage = min(uCoverage * mix(1.0, climateBands(p), uBands), 1.0);
+  float coverage = bandedCoverage(p, uCoverage, uBands);
 #else
   // Coverage thins toward the bounds, as a weather map would, so one cumulus stands in the middle.
   float r = length(q.xz);

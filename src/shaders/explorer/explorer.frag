@@ -27,6 +27,15 @@ uniform int uLayer;      // 0 the noise, 1 the lattice hash alone: one random va
 uniform highp sampler2D uStored;
 uniform float uStoredCells;   // the period, in lattice cells at the first octave's frequency
 #endif
+#ifdef CLIMATE_BANDS
+// The cloud layer's sphere with its climate bands on: where its noise clears the banded coverage
+// (the march's threshold, density.glsl) the view shows cloud, so the bands show as the deck has them.
+#include <cloud_climate>
+uniform float uCoverage;
+uniform float uBands;
+uniform float uNoiseMean;
+uniform float uNoiseSpread;
+#endif
 #if defined(STORE_SLICE) || defined(STORE_ERROR)
 uniform vec2 uRegionOrigin;
 uniform float uRegionStep;
@@ -118,6 +127,12 @@ void main() {
   float v = computed(p);
 #endif
   vec3 c = colour(v, p);
+#ifdef CLIMATE_BANDS
+  if (uLayer == 0) {
+    float cover = 1.0 - bandedCoverage(p, uCoverage, uBands);
+    c = 0.5 + 0.5 * (v - uNoiseMean) / uNoiseSpread > cover ? mix(c, vec3(1.0), 0.75) : c * 0.45;
+  }
+#endif
   if (uLattice && uSurface == 0) {
     // Lattice lines where p · frequency is whole, about a pixel wide; gone when cells are a few pixels.
     vec2 q = p.xy * uFrequency;
