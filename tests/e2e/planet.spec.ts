@@ -140,3 +140,72 @@ test('at the schema\'s extreme corners the planet stays a body: solid to the cor
   });
   expect(holes).toBe(0);
 });
+
+// Amplitude scales the fractal as it comes (README: r = 1 + Amplitude × h): the silhouette is
+// where the displaced surface's points project furthest out, so it is measured against points
+// displaced by that rule from the planet's own noise (sample('planet')), for three bases whose h
+// reaches 0.51, 1.92 and 0.14 on the sphere.
+test('the displaced radius is 1 + Amplitude × h: each basis\'s silhouette lies where its displaced points project', async ({ page }) => {
+  await openApp(page, '?t=1&view.autoRotate=false&cloud.enabled=false&planet.palette=cosine&planet.detail=96');
+  await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(1)));
+  const empty = await shoot(page);
+  await page.evaluate(() => window.noiseLab!.set('planet.enabled', true));
+  const [centre] = await toScreen(page, [[0, 0, 0]]);
+  const mean: Record<string, number> = {};
+  const cases = [['perlin', {}], ['worley f2 manhattan', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan' }], ['worley f2-f1', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }]] as const;
+  for (const [name, values] of cases) {
+    await page.evaluate(async (v) => {
+      for (const [k, x] of Object.entries(v)) window.noiseLab!.set(k, x);
+      await window.noiseLab!.renderAt(1);
+    }, values as Record<string, string>);
+    const planet = differenceMask(await shoot(page), empty, 3);
+    // Directions near the limb at 480 angles round it, about the tangent,
+    // displaced by the rule and projected: in each of 48 sectors the furthest out is where the
+    // silhouette's furthest point in that sector must be.
+    const limb = await page.evaluate(async () => {
+      const { app } = window.noiseLab!;
+      app.camera.updateMatrixWorld();
+      const mesh = app.planet.mesh;
+      mesh.updateMatrixWorld();
+      const toPlanet = mesh.matrixWorld.clone().invert();
+      const toCamera = app.camera.position.clone().normalize();
+      const right = app.camera.position.clone().set(1, 0, 0).applyQuaternion(app.camera.quaternion);
+      const up = toCamera.clone().cross(right).normalize();
+      // A sphere of radius r is tangent to the view asin(r / distance) toward the camera from the
+      // plane through its centre: 16° at r = 1, 23° at 1.46 here; 4° to 30° cover every basis.
+      const angles = 480, tilts = 27, dirs: number[] = [];
+      for (let a = 0; a < angles; a++) for (let b = 0; b < tilts; b++) {
+        const theta = (2 * Math.PI * a) / angles, beta = ((4 + b) * Math.PI) / 180;
+        const n = right.clone().multiplyScalar(Math.cos(theta)).addScaledVector(up, Math.sin(theta)).multiplyScalar(Math.cos(beta)).addScaledVector(toCamera, Math.sin(beta)).transformDirection(toPlanet);
+        dirs.push(n.x, n.y, n.z);
+      }
+      const h = await window.noiseLab!.sample('planet', new Float32Array(dirs));
+      const amplitude = window.noiseLab!.params.planet.amplitude as number;
+      const rect = app.canvas.getBoundingClientRect();
+      return dirs.map((_, k) => k).filter((k) => k % 3 === 0).map((k3) => {
+        const k = k3 / 3;
+        const s = app.camera.position.clone().set(dirs[k3]!, dirs[k3 + 1]!, dirs[k3 + 2]!).multiplyScalar(1 + amplitude * h[k]!).applyMatrix4(mesh.matrixWorld).project(app.camera);
+        return [((s.x + 1) / 2) * rect.width, ((1 - s.y) / 2) * rect.height] as [number, number];
+      });
+    });
+    const sectors = 48, sector = (x: number, y: number) => Math.floor(((Math.atan2(y - centre!.y, x - centre!.x) + Math.PI) / (2 * Math.PI)) * sectors) % sectors;
+    const want = new Array<number>(sectors).fill(0), got = new Array<number>(sectors).fill(0);
+    for (const [x, y] of limb) want[sector(x, y)] = Math.max(want[sector(x, y)]!, Math.hypot(x - centre!.x, y - centre!.y));
+    // The silhouette: the furthest planet pixel's centre from the planet's, in each sector.
+    for (let i = 0; i < planet.length; i++) {
+      if (!planet[i]) continue;
+      const x = (i % empty.width) + 0.5, y = Math.floor(i / empty.width) + 0.5;
+      got[sector(x, y)] = Math.max(got[sector(x, y)]!, Math.hypot(x - centre!.x, y - centre!.y));
+    }
+    const errors = want.map((w, k) => Math.abs(got[k]! - w));
+    const sum = got.reduce((a, b) => a + b, 0);
+    errors.sort((a, b) => a - b);
+    mean[name] = sum / sectors;
+    console.log(`${name}: silhouette ${mean[name]!.toFixed(1)} px out on average, ${errors[errors.length >> 1]!.toFixed(2)} px from the rule's (median), ${errors[Math.floor(0.9 * errors.length)]!.toFixed(2)} px (90th percentile)`);
+    expect(errors[errors.length >> 1], name).toBeLessThan(1);
+    expect(errors[Math.floor(0.9 * errors.length)], name).toBeLessThan(2);
+  }
+  // As the README's table says: Worley f2 (manhattan) swells the planet, f2 − f1 sinks it.
+  expect(mean['worley f2 manhattan']! / mean.perlin!).toBeGreaterThan(1.2);
+  expect(mean['worley f2-f1']! / mean.perlin!).toBeLessThan(0.98);
+});
