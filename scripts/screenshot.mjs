@@ -15,10 +15,12 @@ try {
   await page.goto(base + query);
   await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 60_000 });
   await page.waitForFunction(() => !document.querySelector('#analysis') || document.querySelector('#analysis').dataset.shown, null, { timeout: 30_000 });
-  // The panel put away as H does, so the scene is framed without it (SHOW_GUI=1 keeps it).
+  // The panel put away as H does, and the analysis overlay, so the scene is framed without them (SHOW_GUI=1 keeps both).
   if (!process.env.SHOW_GUI) {
     await page.evaluate(async () => {
       window.noiseLab.gui.hide();
+      // The analysis overlay too: a picture of the scene is the scene alone.
+      document.querySelectorAll('#analysis').forEach((el) => (el.style.visibility = 'hidden'));
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
       await window.noiseLab.renderAt(window.noiseLab.app.frozenTime ?? 0);
     });
