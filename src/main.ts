@@ -13,6 +13,7 @@ import type { SampleFunction, SampleOptions } from './sampler';
 import { SOURCES, objectNoise, type Source } from './object-noise';
 import { exportGlsl } from './export-glsl';
 import type { ExportImageOptions } from './export-image';
+import type { Report } from './analysis/report';
 import { ExplorerInfo, bindExplorerInput } from './explorer-input';
 import { ParamStore } from './store';
 import { parseQuery, toHash, toQuery } from './url';
@@ -38,6 +39,12 @@ export interface NoiseLabApi {
   exportImage(options?: ExportImageOptions): Promise<Blob>;
   /** The object's noise as one self-contained GLSL ES 3.00 function, float noiseLab(vec3 p). */
   exportGlsl(source: Source): string;
+  /**
+   * The object's noise's report card (src/analysis/report.ts): its range, continuity at the cell
+   * walls, isotropy, band, lattice artefacts, tiling and cost, measured in a worker on the GPU's
+   * samples against Improved Noise's own; JSON, with the table's rows.
+   */
+  report(source: Source): Promise<Report>;
   /** Apply a built-in look by name (case-insensitive). */
   preset(name: string): boolean;
   /** The address that reproduces the current look. */
@@ -70,6 +77,8 @@ function hasWebGL2(): boolean {
 
 /** The image export, fetched when first used: no first frame needs it. */
 const loadExport = (): Promise<typeof import('./export-image')> => import('./export-image');
+/** The report card, fetched when first asked for. */
+const loadReport = (): Promise<typeof import('./analysis/report')> => import('./analysis/report');
 
 const warn = (w: string | undefined): void => void (w && console.warn(`[noise-lab] ${w}`));
 
@@ -219,7 +228,7 @@ function boot(): void {
   const analysis = analysisShell(document.body);
   void app.firstFrame
     .then(() => import('./analysis/panel'))
-    .then(({ AnalysisPanel }) => new AnalysisPanel(store, analysis, () => app.time))
+    .then(({ AnalysisPanel }) => new AnalysisPanel(store, analysis, () => app.time, app.sampler))
     .catch((err: unknown) => {
       analysis.querySelector('.slope')!.textContent = `Analysis unavailable: ${err instanceof Error ? err.message : String(err)}`;
     });
@@ -276,6 +285,10 @@ function boot(): void {
       if (fn !== 'planet' && fn !== 'cloud') return app.sampler.sample(fn, points, options);
       if (options !== undefined) throw new TypeError(`sample: '${fn}' is that object's noise as its controls set it, and takes no options`);
       return app.sampler.sampleNoise(objectNoise(store.params, fn, app.time), points);
+    },
+    report: async (source) => {
+      if (source !== 'planet' && source !== 'cloud') throw new TypeError(`report: the source is 'planet' or 'cloud', not ${JSON.stringify(source)}`);
+      return (await loadReport()).makeReport(app.sampler, store.params, source, app.time);
     },
     preset: usePreset,
     link,

@@ -48,6 +48,12 @@ const COMPARE_FUNCTIONS: Readonly<Record<Compare, SampleFunction>> = { perlin: '
 type Compare = (typeof COMPARES)[number];
 
 const WIDTH = 256;
+
+/** The bench's timing points: the same pseudo-random ones every time, out to ±32. */
+function timingPoints(count: number): Float32Array {
+  let s = 7;
+  return Float32Array.from({ length: count * 3 }, () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296) * 64 - 32);
+}
 const MAX_POINTS = 1 << 20;
 
 function indexOf<T extends string>(list: readonly T[], value: T | undefined, fallback: T, what: string): number {
@@ -61,7 +67,9 @@ export class GpuSampler {
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.Camera();
   private readonly quad: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
-  private readonly materials: Record<'highp' | 'mediump', THREE.ShaderMaterial>;
+  /** The timing runs (SAMPLE_REPEAT) have a material of their own, so that neither program is
+   * thrown away and compiled again (about a second on SwiftShader) each time a cost is measured. */
+  private readonly materials: Record<'highp' | 'mediump' | 'timing', THREE.ShaderMaterial>;
   private readonly perm = new PermTextures(0);
   private permSeed = 0;
 
@@ -94,7 +102,7 @@ export class GpuSampler {
         depthWrite: false,
         blending: THREE.NoBlending,
       });
-    this.materials = { highp: make(false), mediump: make(true) };
+    this.materials = { highp: make(false), mediump: make(true), timing: make(false) };
     this.quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), this.materials.highp);
     this.quad.frustumCulled = false;
     this.scene.add(this.quad);
@@ -105,11 +113,22 @@ export class GpuSampler {
    * bench's cost per sample is the slope between two repeats, so fixed costs cancel.
    */
   time(fn: SampleFunction, options: SampleOptions, count: number, repeat: number): number {
-    let s = 7;
-    const points = Float32Array.from({ length: count * 3 }, () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296) * 64 - 32);
+    const points = timingPoints(count);
     this.sample(fn, points, options, repeat);
     const start = performance.now();
     this.sample(fn, points, options, repeat);
+    return performance.now() - start;
+  }
+
+  /** Wall ms of one run of an object's noise (its code included) `repeat` times at `count` of
+   * time()'s points; a first run at a few points compiles what needs compiling. */
+  timeNoise(noise: ObjectNoise, count: number, repeat: number): number {
+    const s = noise.settings;
+    const go = (points: Float32Array): Float32Array => this.withCode(noise.code, () => this.run('fbm', points, { ...s, return: s.worleyReturn }, { ...noise, repeat }));
+    go(timingPoints(16));
+    const points = timingPoints(count);
+    const start = performance.now();
+    go(points);
     return performance.now() - start;
   }
 
@@ -119,6 +138,8 @@ export class GpuSampler {
     if (typeof period !== 'number' || !Number.isInteger(period) || period < 0 || period > 256) throw new RangeError(`sample: period must be a whole number of lattice cells from 0 (none) to 256, not ${String(period)}`);
     if ((options.basis as string) === 'custom') throw new RangeError("sample: the custom basis is an object's own code: sample 'planet' or 'cloud' with their basis custom");
     if (period && (fn === 'simplex' || options.basis === 'simplex')) throw new RangeError('sample: simplex noise does not tile (its skewed lattice does not repeat along the axes), so it takes no period');
+    setUserCode(this.materials.highp, null);
+    setUserCode(this.materials.timing, null);
     return this.run(fn, points, options, { lattice: period, tile: period > 0, offsets: [], repeat });
   }
 
@@ -137,17 +158,17 @@ export class GpuSampler {
     const how = { lattice: noise.lattice, tile: false, offsets: [] };
     const basis = this.withCode(noise.code, () => this.run('fbm', points, { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0, return: s.worleyReturn }, how));
     const options: SampleOptions = { interpolation: s.interpolation, seed: s.seed, return: s.worleyReturn, distance: s.distance, jitter: s.jitter };
+    setUserCode(this.materials.highp, null);
     const built = this.run(COMPARE_FUNCTIONS[compare], points, options, how);
     return basis.map((v, i) => v - built[i]!);
   }
 
+  /** The code stays on the material after the call (the built-in paths take it off), so a
+   * report's many calls on the same code compile it once. */
   private withCode(code: string | null, fn: () => Float32Array): Float32Array {
     setUserCode(this.materials.highp, code);
-    try {
-      return fn();
-    } finally {
-      setUserCode(this.materials.highp, null);
-    }
+    setUserCode(this.materials.timing, code);
+    return fn();
   }
 
   private run(fn: SampleFunction, points: Float32Array, options: SampleOptions, how: { lattice: number; tile: boolean; offsets: Offsets; repeat?: number }): Float32Array {
@@ -159,7 +180,7 @@ export class GpuSampler {
     if (count > MAX_POINTS) throw new RangeError(`sample: at most ${MAX_POINTS} points at a time`);
 
     const { lattice: period, tile, repeat = 1 } = how;
-    const material = this.materials[options.precision === 'mediump' ? 'mediump' : 'highp'];
+    const material = this.materials[options.precision === 'mediump' ? 'mediump' : repeat > 1 ? 'timing' : 'highp'];
     const u = material.uniforms;
     u.uOctaves!.value = options.octaves ?? 8;
     u.uPersistence!.value = options.persistence ?? 0.5;
@@ -244,6 +265,7 @@ export class GpuSampler {
     this.quad.geometry.dispose();
     this.materials.highp.dispose();
     this.materials.mediump.dispose();
+    this.materials.timing.dispose();
     this.perm.dispose();
   }
 }

@@ -7,6 +7,8 @@ import { HISTOGRAM_HEIGHT as HIST_H, SPECTRUM_SIZE } from './shell';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import type { Analysis } from './spectrum';
 import type { AnalysisRequest } from './worker';
+import type { GpuSampler } from '../sampler';
+import type { ReportView } from './report-view';
 
 // The planet samples fBm on the unit sphere: a slice through it, 2 units wide, is what it sees.
 const EXTENT = 2;
@@ -36,18 +38,59 @@ export class AnalysisPanel {
   /** The slice's width in units, of the request shown. */
   private extent = EXTENT;
 
-  constructor(private readonly store: ParamStore, readonly element: HTMLDetailsElement, private readonly timeNow: () => number = () => 0) {
+  /** The Report view (./report-view.ts), fetched when first opened. */
+  private report: ReportView | null = null;
+  private readonly spectrumParts: HTMLElement[];
+
+  constructor(private readonly store: ParamStore, readonly element: HTMLDetailsElement, private readonly timeNow: () => number = () => 0, private readonly sampler: GpuSampler | null = null) {
     this.spectrum = this.element.querySelector('.spectrum')!;
     this.hist = this.element.querySelector('.histogram')!;
     this.text = this.element.querySelector('.slope')!;
     this.stats = this.element.querySelector('.stats')!;
     this.summary = this.element.querySelector('summary')!;
+    this.spectrumParts = [this.spectrum, this.text, this.hist, this.stats];
+    if (sampler) this.addViews();
 
     const inputs = [...(['planet', 'cloud'] as const).flatMap((g) => NOISE_INPUTS.map((k) => `${g}.${k}`)), 'view.mode', ...SCHEMA.filter((s) => s.path.startsWith('explorer.')).map((s) => s.path)];
     this.stopListening = all(inputs.map((path) => store.on(path, () => this.request(true))));
     // Closed, it costs nothing (a phone starts so): it analyses again when opened.
     this.element.addEventListener('toggle', () => this.element.open && this.stale && this.request(true));
     this.request(true);
+  }
+
+  /** Spectrum or Report: two buttons under the title. */
+  private addViews(): void {
+    const views = document.createElement('div');
+    views.className = 'views';
+    const button = (label: string, report: boolean): HTMLButtonElement => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = label;
+      b.className = report ? 'view-report' : 'view-spectrum';
+      b.setAttribute('aria-pressed', String(!report));
+      b.addEventListener('click', () => void this.showReport(report));
+      return b;
+    };
+    views.append(button('Spectrum', false), button('Report', true));
+    this.summary.after(views);
+  }
+
+  /** The Report view, or the spectrum again. */
+  async showReport(on: boolean): Promise<void> {
+    for (const b of this.element.querySelectorAll<HTMLButtonElement>('.views button')) b.setAttribute('aria-pressed', String(b.classList.contains('view-report') === on));
+    for (const el of this.spectrumParts) el.hidden = on;
+    this.element.classList.toggle('reporting', on);
+    if (on && !this.report) {
+      const { ReportView } = await import('./report-view');
+      this.report ??= new ReportView(this.store, this.element, this.sampler!, () => this.reportSource(), this.timeNow);
+    }
+    this.report?.show(on && this.element.classList.contains('reporting'));
+  }
+
+  /** The object the panel shows: the noise view's source, else the planet. */
+  private reportSource(): Source {
+    const p = this.store.params;
+    return p.view.mode === 'noise' ? (p.explorer.source as Source) : 'planet';
   }
 
   private get analyser(): Worker {
@@ -205,6 +248,7 @@ export class AnalysisPanel {
 
   dispose(): void {
     this.stopListening();
+    this.report?.dispose();
     this.worker?.terminate();
     this.element.remove();
   }

@@ -30,15 +30,15 @@ function firstLoad(chunks: Rollup.OutputChunk[]): Rollup.OutputChunk[] {
 const holds = (chunks: Rollup.OutputChunk[], pattern: RegExp): boolean => chunks.some((c) => c.moduleIds.some((id) => pattern.test(id)));
 
 describe('the first load', () => {
-  it('is one entry chunk within its budget, gzipped; the editor, its templates and the export are later chunks', async () => {
+  it('is one entry chunk within its budget, gzipped; the editor, its templates, the export and the report card are later chunks', async () => {
     const chunks = await bundle();
     const first = firstLoad(chunks);
     const entry = chunks.filter((c) => c.isEntry);
     expect(entry).toHaveLength(1);
     const bytes = first.reduce((n, c) => n + gzipSync(c.code, { level: 9 }).length, 0);
     expect(bytes, `the first load is ${(bytes / 1024).toFixed(1)} KiB gzipped`).toBeLessThanOrEqual(MAIN_BUDGET);
-    // What only an open editor, an export or the analysis needs is not in it, but is built.
-    for (const later of [/@codemirror\/view/, /\/src\/custom\/editor\.ts$/, /\/src\/custom\/templates\.ts$/, /\/src\/export-image\.ts$/, /\/src\/analysis\/panel\.ts$/]) {
+    // What only an open editor, an export, the analysis or its report needs is not in it, but is built.
+    for (const later of [/@codemirror\/view/, /\/src\/custom\/editor\.ts$/, /\/src\/custom\/templates\.ts$/, /\/src\/export-image\.ts$/, /\/src\/analysis\/panel\.ts$/, /\/src\/analysis\/report\.ts$/, /\/src\/analysis\/report-view\.ts$/, /\/src\/analysis\/measures\.ts$/]) {
       expect(holds(first, later), `${later} is in the first load`).toBe(false);
       expect(holds(chunks, later), `${later} is built`).toBe(true);
     }

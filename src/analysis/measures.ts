@@ -1,0 +1,394 @@
+// The report card's measures (issue 28): where to sample a noise, and what the samples say about
+// it. Pure functions: the report's worker runs them on the GPU's samples, the unit tests on the
+// float64 twins. Coordinates of the basis's points are in lattice cells (one octave, frequency 1).
+import { fbm, type Fbm, type Offsets } from '../noise/fbm';
+import { permutationTable } from '../noise/perlin';
+import { powerSpectrum2D, analyse } from './spectrum';
+import { slicePoints } from './slice';
+
+/** The finest step of the lines across the walls (a power of two: exact in float32), and the
+ * multiples of it the stencils use. Float32 rounding adds ~8·10⁻⁷/h² to a second difference:
+ * at h = 1/64, 0.003, against second derivatives of order 10. */
+export const STEP = 1 / 64;
+export const MULTIPLES = [1, 2, 4] as const;
+/** Points each side of the wall on a line: the line spans half a cell each way. */
+const HALF = 32;
+const LINE = 2 * HALF + 1;
+export const LINES = 192;
+/** The basis's three slices for its directions, on lattice planes: SLICE² samples over
+ * SLICE_CELLS cells each. Over fewer cells a slice's few lattice values lean one way by chance
+ * (16 cells: value noise up to 0.34; 32: 0.18). And its slice for the band, BAND_CELLS across at
+ * 8 samples a cell, so that it resolves up to 4 cycles a cell. */
+export const SLICE = 128;
+export const SLICE_CELLS = 32;
+/** Gabor's features are 1/F0 wide, not a cell: its slices are narrower, 4 samples a cycle at least. */
+export const sliceCells = (s: Settings): number => (s.basis === 'gabor' ? Math.min(SLICE_CELLS, SLICE_CELLS / (s.gaborFrequency ?? 2)) : SLICE_CELLS);
+const SLICE_PLANE = 5;
+export const BAND_CELLS = 16;
+const BAND_Z = 5.37;
+export const LATTICE_POINTS = 1024;
+export const RANGE_POINTS = 8192;
+/** The noise's own slice for the slope, as the panel takes it: 2 units, what the planet sees. */
+export const SLOPE_N = 128;
+export const SLOPE_EXTENT = 2;
+export const TILE_POINTS = 512;
+
+export type Settings = Omit<Fbm, 'perm'>;
+
+/** A small LCG, so the same settings always sample the same points. */
+function random(seed: number): () => number {
+  let s = seed >>> 0;
+  return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+}
+
+/** The points of each measure: one octave of the basis at frequency 1 (the lines across the
+ * walls, three slices, lattice points and points anywhere), and the noise as set (random points
+ * for its range, its slice for the slope, and where a Period is set points and the same points a
+ * period away along each axis). */
+export interface Plan {
+  lines: Float64Array;
+  slices: Float64Array;
+  band: Float64Array;
+  lattice: Float64Array;
+  elsewhere: Float64Array;
+  range: Float64Array;
+  slope: Float64Array;
+  tiles: Float64Array;
+  /** The tiling's shift in units (the period over the frequency), or 0 for none. */
+  shift: number;
+}
+
+export const BASIS_PARTS = ['lines', 'slices', 'band', 'lattice', 'elsewhere'] as const;
+export const NOISE_PARTS = ['range', 'slope', 'tiles'] as const;
+export type Part = (typeof BASIS_PARTS)[number] | (typeof NOISE_PARTS)[number];
+export type Values = Record<Part, ArrayLike<number>>;
+
+/** Where to sample; `tile`: the whole fractal repeats (a Period is set). */
+export function plan(s: Settings, tile: boolean): Plan {
+  const r = random(28);
+  const lines: number[] = [];
+  for (let l = 0; l < LINES; l++) {
+    const axis = l % 3;
+    // A wall at a whole number, the other coordinates well inside their cells (no other wall near the line).
+    const p = [0, 1, 2].map((a) => (a === axis ? Math.floor(r() * 16) - 8 : Math.floor(r() * 16) - 8 + 0.15 + 0.7 * r()));
+    for (let j = -HALF; j <= HALF; j++) lines.push(...p.map((c, a) => (a === axis ? c + j * STEP : c)));
+  }
+  // On a lattice plane: there the noise is its gradients' (or values') own 2D pattern, and a set
+  // of gradients with no z has no power along z.
+  const slices = new Float64Array(9 * SLICE * SLICE);
+  const cells = sliceCells(s);
+  for (let plane = 0, o = 0; plane < 3; plane++) {
+    for (let j = 0; j < SLICE; j++) {
+      for (let i = 0; i < SLICE; i++, o += 3) {
+        const a = ((i + 0.5) / SLICE) * cells, b = ((j + 0.5) / SLICE) * cells;
+        slices.set(plane === 0 ? [a, b, SLICE_PLANE] : plane === 1 ? [a, SLICE_PLANE, b] : [SLICE_PLANE, a, b], o);
+      }
+    }
+  }
+  const band = new Float64Array(3 * SLICE * SLICE);
+  for (let j = 0, o = 0; j < SLICE; j++) for (let i = 0; i < SLICE; i++, o += 3) band.set([((i + 0.5) / SLICE) * BAND_CELLS, ((j + 0.5) / SLICE) * BAND_CELLS, BAND_Z], o);
+  const points = (n: number, f: () => number): Float64Array => Float64Array.from({ length: 3 * n }, f);
+  const lattice = points(LATTICE_POINTS, () => Math.floor(r() * 128) - 64);
+  const elsewhere = points(LATTICE_POINTS, () => r() * 128 - 64);
+  const unit = 8 / s.frequency;
+  const range = points(RANGE_POINTS, () => (2 * r() - 1) * unit);
+  const shift = tile && s.period ? s.period / s.frequency : 0;
+  const tiles: number[] = [];
+  if (shift) {
+    // p, then p moved a period towards the origin along each axis: float32 keeps both near the origin.
+    const base = Array.from({ length: TILE_POINTS }, () => [0, 1, 2].map(() => (2 * r() - 1) * Math.min(4, shift)));
+    for (const p of base) tiles.push(...p);
+    for (let a = 0; a < 3; a++) for (const p of base) tiles.push(...p.map((c, b) => (b === a ? c - Math.sign(c) * shift : c)));
+  }
+  return { lines: Float64Array.from(lines), slices, band, lattice, elsewhere, range, slope: slicePoints(SLOPE_N, SLOPE_EXTENT), tiles: Float64Array.from(tiles), shift };
+}
+
+export type Order = 'C-1' | 'C0' | 'C1' | 'C2';
+
+export interface Continuity {
+  /** At each step h (STEP × MULTIPLES): the wall's jumps in f′ and f″ (rms over the lines), and
+   * the largest same stencil's "jump" anywhere inside the cells (creases that are not on a wall). */
+  steps: number[];
+  wall1: number[];
+  wall2: number[];
+  inside1: number[];
+  inside2: number[];
+  /** The rms f′ and f″ inside the cells, by central differences: what a jump is measured against. */
+  slope: number;
+  curvature: number;
+  /** The wall's jumps at the finest step, against those sizes. */
+  jump1: number;
+  jump2: number;
+  /** How each jump scales with h (its exponent from the finest step to 4 × it): a jump that is
+   * really there does not shrink (0, or < 0 for f′ across a step in f); a smooth function's does,
+   * f′'s as h² or faster, f″'s as h. */
+  order1: number;
+  order2: number;
+  verdict: Order;
+}
+
+/** A jump counts where it is this large against the derivative's size inside the cells... */
+const SIGNIFICANT = 0.02;
+/** ...and shrinks more slowly than this exponent (a smooth f′'s shrinks as h², f″'s as h). */
+const SHRINKS1 = 1;
+const SHRINKS2 = 0.5;
+
+const rms = (a: number[]): number => Math.sqrt(a.reduce((s, v) => s + v * v, 0) / Math.max(1, a.length));
+const exponent = (fine: number, coarse: number): number => Math.log2(Math.max(coarse, 1e-300) / Math.max(fine, 1e-300)) / Math.log2(MULTIPLES[2] / MULTIPLES[0]);
+
+/** Jumps of f′ and f″ from one-sided stencils at index c of a line, step m: right minus left. */
+function jumps(v: ArrayLike<number>, o: number, c: number, m: number, h: number): [number, number] {
+  const f = v[o + c]!, l1 = v[o + c - m]!, l2 = v[o + c - 2 * m]!, r1 = v[o + c + m]!, r2 = v[o + c + 2 * m]!;
+  const d = (-3 * f + 4 * r1 - r2 - (3 * f - 4 * l1 + l2)) / (2 * h);
+  const s = (f - 2 * r1 + r2 - (f - 2 * l1 + l2)) / (h * h);
+  return [Math.abs(d), Math.abs(s)];
+}
+
+export function continuity(values: ArrayLike<number>): Continuity {
+  const steps = MULTIPLES.map((m) => m * STEP);
+  const wall1: number[] = [], wall2: number[] = [], inside1: number[] = [], inside2: number[] = [];
+  for (const m of MULTIPLES) {
+    const w1: number[] = [], w2: number[] = [];
+    let i1 = 0, i2 = 0;
+    for (let l = 0; l < LINES; l++) {
+      const o = l * LINE;
+      const [a, b] = jumps(values, o, HALF, m, m * STEP);
+      w1.push(a);
+      w2.push(b);
+      for (let c = 2 * m; c <= 2 * HALF - 2 * m; c++) {
+        if (Math.abs(c - HALF) <= 2 * m) continue;
+        const [p, q] = jumps(values, o, c, m, m * STEP);
+        i1 = Math.max(i1, p);
+        i2 = Math.max(i2, q);
+      }
+    }
+    wall1.push(rms(w1));
+    wall2.push(rms(w2));
+    inside1.push(i1);
+    inside2.push(i2);
+  }
+  const d1: number[] = [], d2: number[] = [];
+  for (let l = 0; l < LINES; l++) {
+    const o = l * LINE;
+    for (let c = 2; c <= 2 * HALF - 2; c++) {
+      if (Math.abs(c - HALF) <= 2) continue;
+      d1.push((values[o + c + 1]! - values[o + c - 1]!) / (2 * STEP));
+      d2.push((values[o + c + 2]! - 2 * values[o + c]! + values[o + c - 2]!) / (4 * STEP * STEP));
+    }
+  }
+  const slope = rms(d1), curvature = rms(d2);
+  const rel = (j: number, size: number): number => j / Math.max(size, 1e-12);
+  // A jump at the wall, or a crease anywhere inside: whichever shrinks more slowly, if it is large enough to matter.
+  const order = (wall: number[], inside: number[], size: number): number => {
+    const candidates = [wall, inside].filter((j) => rel(j[0]!, size) > SIGNIFICANT).map((j) => exponent(j[0]!, j[2]!));
+    return candidates.length ? Math.min(...candidates) : Infinity;
+  };
+  // Inside, f″'s largest "jump" (2h f‴ where smooth) shrinks too unevenly to judge by: the walls' alone.
+  const o1 = order(wall1, inside1, slope), o2 = order(wall2, [0, 0, 0], curvature);
+  const verdict: Order = o1 < -0.5 ? 'C-1' : o1 < SHRINKS1 ? 'C0' : o2 < SHRINKS2 ? 'C1' : 'C2';
+  return { steps, wall1, wall2, inside1, inside2, slope, curvature, jump1: rel(wall1[0]!, slope), jump2: rel(wall2[0]!, curvature), order1: exponent(wall1[0]!, wall1[2]!), order2: exponent(wall2[0]!, wall2[2]!), verdict };
+}
+
+export interface Isotropy {
+  /** The power's share in each of eight 22.5° sectors of direction, the first centred on the
+   * slice's first axis, averaged over the three slices (xy, xz, yz). */
+  sectors: number[];
+  /** The share in the sectors on the axes (0° and 90°): a quarter for an isotropic noise. */
+  axes: number;
+  /** The share along each of x, y and z (its sector in the two slices that hold it): 1/8 each
+   * for an isotropic noise; gradients with no z make z's next to nothing. */
+  along: [number, number, number];
+  /** Per slice: how much the power leans one way (0 round, 1 one line) and that way's angle in degrees. */
+  anisotropy: number[];
+  angle: number[];
+  verdict: 'isotropic' | 'axis-aligned' | 'directional';
+  /** For axis-aligned: the axis whose share is furthest from 1/8; for directional: the slice's plane and angle. */
+  detail: string;
+}
+
+/** Below this lean in every slice, a noise is round; Improved Noise's is about 0.1. */
+const ROUND = 0.25;
+/** The lean's angle within this of an axis (degrees) is the axis's. */
+const ON_AXIS = 11.25;
+const PLANES = ['xy', 'xz', 'yz'] as const;
+
+/** The power spectrum's sectors and lean, of one n × n slice. */
+function directions(power: Float64Array, n: number): { shares: number[]; lean: number; angle: number } {
+  const sectors = new Array<number>(8).fill(0);
+  let total = 0, xx = 0, yy = 0, xy = 0;
+  for (let j = 0; j < n; j++) {
+    const ky = j <= n / 2 ? j : j - n;
+    for (let i = 0; i < n; i++) {
+      const kx = i <= n / 2 ? i : i - n;
+      const r = Math.hypot(kx, ky);
+      // A disc, not the square: its corners are all diagonal. The first rings carry the window's leakage.
+      if (r < 3 || r > n / 2) continue;
+      const p = power[j * n + i]!;
+      const s = Math.round((Math.atan2(ky, kx) + Math.PI) / (Math.PI / 8)) % 8;
+      sectors[s]! += p;
+      total += p;
+      xx += (p * kx * kx) / (r * r);
+      yy += (p * ky * ky) / (r * r);
+      xy += (p * kx * ky) / (r * r);
+    }
+  }
+  const lean = Math.hypot(xx - yy, 2 * xy) / (xx + yy || 1);
+  const angle = (((0.5 * Math.atan2(2 * xy, xx - yy) * 180) / Math.PI) + 180) % 180;
+  return { shares: sectors.map((p) => p / (total || 1)), lean, angle };
+}
+
+/** From the power spectra (powerSpectrum2D) of three slices on the lattice's planes: xy, xz, yz, each n × n. */
+export function isotropy(spectra: Float64Array[], n = SLICE): Isotropy {
+  const d = spectra.map((p) => directions(p, n));
+  const sectors = [0, 1, 2, 3, 4, 5, 6, 7].map((k) => d.reduce((sum, x) => sum + x.shares[k]! / d.length, 0));
+  const [xy, xz, yz] = d.map((x) => x.shares) as [number[], number[], number[]];
+  const along: [number, number, number] = [(xy[0]! + xz[0]!) / 2, (xy[4]! + yz[0]!) / 2, (xz[4]! + yz[4]!) / 2];
+  // A slice that leans off the axes is one direction (an axis-aligned one leans on them in its
+  // slices); one that leans on an axis, with none off them, is the lattice's.
+  const onAxis = (angle: number): boolean => Math.min(angle, Math.abs(angle - 90), 180 - angle) <= ON_AXIS;
+  const leaning = d.map((x, i) => ({ ...x, i })).filter((x) => x.lean >= ROUND).sort((a, b) => b.lean - a.lean);
+  const off = leaning.find((x) => !onAxis(x.angle));
+  const far = [0, 1, 2].reduce((b, i) => (Math.abs(Math.log(along[i]! * 8)) > Math.abs(Math.log(along[b]! * 8)) ? i : b), 0);
+  const verdict = off ? 'directional' : leaning.length ? 'axis-aligned' : 'isotropic';
+  const detail = off ? `${off.angle.toFixed(0)}° in ${PLANES[off.i]}` : leaning.length ? `${'xyz'[far]} ${along[far]! < 1 / 8 ? 'lacks' : 'holds'} power (${(along[far]! * 100).toFixed(0)}%, 12.5% round)` : '';
+  return { sectors, axes: sectors[0]! + sectors[4]!, along, anisotropy: d.map((x) => x.lean), angle: d.map((x) => x.angle), verdict, detail };
+}
+
+export interface Band {
+  /** The noise's spectrum slope over its octaves' band (as the panel fits it), and the theory's. */
+  slope: number;
+  theory: number | null;
+  /** One octave of the basis: the power's share above twice its lattice frequency. */
+  high: number;
+  verdict: 'band-limited' | 'broadband';
+}
+
+/** Above twice the lattice frequency, a basis should have next to nothing: the next octave's band. */
+const HIGH_SHARE = 0.05;
+
+/** From the basis's band slice (n × n over BAND_CELLS cells) and the noise's own slice. */
+export function band(slice: ArrayLike<number>, noiseSlice: ArrayLike<number>, s: Settings, n = SLICE): Band {
+  const power = powerSpectrum2D(Float64Array.from(slice), n);
+  // Bins are cycles across the slice: twice the lattice frequency is 2 × BAND_CELLS.
+  const cut = 2 * BAND_CELLS;
+  let high = 0, total = 0;
+  for (let j = 0; j < n; j++) {
+    const ky = j <= n / 2 ? j : j - n;
+    for (let i = 0; i < n; i++) {
+      const kx = i <= n / 2 ? i : i - n;
+      const r = Math.hypot(kx, ky);
+      if (r < 1) continue;
+      total += power[j * n + i]!;
+      if (r > cut) high += power[j * n + i]!;
+    }
+  }
+  const a = analyse({ ...s }, SLOPE_N, SLOPE_EXTENT, [0, 0, 0], [], Float64Array.from(noiseSlice));
+  const share = high / (total || 1);
+  return { slope: a.slope, theory: a.theory, high: share, verdict: share < HIGH_SHARE ? 'band-limited' : 'broadband' };
+}
+
+export interface Lattice {
+  /** The standard deviation of the basis at lattice points, and at points anywhere. */
+  atLattice: number;
+  elsewhere: number;
+  ratio: number;
+  verdict: 'zero at the lattice' | 'peaks at the lattice' | 'no lattice signature';
+}
+
+function std(v: ArrayLike<number>, from = 0, to = v.length): { mean: number; std: number } {
+  let m = 0;
+  for (let i = from; i < to; i++) m += v[i]!;
+  m /= to - from;
+  let q = 0;
+  for (let i = from; i < to; i++) q += (v[i]! - m) ** 2;
+  return { mean: m, std: Math.sqrt(q / (to - from)) };
+}
+
+export function lattice(at: ArrayLike<number>, elsewhere: ArrayLike<number>): Lattice {
+  const a = std(at).std, b = std(elsewhere).std;
+  const ratio = a / (b || 1);
+  return { atLattice: a, elsewhere: b, ratio, verdict: ratio < 0.25 ? 'zero at the lattice' : ratio > 1.25 ? 'peaks at the lattice' : 'no lattice signature' };
+}
+
+export interface Range {
+  min: number;
+  max: number;
+  mean: number;
+  std: number;
+  /** The range the basis and fractal document, and the share of samples outside it. */
+  documented: [number, number];
+  outside: number;
+  inside: boolean;
+}
+
+/** The basis's documented range (±1, its README and its GLSL's header), under the fractal. */
+export function documentedRange(s: Settings): [number, number] {
+  return s.fractal === 'ridged' || s.fractal === 'turbulence' ? [0, 1] : [-1, 1];
+}
+
+export function range(v: ArrayLike<number>, s: Settings): Range {
+  let min = Infinity, max = -Infinity, out = 0;
+  const [lo, hi] = documentedRange(s);
+  for (let i = 0; i < v.length; i++) {
+    const x = v[i]!;
+    if (x < min) min = x;
+    if (x > max) max = x;
+    if (x < lo || x > hi) out++;
+  }
+  const m = std(v);
+  return { min, max, mean: m.mean, std: m.std, documented: [lo, hi], outside: out / v.length, inside: out === 0 };
+}
+
+export interface Tiling {
+  /** The period along each axis, in units; the largest |f(p) − f(p ± period)| over three axes. */
+  period: number;
+  largest: number;
+  verdict: 'tiles' | 'seams';
+}
+
+/** A seam a user could see is far above float32's error on the shifted points (≤ 10⁻⁴). */
+const SEAM = 1e-3;
+
+export function tiling(v: ArrayLike<number>, from: number, shift: number): Tiling {
+  let largest = 0;
+  for (let a = 1; a <= 3; a++) for (let i = 0; i < TILE_POINTS; i++) largest = Math.max(largest, Math.abs(v[from + a * TILE_POINTS + i]! - v[from + i]!));
+  return { period: shift, largest, verdict: largest <= SEAM ? 'tiles' : 'seams' };
+}
+
+export interface Measures {
+  range: Range;
+  continuity: Continuity;
+  isotropy: Isotropy;
+  band: Band;
+  lattice: Lattice;
+  tiling: Tiling | null;
+}
+
+/** Every measure, from the values at the plan's points. */
+export function measure(s: Settings, p: Plan, v: Values): Measures {
+  const slice = SLICE * SLICE;
+  const spectra = [0, 1, 2].map((k) => powerSpectrum2D(Float64Array.from({ length: slice }, (_, i) => v.slices[k * slice + i]!), SLICE));
+  return {
+    range: range(v.range, s),
+    continuity: continuity(v.lines),
+    isotropy: isotropy(spectra),
+    band: band(v.band, v.slope, s),
+    lattice: lattice(v.lattice, v.elsewhere),
+    tiling: p.shift ? tiling(v.tiles, 0, p.shift) : null,
+  };
+}
+
+/** One octave of the basis at frequency 1, as the basis's points are sampled. */
+export function basisSettings(s: Settings): Settings {
+  return { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0 };
+}
+
+/** A twin's values at the plan's points (src/noise): the basis's parts one octave, the noise's as set. */
+export function twinValues(s: Settings, p: Plan, offsets: Offsets = []): Values {
+  const perm = permutationTable(s.seed ?? 0);
+  const at = (points: Float64Array, spec: Fbm, o: Offsets): Float64Array => Float64Array.from({ length: points.length / 3 }, (_, i) => fbm(points[3 * i]!, points[3 * i + 1]!, points[3 * i + 2]!, spec, o));
+  const values = {} as Values;
+  for (const part of BASIS_PARTS) values[part] = at(p[part], { ...basisSettings(s), perm }, []);
+  for (const part of NOISE_PARTS) values[part] = at(p[part], { ...s, perm }, offsets);
+  return values;
+}

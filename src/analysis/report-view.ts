@@ -1,0 +1,130 @@
+// The analysis panel's Report view: the report card of the noise the panel shows, one row a
+// measure, measured again when the noise or its code changes. Its own chunk, with ./report.ts.
+import './report.css';
+import type { GpuSampler } from '../sampler';
+import { NOISE_INPUTS } from '../params';
+import type { Source } from '../object-noise';
+import { all, type ParamStore, type Unsubscribe } from '../store';
+import { makeReport, markdown, type Report } from './report';
+
+export class ReportView {
+  readonly element: HTMLElement;
+  private readonly status: HTMLElement;
+  private readonly table: HTMLTableSectionElement;
+  private readonly copy: HTMLButtonElement;
+  private readonly stopListening: Unsubscribe;
+  private running = false;
+  private pending = false;
+  private changedAt = performance.now();
+  private shown: Report | null = null;
+  private active = false;
+
+  constructor(
+    private readonly store: ParamStore,
+    parent: HTMLElement,
+    private readonly sampler: GpuSampler,
+    private readonly source: () => Source,
+    private readonly timeNow: () => number,
+  ) {
+    this.element = document.createElement('div');
+    this.element.className = 'report';
+    this.element.innerHTML = `<p class="report-status">Measuring…</p>
+      <table><thead><tr><th>Measure</th><th>Figure</th><th>Verdict</th><th>Improved Noise</th><th>Step</th></tr></thead><tbody></tbody></table>
+      <p><button type="button" class="copy-report">Copy report</button></p>`;
+    this.status = this.element.querySelector('.report-status')!;
+    this.table = this.element.querySelector('tbody')!;
+    this.copy = this.element.querySelector('.copy-report')!;
+    this.copy.addEventListener('click', () => this.copyMarkdown());
+    parent.append(this.element);
+    const inputs = [...(['planet', 'cloud'] as const).flatMap((g) => NOISE_INPUTS.map((k) => `${g}.${k}`)), 'view.mode', 'explorer.source'];
+    this.stopListening = all(inputs.map((path) => this.store.on(path, () => this.changed())));
+  }
+
+  /** Shown or hidden by the panel; shown, it measures what changed while hidden. */
+  show(on: boolean): void {
+    this.element.hidden = !on;
+    const was = this.active;
+    this.active = on;
+    if (on && (!was || this.pending)) this.changed();
+  }
+
+  private changed(): void {
+    this.changedAt = performance.now();
+    if (!this.active) {
+      this.pending = true;
+      return;
+    }
+    if (this.running) {
+      this.pending = true;
+      return;
+    }
+    this.pending = false;
+    void this.run();
+  }
+
+  private async run(): Promise<void> {
+    this.running = true;
+    this.status.textContent = 'Measuring…';
+    this.element.dataset.state = 'measuring';
+    const source = this.source();
+    try {
+      const report = await makeReport(this.sampler, this.store.params, source, this.timeNow());
+      if (!this.pending) this.render(report);
+    } catch (err) {
+      this.status.textContent = `Report failed: ${err instanceof Error ? err.message : String(err)}`;
+      this.element.dataset.state = 'failed';
+    } finally {
+      this.running = false;
+      if (this.pending && this.active) this.changed();
+    }
+  }
+
+  private render(r: Report): void {
+    this.shown = r;
+    this.status.textContent = `The ${r.source}'s noise: ${r.noise}. Measured in ${Math.round(r.ms)} ms.`;
+    const base = `${location.origin}${location.pathname}`;
+    const rows = r.rows.flatMap((x) => {
+      const tr = document.createElement('tr');
+      tr.className = x.meets ? 'meets' : 'misses';
+      tr.dataset.measure = x.measure;
+      for (const text of [x.measure, x.figure, `${x.meets ? '✓' : '✗'} ${x.verdict}`, x.reference]) {
+        const td = document.createElement('td');
+        td.textContent = text;
+        tr.append(td);
+      }
+      const step = document.createElement('td');
+      if (x.step) {
+        const a = document.createElement('a');
+        a.href = `${base}?step=${encodeURIComponent(x.step)}`;
+        a.textContent = x.step;
+        step.append(a);
+      } else step.textContent = '—';
+      tr.append(step);
+      const why = document.createElement('tr');
+      why.className = 'why';
+      const td = document.createElement('td');
+      td.colSpan = 5;
+      td.textContent = x.why;
+      why.append(td);
+      return [tr, why];
+    });
+    this.table.replaceChildren(...rows);
+    this.element.dataset.state = 'shown';
+    this.element.dataset.shown = JSON.stringify({ source: r.source, noise: r.noise, basis: r.settings.basis });
+    this.element.dataset.verdicts = JSON.stringify(Object.fromEntries(r.rows.map((x) => [x.measure, x.verdict])));
+    this.element.dataset.latencyMs = String(Math.round(performance.now() - this.changedAt));
+  }
+
+  /** The table as Markdown, to the clipboard (and kept on the element for whoever cannot reach it). */
+  private copyMarkdown(): void {
+    if (!this.shown) return;
+    const text = markdown(this.shown, `${location.origin}${location.pathname}`);
+    this.element.dataset.markdown = text;
+    navigator.clipboard?.writeText(text).catch(() => console.warn('[noise-lab] could not reach the clipboard; noiseLab.report(source) returns the same report'));
+  }
+
+  dispose(): void {
+    this.stopListening();
+    this.element.remove();
+  }
+}

@@ -1,0 +1,229 @@
+// The report card (issue 28): an object's noise sampled on the GPU by the app's sampler, a part
+// at a time so the frames go on between them, and measured in a worker (./report-worker.ts)
+// against Improved Noise's float64 twin at the same points. Its own chunk: fetched when the
+// Report view opens or noiseLab.report() is called.
+import type { GpuSampler } from '../sampler';
+import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
+import type { Params } from '../params';
+import { BASIS_PARTS, NOISE_PARTS, basisSettings, plan, type Measures, type Part, type Settings } from './measures';
+import type { ReportRequest, ReportResult } from './report-worker';
+
+export interface Cost {
+  /** ns a sample of the noise as set on this machine's GPU, and of Improved Noise under the same fractal. */
+  nsPerSample: number;
+  reference: number;
+}
+
+export interface Row {
+  measure: string;
+  figure: string;
+  verdict: string;
+  /** Improved Noise's own verdict, and whether this noise meets it. */
+  reference: string;
+  meets: boolean;
+  why: string;
+  /** The lecture's step that shows it (?step=), or null. */
+  step: string | null;
+}
+
+export interface Report extends Measures {
+  source: Source;
+  /** The basis in words, with the controls that shape it; and the fractal. */
+  noise: string;
+  settings: Settings;
+  cost: Cost;
+  /** Improved Noise's measures at the same points (one octave; the noise rows with this fractal). */
+  reference: Measures;
+  rows: Row[];
+  /** Wall ms from the call to the answer, and of its parts: sampling, timing the cost, measuring. */
+  ms: number;
+  phases: { sample: number; cost: number; measure: number };
+}
+
+/** The most points one sampler call takes here: about 8 ms of Improved Noise on SwiftShader. */
+const CHUNK = 32768;
+/** The cost, as the bench takes it: the slope between 1 and 5 evaluations a point, the median
+ * of 3 rounds; each round times Improved Noise under the same fractal too, so that both meet the
+ * same load (this machine's two cores are shared). */
+const COST_POINTS = 2048;
+const COST_REPEATS = [1, 5] as const;
+const COST_ROUNDS = 3;
+
+/** Let the page draw a frame between sampler calls. */
+const yieldFrame = (): Promise<void> => new Promise((r) => setTimeout(r, 0));
+
+let worker: Worker | null = null;
+let sent = 0;
+const waiting = new Map<number, { resolve: (r: ReportResult) => void; reject: (e: Error) => void }>();
+
+function measurer(): Worker {
+  if (worker) return worker;
+  const w = (worker = new Worker(new URL('./report-worker.ts', import.meta.url), { type: 'module' }));
+  w.onmessage = (e: MessageEvent<{ id: number; result?: ReportResult; error?: string }>) => {
+    const job = waiting.get(e.data.id);
+    waiting.delete(e.data.id);
+    if (e.data.result) job?.resolve(e.data.result);
+    else job?.reject(new Error(e.data.error ?? 'the report worker failed'));
+  };
+  w.onerror = (e) => {
+    for (const job of waiting.values()) job.reject(new Error(`the report worker failed: ${e.message}`));
+    waiting.clear();
+    worker = null;
+  };
+  return w;
+}
+
+async function sampleAll(sampler: GpuSampler, noise: ObjectNoise, points: Float64Array): Promise<Float32Array> {
+  const out = new Float32Array(points.length / 3);
+  for (let i = 0; i < out.length; i += CHUNK) {
+    const n = Math.min(CHUNK, out.length - i);
+    out.set(sampler.sampleNoise(noise, Float32Array.from(points.subarray(3 * i, 3 * (i + n)))), i);
+    await yieldFrame();
+  }
+  return out;
+}
+
+/** ns a sample of each noise: the slope between two repeat counts, the median over rounds. */
+async function nsPerSample(sampler: GpuSampler, noises: ObjectNoise[]): Promise<number[]> {
+  const [lo, hi] = COST_REPEATS;
+  const slopes = noises.map((): number[] => []);
+  for (let round = 0; round < COST_ROUNDS; round++) {
+    for (const [i, noise] of noises.entries()) {
+      const a = sampler.timeNoise(noise, COST_POINTS, lo);
+      const b = sampler.timeNoise(noise, COST_POINTS, hi);
+      slopes[i]!.push(((b - a) / ((hi - lo) * COST_POINTS)) * 1e6);
+      await yieldFrame();
+    }
+  }
+  return slopes.map((s) => s.sort((x, y) => x - y)[COST_ROUNDS >> 1]!);
+}
+
+/** The basis and fractal in words. */
+export function describe(s: Settings, code: string | null): string {
+  const basis =
+    s.basis === 'value' ? `value (${s.interpolation ?? 'quintic'})`
+    : s.basis === 'worley' ? `worley ${s.worleyReturn ?? 'f1'} ${s.distance ?? 'euclidean'}, jitter ${s.jitter ?? 1}`
+    : s.basis === 'gabor' ? `gabor ${s.isotropic ? 'isotropic' : `anisotropic ${(((s.orientation ?? 0) * 180) / Math.PI).toFixed(0)}°`}, F0 ${s.gaborFrequency ?? 2}`
+    : s.basis === 'custom' ? `custom (${code === null ? 'no code' : `${code.split('\n').length} lines`})`
+    : s.basis ?? 'perlin';
+  const fractal = `${s.fractal ?? 'fbm'}, ${s.octaves} octave${s.octaves === 1 ? '' : 's'}${s.warp ? `, warp ${s.warp}` : ''}${s.period ? `, period ${s.period}` : ''}`;
+  return `${basis}; ${fractal}`;
+}
+
+/** The object's noise's report card, as its controls (and code) set it now, at scene time `time`. */
+export async function makeReport(sampler: GpuSampler, params: Params, source: Source, time = 0): Promise<Report> {
+  const start = performance.now();
+  const noise = objectNoise(params, source, time);
+  const settings = noise.settings;
+  const p = plan(settings, noise.tile);
+  // The basis alone, one octave at frequency 1, still: what its cells and lattice show.
+  const basis: ObjectNoise = { ...noise, settings: basisSettings(settings), offsets: [] };
+  const values = {} as Record<Part, Float32Array>;
+  for (const part of BASIS_PARTS) values[part] = await sampleAll(sampler, basis, p[part]);
+  for (const part of NOISE_PARTS) values[part] = await sampleAll(sampler, noise, p[part]);
+  const sampled = performance.now();
+  const [ns, reference] = (await nsPerSample(sampler, [noise, { ...noise, settings: { ...settings, basis: 'perlin' }, code: null }])) as [number, number];
+  const timed = performance.now();
+  const id = ++sent;
+  const request: ReportRequest = { id, settings, tile: noise.tile, offsets: noise.offsets, values };
+  const result = await new Promise<ReportResult>((resolve, reject) => {
+    waiting.set(id, { resolve, reject });
+    measurer().postMessage(request, Object.values(values).map((v) => v.buffer));
+  });
+  const cost = { nsPerSample: ns, reference };
+  const partial = { ...result.measures, source, noise: describe(settings, noise.code), settings, cost, reference: result.reference };
+  const end = performance.now();
+  return { ...partial, rows: rows(partial), ms: end - start, phases: { sample: sampled - start, cost: timed - sampled, measure: end - timed } };
+}
+
+const fmt = (v: number, digits = 2): string => (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');
+const pct = (v: number): string => `${(100 * v).toFixed(v < 0.01 ? 2 : 1)}%`;
+const ORDER = ['C-1', 'C0', 'C1', 'C2'];
+const order = (o: string): string => (o === 'C-1' ? 'discontinuous' : o);
+
+/** The table: one row a measure, each against Improved Noise's own verdict. */
+export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
+  const ref = r.reference;
+  const c = r.continuity, i = r.isotropy, b = r.band, l = r.lattice, g = r.range;
+  const out: Row[] = [
+    {
+      measure: 'Range',
+      figure: `${fmt(g.min)} to ${fmt(g.max)}, mean ${fmt(g.mean)}, std ${fmt(g.std)} (documented ${fmt(g.documented[0], 0)} to ${fmt(g.documented[1], 0)})`,
+      verdict: g.inside ? 'inside' : `${pct(g.outside)} outside`,
+      reference: ref.range.inside ? 'inside' : `${pct(ref.range.outside)} outside`,
+      meets: g.inside,
+      why: 'Heights, densities and palettes are set for the documented range: beyond it they clip.',
+      step: 'Value noise, cubic',
+    },
+    {
+      measure: 'Continuity',
+      figure: `jump in f′ ${fmt(c.jump1, 3)}, in f″ ${fmt(c.jump2, 3)} of their size inside; as h shrinks 4×, they scale as h^${fmt(c.order1, 1)} and h^${fmt(c.order2, 1)}`,
+      verdict: order(c.verdict),
+      reference: order(ref.continuity.verdict),
+      meets: ORDER.indexOf(c.verdict) >= ORDER.indexOf(ref.continuity.verdict),
+      why: 'A jump in f′ creases the surface at every cell wall; a jump in f″ shows in its shading and normals.',
+      step: 'Value noise, quintic',
+    },
+    {
+      measure: 'Isotropy',
+      figure: `axes ${pct(i.axes)} (25% round); along x, y, z ${i.along.map(pct).join(', ')}; lean ${fmt(Math.max(...i.anisotropy))}`,
+      verdict: i.detail ? `${i.verdict}: ${i.detail}` : i.verdict,
+      reference: ref.isotropy.verdict,
+      meets: i.verdict === 'isotropic',
+      why: 'Power gathered on the axes draws the lattice: streaks and grid lines a viewer finds at once.',
+      step: 'Simplex',
+    },
+    {
+      measure: 'Band',
+      figure: `slope ${fmt(b.slope)}${b.theory === null ? '' : ` (theory ${fmt(b.theory)})`}; ${pct(b.high)} above twice the lattice frequency`,
+      verdict: b.verdict,
+      reference: ref.band.verdict,
+      meets: b.verdict === 'band-limited',
+      why: 'An octave must stay in its band, or the fractal’s octaves overlap and the finest alias into pixels.',
+      step: 'White noise',
+    },
+    {
+      measure: 'Lattice',
+      figure: `spread ${fmt(l.atLattice, 3)} at lattice points, ${fmt(l.elsewhere, 3)} elsewhere (× ${fmt(l.ratio)})`,
+      verdict: l.verdict,
+      reference: ref.lattice.verdict,
+      meets: l.verdict !== 'peaks at the lattice',
+      why: 'Extremes that sit on the lattice points make the grid visible: value noise’s blocky look.',
+      step: 'Perlin noise',
+    },
+  ];
+  const t = r.tiling;
+  out.push({
+    measure: 'Tiling',
+    figure: t ? `largest difference ${t.largest.toExponential(1)} across the period (${fmt(t.period)} units)` : 'no Period set',
+    verdict: t ? t.verdict : '—',
+    reference: ref.tiling ? ref.tiling.verdict : '—',
+    meets: !t || t.verdict === 'tiles',
+    why: 'A texture that repeats must match across its edge, or the seam shows on every tile.',
+    step: null,
+  });
+  out.push({
+    measure: 'Cost',
+    figure: `${r.cost.nsPerSample.toFixed(0)} ns a sample on this GPU`,
+    verdict: `${fmt(r.cost.nsPerSample / r.cost.reference)} × Improved Noise`,
+    reference: `${r.cost.reference.toFixed(0)} ns`,
+    meets: r.cost.nsPerSample <= 1.5 * r.cost.reference,
+    why: 'Every sample of every octave, on every vertex and every step of the cloud’s march, pays it.',
+    step: 'Value noise, cubic',
+  });
+  return out;
+}
+
+const cell = (s: string): string => s.replace(/\|/g, '\\|');
+
+/** The table as Markdown, with the lecture's steps as links relative to the app's address. */
+export function markdown(r: Pick<Report, 'rows' | 'noise' | 'source'>, base = ''): string {
+  const link = (step: string | null): string => (step ? `[${step}](${base}?step=${encodeURIComponent(step)})` : '—');
+  return [
+    `Report card: the ${r.source}'s noise, ${r.noise}`,
+    '',
+    '| Measure | Figure | Verdict | Improved Noise | Why it matters | Step |',
+    '| --- | --- | --- | --- | --- | --- |',
+    ...r.rows.map((x) => `| ${x.measure} | ${cell(x.figure)} | ${x.meets ? '✓' : '✗'} ${cell(x.verdict)} | ${cell(x.reference)} | ${cell(x.why)} | ${link(x.step)} |`),
+  ].join('\n');
+}
