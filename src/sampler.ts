@@ -67,9 +67,14 @@ export class GpuSampler {
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.Camera();
   private readonly quad: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
-  /** The timing runs (SAMPLE_REPEAT) have a material of their own, so that neither program is
-   * thrown away and compiled again (about a second on SwiftShader) each time a cost is measured. */
-  private readonly materials: Record<'highp' | 'mediump' | 'timing', THREE.ShaderMaterial>;
+  private readonly materials: Record<'highp' | 'mediump', THREE.ShaderMaterial>;
+  /** The timing runs' materials, by lane and by whether they repeat (SAMPLE_REPEAT): each keeps its
+   * program, so that timing two noises in turn compiles nothing again (about a second a program on
+   * SwiftShader). Lane 0 without repeats is the highp material itself. */
+  private readonly lanes = new Map<string, THREE.ShaderMaterial>();
+  private readonly make: () => THREE.ShaderMaterial;
+  /** The user's code the next runs carry (withCode), or none. */
+  private code: string | null = null;
   private readonly perm = new PermTextures(0);
   private permSeed = 0;
 
@@ -102,7 +107,8 @@ export class GpuSampler {
         depthWrite: false,
         blending: THREE.NoBlending,
       });
-    this.materials = { highp: make(false), mediump: make(true), timing: make(false) };
+    this.materials = { highp: make(false), mediump: make(true) };
+    this.make = () => make(false);
     this.quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), this.materials.highp);
     this.quad.frustumCulled = false;
     this.scene.add(this.quad);
@@ -121,10 +127,10 @@ export class GpuSampler {
   }
 
   /** Wall ms of one run of an object's noise (its code included) `repeat` times at `count` of
-   * time()'s points; a first run at a few points compiles what needs compiling. */
-  timeNoise(noise: ObjectNoise, count: number, repeat: number): number {
+   * time()'s points, on timing lane `lane`; a first run at a few points compiles what needs compiling. */
+  timeNoise(noise: ObjectNoise, count: number, repeat: number, lane = 0): number {
     const s = noise.settings;
-    const go = (points: Float32Array): Float32Array => this.withCode(noise.code, () => this.run('fbm', points, { ...s, return: s.worleyReturn }, { ...noise, repeat }));
+    const go = (points: Float32Array): Float32Array => this.withCode(noise.code, () => this.run('fbm', points, { ...s, return: s.worleyReturn }, { ...noise, repeat, lane }));
     go(timingPoints(16));
     const points = timingPoints(count);
     const start = performance.now();
@@ -138,8 +144,7 @@ export class GpuSampler {
     if (typeof period !== 'number' || !Number.isInteger(period) || period < 0 || period > 256) throw new RangeError(`sample: period must be a whole number of lattice cells from 0 (none) to 256, not ${String(period)}`);
     if ((options.basis as string) === 'custom') throw new RangeError("sample: the custom basis is an object's own code: sample 'planet' or 'cloud' with their basis custom");
     if (period && (fn === 'simplex' || options.basis === 'simplex')) throw new RangeError('sample: simplex noise does not tile (its skewed lattice does not repeat along the axes), so it takes no period');
-    setUserCode(this.materials.highp, null);
-    setUserCode(this.materials.timing, null);
+    this.code = null;
     return this.run(fn, points, options, { lattice: period, tile: period > 0, offsets: [], repeat });
   }
 
@@ -158,20 +163,28 @@ export class GpuSampler {
     const how = { lattice: noise.lattice, tile: false, offsets: [] };
     const basis = this.withCode(noise.code, () => this.run('fbm', points, { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0, return: s.worleyReturn }, how));
     const options: SampleOptions = { interpolation: s.interpolation, seed: s.seed, return: s.worleyReturn, distance: s.distance, jitter: s.jitter };
-    setUserCode(this.materials.highp, null);
+    this.code = null;
     const built = this.run(COMPARE_FUNCTIONS[compare], points, options, how);
     return basis.map((v, i) => v - built[i]!);
   }
 
-  /** The code stays on the material after the call (the built-in paths take it off), so a
+  /** The code stays on the materials after the call (the built-in paths take it off), so a
    * report's many calls on the same code compile it once. */
   private withCode(code: string | null, fn: () => Float32Array): Float32Array {
-    setUserCode(this.materials.highp, code);
-    setUserCode(this.materials.timing, code);
+    this.code = code;
     return fn();
   }
 
-  private run(fn: SampleFunction, points: Float32Array, options: SampleOptions, how: { lattice: number; tile: boolean; offsets: Offsets; repeat?: number }): Float32Array {
+  private material(precision: SampleOptions['precision'], repeat: number, lane: number): THREE.ShaderMaterial {
+    if (precision === 'mediump') return this.materials.mediump;
+    if (lane === 0 && repeat <= 1) return this.materials.highp;
+    const key = `${lane}:${repeat > 1}`;
+    let m = this.lanes.get(key);
+    if (!m) this.lanes.set(key, (m = this.make()));
+    return m;
+  }
+
+  private run(fn: SampleFunction, points: Float32Array, options: SampleOptions, how: { lattice: number; tile: boolean; offsets: Offsets; repeat?: number; lane?: number }): Float32Array {
     const f = SAMPLE_FUNCTIONS.indexOf(fn);
     if (f < 0) throw new RangeError(`sample: unknown function ${JSON.stringify(fn)}; expected one of ${SAMPLE_FUNCTIONS.join(', ')}`);
     if (!(points instanceof Float32Array) || points.length % 3 !== 0) throw new TypeError('sample: points must be a Float32Array of x, y, z triples');
@@ -179,8 +192,10 @@ export class GpuSampler {
     if (count === 0) return new Float32Array(0);
     if (count > MAX_POINTS) throw new RangeError(`sample: at most ${MAX_POINTS} points at a time`);
 
-    const { lattice: period, tile, repeat = 1 } = how;
-    const material = this.materials[options.precision === 'mediump' ? 'mediump' : repeat > 1 ? 'timing' : 'highp'];
+    const { lattice: period, tile, repeat = 1, lane = 0 } = how;
+    const material = this.material(options.precision, repeat, lane);
+    // Only the highp materials carry code: the sine hash's mediump one never has a custom basis.
+    if (material !== this.materials.mediump) setUserCode(material, this.code);
     const u = material.uniforms;
     u.uOctaves!.value = options.octaves ?? 8;
     u.uPersistence!.value = options.persistence ?? 0.5;
@@ -265,7 +280,7 @@ export class GpuSampler {
     this.quad.geometry.dispose();
     this.materials.highp.dispose();
     this.materials.mediump.dispose();
-    this.materials.timing.dispose();
+    for (const m of this.lanes.values()) m.dispose();
     this.perm.dispose();
   }
 }

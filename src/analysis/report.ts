@@ -89,8 +89,9 @@ async function nsPerSample(sampler: GpuSampler, noises: ObjectNoise[]): Promise<
   const slopes = noises.map((): number[] => []);
   for (let round = 0; round < COST_ROUNDS; round++) {
     for (const [i, noise] of noises.entries()) {
-      const a = sampler.timeNoise(noise, COST_POINTS, lo);
-      const b = sampler.timeNoise(noise, COST_POINTS, hi);
+      // A lane each: the two noises' programs stay compiled side by side.
+      const a = sampler.timeNoise(noise, COST_POINTS, lo, i);
+      const b = sampler.timeNoise(noise, COST_POINTS, hi, i);
       slopes[i]!.push(((b - a) / ((hi - lo) * COST_POINTS)) * 1e6);
       await yieldFrame();
     }
