@@ -5,7 +5,7 @@ import type { GpuSampler } from '../sampler';
 import { NOISE_INPUTS } from '../params';
 import type { Source } from '../object-noise';
 import { all, type ParamStore, type Unsubscribe } from '../store';
-import { makeReport, markdown, type Report } from './report';
+import { makeReport, mark, markdown, type Report } from './report';
 
 export class ReportView {
   readonly element: HTMLElement;
@@ -85,9 +85,9 @@ export class ReportView {
     const base = `${location.origin}${location.pathname}`;
     const rows = r.rows.flatMap((x) => {
       const tr = document.createElement('tr');
-      tr.className = x.meets ? 'meets' : 'misses';
+      tr.className = x.meets === null ? '' : x.meets ? 'meets' : 'misses';
       tr.dataset.measure = x.measure;
-      for (const text of [x.measure, x.figure, `${x.meets ? '✓' : '✗'} ${x.verdict}`, x.reference]) {
+      for (const text of [x.measure, x.figure, `${mark(x)}${x.verdict}`, x.reference]) {
         const td = document.createElement('td');
         td.textContent = text;
         tr.append(td);

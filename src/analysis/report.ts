@@ -18,9 +18,9 @@ export interface Row {
   measure: string;
   figure: string;
   verdict: string;
-  /** Improved Noise's own verdict, and whether this noise meets it. */
+  /** Improved Noise's own verdict, and whether this noise meets it (null: nothing to judge, no Period set). */
   reference: string;
-  meets: boolean;
+  meets: boolean | null;
   why: string;
   /** The lecture's step that shows it (?step=), or null. */
   step: string | null;
@@ -199,7 +199,7 @@ export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
     figure: t ? `largest difference ${t.largest.toExponential(1)} across the period (${fmt(t.period)} units)` : 'no Period set',
     verdict: t ? t.verdict : '—',
     reference: ref.tiling ? ref.tiling.verdict : '—',
-    meets: !t || t.verdict === 'tiles',
+    meets: t ? t.verdict === 'tiles' : null,
     why: 'A texture that repeats must match across its edge, or the seam shows on every tile.',
     step: null,
   });
@@ -216,6 +216,8 @@ export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
 }
 
 const cell = (s: string): string => s.replace(/\|/g, '\\|');
+/** ✓ where the noise meets Improved Noise's verdict, ✗ where not, nothing where there is none. */
+export const mark = (r: Row): string => (r.meets === null ? '' : r.meets ? '✓ ' : '✗ ');
 
 /** The table as Markdown, with the lecture's steps as links relative to the app's address. */
 export function markdown(r: Pick<Report, 'rows' | 'noise' | 'source'>, base = ''): string {
@@ -225,6 +227,6 @@ export function markdown(r: Pick<Report, 'rows' | 'noise' | 'source'>, base = ''
     '',
     '| Measure | Figure | Verdict | Improved Noise | Why it matters | Step |',
     '| --- | --- | --- | --- | --- | --- |',
-    ...r.rows.map((x) => `| ${x.measure} | ${cell(x.figure)} | ${x.meets ? '✓' : '✗'} ${cell(x.verdict)} | ${cell(x.reference)} | ${cell(x.why)} | ${link(x.step)} |`),
+    ...r.rows.map((x) => `| ${x.measure} | ${cell(x.figure)} | ${mark(x)}${cell(x.verdict)} | ${cell(x.reference)} | ${cell(x.why)} | ${link(x.step)} |`),
   ].join('\n');
 }

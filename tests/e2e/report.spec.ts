@@ -1,0 +1,98 @@
+// The report card (issue 28) on the GPU: the panel's Report view following the basis and the
+// user's code, and noiseLab.report's JSON. The measures' math is checked on the twins in
+// tests/unit/report.test.ts; here, that the GPU's samples reach it and the table follows.
+import { readFileSync } from 'node:fs';
+import { expect, test, type Page } from '@playwright/test';
+import { TEMPLATES } from '../../src/custom/templates';
+import { openApp, watch } from './helpers';
+
+test.use({ viewport: { width: 1280, height: 720 } });
+
+const IMPROVED = readFileSync(new URL('./fixtures/improved-noise.glsl', import.meta.url), 'utf8');
+/** The fixture with the 3t² − 2t³ fade, and with every gradient (±1, ±1, 0). */
+const SMOOTHSTEP = IMPROVED.replace('return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);', 'return t * t * (3.0 - 2.0 * t);');
+const FLAT = IMPROVED.replace(/float grad\(int hash, float x, float y, float z\) \{[\s\S]*?\n\}/, 'float grad(int hash, float x, float y, float z) {\n  return ((hash & 1) == 0 ? x : -x) + ((hash & 2) == 0 ? y : -y);\n}');
+const WHITE = TEMPLATES.find((t) => t.name === 'White noise')!.code;
+
+const report = (page: Page) => page.locator('#analysis .report');
+const verdicts = async (page: Page): Promise<Record<string, string>> => JSON.parse((await report(page).getAttribute('data-verdicts')) ?? '{}') as Record<string, string>;
+
+/** Wait for the table to show the noise described by `noise` (the report's own words). */
+async function shows(page: Page, noise: RegExp): Promise<Record<string, string>> {
+  await expect(report(page)).toHaveAttribute('data-shown', noise, { timeout: 30_000 });
+  await expect(report(page)).toHaveAttribute('data-state', 'shown');
+  return verdicts(page);
+}
+
+test('the Report view measures the planet\'s noise, follows its basis, and copies the table as Markdown', async ({ page }) => {
+  expect(SMOOTHSTEP).not.toBe(IMPROVED);
+  const w = watch(page);
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16');
+  await page.locator('#analysis .view-report').click();
+  const perlin = await shows(page, /perlin; fbm, 6 octaves/);
+  expect(perlin).toMatchObject({ Continuity: 'C2', Isotropy: 'isotropic', Band: 'band-limited', Lattice: 'zero at the lattice', Range: 'inside', Tiling: '—' });
+  await expect(page.locator('#analysis canvas.spectrum')).toBeHidden();
+  await expect(report(page).locator('tbody tr[data-measure]')).toHaveCount(7);
+  // Each row's step opens that step of the lecture.
+  await expect(report(page).locator('tr[data-measure="Continuity"] a')).toHaveAttribute('href', /\?step=Value%20noise%2C%20quintic$/);
+
+  await page.evaluate(() => (window.noiseLab!.set('planet.basis', 'value'), window.noiseLab!.set('planet.interpolation', 'linear')));
+  const linear = await shows(page, /value \(linear\)/);
+  expect(linear).toMatchObject({ Continuity: 'C0', Lattice: 'peaks at the lattice' });
+  await page.evaluate(() => window.noiseLab!.set('planet.interpolation', 'cosine'));
+  expect((await shows(page, /value \(cosine\)/)).Continuity).toBe('C1');
+  await expect(report(page).locator('tr[data-measure="Continuity"]')).toHaveClass('misses');
+
+  await report(page).locator('.copy-report').click();
+  const md = (await report(page).getAttribute('data-markdown')) ?? '';
+  expect(md).toContain("Report card: the planet's noise, value (cosine); fbm, 6 octaves");
+  expect(md).toMatch(/\| Continuity \| .* \| ✗ C1 \| C2 \|/);
+  expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(9);
+
+  // Back to the spectrum: the table stops, the spectrum shows.
+  await page.locator('#analysis .view-spectrum').click();
+  await expect(page.locator('#analysis canvas.spectrum')).toBeVisible();
+  await expect(report(page)).toBeHidden();
+  expect(w.errors).toEqual([]);
+});
+
+test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradients (±1, ±1, 0) lean on the axes; the console API returns the JSON', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16&planet.basis=custom');
+  const submit = (code: string) => page.evaluate((c) => window.noiseLab!.app.custom.submit('planet', c), code);
+  expect(await submit(IMPROVED)).toBe(true);
+  await page.locator('#analysis .view-report').click();
+  const own = await shows(page, /^\{"source":"planet","noise":"custom/);
+  expect(own).toMatchObject({ Continuity: 'C2', Isotropy: 'isotropic', Lattice: 'zero at the lattice' });
+
+  expect(await submit(SMOOTHSTEP)).toBe(true);
+  await expect.poll(async () => (await verdicts(page)).Continuity, { timeout: 30_000 }).toBe('C1');
+  expect(await submit(FLAT)).toBe(true);
+  await expect.poll(async () => (await verdicts(page)).Isotropy, { timeout: 30_000 }).toMatch(/^axis-aligned: z lacks power/);
+  expect((await verdicts(page)).Continuity).toBe('C2');
+
+  // The JSON: white noise fails the band and is not even continuous; a steady report is quick.
+  expect(await submit(WHITE)).toBe(true);
+  const r = await page.evaluate(async () => {
+    const a = await window.noiseLab!.report('planet');
+    const b = await window.noiseLab!.report('planet');
+    return { band: a.band, order: a.continuity.verdict, reference: a.reference.band.verdict, ms: b.ms, rows: a.rows.length };
+  });
+  expect(r.order).toBe('C-1');
+  expect(r.band.verdict).toBe('broadband');
+  expect(r.band.high).toBeGreaterThan(0.7);
+  expect(r.reference).toBe('band-limited');
+  expect(r.rows).toBe(7);
+  // 0.5 s here with the machine to itself; twice that while another checkout's tests share its two cores.
+  expect(r.ms).toBeLessThan(1000);
+  await expect(page.evaluate(() => window.noiseLab!.report('sky' as 'planet'))).rejects.toThrow(/'planet' or 'cloud'/);
+});
+
+test('a Period: the report finds the noise tiles, on the GPU to float32', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16&planet.period=8');
+  const t = await page.evaluate(async () => (await window.noiseLab!.report('planet')).tiling);
+  expect(t).not.toBeNull();
+  expect(t!.verdict).toBe('tiles');
+  expect(t!.largest).toBeLessThan(1e-4);
+  // Planet frequency 1.4 by default: the period in units is 8 / 1.4.
+  expect(t!.period).toBeCloseTo(8 / 1.4, 5);
+});
