@@ -81,6 +81,10 @@ describe('continuity at the cell walls', () => {
     // The creases are not on the walls: the largest jump inside keeps its size as h shrinks.
     expect(worley.inside1[2]! / worley.inside1[0]!).toBeLessThan(1.5);
     expect(order(twin({ basis: 'simplex' }))).toBe('C2');
+    // Creases a quarter cell from every wall, smooth at the walls: only the lines' insides see them.
+    const creased = continuity(at(P.lines, (x) => Math.abs(Math.sin(2 * Math.PI * (x - 0.25)))));
+    expect(creased.verdict).toBe('C0');
+    expect(creased.order1).toBeGreaterThan(1.5);
   });
 
   it('finds white noise discontinuous', () => {

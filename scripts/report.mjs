@@ -1,0 +1,74 @@
+// The README's report cards of the built-in bases side by side, from noiseLab.report() in the
+// built app (`npm run docs:report`): written between its <!-- report --> and <!-- /report --> lines.
+import { chromium } from '@playwright/test';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { preview } from 'vite';
+
+/** The planet's own noise (its defaults: fBm, 6 octaves, frequency 1.4) over each basis. */
+const CASES = [
+  ['Improved Noise (perlin)', { 'planet.basis': 'perlin' }],
+  ['value, linear', { 'planet.basis': 'value', 'planet.interpolation': 'linear' }],
+  ['value, cosine', { 'planet.basis': 'value', 'planet.interpolation': 'cosine' }],
+  ['value, cubic', { 'planet.basis': 'value', 'planet.interpolation': 'cubic' }],
+  ['value, quintic', { 'planet.basis': 'value', 'planet.interpolation': 'quintic' }],
+  ['simplex', { 'planet.basis': 'simplex' }],
+  ['worley f1', { 'planet.basis': 'worley' }],
+  ['gabor, isotropic', { 'planet.basis': 'gabor', 'planet.gaborDirections': 'isotropic' }],
+  ['gabor, anisotropic 30°', { 'planet.basis': 'gabor', 'planet.gaborDirections': 'anisotropic', 'planet.orientation': 30 }],
+  ['Improved Noise, period 8', { 'planet.basis': 'perlin', 'planet.period': 8 }],
+];
+
+const f = (v, d = 2) => v.toFixed(d).replace('-', '−');
+const pct = (v) => `${(100 * v).toFixed(v < 0.01 ? 2 : 1)}%`;
+
+/** One line of the table: each measure's verdict and the figure it rests on. */
+function line(name, r) {
+  const c = r.continuity, i = r.isotropy, b = r.band, l = r.lattice, g = r.range, t = r.tiling;
+  const cells = [
+    `**${name}**`,
+    `${g.inside ? 'inside' : `${pct(g.outside)} outside`}: ${f(g.min)} to ${f(g.max)}, std ${f(g.std)}`,
+    `**${c.verdict === 'C-1' ? 'discontinuous' : c.verdict}**: f′ jump ${f(c.jump1, 3)}, f″ jump ${f(c.jump2, 3)} ∝ h^${f(c.order2, 1)}`,
+    `${i.verdict}${i.detail ? ` (${i.detail})` : ''}, lean ${f(Math.max(...i.anisotropy))}`,
+    `${b.verdict}: ${pct(b.high)} above 2× lattice; slope ${f(b.slope)}`,
+    `${l.verdict} (× ${f(l.ratio)})`,
+    t ? `${t.verdict}: ${t.largest.toExponential(1)}` : '—',
+    `${r.cost.nsPerSample.toFixed(0)} ns (${f(r.cost.nsPerSample / r.cost.reference)} ×)`,
+  ];
+  return `| ${cells.join(' | ')} |`;
+}
+
+const server = await preview({ preview: { port: 0, host: '127.0.0.1' } });
+const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+const browser = await chromium.launch({ executablePath, args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--disable-background-networking'] });
+const lines = [];
+try {
+  const page = await browser.newPage({ viewport: { width: 320, height: 200 } });
+  await page.goto(server.resolvedUrls.local[0] + '?t=1&cloud.enabled=false&planet.detail=16');
+  await page.waitForFunction(() => window.noiseLab && Number(document.querySelector('#scene')?.dataset.frame) > 0);
+  for (const [name, values] of CASES) {
+    const r = await page.evaluate(async (v) => {
+      window.noiseLab.set('planet.period', 0);
+      for (const [k, x] of Object.entries(v)) window.noiseLab.set(k, x);
+      // The first report of a basis compiles its shaders: the second is the one to time.
+      await window.noiseLab.report('planet');
+      return window.noiseLab.report('planet');
+    }, values);
+    lines.push(line(name, r));
+    console.log(`${name}: ${r.noise}, ${r.ms.toFixed(0)} ms`);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
+
+const table = [
+  '| Basis | Range | Continuity | Isotropy | Band | Lattice | Tiling | Cost (× Improved Noise) |',
+  '| --- | --- | --- | --- | --- | --- | --- | --- |',
+  ...lines,
+].join('\n');
+const path = 'README.md';
+const text = readFileSync(path, 'utf8');
+const block = /^(<!-- report -->\n)[^]*?^(<!-- \/report -->)$/m;
+if (!block.test(text)) throw new Error(`${path} has no <!-- report --> … <!-- /report --> lines`);
+writeFileSync(path, text.replace(block, (_, open, close) => `${open}\n${table}\n\n${close}`));
+console.log(`rewrote ${path}'s report cards`);
