@@ -65,13 +65,16 @@ export type Values = Record<Part, ArrayLike<number>>;
 
 /** Where to sample; `tile`: the whole fractal repeats (a Period is set). */
 export function plan(s: Settings, tile: boolean): Plan {
+  // The same settings, the same points: a report again after a change of basis or code reuses them.
+  const key = JSON.stringify([s.frequency, s.period, tile, sliceCells(s)]);
+  if (planned?.key === key) return planned.plan;
   const r = random(28);
-  const lines: number[] = [];
-  for (let l = 0; l < LINES; l++) {
+  const lines = new Float64Array(3 * LINES * LINE);
+  for (let l = 0, o = 0; l < LINES; l++) {
     const axis = l % 3;
     // A wall at a whole number, the other coordinates well inside their cells (no other wall near the line).
     const p = [0, 1, 2].map((a) => (a === axis ? Math.floor(r() * 16) - 8 : Math.floor(r() * 16) - 8 + 0.15 + 0.7 * r()));
-    for (let j = -HALF; j <= HALF; j++) lines.push(...p.map((c, a) => (a === axis ? c + j * STEP : c)));
+    for (let j = -HALF; j <= HALF; j++, o += 3) for (let a = 0; a < 3; a++) lines[o + a] = a === axis ? p[a]! + j * STEP : p[a]!;
   }
   // On a lattice plane: there the noise is its gradients' (or values') own 2D pattern, and a set
   // of gradients with no z has no power along z.
@@ -81,12 +84,20 @@ export function plan(s: Settings, tile: boolean): Plan {
     for (let j = 0; j < SLICE; j++) {
       for (let i = 0; i < SLICE; i++, o += 3) {
         const a = ((i + 0.5) / SLICE) * cells, b = ((j + 0.5) / SLICE) * cells;
-        slices.set(plane === 0 ? [a, b, SLICE_PLANE] : plane === 1 ? [a, SLICE_PLANE, b] : [SLICE_PLANE, a, b], o);
+        slices[o + (plane === 2 ? 1 : 0)] = a;
+        slices[o + (plane === 0 ? 1 : 2)] = b;
+        slices[o + 2 - plane] = SLICE_PLANE;
       }
     }
   }
   const band = new Float64Array(3 * SLICE * SLICE);
-  for (let j = 0, o = 0; j < SLICE; j++) for (let i = 0; i < SLICE; i++, o += 3) band.set([((i + 0.5) / SLICE) * BAND_CELLS, ((j + 0.5) / SLICE) * BAND_CELLS, BAND_Z], o);
+  for (let j = 0, o = 0; j < SLICE; j++) {
+    for (let i = 0; i < SLICE; i++, o += 3) {
+      band[o] = ((i + 0.5) / SLICE) * BAND_CELLS;
+      band[o + 1] = ((j + 0.5) / SLICE) * BAND_CELLS;
+      band[o + 2] = BAND_Z;
+    }
+  }
   const points = (n: number, f: () => number): Float64Array => Float64Array.from({ length: 3 * n }, f);
   const lattice = points(LATTICE_POINTS, () => Math.floor(r() * 128) - 64);
   const elsewhere = points(LATTICE_POINTS, () => r() * 128 - 64);
@@ -100,8 +111,13 @@ export function plan(s: Settings, tile: boolean): Plan {
     for (const p of base) tiles.push(...p);
     for (let a = 0; a < 3; a++) for (const p of base) tiles.push(...p.map((c, b) => (b === a ? c - Math.sign(c) * shift : c)));
   }
-  return { lines: Float64Array.from(lines), slices, band, lattice, elsewhere, range, slope: slicePoints(SLOPE_N, SLOPE_EXTENT), tiles: Float64Array.from(tiles), shift };
+  const made = { lines, slices, band, lattice, elsewhere, range, slope: slicePoints(SLOPE_N, SLOPE_EXTENT), tiles: Float64Array.from(tiles), shift };
+  planned = { key, plan: made };
+  return made;
 }
+
+/** The last plan: its points are only read. */
+let planned: { key: string; plan: Plan } | null = null;
 
 export type Order = 'C-1' | 'C0' | 'C1' | 'C2';
 

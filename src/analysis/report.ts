@@ -37,7 +37,7 @@ export interface Report extends Measures {
   rows: Row[];
   /** Wall ms from the call to the answer, and of its parts: sampling, timing the cost, measuring. */
   ms: number;
-  phases: { sample: number; cost: number; measure: number };
+  phases: { sample: number; cost: number; measure: number; longest: number };
 }
 
 /** The most points one sampler call takes here: about 8 ms of Improved Noise on SwiftShader. */
@@ -49,8 +49,18 @@ const COST_POINTS = 2048;
 const COST_REPEATS = [1, 5] as const;
 const COST_ROUNDS = 3;
 
+/** A report's hold on the main thread: since when (ms), and the longest stretch so far. */
+interface Held {
+  since: number;
+  longest: number;
+}
+
 /** Let the page draw a frame between sampler calls. */
-const yieldFrame = (): Promise<void> => new Promise((r) => setTimeout(r, 0));
+async function yieldFrame(held: Held): Promise<void> {
+  held.longest = Math.max(held.longest, performance.now() - held.since);
+  await new Promise((r) => setTimeout(r, 0));
+  held.since = performance.now();
+}
 
 let worker: Worker | null = null;
 let sent = 0;
@@ -73,68 +83,71 @@ function measurer(): Worker {
   return w;
 }
 
-async function sampleAll(sampler: GpuSampler, noise: ObjectNoise, points: Float64Array): Promise<Float32Array> {
+async function sampleAll(sampler: GpuSampler, noise: ObjectNoise, points: Float64Array, held: Held): Promise<Float32Array> {
   const out = new Float32Array(points.length / 3);
   for (let i = 0; i < out.length; i += CHUNK) {
     const n = Math.min(CHUNK, out.length - i);
     out.set(sampler.sampleNoise(noise, Float32Array.from(points.subarray(3 * i, 3 * (i + n)))), i);
-    await yieldFrame();
+    await yieldFrame(held);
   }
   return out;
 }
 
 /** ns a sample of each noise: the slope between two repeat counts, the median over rounds. */
-async function nsPerSample(sampler: GpuSampler, noises: ObjectNoise[]): Promise<number[]> {
+async function nsPerSample(sampler: GpuSampler, noises: ObjectNoise[], held: Held): Promise<number[]> {
   const [lo, hi] = COST_REPEATS;
   const slopes = noises.map((): number[] => []);
   for (let round = 0; round < COST_ROUNDS; round++) {
     for (const [i, noise] of noises.entries()) {
       // A lane each: the two noises' programs stay compiled side by side.
       const a = sampler.timeNoise(noise, COST_POINTS, lo, i);
+      await yieldFrame(held);
       const b = sampler.timeNoise(noise, COST_POINTS, hi, i);
       slopes[i]!.push(((b - a) / ((hi - lo) * COST_POINTS)) * 1e6);
-      await yieldFrame();
+      await yieldFrame(held);
     }
   }
   return slopes.map((s) => s.sort((x, y) => x - y)[COST_ROUNDS >> 1]!);
 }
 
-/** The basis and fractal in words. */
-export function describe(s: Settings, code: string | null): string {
+/** The basis and fractal in words (the period where the noise tiles: the cloud's lattice always wraps). */
+export function describe(s: Settings, code: string | null, tile: boolean): string {
   const basis =
     s.basis === 'value' ? `value (${s.interpolation ?? 'quintic'})`
     : s.basis === 'worley' ? `worley ${s.worleyReturn ?? 'f1'} ${s.distance ?? 'euclidean'}, jitter ${s.jitter ?? 1}`
     : s.basis === 'gabor' ? `gabor ${s.isotropic ? 'isotropic' : `anisotropic ${(((s.orientation ?? 0) * 180) / Math.PI).toFixed(0)}°`}, F0 ${s.gaborFrequency ?? 2}`
     : s.basis === 'custom' ? `custom (${code === null ? 'no code' : `${code.split('\n').length} lines`})`
     : s.basis ?? 'perlin';
-  const fractal = `${s.fractal ?? 'fbm'}, ${s.octaves} octave${s.octaves === 1 ? '' : 's'}${s.warp ? `, warp ${s.warp}` : ''}${s.period ? `, period ${s.period}` : ''}`;
+  const fractal = `${s.fractal ?? 'fbm'}, ${s.octaves} octave${s.octaves === 1 ? '' : 's'}${s.warp ? `, warp ${s.warp}` : ''}${tile && s.period ? `, period ${s.period}` : ''}`;
   return `${basis}; ${fractal}`;
 }
 
 /** The object's noise's report card, as its controls (and code) set it now, at scene time `time`. */
 export async function makeReport(sampler: GpuSampler, params: Params, source: Source, time = 0): Promise<Report> {
   const start = performance.now();
+  const held: Held = { since: start, longest: 0 };
   const noise = objectNoise(params, source, time);
   const settings = noise.settings;
   const p = plan(settings, noise.tile);
   // The basis alone, one octave at frequency 1, still: what its cells and lattice show.
   const basis: ObjectNoise = { ...noise, settings: basisSettings(settings), offsets: [] };
   const values = {} as Record<Part, Float32Array>;
-  for (const part of BASIS_PARTS) values[part] = await sampleAll(sampler, basis, p[part]);
-  for (const part of NOISE_PARTS) values[part] = await sampleAll(sampler, noise, p[part]);
+  for (const part of BASIS_PARTS) values[part] = await sampleAll(sampler, basis, p[part], held);
+  for (const part of NOISE_PARTS) values[part] = await sampleAll(sampler, noise, p[part], held);
   const sampled = performance.now();
-  const [ns, reference] = (await nsPerSample(sampler, [noise, { ...noise, settings: { ...settings, basis: 'perlin' }, code: null }])) as [number, number];
+  const [ns, reference] = (await nsPerSample(sampler, [noise, { ...noise, settings: { ...settings, basis: 'perlin' }, code: null }], held)) as [number, number];
   const timed = performance.now();
   const id = ++sent;
   const request: ReportRequest = { id, settings, tile: noise.tile, offsets: noise.offsets, values };
   const result = await new Promise<ReportResult>((resolve, reject) => {
     waiting.set(id, { resolve, reject });
     measurer().postMessage(request, Object.values(values).map((v) => v.buffer));
+    held.longest = Math.max(held.longest, performance.now() - held.since);
   });
   const cost = { nsPerSample: ns, reference };
-  const partial = { ...result.measures, source, noise: describe(settings, noise.code), settings, cost, reference: result.reference };
+  const partial = { ...result.measures, source, noise: describe(settings, noise.code, noise.tile), settings, cost, reference: result.reference };
   const end = performance.now();
-  return { ...partial, rows: rows(partial), ms: end - start, phases: { sample: sampled - start, cost: timed - sampled, measure: end - timed } };
+  return { ...partial, rows: rows(partial), ms: end - start, phases: { sample: sampled - start, cost: timed - sampled, measure: end - timed, longest: held.longest } };
 }
 
 const fmt = (v: number, digits = 2): string => (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');

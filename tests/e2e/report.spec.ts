@@ -75,7 +75,7 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   const r = await page.evaluate(async () => {
     const a = await window.noiseLab!.report('planet');
     const b = await window.noiseLab!.report('planet');
-    return { band: a.band, order: a.continuity.verdict, reference: a.reference.band.verdict, ms: b.ms, rows: a.rows.length };
+    return { band: a.band, order: a.continuity.verdict, reference: a.reference.band.verdict, ms: b.ms, longest: b.phases.longest, rows: a.rows.length };
   });
   expect(r.order).toBe('C-1');
   expect(r.band.verdict).toBe('broadband');
@@ -84,6 +84,10 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   expect(r.rows).toBe(7);
   // 0.5 s here with the machine to itself; twice that while another checkout's tests share its two cores.
   expect(r.ms).toBeLessThan(1000);
+  // A part at a time: the page never waits on it for long (25 ms of 280 here with the cores to
+  // itself, 150 of 900 with another checkout's tests on them). All at once, it would hold the page
+  // for all but the worker's part.
+  expect(r.longest).toBeLessThan(0.3 * r.ms);
   await expect(page.evaluate(() => window.noiseLab!.report('sky' as 'planet'))).rejects.toThrow(/'planet' or 'cloud'/);
 });
 
@@ -95,4 +99,10 @@ test('a Period: the report finds the noise tiles, on the GPU to float32', async 
   expect(t!.largest).toBeLessThan(1e-4);
   // Planet frequency 1.4 by default: the period in units is 8 / 1.4.
   expect(t!.period).toBeCloseTo(8 / 1.4, 5);
+  // The cloud's lattice always wraps (its bake), but without its own Period its fractal does not tile.
+  const cloud = await page.evaluate(async () => {
+    const r = await window.noiseLab!.report('cloud');
+    return { noise: r.noise, tiling: r.tiling, source: r.source };
+  });
+  expect(cloud).toEqual({ noise: expect.not.stringMatching(/period/) as unknown as string, tiling: null, source: 'cloud' });
 });
