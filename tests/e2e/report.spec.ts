@@ -74,8 +74,18 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   expect(await submit(WHITE)).toBe(true);
   const r = await page.evaluate(async () => {
     const a = await window.noiseLab!.report('planet');
+    // The longest the page's event loop waits while the second runs: a timer ticking meanwhile.
+    let last = performance.now(), longest = 0, on = true;
+    const tick = (): void => {
+      const now = performance.now();
+      longest = Math.max(longest, now - last);
+      last = now;
+      if (on) setTimeout(tick, 0);
+    };
+    setTimeout(tick, 0);
     const b = await window.noiseLab!.report('planet');
-    return { band: a.band, order: a.continuity.verdict, reference: a.reference.band.verdict, ms: b.ms, longest: b.phases.longest, rows: a.rows.length };
+    on = false;
+    return { band: a.band, order: a.continuity.verdict, reference: a.reference.band.verdict, ms: b.ms, longest, rows: a.rows.length };
   });
   expect(r.order).toBe('C-1');
   expect(r.band.verdict).toBe('broadband');
@@ -84,9 +94,9 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   expect(r.rows).toBe(7);
   // 0.5 s here with the machine to itself; twice that while another checkout's tests share its two cores.
   expect(r.ms).toBeLessThan(1000);
-  // A part at a time: the page never waits on it for long (25 ms of 280 here with the cores to
-  // itself, 150 of 900 with another checkout's tests on them). All at once, it would hold the page
-  // for all but the worker's part.
+  // A part at a time: the page never waits on it for long (about 25 ms of 280 here with the cores
+  // to itself, 150 of 900 with another checkout's tests on them). All at once, it would hold the
+  // page for all but the worker's part.
   expect(r.longest).toBeLessThan(0.3 * r.ms);
   await expect(page.evaluate(() => window.noiseLab!.report('sky' as 'planet'))).rejects.toThrow(/'planet' or 'cloud'/);
 });
