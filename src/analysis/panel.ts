@@ -80,11 +80,17 @@ export class AnalysisPanel {
     for (const b of this.element.querySelectorAll<HTMLButtonElement>('.views button')) b.setAttribute('aria-pressed', String(b.classList.contains('view-report') === on));
     for (const el of this.spectrumParts) el.hidden = on;
     this.element.classList.toggle('reporting', on);
+    this.showTitle();
     if (on && !this.report) {
       const { ReportView } = await import('./report-view');
       this.report ??= new ReportView(this.store, this.element, this.sampler!, () => this.reportSource(), this.timeNow);
     }
     this.report?.show(on && this.element.classList.contains('reporting'));
+  }
+
+  /** What the panel shows, and how. */
+  private showTitle(what = this.slice().title): void {
+    this.summary.textContent = `${what}: ${this.element.classList.contains('reporting') ? 'report card' : 'spectrum and histogram'}`;
   }
 
   /** The object the panel shows: the noise view's source, else the planet. */
@@ -110,12 +116,12 @@ export class AnalysisPanel {
     const p = this.store.params;
     if (p.view.mode !== 'noise') {
       const noise = objectNoise(p, 'planet');
-      return { spec: noise.settings, extent: EXTENT, origin: [0, 0, 0], offsets: [], title: 'Planet noise: spectrum and histogram', noise };
+      return { spec: noise.settings, extent: EXTENT, origin: [0, 0, 0], offsets: [], title: 'Planet noise', noise };
     }
     const source = p.explorer.source as Source;
     const noise = objectNoise(p, source, this.timeNow());
     const e = p.explorer;
-    return { spec: noise.settings, extent: e.width as number, origin: [e.x as number, e.y as number, e.z as number], offsets: noise.offsets, title: `Noise view (${source}): spectrum and histogram`, noise };
+    return { spec: noise.settings, extent: e.width as number, origin: [e.x as number, e.y as number, e.z as number], offsets: noise.offsets, title: `Noise view (${source})`, noise };
   }
 
   /** Send the latest parameters; while a job runs, remember that newer ones wait. */
@@ -127,7 +133,7 @@ export class AnalysisPanel {
       return;
     }
     const { title, noise, ...slice } = this.slice();
-    this.summary.textContent = title;
+    this.showTitle(title);
     this.stale = !this.element.open;
     if (this.stale) return;
     this.busy = true;

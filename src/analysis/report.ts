@@ -42,9 +42,10 @@ export interface Report extends Measures {
 
 /** The most points one sampler call takes here: about 8 ms of Improved Noise on SwiftShader. */
 const CHUNK = 32768;
-/** The cost, as the bench takes it: the slope between 1 and 5 evaluations a point, the median
- * of 3 rounds; each round times Improved Noise under the same fractal too, so that both meet the
- * same load (this machine's two cores are shared). */
+/** The cost, as the bench takes it: the slope between 1 and 5 evaluations a point. Each of 3
+ * rounds times Improved Noise under the same fractal too, so that both meet the same load (this
+ * machine's two cores are shared, and the scene draws between the runs); the slope is between
+ * each count's fastest run, since whatever else the machine does only adds to a run. */
 const COST_POINTS = 2048;
 const COST_REPEATS = [1, 5] as const;
 const COST_ROUNDS = 3;
@@ -93,21 +94,20 @@ async function sampleAll(sampler: GpuSampler, noise: ObjectNoise, points: Float6
   return out;
 }
 
-/** ns a sample of each noise: the slope between two repeat counts, the median over rounds. */
+/** ns a sample of each noise: the slope between two repeat counts' fastest runs. */
 async function nsPerSample(sampler: GpuSampler, noises: ObjectNoise[], held: Held): Promise<number[]> {
   const [lo, hi] = COST_REPEATS;
-  const slopes = noises.map((): number[] => []);
+  const fastest = noises.map(() => [Infinity, Infinity]);
   for (let round = 0; round < COST_ROUNDS; round++) {
     for (const [i, noise] of noises.entries()) {
       // A lane each: the two noises' programs stay compiled side by side.
-      const a = sampler.timeNoise(noise, COST_POINTS, lo, i);
-      await yieldFrame(held);
-      const b = sampler.timeNoise(noise, COST_POINTS, hi, i);
-      slopes[i]!.push(((b - a) / ((hi - lo) * COST_POINTS)) * 1e6);
-      await yieldFrame(held);
+      for (const [k, repeat] of COST_REPEATS.entries()) {
+        fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noise, COST_POINTS, repeat, i));
+        await yieldFrame(held);
+      }
     }
   }
-  return slopes.map((s) => s.sort((x, y) => x - y)[COST_ROUNDS >> 1]!);
+  return fastest.map(([a, b]) => ((b! - a!) / ((hi - lo) * COST_POINTS)) * 1e6);
 }
 
 /** The basis and fractal in words (the period where the noise tiles: the cloud's lattice always wraps). */
