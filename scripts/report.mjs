@@ -32,7 +32,7 @@ function line(name, r) {
     `${b.verdict}: ${pct(b.high)} above 2× lattice; slope ${f(b.slope)}`,
     `${l.verdict} (× ${f(l.ratio)})`,
     t ? `${t.verdict}: ${t.largest.toExponential(1)}` : '—',
-    `${r.cost.nsPerSample.toFixed(0)} ns (${f(r.cost.nsPerSample / r.cost.reference)} ×)`,
+    `${r.cost.nsPerSample.toFixed(0)} ns (${f(r.cost.ratio)} ×)`,
   ];
   return `| ${cells.join(' | ')} |`;
 }

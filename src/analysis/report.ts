@@ -9,9 +9,11 @@ import { BASIS_PARTS, NOISE_PARTS, basisSettings, plan, type Measures, type Part
 import type { ReportRequest, ReportResult } from './report-worker';
 
 export interface Cost {
-  /** ns a sample of the noise as set on this machine's GPU, and of Improved Noise under the same fractal. */
+  /** ns a sample of the noise as set on this machine's GPU, and of Improved Noise under the same
+   * fractal; and the ratio (the median of the rounds', each timing both under the same load). */
   nsPerSample: number;
   reference: number;
+  ratio: number;
 }
 
 export interface Row {
@@ -43,10 +45,10 @@ export interface Report extends Measures {
 /** The most points one sampler call takes here: about 8 ms of Improved Noise on SwiftShader. */
 const CHUNK = 32768;
 /** The cost, as the bench takes it: the slope between 1 and 5 evaluations a point. Each of 3
- * rounds times Improved Noise under the same fractal too, so that both meet the same load (this
- * machine's two cores are shared, and the scene draws between the runs); the slope is between
- * each count's fastest run, since whatever else the machine does only adds to a run. */
-const COST_POINTS = 2048;
+ * rounds times Improved Noise under the same fractal beside it (the noise's run at each count,
+ * then Improved Noise's), so that both meet the same load: this machine's two cores are shared,
+ * and the scene may draw between runs. The medians over the rounds, and of the rounds' ratios. */
+const COST_POINTS = 4096;
 const COST_REPEATS = [1, 5] as const;
 const COST_ROUNDS = 3;
 
@@ -94,20 +96,24 @@ async function sampleAll(sampler: GpuSampler, noise: ObjectNoise, points: Float6
   return out;
 }
 
-/** ns a sample of each noise: the slope between two repeat counts' fastest runs. */
-async function nsPerSample(sampler: GpuSampler, noises: ObjectNoise[], held: Held): Promise<number[]> {
+const median = (v: number[]): number => [...v].sort((x, y) => x - y)[v.length >> 1]!;
+
+/** ns a sample of the noise and of its reference, and their ratio. */
+async function nsPerSample(sampler: GpuSampler, noise: ObjectNoise, reference: ObjectNoise, held: Held): Promise<Cost> {
   const [lo, hi] = COST_REPEATS;
-  const fastest = noises.map(() => [Infinity, Infinity]);
+  const slopes: [number[], number[]] = [[], []];
   for (let round = 0; round < COST_ROUNDS; round++) {
-    for (const [i, noise] of noises.entries()) {
+    const t = [[0, 0], [0, 0]];
+    for (const [k, repeat] of COST_REPEATS.entries()) {
       // A lane each: the two noises' programs stay compiled side by side.
-      for (const [k, repeat] of COST_REPEATS.entries()) {
-        fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noise, COST_POINTS, repeat, i));
+      for (const [i, n] of [noise, reference].entries()) {
+        t[i]![k] = sampler.timeNoise(n, COST_POINTS, repeat, i);
         await yieldFrame(held);
       }
     }
+    for (const i of [0, 1]) slopes[i]!.push(((t[i]![1]! - t[i]![0]!) / ((hi - lo) * COST_POINTS)) * 1e6);
   }
-  return fastest.map(([a, b]) => ((b! - a!) / ((hi - lo) * COST_POINTS)) * 1e6);
+  return { nsPerSample: median(slopes[0]), reference: median(slopes[1]), ratio: median(slopes[0].map((v, r) => v / slopes[1][r]!)) };
 }
 
 /** The basis and fractal in words (the period where the noise tiles: the cloud's lattice always wraps). */
@@ -135,7 +141,7 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   for (const part of BASIS_PARTS) values[part] = await sampleAll(sampler, basis, p[part], held);
   for (const part of NOISE_PARTS) values[part] = await sampleAll(sampler, noise, p[part], held);
   const sampled = performance.now();
-  const [ns, reference] = (await nsPerSample(sampler, [noise, { ...noise, settings: { ...settings, basis: 'perlin' }, code: null }], held)) as [number, number];
+  const cost = await nsPerSample(sampler, noise, { ...noise, settings: { ...settings, basis: 'perlin' }, code: null }, held);
   const timed = performance.now();
   const id = ++sent;
   const request: ReportRequest = { id, settings, tile: noise.tile, offsets: noise.offsets, values };
@@ -144,7 +150,6 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
     measurer().postMessage(request, Object.values(values).map((v) => v.buffer));
     held.longest = Math.max(held.longest, performance.now() - held.since);
   });
-  const cost = { nsPerSample: ns, reference };
   const partial = { ...result.measures, source, noise: describe(settings, noise.code, noise.tile), settings, cost, reference: result.reference };
   const end = performance.now();
   return { ...partial, rows: rows(partial), ms: end - start, phases: { sample: sampled - start, cost: timed - sampled, measure: end - timed, longest: held.longest } };
@@ -219,9 +224,9 @@ export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
   out.push({
     measure: 'Cost',
     figure: `${r.cost.nsPerSample.toFixed(0)} ns a sample on this GPU`,
-    verdict: `${fmt(r.cost.nsPerSample / r.cost.reference)} × Improved Noise`,
+    verdict: `${fmt(r.cost.ratio)} × Improved Noise`,
     reference: `${r.cost.reference.toFixed(0)} ns`,
-    meets: r.cost.nsPerSample <= 1.5 * r.cost.reference,
+    meets: r.cost.ratio <= 1.5,
     why: 'Every sample of every octave, on every vertex and every step of the cloud’s march, pays it.',
     step: 'Value noise, cubic',
   });

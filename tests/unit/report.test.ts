@@ -193,7 +193,7 @@ describe('the report', () => {
     expect(Object.keys(values).sort()).toEqual([...BASIS_PARTS, ...NOISE_PARTS].sort());
     const m = measure(six, P, values);
     expect([m.continuity.verdict, m.isotropy.verdict, m.band.verdict, m.lattice.verdict, m.range.inside, m.tiling]).toEqual(['C2', 'isotropic', 'band-limited', 'zero at the lattice', true, null]);
-    const report = { ...m, source: 'planet' as const, noise: 'perlin; fbm, 6 octaves', settings: six, cost: { nsPerSample: 300, reference: 200 }, reference: m };
+    const report = { ...m, source: 'planet' as const, noise: 'perlin; fbm, 6 octaves', settings: six, cost: { nsPerSample: 300, reference: 200, ratio: 1.5 }, reference: m };
     const table = rows(report);
     expect(table.map((r) => r.measure)).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', 'Tiling', 'Cost']);
     for (const r of table) if (r.step !== null) expect(findStep(r.step), r.step).toBeDefined();
