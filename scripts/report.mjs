@@ -49,9 +49,12 @@ try {
     const r = await page.evaluate(async (v) => {
       window.noiseLab.set('planet.period', 0);
       for (const [k, x] of Object.entries(v)) window.noiseLab.set(k, x);
-      // The first report of a basis compiles its shaders: the second is the one to time.
+      // The first report of a basis compiles its shaders; of the three after it, the one whose cost
+      // ratio is the median (a single cost moves by a third from report to report here).
       await window.noiseLab.report('planet');
-      return window.noiseLab.report('planet');
+      const three = [];
+      for (let k = 0; k < 3; k++) three.push(await window.noiseLab.report('planet'));
+      return three.sort((a, b) => a.cost.ratio - b.cost.ratio)[1];
     }, values);
     lines.push(line(name, r));
     console.log(`${name}: ${r.noise}, ${r.ms.toFixed(0)} ms`);
