@@ -210,5 +210,9 @@ describe('the report', () => {
     expect(plan({ ...six, basis: 'value' }, false).lines).toEqual(P.lines);
     const parts: Part[] = [...BASIS_PARTS, ...NOISE_PARTS];
     expect(parts).toHaveLength(8);
+    // The range's points span 16 first-octave cells, whatever the frequency (the plan is kept for the same settings only).
+    const extent = (p: ReturnType<typeof plan>): number => Math.max(...Array.from(p.range, Math.abs));
+    expect(extent(plan({ ...six, frequency: 0.5 }, false))).toBeGreaterThan(15);
+    expect(extent(plan(six, false))).toBeLessThanOrEqual(8);
   });
 });
