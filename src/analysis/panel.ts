@@ -73,6 +73,8 @@ export class AnalysisPanel {
     };
     views.append(button('Spectrum', false), button('Report', true));
     this.summary.after(views);
+    // Collapsed, the report waits too: it measures what changed when the panel opens again.
+    this.element.addEventListener('toggle', () => this.report?.show(this.element.open && this.element.classList.contains('reporting')));
   }
 
   /** The Report view, or the spectrum again. */
@@ -85,7 +87,7 @@ export class AnalysisPanel {
       const { ReportView } = await import('./report-view');
       this.report ??= new ReportView(this.store, this.element, this.sampler!, () => this.reportSource(), this.timeNow);
     }
-    this.report?.show(on && this.element.classList.contains('reporting'));
+    this.report?.show(on && this.element.open && this.element.classList.contains('reporting'));
   }
 
   /** What the panel shows, and how. */

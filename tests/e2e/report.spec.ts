@@ -49,6 +49,15 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   expect(md).toMatch(/\| Continuity \| .* \| ✗ C1 \| C2 \|/);
   expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(9);
 
+  // Collapsed, it waits; opened again, it measures what changed meanwhile.
+  await page.locator('#analysis summary').click();
+  await page.evaluate(() => window.noiseLab!.set('planet.interpolation', 'quintic'));
+  await page.waitForTimeout(1000);
+  await expect(report(page)).toHaveAttribute('data-state', 'shown');
+  await expect(report(page)).toHaveAttribute('data-shown', /value \(cosine\)/);
+  await page.locator('#analysis summary').click();
+  expect((await shows(page, /value \(quintic\)/)).Continuity).toBe('C2');
+
   // Back to the spectrum: the table stops, the spectrum shows.
   await page.locator('#analysis .view-spectrum').click();
   await expect(page.locator('#analysis canvas.spectrum')).toBeVisible();
