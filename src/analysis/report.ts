@@ -5,7 +5,7 @@
 import type { GpuSampler } from '../sampler';
 import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
 import type { Params } from '../params';
-import { BASIS_PARTS, NOISE_PARTS, basisSettings, plan, type Measures, type Part, type Settings } from './measures';
+import { BASIS_PARTS, NOISE_PARTS, basisSettings, plan, type Measures, type Part, type Plan, type Settings } from './measures';
 import type { ReportRequest, ReportResult } from './report-worker';
 
 export interface Cost {
@@ -42,8 +42,9 @@ export interface Report extends Measures {
   phases: { sample: number; cost: number; measure: number; longest: number };
 }
 
-/** The most points one sampler call takes here: about 8 ms of Improved Noise on SwiftShader. */
-const CHUNK = 32768;
+/** The most points one sampler call takes here: about 40 ms of Improved Noise on SwiftShader.
+ * Few calls, not small ones: each wait on the GPU may wait for a frame the page drew meanwhile. */
+const CHUNK = 1 << 17;
 /** The cost, as the bench takes it: the slope between 1 and 5 evaluations a point. Each of 3
  * rounds times Improved Noise under the same fractal beside it (the noise's run at each count,
  * then Improved Noise's), so that both meet the same load: this machine's two cores are shared,
@@ -58,9 +59,16 @@ interface Held {
   longest: number;
 }
 
-/** Let the page draw a frame between sampler calls. */
+/** The most the report works at a stretch before it lets the page run (ms). Each time it does,
+ * the page may draw a frame, and on SwiftShader a frame of the cloud takes far longer than this:
+ * so it gives way per budget, not per call. */
+const BUDGET = 30;
+
+/** Let the page run (and draw a frame), once the report has worked for its budget. */
 async function yieldFrame(held: Held): Promise<void> {
-  held.longest = Math.max(held.longest, performance.now() - held.since);
+  const worked = performance.now() - held.since;
+  if (worked < BUDGET) return;
+  held.longest = Math.max(held.longest, worked);
   await new Promise((r) => setTimeout(r, 0));
   held.since = performance.now();
 }
@@ -86,12 +94,22 @@ function measurer(): Worker {
   return w;
 }
 
-async function sampleAll(sampler: GpuSampler, noise: ObjectNoise, points: Float64Array, held: Held): Promise<Float32Array> {
-  const out = new Float32Array(points.length / 3);
-  for (let i = 0; i < out.length; i += CHUNK) {
-    const n = Math.min(CHUNK, out.length - i);
-    out.set(sampler.sampleNoise(noise, Float32Array.from(points.subarray(3 * i, 3 * (i + n)))), i);
+/** The parts' points in one run (as few sampler calls as the chunk allows), their values split again. */
+async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoise, p: Plan, parts: readonly P[], held: Held): Promise<Record<P, Float32Array>> {
+  const total = parts.reduce((n, part) => n + p[part].length, 0);
+  const points = new Float32Array(total);
+  for (let o = 0, k = 0; k < parts.length; o += p[parts[k]!].length, k++) points.set(p[parts[k]!], o);
+  const all = new Float32Array(total / 3);
+  for (let i = 0; i < all.length; i += CHUNK) {
+    const n = Math.min(CHUNK, all.length - i);
+    all.set(sampler.sampleNoise(noise, points.subarray(3 * i, 3 * (i + n))), i);
     await yieldFrame(held);
+  }
+  const out = {} as Record<P, Float32Array>;
+  for (let o = 0, k = 0; k < parts.length; k++) {
+    const n = p[parts[k]!].length / 3;
+    out[parts[k]!] = all.slice(o, o + n);
+    o += n;
   }
   return out;
 }
@@ -106,11 +124,10 @@ async function nsPerSample(sampler: GpuSampler, noise: ObjectNoise, reference: O
     const t = [[0, 0], [0, 0]];
     for (const [k, repeat] of COST_REPEATS.entries()) {
       // A lane each: the two noises' programs stay compiled side by side.
-      for (const [i, n] of [noise, reference].entries()) {
-        t[i]![k] = sampler.timeNoise(n, COST_POINTS, repeat, i);
-        await yieldFrame(held);
-      }
+      for (const [i, n] of [noise, reference].entries()) t[i]![k] = sampler.timeNoise(n, COST_POINTS, repeat, i);
     }
+    // A round at a stretch: each time the page runs, the next wait on the GPU waits for its frame too.
+    await yieldFrame(held);
     for (const i of [0, 1]) slopes[i]!.push(((t[i]![1]! - t[i]![0]!) / ((hi - lo) * COST_POINTS)) * 1e6);
   }
   return { nsPerSample: median(slopes[0]), reference: median(slopes[1]), ratio: median(slopes[0].map((v, r) => v / slopes[1][r]!)) };
@@ -138,8 +155,7 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   // The basis alone, one octave at frequency 1, still: what its cells and lattice show.
   const basis: ObjectNoise = { ...noise, settings: basisSettings(settings), offsets: [] };
   const values = {} as Record<Part, Float32Array>;
-  for (const part of BASIS_PARTS) values[part] = await sampleAll(sampler, basis, p[part], held);
-  for (const part of NOISE_PARTS) values[part] = await sampleAll(sampler, noise, p[part], held);
+  Object.assign(values, await sampleParts(sampler, basis, p, BASIS_PARTS, held), await sampleParts(sampler, noise, p, NOISE_PARTS, held));
   const sampled = performance.now();
   const cost = await nsPerSample(sampler, noise, { ...noise, settings: { ...settings, basis: 'perlin' }, code: null }, held);
   const timed = performance.now();

@@ -103,10 +103,10 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   expect(r.rows).toBe(7);
   // 0.5 s here with the machine to itself; twice that while another checkout's tests share its two cores.
   expect(r.ms).toBeLessThan(1000);
-  // A part at a time: the page never waits on it for long (about 25 ms of 280 here with the cores
-  // to itself, 150 of 900 with another checkout's tests on them). All at once, it would hold the
-  // page for all but the worker's part.
-  expect(r.longest).toBeLessThan(0.3 * r.ms);
+  // A part at a time: the page runs between them (the longest wait, a round of the cost's runs, is
+  // about a quarter of the report here). All at once, it would hold the page for all but the
+  // worker's part.
+  expect(r.longest).toBeLessThan(0.5 * r.ms);
   await expect(page.evaluate(() => window.noiseLab!.report('sky' as 'planet'))).rejects.toThrow(/'planet' or 'cloud'/);
 });
 
