@@ -50,7 +50,8 @@ export class ReportView {
 
   private changed(): void {
     this.changedAt = performance.now();
-    if (!this.active) {
+    // The panel collapsed waits too (its toggle event, which calls show(), comes a task later).
+    if (!this.active || this.element.closest('details')?.open === false) {
       this.pending = true;
       return;
     }

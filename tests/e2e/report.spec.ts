@@ -27,8 +27,15 @@ async function shows(page: Page, noise: RegExp): Promise<Record<string, string>>
 test('the Report view measures the planet\'s noise, follows its basis, and copies the table as Markdown', async ({ page }) => {
   expect(SMOOTHSTEP).not.toBe(IMPROVED);
   const w = watch(page);
+  const asked: string[] = [];
+  page.on('request', (r) => asked.push(new URL(r.url()).pathname));
+  const reportChunk = (): boolean => asked.some((p) => /\/assets\/report-[\w-]+\.js$/.test(p));
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16');
+  // The report's code is its own chunk: the panel's is fetched after the first frame, the report's only when asked for.
+  await expect(page.locator('#analysis .view-report')).toBeVisible();
+  expect(reportChunk()).toBe(false);
   await page.locator('#analysis .view-report').click();
+  await expect.poll(reportChunk).toBe(true);
   const perlin = await shows(page, /perlin; fbm, 6 octaves/);
   expect(perlin).toMatchObject({ Continuity: 'C2', Isotropy: 'isotropic', Band: 'band-limited', Lattice: 'zero at the lattice', Range: 'inside', Tiling: '—' });
   await expect(page.locator('#analysis canvas.spectrum')).toBeHidden();
