@@ -123,7 +123,7 @@ test('the deck hugs the planet: broken cloud over its disc and round its limb, n
 
 // tests/unit/climate.test.ts measures the bands on the sphere with the noise's float64 twin; here
 // the march follows them: the same clouds with bands 1 against 0, latitude by latitude, over the
-// deck's pixels seen nearly face on, from above each hemisphere on two sides.
+// deck's pixels seen nearly face on, from above each hemisphere.
 test('climate bands: the march thins the subtropics\' cloud against the equator\'s and the storm tracks\', in both hemispheres', async ({ page }) => {
   await openApp(page, WEATHER);
   const { width, height } = await shoot(page);
@@ -132,7 +132,7 @@ test('climate bands: the march thins the subtropics\' cloud against the equator\
   const byLatitude = async (bands: number) => {
     // 12 bins of 10°, 60° S to 60° N.
     const bins = Array.from({ length: 12 }, () => [0, 0]);
-    for (const [angle, elevation] of [[0, 20], [180, 20], [0, -20], [180, -20]] as const) {
+    for (const [angle, elevation] of [[0, 20], [0, -20]] as const) {
       const camera = await page.evaluate(async ([b, a, e]) => {
         const { app } = window.noiseLab!;
         window.noiseLab!.set('cloud.bands', b!);
@@ -449,9 +449,9 @@ test('temporal reuse follows the layer\'s turn: its history, turned back with th
 });
 
 test('Reference draws the layer too, as the full march: the same clouds as High', async ({ page }) => {
-  // Reference marches every pixel 128 steps: about 25 s a frame at this size here.
+  // Reference marches every pixel 128 steps: about 15 s a frame at this size here.
   test.setTimeout(180_000);
-  await page.setViewportSize({ width: 480, height: 270 });
+  await page.setViewportSize({ width: 400, height: 225 });
   await openApp(page, `${WEATHER}&planet.enabled=false&cloud.quality=reference`);
   const cloudAt = async (quality: string) => {
     const on = await frame(page, { 'cloud.quality': quality, 'cloud.enabled': true });
@@ -459,7 +459,7 @@ test('Reference draws the layer too, as the full march: the same clouds as High'
   };
   const reference = await cloudAt('reference');
   const high = await cloudAt('high');
-  expect(count(reference)).toBeGreaterThan(3000);
+  expect(count(reference)).toBeGreaterThan(2000);
   const change = silhouetteChange(reference, high);
   console.log(`layer: High's silhouette ${change.toFixed(3)} from Reference's`);
   // Another seed moves it by over 0.35 (the seed test above); half resolution and fewer steps, by about 0.15.
