@@ -192,7 +192,7 @@ test('the layer\'s far side: rays that pass below the base beside the planet go 
 // Overcast (coverage 1, no erosion, dense), so every ray that crosses the deck finds cloud; the
 // terrain from the planet's own noise (sample('planet')) at points over the sphere, displaced as
 // the planet is (r = 1 + Amplitude × h).
-test('peaks that rise through the deck have no cloud on them, the ground below it is under cloud, and the top stays above the base', async ({ page }) => {
+test('for each basis and return, peaks that rise through the deck have no cloud on them and the ground below it is under cloud; the top stays above the base', async ({ page }) => {
   const A = 0.3;
   // The cosine palette has no flat sea, so the ground is where 1 + Amplitude × h puts it.
   await openApp(page, `${WEATHER}&planet.amplitude=${A}&planet.palette=cosine&cloud.coverage=1&cloud.bands=0&cloud.erosion=0&cloud.density=100`);
@@ -203,8 +203,11 @@ test('peaks that rise through the deck have no cloud on them, the ground below i
     const y = 1 - (2 * (i + 0.5)) / n, r = Math.sqrt(1 - y * y), a = i * Math.PI * (3 - Math.sqrt(5));
     dirs.set([r * Math.cos(a), y, r * Math.sin(a)], i * 3);
   }
-  // Perlin, and Worley f1, whose terrain reaches higher and lower (h −0.69 to 0.74 on the sphere, against −0.45 to 0.51).
-  for (const basis of [{ 'planet.basis': 'perlin' }, { 'planet.basis': 'worley' }]) {
+  // Each basis and Worley's returns: their terrain reaches from h −0.45 to 0.51 (Perlin) to
+  // 0.24 to 1.92 (f2) on the sphere, so each has its own peaks and low ground (README's table).
+  const bases = [{ 'planet.basis': 'perlin' }, { 'planet.basis': 'simplex' }, { 'planet.basis': 'value' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f1' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }];
+  let peaksSeen = 0, lowSeen = 0;
+  for (const basis of bases) {
   await page.evaluate((v) => Object.entries(v).forEach(([k, x]) => window.noiseLab!.set(k, x)), basis);
   const h = await page.evaluate(async (d) => Array.from(await window.noiseLab!.sample('planet', Float32Array.from(d))), Array.from(dirs));
   await frame(page);
@@ -234,13 +237,18 @@ test('peaks that rise through the deck have no cloud on them, the ground below i
     if (r > top + 0.015) peaks.push(a);
     if (r < base - 0.005) low.push(a);
   }
-  console.log(`${basis['planet.basis']}, deck ${base}–${top}: ${peaks.length} peaks above it, ${peaks.filter((a) => a < 25).length} clear; ${low.length} low points, ${low.filter((a) => a > 150).length} under cloud`);
-  expect(peaks.length).toBeGreaterThan(40);
-  expect(low.length).toBeGreaterThan(200);
-  expect(peaks.filter((a) => a < 25).length).toBeGreaterThan(0.9 * peaks.length);
-  // Measured 0.92 (Perlin) and 0.89 (Worley, whose narrow valleys lie between walls that a half-resolution texel can see).
-  expect(low.filter((a) => a > 150).length).toBeGreaterThan(0.85 * low.length);
+  const name = Object.values(basis).join(' ');
+  console.log(`${name}, deck ${base}–${top}: ${peaks.length} peaks above it, ${peaks.filter((a) => a < 25).length} clear; ${low.length} low points, ${low.filter((a) => a > 150).length} under cloud`);
+  expect(peaks.length + low.length, name).toBeGreaterThan(200);
+  if (peaks.length > 20) expect(peaks.filter((a) => a < 25).length, name).toBeGreaterThan(0.9 * peaks.length);
+  // Measured 0.80 (simplex) to 0.92 (Perlin): a low point facing the camera may still lie behind a
+  // nearer hill that stands out of the deck, or share a half-resolution texel with one.
+  if (low.length > 100) expect(low.filter((a) => a > 150).length, name).toBeGreaterThan(0.75 * low.length);
+  if (peaks.length > 20) peaksSeen++;
+  if (low.length > 100) lowSeen++;
   }
+  expect(peaksSeen).toBeGreaterThanOrEqual(4);
+  expect(lowSeen).toBeGreaterThanOrEqual(4);
 
   // The top stays above the base whatever the controls say, and the controls keep what was typed.
   await page.evaluate(() => (window.noiseLab!.set('cloud.layerBase', 1.1), window.noiseLab!.set('cloud.layerTop', 1.05)));

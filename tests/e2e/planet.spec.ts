@@ -143,8 +143,8 @@ test('at the schema\'s extreme corners the planet stays a body: solid to the cor
 
 // Amplitude scales the fractal as it comes (README: r = 1 + Amplitude × h): the silhouette is
 // where the displaced surface's points project furthest out, so it is measured against points
-// displaced by that rule from the planet's own noise (sample('planet')), for three bases whose h
-// reaches 0.51, 1.92 and 0.14 on the sphere.
+// displaced by that rule from the planet's own noise (sample('planet')), for each basis and the
+// Worley returns whose h reaches furthest (1.92) and least far (0.14) on the sphere.
 test('the displaced radius is 1 + Amplitude × h: each basis\'s silhouette lies where its displaced points project', async ({ page }) => {
   await openApp(page, '?t=1&view.autoRotate=false&cloud.enabled=false&planet.palette=cosine&planet.detail=96');
   await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(1)));
@@ -152,7 +152,8 @@ test('the displaced radius is 1 + Amplitude × h: each basis\'s silhouette lies 
   await page.evaluate(() => window.noiseLab!.set('planet.enabled', true));
   const [centre] = await toScreen(page, [[0, 0, 0]]);
   const mean: Record<string, number> = {};
-  const cases = [['perlin', {}], ['worley f2 manhattan', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan' }], ['worley f2-f1', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }]] as const;
+  // Gabor's planet takes a minute to bake here: amplitude.test.ts has its range on the float64 twin.
+  const cases = [['perlin', {}], ['simplex', { 'planet.basis': 'simplex' }], ['value', { 'planet.basis': 'value' }], ['worley f2 manhattan', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan' }], ['worley f2-f1', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }]] as const;
   for (const [name, values] of cases) {
     await page.evaluate(async (v) => {
       for (const [k, x] of Object.entries(v)) window.noiseLab!.set(k, x);
