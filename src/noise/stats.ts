@@ -33,6 +33,17 @@ function evaluate(s: Fbm | NoiseAt, points: Float64Array): Float32Array | Float6
   return out;
 }
 
+/** `n` points spread evenly over the unit sphere (a Fibonacci spiral), as x, y, z triples. */
+export function fibonacciSphere(n: number): Float64Array {
+  const points = new Float64Array(3 * n);
+  const turn = Math.PI * (3 - Math.sqrt(5));
+  for (let k = 0; k < n; k++) {
+    const y = 1 - (2 * k + 1) / n, r = Math.sqrt(1 - y * y);
+    points.set([r * Math.cos(turn * k), y, r * Math.sin(turn * k)], 3 * k);
+  }
+  return points;
+}
+
 /** How many equal shares of the surface `surfaceLevels` splits the heights into. */
 export const LEVEL_SHARES = 16;
 
@@ -44,13 +55,6 @@ export const LEVEL_SHARES = 16;
  * distances, Gabor's wide tails.
  */
 export function surfaceLevels(s: Fbm | NoiseAt, n = 1024): number[] {
-  const points = new Float64Array(3 * n);
-  const turn = Math.PI * (3 - Math.sqrt(5));
-  for (let k = 0; k < n; k++) {
-    const y = 1 - (2 * k + 1) / n;
-    const r = Math.sqrt(1 - y * y);
-    points.set([r * Math.cos(turn * k), y, r * Math.sin(turn * k)], 3 * k);
-  }
-  const heights = Float64Array.from(evaluate(s, points)).sort();
+  const heights = Float64Array.from(evaluate(s, fibonacciSphere(n))).sort();
   return Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => heights[Math.min(n - 1, Math.round((i * (n - 1)) / LEVEL_SHARES))]!);
 }

@@ -4,6 +4,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { count, luma as lumaAt, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import { fibonacciSphere } from '../../src/noise/stats';
 import { cloudCover, differenceMask, diffFraction, openApp, runPaused, shoot, toScreen } from './helpers';
 
 const T = 2;
@@ -197,55 +198,51 @@ test('for each basis and return, peaks that rise through the deck have no cloud 
   // The cosine palette has no flat sea, so the ground is where 1 + Amplitude × h puts it.
   await openApp(page, `${WEATHER}&planet.amplitude=${A}&planet.palette=cosine&cloud.coverage=1&cloud.bands=0&cloud.erosion=0&cloud.density=100`);
   const { top, base } = await page.evaluate(() => window.noiseLab!.app.cloud.volume as { base: number; top: number });
-  const n = 12000, dirs = new Float32Array(n * 3);
-  for (let i = 0; i < n; i++) {
-    // A Fibonacci sphere: even points over the whole planet.
-    const y = 1 - (2 * (i + 0.5)) / n, r = Math.sqrt(1 - y * y), a = i * Math.PI * (3 - Math.sqrt(5));
-    dirs.set([r * Math.cos(a), y, r * Math.sin(a)], i * 3);
-  }
+  // Even points over the whole planet.
+  const dirs = Float32Array.from(fibonacciSphere(12000));
   // Each basis and Worley's returns: their terrain reaches from h −0.45 to 0.51 (Perlin) to
   // 0.24 to 1.92 (f2) on the sphere, so each has its own peaks and low ground (README's table).
   const bases = [{ 'planet.basis': 'perlin' }, { 'planet.basis': 'simplex' }, { 'planet.basis': 'value' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f1' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }];
   let peaksSeen = 0, lowSeen = 0;
   for (const basis of bases) {
-  await page.evaluate((v) => Object.entries(v).forEach(([k, x]) => window.noiseLab!.set(k, x)), basis);
-  const h = await page.evaluate(async (d) => Array.from(await window.noiseLab!.sample('planet', Float32Array.from(d))), Array.from(dirs));
-  await frame(page);
-  const march = await page.evaluate(() => window.noiseLab!.app.readCloudTarget());
-  const alpha = Object.values(march.data) as number[];
-  // Where each point is on the march's target (half the canvas, bottom row first), facing the camera.
-  const seen = await page.evaluate(([d, heights, amplitude, w, hh]) => {
-    const { app } = window.noiseLab!;
-    const planet = app.planet.mesh;
-    planet.updateMatrixWorld();
-    app.camera.updateMatrixWorld();
-    const out: [number, number, number][] = [];
-    for (let i = 0; i < heights!.length; i++) {
-      const r = 1 + amplitude! * heights![i]!;
-      const p = app.camera.position.clone().set(d![i * 3]!, d![i * 3 + 1]!, d![i * 3 + 2]!).multiplyScalar(r).applyMatrix4(planet.matrixWorld);
-      const toCamera = app.camera.position.clone().sub(p).normalize();
-      if (toCamera.dot(p.clone().normalize()) < 0.4) continue;
-      const s = p.clone().project(app.camera);
-      out.push([r, Math.floor(((s.x + 1) / 2) * w!), Math.floor(((s.y + 1) / 2) * hh!)]);
+    await page.evaluate((v) => Object.entries(v).forEach(([k, x]) => window.noiseLab!.set(k, x)), basis);
+    const h = await page.evaluate(async (d) => Array.from(await window.noiseLab!.sample('planet', Float32Array.from(d))), Array.from(dirs));
+    await frame(page);
+    const march = await page.evaluate(() => window.noiseLab!.app.readCloudTarget());
+    const alpha = Object.values(march.data) as number[];
+    // Where each point is on the march's target (half the canvas, bottom row first), facing the camera.
+    const seen = await page.evaluate(([d, heights, amplitude, w, hh]) => {
+      const { app } = window.noiseLab!;
+      const planet = app.planet.mesh;
+      planet.updateMatrixWorld();
+      app.camera.updateMatrixWorld();
+      const out: [number, number, number][] = [];
+      for (let i = 0; i < heights!.length; i++) {
+        const r = 1 + amplitude! * heights![i]!;
+        const p = app.camera.position.clone().set(d![i * 3]!, d![i * 3 + 1]!, d![i * 3 + 2]!).multiplyScalar(r).applyMatrix4(planet.matrixWorld);
+        const toCamera = app.camera.position.clone().sub(p).normalize();
+        if (toCamera.dot(p.clone().normalize()) < 0.4) continue;
+        const s = p.clone().project(app.camera);
+        out.push([r, Math.floor(((s.x + 1) / 2) * w!), Math.floor(((s.y + 1) / 2) * hh!)]);
+      }
+      return out;
+    }, [Array.from(dirs), h, A, march.width, march.height] as const);
+    const peaks: number[] = [], low: number[] = [];
+    for (const [r, x, y] of seen) {
+      if (x < 0 || y < 0 || x >= march.width || y >= march.height) continue;
+      const a = alpha[(y * march.width + x) * 4 + 3]!;
+      if (r > top + 0.015) peaks.push(a);
+      if (r < base - 0.005) low.push(a);
     }
-    return out;
-  }, [Array.from(dirs), h, A, march.width, march.height] as const);
-  const peaks: number[] = [], low: number[] = [];
-  for (const [r, x, y] of seen) {
-    if (x < 0 || y < 0 || x >= march.width || y >= march.height) continue;
-    const a = alpha[(y * march.width + x) * 4 + 3]!;
-    if (r > top + 0.015) peaks.push(a);
-    if (r < base - 0.005) low.push(a);
-  }
-  const name = Object.values(basis).join(' ');
-  console.log(`${name}, deck ${base}–${top}: ${peaks.length} peaks above it, ${peaks.filter((a) => a < 25).length} clear; ${low.length} low points, ${low.filter((a) => a > 150).length} under cloud`);
-  expect(peaks.length + low.length, name).toBeGreaterThan(200);
-  if (peaks.length > 20) expect(peaks.filter((a) => a < 25).length, name).toBeGreaterThan(0.9 * peaks.length);
-  // Measured 0.80 (simplex) to 0.92 (Perlin): a low point facing the camera may still lie behind a
-  // nearer hill that stands out of the deck, or share a half-resolution texel with one.
-  if (low.length > 100) expect(low.filter((a) => a > 150).length, name).toBeGreaterThan(0.75 * low.length);
-  if (peaks.length > 20) peaksSeen++;
-  if (low.length > 100) lowSeen++;
+    const name = Object.values(basis).join(' ');
+    console.log(`${name}, deck ${base}–${top}: ${peaks.length} peaks above it, ${peaks.filter((a) => a < 25).length} clear; ${low.length} low points, ${low.filter((a) => a > 150).length} under cloud`);
+    expect(peaks.length + low.length, name).toBeGreaterThan(200);
+    if (peaks.length > 20) expect(peaks.filter((a) => a < 25).length, name).toBeGreaterThan(0.9 * peaks.length);
+    // Measured 0.80 (simplex) to 0.92 (Perlin): a low point facing the camera may still lie behind a
+    // nearer hill that stands out of the deck, or share a half-resolution texel with one.
+    if (low.length > 100) expect(low.filter((a) => a > 150).length, name).toBeGreaterThan(0.75 * low.length);
+    if (peaks.length > 20) peaksSeen++;
+    if (low.length > 100) lowSeen++;
   }
   expect(peaksSeen).toBeGreaterThanOrEqual(4);
   expect(lowSeen).toBeGreaterThanOrEqual(4);

@@ -5,6 +5,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { defaults, fbmOf, type Params } from '../../src/params';
 import { fbm } from '../../src/noise/fbm';
+import { fibonacciSphere } from '../../src/noise/stats';
 
 /** The planet's noise at the defaults with these controls. */
 const planet = (values: Record<string, string | number>): Params['planet'] => ({ ...defaults().planet, ...values });
@@ -26,11 +27,10 @@ export const CASES: [string, Record<string, string | number>][] = [
 /** h's least and largest over n points of a Fibonacci spiral on the unit sphere. */
 function range(values: Params['planet'], n: number): [number, number] {
   const s = fbmOf(values);
-  const turn = Math.PI * (3 - Math.sqrt(5));
+  const p = fibonacciSphere(n);
   let lo = Infinity, hi = -Infinity;
   for (let k = 0; k < n; k++) {
-    const y = 1 - (2 * k + 1) / n, r = Math.sqrt(1 - y * y);
-    const h = fbm(r * Math.cos(turn * k), y, r * Math.sin(turn * k), s);
+    const h = fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, s);
     lo = Math.min(lo, h);
     hi = Math.max(hi, h);
   }
