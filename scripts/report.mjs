@@ -1,8 +1,9 @@
 // The README's report cards of the built-in bases side by side, from noiseLab.report() in the
 // built app (`npm run docs:report`): written between its <!-- report --> and <!-- /report --> lines.
 import { chromium } from '@playwright/test';
-import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { preview } from 'vite';
+import { executablePath, flags } from './bench/browser.mjs';
+import { rewriteReadme } from './bench/readme.mjs';
 
 /** The planet's own noise (its defaults: fBm, 6 octaves, frequency 1.4) over each basis. */
 const CASES = [
@@ -38,8 +39,7 @@ function line(name, r) {
 }
 
 const server = await preview({ preview: { port: 0, host: '127.0.0.1' } });
-const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
-const browser = await chromium.launch({ executablePath, args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--disable-background-networking'] });
+const browser = await chromium.launch({ executablePath, args: [...flags, '--disable-background-networking'] });
 const lines = [];
 try {
   const page = await browser.newPage({ viewport: { width: 320, height: 200 } });
@@ -69,9 +69,5 @@ const table = [
   '| --- | --- | --- | --- | --- | --- | --- | --- |',
   ...lines,
 ].join('\n');
-const path = 'README.md';
-const text = readFileSync(path, 'utf8');
-const block = /^(<!-- report -->\n)[^]*?^(<!-- \/report -->)$/m;
-if (!block.test(text)) throw new Error(`${path} has no <!-- report --> … <!-- /report --> lines`);
-writeFileSync(path, text.replace(block, (_, open, close) => `${open}\n${table}\n\n${close}`));
-console.log(`rewrote ${path}'s report cards`);
+// Between its <!-- report --> and <!-- /report --> lines.
+rewriteReadme({ report: table }, 'README.md', '');

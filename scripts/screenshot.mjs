@@ -1,14 +1,13 @@
 // Render the built app headless and save a PNG: `npm run screenshot -- "?t=2" docs/screenshot.png 800 450`.
 // Serves dist/ with vite preview itself, so run `npm run build` first (the npm script does).
 import { chromium } from '@playwright/test';
-import { existsSync } from 'node:fs';
 import { preview } from 'vite';
+import { executablePath, flags } from './bench/browser.mjs';
 
 const [query = '?t=2', out = 'docs/screenshot.png', width = '800', height = '450'] = process.argv.slice(2);
 const server = await preview({ preview: { port: 0, host: '127.0.0.1' } });
 const base = server.resolvedUrls.local[0];
-const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
-const browser = await chromium.launch({ executablePath, args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--disable-background-networking'] });
+const browser = await chromium.launch({ executablePath, args: [...flags, '--disable-background-networking'] });
 try {
   const page = await browser.newPage({ viewport: { width: Number(width), height: Number(height) } });
   page.on('console', (m) => m.type() === 'error' && console.error(m.text()));

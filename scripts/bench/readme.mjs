@@ -1,16 +1,19 @@
-// README.md's tables: each between its <!-- bench:NAME --> and <!-- /bench:NAME --> lines.
+// README.md's tables: each between its <!-- bench:NAME --> and <!-- /bench:NAME --> lines (or another prefix's).
 import { readFileSync, writeFileSync } from 'node:fs';
 
-/** Replace what lies between each <!-- bench:NAME --> and <!-- /bench:NAME --> in the README with tables[NAME] (null: left as it is). */
-export function rewriteReadme(tables, path = 'README.md') {
+/**
+ * Replace what lies between each <!-- PREFIXNAME --> and <!-- /PREFIXNAME --> in the README with
+ * tables[NAME] (null: left as it is). The bench's blocks are `bench:NAME`; others pass their own prefix.
+ */
+export function rewriteReadme(tables, path = 'README.md', prefix = 'bench:') {
   let text = readFileSync(path, 'utf8');
   const written = [];
   for (const [name, body] of Object.entries(tables)) {
     if (body === null) continue;
     // Markers on lines of their own, so prose can name them.
-    const block = new RegExp(`^(<!-- bench:${name} -->\\n)[^]*?^(<!-- /bench:${name} -->)$`, 'm');
+    const block = new RegExp(`^(<!-- ${prefix}${name} -->\\n)[^]*?^(<!-- /${prefix}${name} -->)$`, 'm');
     if (!block.test(text)) {
-      console.warn(`${path} has no <!-- bench:${name} --> … <!-- /bench:${name} --> lines: its table is not written`);
+      console.warn(`${path} has no <!-- ${prefix}${name} --> … <!-- /${prefix}${name} --> lines: its table is not written`);
       continue;
     }
     text = text.replace(block, (_, open, close) => `${open}\n${body}\n\n${close}`);
