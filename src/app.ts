@@ -57,6 +57,8 @@ export class NoiseLab {
    * converges to the full march (every pixel marched once) when things stop moving. */
   private settle = 0;
   private lastFrameAt: number | null = null;
+  /** The fence after the loop's last frame, until the GPU has passed it. */
+  private inFlight: WebGLSync | null = null;
   /** Times the loop's frames on the GPU, tagged with the level they were drawn at, for Auto. */
   private readonly frameTimer: GpuTimer<Level>;
   private lastGpuMs: number | null = null;
@@ -322,6 +324,12 @@ export class NoiseLab {
 
   private tick(timestamp: number): void {
     this.timer.update(timestamp);
+    // A report waits for the GPU to drain (src/sampler.ts between()): no frame joins the queue
+    // meanwhile, and the scene's time waits too. Auto skips the interval.
+    if (this.gpuSampler?.holding) {
+      this.lastFrameAt = null;
+      return;
+    }
     const dt = Math.min(this.timer.getDelta(), 0.25);
     const { speed, paused } = this.store.params.animation;
     const live = this.frozenTime === null && !paused && (speed as number) > 0;
@@ -334,12 +342,17 @@ export class NoiseLab {
       this.lastFrameAt = null;
       return;
     }
+    // One frame in flight at most: a GPU behind the page is a page whose every change shows late
+    // (two frames of the cloud on a software renderer), and a report waits for all of it.
+    if (this.gpuBusy()) return;
     const auto = live && this.store.params.cloud.quality === 'auto' && this.store.params.view.mode === 'scene';
     if (auto) this.frameTimer.begin(this.level);
     // Temporal reuse while time runs or the camera moves; once both stop, STRIDE² more frames
     // march every pixel once, and the picture is the full march. Frozen time (?t=) draws it at once.
     const reuse = this.frozenTime === null && this.reuse && this.store.params.view.mode === 'scene';
     this.draw(reuse);
+    const gl = this.renderer.getContext() as WebGL2RenderingContext;
+    if (!gl.isContextLost()) this.inFlight = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
     this.settle = reuse ? (changed ? STRIDE * STRIDE : this.settle - 1) : 0;
     this.frameTimer.end();
     // Auto adapts only while frames run back to back; frozen time holds its level. It judges a
@@ -353,6 +366,16 @@ export class NoiseLab {
     }
     this.lastFrameAt = live ? timestamp : null;
     this.stats?.update();
+  }
+
+  /** Whether the GPU is still on the loop's last frame (its fence not yet passed). */
+  private gpuBusy(): boolean {
+    const gl = this.renderer.getContext() as WebGL2RenderingContext;
+    if (this.inFlight === null) return false;
+    if (!gl.isContextLost() && gl.clientWaitSync(this.inFlight, 0, 0) === gl.TIMEOUT_EXPIRED) return true;
+    gl.deleteSync(this.inFlight);
+    this.inFlight = null;
+    return false;
   }
 
   /** The cloud's noise (and the noise view's, which reads its offsets) at the scene's time. */

@@ -56,6 +56,18 @@ function timingPoints(count: number): Float32Array {
 }
 const MAX_POINTS = 1 << 20;
 
+/** How a run lays out its lattice, and its timing lane (timeNoise). */
+interface How {
+  lattice: number;
+  tile: boolean;
+  offsets: Offsets;
+  repeat?: number;
+  lane?: number;
+}
+/** between(): how often it asks whether the GPU has drained, and the most it waits for that (ms). */
+const DRAIN_POLL_MS = 2;
+const DRAIN_MS = 1000;
+
 function indexOf<T extends string>(list: readonly T[], value: T | undefined, fallback: T, what: string): number {
   const i = list.indexOf(value ?? fallback);
   if (i < 0) throw new RangeError(`sample: unknown ${what} ${JSON.stringify(value)}; expected one of ${list.join(', ')}`);
@@ -68,15 +80,24 @@ export class GpuSampler {
   private readonly camera = new THREE.Camera();
   private readonly quad: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
   private readonly materials: Record<'highp' | 'mediump', THREE.ShaderMaterial>;
-  /** The timing runs' materials, by lane and by whether they repeat (SAMPLE_REPEAT): each keeps its
+  /** The timing runs' materials by lane, beyond lane 0 (the highp material itself): each keeps its
    * program, so that timing two noises in turn compiles nothing again (about a second a program on
-   * SwiftShader). Lane 0 without repeats is the highp material itself. */
-  private readonly lanes = new Map<string, THREE.ShaderMaterial>();
+   * SwiftShader). The repeat count is a uniform: one program times both counts. */
+  private readonly lanes = new Map<number, THREE.ShaderMaterial>();
   private readonly make: () => THREE.ShaderMaterial;
   /** The user's code the next runs carry (withCode), or none. */
   private code: string | null = null;
   private readonly perm = new PermTextures(0);
   private permSeed = 0;
+
+  /** Work waiting for the GPU to drain (between()), in the order it came. */
+  private readonly waiting: Array<() => void> = [];
+  /** The GPU has drained for work that has just run, and nothing has been drawn since. */
+  private drained = false;
+  /** timeNoise()'s points and target, for the count it was last asked. */
+  private timing: { count: number; input: THREE.DataTexture; target: THREE.WebGLRenderTarget } | null = null;
+  /** What prepare() has compiled: material, defines and code. */
+  private readonly prepared = new Set<string>();
 
   constructor(private readonly renderer: THREE.WebGLRenderer) {
     const make = (mediump: boolean): THREE.ShaderMaterial =>
@@ -90,6 +111,7 @@ export class GpuSampler {
           uPoints: { value: null },
           ...this.perm.uniforms,
           uOctaves: { value: 1 },
+          uRepeat: { value: 1 },
           uPersistence: { value: 0.5 },
           uLacunarity: { value: 2 },
           uFrequency: { value: 1 },
@@ -115,6 +137,64 @@ export class GpuSampler {
   }
 
   /**
+   * Run `work` once the GPU has finished every frame queued before it, the app's loop drawing
+   * none meanwhile (`holding`). A readback waits for all the GPU was given before it, and on a
+   * software renderer that is one or two frames of the cloud: so a report's sampling and timing
+   * go here, at once, the page free while the GPU drains, and no frame in the timings.
+   */
+  between<T>(work: () => T): Promise<T> {
+    return new Promise<T>((resolve, reject) => {
+      this.waiting.push(() => {
+        try {
+          resolve(work());
+        } catch (err) {
+          reject(err instanceof Error ? err : new Error(String(err)));
+        }
+      });
+      if (this.waiting.length === 1) this.drain();
+    });
+  }
+
+  /** Whether work waits for the GPU to drain, or has just run: the app's loop draws no frame
+   * while it does. */
+  get holding(): boolean {
+    return this.waiting.length > 0 || this.drained;
+  }
+
+  /** A fence after what the GPU has, polled without blocking; once it has passed, the work that
+   * waits. Work that follows at once (a report's next piece) finds the GPU still drained, the
+   * loop held: it waits only for the page to run. */
+  private drain(): void {
+    if (this.drained) {
+      setTimeout(() => this.runWaiting(), 0);
+      return;
+    }
+    const gl = this.renderer.getContext() as WebGL2RenderingContext;
+    const fence = gl.isContextLost() ? null : gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
+    const since = performance.now();
+    const poll = (): void => {
+      const status = fence === null ? gl.WAIT_FAILED : gl.clientWaitSync(fence, 0, 0);
+      if (status === gl.TIMEOUT_EXPIRED && performance.now() - since < DRAIN_MS) {
+        setTimeout(poll, DRAIN_POLL_MS);
+        return;
+      }
+      if (fence !== null) gl.deleteSync(fence);
+      this.runWaiting();
+    };
+    setTimeout(poll, 0);
+  }
+
+  private runWaiting(): void {
+    for (const run of this.waiting.splice(0)) run();
+    this.drained = true;
+    // Held until the page has run once: the work's continuation may queue the next piece.
+    setTimeout(() => {
+      if (this.waiting.length === 0) this.drained = false;
+    }, 0);
+  }
+
+  /**
    * Wall ms to evaluate `fn` `repeat` times at each of `count` points, a readback included: the
    * bench's cost per sample is the slope between two repeats, so fixed costs cancel.
    */
@@ -127,14 +207,23 @@ export class GpuSampler {
   }
 
   /** Wall ms of one run of an object's noise (its code included) `repeat` times at `count` of
-   * time()'s points, on timing lane `lane`; a first run at a few points compiles what needs compiling. */
-  timeNoise(noise: ObjectNoise, count: number, repeat: number, lane = 0): number {
+   * time()'s points, on timing lane `lane`; a first run at a few points compiles what needs
+   * compiling and waits out whatever the GPU was doing (`warm`: skip it, where it has just run). */
+  timeNoise(noise: ObjectNoise, count: number, repeat: number, lane = 0, warm = true): number {
     const s = noise.settings;
-    const go = (points: Float32Array): Float32Array => this.withCode(noise.code, () => this.run('fbm', points, { ...s, return: s.worleyReturn }, { ...noise, repeat, lane }));
-    go(timingPoints(16));
-    const points = timingPoints(count);
+    this.code = noise.code;
+    const options = { ...s, return: s.worleyReturn }, how = { ...noise, repeat, lane };
+    if (warm) this.run('fbm', timingPoints(16), options, how);
+    // The same points and target each time (made once per count): a run is its draw and its wait.
+    if (this.timing?.count !== count) {
+      this.timing?.input.dispose();
+      this.timing?.target.dispose();
+      this.timing = { count, ...this.upload(timingPoints(count)) };
+    }
+    const material = this.configure('fbm', options, how);
     const start = performance.now();
-    go(points);
+    this.draw(material, this.timing.input, this.timing.target);
+    this.renderer.readRenderTargetPixels(this.timing.target, 0, 0, 1, 1, new Uint8Array(4));
     return performance.now() - start;
   }
 
@@ -146,6 +235,22 @@ export class GpuSampler {
     if (period && (fn === 'simplex' || options.basis === 'simplex')) throw new RangeError('sample: simplex noise does not tile (its skewed lattice does not repeat along the axes), so it takes no period');
     this.code = null;
     return this.run(fn, points, options, { lattice: period, tile: period > 0, offsets: [], repeat });
+  }
+
+  /** Resolves once sampling or timing this noise (on this lane) compiles nothing: the program
+   * compiles in the background where the browser can (KHR_parallel_shader_compile). */
+  async prepare(noise: ObjectNoise, lane = 0): Promise<void> {
+    const s = noise.settings;
+    this.code = noise.code;
+    const material = this.configure('fbm', { ...s, return: s.worleyReturn }, { ...noise, lane });
+    // A material keeps each program it has had: one prepared stays prepared. (Asking three.js
+    // again costs its cache key, the whole source, each time.)
+    const key = `${material.uuid} ${JSON.stringify(Object.entries(material.defines).sort())} ${noise.code ?? ''}`;
+    if (this.prepared.has(key)) return;
+    if (this.prepared.size >= 256) this.prepared.clear();
+    this.prepared.add(key);
+    this.quad.material = material;
+    await this.renderer.compileAsync(this.quad, this.camera, this.scene);
   }
 
   /** An object's noise (src/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
@@ -175,29 +280,46 @@ export class GpuSampler {
     return fn();
   }
 
-  private material(precision: SampleOptions['precision'], repeat: number, lane: number): THREE.ShaderMaterial {
+  private material(precision: SampleOptions['precision'], lane: number): THREE.ShaderMaterial {
     if (precision === 'mediump') return this.materials.mediump;
-    if (lane === 0 && repeat <= 1) return this.materials.highp;
-    const key = `${lane}:${repeat > 1}`;
-    let m = this.lanes.get(key);
-    if (!m) this.lanes.set(key, (m = this.make()));
+    if (lane === 0) return this.materials.highp;
+    let m = this.lanes.get(lane);
+    if (!m) this.lanes.set(lane, (m = this.make()));
     return m;
   }
 
-  private run(fn: SampleFunction, points: Float32Array, options: SampleOptions, how: { lattice: number; tile: boolean; offsets: Offsets; repeat?: number; lane?: number }): Float32Array {
-    const f = SAMPLE_FUNCTIONS.indexOf(fn);
-    if (f < 0) throw new RangeError(`sample: unknown function ${JSON.stringify(fn)}; expected one of ${SAMPLE_FUNCTIONS.join(', ')}`);
+  private run(fn: SampleFunction, points: Float32Array, options: SampleOptions, how: How): Float32Array {
+    const count = this.check(fn, points);
+    if (count === 0) return new Float32Array(0);
+    const drawn = this.drawPoints(this.configure(fn, options, how), points);
+    try {
+      const bytes = new Uint8Array(WIDTH * drawn.target.height * 4);
+      this.renderer.readRenderTargetPixels(drawn.target, 0, 0, WIDTH, drawn.target.height, bytes);
+      return new Float32Array(bytes.buffer).slice(0, count);
+    } finally {
+      drawn.dispose();
+    }
+  }
+
+  /** The number of points, once the function and the points are what run() takes. */
+  private check(fn: SampleFunction, points: Float32Array): number {
+    if (!SAMPLE_FUNCTIONS.includes(fn)) throw new RangeError(`sample: unknown function ${JSON.stringify(fn)}; expected one of ${SAMPLE_FUNCTIONS.join(', ')}`);
     if (!(points instanceof Float32Array) || points.length % 3 !== 0) throw new TypeError('sample: points must be a Float32Array of x, y, z triples');
     const count = points.length / 3;
-    if (count === 0) return new Float32Array(0);
     if (count > MAX_POINTS) throw new RangeError(`sample: at most ${MAX_POINTS} points at a time`);
+    return count;
+  }
 
+  /** The material for `fn` under these options, its defines and uniforms set, and the tables laid out. */
+  private configure(fn: SampleFunction, options: SampleOptions, how: How): THREE.ShaderMaterial {
+    const f = SAMPLE_FUNCTIONS.indexOf(fn);
     const { lattice: period, tile, repeat = 1, lane = 0 } = how;
-    const material = this.material(options.precision, repeat, lane);
+    const material = this.material(options.precision, lane);
     // Only the highp materials carry code: the sine hash's mediump one never has a custom basis.
     if (material !== this.materials.mediump) setUserCode(material, this.code);
     const u = material.uniforms;
     u.uOctaves!.value = options.octaves ?? 8;
+    u.uRepeat!.value = Math.max(1, Math.trunc(repeat));
     u.uPersistence!.value = options.persistence ?? 0.5;
     u.uLacunarity!.value = options.lacunarity ?? 2;
     u.uFrequency!.value = options.frequency ?? 1;
@@ -211,7 +333,6 @@ export class GpuSampler {
       NOISE_PERIOD: period || undefined,
       TILE_OCTAVES: tile ? '' : undefined,
       GABOR_DIRECTIONS: (options.isotropic ?? GABOR_DEFAULTS.isotropic) ? 0 : 1,
-      SAMPLE_REPEAT: repeat > 1 ? repeat : undefined,
     };
     // F0 is `frequency` for the Gabor function itself, `gaborFrequency` under a fractal (whose own frequency that is).
     if (fn === 'gabor' || options.basis === 'gabor') this.setGabor(u, { ...options, frequency: fn === 'gabor' ? options.frequency : options.gaborFrequency });
@@ -236,27 +357,44 @@ export class GpuSampler {
       this.permSeed = seed;
     }
 
+    return material;
+  }
+
+  /** The points drawn through `material` into a target of their own (one value a texel), which
+   * the caller reads and then disposes. */
+  private drawPoints(material: THREE.ShaderMaterial, points: Float32Array): { target: THREE.WebGLRenderTarget; dispose: () => void } {
+    const { input, target } = this.upload(points);
+    this.draw(material, input, target);
+    // GL keeps what a queued draw reads until the draw is done: the input can go now.
+    input.dispose();
+    return { target, dispose: () => target.dispose() };
+  }
+
+  /** The points as a texture (one a texel, in rows of WIDTH), and a target of the same size. */
+  private upload(points: Float32Array): { input: THREE.DataTexture; target: THREE.WebGLRenderTarget } {
+    const count = points.length / 3;
     const height = Math.ceil(count / WIDTH);
     const texels = new Float32Array(WIDTH * height * 4);
-    for (let i = 0; i < count; i++) texels.set(points.subarray(i * 3, i * 3 + 3), i * 4);
+    for (let i = 0; i < count; i++) {
+      texels[4 * i] = points[3 * i]!;
+      texels[4 * i + 1] = points[3 * i + 1]!;
+      texels[4 * i + 2] = points[3 * i + 2]!;
+    }
     const input = new THREE.DataTexture(texels, WIDTH, height, THREE.RGBAFormat, THREE.FloatType);
     input.needsUpdate = true;
-    const target = new THREE.WebGLRenderTarget(WIDTH, height, { depthBuffer: false, type: THREE.UnsignedByteType });
-    u.uPoints!.value = input;
-    this.quad.material = material;
+    return { input, target: new THREE.WebGLRenderTarget(WIDTH, height, { depthBuffer: false, type: THREE.UnsignedByteType }) };
+  }
 
+  private draw(material: THREE.ShaderMaterial, input: THREE.DataTexture, target: THREE.WebGLRenderTarget): void {
+    material.uniforms.uPoints!.value = input;
+    this.quad.material = material;
     const previous = this.renderer.getRenderTarget();
     try {
       this.renderer.setRenderTarget(target);
       this.renderer.render(this.scene, this.camera);
-      const bytes = new Uint8Array(WIDTH * height * 4);
-      this.renderer.readRenderTargetPixels(target, 0, 0, WIDTH, height, bytes);
-      return new Float32Array(bytes.buffer).slice(0, count);
     } finally {
       this.renderer.setRenderTarget(previous);
-      u.uPoints!.value = null;
-      input.dispose();
-      target.dispose();
+      material.uniforms.uPoints!.value = null;
     }
   }
 
@@ -281,6 +419,8 @@ export class GpuSampler {
     this.materials.highp.dispose();
     this.materials.mediump.dispose();
     for (const m of this.lanes.values()) m.dispose();
+    this.timing?.input.dispose();
+    this.timing?.target.dispose();
     this.perm.dispose();
   }
 }

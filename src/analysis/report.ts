@@ -37,41 +37,19 @@ export interface Report extends Measures {
   /** Improved Noise's measures at the same points (one octave; the noise rows with this fractal). */
   reference: Measures;
   rows: Row[];
-  /** Wall ms from the call to the answer, and of its parts: sampling, timing the cost, measuring. */
+  /** Wall ms from the call to the answer, and of its parts: compiling what was not compiled,
+   * sampling (the wait for the GPU to drain included), timing the cost, measuring in the worker. */
   ms: number;
-  phases: { sample: number; cost: number; measure: number; longest: number };
+  phases: { compile: number; sample: number; cost: number; measure: number };
 }
 
-/** The most points one sampler call takes here: about 40 ms of Improved Noise on SwiftShader.
- * Few calls, not small ones: each wait on the GPU may wait for a frame the page drew meanwhile. */
-const CHUNK = 1 << 17;
 /** The cost, as the bench takes it: the slope between 1 and 5 evaluations a point. Each of 3
  * rounds times Improved Noise under the same fractal beside it (the noise's run at each count,
- * then Improved Noise's), so that both meet the same load: this machine's two cores are shared,
- * and the scene may draw between runs. The medians over the rounds, and of the rounds' ratios. */
-const COST_POINTS = 4096;
+ * then Improved Noise's), so that both meet the same load: this machine's two cores are shared.
+ * The medians over the rounds, and of the rounds' ratios. */
+const COST_POINTS = 2048;
 const COST_REPEATS = [1, 5] as const;
-const COST_ROUNDS = 3;
-
-/** A report's hold on the main thread: since when (ms), and the longest stretch so far. */
-interface Held {
-  since: number;
-  longest: number;
-}
-
-/** The most the report works at a stretch before it lets the page run (ms). Each time it does,
- * the page may draw a frame, and on SwiftShader a frame of the cloud takes far longer than this:
- * so it gives way per budget, not per call. */
-const BUDGET = 30;
-
-/** Let the page run (and draw a frame), once the report has worked for its budget. */
-async function yieldFrame(held: Held): Promise<void> {
-  const worked = performance.now() - held.since;
-  if (worked < BUDGET) return;
-  held.longest = Math.max(held.longest, worked);
-  await new Promise((r) => setTimeout(r, 0));
-  held.since = performance.now();
-}
+const COST_ROUNDS = 4;
 
 let worker: Worker | null = null;
 let sent = 0;
@@ -94,16 +72,18 @@ function measurer(): Worker {
   return w;
 }
 
-/** The parts' points in one run (as few sampler calls as the chunk allows), their values split again. */
-async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoise, p: Plan, parts: readonly P[], held: Held): Promise<Record<P, Float32Array>> {
+/** The most points a piece of the sampling takes: about 20 ms of the page here. */
+const CHUNK = 1 << 15;
+
+/** The parts' points, a chunk a piece once the GPU has drained (between()), their values split again. */
+async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoise, p: Plan, parts: readonly P[]): Promise<Record<P, Float32Array>> {
   const total = parts.reduce((n, part) => n + p[part].length, 0);
   const points = new Float32Array(total);
   for (let o = 0, k = 0; k < parts.length; o += p[parts[k]!].length, k++) points.set(p[parts[k]!], o);
   const all = new Float32Array(total / 3);
   for (let i = 0; i < all.length; i += CHUNK) {
     const n = Math.min(CHUNK, all.length - i);
-    all.set(sampler.sampleNoise(noise, points.subarray(3 * i, 3 * (i + n))), i);
-    await yieldFrame(held);
+    all.set(await sampler.between(() => sampler.sampleNoise(noise, points.subarray(3 * i, 3 * (i + n)))), i);
   }
   const out = {} as Record<P, Float32Array>;
   for (let o = 0, k = 0; k < parts.length; k++) {
@@ -114,23 +94,23 @@ async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoi
   return out;
 }
 
-const median = (v: number[]): number => [...v].sort((x, y) => x - y)[v.length >> 1]!;
-
-/** ns a sample of the noise and of its reference, and their ratio. */
-async function nsPerSample(sampler: GpuSampler, noise: ObjectNoise, reference: ObjectNoise, held: Held): Promise<Cost> {
+/** ns a sample of each noise (the object's, then Improved Noise under the same fractal), and
+ * their ratio. Each run's time is its fastest over the rounds: what else the machine does only
+ * ever adds to a run, and this machine's two cores are shared. A round at a time, each once the
+ * GPU has drained (between()), so the page runs between them and no frame is in a run. */
+async function nsPerSample(sampler: GpuSampler, noises: readonly ObjectNoise[]): Promise<Cost> {
   const [lo, hi] = COST_REPEATS;
-  const slopes: [number[], number[]] = [[], []];
+  const fastest = noises.map(() => COST_REPEATS.map(() => Infinity));
   for (let round = 0; round < COST_ROUNDS; round++) {
-    const t = [[0, 0], [0, 0]];
-    for (const [k, repeat] of COST_REPEATS.entries()) {
+    await sampler.between(() => {
       // A lane each: the two noises' programs stay compiled side by side.
-      for (const [i, n] of [noise, reference].entries()) t[i]![k] = sampler.timeNoise(n, COST_POINTS, repeat, i);
-    }
-    // A round at a stretch: each time the page runs, the next wait on the GPU waits for its frame too.
-    await yieldFrame(held);
-    for (const i of [0, 1]) slopes[i]!.push(((t[i]![1]! - t[i]![0]!) / ((hi - lo) * COST_POINTS)) * 1e6);
+      for (const [k, repeat] of COST_REPEATS.entries()) {
+        for (const [i, n] of noises.entries()) fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(n, COST_POINTS, repeat, i, false));
+      }
+    });
   }
-  return { nsPerSample: median(slopes[0]), reference: median(slopes[1]), ratio: median(slopes[0].map((v, r) => v / slopes[1][r]!)) };
+  const [ns, reference] = fastest.map(([a, b]) => ((b! - a!) / ((hi - lo) * COST_POINTS)) * 1e6) as [number, number];
+  return { nsPerSample: ns, reference, ratio: ns / reference };
 }
 
 /** The basis and fractal in words (the period where the noise tiles: the cloud's lattice always wraps). */
@@ -148,27 +128,32 @@ export function describe(s: Settings, code: string | null, tile: boolean): strin
 /** The object's noise's report card, as its controls (and code) set it now, at scene time `time`. */
 export async function makeReport(sampler: GpuSampler, params: Params, source: Source, time = 0): Promise<Report> {
   const start = performance.now();
-  const held: Held = { since: start, longest: 0 };
+  // The worker starts (a first report loads its module) while the GPU samples.
+  const w = measurer();
   const noise = objectNoise(params, source, time);
   const settings = noise.settings;
   const p = plan(settings, noise.tile);
   // The basis alone, one octave at frequency 1, still: what its cells and lattice show.
   const basis: ObjectNoise = { ...noise, settings: basisSettings(settings), offsets: [] };
-  const values = {} as Record<Part, Float32Array>;
-  Object.assign(values, await sampleParts(sampler, basis, p, BASIS_PARTS, held), await sampleParts(sampler, noise, p, NOISE_PARTS, held));
+  const noises = [noise, { ...noise, settings: { ...settings, basis: 'perlin' as const }, code: null }];
+  // The programs first, compiled while the page runs; then the GPU's part, a piece at a time
+  // once it has drained (between()): no frame waits in a readback or a timing, and the page runs
+  // between the pieces.
+  await Promise.all([sampler.prepare(basis), sampler.prepare(noise), ...noises.map((n, lane) => sampler.prepare(n, lane))]);
+  const compiled = performance.now();
+  const values: Record<Part, Float32Array> = { ...(await sampleParts(sampler, basis, p, BASIS_PARTS)), ...(await sampleParts(sampler, noise, p, NOISE_PARTS)) };
   const sampled = performance.now();
-  const cost = await nsPerSample(sampler, noise, { ...noise, settings: { ...settings, basis: 'perlin' }, code: null }, held);
+  const cost = await nsPerSample(sampler, noises);
   const timed = performance.now();
   const id = ++sent;
   const request: ReportRequest = { id, settings, tile: noise.tile, offsets: noise.offsets, values };
   const result = await new Promise<ReportResult>((resolve, reject) => {
     waiting.set(id, { resolve, reject });
-    measurer().postMessage(request, Object.values(values).map((v) => v.buffer));
-    held.longest = Math.max(held.longest, performance.now() - held.since);
+    w.postMessage(request, Object.values(values).map((v) => v.buffer));
   });
   const partial = { ...result.measures, source, noise: describe(settings, noise.code, noise.tile), settings, cost, reference: result.reference };
   const end = performance.now();
-  return { ...partial, rows: rows(partial), ms: end - start, phases: { sample: sampled - start, cost: timed - sampled, measure: end - timed, longest: held.longest } };
+  return { ...partial, rows: rows(partial), ms: end - start, phases: { compile: compiled - start, sample: sampled - compiled, cost: timed - sampled, measure: end - timed } };
 }
 
 const fmt = (v: number, digits = 2): string => (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');

@@ -47,16 +47,16 @@ float evaluate(vec3 p) {
 #endif
 }
 
-#ifndef SAMPLE_REPEAT
-#define SAMPLE_REPEAT 1
-#endif
+// Evaluations a point (the bench's and the report's timing): a uniform, so that timing at two
+// counts runs one program.
+uniform int uRepeat;
 
 void main() {
   vec3 p = texelFetch(uPoints, ivec2(gl_FragCoord.xy), 0).xyz;
   float v = evaluate(p);
   // The bench's cost per sample (GpuSampler.time): more evaluations nearby, folded in too
   // faintly to change v, so the compiler cannot drop them.
-  for (int k = 1; k < SAMPLE_REPEAT; k++) v += 1e-30 * evaluate(p + float(k) * vec3(0.37, 0.53, 0.71));
+  for (int k = 1; k < uRepeat; k++) v += 1e-30 * evaluate(p + float(k) * vec3(0.37, 0.53, 0.71));
   uint bits = floatBitsToUint(v);
   fragColor = vec4(uvec4(bits, bits >> 8u, bits >> 16u, bits >> 24u) & 255u) / 255.0;
 }
