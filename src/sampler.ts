@@ -67,6 +67,8 @@ interface How {
 /** between(): how often it asks whether the GPU has drained, and the most it waits for that (ms). */
 const DRAIN_POLL_MS = 2;
 const DRAIN_MS = 1000;
+/** Work that comes within this long of the loop's being let go waits for a frame first (ms). */
+const FAIR_MS = 100;
 
 function indexOf<T extends string>(list: readonly T[], value: T | undefined, fallback: T, what: string): number {
   const i = list.indexOf(value ?? fallback);
@@ -92,8 +94,10 @@ export class GpuSampler {
 
   /** Work waiting for the GPU to drain (between()), in the order it came. */
   private readonly waiting: Array<() => void> = [];
-  /** The GPU has drained for work that has just run, and nothing has been drawn since. */
-  private drained = false;
+  /** The app's loop draws nothing (between()): the GPU drains, or has drained for work that runs. */
+  private held = false;
+  /** When the loop was last let go (ms). */
+  private releasedAt = -Infinity;
   /** timeNoise()'s points and target, for the count it was last asked. */
   private timing: { count: number; input: THREE.DataTexture; target: THREE.WebGLRenderTarget } | null = null;
   /** What prepare() has compiled: material, defines and code. */
@@ -151,24 +155,35 @@ export class GpuSampler {
           reject(err instanceof Error ? err : new Error(String(err)));
         }
       });
-      if (this.waiting.length === 1) this.drain();
+      if (this.waiting.length === 1) this.start();
     });
   }
 
-  /** Whether work waits for the GPU to drain, or has just run: the app's loop draws no frame
-   * while it does. */
+  /** Whether the app's loop is held: work waits for the GPU to drain, or has just run. */
   get holding(): boolean {
-    return this.waiting.length > 0 || this.drained;
+    return this.held;
   }
 
-  /** A fence after what the GPU has, polled without blocking; once it has passed, the work that
-   * waits. Work that follows at once (a report's next piece) finds the GPU still drained, the
-   * loop held: it waits only for the page to run. */
-  private drain(): void {
-    if (this.drained) {
+  /** Work that follows at once (a report's next piece) finds the GPU still drained and the loop
+   * held: it waits only for the page to run. Work that comes just after the loop was let go waits
+   * for a frame first, so that reports back to back (a slider dragged) let the scene move. */
+  private start(): void {
+    if (this.held) {
       setTimeout(() => this.runWaiting(), 0);
-      return;
-    }
+    } else if (performance.now() - this.releasedAt < FAIR_MS) {
+      let started = false;
+      const go = (): void => {
+        if (!started) (started = true), this.drain();
+      };
+      // After the frame's callbacks (the app's loop among them); a hidden tab draws none.
+      requestAnimationFrame(() => setTimeout(go, 0));
+      setTimeout(go, FAIR_MS);
+    } else this.drain();
+  }
+
+  /** A fence after what the GPU has, polled without blocking; once it has passed, the work that waits. */
+  private drain(): void {
+    this.held = true;
     const gl = this.renderer.getContext() as WebGL2RenderingContext;
     const fence = gl.isContextLost() ? null : gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
     gl.flush();
@@ -187,40 +202,44 @@ export class GpuSampler {
 
   private runWaiting(): void {
     for (const run of this.waiting.splice(0)) run();
-    this.drained = true;
     // Held until the page has run once: the work's continuation may queue the next piece.
     setTimeout(() => {
-      if (this.waiting.length === 0) this.drained = false;
+      if (this.waiting.length > 0) return;
+      this.held = false;
+      this.releasedAt = performance.now();
     }, 0);
   }
 
   /**
-   * Wall ms to evaluate `fn` `repeat` times at each of `count` points, a readback included: the
-   * bench's cost per sample is the slope between two repeats, so fixed costs cancel.
+   * Wall ms to evaluate `fn` `repeat` times at each of `count` points, a one-pixel readback
+   * included: the bench's cost per sample is the slope between two repeats, so fixed costs cancel.
+   * A first run at a few points compiles what needs compiling and waits out the GPU.
    */
   time(fn: SampleFunction, options: SampleOptions, count: number, repeat: number): number {
-    const points = timingPoints(count);
-    this.sample(fn, points, options, repeat);
-    const start = performance.now();
-    this.sample(fn, points, options, repeat);
-    return performance.now() - start;
+    this.sample(fn, timingPoints(16), options, repeat);
+    const period = options.period ?? 0;
+    return this.timed(fn, options, { lattice: period, tile: period > 0, offsets: [], repeat }, count);
   }
 
-  /** Wall ms of one run of an object's noise (its code included) `repeat` times at `count` of
-   * time()'s points, on timing lane `lane`; a first run at a few points compiles what needs
-   * compiling and waits out whatever the GPU was doing (`warm`: skip it, where it has just run). */
+  /** time() for an object's noise (its code included), on timing lane `lane` (`warm`: false
+   * skips the first run, where the GPU is known to be idle and the program compiled). */
   timeNoise(noise: ObjectNoise, count: number, repeat: number, lane = 0, warm = true): number {
     const s = noise.settings;
     this.code = noise.code;
     const options = { ...s, return: s.worleyReturn }, how = { ...noise, repeat, lane };
     if (warm) this.run('fbm', timingPoints(16), options, how);
-    // The same points and target each time (made once per count): a run is its draw and its wait.
+    return this.timed('fbm', options, how, count);
+  }
+
+  /** One run's wall ms on time()'s points and a target kept for them (made once per count): its
+   * draw and the wait for it, nothing else. */
+  private timed(fn: SampleFunction, options: SampleOptions, how: How, count: number): number {
     if (this.timing?.count !== count) {
       this.timing?.input.dispose();
       this.timing?.target.dispose();
       this.timing = { count, ...this.upload(timingPoints(count)) };
     }
-    const material = this.configure('fbm', options, how);
+    const material = this.configure(fn, options, how);
     const start = performance.now();
     this.draw(material, this.timing.input, this.timing.target);
     this.renderer.readRenderTargetPixels(this.timing.target, 0, 0, 1, 1, new Uint8Array(4));

@@ -4,24 +4,30 @@ const BASES = ['perlin', 'value', 'simplex', 'worley', 'gabor'];
 /**
  * Each basis's GPU cost per sample, in ns: one octave of it through the sampler's shader, timed at
  * 1 and 5 evaluations a point; the slope leaves out the fixed costs. Seven rounds over all the
- * bases in turn, so a disturbance spreads over all of them, and the median of each. It waits for
- * the analysis worker's first job, which would share the CPU.
+ * bases in turn, and each run's fastest over them: what else the machine does only ever adds to a
+ * run (the report card's cost, src/analysis/report.ts, is taken the same way). The spread is the
+ * rounds' own slopes. It waits for the analysis worker's first job, which would share the CPU.
  */
 export async function basisCosts(page) {
   await page.waitForFunction(() => document.querySelector('#analysis')?.dataset.shown !== undefined, null, { timeout: 120_000 });
   return page.evaluate((bases) => {
     const sampler = window.noiseLab.app.sampler;
     const count = 1 << 15, lo = 1, hi = 5;
+    const slope = (a, b) => ((b - a) / ((hi - lo) * count)) * 1e6;
     const seen = Object.fromEntries(bases.map((b) => [b, []]));
+    const fastest = Object.fromEntries(bases.map((b) => [b, [Infinity, Infinity]]));
     for (const basis of bases) sampler.time('fbm', { basis, octaves: 1 }, count, hi);
     for (let round = 0; round < 7; round++) {
       for (const basis of bases) {
-        const a = sampler.time('fbm', { basis, octaves: 1 }, count, lo);
-        const b = sampler.time('fbm', { basis, octaves: 1 }, count, hi);
-        seen[basis].push(((b - a) / ((hi - lo) * count)) * 1e6);
+        const t = [lo, hi].map((repeat) => sampler.time('fbm', { basis, octaves: 1 }, count, repeat));
+        fastest[basis] = fastest[basis].map((f, k) => Math.min(f, t[k]));
+        seen[basis].push(slope(t[0], t[1]));
       }
     }
-    return bases.map((basis) => ({ basis, nsPerSample: seen[basis].sort((x, y) => x - y)[3], spread: [seen[basis][0], seen[basis][6]] }));
+    return bases.map((basis) => {
+      const rounds = seen[basis].sort((x, y) => x - y);
+      return { basis, nsPerSample: slope(...fastest[basis]), spread: [rounds[0], rounds[6]] };
+    });
   }, BASES);
 }
 

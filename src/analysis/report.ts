@@ -1,7 +1,8 @@
-// The report card (issue 28): an object's noise sampled on the GPU by the app's sampler, a part
-// at a time so the frames go on between them, and measured in a worker (./report-worker.ts)
-// against Improved Noise's float64 twin at the same points. Its own chunk: fetched when the
-// Report view opens or noiseLab.report() is called.
+// The report card (issue 28): an object's noise sampled on the GPU by the app's sampler, once
+// the GPU has finished the frame it has (GpuSampler.between), a piece at a time so the page runs
+// between them, and measured in a worker (./report-worker.ts) against Improved Noise's float64
+// twin at the same points. Its own chunk: fetched when the Report view opens or noiseLab.report()
+// is called.
 import type { GpuSampler } from '../sampler';
 import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
 import type { Params } from '../params';
@@ -43,11 +44,10 @@ export interface Report extends Measures {
   phases: { compile: number; sample: number; cost: number; measure: number };
 }
 
-/** The cost, as the bench takes it: the slope between 1 and 5 evaluations a point. Each of 3
- * rounds times Improved Noise under the same fractal beside it (the noise's run at each count,
- * then Improved Noise's), so that both meet the same load: this machine's two cores are shared.
- * The medians over the rounds, and of the rounds' ratios. */
-const COST_POINTS = 2048;
+/** The cost, as the bench takes it (scripts/bench/bases.mjs): the slope between 1 and 5
+ * evaluations a point, from each run's fastest over the rounds. Each of 4 rounds times Improved
+ * Noise under the same fractal beside the noise, so that both meet the same load. */
+const COST_POINTS = 4096;
 const COST_REPEATS = [1, 5] as const;
 const COST_ROUNDS = 4;
 
@@ -103,9 +103,11 @@ async function nsPerSample(sampler: GpuSampler, noises: readonly ObjectNoise[]):
   const fastest = noises.map(() => COST_REPEATS.map(() => Infinity));
   for (let round = 0; round < COST_ROUNDS; round++) {
     await sampler.between(() => {
-      // A lane each: the two noises' programs stay compiled side by side.
+      // A lane each: the two noises' programs stay compiled side by side. Each goes first in
+      // every other round: the run after the other's is the quicker here.
+      const order = round % 2 === 0 ? [0, 1] : [1, 0];
       for (const [k, repeat] of COST_REPEATS.entries()) {
-        for (const [i, n] of noises.entries()) fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(n, COST_POINTS, repeat, i, false));
+        for (const i of order) fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noises[i]!, COST_POINTS, repeat, i, false));
       }
     });
   }

@@ -86,34 +86,17 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   await expect.poll(async () => (await verdicts(page)).Isotropy, { timeout: 30_000 }).toMatch(/^axis-aligned: z lacks power/);
   expect((await verdicts(page)).Continuity).toBe('C2');
 
-  // The JSON: white noise fails the band and is not even continuous; a steady report is quick.
+  // The JSON: white noise fails the band and is not even continuous.
   expect(await submit(WHITE)).toBe(true);
   const r = await page.evaluate(async () => {
     const a = await window.noiseLab!.report('planet');
-    // The longest the page's event loop waits while the second runs: a timer ticking meanwhile.
-    let last = performance.now(), longest = 0, on = true;
-    const tick = (): void => {
-      const now = performance.now();
-      longest = Math.max(longest, now - last);
-      last = now;
-      if (on) setTimeout(tick, 0);
-    };
-    setTimeout(tick, 0);
-    const b = await window.noiseLab!.report('planet');
-    on = false;
-    return { band: a.band, order: a.continuity.verdict, reference: a.reference.band.verdict, ms: b.ms, longest, rows: a.rows.length };
+    return { band: a.band, order: a.continuity.verdict, reference: a.reference.band.verdict, rows: a.rows.length };
   });
   expect(r.order).toBe('C-1');
   expect(r.band.verdict).toBe('broadband');
   expect(r.band.high).toBeGreaterThan(0.7);
   expect(r.reference).toBe('band-limited');
   expect(r.rows).toBe(7);
-  // 0.5 s here with the machine to itself; twice that while another checkout's tests share its two cores.
-  expect(r.ms).toBeLessThan(1000);
-  // A part at a time: the page runs between them (the longest wait, a round of the cost's runs, is
-  // about a quarter of the report here). All at once, it would hold the page for all but the
-  // worker's part.
-  expect(r.longest).toBeLessThan(0.5 * r.ms);
   await expect(page.evaluate(() => window.noiseLab!.report('sky' as 'planet'))).rejects.toThrow(/'planet' or 'cloud'/);
 });
 
@@ -131,4 +114,58 @@ test('a Period: the report finds the noise tiles, on the GPU to float32', async 
     return { noise: r.noise, tiling: r.tiling, source: r.source };
   });
   expect(cloud).toEqual({ noise: expect.not.stringMatching(/period/) as unknown as string, tiling: null, source: 'cloud' });
+});
+
+test('in the scene as it opens, moving, a report takes under 0.5 s, the page runs meanwhile, and reports back to back let a frame through each', async ({ page }) => {
+  await openApp(page, './');
+  // The first loads the worker and compiles Improved Noise's timing program.
+  await page.evaluate(() => window.noiseLab!.report('planet'));
+  const r = await page.evaluate(async () => {
+    const frame = (): number => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame);
+    // The longest the page's event loop waits, from a timer ticking meanwhile; and the frames drawn.
+    let last = performance.now(), longest = 0, on = true;
+    const tick = (): void => {
+      const now = performance.now();
+      longest = Math.max(longest, now - last);
+      last = now;
+      if (on) setTimeout(tick, 0);
+    };
+    setTimeout(tick, 0);
+    const f0 = frame();
+    const ms: number[] = [];
+    for (let i = 0; i < 7; i++) ms.push((await window.noiseLab!.report('planet')).ms);
+    on = false;
+    return { ms, longest, frames: frame() - f0 };
+  });
+  // 0.5 s: the figure, for this machine (about 0.3 s here: the frame in flight, then the
+  // sampling and timing, then the worker). Sampled while frames went on, each wait on the GPU
+  // took a frame of the cloud, and a report 1.5 s.
+  expect([...r.ms].sort((a, b) => a - b)[3]).toBeLessThan(500);
+  // Pieces of about 20 ms, the page running between them (about 40 ms at most here; all at once
+  // it held the page 150 ms, each wait on the GPU 300).
+  expect(r.longest).toBeLessThan(100);
+  // A frame before each report but the first (7 here for 7); without that turn, about half as many.
+  expect(r.frames).toBeGreaterThanOrEqual(5);
+});
+
+test('the cost: Improved Noise against itself about 1 ×, Worley several times it, Gabor tens of times', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16');
+  const ratio = (basis: string): Promise<{ ratio: number; ns: number; row: string }> =>
+    page.evaluate(async (b) => {
+      window.noiseLab!.set('planet.basis', b);
+      const r = await window.noiseLab!.report('planet');
+      return { ratio: r.cost.ratio, ns: r.cost.nsPerSample, row: r.rows.find((x) => x.measure === 'Cost')!.verdict };
+    }, basis);
+  const perlin = await ratio('perlin');
+  // Each run's fastest of four rounds, each noise first in every other: the same program twice
+  // comes out within a tenth here (0.81–0.86 while the noise always went first).
+  expect(perlin.ratio).toBeGreaterThan(0.8);
+  expect(perlin.ratio).toBeLessThan(1.25);
+  expect(perlin.ns).toBeGreaterThan(0);
+  // As the bench's table orders them: Worley (27 cells) several times Perlin, Gabor (27 cells of
+  // kernels) tens of times (about 5 × and 50 × under this fractal here).
+  expect((await ratio('worley')).ratio).toBeGreaterThan(2.5);
+  const gabor = await ratio('gabor');
+  expect(gabor.ratio).toBeGreaterThan(8);
+  expect(gabor.row).toMatch(/^\d+\.\d\d × Improved Noise$/);
 });
