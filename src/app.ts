@@ -324,18 +324,18 @@ export class NoiseLab {
 
   private tick(timestamp: number): void {
     this.timer.update(timestamp);
-    // A report waits for the GPU to drain (src/sampler.ts between()): no frame joins the queue
-    // meanwhile, and the scene's time waits too. Auto skips the interval.
-    if (this.gpuSampler?.holding) {
-      this.lastFrameAt = null;
-      return;
-    }
     const dt = Math.min(this.timer.getDelta(), 0.25);
     const { speed, paused } = this.store.params.animation;
     const live = this.frozenTime === null && !paused && (speed as number) > 0;
     if (live) {
       this.time += dt * (speed as number);
       this.dirty = true;
+    }
+    // A report waits for the GPU to drain (src/sampler.ts between()): no frame joins the queue
+    // meanwhile (time goes on, as over any frame the GPU is slow to give). Auto skips the interval.
+    if (this.gpuSampler?.holding) {
+      this.lastFrameAt = null;
+      return;
     }
     const changed = this.dirty;
     if (!changed && this.settle === 0) {

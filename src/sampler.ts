@@ -49,6 +49,19 @@ type Compare = (typeof COMPARES)[number];
 
 const WIDTH = 256;
 
+/** Run `fn` in a task of its own, soon: the page's input and frames may come first. (A chain of
+ * zero timeouts waits 4 ms a link after the fifth; a message does not.) */
+const soonQueue: Array<() => void> = [];
+let soonChannel: MessageChannel | null = null;
+function soon(fn: () => void): void {
+  if (!soonChannel) {
+    soonChannel = new MessageChannel();
+    soonChannel.port1.onmessage = () => soonQueue.shift()?.();
+  }
+  soonQueue.push(fn);
+  soonChannel.port2.postMessage(null);
+}
+
 /** The bench's timing points: the same pseudo-random ones every time, out to ±32. */
 function timingPoints(count: number): Float32Array {
   let s = 7;
@@ -98,8 +111,8 @@ export class GpuSampler {
   private held = false;
   /** When the loop was last let go (ms). */
   private releasedAt = -Infinity;
-  /** timeNoise()'s points and target, for the count it was last asked. */
-  private timing: { count: number; input: THREE.DataTexture; target: THREE.WebGLRenderTarget } | null = null;
+  /** timeNoise()'s points and targets, by count. */
+  private readonly timing = new Map<number, { input: THREE.DataTexture; target: THREE.WebGLRenderTarget }>();
   /** What prepare() has compiled: material, defines and code. */
   private readonly prepared = new Set<string>();
 
@@ -169,7 +182,7 @@ export class GpuSampler {
    * for a frame first, so that reports back to back (a slider dragged) let the scene move. */
   private start(): void {
     if (this.held) {
-      setTimeout(() => this.runWaiting(), 0);
+      soon(() => this.runWaiting());
     } else if (performance.now() - this.releasedAt < FAIR_MS) {
       let started = false;
       const go = (): void => {
@@ -203,11 +216,11 @@ export class GpuSampler {
   private runWaiting(): void {
     for (const run of this.waiting.splice(0)) run();
     // Held until the page has run once: the work's continuation may queue the next piece.
-    setTimeout(() => {
+    soon(() => {
       if (this.waiting.length > 0) return;
       this.held = false;
       this.releasedAt = performance.now();
-    }, 0);
+    });
   }
 
   /**
@@ -231,19 +244,25 @@ export class GpuSampler {
     return this.timed('fbm', options, how, count);
   }
 
-  /** One run's wall ms on time()'s points and a target kept for them (made once per count): its
+  /** One run's wall ms on time()'s points and a target kept for them (made once a count): its
    * draw and the wait for it, nothing else. */
   private timed(fn: SampleFunction, options: SampleOptions, how: How, count: number): number {
-    if (this.timing?.count !== count) {
-      this.timing?.input.dispose();
-      this.timing?.target.dispose();
-      this.timing = { count, ...this.upload(timingPoints(count)) };
+    let kept = this.timing.get(count);
+    if (!kept) {
+      // A few counts at most (a report times each of its two noises at its own).
+      if (this.timing.size >= 4) this.disposeTiming();
+      this.timing.set(count, (kept = this.upload(timingPoints(count))));
     }
     const material = this.configure(fn, options, how);
     const start = performance.now();
-    this.draw(material, this.timing.input, this.timing.target);
-    this.renderer.readRenderTargetPixels(this.timing.target, 0, 0, 1, 1, new Uint8Array(4));
+    this.draw(material, kept.input, kept.target);
+    this.renderer.readRenderTargetPixels(kept.target, 0, 0, 1, 1, new Uint8Array(4));
     return performance.now() - start;
+  }
+
+  private disposeTiming(): void {
+    for (const { input, target } of this.timing.values()) input.dispose(), target.dispose();
+    this.timing.clear();
   }
 
   /** `fn` at each point; 'worley' is the raw distance, 'fbm' sums the bases the fractals use. */
@@ -438,8 +457,7 @@ export class GpuSampler {
     this.materials.highp.dispose();
     this.materials.mediump.dispose();
     for (const m of this.lanes.values()) m.dispose();
-    this.timing?.input.dispose();
-    this.timing?.target.dispose();
+    this.disposeTiming();
     this.perm.dispose();
   }
 }

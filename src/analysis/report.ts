@@ -15,6 +15,8 @@ export interface Cost {
   nsPerSample: number;
   reference: number;
   ratio: number;
+  /** The points the noise was timed over (sized to its cost). */
+  points: number;
 }
 
 export interface Row {
@@ -47,9 +49,14 @@ export interface Report extends Measures {
 /** The cost, as the bench takes it (scripts/bench/bases.mjs): the slope between 1 and 5
  * evaluations a point, from each run's fastest over the rounds. Each of 4 rounds times Improved
  * Noise under the same fractal beside the noise, so that both meet the same load. */
-const COST_POINTS = 4096;
 const COST_REPEATS = [1, 5] as const;
 const COST_ROUNDS = 4;
+const RUN_MS = 16;
+const SIZING_POINTS = 1024;
+/** The fewest and most points a noise is timed over (Improved Noise's six octaves: 4096 here).
+ * Fewer than 1024 (four rows of the sampler's target) time the GPU idling: a row is drawn whole,
+ * and a short draw runs on fewer of SwiftShader's threads. */
+const COST_POINTS: readonly [number, number] = [1024, 8192];
 
 let worker: Worker | null = null;
 let sent = 0;
@@ -72,18 +79,36 @@ function measurer(): Worker {
   return w;
 }
 
-/** The most points a piece of the sampling takes: about 20 ms of the page here. */
-const CHUNK = 1 << 15;
+/** A piece of the GPU's part holds the page about this long (ms): its points are sized from the
+ * last piece's time (Gabor's sample costs 50 times Improved Noise's). */
+const PIECE_MS = 20;
+const FIRST_PIECE = 4096;
+const PIECE_POINTS: readonly [number, number] = [1024, 1 << 15];
 
-/** The parts' points, a chunk a piece once the GPU has drained (between()), their values split again. */
+/** The next piece's points, from the last's: `n` points in `ms`. */
+function nextPiece(n: number, ms: number): number {
+  const [lo, hi] = PIECE_POINTS;
+  return Math.min(hi, Math.max(lo, 256 * Math.round((n * PIECE_MS) / Math.max(ms, 0.1) / 256)));
+}
+
+/** The parts' points, a piece at a time once the GPU has drained (between()), their values split again. */
 async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoise, p: Plan, parts: readonly P[]): Promise<Record<P, Float32Array>> {
   const total = parts.reduce((n, part) => n + p[part].length, 0);
   const points = new Float32Array(total);
   for (let o = 0, k = 0; k < parts.length; o += p[parts[k]!].length, k++) points.set(p[parts[k]!], o);
   const all = new Float32Array(total / 3);
-  for (let i = 0; i < all.length; i += CHUNK) {
-    const n = Math.min(CHUNK, all.length - i);
-    all.set(await sampler.between(() => sampler.sampleNoise(noise, points.subarray(3 * i, 3 * (i + n)))), i);
+  for (let i = 0, chunk = FIRST_PIECE; i < all.length; ) {
+    const n = Math.min(chunk, all.length - i);
+    let ms = 0;
+    const values = await sampler.between(() => {
+      const start = performance.now();
+      const v = sampler.sampleNoise(noise, points.subarray(3 * i, 3 * (i + n)));
+      ms = performance.now() - start;
+      return v;
+    });
+    all.set(values, i);
+    chunk = nextPiece(n, ms);
+    i += n;
   }
   const out = {} as Record<P, Float32Array>;
   for (let o = 0, k = 0; k < parts.length; k++) {
@@ -96,23 +121,31 @@ async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoi
 
 /** ns a sample of each noise (the object's, then Improved Noise under the same fractal), and
  * their ratio. Each run's time is its fastest over the rounds: what else the machine does only
- * ever adds to a run, and this machine's two cores are shared. A round at a time, each once the
- * GPU has drained (between()), so the page runs between them and no frame is in a run. */
+ * ever adds to a run, and this machine's two cores are shared. Each noise over as many points
+ * as make its longer run about RUN_MS (a first run over a few sizes it), so that Gabor holds the
+ * page no longer than Perlin and the difference the slope rests on stays well above the clock's
+ * tenth of a millisecond. A round's count at a time, each once the GPU has drained (between()),
+ * so the page runs between them and no frame is in a run. */
 async function nsPerSample(sampler: GpuSampler, noises: readonly ObjectNoise[]): Promise<Cost> {
   const [lo, hi] = COST_REPEATS;
+  const sizing = await sampler.between(() => noises.map((n, i) => sampler.timeNoise(n, SIZING_POINTS, lo, i, false)));
+  const counts = sizing.map((ms) => {
+    const n = (RUN_MS * SIZING_POINTS) / (hi * Math.max(ms, 0.05));
+    return Math.min(COST_POINTS[1], Math.max(COST_POINTS[0], 2 ** Math.round(Math.log2(n))));
+  });
   const fastest = noises.map(() => COST_REPEATS.map(() => Infinity));
   for (let round = 0; round < COST_ROUNDS; round++) {
-    await sampler.between(() => {
-      // A lane each: the two noises' programs stay compiled side by side. Each goes first in
-      // every other round: the run after the other's is the quicker here.
-      const order = round % 2 === 0 ? [0, 1] : [1, 0];
-      for (const [k, repeat] of COST_REPEATS.entries()) {
-        for (const i of order) fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noises[i]!, COST_POINTS, repeat, i, false));
-      }
-    });
+    // Each goes first in every other round: the run after the other's is the quicker here.
+    const order = round % 2 === 0 ? [0, 1] : [1, 0];
+    for (const [k, repeat] of COST_REPEATS.entries()) {
+      await sampler.between(() => {
+        // A lane each: the two noises' programs stay compiled side by side.
+        for (const i of order) fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noises[i]!, counts[i]!, repeat, i, false));
+      });
+    }
   }
-  const [ns, reference] = fastest.map(([a, b]) => ((b! - a!) / ((hi - lo) * COST_POINTS)) * 1e6) as [number, number];
-  return { nsPerSample: ns, reference, ratio: ns / reference };
+  const [ns, reference] = fastest.map(([a, b], i) => ((b! - a!) / ((hi - lo) * counts[i]!)) * 1e6) as [number, number];
+  return { nsPerSample: ns, reference, ratio: ns / reference, points: counts[0]! };
 }
 
 /** The basis and fractal in words (the period where the noise tiles: the cloud's lattice always wraps). */

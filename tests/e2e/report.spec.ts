@@ -131,20 +131,24 @@ test('in the scene as it opens, moving, a report takes under 0.5 s, the page run
       if (on) setTimeout(tick, 0);
     };
     setTimeout(tick, 0);
+    const apart: number[] = [];
+    for (let i = 0; i < 5; i++) {
+      await new Promise((done) => setTimeout(done, 400));
+      apart.push((await window.noiseLab!.report('planet')).ms);
+    }
     const f0 = frame();
-    const ms: number[] = [];
-    for (let i = 0; i < 7; i++) ms.push((await window.noiseLab!.report('planet')).ms);
+    for (let i = 0; i < 6; i++) await window.noiseLab!.report('planet');
     on = false;
-    return { ms, longest, frames: frame() - f0 };
+    return { apart, longest, frames: frame() - f0 };
   });
   // 0.5 s: the issue's figure, for this machine (about 0.3 s here: the frame in flight, then the
   // sampling and timing, then the worker). Sampled while frames went on, each wait on the GPU
   // took a frame of the cloud, and a report 1.5 s.
-  expect([...r.ms].sort((a, b) => a - b)[3]).toBeLessThan(500);
+  expect([...r.apart].sort((a, b) => a - b)[2]).toBeLessThan(500);
   // Pieces of about 20 ms, the page running between them (about 40 ms at most here; all at once
   // it held the page 150 ms, each wait on the GPU 300).
   expect(r.longest).toBeLessThan(100);
-  // A frame before each report but the first (7 here for 7); without that turn, about half as many.
+  // A frame before each report but the first of a run (6 here for 6); without that turn, about half as many.
   expect(r.frames).toBeGreaterThanOrEqual(5);
 });
 

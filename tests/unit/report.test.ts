@@ -5,9 +5,9 @@ import { describe, expect, it } from 'vitest';
 import { fbm, type Fbm } from '../../src/noise/fbm';
 import { integerHashBits } from '../../src/noise/hash';
 import { fade, lerp, permutationTable } from '../../src/noise/perlin';
-import { BASIS_PARTS, NOISE_PARTS, SLICE, basisSettings, band, continuity, isotropy, lattice, measure, plan, range, tiling, twinValues, type Part, type Settings } from '../../src/analysis/measures';
+import { BASIS_PARTS, NOISE_PARTS, SLICE, basisSettings, band, continuity, isotropy, lattice, measure, plan, range, tiling, twinValues, type Measures, type Part, type Settings } from '../../src/analysis/measures';
 import { powerSpectrum2D } from '../../src/analysis/spectrum';
-import { markdown, rows } from '../../src/analysis/report';
+import { markdown, rows, type Cost, type Row } from '../../src/analysis/report';
 import { findStep } from '../../src/steps';
 
 type F = (x: number, y: number, z: number) => number;
@@ -54,10 +54,12 @@ const spectra = (f: F, p = P): Float64Array[] => [0, 1, 2].map((k) => powerSpect
 
 describe('continuity at the cell walls', () => {
   const order = (f: F): string => continuity(at(P.lines, f)).verdict;
+  const linear = continuity(at(P.lines, twin({ basis: 'value', interpolation: 'linear' })));
+  const cosine = continuity(at(P.lines, twin({ basis: 'value', interpolation: 'cosine' })));
 
   it('finds linear value noise C0 and cosine and cubic C1: a jump in f′, then only in f″', () => {
-    expect(order(twin({ basis: 'value', interpolation: 'linear' }))).toBe('C0');
-    expect(order(twin({ basis: 'value', interpolation: 'cosine' }))).toBe('C1');
+    expect(linear.verdict).toBe('C0');
+    expect(cosine.verdict).toBe('C1');
     expect(order(twin({ basis: 'value', interpolation: 'cubic' }))).toBe('C1');
   });
 
@@ -90,11 +92,48 @@ describe('continuity at the cell walls', () => {
   it('finds white noise discontinuous', () => {
     expect(order(white)).toBe('C-1');
   });
+
+  it('sizes a jump against the derivative inside: √3 for linear value noise\'s f′, √2 for cosine\'s f″', () => {
+    // Slopes v₊ − v₀ of independent values: the jump v₊ − 2v₀ + v₋ has 3 times their variance.
+    expect(linear.jump1).toBeCloseTo(Math.sqrt(3), 1);
+    // f″ = (π²/2)(v₊ − v₀) cos πt: the jump (π²/2)(v₊ − v₋) has twice f″'s mean square (cos² averages ½).
+    expect(cosine.jump2).toBeCloseTo(Math.SQRT2, 1);
+  });
+
+  it('counts a jump in f′ from 2% of the slope inside: a kink of 2.9% is C0, one of 1.5% is C2', () => {
+    const kink = (e: number): F => (x) => Math.sin(2 * Math.PI * (x - 0.1)) + e * Math.abs(Math.sin(Math.PI * x));
+    const big = continuity(at(P.lines, kink(0.02))), small = continuity(at(P.lines, kink(0.01)));
+    // e|sin πx| turns by 2πe at a wall, against sin 2π(x − 0.1)'s rms slope of √2π: a jump of √2e.
+    expect(big.jump1).toBeCloseTo(Math.SQRT2 * 0.02, 2);
+    expect(big.verdict).toBe('C0');
+    expect(small.jump1).toBeCloseTo(Math.SQRT2 * 0.01, 2);
+    expect(small.verdict).toBe('C2');
+  });
+
+  it('judges f′ by the slower to shrink of the walls\' jump and the creases\' inside: wiggled creases are C0', () => {
+    // The wiggle's f‴ makes the smooth walls' stencils "jump" (3.6% of the slope), shrinking as h²;
+    // inside, the creases' jump with the wiggle's shrinks as h^0.6, slower than h: a crease.
+    const wiggled = continuity(at(P.lines, (x) => Math.abs(Math.sin(2 * Math.PI * (x - 0.25))) + 0.3 * Math.sin(12 * Math.PI * x + 0.3)));
+    expect(wiggled.verdict).toBe('C0');
+  });
+
+  it('finds a jump in f″ alone C1 while it shrinks more slowly than h^0.5: s|s| at the walls, s = sin 2πx', () => {
+    const c = continuity(at(P.lines, (x) => {
+      const s = Math.sin(2 * Math.PI * x);
+      return Math.sin(2 * Math.PI * (x - 0.1)) + 0.095 * s * Math.abs(s);
+    }));
+    // s|s|'s f″ jumps by 16π² × 0.095 at a wall; the one-sided stencils' own error (of order h f‴)
+    // offsets part of it, so that it seems to shrink as h^0.37, between ¼ and ½.
+    expect(c.order2).toBeGreaterThan(0.25);
+    expect(c.order2).toBeLessThan(0.5);
+    expect(c.verdict).toBe('C1');
+  });
 });
 
 describe('isotropy', () => {
+  const perlinF = twin({ basis: 'perlin' });
   it('finds Improved Noise round, and gradients with no z axis-aligned: no power along z', () => {
-    const perlin = isotropy(spectra(twin({ basis: 'perlin' })));
+    const perlin = isotropy(spectra(perlinF));
     expect(perlin.verdict).toBe('isotropic');
     for (const share of perlin.along) expect(Math.abs(share - 1 / 8)).toBeLessThan(0.05);
     const noZ = isotropy(spectra(improvedLike(fade, flat)));
@@ -108,29 +147,78 @@ describe('isotropy', () => {
     expect(isotropy(spectra(twin({ basis: 'simplex' }))).verdict).toBe('isotropic');
   });
 
+  it('puts a wave along each axis in that axis\'s share, and on the axes\' sectors of the two slices that hold it', () => {
+    for (const a of [0, 1, 2]) {
+      const wave = isotropy(spectra((x, y, z) => Math.sin(Math.PI * [x, y, z][a]! + 0.2)));
+      expect(wave.along[a], 'xyz'[a]).toBeGreaterThan(0.95);
+      for (const b of [0, 1, 2]) if (b !== a) expect(wave.along[b], `${'xyz'[a]}: ${'xyz'[b]}`).toBeLessThan(0.01);
+      // All of two slices' power on an axis, none in the third (the wave is constant there): 2/3.
+      expect(wave.axes).toBeCloseTo(2 / 3, 2);
+      expect(wave.verdict).toBe('axis-aligned');
+    }
+  });
+
+  it('finds Improved Noise stretched 3× along x axis-aligned, leaning 0.44 in its slices with x', () => {
+    const stretched = isotropy(spectra((x, y, z) => perlinF(3 * x, y, z)));
+    expect(stretched.verdict).toBe('axis-aligned');
+    expect(stretched.detail).toMatch(/^x holds power/);
+    for (const k of [0, 1]) expect(stretched.anisotropy[k]).toBeCloseTo(0.45, 1);
+  });
+
+  it('finds white noise\'s power a quarter on the axes, as a disc of directions has it', () => {
+    // Two of eight 22.5° sectors; the square's corners, all diagonal, would take it to 0.06.
+    expect(Math.abs(isotropy(spectra(white)).axes - 0.25)).toBeLessThan(0.04);
+  });
+
+  const gabor: Partial<Fbm> = { basis: 'gabor', impulses: 4, gaborFrequency: 2 };
+  // Its slices span 16 cells, not 32: at F0 = 2, 4 samples a cycle.
+  const gp = plan({ ...six, ...gabor }, false);
+  const gaborAt = (orientation: number) => isotropy(spectra(twin({ ...gabor, isotropic: false, orientation }), gp));
   it('finds anisotropic Gabor directional at its orientation, and isotropic Gabor round', () => {
-    const gabor: Partial<Fbm> = { basis: 'gabor', impulses: 4, gaborFrequency: 2 };
-    // Its slices span 16 cells, not 32: at F0 = 2, 4 samples a cycle.
-    const p = plan({ ...six, ...gabor }, false);
-    expect(p.slices[3 * (SLICE * SLICE - 1)]).toBeCloseTo(16 - 8 / SLICE, 9);
-    const aniso = isotropy(spectra(twin({ ...gabor, isotropic: false, orientation: 0.5 }), p));
+    expect(gp.slices[3 * (SLICE * SLICE - 1)]).toBeCloseTo(16 - 8 / SLICE, 9);
+    const aniso = gaborAt(0.5);
     expect(aniso.verdict).toBe('directional');
     expect(aniso.detail).toMatch(/in xy$/);
     expect(Math.abs(aniso.angle[0]! - (0.5 * 180) / Math.PI)).toBeLessThan(5);
-    expect(isotropy(spectra(twin({ ...gabor, isotropic: true }), p)).verdict).toBe('isotropic');
+    expect(isotropy(spectra(twin({ ...gabor, isotropic: true }), gp)).verdict).toBe('isotropic');
+  }, 30_000);
+
+  it('takes a Gabor lean within 11.25° of an axis for the axis\'s, and one beyond it, diagonal too, for a direction', () => {
+    // 0.15 rad is 8.6°: on the x axis.
+    expect(gaborAt(0.15).verdict).toBe('axis-aligned');
+    const off = gaborAt(0.3);
+    expect(off.verdict).toBe('directional');
+    // 0.3 rad is 17.2°.
+    expect(Math.abs(off.angle[0]! - (0.3 * 180) / Math.PI)).toBeLessThan(3);
+    // At 45° the lean is all in the 2xy term: xx and yy are equal.
+    const diagonal = gaborAt(Math.PI / 4);
+    expect(diagonal.verdict).toBe('directional');
+    expect(diagonal.detail).toMatch(/^4[3-7]° in xy$/);
   }, 30_000);
 });
 
 describe('band', () => {
   const slope = at(P.slope, twin({ ...six }));
+  const perlinF = twin({ basis: 'perlin' });
   it('passes one octave of Improved Noise and fails white noise, by the power above twice the lattice frequency', () => {
-    const perlin = band(at(P.band, twin({ basis: 'perlin' })), slope, six);
+    const perlin = band(at(P.band, perlinF), slope, six);
     expect(perlin.verdict).toBe('band-limited');
-    expect(perlin.high).toBeLessThan(0.005);
+    expect(perlin.high).toBeLessThan(0.001);
     const w = band(at(P.band, white), slope, six);
     expect(w.verdict).toBe('broadband');
-    // Flat: the share of the disc's area beyond half its radius, and the corners'.
-    expect(w.high).toBeGreaterThan(0.7);
+    // Flat: all but the disc of radius 32 bins in the 128² square, 1 − π/16 ≈ 0.80 (the hash gives 0.84);
+    // a cut at 1.5 × the lattice frequency would leave 1 − 9π/256 ≈ 0.89.
+    expect(w.high).toBeGreaterThan(0.8);
+    expect(w.high).toBeLessThan(0.88);
+  });
+
+  it('draws the line at 5% above twice the lattice frequency: an octave two up at 0.27 passes, at 0.35 fails', () => {
+    const mix = (a: number): F => (x, y, z) => perlinF(x, y, z) + a * perlinF(4 * x + 0.5, 4 * y + 0.5, 4 * z + 0.5);
+    const under = band(at(P.band, mix(0.27)), slope, six), over = band(at(P.band, mix(0.35)), slope, six);
+    expect(under.high).toBeCloseTo(0.039, 3);
+    expect(under.verdict).toBe('band-limited');
+    expect(over.high).toBeCloseTo(0.063, 3);
+    expect(over.verdict).toBe('broadband');
   });
 
   it('fits the noise\'s slope as the panel does: −4 for persistence ½, lacunarity 2', () => {
@@ -153,6 +241,21 @@ describe('lattice artefacts', () => {
     expect(value.atLattice).toBeLessThan(0.6);
     expect(l(twin({ basis: 'simplex' })).verdict).toBe('no lattice signature');
   });
+
+  it('draws the lines at spreads of ¼ and 1.25 × elsewhere\'s: zero below, peaks above, neither between', () => {
+    const perlin = twin({ basis: 'perlin' }), value = twin({ basis: 'value', interpolation: 'quintic' });
+    const zero = l((x, y, z) => perlin(x, y, z) + 0.08 * value(x, y, z));
+    expect(zero.ratio).toBeCloseTo(0.18, 2);
+    expect(zero.verdict).toBe('zero at the lattice');
+    const between = l((x, y, z) => perlin(x, y, z) + 0.2 * value(x, y, z));
+    expect(between.ratio).toBeCloseTo(0.43, 2);
+    expect(between.verdict).toBe('no lattice signature');
+    // Value noise's peaks diluted by Improved Noise half a cell off (its own spread largest at the cells'
+    // centres, here the lattice's points): 1.19, between.
+    const diluted = l((x, y, z) => value(x, y, z) + 1.6 * perlin(x + 0.5, y + 0.5, z + 0.5));
+    expect(diluted.ratio).toBeCloseTo(1.19, 2);
+    expect(diluted.verdict).toBe('no lattice signature');
+  });
 });
 
 describe('range', () => {
@@ -169,6 +272,20 @@ describe('range', () => {
     expect(loud.std).toBeCloseTo(3 * inside.std, 5);
     // Ridged and turbulence document [0, 1]: fBm's negative half is outside it.
     expect(range(at(points, f), { ...six, fractal: 'ridged' }).outside).toBeGreaterThan(0.3);
+    expect(range(at(points, f), { ...six, fractal: 'turbulence' }).outside).toBeGreaterThan(0.3);
+  });
+
+  it('gives the loud noise\'s share outside, extremes and spread exactly as the samples have them', () => {
+    const f = twin({ ...six });
+    const v = at(P.range, (x, y, z) => 3 * f(x, y, z));
+    const loud = range(v, six);
+    const samples = Array.from(v);
+    expect(loud.outside).toBe(samples.filter((x) => Math.abs(x) > 1).length / samples.length);
+    expect(loud.min).toBe(Math.min(...samples));
+    expect(loud.max).toBe(Math.max(...samples));
+    const mean = samples.reduce((s, x) => s + x, 0) / samples.length;
+    expect(loud.mean).toBeCloseTo(mean, 12);
+    expect(loud.std).toBeCloseTo(Math.sqrt(samples.reduce((s, x) => s + (x - mean) ** 2, 0) / samples.length), 12);
   });
 });
 
@@ -180,22 +297,44 @@ describe('tiling', () => {
     const tiled = tiling(at(p.tiles, twin(s)), 0, p.shift);
     expect(tiled.verdict).toBe('tiles');
     expect(tiled.largest).toBeLessThan(1e-5);
+    expect(tiled.period).toBe(p.shift);
     const seams = tiling(at(p.tiles, twin({ ...s, period: 0, tile: true })), 0, p.shift);
     expect(seams.verdict).toBe('seams');
     expect(seams.largest).toBeGreaterThan(0.1);
     expect(plan(six, false).tiles).toHaveLength(0);
   });
+
+  it('finds a seam along one axis only, and one of 0.0016, seams: every axis, and 10⁻³ at most', () => {
+    const s: Settings = { ...six, frequency: 1.5, period: 8, tile: true };
+    const p = plan(s, true);
+    const tf = twin(s);
+    expect(tiling(at(p.tiles, (x, y, z) => tf(x, y + 0.05 * Math.sin(y), z)), 0, p.shift).verdict).toBe('seams');
+    // 0.0003 × the shift of 16/3 units.
+    const slight = tiling(at(p.tiles, (x, y, z) => tf(x, y, z) + 0.0003 * x), 0, p.shift);
+    expect(slight.largest).toBeCloseTo(0.0016, 4);
+    expect(slight.verdict).toBe('seams');
+  });
 });
 
 describe('the report', () => {
+  const values = twinValues(six, P);
+  const m = measure(six, P, values);
+  const cost: Cost = { nsPerSample: 300, reference: 200, ratio: 1.5, points: 4096 };
+  /** A report card on `subject`'s measures, against Improved Noise's. */
+  const card = (subject: Measures, c = cost) => ({ ...subject, source: 'planet' as const, noise: 'perlin; fbm, 6 octaves', settings: six, cost: c, reference: m });
+  const row = (table: Row[], measure: string): Row => table.find((r) => r.measure === measure)!;
+  const judged = (r: Row): [string, string, boolean | null] => [r.verdict, r.reference, r.meets];
+  const linearSettings: Settings = { ...six, basis: 'value', interpolation: 'linear' };
+  const linear = rows(card(measure(linearSettings, P, twinValues(linearSettings, P))));
+
   it('measures Improved Noise with its own verdicts, rows a measure with a step of the lecture each but tiling', () => {
-    const values = twinValues(six, P);
     expect(Object.keys(values).sort()).toEqual([...BASIS_PARTS, ...NOISE_PARTS].sort());
-    const m = measure(six, P, values);
     expect([m.continuity.verdict, m.isotropy.verdict, m.band.verdict, m.lattice.verdict, m.range.inside, m.tiling]).toEqual(['C2', 'isotropic', 'band-limited', 'zero at the lattice', true, null]);
-    const report = { ...m, source: 'planet' as const, noise: 'perlin; fbm, 6 octaves', settings: six, cost: { nsPerSample: 300, reference: 200, ratio: 1.5 }, reference: m };
+    const report = card(m);
     const table = rows(report);
     expect(table.map((r) => r.measure)).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', 'Tiling', 'Cost']);
+    // Against itself it meets every verdict; with no Period set there is no tiling to judge.
+    expect(table.map((r) => r.meets)).toEqual([true, true, true, true, true, null, true]);
     for (const r of table) if (r.step !== null) expect(findStep(r.step), r.step).toBeDefined();
     expect(table.filter((r) => r.step === null).map((r) => r.measure)).toEqual(['Tiling']);
     expect(table.find((r) => r.measure === 'Cost')!.verdict).toBe('1.50 × Improved Noise');
@@ -214,5 +353,49 @@ describe('the report', () => {
     const extent = (p: ReturnType<typeof plan>): number => Math.max(...Array.from(p.range, Math.abs));
     expect(extent(plan({ ...six, frequency: 0.5 }, false))).toBeGreaterThan(15);
     expect(extent(plan(six, false))).toBeLessThanOrEqual(8);
+  });
+
+  it('judges linear value noise against Improved Noise\'s verdicts, not its own: C0 short of C2, peaks short of zero, both inside', () => {
+    expect(judged(row(linear, 'Continuity'))).toEqual(['C0', 'C2', false]);
+    expect(judged(row(linear, 'Lattice'))).toEqual(['peaks at the lattice', 'zero at the lattice', false]);
+    expect(judged(row(linear, 'Range'))).toEqual(['inside', 'inside', true]);
+  });
+
+  it('reads a loud noise\'s Range as its share outside, failing against Improved Noise inside', () => {
+    const f = twin({ ...six });
+    const loud = range(at(P.range, (x, y, z) => 3 * f(x, y, z)), six);
+    expect(judged(row(rows(card({ ...m, range: loud })), 'Range'))).toEqual(['2.9% outside', 'inside', false]);
+  });
+
+  it('meets the cost up to 1.5 × Improved Noise\'s, and gives both in ns a sample', () => {
+    const even = row(rows(card(m)), 'Cost'), over = row(rows(card(m, { ...cost, ratio: 1.51 })), 'Cost');
+    expect(even.meets).toBe(true);
+    expect(over.meets).toBe(false);
+    expect(over.verdict).toBe('1.51 × Improved Noise');
+    expect([even.figure, even.reference]).toEqual(['300 ns a sample on this GPU', '200 ns']);
+  });
+
+  it('words the verdicts: C-1 as discontinuous, an axis-aligned noise with the axis that lacks power, a Period that tiles as met', () => {
+    const s: Settings = { ...six, frequency: 1.5, period: 8, tile: true };
+    const p = plan(s, true);
+    const table = rows(card({
+      ...m,
+      continuity: continuity(at(P.lines, white)),
+      isotropy: isotropy(spectra(improvedLike(fade, flat))),
+      tiling: tiling(at(p.tiles, twin(s)), 0, p.shift),
+    }));
+    expect(row(table, 'Continuity').verdict).toBe('discontinuous');
+    const iso = row(table, 'Isotropy');
+    expect(iso.verdict).toMatch(/^axis-aligned: z lacks power/);
+    expect(iso.meets).toBe(false);
+    const tiles = row(table, 'Tiling');
+    expect([tiles.verdict, tiles.meets]).toEqual(['tiles', true]);
+  });
+
+  it('writes the verdict in Markdown marked ✓ or ✗ beside Improved Noise\'s, and escapes a | in a cell', () => {
+    const md = markdown({ ...card(m), rows: linear });
+    expect(md).toMatch(/\| Continuity \| [^|]+ \| ✗ C0 \| C2 \|/);
+    expect(md).toMatch(/\| Range \| [^|]+ \| ✓ inside \| inside \|/);
+    expect(markdown({ source: 'planet', noise: 'perlin', rows: [{ ...linear[0]!, figure: 'a | b' }] })).toContain('| a \\| b |');
   });
 });
