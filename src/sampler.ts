@@ -247,13 +247,15 @@ export class GpuSampler {
   /** One run's wall ms on time()'s points and a target kept for them (made once a count): its
    * draw and the wait for it, nothing else. */
   private timed(fn: SampleFunction, options: SampleOptions, how: How, count: number): number {
+    const material = this.configure(fn, options, how);
     let kept = this.timing.get(count);
     if (!kept) {
       // A few counts at most (a report times each of its two noises at its own).
       if (this.timing.size >= 4) this.disposeTiming();
       this.timing.set(count, (kept = this.upload(timingPoints(count))));
+      // A first draw uploads the points: the timed one only draws.
+      this.draw(material, kept.input, kept.target);
     }
-    const material = this.configure(fn, options, how);
     const start = performance.now();
     this.draw(material, kept.input, kept.target);
     this.renderer.readRenderTargetPixels(kept.target, 0, 0, 1, 1, new Uint8Array(4));

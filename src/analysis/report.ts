@@ -15,8 +15,9 @@ export interface Cost {
   nsPerSample: number;
   reference: number;
   ratio: number;
-  /** The points the noise was timed over (sized to its cost). */
+  /** The points the noise was timed over, and the evaluations a point of its two runs (sized to its cost). */
   points: number;
+  repeats: readonly [number, number];
 }
 
 export interface Row {
@@ -51,12 +52,13 @@ export interface Report extends Measures {
  * Noise under the same fractal beside the noise, so that both meet the same load. */
 const COST_REPEATS = [1, 5] as const;
 const COST_ROUNDS = 4;
-const RUN_MS = 16;
-const SIZING_POINTS = 1024;
-/** The fewest and most points a noise is timed over (Improved Noise's six octaves: 4096 here).
- * Fewer than 1024 (four rows of the sampler's target) time the GPU idling: a row is drawn whole,
- * and a short draw runs on fewer of SwiftShader's threads. */
-const COST_POINTS: readonly [number, number] = [1024, 8192];
+/** A run of the noise at most this long where it can be (ms), as its sampling rate has it: that
+ * counts the points' upload and readback too, about twice the run's own here. */
+const RUN_MS = 30;
+/** The fewest and most points a noise is timed over (Improved Noise always the most). Fewer
+ * than 1024 (four rows of the sampler's target) time the GPU idling: a row is drawn whole, and a
+ * short draw runs on fewer of SwiftShader's threads (1024 points read 1.5 × 4096's a sample). */
+const COST_POINTS: readonly [number, number] = [1024, 4096];
 
 let worker: Worker | null = null;
 let sent = 0;
@@ -82,7 +84,7 @@ function measurer(): Worker {
 /** A piece of the GPU's part holds the page about this long (ms): its points are sized from the
  * last piece's time (Gabor's sample costs 50 times Improved Noise's). */
 const PIECE_MS = 20;
-const FIRST_PIECE = 4096;
+const FIRST_PIECE = 1024;
 const PIECE_POINTS: readonly [number, number] = [1024, 1 << 15];
 
 /** The next piece's points, from the last's: `n` points in `ms`. */
@@ -92,11 +94,13 @@ function nextPiece(n: number, ms: number): number {
 }
 
 /** The parts' points, a piece at a time once the GPU has drained (between()), their values split again. */
-async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoise, p: Plan, parts: readonly P[]): Promise<Record<P, Float32Array>> {
+async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoise, p: Plan, parts: readonly P[]): Promise<{ values: Record<P, Float32Array>; msPerPoint: number }> {
   const total = parts.reduce((n, part) => n + p[part].length, 0);
   const points = new Float32Array(total);
   for (let o = 0, k = 0; k < parts.length; o += p[parts[k]!].length, k++) points.set(p[parts[k]!], o);
   const all = new Float32Array(total / 3);
+  // The largest piece's rate (its fixed costs the least): what sizes the cost's runs.
+  let msPerPoint = 0, largest = 0;
   for (let i = 0, chunk = FIRST_PIECE; i < all.length; ) {
     const n = Math.min(chunk, all.length - i);
     let ms = 0;
@@ -108,6 +112,7 @@ async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoi
     });
     all.set(values, i);
     chunk = nextPiece(n, ms);
+    if (n >= largest) (largest = n), (msPerPoint = ms / n);
     i += n;
   }
   const out = {} as Record<P, Float32Array>;
@@ -116,36 +121,41 @@ async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoi
     out[parts[k]!] = all.slice(o, o + n);
     o += n;
   }
-  return out;
+  return { values: out, msPerPoint };
 }
 
 /** ns a sample of each noise (the object's, then Improved Noise under the same fractal), and
  * their ratio. Each run's time is its fastest over the rounds: what else the machine does only
- * ever adds to a run, and this machine's two cores are shared. Each noise over as many points
- * as make its longer run about RUN_MS (a first run over a few sizes it), so that Gabor holds the
- * page no longer than Perlin and the difference the slope rests on stays well above the clock's
- * tenth of a millisecond. A round's count at a time, each once the GPU has drained (between()),
- * so the page runs between them and no frame is in a run. */
-async function nsPerSample(sampler: GpuSampler, noises: readonly ObjectNoise[]): Promise<Cost> {
-  const [lo, hi] = COST_REPEATS;
-  const sizing = await sampler.between(() => noises.map((n, i) => sampler.timeNoise(n, SIZING_POINTS, lo, i, false)));
-  const counts = sizing.map((ms) => {
-    const n = (RUN_MS * SIZING_POINTS) / (hi * Math.max(ms, 0.05));
-    return Math.min(COST_POINTS[1], Math.max(COST_POINTS[0], 2 ** Math.round(Math.log2(n))));
-  });
-  const fastest = noises.map(() => COST_REPEATS.map(() => Infinity));
+ * ever adds to a run, and this machine's two cores are shared. A noise that costs too much for
+ * RUN_MS at 4096 points (its rate as sampled: `msPerPoint`) is timed over fewer, and if need be
+ * at 1 and 2, 3 or 4 evaluations a point, so that Gabor holds the page as little as it can. A
+ * round's count at a time, each once the GPU has drained (between()), so the page runs between
+ * them and no frame is in a run. Improved Noise itself is timed once: its ratio is 1. */
+async function nsPerSample(sampler: GpuSampler, noises: readonly ObjectNoise[], msPerPoint: number): Promise<Cost> {
+  const [lo, most] = COST_REPEATS;
+  const [fewest, points] = COST_POINTS;
+  const count = Math.min(points, Math.max(fewest, 2 ** Math.round(Math.log2(RUN_MS / (most * Math.max(msPerPoint, 1e-6))))));
+  const runs = [
+    { count, repeats: [lo, Math.min(most, Math.max(lo + 1, Math.floor(RUN_MS / (count * msPerPoint))))] as const },
+    // Improved Noise: the bench's runs.
+    { count: points, repeats: COST_REPEATS },
+  ];
+  const fastest = noises.map(() => [Infinity, Infinity]);
   for (let round = 0; round < COST_ROUNDS; round++) {
     // Each goes first in every other round: the run after the other's is the quicker here.
-    const order = round % 2 === 0 ? [0, 1] : [1, 0];
-    for (const [k, repeat] of COST_REPEATS.entries()) {
+    const order = (round % 2 === 0 ? [0, 1] : [1, 0]).filter((i) => i < noises.length);
+    for (const k of [0, 1]) {
       await sampler.between(() => {
         // A lane each: the two noises' programs stay compiled side by side.
-        for (const i of order) fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noises[i]!, counts[i]!, repeat, i, false));
+        for (const i of order) {
+          const { count, repeats } = runs[i]!;
+          fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noises[i]!, count, repeats[k]!, i, false));
+        }
       });
     }
   }
-  const [ns, reference] = fastest.map(([a, b], i) => ((b! - a!) / ((hi - lo) * counts[i]!)) * 1e6) as [number, number];
-  return { nsPerSample: ns, reference, ratio: ns / reference, points: counts[0]! };
+  const [ns, reference = ns] = fastest.map(([a, b], i) => ((b! - a!) / ((runs[i]!.repeats[1] - lo) * runs[i]!.count)) * 1e6) as [number, number?];
+  return { nsPerSample: ns, reference, ratio: ns / reference, points: runs[0]!.count, repeats: runs[0]!.repeats };
 }
 
 /** The basis and fractal in words (the period where the noise tiles: the cloud's lattice always wraps). */
@@ -170,15 +180,19 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   const p = plan(settings, noise.tile);
   // The basis alone, one octave at frequency 1, still: what its cells and lattice show.
   const basis: ObjectNoise = { ...noise, settings: basisSettings(settings), offsets: [] };
-  const noises = [noise, { ...noise, settings: { ...settings, basis: 'perlin' as const }, code: null }];
+  // Improved Noise under the same fractal, timed beside the noise: unless the noise is it.
+  const improved = (settings.basis ?? 'perlin') === 'perlin' && noise.code === null;
+  const noises = improved ? [noise] : [noise, { ...noise, settings: { ...settings, basis: 'perlin' as const }, code: null }];
   // The programs first, compiled while the page runs; then the GPU's part, a piece at a time
   // once it has drained (between()): no frame waits in a readback or a timing, and the page runs
   // between the pieces.
   await Promise.all([sampler.prepare(basis), sampler.prepare(noise), ...noises.map((n, lane) => sampler.prepare(n, lane))]);
   const compiled = performance.now();
-  const values: Record<Part, Float32Array> = { ...(await sampleParts(sampler, basis, p, BASIS_PARTS)), ...(await sampleParts(sampler, noise, p, NOISE_PARTS)) };
+  const ofBasis = await sampleParts(sampler, basis, p, BASIS_PARTS);
+  const ofNoise = await sampleParts(sampler, noise, p, NOISE_PARTS);
+  const values: Record<Part, Float32Array> = { ...ofBasis.values, ...ofNoise.values };
   const sampled = performance.now();
-  const cost = await nsPerSample(sampler, noises);
+  const cost = await nsPerSample(sampler, noises, ofNoise.msPerPoint);
   const timed = performance.now();
   const id = ++sent;
   const request: ReportRequest = { id, settings, tile: noise.tile, offsets: noise.offsets, values };

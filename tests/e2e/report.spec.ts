@@ -117,7 +117,9 @@ test('a Period: the report finds the noise tiles, on the GPU to float32', async 
 });
 
 test('in the scene as it opens, moving, a report takes under 0.5 s, the page runs meanwhile, and reports back to back let a frame through each', async ({ page }) => {
-  await openApp(page, './');
+  // Low: the level Auto settles on here, held, so that no change of level (a shader compiled on
+  // the page, 150 ms) falls among the measures.
+  await openApp(page, '?cloud.quality=low');
   // The first loads the worker and compiles Improved Noise's timing program.
   await page.evaluate(() => window.noiseLab!.report('planet'));
   const r = await page.evaluate(async () => {
@@ -152,24 +154,29 @@ test('in the scene as it opens, moving, a report takes under 0.5 s, the page run
   expect(r.frames).toBeGreaterThanOrEqual(5);
 });
 
-test('the cost: Improved Noise against itself about 1 ×, Worley several times it, Gabor tens of times', async ({ page }) => {
+test('the cost: Improved Noise typed in as code about 1 × the built-in, Worley several times it, Gabor tens of times', async ({ page }) => {
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16');
-  const ratio = (basis: string): Promise<{ ratio: number; ns: number; row: string }> =>
+  const cost = (basis: string): Promise<{ ratio: number; ns: number; reference: number; row: string }> =>
     page.evaluate(async (b) => {
       window.noiseLab!.set('planet.basis', b);
       const r = await window.noiseLab!.report('planet');
-      return { ratio: r.cost.ratio, ns: r.cost.nsPerSample, row: r.rows.find((x) => x.measure === 'Cost')!.verdict };
+      return { ratio: r.cost.ratio, ns: r.cost.nsPerSample, reference: r.cost.reference, row: r.rows.find((x) => x.measure === 'Cost')!.verdict };
     }, basis);
-  const perlin = await ratio('perlin');
-  // Each run's fastest of four rounds, each noise first in every other: the same program twice
-  // comes out within a tenth here (0.81–0.86 while the noise always went first).
-  expect(perlin.ratio).toBeGreaterThan(0.8);
-  expect(perlin.ratio).toBeLessThan(1.25);
+  // The built-in is Improved Noise: timed once, 1 × by definition.
+  const perlin = await cost('perlin');
   expect(perlin.ns).toBeGreaterThan(0);
+  expect(perlin.reference).toBe(perlin.ns);
+  expect(perlin.row).toBe('1.00 × Improved Noise');
+  // The same noise as the user's code, against the built-in beside it: each run's fastest of four
+  // rounds, each first in every other, comes out within a tenth here (1.03–1.10).
+  expect(await page.evaluate((c) => window.noiseLab!.app.custom.submit('planet', c), IMPROVED)).toBe(true);
+  const own = await cost('custom');
+  expect(own.ratio).toBeGreaterThan(0.8);
+  expect(own.ratio).toBeLessThan(1.25);
   // As the bench's table orders them: Worley (27 cells) several times Perlin, Gabor (27 cells of
-  // kernels) tens of times (about 5 × and 50 × under this fractal here).
-  expect((await ratio('worley')).ratio).toBeGreaterThan(2.5);
-  const gabor = await ratio('gabor');
+  // kernels) tens of times (about 5 × and 50–70 × under this fractal here).
+  expect((await cost('worley')).ratio).toBeGreaterThan(2.5);
+  const gabor = await cost('gabor');
   expect(gabor.ratio).toBeGreaterThan(8);
   expect(gabor.row).toMatch(/^\d+\.\d\d × Improved Noise$/);
 });

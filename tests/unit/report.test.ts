@@ -319,7 +319,7 @@ describe('tiling', () => {
 describe('the report', () => {
   const values = twinValues(six, P);
   const m = measure(six, P, values);
-  const cost: Cost = { nsPerSample: 300, reference: 200, ratio: 1.5, points: 4096 };
+  const cost: Cost = { nsPerSample: 300, reference: 200, ratio: 1.5, points: 4096, repeats: [1, 5] };
   /** A report card on `subject`'s measures, against Improved Noise's. */
   const card = (subject: Measures, c = cost) => ({ ...subject, source: 'planet' as const, noise: 'perlin; fbm, 6 octaves', settings: six, cost: c, reference: m });
   const row = (table: Row[], measure: string): Row => table.find((r) => r.measure === measure)!;
