@@ -297,10 +297,10 @@ if (!README_FROM) {
   const out = arg('out', 'bench/results.json');
   const took = results.seconds;
   written = out;
-  // A layer-only (or motion-only) run replaces the layer's (the motion's, the paused run's and the
-  // costs') figures at its sizes in an earlier full run's file and keeps the rest; a run under
-  // other flags or another browser goes beside it instead.
-  const partial = LAYER_ONLY ? { keys: ['layer'], group: 'layer', name: 'layer' } : MOTION_ONLY ? { keys: ['motion', 'paused'], group: 'motion', name: 'motion' } : null;
+  // A layer-only (or motion-only, or bases-only) run replaces the layer's (the motion's, the paused
+  // run's and the costs'; the bases') figures at its sizes in an earlier full run's file and keeps
+  // the rest; a run under other flags or another browser goes beside it instead.
+  const partial = LAYER_ONLY ? { keys: ['layer'], group: 'layer', name: 'layer' } : MOTION_ONLY ? { keys: ['motion', 'paused'], group: 'motion', name: 'motion' } : BASES_ONLY ? { keys: ['bases'], group: 'bases', name: 'bases' } : null;
   if (partial && existsSync(out)) {
     const full = JSON.parse(readFileSync(out, 'utf8'));
     const same = JSON.stringify(full.flags) === JSON.stringify(results.flags) && full.browser === results.browser && full.renderer === results.renderer;
@@ -308,7 +308,8 @@ if (!README_FROM) {
       const sizes = results.seconds.sizes ? Object.keys(results.seconds.sizes) : [];
       // The motion's entries before this table's form (one per level and interval) go.
       const keep = (key) => (l) => !sizes.includes(l.size) && (key !== 'motion' || l.runs);
-      for (const key of partial.keys) full[key] = (full[key] ?? []).filter(keep(key)).concat(results[key]);
+      // The bases are one table for the machine, not one a size: a bases-only run replaces it.
+      for (const key of partial.keys) full[key] = key === 'bases' ? results.bases : (full[key] ?? []).filter(keep(key)).concat(results[key]);
       if (MOTION_ONLY) {
         full.motionSequence = results.motionSequence;
         delete full.motionDts;
@@ -343,4 +344,4 @@ if (!README_FROM) {
   console.log(`\nwrote ${written}; the run took ${(took.total / 60).toFixed(1)} min (${phase.join('; ')})`);
 }
 // A layer-only run that went beside the full run's file leaves the README to that file's figures.
-if (!NO_README && !((LAYER_ONLY || MOTION_ONLY) && written !== arg('out', 'bench/results.json'))) rewriteReadme(blocks(results));
+if (!NO_README && !((LAYER_ONLY || MOTION_ONLY || BASES_ONLY) && written !== arg('out', 'bench/results.json'))) rewriteReadme(blocks(results));

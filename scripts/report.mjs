@@ -50,7 +50,7 @@ try {
       window.noiseLab.set('planet.period', 0);
       for (const [k, x] of Object.entries(v)) window.noiseLab.set(k, x);
       // The first report of a basis compiles its shaders; of the three after it, the one whose cost
-      // ratio is the median (a single cost moves by a third from report to report here).
+      // ratio is the median (a single cost moves by about a tenth from report to report here).
       await window.noiseLab.report('planet');
       const three = [];
       for (let k = 0; k < 3; k++) three.push(await window.noiseLab.report('planet'));
