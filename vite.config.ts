@@ -48,10 +48,31 @@ function shadersWithoutComments(): Plugin {
   };
 }
 
+/**
+ * lil-gui carries its stylesheet as a string to inject; under the CSP the page loads it as a file
+ * instead (src/gui.ts makes the GUI with injectStyles: false), so the build drops the string:
+ * 2.5 KiB of the first load, gzipped.
+ */
+function lilGuiWithoutItsStylesheet(): Plugin {
+  const inline = /\bvar stylesheet = `[^`]*`;/;
+  return {
+    name: 'noise-lab-lil-gui-without-its-stylesheet',
+    apply: 'build',
+    transform(code, id) {
+      if (!/\/lil-gui\/dist\/lil-gui\.esm(\.min)?\.js$/.test(id)) return null;
+      if (!inline.test(code)) {
+        this.warn("lil-gui's inline stylesheet was not found: it stays in the bundle");
+        return null;
+      }
+      return { code: code.replace(inline, "var stylesheet = '';"), map: null };
+    },
+  };
+}
+
 export default defineConfig({
   // Relative asset URLs, so the build works from any sub-path (GitHub project pages).
   base: './',
-  plugins: [contentSecurityPolicy(), shadersWithoutComments()],
+  plugins: [contentSecurityPolicy(), shadersWithoutComments(), lilGuiWithoutItsStylesheet()],
   resolve: {
     // lil-gui's package exports do not list its stylesheet; under the CSP it must be a file.
     alias: { 'lil-gui/dist/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)) },
