@@ -42,9 +42,10 @@ export interface Report extends Measures {
   reference: Measures;
   rows: Row[];
   /** Wall ms from the call to the answer, and of its parts: compiling what was not compiled,
-   * sampling (the wait for the GPU to drain included), timing the cost, measuring in the worker. */
+   * sampling (the wait for the GPU to drain included), timing the cost, measuring in the worker;
+   * and the longest piece of the GPU's part (the longest the report held the page at once). */
   ms: number;
-  phases: { compile: number; sample: number; cost: number; measure: number };
+  phases: { compile: number; sample: number; cost: number; measure: number; longest: number };
 }
 
 /** The cost, as the bench takes it (scripts/bench/bases.mjs): the slope between 1 and 5
@@ -93,8 +94,11 @@ function nextPiece(n: number, ms: number): number {
   return Math.min(hi, Math.max(lo, 256 * Math.round((n * PIECE_MS) / Math.max(ms, 0.1) / 256)));
 }
 
+/** Work run once the GPU has drained (the sampler's between()), and its own ms. */
+type Piece = <T>(work: () => T) => Promise<[T, number]>;
+
 /** The parts' points, a piece at a time once the GPU has drained (between()), their values split again. */
-async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoise, p: Plan, parts: readonly P[]): Promise<{ values: Record<P, Float32Array>; msPerPoint: number }> {
+async function sampleParts<P extends Part>(sampler: GpuSampler, piece: Piece, noise: ObjectNoise, p: Plan, parts: readonly P[]): Promise<{ values: Record<P, Float32Array>; msPerPoint: number }> {
   const total = parts.reduce((n, part) => n + p[part].length, 0);
   const points = new Float32Array(total);
   for (let o = 0, k = 0; k < parts.length; o += p[parts[k]!].length, k++) points.set(p[parts[k]!], o);
@@ -103,13 +107,7 @@ async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoi
   let msPerPoint = 0, largest = 0;
   for (let i = 0, chunk = FIRST_PIECE; i < all.length; ) {
     const n = Math.min(chunk, all.length - i);
-    let ms = 0;
-    const values = await sampler.between(() => {
-      const start = performance.now();
-      const v = sampler.sampleNoise(noise, points.subarray(3 * i, 3 * (i + n)));
-      ms = performance.now() - start;
-      return v;
-    });
+    const [values, ms] = await piece(() => sampler.sampleNoise(noise, points.subarray(3 * i, 3 * (i + n))));
     all.set(values, i);
     chunk = nextPiece(n, ms);
     if (n >= largest) (largest = n), (msPerPoint = ms / n);
@@ -131,7 +129,7 @@ async function sampleParts<P extends Part>(sampler: GpuSampler, noise: ObjectNoi
  * at 1 and 2, 3 or 4 evaluations a point, so that Gabor holds the page as little as it can. A
  * round's count at a time, each once the GPU has drained (between()), so the page runs between
  * them and no frame is in a run. Improved Noise itself is timed once: its ratio is 1. */
-async function nsPerSample(sampler: GpuSampler, noises: readonly ObjectNoise[], msPerPoint: number): Promise<Cost> {
+async function nsPerSample(sampler: GpuSampler, piece: Piece, noises: readonly ObjectNoise[], msPerPoint: number): Promise<Cost> {
   const [lo, most] = COST_REPEATS;
   const [fewest, points] = COST_POINTS;
   const count = Math.min(points, Math.max(fewest, 2 ** Math.round(Math.log2(RUN_MS / (most * Math.max(msPerPoint, 1e-6))))));
@@ -145,7 +143,7 @@ async function nsPerSample(sampler: GpuSampler, noises: readonly ObjectNoise[], 
     // Each goes first in every other round: the run after the other's is the quicker here.
     const order = (round % 2 === 0 ? [0, 1] : [1, 0]).filter((i) => i < noises.length);
     for (const k of [0, 1]) {
-      await sampler.between(() => {
+      await piece(() => {
         // A lane each: the two noises' programs stay compiled side by side.
         for (const i of order) {
           const { count, repeats } = runs[i]!;
@@ -188,11 +186,20 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   // between the pieces.
   await Promise.all([sampler.prepare(basis), sampler.prepare(noise), ...noises.map((n, lane) => sampler.prepare(n, lane))]);
   const compiled = performance.now();
-  const ofBasis = await sampleParts(sampler, basis, p, BASIS_PARTS);
-  const ofNoise = await sampleParts(sampler, noise, p, NOISE_PARTS);
+  let longest = 0;
+  const piece: Piece = (work) =>
+    sampler.between(() => {
+      const start = performance.now();
+      const out = work();
+      const ms = performance.now() - start;
+      longest = Math.max(longest, ms);
+      return [out, ms];
+    });
+  const ofBasis = await sampleParts(sampler, piece, basis, p, BASIS_PARTS);
+  const ofNoise = await sampleParts(sampler, piece, noise, p, NOISE_PARTS);
   const values: Record<Part, Float32Array> = { ...ofBasis.values, ...ofNoise.values };
   const sampled = performance.now();
-  const cost = await nsPerSample(sampler, noises, ofNoise.msPerPoint);
+  const cost = await nsPerSample(sampler, piece, noises, ofNoise.msPerPoint);
   const timed = performance.now();
   const id = ++sent;
   const request: ReportRequest = { id, settings, tile: noise.tile, offsets: noise.offsets, values };
@@ -202,7 +209,7 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   });
   const partial = { ...result.measures, source, noise: describe(settings, noise.code, noise.tile), settings, cost, reference: result.reference };
   const end = performance.now();
-  return { ...partial, rows: rows(partial), ms: end - start, phases: { compile: compiled - start, sample: sampled - compiled, cost: timed - sampled, measure: end - timed } };
+  return { ...partial, rows: rows(partial), ms: end - start, phases: { compile: compiled - start, sample: sampled - compiled, cost: timed - sampled, measure: end - timed, longest } };
 }
 
 const fmt = (v: number, digits = 2): string => (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');

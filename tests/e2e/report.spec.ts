@@ -124,34 +124,48 @@ test('in the scene as it opens, moving, a report takes under 0.5 s, the page run
   await page.evaluate(() => window.noiseLab!.report('planet'));
   const r = await page.evaluate(async () => {
     const frame = (): number => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame);
-    // The longest the page's event loop waits, from a timer ticking meanwhile; and the frames drawn.
-    let last = performance.now(), longest = 0, on = true;
+    // The longest the page's event loop waits, from a timer ticking meanwhile; and, reports back
+    // to back, the frames drawn and the longest wait between two.
+    let last = performance.now(), longest = 0, on = true, seen = frame(), seenAt = last, frameGap = 0, counting = false;
     const tick = (): void => {
       const now = performance.now();
       longest = Math.max(longest, now - last);
       last = now;
+      if (frame() !== seen) {
+        if (counting) frameGap = Math.max(frameGap, now - seenAt);
+        seen = frame();
+        seenAt = now;
+      }
       if (on) setTimeout(tick, 0);
     };
     setTimeout(tick, 0);
-    const apart: number[] = [];
+    const apart: number[] = [], pieces: number[] = [];
     for (let i = 0; i < 5; i++) {
       await new Promise((done) => setTimeout(done, 400));
-      apart.push((await window.noiseLab!.report('planet')).ms);
+      const report = await window.noiseLab!.report('planet');
+      apart.push(report.ms);
+      pieces.push(report.phases.longest);
     }
     const f0 = frame();
-    for (let i = 0; i < 6; i++) await window.noiseLab!.report('planet');
+    counting = true;
+    seenAt = performance.now();
+    for (let i = 0; i < 6; i++) pieces.push((await window.noiseLab!.report('planet')).phases.longest);
     on = false;
-    return { apart, longest, frames: frame() - f0 };
+    return { apart, pieces, longest, frames: frame() - f0, frameGap };
   });
-  // 0.5 s: the issue's figure, for this machine (about 0.3 s here: the frame in flight, then the
+  // 0.5 s: the issue's figure, for this machine (about 0.2 s here: the frame in flight, then the
   // sampling and timing, then the worker). Sampled while frames went on, each wait on the GPU
   // took a frame of the cloud, and a report 1.5 s.
   expect([...r.apart].sort((a, b) => a - b)[2]).toBeLessThan(500);
-  // Pieces of about 20 ms, the page running between them (about 40 ms at most here; all at once
-  // it held the page 150 ms, each wait on the GPU 300).
-  expect(r.longest).toBeLessThan(100);
-  // A frame before each report but the first of a run (6 here for 6); without that turn, about half as many.
+  // Pieces of about 20 ms (30 at most here), the page running between them. All at once the GPU's
+  // part held the page 150 ms; sampling while frames went on, each wait on the GPU 300.
+  expect(Math.max(...r.pieces)).toBeLessThan(60);
+  // The page itself: a garbage collection may take 150 ms here, a report held whole 300–400.
+  expect(r.longest).toBeLessThan(250);
+  // Back to back, a frame before each report but the first of a run (6 here for 6), and no wait
+  // between two frames past 0.5 s (335–384 ms here; without the turn before each, up to 740).
   expect(r.frames).toBeGreaterThanOrEqual(5);
+  expect(r.frameGap).toBeLessThan(500);
 });
 
 test('the cost: Improved Noise typed in as code about 1 × the built-in, Worley several times it, Gabor tens of times', async ({ page }) => {
