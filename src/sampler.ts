@@ -157,7 +157,7 @@ export class GpuSampler {
    * Run `work` once the GPU has finished every frame queued before it, the app's loop drawing
    * none meanwhile (`holding`). A readback waits for all the GPU was given before it, and on a
    * software renderer that is one or two frames of the cloud: so a report's sampling and timing
-   * go here, at once, the page free while the GPU drains, and no frame in the timings.
+   * go here, a piece at a time, the page free while the GPU drains, and no frame in the timings.
    */
   between<T>(work: () => T): Promise<T> {
     return new Promise<T>((resolve, reject) => {
