@@ -67,6 +67,8 @@ export class NoiseLab {
   private readonly listening: Unsubscribe[] = [];
   private readonly onResize = (): void => this.resize();
   private readonly onContextRestored = (): void => {
+    // The lost context's fence is gone with it.
+    this.inFlight = null;
     this.planet.invalidate();
     this.cloud.invalidate();
     this.explorer.invalidate();

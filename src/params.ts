@@ -177,6 +177,8 @@ export const GABOR_CONTROLS: readonly string[] = ['gaborDirections', 'gaborFrequ
 /** The planet parameters its height field depends on (the bake and the analysis both follow these). */
 export const NOISE_INPUTS: readonly string[] = ['octaves', 'persistence', 'frequency', 'lacunarity', 'warp', 'seed', 'period', 'basis', 'interpolation', 'fractal', 'worleyReturn', 'distance', 'jitter', ...GABOR_CONTROLS, 'code'];
 export const PLANET_HEIGHT_INPUTS: readonly string[] = NOISE_INPUTS.map((k) => `planet.${k}`);
+/** Every noise input of both objects, by path: what an analysis of either's noise follows. */
+export const NOISE_PATHS: readonly string[] = (['planet', 'cloud'] as const).flatMap((g) => NOISE_INPUTS.map((k) => `${g}.${k}`));
 
 /** The period an object's noise repeats with: its Period where its basis can tile (simplex cannot), else 0. */
 export function tilePeriod(values: Params['planet']): number {

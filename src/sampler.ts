@@ -100,7 +100,8 @@ export class GpuSampler {
    * SwiftShader). The repeat count is a uniform: one program times both counts. */
   private readonly lanes = new Map<number, THREE.ShaderMaterial>();
   private readonly make: () => THREE.ShaderMaterial;
-  /** The user's code the next runs carry (withCode), or none. */
+  /** The user's code the next runs carry, or none. It stays on the materials after a call (the
+   * built-in paths take it off), so a report's many calls on the same code compile it once. */
   private code: string | null = null;
   private readonly perm = new PermTextures(0);
   private permSeed = 0;
@@ -234,14 +235,12 @@ export class GpuSampler {
     return this.timed(fn, options, { lattice: period, tile: period > 0, offsets: [], repeat }, count);
   }
 
-  /** time() for an object's noise (its code included), on timing lane `lane` (`warm`: false
-   * skips the first run, where the GPU is known to be idle and the program compiled). */
-  timeNoise(noise: ObjectNoise, count: number, repeat: number, lane = 0, warm = true): number {
+  /** time() for an object's noise (its code included), on timing lane `lane`, without time()'s
+   * first run: the caller has the GPU idle (between()) and the program compiled (prepare()). */
+  timeNoise(noise: ObjectNoise, count: number, repeat: number, lane = 0): number {
     const s = noise.settings;
     this.code = noise.code;
-    const options = { ...s, return: s.worleyReturn }, how = { ...noise, repeat, lane };
-    if (warm) this.run('fbm', timingPoints(16), options, how);
-    return this.timed('fbm', options, how, count);
+    return this.timed('fbm', { ...s, return: s.worleyReturn }, { ...noise, repeat, lane }, count);
   }
 
   /** One run's wall ms on time()'s points and a target kept for them (made once a count): its
@@ -296,7 +295,8 @@ export class GpuSampler {
   /** An object's noise (src/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
   sampleNoise(noise: ObjectNoise, points: Float32Array): Float32Array {
     const s = noise.settings;
-    return this.withCode(noise.code, () => this.run('fbm', points, { ...s, return: s.worleyReturn }, noise));
+    this.code = noise.code;
+    return this.run('fbm', points, { ...s, return: s.worleyReturn }, noise);
   }
 
   /**
@@ -306,18 +306,12 @@ export class GpuSampler {
   sampleDifference(noise: ObjectNoise, compare: Compare, points: Float32Array): Float32Array {
     const s = noise.settings;
     const how = { lattice: noise.lattice, tile: false, offsets: [] };
-    const basis = this.withCode(noise.code, () => this.run('fbm', points, { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0, return: s.worleyReturn }, how));
+    this.code = noise.code;
+    const basis = this.run('fbm', points, { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0, return: s.worleyReturn }, how);
     const options: SampleOptions = { interpolation: s.interpolation, seed: s.seed, return: s.worleyReturn, distance: s.distance, jitter: s.jitter };
     this.code = null;
     const built = this.run(COMPARE_FUNCTIONS[compare], points, options, how);
     return basis.map((v, i) => v - built[i]!);
-  }
-
-  /** The code stays on the materials after the call (the built-in paths take it off), so a
-   * report's many calls on the same code compile it once. */
-  private withCode(code: string | null, fn: () => Float32Array): Float32Array {
-    this.code = code;
-    return fn();
   }
 
   private material(precision: SampleOptions['precision'], lane: number): THREE.ShaderMaterial {

@@ -3,7 +3,7 @@
 // float64 twins. Coordinates of the basis's points are in lattice cells (one octave, frequency 1).
 import { fbm, type Fbm, type Offsets } from '../noise/fbm';
 import { permutationTable } from '../noise/perlin';
-import { powerSpectrum2D, analyse } from './spectrum';
+import { analyse, forEachBin, powerSpectrum2D } from './spectrum';
 import { slicePoints } from './slice';
 
 /** The finest step of the lines across the walls (a power of two: exact in float32), and the
@@ -232,22 +232,17 @@ const PLANES = ['xy', 'xz', 'yz'] as const;
 function directions(power: Float64Array, n: number): { shares: number[]; lean: number; angle: number } {
   const sectors = new Array<number>(8).fill(0);
   let total = 0, xx = 0, yy = 0, xy = 0;
-  for (let j = 0; j < n; j++) {
-    const ky = j <= n / 2 ? j : j - n;
-    for (let i = 0; i < n; i++) {
-      const kx = i <= n / 2 ? i : i - n;
-      const r = Math.hypot(kx, ky);
-      // A disc, not the square: its corners are all diagonal. The first rings carry the window's leakage.
-      if (r < 3 || r > n / 2) continue;
-      const p = power[j * n + i]!;
-      const s = Math.round((Math.atan2(ky, kx) + Math.PI) / (Math.PI / 8)) % 8;
-      sectors[s]! += p;
-      total += p;
-      xx += (p * kx * kx) / (r * r);
-      yy += (p * ky * ky) / (r * r);
-      xy += (p * kx * ky) / (r * r);
-    }
-  }
+  forEachBin(n, (kx, ky, r, index) => {
+    // A disc, not the square: its corners are all diagonal. The first rings carry the window's leakage.
+    if (r < 3 || r > n / 2) return;
+    const p = power[index]!;
+    const s = Math.round((Math.atan2(ky, kx) + Math.PI) / (Math.PI / 8)) % 8;
+    sectors[s]! += p;
+    total += p;
+    xx += (p * kx * kx) / (r * r);
+    yy += (p * ky * ky) / (r * r);
+    xy += (p * kx * ky) / (r * r);
+  });
   const lean = Math.hypot(xx - yy, 2 * xy) / (xx + yy || 1);
   const angle = (((0.5 * Math.atan2(2 * xy, xx - yy) * 180) / Math.PI) + 180) % 180;
   return { shares: sectors.map((p) => p / (total || 1)), lean, angle };
@@ -288,16 +283,11 @@ export function band(slice: ArrayLike<number>, noiseSlice: ArrayLike<number>, s:
   // Bins are cycles across the slice: twice the lattice frequency is 2 × BAND_CELLS.
   const cut = 2 * BAND_CELLS;
   let high = 0, total = 0;
-  for (let j = 0; j < n; j++) {
-    const ky = j <= n / 2 ? j : j - n;
-    for (let i = 0; i < n; i++) {
-      const kx = i <= n / 2 ? i : i - n;
-      const r = Math.hypot(kx, ky);
-      if (r < 1) continue;
-      total += power[j * n + i]!;
-      if (r > cut) high += power[j * n + i]!;
-    }
-  }
+  forEachBin(n, (_kx, _ky, r, index) => {
+    if (r < 1) return;
+    total += power[index]!;
+    if (r > cut) high += power[index]!;
+  });
   const a = analyse({ ...s }, SLOPE_N, SLOPE_EXTENT, [0, 0, 0], [], Float64Array.from(noiseSlice));
   const share = high / (total || 1);
   return { slope: a.slope, theory: a.theory, high: share, verdict: share < HIGH_SHARE ? 'band-limited' : 'broadband' };
@@ -311,13 +301,13 @@ export interface Lattice {
   verdict: 'zero at the lattice' | 'peaks at the lattice' | 'no lattice signature';
 }
 
-function std(v: ArrayLike<number>, from = 0, to = v.length): { mean: number; std: number } {
+function std(v: ArrayLike<number>): { mean: number; std: number } {
   let m = 0;
-  for (let i = from; i < to; i++) m += v[i]!;
-  m /= to - from;
+  for (let i = 0; i < v.length; i++) m += v[i]!;
+  m /= v.length;
   let q = 0;
-  for (let i = from; i < to; i++) q += (v[i]! - m) ** 2;
-  return { mean: m, std: Math.sqrt(q / (to - from)) };
+  for (let i = 0; i < v.length; i++) q += (v[i]! - m) ** 2;
+  return { mean: m, std: Math.sqrt(q / v.length) };
 }
 
 export function lattice(at: ArrayLike<number>, elsewhere: ArrayLike<number>): Lattice {

@@ -1,5 +1,5 @@
 import type { Fbm } from '../noise/fbm';
-import { NOISE_INPUTS, SCHEMA } from '../params';
+import { NOISE_PATHS, SCHEMA } from '../params';
 import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
 import { gpuNoise } from '../custom/gpu';
 import { slicePoints } from './slice';
@@ -51,7 +51,7 @@ export class AnalysisPanel {
     this.spectrumParts = [this.spectrum, this.text, this.hist, this.stats];
     if (sampler) this.addViews();
 
-    const inputs = [...(['planet', 'cloud'] as const).flatMap((g) => NOISE_INPUTS.map((k) => `${g}.${k}`)), 'view.mode', ...SCHEMA.filter((s) => s.path.startsWith('explorer.')).map((s) => s.path)];
+    const inputs = [...NOISE_PATHS, 'view.mode', ...SCHEMA.filter((s) => s.path.startsWith('explorer.')).map((s) => s.path)];
     this.stopListening = all(inputs.map((path) => store.on(path, () => this.request(true))));
     // Closed, it costs nothing (a phone starts so): it analyses again when opened.
     this.element.addEventListener('toggle', () => this.element.open && this.stale && this.request(true));

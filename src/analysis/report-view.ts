@@ -2,7 +2,7 @@
 // measure, measured again when the noise or its code changes. Its own chunk, with ./report.ts.
 import './report.css';
 import type { GpuSampler } from '../sampler';
-import { NOISE_INPUTS } from '../params';
+import { NOISE_PATHS } from '../params';
 import type { Source } from '../object-noise';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import { makeReport, mark, markdown, type Report } from './report';
@@ -36,7 +36,7 @@ export class ReportView {
     this.copy = this.element.querySelector('.copy-report')!;
     this.copy.addEventListener('click', () => this.copyMarkdown());
     parent.append(this.element);
-    const inputs = [...(['planet', 'cloud'] as const).flatMap((g) => NOISE_INPUTS.map((k) => `${g}.${k}`)), 'view.mode', 'explorer.source'];
+    const inputs = [...NOISE_PATHS, 'view.mode', 'explorer.source'];
     this.stopListening = all(inputs.map((path) => this.store.on(path, () => this.changed())));
   }
 

@@ -135,7 +135,7 @@ async function nsPerSample(sampler: GpuSampler, piece: Piece, noises: readonly O
   const count = Math.min(points, Math.max(fewest, 2 ** Math.round(Math.log2(RUN_MS / (most * Math.max(msPerPoint, 1e-6))))));
   const runs = [
     { count, repeats: [lo, Math.min(most, Math.max(lo + 1, Math.floor(RUN_MS / (count * msPerPoint))))] as const },
-    // Improved Noise: the bench's runs.
+    // Improved Noise: the most points, at the bench's counts.
     { count: points, repeats: COST_REPEATS },
   ];
   const fastest = noises.map(() => [Infinity, Infinity]);
@@ -147,7 +147,7 @@ async function nsPerSample(sampler: GpuSampler, piece: Piece, noises: readonly O
         // A lane each: the two noises' programs stay compiled side by side.
         for (const i of order) {
           const { count, repeats } = runs[i]!;
-          fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noises[i]!, count, repeats[k]!, i, false));
+          fastest[i]![k] = Math.min(fastest[i]![k]!, sampler.timeNoise(noises[i]!, count, repeats[k]!, i));
         }
       });
     }
@@ -184,7 +184,7 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   // The programs first, compiled while the page runs; then the GPU's part, a piece at a time
   // once it has drained (between()): no frame waits in a readback or a timing, and the page runs
   // between the pieces.
-  await Promise.all([sampler.prepare(basis), sampler.prepare(noise), ...noises.map((n, lane) => sampler.prepare(n, lane))]);
+  await Promise.all([sampler.prepare(basis), ...noises.map((n, lane) => sampler.prepare(n, lane))]);
   const compiled = performance.now();
   let longest = 0;
   const piece: Piece = (work) =>

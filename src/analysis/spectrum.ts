@@ -57,21 +57,29 @@ export function powerSpectrum2D(data: Float64Array, n: number): Float64Array {
   return power;
 }
 
+/** Each bin of an n × n spectrum (powerSpectrum2D's layout): its signed frequencies kx, ky in
+ * cycles across the slice, their radius, and its index. */
+export function forEachBin(n: number, fn: (kx: number, ky: number, r: number, index: number) => void): void {
+  for (let j = 0; j < n; j++) {
+    const ky = j <= n / 2 ? j : j - n;
+    for (let i = 0; i < n; i++) {
+      const kx = i <= n / 2 ? i : i - n;
+      fn(kx, ky, Math.hypot(kx, ky), j * n + i);
+    }
+  }
+}
+
 /** Mean power over rings of integer radius 1 .. n/2 (not the sum: a 2D density). */
 export function radialAverage(power: Float64Array, n: number): { k: Float64Array; power: Float64Array } {
   const half = n / 2;
   const sum = new Float64Array(half + 1), count = new Float64Array(half + 1);
-  for (let j = 0; j < n; j++) {
-    const ky = j <= half ? j : j - n;
-    for (let i = 0; i < n; i++) {
-      const kx = i <= half ? i : i - n;
-      const r = Math.round(Math.hypot(kx, ky));
-      if (r >= 1 && r <= half) {
-        sum[r]! += power[j * n + i]!;
-        count[r]!++;
-      }
+  forEachBin(n, (_kx, _ky, radius, index) => {
+    const r = Math.round(radius);
+    if (r >= 1 && r <= half) {
+      sum[r]! += power[index]!;
+      count[r]!++;
     }
-  }
+  });
   const k = new Float64Array(half), p = new Float64Array(half);
   for (let r = 1; r <= half; r++) {
     k[r - 1] = r;
