@@ -140,12 +140,15 @@ test.describe('temporal reuse', () => {
         (window as unknown as { turned: boolean }).turned = false;
       };
     });
-    // Orbit as a drag does, a turn a frame.
+    // Orbit as a drag does, a turn a frame: the next turn once the loop has drawn this one (it
+    // keeps one frame in flight, so a frame may take more than one animation frame).
     await page.evaluate(async () => {
+      const frame = (): number => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame);
       for (let i = 0; i < 6; i++) {
+        const before = frame();
         window.noiseLab!.app.view.orbit(1);
         (window as unknown as { turned: boolean }).turned = true;
-        await new Promise((r) => requestAnimationFrame(r));
+        while (frame() === before) await new Promise((r) => requestAnimationFrame(r));
       }
     });
     await settled();
