@@ -44,20 +44,24 @@ import { compareCosts, costRows } from './bench/costs.mjs';
 import { ceilingsTable, layerMotionTable, layerRows, measureLayer } from './bench/layer.mjs';
 import { loadTable, measureLoad, writeLoad } from './bench/load.mjs';
 import { lookRows, measureLook } from './bench/look.mjs';
-import { MOTION, measureMotion, motionRows, motionTable } from './bench/motion.mjs';
+import { MOTION, gridPeriods, measureMotion, motionRows, motionTable, worstGrid } from './bench/motion.mjs';
 import { animate, open, referencePicture, save, shot, still, time, toSequenceEnd } from './bench/page.mjs';
 import { rewriteReadme } from './bench/readme.mjs';
 import { cap, fixed, goal, judge, sizeName, targetTable } from './bench/targets.mjs';
 import { differingPixels, maskedSsim } from './cloud-metrics.mjs';
 
+// Each level at a reuse cycle of 16 (cycle: 4, one pixel in 4 a frame, where it says so), and Auto.
 const RUNS = [
   { quality: 'high', noise: 'baked' },
   { quality: 'high', noise: 'procedural' },
   { quality: 'medium', noise: 'baked' },
   { quality: 'low', noise: 'baked' },
+  { quality: 'high', noise: 'baked', cycle: 4 },
+  { quality: 'medium', noise: 'baked', cycle: 4 },
+  { quality: 'low', noise: 'baked', cycle: 4 },
   { quality: 'auto', noise: 'baked' },
 ];
-const runName = ({ quality, noise }) => `${quality}${noise === 'procedural' ? '-procedural' : ''}`;
+const runName = ({ quality, noise, cycle }) => `${quality}${cycle && cycle !== 16 ? `-c${cycle}` : ''}${noise === 'procedural' ? '-procedural' : ''}`;
 // `--runs high,low`: only these (by runName), for a short run.
 const ONLY = arg('runs', null)?.split(',');
 const RUN_LIST = RUNS.filter((r) => !ONLY || ONLY.includes(runName(r)));
@@ -157,25 +161,30 @@ async function measure() {
       console.log(`${size} reference: frame ${refFrame.wall.toFixed(0)} ms, planet off ${refCloud.wall.toFixed(0)} ms, planet ${refPlanet.wall.toFixed(1)} ms  [${phases.reference} s]`);
 
       const t2 = Date.now();
-      for (const { quality, noise } of RUN_LIST) {
+      for (const { quality, noise, cycle = 16 } of RUN_LIST) {
         const t3 = Date.now();
-        let levelsSeen = null;
+        let levelsSeen = null, liveMs = null, budgetMs = null;
         if (quality === 'auto') {
-          // Auto adapts only while time runs: watch it live for 12 s, then freeze; it holds its level.
+          // Auto adapts only while time runs: watch it live for 12 s, then freeze; it holds its
+          // level and cycle. The last 6 s's frames give the interval it runs at.
           await open(page, base, `cloud.quality=auto&cloud.noiseSource=${noise}`);
-          levelsSeen = await page.evaluate(async () => {
+          ({ seen: levelsSeen, liveMs, budgetMs } = await page.evaluate(async () => {
+            const { app } = window.noiseLab;
             const seen = [];
+            let from = null;
             for (let i = 0; i < 24; i++) {
-              seen.push(window.noiseLab.app.level);
+              seen.push(`${app.level}/${app.cycle}`);
+              if (i === 12) from = { frame: app.frame, at: performance.now() };
               await new Promise((r) => setTimeout(r, 500));
             }
-            return seen;
-          });
+            return { seen, liveMs: (performance.now() - from.at) / Math.max(1, app.frame - from.frame), budgetMs: app.auto.budgetMs };
+          }));
           await page.evaluate((t) => (window.noiseLab.app.view.reset(), window.noiseLab.renderAt(t)), T);
         } else {
-          await open(page, base, `t=${T}&cloud.quality=${quality}&cloud.noiseSource=${noise}`);
+          await open(page, base, `t=${T}&cloud.quality=${quality}&cloud.cycle=${cycle}&cloud.noiseSource=${noise}`);
         }
-        const { level, bake, baked } = await page.evaluate(() => ({ level: window.noiseLab.app.level, bake: window.noiseLab.app.cloud.lastBake, baked: window.noiseLab.app.cloud.baked }));
+        const { level, bake, baked } = await page.evaluate(() => ({ level: window.noiseLab.app.level, cycle: window.noiseLab.app.cycle, bake: window.noiseLab.app.cloud.lastBake, baked: window.noiseLab.app.cloud.baked }));
+        const atCycle = await page.evaluate(() => window.noiseLab.app.cycle);
 
         const frame = await time(page);
         const picture = await still(page);
@@ -192,8 +201,24 @@ async function measure() {
         const name = `${size}-${runName({ quality, noise })}`;
         save(name, picture);
         save(`${name}-animated`, last);
+        // What a newcomer sees: Auto's moving frame at the interval it ran at live, 0.5° a frame,
+        // against Reference there, and its grid figure.
+        let newcomer = null;
+        if (quality === 'auto') {
+          const dt = Math.round(liveMs) / 1000;
+          const ms = await sequence(dt, SEQUENCE.frames, SEQUENCE.orbit);
+          const moving = await shot(page);
+          save(`${size}-auto-newcomer`, moving);
+          await toSequenceEnd(page);
+          await page.evaluate(() => window.noiseLab.set('cloud.quality', 'reference'));
+          const ref = await referencePicture(page, T + dt * (SEQUENCE.frames - 1));
+          await page.evaluate(() => window.noiseLab.set('cloud.quality', 'auto'));
+          save(`${size}-auto-newcomer-reference`, ref.picture);
+          newcomer = { dt, frameMs: median(ms.slice(-SEQUENCE.measured)), ssim: maskedSsim(moving, ref.picture, ref.mask), grid: worstGrid(moving, ref.mask, gridPeriods(level, atCycle)) };
+          console.log(`${size} auto newcomer: ${level}/${atCycle} at ${dt} s a frame, SSIM ${newcomer.ssim.toFixed(4)} against Reference, grid ${newcomer.grid.x?.toFixed(2)} / ${newcomer.grid.y?.toFixed(2)}`);
+        }
         const run = {
-          size, quality, noise: baked ? 'baked' : 'procedural', level, levelsSeen,
+          size, quality, cycle: atCycle, noise: baked ? 'baked' : 'procedural', level, levelsSeen, liveMs, budgetMs, newcomer,
           still: { frameMs: frame.wall, cloudMs: cloud.wall, planetMs: planet.wall, gpu: { frameMs: frame.gpu, cloudMs: cloud.gpu, planetMs: planet.gpu }, ssim: maskedSsim(picture, ref.picture, ref.mask) },
           animated: { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), wallMs: sequenceMs, ssim: maskedSsim(last, refEnd.picture, refEnd.mask) },
           bake: baked ? bake : null,
@@ -235,25 +260,49 @@ function levelsTables(results) {
   return results.reference.map((ref) => {
     const rows = results.runs.filter((r) => r.size === ref.size).map((r) => {
       // Auto's levels in the order it went through them.
-      const level = r.levelsSeen?.length ? r.levelsSeen.filter((l, i, all) => i === 0 || all[i - 1] !== l).join(' → ') : r.level;
+      const level = r.levelsSeen?.length ? r.levelsSeen.filter((l, i, all) => i === 0 || all[i - 1] !== l).join(' → ') : `${r.level}/${r.cycle ?? 16}`;
       const bake = r.bake ? `${r.bake.ms.toFixed(0)} ms, ${mib(r.bake.bytes)}` : '';
       return `| ${cap(r.quality)} | ${r.noise} | ${level} | ${r.still.frameMs.toFixed(0)} ms | ${r.still.ssim.toFixed(3)} | ${r.animated.frameMs.toFixed(1)} ms | ${r.animated.ssim.toFixed(3)} | ${bake} |`;
     });
     return [
       `**${sizeName(ref.size)}**: Reference takes ${ref.frameMs.toFixed(0)} ms a frame (a frame with the planet off: ${ref.cloudMs.toFixed(0)} ms); the cloud covers ${ref.cloudPixels.toLocaleString('en-US')} pixels at t = ${results.t} and ${ref.animatedCloudPixels.toLocaleString('en-US')} where the animated run ends.`,
       '',
-      '| Quality | Noise | Level | Still: whole frame | Still: SSIM | Animated: whole frame | Animated: SSIM of the last frame | Bake |',
+      '| Quality | Noise | Level / cycle | Still: whole frame | Still: SSIM | Animated: whole frame | Animated: SSIM of the last frame | Bake |',
       '| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |',
       ...rows,
     ].join('\n');
   }).join('\n\n');
 }
 
-/** The moving cloud's targets, then the paused run's and, with --against, the costs'. */
+/**
+ * Auto from a live start: its animated frame against the best run of the levels table whose
+ * animated frame fits the budget here (the software renderer's 100 ms), and what a newcomer sees.
+ */
+function autoRows(results) {
+  const auto = (size) => results.runs?.find((r) => r.size === size && r.quality === 'auto');
+  const best = (size) => {
+    const budget = auto(size)?.budgetMs;
+    const fits = (results.runs ?? []).filter((r) => r.size === size && r.quality !== 'auto' && r.noise === 'baked' && r.animated.frameMs <= budget);
+    return fits.length ? fits.reduce((a, b) => (b.animated.ssim > a.animated.ssim ? b : a)) : null;
+  };
+  return [
+    {
+      measure: 'Auto from a live start, animated: SSIM short of the best level and cycle whose animated frame fits Auto\'s budget here (100 ms on a software renderer)',
+      value: (s) => (auto(s) && best(s) ? best(s).animated.ssim - auto(s).animated.ssim : null),
+      target: goal('≤', 0.01),
+      format: fixed(3),
+    },
+    { measure: 'The default page, Auto settled: its moving frame at its own interval against Reference (SSIM)', value: (s) => auto(s)?.newcomer?.ssim, target: goal('≥', 0.9, { at: ['1280x720'] }), format: fixed(3) },
+    { measure: 'The default page, Auto settled: its moving frame\'s grid figure (the worse axis)', value: (s) => (auto(s)?.newcomer ? Math.max(auto(s).newcomer.grid.x, auto(s).newcomer.grid.y) : null), target: goal('≤', 1.25, { at: ['1280x720'] }), format: fixed(2) },
+  ];
+}
+
+/** The moving cloud's targets, then Auto's, the paused run's and, with --against, the costs'. */
 function movingRows(results) {
   const paused = (size) => results.paused?.find((p) => p.size === size);
   return [
     ...(results.motion?.length ? motionRows(results) : []),
+    ...(results.runs?.some((r) => r.quality === 'auto') ? autoRows(results) : []),
     { measure: 'High, time paused, orbiting: frame time over the animated one\'s', value: (s) => paused(s)?.ratio, target: goal('≤', 1.2), format: fixed(2, ' ×') },
     { measure: `High, then ${PAUSED.stopped} frames with the camera stopped: pixels that differ from renderAt`, value: (s) => paused(s)?.stopped.differingPixels, target: goal('=', 0, { text: '0' }), format: String },
     ...(results.costs ? costRows(results) : []),

@@ -27,3 +27,5 @@ export function differingPixels(a: Picture, b: Picture): number;
 export function blockEnergyShare(a: Picture, b: Picture, mask: Uint8Array, period: number): number | null;
 /** Mean SSIM over the windows centred in the mask; null where it is empty. */
 export function maskedSsim(a: Picture, b: Picture, mask: Uint8Array): number | null;
+/** The grid figure: per axis, the largest phase's mean luma step (modulo `period`) over the median phase's; about 1 without a grid. */
+export function gridFigure(picture: Picture, mask: Mask, period: number, minSteps?: number): { x: number | null; y: number | null };

@@ -256,3 +256,33 @@ export function maskedSsim(a, b, mask) {
   }
   return n ? sum / n : null;
 }
+
+/**
+ * The grid figure: inside the mask, the mean absolute luma step between neighbouring pixels (both
+ * masked), for each phase of the step's position modulo `period` (x mod P for horizontal steps,
+ * y mod P for vertical ones); the largest phase's mean over the median phase's, per axis. A
+ * picture with no grid at that period reads about 1; blocks or dots `period` pixels apart read
+ * more. Null on an axis with too few steps in some phase to judge (fewer than `minSteps`).
+ */
+export function gridFigure(picture, mask, period, minSteps = 32) {
+  const { width, height } = picture;
+  const axis = (dx, dy) => {
+    const sum = new Float64Array(period), n = new Float64Array(period);
+    for (let y = 0; y + dy < height; y++) {
+      for (let x = 0; x + dx < width; x++) {
+        const i = y * width + x, j = i + dy * width + dx;
+        if (!mask[i] || !mask[j]) continue;
+        const phase = (dx ? x : y) % period;
+        sum[phase] += Math.abs(luma(picture, i) - luma(picture, j));
+        n[phase]++;
+      }
+    }
+    if (n.some((k) => k < minSteps)) return null;
+    const means = Array.from(sum, (s, k) => s / n[k]);
+    const mid = median(means);
+    const top = Math.max(...means);
+    // Steps at one phase only (pure blocks): as much of a grid as there can be.
+    return mid > 0 ? top / mid : top > 0 ? Infinity : 1;
+  };
+  return { x: axis(1, 0), y: axis(0, 1) };
+}

@@ -1,11 +1,11 @@
 import * as THREE from 'three';
 import type Stats from 'three/addons/libs/stats.module.js';
 import { ViewCamera } from './camera';
-import { Cloud, STRIDE, VOLUME_INPUTS } from './cloud';
+import { Cloud, VOLUME_INPUTS, type Cycle } from './cloud';
 import { GpuTimer } from './gpu-timer';
 import { sunDirection } from './light';
 import { Planet } from './planet';
-import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, type Level, type Quality } from './quality';
+import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, ladderFor, type Level, type Quality } from './quality';
 import { GpuSampler } from './sampler';
 import { CustomBasis } from './custom';
 import { provideGpuNoise } from './custom/gpu';
@@ -32,7 +32,9 @@ export class NoiseLab {
   readonly camera: THREE.PerspectiveCamera;
   readonly planet: Planet;
   readonly cloud: Cloud;
-  readonly auto: AutoQuality;
+  /** Picks the level and the cycle from the frame time, for the settings that are on Auto (null: none is). */
+  auto: AutoQuality | null;
+  private autoFor = '';
 
   /** Scene time in seconds; what every moving thing reads. */
   time = 0;
@@ -41,8 +43,11 @@ export class NoiseLab {
   frame = 0;
   /** The level the cloud is drawn at now (Auto's pick, or the one chosen). */
   level: Level;
+  /** The reuse cycle in use now (Auto's pick, or the one chosen): frames to march every pixel once. */
+  cycle: Cycle = 16;
 
   private readonly timer = new THREE.Timer();
+  private readonly software: boolean;
   private readonly opaque = new THREE.Scene();
   private readonly screen = new THREE.Scene();
   private readonly target: THREE.WebGLRenderTarget;
@@ -155,7 +160,9 @@ export class NoiseLab {
 
     // A software renderer cannot reach 30 frames a second at any level: there Auto aims for 10, and never climbs to Ultra.
     const software = /swiftshader|llvmpipe|software/i.test(this.rendererName());
-    this.auto = new AutoQuality('high', software ? SOFTWARE_BUDGET_MS : BUDGET_MS, software);
+    this.software = software;
+    this.auto = new AutoQuality({ level: 'high', cycle: 16 }, software ? SOFTWARE_BUDGET_MS : BUDGET_MS, software);
+    this.autoFor = 'auto/auto';
     this.level = this.auto.level;
 
     this.spin.rate = spinRate(store.params.animation.loop as number);
@@ -175,6 +182,7 @@ export class NoiseLab {
         this.spin.rate = spinRate(this.store.params.animation.loop as number);
       }),
       store.on('cloud.quality', () => this.applyQuality()),
+      store.on('cloud.cycle', () => this.applyQuality()),
       store.on('cloud.octaves', () => this.applyQuality()),
       store.on('view.stats', (on) => this.showStats(on as boolean)),
       store.on('light.azimuth', aimSun),
@@ -297,10 +305,19 @@ export class NoiseLab {
 
   private applyQuality(): void {
     const chosen = this.store.params.cloud.quality as Quality;
-    this.level = chosen === 'auto' ? this.auto.level : chosen;
+    const cycle = this.store.params.cloud.cycle as 'auto' | '16' | '4' | '1';
+    // A new ladder for new settings; from High with a cycle of 16, or the chosen level's 16.
+    if (this.autoFor !== `${chosen}/${cycle}`) {
+      const ladder = ladderFor(chosen, cycle);
+      this.auto = ladder && new AutoQuality(ladder.find((s) => s.level === 'high' && s.cycle === 16) ?? ladder.find((s) => s.level === 'high') ?? ladder[0]!, this.software ? SOFTWARE_BUDGET_MS : BUDGET_MS, this.software, ladder);
+      this.autoFor = `${chosen}/${cycle}`;
+    }
+    this.level = chosen === 'auto' ? this.auto!.level : chosen;
+    this.cycle = cycle !== 'auto' ? (Number(cycle) as Cycle) : this.auto ? this.auto.cycle : 16;
     this.cloud.setLevel(LEVELS[this.level], this.store.params.cloud.octaves as number);
     this.sizeCloudTarget();
     this.canvas.dataset.quality = this.level;
+    this.canvas.dataset.cycle = String(this.cycle);
     this.invalidate();
   }
 
@@ -347,21 +364,21 @@ export class NoiseLab {
     // One frame in flight at most: a GPU behind the page is a page whose every change shows late
     // (two frames of the cloud on a software renderer), and a report waits for all of it.
     if (this.gpuBusy()) return;
-    const auto = live && this.store.params.cloud.quality === 'auto' && this.store.params.view.mode === 'scene';
+    const auto = live && this.auto !== null && this.store.params.view.mode === 'scene';
     if (auto) this.frameTimer.begin(this.level);
-    // Temporal reuse while time runs or the camera moves; once both stop, STRIDE² more frames
+    // Temporal reuse while time runs or the camera moves; once both stop, a cycle's more frames
     // march every pixel once, and the picture is the full march. Frozen time (?t=) draws it at once.
     const reuse = this.frozenTime === null && this.reuse && this.store.params.view.mode === 'scene';
     this.draw(reuse);
     const gl = this.renderer.getContext() as WebGL2RenderingContext;
     if (!gl.isContextLost()) this.inFlight = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-    this.settle = reuse ? (changed ? STRIDE * STRIDE : this.settle - 1) : 0;
+    this.settle = reuse ? (changed ? this.cycle : this.settle - 1) : 0;
     this.frameTimer.end();
     // Auto adapts only while frames run back to back; frozen time holds its level. It judges a
     // frame by its GPU time where the browser measures it (the latest for the current level).
     if (auto) {
       for (const r of this.frameTimer.poll()) if (r.tag === this.level) this.lastGpuMs = r.ms;
-      if (this.lastFrameAt !== null && this.auto.observe({ intervalMs: timestamp - this.lastFrameAt, gpuMs: this.lastGpuMs }, timestamp)) {
+      if (this.lastFrameAt !== null && this.auto!.observe({ intervalMs: timestamp - this.lastFrameAt, gpuMs: this.lastGpuMs }, timestamp)) {
         this.lastGpuMs = null;
         this.applyQuality();
       }
@@ -417,7 +434,7 @@ export class NoiseLab {
     r.setRenderTarget(this.target);
     r.clear();
     timedIf(first, 'planet-draw', () => r.render(this.opaque, this.camera));
-    timedIf(first, 'cloud-march', () => this.cloud.render(r, this.camera, reuse));
+    timedIf(first, 'cloud-march', () => this.cloud.render(r, this.camera, reuse, this.cycle));
     timedIf(first, 'composite', () => r.render(this.screen, this.camera));
     if (first) timedIf(true, 'first-frame-finish', () => this.sync());
     this.drawn();

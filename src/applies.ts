@@ -50,6 +50,7 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
       // The user's noise is baked only where they say it repeats (Cloud.baked).
       if (key === 'noiseSource') return can.floatTargets && mayBake(p.cloud.quality as Quality) && PERIODIC_BASES.includes(p.cloud.basis as string) && p.cloud.basis !== 'gabor' && (p.cloud.basis !== 'custom' || tilePeriod(p.cloud) > 0);
       if (key === 'temporal') return can.floatTargets && !marchesPlain(p.cloud.quality as Quality);
+      if (key === 'cycle') return can.floatTargets && !marchesPlain(p.cloud.quality as Quality) && (p.cloud.temporal as boolean);
       if (key === 'erosionFrequency') return (p.cloud.erosion as number) > 0;
       if (key === 'layerBase' || key === 'layerTop' || key === 'bands') return p.cloud.shape === 'layer';
       return true;
@@ -92,7 +93,7 @@ function noiseApplies(key: string, values: Params['planet'], compare: string | n
 }
 
 /** What acts only as time passes: reuse between frames, the clock, the spin (which turns on or off from where the planet is). */
-const TIMED = new Set(['cloud.temporal', 'animation.speed', 'animation.paused', 'view.autoRotate']);
+const TIMED = new Set(['cloud.temporal', 'cloud.cycle', 'animation.speed', 'animation.paused', 'view.autoRotate']);
 
 /**
  * Why a shown control changes nothing now, or '' when it does: the panel puts this in its title

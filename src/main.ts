@@ -83,11 +83,11 @@ const loadReport = (): Promise<typeof import('./analysis/report')> => import('./
 const warn = (w: string | undefined): void => void (w && console.warn(`[noise-lab] ${w}`));
 
 /**
- * Everything a look consists of: planet, cloud (but the quality) and light, and whatever a preset
+ * Everything a look consists of: planet, cloud (but the quality and the reuse cycle) and light, and whatever a preset
  * sets. Not the custom basis's code: that is the user's own, and a preset leaves it alone.
  */
 const LOOK = new Set([
-  ...SCHEMA.filter((s) => ['planet', 'cloud', 'light'].includes(groupOf(s)) && s.path !== 'cloud.quality' && s.kind !== 'code').map((s) => s.path),
+  ...SCHEMA.filter((s) => ['planet', 'cloud', 'light'].includes(groupOf(s)) && !['cloud.quality', 'cloud.cycle'].includes(s.path) && s.kind !== 'code').map((s) => s.path),
   ...PRESETS.flatMap((p) => Object.keys(p.values)),
 ]);
 

@@ -4,7 +4,7 @@ import { BASES, FRACTALS, PERIODIC_BASES, type Fbm } from './noise/fbm';
 import { INTERPOLATIONS } from './noise/value';
 import { GABOR_DIRECTIONS } from './noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS } from './noise/worley';
-import { QUALITIES } from './quality';
+import { CYCLE_CHOICES, QUALITIES } from './quality';
 import { DEFAULT_CODE } from './custom/default-code';
 import { MAX_CODE_BYTES, codeBytes } from './custom/codec';
 
@@ -117,8 +117,9 @@ export const SCHEMA: readonly ParamSpec[] = [
   // The layer's coverage by latitude (src/cloud/climate.ts): the ITCZ, the dry subtropics, the storm tracks.
   num('cloud.bands', 'Climate bands', 'How much the layer\'s coverage follows an Earth-like climate by latitude: 0 the same everywhere, 1 a cloudy equator, clear subtropics, stormy mid-latitudes and thinner poles.', 0, 0, 1, 0.01, 'uBands'),
   choice('cloud.quality', 'Quality', 'How finely the cloud is marched: Auto steps down to keep frames smooth; Reference is the full march the others are measured against.', QUALITIES, 'auto'),
-  // While time runs, march a sixteenth of the pixels a frame and reproject the rest (src/cloud/temporal.ts).
-  bool('cloud.temporal', 'Temporal reuse', 'While anything moves, march a sixteenth of the cloud\'s pixels each frame and reuse the rest from earlier frames.', true),
+  // While time runs, march a part of the pixels a frame and reproject the rest (src/cloud/temporal.ts).
+  bool('cloud.temporal', 'Temporal reuse', 'While anything moves, march a part of the cloud\'s pixels each frame and reuse the rest from earlier frames.', true),
+  choice('cloud.cycle', 'Reuse cycle', 'Under temporal reuse, how many frames it takes to march every pixel once: 16 (one pixel in 16 a frame, the cheapest), 4, or 1 (every pixel every frame); Auto picks it with the quality level from the frame time.', CYCLE_CHOICES, 'auto'),
   // The basis computed at every sample, or baked once into a tileable 3D texture (src/cloud/bake.ts).
   choice('cloud.noiseSource', 'Noise source', 'Compute the noise at every step of the march, or bake it once into a 3D texture and read that back, which is faster.', NOISE_SOURCES, 'baked'),
   ...noiseControls('cloud', { octaves: 5, persistence: 0.5, frequency: 1.2, lacunarity: 2.1, seed: 0 }),

@@ -1,6 +1,8 @@
 // Cloud quality levels, and Auto, which picks one from the frame time.
 
 export const QUALITIES = ['auto', 'low', 'medium', 'high', 'ultra', 'reference'] as const;
+/** The reuse cycle's setting: Auto's pick, or frames to march every pixel once (src/cloud/temporal.ts). */
+export const CYCLE_CHOICES = ['auto', '16', '4', '1'] as const;
 export type Quality = (typeof QUALITIES)[number];
 export type Level = Exclude<Quality, 'auto'>;
 
@@ -42,13 +44,45 @@ export const marchesPlain = (quality: Quality): boolean => quality !== 'auto' &&
 /** Whether a Quality setting may read the baked noise (Noise source applies): not Ultra or Reference, which compute it. */
 export const mayBake = (quality: Quality): boolean => quality === 'auto' || !LEVELS[quality].computed;
 
-/** The levels Auto moves between, cheapest first. */
-const LADDER: readonly Level[] = ['low', 'medium', 'high', 'ultra'];
+/** Frames to march every pixel once under temporal reuse (src/cloud/temporal.ts). */
+export type Cycle = 16 | 4 | 1;
+/** A level and its reuse cycle: what Auto picks. */
+export interface Step {
+  readonly level: Level;
+  readonly cycle: Cycle;
+}
+
 /**
- * Ultra draws four times High's pixels: Auto climbs to it only on a frame time the GPU timer
- * measured, when High's times four would still leave this share of the budget free.
+ * The steps Auto moves between, cheapest first, each one's moving frame nearer Reference than the
+ * one before's (the bench's motion table): a shorter cycle where the frame time allows it, Ultra
+ * (its cloud at the canvas's resolution) past High with one pixel in 4.
  */
-const ULTRA_COST = 4;
+export const LADDER: readonly Step[] = [
+  { level: 'low', cycle: 16 },
+  { level: 'medium', cycle: 16 },
+  { level: 'high', cycle: 16 },
+  { level: 'high', cycle: 4 },
+  { level: 'ultra', cycle: 16 },
+  { level: 'ultra', cycle: 4 },
+  { level: 'ultra', cycle: 1 },
+];
+/**
+ * Each step's marched pixels a frame, in High with a cycle of 16's. Auto climbs to an Ultra step
+ * only on the GPU timer's measured frames, when the frame scaled by the step's pixels over the
+ * current's would still leave this share of the budget free.
+ */
+/**
+ * The steps Auto moves between for the Quality and Reuse cycle settings: the whole ladder when both
+ * are Auto, one level's cycles or one cycle's levels when one is chosen; null when both are.
+ */
+export function ladderFor(quality: Quality, cycle: (typeof CYCLE_CHOICES)[number]): readonly Step[] | null {
+  if (quality === 'auto' && cycle === 'auto') return LADDER;
+  if (quality === 'auto') return (['low', 'medium', 'high', 'ultra'] as const).map((level) => ({ level, cycle: Number(cycle) as Cycle }));
+  if (cycle === 'auto' && !LEVELS[quality].plain) return ([16, 4, 1] as const).map((c) => ({ level: quality, cycle: c }));
+  return null;
+}
+
+const marched = (s: Step): number => (LEVELS[s.level].scale / LEVELS.high.scale) ** 2 * (16 / s.cycle);
 const ULTRA_ROOM = 0.5;
 /** A frame may cost this much: 30 frames a second. */
 export const BUDGET_MS = 33;
@@ -83,16 +117,36 @@ const gpuTimes = (window: readonly FrameSample[]): number[] => window.map((f) =>
  * is undone and not retried for twice as long as last time, so the level settles.
  */
 export class AutoQuality {
-  level: Level;
+  private step: number;
   private samples: FrameSample[] = [];
   private intervals: number[] = [];
   private cooldownMs = 2000;
   private lastChange = 0;
   private probing = false;
 
-  /** `software`: a software renderer, which is never given Ultra. */
-  constructor(start: Level = 'high', readonly budgetMs = BUDGET_MS, private readonly software = false) {
-    this.level = start;
+  /**
+   * `software`: a software renderer, which is never given Ultra. `ladder`: the steps it moves
+   * between (LADDER; a level chosen with the cycle on Auto: that level's steps).
+   */
+  constructor(start: Step = { level: 'high', cycle: 16 }, readonly budgetMs = BUDGET_MS, private readonly software = false, readonly ladder: readonly Step[] = LADDER) {
+    this.step = 0;
+    this.hold(start);
+  }
+
+  get level(): Level {
+    return this.ladder[this.step]!.level;
+  }
+
+  /** Stand at a step of the ladder (scripts/bench/auto-frames.mjs records each step's frames so). */
+  hold(step: Step): void {
+    const i = this.ladder.findIndex((s) => s.level === step.level && s.cycle === step.cycle);
+    if (i < 0) throw new RangeError(`AutoQuality: ${step.level} with a cycle of ${step.cycle} is not on its ladder`);
+    this.step = i;
+    this.samples = [];
+  }
+
+  get cycle(): Cycle {
+    return this.ladder[this.step]!.cycle;
   }
 
   /** The display's frame interval: the shortest interval seen lately (60 Hz until one is seen). */
@@ -101,7 +155,7 @@ export class AutoQuality {
     return shortest <= SLOWEST_DISPLAY_MS ? shortest : 1000 / 60;
   }
 
-  /** Feed one frame; returns true when the level changed. */
+  /** Feed one frame; returns true when the step (level or cycle) changed. */
   observe(frame: FrameSample, now: number): boolean {
     if (Number.isFinite(frame.intervalMs) && frame.intervalMs > 0) {
       this.intervals.push(frame.intervalMs);
@@ -112,26 +166,26 @@ export class AutoQuality {
     const window = this.samples;
     const verdict = this.judge(window);
     this.samples = [];
-    const i = LADDER.indexOf(this.level);
+    const i = this.step;
     if (verdict === 'slow' && i > 0) {
       if (this.probing) this.cooldownMs = Math.min(this.cooldownMs * 2, 120_000);
       this.probing = false;
-      return this.change(LADDER[i - 1]!, now);
+      return this.change(i - 1, now);
     }
     this.probing = false;
-    if (verdict === 'headroom' && i < LADDER.length - 1 && now - this.lastChange > this.cooldownMs && this.mayClimb(LADDER[i + 1]!, window)) {
+    if (verdict === 'headroom' && i < this.ladder.length - 1 && now - this.lastChange > this.cooldownMs && this.mayClimb(this.ladder[i]!, this.ladder[i + 1]!, window)) {
       this.probing = true;
-      return this.change(LADDER[i + 1]!, now);
+      return this.change(i + 1, now);
     }
     return false;
   }
 
-  /** Ultra only where the GPU timer measured the frames, and four of them would fit with room to spare. */
-  private mayClimb(to: Level, window: readonly FrameSample[]): boolean {
-    if (to !== 'ultra') return true;
+  /** Ultra only where the GPU timer measured the frames, and the step's pixels would fit with room to spare. */
+  private mayClimb(from: Step, to: Step, window: readonly FrameSample[]): boolean {
+    if (to.level !== 'ultra') return true;
     if (this.software) return false;
     const gpu = gpuTimes(window);
-    return gpu.length * 2 > window.length && median(gpu) * ULTRA_COST < this.budgetMs * ULTRA_ROOM;
+    return gpu.length * 2 > window.length && (median(gpu) * marched(to)) / marched(from) < this.budgetMs * ULTRA_ROOM;
   }
 
   private judge(window: readonly FrameSample[]): 'slow' | 'headroom' | 'fine' {
@@ -148,8 +202,8 @@ export class AutoQuality {
     return 'fine';
   }
 
-  private change(level: Level, now: number): boolean {
-    this.level = level;
+  private change(step: number, now: number): boolean {
+    this.step = step;
     this.lastChange = now;
     return true;
   }

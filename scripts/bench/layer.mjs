@@ -83,8 +83,9 @@ export async function measureLayer(page, base, size) {
     // These take seconds a frame here: a few frames.
     ceilings.push({ key: c.key, name: c.name, ...(await measureRun(c.key, c.query, { scale: c.scale, still: c.still !== false, animated: c.animated ?? false, frames: 3, warmup: 1 })) });
   }
-  // The deck's motion, judged as the box's is (motion.mjs), where the targets are set.
-  const motion = LAYER_TARGETS.stillSsim.at.includes(size) ? await measureMotion(page, base, size, ['high'], (level) => `${LAYER_QUERY}&${motionQuery(level)}`, 'layer-motion') : null;
+  // The deck's motion, judged as the box's is (motion.mjs) but with the planet on, as a user sees
+  // it (the deck's region then takes in its shadow on the ground), where the targets are set.
+  const motion = LAYER_TARGETS.stillSsim.at.includes(size) ? await measureMotion(page, base, size, ['high'], (level, cycle) => `${LAYER_QUERY}&${motionQuery(level, cycle, true)}`, 'layer-motion') : null;
   return { size, query: LAYER_QUERY, reference: { frameMs: refFrame.wall, cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels }, box, runs, ceilings, motion };
 }
 

@@ -76,11 +76,15 @@ export async function referencePicture(page, t) {
   return { picture, mask, pixels: mask.reduce((a, b) => a + b, 0) };
 }
 
-/** The animated run: from the converged still at T and the start view, `frames` frames dt apart; their wall times. */
-export async function animate(page, dt, frames, orbit) {
-  return page.evaluate(async ({ t, dt, frames, orbit }) => {
+/**
+ * The animated run: from the converged still at `t` and the start view turned by `turn`, `frames`
+ * frames dt apart, orbiting `orbit` degrees a frame; their wall times.
+ */
+export async function animate(page, dt, frames, orbit, t = T, turn = 0) {
+  return page.evaluate(async ({ t, dt, frames, orbit, turn }) => {
     window.noiseLab.app.view.reset();
+    if (turn) window.noiseLab.app.view.orbit(-turn);
     await window.noiseLab.renderAt(t);
     return window.noiseLab.app.renderSequence(t, dt, frames, { orbit });
-  }, { t: T, dt, frames, orbit });
+  }, { t, dt, frames, orbit, turn });
 }

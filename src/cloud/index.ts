@@ -19,10 +19,10 @@ import { CLIMATE_TABLE } from './climate';
 import { cloudLattice } from './lattice';
 import { draw, fullscreen, disposePass, type Pass } from './pass';
 import { ShadowMap } from './shadow';
-import { TemporalResolve } from './temporal';
+import { TemporalResolve, type Cycle } from './temporal';
 
 export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from './lattice';
-export { STRIDE } from './temporal';
+export { CYCLES, strideOf, type Cycle } from './temporal';
 
 /** The cloud parameters its baked noise depends on; the fractal's are applied when it is read. */
 const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn', 'distance', 'jitter', 'code', ...GABOR_CONTROLS].map((k) => `cloud.${k}`);
@@ -58,8 +58,8 @@ export interface CloudInputs {
  * The raymarched volume, in three passes: the sun's shadow map of it (which the planet reads),
  * the march, and the resolve, which combines the march with the last frame's result.
  *
- * Under temporal reuse the march covers one pixel of each STRIDE×STRIDE block, in a cycle that
- * visits every pixel in STRIDE² frames; the resolve reprojects the rest from the history with
+ * Under temporal reuse the march covers one pixel of each block (4×4 or 2×2), in a cycle that
+ * visits every pixel in 16 or 4 frames; the resolve reprojects the rest from the history with
  * the camera's motion. Otherwise the march covers every pixel and the resolve
  * copies it. That needs float colour targets (the history and the depths); without them the cloud
  * marches every pixel every frame and casts no shadow.
@@ -129,7 +129,6 @@ export class Cloud {
     const type = floatTargets ? THREE.HalfFloatType : THREE.UnsignedByteType;
     const options = { type, depthBuffer: false, generateMipmaps: false, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter };
     this.marchTarget = new THREE.WebGLRenderTarget(1, 1, { ...options, count: 2 });
-    this.marchTarget.textures[1]!.minFilter = this.marchTarget.textures[1]!.magFilter = THREE.NearestFilter;
     this.resolve = new TemporalResolve(this.marchTarget, resolution, inputs.uInverseViewProjection, options, floatTargets);
 
     this.uniforms = {
@@ -137,7 +136,7 @@ export class Cloud {
       ...inputs,
       uResolution: resolution,
       uStride: this.resolve.stride,
-      uOffset: this.resolve.offset,
+      uCycle: this.resolve.cycle,
       uSteps: { value: 64 },
       uLightSteps: { value: 6 },
       uLightOctaves: { value: 4 },
@@ -205,12 +204,12 @@ export class Cloud {
   }
 
   /**
-   * Draw the cloud for `camera` (its matrices up to date), marching a part of the pixels when
+   * Draw the cloud for `camera` (its matrices up to date), marching one pixel in `cycle` when
    * `reuse` is asked for and possible, all of them otherwise.
    */
-  render(renderer: THREE.WebGLRenderer, camera: THREE.Camera, reuse: boolean): void {
+  render(renderer: THREE.WebGLRenderer, camera: THREE.Camera, reuse: boolean, cycle: Cycle): void {
     const res = this.uniforms.uResolution.value;
-    this.resolve.plan(res, reuse && this.canReuse);
+    this.resolve.plan(res, cycle, reuse && this.canReuse);
     const blocks = this.resolve.blocks;
 
     renderer.setClearColor(0x000000, 0);
@@ -236,12 +235,12 @@ export class Cloud {
     this.changed = false;
   }
 
-  /** The march's own target as RGBA bytes (0–255), bottom row first; tests read the march from it. */
   /** The next frames march the block's pixels from the first of the cycle. */
   restartCycle(): void {
     this.resolve.restartCycle();
   }
 
+  /** The march's own target as RGBA bytes (0–255), bottom row first; tests read the march from it. */
   readMarch(renderer: THREE.WebGLRenderer): { width: number; height: number; data: Uint8Array } {
     const { width, height } = this.marchTarget;
     const data = new Uint8Array(width * height * 4);

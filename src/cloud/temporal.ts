@@ -1,73 +1,99 @@
-// Temporal reuse: which pixels a frame marches, and the resolve that fills in the rest from the
-// last frame's result (resolve.frag).
+// Temporal reuse: which pixels a frame marches (the cycle, src/shaders/cloud/cycle.glsl), and the
+// passes that fill in the rest from the last frame's result (correct.frag, resolve.frag).
 import * as THREE from 'three';
 import { shaders } from '../shaders';
 import { draw, fullscreen, disposePass, type Pass } from './pass';
 
-/** Under temporal reuse each frame marches one pixel of each STRIDE×STRIDE block. */
-export const STRIDE = 4;
+/** The cycles a frame can march: one pixel in 16 (4×4 blocks), one in 4 (2×2), or every pixel. */
+export const CYCLES = [16, 4, 1] as const;
+export type Cycle = (typeof CYCLES)[number];
+/** The block's side for a cycle: one pixel of each stride × stride block a frame. */
+export const strideOf = (cycle: Cycle): number => Math.round(Math.sqrt(cycle));
 
-/** The order the block's pixels are marched in: a 4×4 Bayer matrix, so consecutive frames spread out. */
-const BAYER_4 = [0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5];
-const OFFSETS: readonly [number, number][] = BAYER_4.map((_, rank) => {
-  const i = BAYER_4.indexOf(rank);
-  return [i % STRIDE, Math.floor(i / STRIDE)];
-});
-
-/** Frame intervals, in scene seconds, between which the history's clamp widens (clipExpansion). */
+/** Frame intervals, in scene seconds, between which the history goes from fresh to stale (freshness). */
 const FAST_FRAME_S = 1 / 60, STEADY_FRAME_S = 1 / 30;
 
 /**
- * How far past the range of its new neighbours a pixel's history may stay, at a frame interval of
- * `stepS` scene seconds (NaN: unknown). A pixel is marched once every STRIDE² frames; at 60 frames
- * a second its history is fresh, and clamping it to neighbours 4 pixels apart flattens the detail
- * between them (so the range is widened by half of itself, at 1/60 s and below); from 1/30 s the
- * history is stale enough for the clamp to earn its keep. Measured: README, Performance.
+ * How fresh the history is at a frame interval of `stepS` scene seconds (NaN: unknown): 1 at
+ * 1/60 s and below, 0 from 1/30 s, linear between. Time paused (0) is fresh: only the camera moves.
  */
-export function clipExpansion(stepS: number): number {
+export function freshness(stepS: number): number {
   const s = Number.isFinite(stepS) ? Math.abs(stepS) : Infinity;
-  return 0.5 * (1 - Math.min(1, Math.max(0, (s - FAST_FRAME_S) / (STEADY_FRAME_S - FAST_FRAME_S))));
+  return 1 - Math.min(1, Math.max(0, (s - FAST_FRAME_S) / (STEADY_FRAME_S - FAST_FRAME_S)));
 }
 
 /**
- * The march's stride and offset this frame, and the resolve: a pixel marched this frame takes its
- * new value, any other its reprojected history. Its output is the cloud at full cloud resolution.
+ * How far past the range of its new neighbours a pixel's history may stay, as a share of that
+ * range: at 60 frames a second the history is fresh, and clamping it to neighbours a block apart
+ * flattens the detail between them (so the range is widened by half of itself, at 1/60 s and
+ * below); from 1/30 s the history is stale enough for the clamp to earn its keep.
+ */
+export const clipExpansion = (stepS: number): number => 0.5 * freshness(stepS);
+
+/**
+ * How much of the change the new samples saw (correct.frag) moves the history: none while it is
+ * fresh, where the change is mostly the samples' own detail against a resampled history and
+ * spreading it only blurs; all of it from 1/30 s, where the history's coarse shape has gone stale.
+ * Measured: README, Performance.
+ */
+export const correctionShare = (stepS: number): number => 1 - freshness(stepS);
+
+/**
+ * The march's block and this frame's step in the cycle, and the resolve: a pixel marched this
+ * frame takes its new value, any other its reprojected history, moved by the change the new
+ * samples around it saw. Its output is the cloud at full cloud resolution.
  */
 export class TemporalResolve {
-  /** Shared with the march: 1, or STRIDE; and which pixel of each block it marches. */
+  /** Shared with the march: the block's side (1, 2 or 4) and this frame's step in the cycle. */
   readonly stride = { value: 1 };
-  readonly offset = { value: new THREE.Vector2(0, 0) };
+  readonly cycle = { value: 0 };
   readonly blocks = new THREE.Vector2(1, 1);
   /** Takes a point where it is now to where it was at the last frame: the layer's turn with the planet. */
   readonly rotation = { value: new THREE.Matrix3() };
   private readonly pass: Pass;
+  private readonly correction: Pass;
+  private readonly correctionTarget: THREE.WebGLRenderTarget;
   private readonly history: [THREE.WebGLRenderTarget, THREE.WebGLRenderTarget];
   private readonly viewProjection = new THREE.Matrix4();
-  private cycle = 0;
+  private step = 0;
   private valid = false;
 
   constructor(march: THREE.WebGLRenderTarget, resolution: { value: THREE.Vector2 }, inverseViewProjection: { value: THREE.Matrix4 }, options: THREE.RenderTargetOptions, private readonly canReuse: boolean) {
     this.history = [new THREE.WebGLRenderTarget(1, 1, options), new THREE.WebGLRenderTarget(1, 1, options)];
-    this.pass = fullscreen('cloud-resolve', shaders.cloud.resolve, {
+    // The change and the samples squared, read through the resolve's spline (bilinear fetches).
+    this.correctionTarget = new THREE.WebGLRenderTarget(1, 1, { ...options, count: 2 });
+    const shared = {
       uCurrent: { value: march.textures[0] },
       uCurrentDepth: { value: march.textures[1] },
-      uHistory: { value: null },
+      uHistory: { value: null as THREE.Texture | null },
       uStride: this.stride,
-      uOffset: this.offset,
-      uBlocks: { value: this.blocks },
+      uCycle: this.cycle,
       uResolution: resolution,
       uInverseViewProjection: inverseViewProjection,
       uPreviousViewProjection: { value: new THREE.Matrix4() },
       uHistoryRotation: this.rotation,
       uHistoryValid: { value: false },
+    };
+    this.correction = fullscreen('cloud-correct', shaders.cloud.correct, shared);
+    this.pass = fullscreen('cloud-resolve', shaders.cloud.resolve, {
+      ...shared,
+      uCorrection: { value: this.correctionTarget.textures[0] },
+      uSquare: { value: this.correctionTarget.textures[1] },
+      uBlocks: { value: this.blocks },
       uStill: { value: false },
       uClipExpand: { value: 0 },
+      uCorrect: { value: 1 },
     });
   }
 
   /** The resolve's material, for tests' instrumentation defines. */
   get material(): THREE.ShaderMaterial {
     return this.pass.material;
+  }
+
+  /** The correction's material, which shares the resolve's history defines. */
+  get materials(): THREE.ShaderMaterial[] {
+    return [this.pass.material, this.correction.material];
   }
 
   setSize(width: number, height: number): void {
@@ -82,15 +108,16 @@ export class TemporalResolve {
 
   /** Start the cycle of marched pixels over, so a sequence of frames is the same whatever the loop drew before. */
   restartCycle(): void {
-    this.cycle = 0;
+    this.step = 0;
   }
 
-  /** Choose this frame's pixels: one of each block when `partial`, else all. */
-  plan(resolution: THREE.Vector2, partial: boolean): void {
-    const [ox, oy] = partial ? OFFSETS[this.cycle++ % OFFSETS.length]! : [0, 0];
-    this.stride.value = partial ? STRIDE : 1;
-    this.offset.value.set(ox, oy);
-    this.blocks.set(Math.ceil(resolution.x / this.stride.value), Math.ceil(resolution.y / this.stride.value));
+  /** Choose this frame's pixels: one of each block of the cycle, or (cycle 1, or not `partial`) all. */
+  plan(resolution: THREE.Vector2, cycle: Cycle, partial: boolean): void {
+    const stride = partial ? strideOf(cycle) : 1;
+    this.stride.value = stride;
+    this.cycle.value = stride > 1 ? this.step++ % (stride * stride) : 0;
+    this.blocks.set(Math.ceil(resolution.x / stride), Math.ceil(resolution.y / stride));
+    if (this.correctionTarget.width !== this.blocks.x || this.correctionTarget.height !== this.blocks.y) this.correctionTarget.setSize(this.blocks.x, this.blocks.y);
   }
 
   /**
@@ -106,6 +133,12 @@ export class TemporalResolve {
     u.uHistoryValid!.value = this.valid;
     u.uStill!.value = this.valid && still && previous.equals(this.viewProjection);
     u.uClipExpand!.value = clipExpansion(stepS);
+    u.uCorrect!.value = correctionShare(stepS);
+    // Every pixel marched: nothing to correct, nor a range to clamp to.
+    if (this.stride.value > 1 && !u.uStill!.value) {
+      renderer.setRenderTarget(this.correctionTarget);
+      draw(renderer, this.correction, camera);
+    }
     renderer.setRenderTarget(write);
     draw(renderer, this.pass, camera);
     renderer.setRenderTarget(null);
@@ -117,6 +150,8 @@ export class TemporalResolve {
 
   dispose(): void {
     disposePass(this.pass);
+    disposePass(this.correction);
+    this.correctionTarget.dispose();
     for (const h of this.history) h.dispose();
   }
 }

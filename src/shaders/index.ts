@@ -25,6 +25,9 @@ import cloudErosion from './cloud/erosion.glsl?raw';
 import cloudClimate from './cloud/climate.glsl?raw';
 import cloudMarch from './cloud/cloud.frag?raw';
 import cloudResolve from './cloud/resolve.frag?raw';
+import cloudCorrect from './cloud/correct.frag?raw';
+import cloudCycle from './cloud/cycle.glsl?raw';
+import cloudHistory from './cloud/history.glsl?raw';
 import cloudShadow from './cloud/shadow.frag?raw';
 import cloudBake from './cloud/bake.frag?raw';
 import screenVert from './post/screen.vert?raw';
@@ -48,12 +51,14 @@ Object.assign(ShaderChunk as Record<string, string>, {
   cloud_density: cloudDensity,
   cloud_erosion: cloudErosion,
   cloud_climate: cloudClimate,
+  cloud_cycle: cloudCycle,
+  cloud_history: cloudHistory,
 });
 
 export const shaders = {
   planet: { vertex: planetVert, fragment: planetFrag },
   bake: { vertex: bakeVert, fragment: bakeFrag },
-  cloud: { march: cloudMarch, resolve: cloudResolve, shadow: cloudShadow, bake: cloudBake },
+  cloud: { march: cloudMarch, resolve: cloudResolve, correct: cloudCorrect, shadow: cloudShadow, bake: cloudBake },
   screen: { vertex: screenVert },
   composite: { vertex: screenVert, fragment: compositeFrag },
   sample: { vertex: screenVert, fragment: sampleFrag },

@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import * as THREE from 'three';
-import { maskedSsim } from '../../scripts/cloud-metrics.mjs';
+import { gridFigure, maskedSsim } from '../../scripts/cloud-metrics.mjs';
 import { differenceMask, diffFraction, meanLuma, openApp, runLive, runPaused, shoot } from './helpers';
 
 /** The erosion's baked texture: 64³ half floats, alongside the basis's. */
@@ -21,14 +21,14 @@ async function gpuMemory(page: Page): Promise<{ baked: number; bakedCount: numbe
     const cloud = window.noiseLab!.app.cloud as unknown as {
       bake: { targets: Target[]; erosion: Target };
       marchTarget: Target;
-      resolve: { history: Target[] };
+      resolve: { history: Target[]; correctionTarget: Target };
       shadow: { target: Target };
     };
     const list = (ts: Target[]) => ts.filter((t) => t !== null).map((t) => ({ width: t!.width, height: t!.height, depth: t!.depth, depthBuffer: t!.depthBuffer, textures: t!.textures.map((x) => ({ format: x.format, type: x.type })) }));
     const c = window.noiseLab!.app.canvas;
     return {
       baked: list([...cloud.bake.targets, cloud.bake.erosion]),
-      targets: list([cloud.marchTarget, ...cloud.resolve.history, cloud.shadow.target]),
+      targets: list([cloud.marchTarget, ...cloud.resolve.history, cloud.resolve.correctionTarget, cloud.shadow.target]),
       canvas: `${c.width}×${c.height}`,
     };
   });
@@ -81,27 +81,31 @@ async function marchedPixels(page: Page, draw: 'still' | 'temporal'): Promise<{ 
 }
 
 test.describe('temporal reuse', () => {
-  test('a frame while time runs marches one pixel of each 4×4 block; a still frame marches them all', async ({ page }) => {
-    await openApp(page, '?t=2&planet.enabled=false&cloud.quality=high');
-    const still = await marchedPixels(page, 'still');
-    // Time ran in the loop before the frame: the march's target must still hold that frame's alone.
-    await runLive(page);
-    const partial = await marchedPixels(page, 'temporal');
-    expect(still.rays).toBeGreaterThan(3000);
-    expect(partial.rays / still.rays).toBeGreaterThan(0.85 / 16);
-    expect(partial.rays / still.rays).toBeLessThan(1.15 / 16);
-    // Packed into the corner block grid, one texel per block.
-    expect(partial.maxX).toBeLessThan(Math.ceil(still.width / 4));
-    expect(partial.maxY).toBeLessThan(Math.ceil(still.height / 4));
-    // Off, every frame marches every pixel.
-    await page.evaluate(() => window.noiseLab!.set('cloud.temporal', false));
-    expect((await marchedPixels(page, 'temporal')).rays).toBe(still.rays);
-  });
+  // Each cycle: one pixel of each 4×4 block a frame, of each 2×2, or every pixel.
+  for (const [cycle, side] of [[16, 4], [4, 2], [1, 1]] as const) {
+    test(`with a cycle of ${cycle}, a frame while time runs marches one pixel in ${cycle}; a still frame marches them all`, async ({ page }) => {
+      await openApp(page, `?t=2&planet.enabled=false&cloud.quality=high&cloud.cycle=${cycle}`);
+      const still = await marchedPixels(page, 'still');
+      // Time ran in the loop before the frame: the march's target must still hold that frame's alone.
+      await runLive(page);
+      const partial = await marchedPixels(page, 'temporal');
+      expect(still.rays).toBeGreaterThan(3000);
+      expect(partial.rays / still.rays).toBeGreaterThan(0.85 / cycle);
+      expect(partial.rays / still.rays).toBeLessThan(1.15 / cycle);
+      // Packed into the corner block grid, one texel per block.
+      expect(partial.maxX).toBeLessThan(Math.ceil(still.width / side));
+      expect(partial.maxY).toBeLessThan(Math.ceil(still.height / side));
+      // Off, every frame marches every pixel.
+      await page.evaluate(() => window.noiseLab!.set('cloud.temporal', false));
+      expect((await marchedPixels(page, 'temporal')).rays).toBe(still.rays);
+    });
+  }
 
-  // The box, and the layer (whose history is turned back with the planet between t = 7 and t = 2).
-  for (const look of ['', 'Weather'] as const) {
-    test(`with time standing still, 16 frames cover every pixel: the 16th matches the full march exactly, the 15th does not${look ? ` (${look}'s layer)` : ''}`, async ({ page }) => {
-      await openApp(page, `?t=2&cloud.quality=high${look ? `&preset=${look}` : ''}`);
+  // The box, and the layer (whose history is turned back with the planet between t = 7 and t = 2);
+  // and a cycle of 4, whose 4 frames cover every pixel.
+  for (const [look, cycle] of [['', 16], ['Weather', 16], ['', 4]] as const) {
+    test(`with time standing still, ${cycle} frames cover every pixel: the ${cycle}th matches the full march exactly, the one before does not${look ? ` (${look}'s layer)` : ''}`, async ({ page }) => {
+      await openApp(page, `?t=2&cloud.quality=high&cloud.cycle=${cycle}${look ? `&preset=${look}` : ''}`);
       await page.evaluate(() => window.noiseLab!.renderAt(2));
       const converged = await shoot(page);
       const after = async (n: number) => {
@@ -112,14 +116,14 @@ test.describe('temporal reuse', () => {
         await page.evaluate((n) => window.noiseLab!.renderSequence(2, 0, n), n);
         return shoot(page);
       };
-      expect(diffFraction(await after(15), converged, 0)).toBeGreaterThan(0);
-      expect(diffFraction(await after(16), converged, 0)).toBe(0);
+      expect(diffFraction(await after(cycle - 1), converged, 0)).toBeGreaterThan(0);
+      expect(diffFraction(await after(cycle), converged, 0)).toBe(0);
     });
   }
 
   test('with time paused, a moving camera reuses the march as animation does, and 16 frames after it stops the picture is the full march', async ({ page }) => {
     // The live loop: no ?t=, time paused.
-    await openApp(page, '?animation.paused=true&view.autoRotate=false&planet.enabled=false&cloud.quality=high');
+    await openApp(page, '?animation.paused=true&view.autoRotate=false&planet.enabled=false&cloud.quality=high&cloud.cycle=16');
     const settled = () => page.waitForFunction(async () => {
       const frame = () => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame);
       const before = frame();
@@ -184,7 +188,7 @@ test.describe('temporal reuse', () => {
   });
 
   test('orbiting and billowing leave no ghosts: 24 frames in, the picture stays close to the full march at that time and camera', async ({ page }) => {
-    await openApp(page, '?t=2&cloud.quality=high&view.autoRotate=false');
+    await openApp(page, '?t=2&cloud.quality=high&cloud.cycle=16&view.autoRotate=false');
     const run = async (dt: number, orbit: number, unclamped = false) => {
       await page.evaluate((unclamped) => {
         const { app } = window.noiseLab!;
@@ -216,9 +220,18 @@ test.describe('temporal reuse', () => {
     // The cloud's edges are crisp, so the pixels where they have moved a fraction of a pixel
     // since they were marched are the ones far off (5.5, 4.2% and 0.4% here).
     const gentle = await run(1 / 30, 0.5);
+    // At 60 frames a second, and with time paused while the camera turns, the clamp is widened
+    // (clipExpansion): a ghost gets further past the new samples' range, and must still be rare.
+    const quick = await run(1 / 60, 1);
+    const turning = await run(0, 3);
     expect(gentle.mean).toBeLessThan(6);
     expect(gentle.over(24)).toBeLessThan(0.06);
     expect(gentle.over(48)).toBeLessThan(0.008);
+    // Measured: 5.4 and 0.3% at 1/60 s, 1° a frame; 2.8% turning 3° a frame (the clamp before
+    // issue 35: 0.9% and 2.5%; the clamp of before on this frame's samples: 4.5% and 8.2%).
+    expect(quick.mean).toBeLessThan(6);
+    expect(quick.over(48)).toBeLessThan(0.008);
+    expect(turning.over(48)).toBeLessThan(0.035);
     // Turning 3° a frame while the cloud billows ten times faster: the clamp keeps most of it.
     const fast = await run(0.3, 3);
     expect(fast.over(48)).toBeLessThan(0.08);
@@ -230,7 +243,7 @@ test.describe('temporal reuse', () => {
   test('at 60 frames a second the moving cloud keeps its detail: the last of 1.2 s of frames against its own still', async ({ page }) => {
     // 320×180, planet off, orbiting 5° a second; the still is drawn at the last frame's time and camera.
     await page.setViewportSize({ width: 320, height: 180 });
-    await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high');
+    await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=16');
     // The panel put away (H) and the analysis hidden: the cloud framed in the whole canvas, as the bench has it.
     await page.evaluate(async () => {
       window.noiseLab!.gui.hide();
@@ -256,6 +269,72 @@ test.describe('temporal reuse', () => {
     // The history clamped to the range of new samples 4 pixels apart flattened the detail between
     // them: 0.90 here; widened by half its range at this frame rate, 0.95.
     expect(maskedSsim(last, still, cloud)).toBeGreaterThan(0.93);
+  });
+
+  test('a sequence starts the cycle over: the same sequence twice, from the same picture, draws the same pixels', async ({ page }) => {
+    await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=16');
+    const sequence = async () => {
+      const step = await page.evaluate(async () => {
+        const { app } = window.noiseLab!;
+        app.view.reset();
+        await window.noiseLab!.renderAt(2);
+        await app.renderSequence(2, 0.1, 5, { orbit: 0.5 });
+        return (app.cloud.resolve as unknown as { cycle: { value: number } }).cycle.value;
+      });
+      return { step, picture: await shoot(page) };
+    };
+    const first = await sequence();
+    // Five frames from the cycle's first step: the last marched its fifth.
+    expect(first.step).toBe(4);
+    const again = await sequence();
+    expect(again.step).toBe(4);
+    expect(diffFraction(first.picture, again.picture, 0)).toBe(0);
+  });
+
+  test('the moving cloud shows no grid: at 0.1 s a frame its luma steps do not repeat with the 4×4 block, where the clamp of before (one range a block) made them', async ({ page }) => {
+    // 640×360, planet off, as the bench's motion runs: High's cloud target is 320×180, its blocks 8 canvas pixels apart.
+    await page.setViewportSize({ width: 640, height: 360 });
+    await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=16');
+    await page.evaluate(async () => {
+      window.noiseLab!.gui.hide();
+      document.querySelector<HTMLElement>('#analysis')!.style.display = 'none';
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    });
+    const dt = 0.1, end = 3.2, degrees = 0.5;
+    await page.evaluate((t) => window.noiseLab!.renderAt(t), end);
+    const own = await shoot(page);
+    await page.evaluate(async (t) => {
+      window.noiseLab!.set('cloud.enabled', false);
+      await window.noiseLab!.renderAt(t);
+    }, end);
+    const cloud = differenceMask(own, await shoot(page), 2);
+    await page.evaluate(() => window.noiseLab!.set('cloud.enabled', true));
+    // The worse of two lengths three frames apart (which pixels were marched last), either axis.
+    const worst = async (blockClamp: boolean) => {
+      const figures: number[] = [];
+      for (const frames of [13, 16]) {
+        await page.evaluate(async ({ frames, dt, end, degrees, blockClamp }) => {
+          const { app } = window.noiseLab!;
+          const m = app.cloud.resolve.material;
+          if (blockClamp) m.defines.BLOCK_CLAMP = '';
+          else delete m.defines.BLOCK_CLAMP;
+          m.needsUpdate = true;
+          app.view.reset();
+          app.view.orbit(-(frames - 1) * degrees);
+          const t0 = end - (frames - 1) * dt;
+          await window.noiseLab!.renderAt(t0);
+          await app.renderSequence(t0, dt, frames, { orbit: degrees });
+        }, { frames, dt, end, degrees, blockClamp });
+        const g = gridFigure(await shoot(page), cloud, 8);
+        figures.push(g.x!, g.y!);
+      }
+      return Math.max(...figures);
+    };
+    // Measured: 1.20 (Reference's own reads 1.06 here, High's still 1.17); with the clamp of
+    // before, 3.6 (its samples are no longer at the blocks' corners).
+    const ours = await worst(false);
+    expect(ours).toBeLessThan(1.3);
+    expect(await worst(true)).toBeGreaterThan(1.6);
   });
 
   test('Reference and temporal reuse off draw every frame in full: a sequence ends on the still picture', async ({ page }) => {
@@ -308,7 +387,7 @@ test.describe('baked noise', () => {
     expect(reseeded.bake).not.toEqual(first.bake);
     // Counted from the textures the cloud holds, by their real size, format and type: the baked
     // noise (the basis read, the one the next bake goes into, and the erosion's 64³), which the
-    // 32 MB is for; and the render targets (march, history, shadow map), which grow with the
+    // 32 MB is for; and the render targets (march, history, correction, shadow map), which grow with the
     // canvas and are logged beside it.
     const held = await gpuMemory(page);
     console.log(`cloud GPU memory: baked ${(held.baked / 2 ** 20).toFixed(2)} MiB, render targets ${(held.targets / 2 ** 20).toFixed(2)} MiB at ${held.canvas}`);

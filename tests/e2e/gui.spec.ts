@@ -14,7 +14,7 @@ test('the panel shows the controls that apply: a basis\'s own options only while
   await openApp(page, '?t=1', { panel: true });
   const expected: Record<string, string[]> = {
     Planet: ['Show planet', 'Detail', ...noise(), 'Amplitude', 'Sea level', 'Palette'],
-    Cloud: ['Show cloud', 'Shape', 'Quality', 'Temporal reuse', 'Noise source', ...noise(), 'Density', 'Coverage', 'Profile (stratus–cumulus)', 'Erosion', 'Erosion frequency', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
+    Cloud: ['Show cloud', 'Shape', 'Quality', 'Temporal reuse', 'Reuse cycle', 'Noise source', ...noise(), 'Density', 'Coverage', 'Profile (stratus–cumulus)', 'Erosion', 'Erosion frequency', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
     Light: ['Azimuth', 'Elevation'],
     Animation: ['Speed', 'Loop (s, 0 off)', 'Pause'],
     View: ['Show', 'Wireframe', 'Auto-rotate', 'Frame time', 'Reset'],

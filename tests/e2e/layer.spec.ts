@@ -413,13 +413,15 @@ test('looping time brings the layer back: the frame a loop on is the same, half 
 });
 
 test('temporal reuse follows the layer\'s turn: its history, turned back with the planet and the flow, is nearer the full march than unturned', async ({ page }) => {
-  await openApp(page, `?t=2&preset=Weather&cloud.quality=high`);
+  await openApp(page, `?t=2&preset=Weather&cloud.quality=high&cloud.cycle=16`);
   const error = async (turned: boolean) => {
     await page.evaluate((turned) => {
-      const resolve = (window.noiseLab!.app.cloud as unknown as { resolve: { material: { defines: Record<string, unknown>; needsUpdate: boolean } } }).resolve.material;
-      if (turned) delete resolve.defines.HISTORY_UNTURNED;
-      else resolve.defines.HISTORY_UNTURNED = '';
-      resolve.needsUpdate = true;
+      // The resolve and the correction both reproject the history.
+      for (const m of (window.noiseLab!.app.cloud as unknown as { resolve: { materials: { defines: Record<string, unknown>; needsUpdate: boolean }[] } }).resolve.materials) {
+        if (turned) delete m.defines.HISTORY_UNTURNED;
+        else m.defines.HISTORY_UNTURNED = '';
+        m.needsUpdate = true;
+      }
       return window.noiseLab!.renderAt(2);
     }, turned);
     // The loop drawing first (converging the picture, paused), so what is read must be the sequence's last frame, not the loop's.

@@ -201,8 +201,8 @@ test('no dead controls: in the scene and in the noise view, every shown control,
   expect(await ids()).toEqual(atDefaults);
   await page.evaluate(() => window.noiseLab!.renderAt(2));
   await walk(page, scene, log).finally(() => console.log(log.join('\n')));
-  // Time's controls say why they rest, and only they.
-  expect(log.filter((l) => l.includes('(inert)')).map((l) => l.split(' ')[0])).toEqual(['cloud.temporal', 'animation.speed', 'animation.paused', 'view.autoRotate']);
+  // Time's controls say why they rest, and only they (the reuse cycle at each of its options).
+  expect(log.filter((l) => l.includes('(inert)')).map((l) => l.split(' ')[0])).toEqual(['cloud.temporal', 'cloud.cycle', 'cloud.cycle', 'cloud.cycle', 'animation.speed', 'animation.paused', 'view.autoRotate']);
 
   const sliceLog: string[] = [];
   // Presets are looks for the scene (walked there); some leave the slice's noise as it is.

@@ -54,8 +54,9 @@ test('while time runs on Auto, the loop hands Auto each frame\'s interval and th
   const samples = await page.evaluate(async () => {
     const { app } = window.noiseLab!;
     const seen: { intervalMs: number; gpuMs?: number | null }[] = [];
-    const observe = app.auto.observe.bind(app.auto);
-    app.auto.observe = (frame, now) => (seen.push({ ...frame }), observe(frame, now));
+    const auto = app.auto!;
+    const observe = auto.observe.bind(auto);
+    auto.observe = (frame, now) => (seen.push({ ...frame }), observe(frame, now));
     await new Promise((r) => setTimeout(r, 2500));
     return seen;
   });

@@ -25,11 +25,14 @@ test('the picture moves when time is not frozen', async ({ page }) => {
   await page.waitForTimeout(1500);
   const b = await shoot(page);
   expect(diffFraction(a, b)).toBeGreaterThan(0.005);
-  // Pause holds it still, once the cloud's reuse has marched its last sixteenth (16 frames, which
-  // take longer on a loaded machine: wait for them, not for a fixed time).
-  await page.evaluate(() => window.noiseLab!.set('animation.paused', true));
-  const paused = Number(await page.locator('#scene').getAttribute('data-frame'));
-  await page.waitForFunction((f) => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame) >= f + 16, paused);
+  // Pause holds it still, once the cloud's reuse has marched its cycle's last pixels (a frame each
+  // step of the cycle Auto has picked, which takes longer on a loaded machine: wait for them, not
+  // for a fixed time).
+  const { paused, cycle } = await page.evaluate(() => {
+    window.noiseLab!.set('animation.paused', true);
+    return { paused: window.noiseLab!.app.frame, cycle: window.noiseLab!.app.cycle };
+  });
+  await page.waitForFunction(([f, n]) => window.noiseLab!.app.frame >= f! + n!, [paused, cycle]);
   const c = await shoot(page);
   await page.waitForTimeout(800);
   expect(diffFraction(c, await shoot(page), 0)).toBe(0);

@@ -69,11 +69,19 @@ describe('which controls apply', () => {
     expect(shown(withValues({ 'cloud.shape': 'layer', 'cloud.enabled': false }))).not.toContain('cloud.layerBase');
   });
 
-  it('Reference marches computed noise, fully: Noise source and Temporal reuse go', () => {
+  it('Reference marches computed noise, fully: Noise source, Temporal reuse and its cycle go', () => {
     const paths = shown(withValues({ 'cloud.quality': 'reference' }));
     expect(paths).not.toContain('cloud.noiseSource');
     expect(paths).not.toContain('cloud.temporal');
+    expect(paths).not.toContain('cloud.cycle');
     expect(paths).toContain('cloud.density');
+  });
+
+  it('the reuse cycle comes with temporal reuse, and rests while the link holds time as the reuse does', () => {
+    expect(shown(defaults())).toContain('cloud.cycle');
+    expect(shown(withValues({ 'cloud.temporal': false }))).not.toContain('cloud.cycle');
+    expect(shown(defaults(), { floatTargets: false, storeSlice: false, frozenTime: false })).not.toContain('cloud.cycle');
+    expect(inertReason('cloud.cycle', { floatTargets: true, storeSlice: true, frozenTime: true })).toMatch(/\?t=/);
   });
 
   it('a planet turned off keeps only its switch, and the view of its triangles and spin go with it', () => {

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { blockEnergyShare, clippedShare, edgeWidth, lightRatios, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import { blockEnergyShare, clippedShare, gridFigure, edgeWidth, lightRatios, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
 
 const W = 64, H = 48;
 /** A grey picture from a function of the pixel: (x, y) → [luma 0–255, alpha 0–1]. */
@@ -115,5 +115,53 @@ describe('the mosaic figure', () => {
     const rightBlocks = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + (x >= size / 2 && x % 8 === 0 && y % 8 === 0 ? 30 : 0));
     expect(blockEnergyShare(rightBlocks, base, half, 8)).toBe(0);
     expect(blockEnergyShare(base, base, new Uint8Array(size * size), 8)).toBeNull();
+  });
+});
+
+describe('the grid figure', () => {
+  const W = 160, H = 120;
+  const pic = (f: (x: number, y: number) => number) => {
+    const data = new Uint8Array(W * H * 4);
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) data.set([f(x, y), f(x, y), f(x, y), 255], (y * W + x) * 4);
+    return { width: W, height: H, data };
+  };
+  const all = new Uint8Array(W * H).fill(1);
+  const field = (x: number, y: number) => 120 + 50 * Math.sin(x / 7 + 1) * Math.cos(y / 11) + 20 * Math.sin((x + y) / 5);
+
+  test('a smooth picture reads about 1 on both axes', () => {
+    const g = gridFigure(pic(field), all, 8);
+    expect(g.x).toBeGreaterThanOrEqual(1);
+    expect(g.x).toBeLessThan(1.1);
+    expect(g.y).toBeLessThan(1.1);
+  });
+
+  test('the same field as 8-pixel blocks (each the value at its corner) reads far above it, on the axis the blocks step along', () => {
+    const blocks = pic((x, y) => field(x - (x % 8), y - (y % 8)));
+    const g = gridFigure(blocks, all, 8);
+    expect(g.x).toBeGreaterThan(3);
+    expect(g.y).toBeGreaterThan(3);
+    // Blocks along x only: the rows step nowhere in particular.
+    const columns = gridFigure(pic((x, y) => field(x - (x % 8), y)), all, 8);
+    expect(columns.x).toBeGreaterThan(3);
+    expect(columns.y).toBeLessThan(1.1);
+  });
+
+  test('a dot grid of fresh samples 8 px apart shows; the same dots at no period do not', () => {
+    const dots = gridFigure(pic((x, y) => field(x, y) + (x % 8 === 3 && y % 8 === 5 ? 12 : 0)), all, 8);
+    expect(dots.x).toBeGreaterThan(1.25);
+    // One dot each 8×8 block, at a place of its own in each.
+    const hash = (a: number, b: number) => (Math.imul(a * 73856093 ^ b * 19349663, 83492791) >>> 0) % 64;
+    const scattered = gridFigure(pic((x, y) => field(x, y) + (hash(x >> 3, y >> 3) === (x % 8) + 8 * (y % 8) ? 12 : 0)), all, 8);
+    expect(scattered.x).toBeLessThan(1.15);
+    expect(scattered.y).toBeLessThan(1.15);
+  });
+
+  test('only steps between masked pixels count, and too few in a phase give no figure', () => {
+    // Blocks outside the mask's left half do not count.
+    const half = Uint8Array.from(all, (_, i) => Number(i % W < W / 2));
+    const rightBlocks = pic((x, y) => (x >= W / 2 ? field(x - (x % 8), y - (y % 8)) : field(x, y)));
+    expect(gridFigure(rightBlocks, half, 8).x).toBeLessThan(1.1);
+    const strip = Uint8Array.from(all, (_, i) => Number(i % W < 4 && Math.floor(i / W) < 4));
+    expect(gridFigure(pic(field), strip, 8)).toEqual({ x: null, y: null });
   });
 });

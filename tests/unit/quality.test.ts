@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { AutoQuality, BUDGET_MS, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS, marchesPlain, mayBake, type Level } from '../../src/quality';
+import { AutoQuality, BUDGET_MS, CYCLE_CHOICES, LADDER, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS, ladderFor, marchesPlain, mayBake, type Level, type Step } from '../../src/quality';
 import { SPEC_BY_PATH } from '../../src/params';
 
 /**
@@ -16,6 +16,10 @@ function run(auto: AutoQuality, ms: number, n: number, t0: { now: number }, { di
   }
   return seen;
 }
+
+/** The levels at a cycle of 16: what Auto moved between before the cycle was its to pick, and what these tests were written for. */
+const SIXTEEN = ladderFor('auto', '16')!;
+const auto16 = (level: Level, budgetMs = BUDGET_MS, software = false): AutoQuality => new AutoQuality({ level, cycle: 16 }, budgetMs, software, SIXTEEN);
 
 describe('quality levels', () => {
   it('are a schema parameter with Auto as the default', () => {
@@ -48,18 +52,18 @@ describe('AutoQuality', () => {
   it('on a software renderer\'s 100 ms budget holds a level whose frames take 85 ms, and leaves one that takes 120', () => {
     expect(SOFTWARE_BUDGET_MS).toBe(100);
     const t = { now: 0 };
-    const holds = new AutoQuality('high', SOFTWARE_BUDGET_MS);
+    const holds = auto16('high', SOFTWARE_BUDGET_MS);
     expect(run(holds, 85, 240, t, { gpu: true })).toEqual([]);
     expect(run(holds, 85, 240, t)).toEqual([]);
     expect(holds.level).toBe('high');
-    const slow = new AutoQuality('high', SOFTWARE_BUDGET_MS);
+    const slow = auto16('high', SOFTWARE_BUDGET_MS);
     expect(run(slow, 120, 12, t, { gpu: true })).toEqual(['medium']);
     // The same 85 ms frames are far over the 33 ms budget of a GPU.
-    expect(run(new AutoQuality('high'), 85, 24, t, { gpu: true })).toEqual(['medium', 'low']);
+    expect(run(auto16('high'), 85, 24, t, { gpu: true })).toEqual(['medium', 'low']);
   });
 
   it('steps down while frames stay above 33 ms, and no further than Low', () => {
-    const auto = new AutoQuality('high');
+    const auto = auto16('high');
     const clock = { now: 0 };
     expect(run(auto, 50, 11, clock)).toEqual([]); // one slow window is not yet full
     expect(run(auto, 50, 100, clock)).toEqual(['medium', 'low']);
@@ -67,7 +71,7 @@ describe('AutoQuality', () => {
   });
 
   it('does not react to a single slow frame', () => {
-    const auto = new AutoQuality('high');
+    const auto = auto16('high');
     const clock = { now: 0 };
     run(auto, 10, 5, clock);
     run(auto, 200, 1, clock);
@@ -77,7 +81,7 @@ describe('AutoQuality', () => {
 
   it('frames that cost 10 ms on a 30 Hz display keep Auto at High, with GPU times or without', () => {
     for (const gpu of [true, false]) {
-      const auto = new AutoQuality('high');
+      const auto = auto16('high');
       const clock = { now: 0 };
       expect(run(auto, 10, 600, clock, { displayMs: 1000 / 30, gpu }), `gpu ${gpu}`).toEqual([]);
       expect(auto.level).toBe('high');
@@ -86,24 +90,24 @@ describe('AutoQuality', () => {
   });
 
   it('on a 30 Hz display, cheap frames climb from Low to High; frames that miss refreshes step down', () => {
-    const up = new AutoQuality('low');
+    const up = auto16('low');
     expect(run(up, 10, 600, { now: 0 }, { displayMs: 1000 / 30 })).toEqual(['medium', 'high']);
     // 40 ms of work misses every other refresh: 67 ms apart.
-    const down = new AutoQuality('high');
+    const down = auto16('high');
     expect(run(down, 40, 24, { now: 0 }, { displayMs: 1000 / 30 })).toEqual(['medium', 'low']);
-    const gpuDown = new AutoQuality('high');
+    const gpuDown = auto16('high');
     expect(run(gpuDown, 40, 24, { now: 0 }, { displayMs: 1000 / 30, gpu: true })).toEqual(['medium', 'low']);
   });
 
   it('does not take a slow machine for a slow display', () => {
     // Every frame takes 100 ms of work: that is not a 10 Hz display with room to spare.
-    const auto = new AutoQuality('low');
+    const auto = auto16('low');
     expect(run(auto, 100, 600, { now: 0 })).toEqual([]);
   });
 
   it('believes the GPU time over the interval when it has it', () => {
     // A 60 Hz display, but something else (another tab, the compositor) spaces frames 50 ms apart.
-    const auto = new AutoQuality('medium');
+    const auto = auto16('medium');
     const clock = { now: 0 };
     for (let i = 0; i < 240; i++) {
       clock.now += 50;
@@ -113,11 +117,11 @@ describe('AutoQuality', () => {
   });
 
   it('steps back up with headroom, and backs off after an up-step that was too slow', () => {
-    const auto = new AutoQuality('low');
+    const auto = auto16('low');
     const clock = { now: 0 };
     expect(run(auto, 8, 300, clock)).toEqual(['medium', 'high']);
     // Now suppose High is too slow here: it steps down, and waits twice as long to try again.
-    const down = new AutoQuality('medium');
+    const down = auto16('medium');
     const c2 = { now: 0 };
     run(down, 8, 12 * 17, c2); // whole windows; probes up to high
     expect(down.level).toBe('high');
@@ -137,7 +141,7 @@ describe('AutoQuality', () => {
   });
 
   it('climbs to Ultra only on measured GPU times: not on intervals alone, however short', () => {
-    const auto = new AutoQuality('high');
+    const auto = auto16('high');
     expect(run(auto, 2, 1200, { now: 0 })).toEqual([]);
     expect(auto.level).toBe('high');
   });
@@ -168,10 +172,12 @@ function gpuFrames(ultraMs: number): Record<Level, Recorded[]> {
 }
 
 describe('AutoQuality and Ultra, from frame times', () => {
-  const swiftshader = JSON.parse(readFileSync(new URL('./fixtures/auto-frames-swiftshader.json', import.meta.url), 'utf8')) as { renderer: string; frames: Record<Level, Recorded[]> };
+  const recorded = JSON.parse(readFileSync(new URL('./fixtures/auto-frames-swiftshader.json', import.meta.url), 'utf8')) as { renderer: string; frames: Record<string, Recorded[]> };
+  // The levels at a cycle of 16, as these tests were written for.
+  const swiftshader = { renderer: recorded.renderer, frames: Object.fromEntries((['low', 'medium', 'high', 'ultra'] as const).map((l) => [l, recorded.frames[`${l}/16`]!])) as Record<Level, Recorded[]> };
 
   it('a GPU with room climbs from High to Ultra and stays there', () => {
-    const auto = new AutoQuality('high', BUDGET_MS);
+    const auto = auto16('high', BUDGET_MS);
     const log = replay(auto, gpuFrames(8), 3000);
     expect(log).toEqual(['ultra']);
     expect(auto.level).toBe('ultra');
@@ -180,12 +186,12 @@ describe('AutoQuality and Ultra, from frame times', () => {
   it('a GPU where Ultra would leave too little room stays at High', () => {
     // High at 5 ms: four times that is over half the 33 ms budget.
     const frames = { ...gpuFrames(8), high: gpuFrames(5).ultra };
-    const auto = new AutoQuality('high', BUDGET_MS);
+    const auto = auto16('high', BUDGET_MS);
     expect(replay(auto, frames, 3000)).toEqual([]);
   });
 
   it('a GPU that slows down at Ultra steps back to High, and waits longer before it tries again', () => {
-    const auto = new AutoQuality('high', BUDGET_MS);
+    const auto = auto16('high', BUDGET_MS);
     const clock = { now: 0 };
     expect(replay(auto, gpuFrames(8), 600, clock)).toEqual(['ultra']);
     // Something else takes the GPU: Ultra's frames now cost 45 ms, over the budget.
@@ -206,14 +212,103 @@ describe('AutoQuality and Ultra, from frame times', () => {
     expect(swiftshader.renderer).toMatch(/swiftshader/i);
     for (const level of ['low', 'medium', 'high', 'ultra'] as const) expect(swiftshader.frames[level].length, level).toBeGreaterThan(8);
     for (const software of [true, false]) {
-      const auto = new AutoQuality('high', SOFTWARE_BUDGET_MS, software);
+      const auto = auto16('high', SOFTWARE_BUDGET_MS, software);
       const log = replay(auto, swiftshader.frames, 1200);
       expect(log.filter((l) => l === 'ultra' || l === 'reference'), `software ${software}`).toEqual([]);
     }
   });
 
   it('the software flag alone keeps a fast software renderer from Ultra', () => {
-    const auto = new AutoQuality('high', SOFTWARE_BUDGET_MS, true);
+    const auto = auto16('high', SOFTWARE_BUDGET_MS, true);
     expect(replay(auto, gpuFrames(8), 3000)).toEqual([]);
+  });
+});
+
+/** Feed Auto `n` frames, each from the recording of the step (`level/cycle`) it is at, as the loop would. */
+function replaySteps(auto: AutoQuality, frames: Record<string, Recorded[]>, n: number, clock = { now: 0 }): string[] {
+  const log: string[] = [];
+  const next: Record<string, number> = {};
+  for (let i = 0; i < n; i++) {
+    const key = `${auto.level}/${auto.cycle}`;
+    const pool = frames[key];
+    if (!pool?.length) throw new Error(`no recorded frames at ${key}`);
+    const k = (next[key] = ((next[key] ?? -1) + 1) % pool.length);
+    clock.now += pool[k]!.intervalMs;
+    if (auto.observe(pool[k]!, clock.now)) log.push(`${auto.level}/${auto.cycle}`);
+  }
+  return log;
+}
+
+const key = (s: Step): string => `${s.level}/${s.cycle}`;
+
+describe('AutoQuality and the reuse cycle', () => {
+  const recorded = JSON.parse(readFileSync(new URL('./fixtures/auto-frames-swiftshader.json', import.meta.url), 'utf8')) as { frames: Record<string, Recorded[]> };
+  const medianGpu = (k: string): number => {
+    const ms = recorded.frames[k]!.map((f) => f.gpuMs!).sort((a, b) => a - b);
+    return ms[ms.length >> 1]!;
+  };
+
+  it('moves over the whole ladder when both settings are Auto, over one level\'s cycles or one cycle\'s levels when the other is chosen', () => {
+    expect(CYCLE_CHOICES).toEqual(['auto', '16', '4', '1']);
+    expect(ladderFor('auto', 'auto')).toBe(LADDER);
+    expect(LADDER.map(key)).toEqual(['low/16', 'medium/16', 'high/16', 'high/4', 'ultra/16', 'ultra/4', 'ultra/1']);
+    expect(ladderFor('auto', '4')!.map(key)).toEqual(['low/4', 'medium/4', 'high/4', 'ultra/4']);
+    expect(ladderFor('high', 'auto')!.map(key)).toEqual(['high/16', 'high/4', 'high/1']);
+    // Both chosen, or Reference (which marches every pixel every frame): nothing to pick.
+    expect(ladderFor('high', '16')).toBeNull();
+    expect(ladderFor('reference', 'auto')).toBeNull();
+    expect(() => new AutoQuality({ level: 'low', cycle: 4 })).toThrow(RangeError);
+  });
+
+  it('SwiftShader\'s recorded frames (640×360, planet on): from High with a cycle of 16 it settles on the dearest step that fits 100 ms, High with a cycle of 4', () => {
+    // What fits, from the recording itself: every step up to High/4, and Ultra not.
+    const fits = LADDER.filter((s) => recorded.frames[key(s)] && medianGpu(key(s)) < SOFTWARE_BUDGET_MS).map(key);
+    expect(fits).toEqual(['low/16', 'medium/16', 'high/16', 'high/4']);
+    for (const software of [true, false]) {
+      const auto = new AutoQuality({ level: 'high', cycle: 16 }, SOFTWARE_BUDGET_MS, software);
+      const log = replaySteps(auto, recorded.frames, 1200);
+      expect(key(auto), `software ${software}`).toBe('high/4');
+      // Ultra is not tried: the software flag forbids it, and without it High/4's GPU time is far over the room Ultra needs.
+      expect(log).toEqual(['high/4']);
+    }
+  });
+
+  it('the same frames with the cycle chosen as 16 keep it there, and with High chosen it picks High\'s cycle of 4', () => {
+    const sixteen = new AutoQuality({ level: 'high', cycle: 16 }, SOFTWARE_BUDGET_MS, true, ladderFor('auto', '16')!);
+    replaySteps(sixteen, recorded.frames, 1200);
+    expect(sixteen.cycle).toBe(16);
+    const high = new AutoQuality({ level: 'high', cycle: 16 }, SOFTWARE_BUDGET_MS, true, ladderFor('high', 'auto')!);
+    // High with every pixel marched is not recorded: its frames are High/4's four times over.
+    const frames = { ...recorded.frames, 'high/1': recorded.frames['high/4']!.map((f) => ({ intervalMs: f.intervalMs * 4, gpuMs: f.gpuMs! * 4 })) };
+    replaySteps(high, frames, 1200);
+    expect(key(high)).toBe('high/4');
+  });
+
+  /** A GPU's frames, modelled (no GPU has recorded them yet): each step's GPU time its marched pixels' share of a frame, a little noisy. */
+  const gpuSteps = (highMs: number): Record<string, Recorded[]> => {
+    const at = (ms: number): Recorded[] => Array.from({ length: 24 }, (_, i) => ({ intervalMs: 1000 / 60, gpuMs: ms * (1 + 0.15 * Math.sin(i * 2.4)) }));
+    // A fixed part (planet, shadow map, resolve) and the march, which scales with the pixels marched.
+    const cost = (marched: number) => highMs * (0.4 + 0.6 * marched);
+    return { 'low/16': at(cost(0.6)), 'medium/16': at(cost(0.8)), 'high/16': at(cost(1)), 'high/4': at(cost(4)), 'ultra/16': at(cost(6)), 'ultra/4': at(cost(24)), 'ultra/1': at(cost(96)) };
+  };
+
+  it('on a GPU\'s frame times it picks a shorter cycle: 4 where High takes 1 ms, every pixel where it takes 0.2', () => {
+    const fast = new AutoQuality({ level: 'high', cycle: 16 }, BUDGET_MS);
+    replaySteps(fast, gpuSteps(1), 3000);
+    expect(key(fast)).toBe('ultra/4');
+    const faster = new AutoQuality({ level: 'high', cycle: 16 }, BUDGET_MS);
+    replaySteps(faster, gpuSteps(0.2), 3000);
+    expect(key(faster)).toBe('ultra/1');
+    // Where High's own frame takes 12 ms a cycle of 4 would not fit: it stays.
+    const slow = new AutoQuality({ level: 'high', cycle: 16 }, BUDGET_MS);
+    replaySteps(slow, gpuSteps(12), 3000);
+    expect(key(slow)).toBe('high/16');
+  });
+
+  it('the step it stands at is the one it reports: hold() moves it, and a step off its ladder is refused', () => {
+    const auto = new AutoQuality({ level: 'high', cycle: 16 });
+    auto.hold({ level: 'ultra', cycle: 4 });
+    expect([auto.level, auto.cycle]).toEqual(['ultra', 4]);
+    expect(() => auto.hold({ level: 'low', cycle: 1 })).toThrow(RangeError);
   });
 });

@@ -1,13 +1,14 @@
 // Cloud march: Beer–Lambert transmittance along the view ray through the density field, a short
 // march toward the sun at each sample, and Wrenninge's octaves of multiple scattering on it.
 // Drawn as a fullscreen pass. It marches every pixel (stride 1), or, with temporal reuse, one
-// pixel of each STRIDE×STRIDE block: this fragment's pixel is gl_FragCoord * stride + offset,
-// and resolve.frag fills in the rest. Either way a pixel's value depends on its pixel, the
+// pixel of each stride × stride block: this fragment's pixel is its block's corner plus the
+// block's place in the cycle (cycle.glsl), and resolve.frag fills in the rest. Either way a pixel's value depends on its pixel, the
 // camera and the time only, so the partial marches add up to the full one exactly.
 // The march stops at the planet's depth, so the planet hides the cloud and the cloud veils it.
 precision highp float;
 
 #include <cloud_density>
+#include <cloud_cycle>
 
 uniform float uAnisotropy;
 uniform float uSunlight;     // scales the sun's light on the cloud: low for a storm
@@ -18,8 +19,6 @@ uniform vec3 uSunDirection;
 uniform sampler2D uSceneDepth;
 uniform mat4 uInverseViewProjection;
 uniform vec2 uResolution;    // the cloud target's, in pixels
-uniform int uStride;         // 1: every pixel; STRIDE: one of each block
-uniform ivec2 uOffset;       // which pixel of the block this frame marches
 uniform int uSteps;          // per ray, equal steps from box entry to box exit
 uniform int uLightSteps;
 uniform int uLightOctaves;   // octaves for the light march (its samples only shade)
@@ -27,7 +26,7 @@ uniform float uLimbChord;    // the layer: the longest path through the shell, a
 uniform bool uPlanetShadow;  // the layer: the planet is shown, and shades it
 
 layout(location = 0) out vec4 fragColor;  // premultiplied
-layout(location = 1) out vec4 fragDepth;  // x: the light-weighted distance from the camera
+layout(location = 1) out vec4 fragDepth;  // x: the light-weighted distance from the camera; y: it times the opacity; z: the opacity
 
 const float PI = 3.14159265;
 const int MAX_STEPS = 256;
@@ -87,7 +86,8 @@ float jitter(vec2 pixel) {
 }
 
 void main() {
-  vec2 pixel = min(floor(gl_FragCoord.xy) * float(uStride) + vec2(uOffset), uResolution - 1.0) + 0.5;
+  ivec2 block = ivec2(gl_FragCoord.xy);
+  vec2 pixel = min(vec2(block * uStride + marchedIn(block)), uResolution - 1.0) + 0.5;
   vec4 far = uInverseViewProjection * vec4(pixel / uResolution * 2.0 - 1.0, 1.0, 1.0);
   vec3 ro = cameraPosition - uCenter;
   vec3 rd = normalize(far.xyz / far.w - cameraPosition);
@@ -195,8 +195,11 @@ void main() {
     }
   }
   float alpha = 1.0 - transmittance;
-  // Where the ray found no cloud, the middle of the box stands in for its depth.
-  fragDepth = vec4(weightSum > 1e-4 ? depthSum / weightSum : a0 + 0.5 * lenA, 0.0, 0.0, 1.0);
+  // Where the ray found no cloud, the middle of the box stands in for its depth. y and z: the
+  // depth weighted by the opacity, and the opacity, so that a filtered read can weigh the
+  // samples that hold cloud (resolve.frag).
+  float depth = weightSum > 1e-4 ? depthSum / weightSum : a0 + 0.5 * lenA;
+  fragDepth = vec4(depth, depth * (1.0 - transmittance), 1.0 - transmittance, 1.0);
 #ifdef MARCH_STATS
   // What the march did, in place of the colour: samples, skipped noise, start offset in steps.
   fragColor = vec4(float(marched), float(min(skippedNoise, 255)), start * 255.0, 255.0) / 255.0;

@@ -1,115 +1,131 @@
 // Temporal reuse: the cloud at full cloud-target resolution from this frame's partial march and
 // the last frame's result. A pixel marched this frame takes its new value. Any other pixel finds
-// where its cloud was last frame (its ray, to the depth the nearest new sample saw, through last
-// frame's camera, and for the layer back through the planet's turn) and takes the history there, clamped to the range of this frame's nearby new
-// samples around it, so what moved or billowed cannot linger as a ghost. When nothing changed since last
-// frame the history is exact and used as it is: a still scene converges to the full march.
+// where its cloud was last frame (its ray, to the depth the new samples around it saw, through
+// last frame's camera, and for the layer back through the planet's turn) and takes the history
+// there, moved by the change the new samples around it saw (correct.frag) and clamped to their
+// range, so what moved or billowed cannot linger as a ghost. Every weight, the depth, the change
+// and the range come from the 4×4 nearest samples by their distance to the pixel, so nothing
+// steps at a block's edge. When nothing changed since last frame the history is exact and used as
+// it is: a still scene converges to the full march.
 precision highp float;
+
+#include <cloud_cycle>
+#include <cloud_history>
 
 uniform sampler2D uCurrent;       // the march: one texel per block, premultiplied
 uniform sampler2D uCurrentDepth;  // its light-weighted distance from the camera
-uniform sampler2D uHistory;       // last frame's result, premultiplied
-uniform int uStride;
-uniform ivec2 uOffset;
+uniform sampler2D uCorrection;    // correct.frag: each sample less its history
+uniform sampler2D uSquare;        // correct.frag: each sample squared, for the samples' spread
 uniform ivec2 uBlocks;            // how many march texels are in use
-uniform vec2 uResolution;
-uniform mat4 uInverseViewProjection;
-uniform mat4 uPreviousViewProjection;
-uniform mat3 uHistoryRotation;    // the layer: where the planet's turn since last frame took a point from
 uniform bool uHistoryValid;
 uniform bool uStill;              // same camera, time and settings as last frame
 uniform float uClipExpand;        // how far past the new samples' range the history may stay
+uniform float uCorrect;           // how much of the samples' change moves the history (0–1)
 
 out vec4 fragColor;
 
-// The history at uv, through a Catmull-Rom spline over its 4×4 nearest texels: a pixel is
-// resampled every frame until it is marched again (up to STRIDE² − 1 times), and bilinear
-// resampling would blur fine detail a little more each time. The spline's lobes can overshoot:
-// the result is clamped after.
-vec4 historyAt(vec2 uv) {
-  vec2 size = vec2(textureSize(uHistory, 0));
-  vec2 x = uv * size - 0.5;
-  vec2 i = floor(x), f = x - i;
-  // Catmull-Rom weights for the texels at -1, 0, 1, 2 from i.
-  vec2 w0 = f * (-0.5 + f * (1.0 - 0.5 * f));
-  vec2 w1 = 1.0 + f * f * (-2.5 + 1.5 * f);
-  vec2 w2 = f * (0.5 + f * (2.0 - 1.5 * f));
-  vec2 w3 = f * f * (-0.5 + 0.5 * f);
-  vec2 wx[4] = vec2[4](w0, w1, w2, w3);
-  ivec2 last = ivec2(size) - 1;
+// The clamp's range: the samples' mean ± this many of their standard deviations.
+#ifndef CLIP_GAMMA
+#define CLIP_GAMMA 1.5
+#endif
+const float CLIP_SIGMAS = float(CLIP_GAMMA);
+
+// A cubic B-spline over the block texels, in four bilinear fetches (each fetch weighs two texels
+// on each axis in the spline's ratio). Its kernel spans 4×4 blocks and is smooth across their
+// edges, so nothing read through it steps where one block meets the next. Each sample stands at
+// its block's centre: a block-sized shift of what is, at this width, a slow field.
+struct Spline {
+  vec2 at[4];
+  float w[4];
+};
+
+Spline spline(vec2 texel) {
+  vec2 x = texel - 0.5, i = floor(x), f = x - i;
+  vec2 f2 = f * f, f3 = f2 * f;
+  vec2 w0 = (1.0 - 3.0 * f + 3.0 * f2 - f3) / 6.0;
+  vec2 w1 = (4.0 - 6.0 * f2 + 3.0 * f3) / 6.0;
+  vec2 w2 = (1.0 + 3.0 * f + 3.0 * f2 - 3.0 * f3) / 6.0;
+  vec2 w3 = f3 / 6.0;
+  vec2 g0 = w0 + w1, g1 = w2 + w3;
+  // Each pair's fetch position, between its two texels' centres; kept inside the blocks in use.
+  vec2 lo = vec2(0.5), hi = vec2(uBlocks) - 0.5;
+  vec2 p0 = clamp(i - 0.5 + w1 / g0, lo, hi), p1 = clamp(i + 1.5 + w3 / g1, lo, hi);
+  Spline s;
+  s.at[0] = vec2(p0.x, p0.y); s.w[0] = g0.x * g0.y;
+  s.at[1] = vec2(p1.x, p0.y); s.w[1] = g1.x * g0.y;
+  s.at[2] = vec2(p0.x, p1.y); s.w[2] = g0.x * g1.y;
+  s.at[3] = vec2(p1.x, p1.y); s.w[3] = g1.x * g1.y;
+  return s;
+}
+
+// One bilinear fetch at the same place: continuous, if not smooth, across the blocks.
+vec4 linear(sampler2D t, vec2 texel) {
+  return texture(t, clamp(texel, vec2(0.5), vec2(uBlocks) - 0.5) / vec2(textureSize(t, 0)));
+}
+
+vec4 read(sampler2D t, Spline s) {
+  vec2 size = vec2(textureSize(t, 0));
   vec4 sum = vec4(0.0);
-  for (int y = 0; y < 4; y++) {
-    for (int k = 0; k < 4; k++) {
-      ivec2 at = clamp(ivec2(i) + ivec2(k - 1, y - 1), ivec2(0), last);
-      sum += wx[k].x * wx[y].y * texelFetch(uHistory, at, 0);
-    }
-  }
-  return max(sum, vec4(0.0));
-}
-
-vec4 current(ivec2 block) {
-  return texelFetch(uCurrent, clamp(block, ivec2(0), uBlocks - 1), 0);
-}
-
-// The range of the four new samples around the pixel, widened by uClipExpand of itself: at high
-// frame rates the history is fresh, and detail finer than the samples' spacing lies outside it.
-void clipBox(ivec2 block, out vec4 lo, out vec4 hi) {
-  vec4 c00 = current(block), c10 = current(block + ivec2(1, 0)), c01 = current(block + ivec2(0, 1)), c11 = current(block + 1);
-  lo = min(min(c00, c10), min(c01, c11));
-  hi = max(max(c00, c10), max(c01, c11));
-  vec4 margin = uClipExpand * (hi - lo);
-  lo -= margin;
-  hi += margin;
+  for (int k = 0; k < 4; k++) sum += s.w[k] * texture(t, s.at[k] / size);
+  return sum;
 }
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  ivec2 rel = pixel - uOffset;
-  // floor division, also left of and below the offset
-  ivec2 block = ivec2(floor(vec2(rel) / float(uStride)));
-  if (rel == block * uStride) {
-    fragColor = current(block);
-    return;
-  }
-  // The nearest block's sample, and the range of the four blocks around this pixel.
-  ivec2 near = ivec2(floor(vec2(rel) / float(uStride) + 0.5));
-  vec4 lo, hi;
-  clipBox(block, lo, hi);
-  // Where no history holds this pixel: the new samples, bilinear between blocks.
-  vec2 blockUv = (vec2(rel) / float(uStride) + 0.5) / vec2(textureSize(uCurrent, 0));
-  vec4 fallback = texture(uCurrent, blockUv);
-  if (!uHistoryValid) {
-    fragColor = fallback;
+  ivec2 block = pixel / uStride;
+#ifdef X_TRIVIAL
+  fragColor = texelFetch(uCurrent, block, 0); return;
+#endif
+  if (pixel == block * uStride + marchedIn(block)) {
+    fragColor = texelFetch(uCurrent, block, 0);
     return;
   }
   // Nothing changed: the history's own texel, fetched, not filtered, so it stays exact.
-  if (uStill) {
+  if (uHistoryValid && uStill) {
     fragColor = texelFetch(uHistory, pixel, 0);
     return;
   }
-  vec2 uv = gl_FragCoord.xy / uResolution;
-  vec2 previous = uv;
-  {
-    vec4 far = uInverseViewProjection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
-    vec3 rd = normalize(far.xyz / far.w - cameraPosition);
-    float depth = texelFetch(uCurrentDepth, clamp(near, ivec2(0), uBlocks - 1), 0).x;
-    vec3 world = cameraPosition + rd * depth;
-#ifndef HISTORY_UNTURNED
-    // Test instrumentation (tests/e2e/layer.spec.ts) leaves the layer's turn out, to show what it does.
-    world = uHistoryRotation * world;
+#ifdef UNIFORM_PHASE
+  vec2 texel = (gl_FragCoord.xy - vec2(marchedIn(ivec2(0))) - 0.5) / float(uStride) + 0.5;
+#else
+  vec2 texel = gl_FragCoord.xy / float(uStride);
 #endif
-    vec4 clip = uPreviousViewProjection * vec4(world, 1.0);
-    previous = clip.xy / clip.w * 0.5 + 0.5;
+  Spline s = spline(texel);
+  vec4 mean = read(uCurrent, s);
+  // Where no history holds this pixel: the new samples around it.
+  if (!uHistoryValid) {
+    fragColor = mean;
+    return;
   }
-  if (any(lessThan(previous, vec2(0.0))) || any(greaterThan(previous, vec2(1.0)))) {
-    fragColor = fallback;
+  // The depth bilinear between the samples (continuous, which is all the reprojection needs), of
+  // those that hold cloud where any does: an empty sample's depth is only a stand-in.
+  vec3 d = linear(uCurrentDepth, texel).xyz;
+  vec2 previous = reproject(gl_FragCoord.xy, d.z > 1e-3 ? d.y / d.z : d.x);
+  if (!onScreen(previous)) {
+    fragColor = mean;
     return;
   }
   vec4 history = historyAt(previous);
+#ifdef X_NOHIST
+  history = mean;
+#endif
 #ifdef HISTORY_UNCLAMPED
   // Test instrumentation (tests/e2e/cloud.spec.ts): the history as it is, to show what the clamp prevents.
   fragColor = history;
 #else
-  fragColor = clamp(history, lo, hi);
+  if (uCorrect > 0.0) history += uCorrect * read(uCorrection, s);
+#ifdef BLOCK_CLAMP
+  // Test instrumentation (tests/e2e/cloud.spec.ts): the clamp before issue 35, to the range of the
+  // four samples at the block's corners, the same over the whole block, so it steps at its edges.
+  ivec2 top = min(block + 1, uBlocks - 1);
+  vec4 c00 = texelFetch(uCurrent, block, 0), c11 = texelFetch(uCurrent, top, 0);
+  vec4 c10 = texelFetch(uCurrent, ivec2(top.x, block.y), 0), c01 = texelFetch(uCurrent, ivec2(block.x, top.y), 0);
+  vec4 lo = min(min(c00, c10), min(c01, c11)), hi = max(max(c00, c10), max(c01, c11));
+  fragColor = clamp(history, lo - uClipExpand * (hi - lo), hi + uClipExpand * (hi - lo));
+#else
+  vec4 sigma = sqrt(max(read(uSquare, s) - mean * mean, vec4(0.0)));
+  vec4 reach = CLIP_SIGMAS * (1.0 + uClipExpand) * sigma;
+  fragColor = clamp(history, max(mean - reach, vec4(0.0)), mean + reach);
+#endif
 #endif
 }
