@@ -16,9 +16,6 @@ const ivec2 BAYER4_AT[16] = ivec2[16](
   ivec2(1, 0), ivec2(3, 2), ivec2(3, 0), ivec2(1, 2), ivec2(0, 1), ivec2(2, 3), ivec2(2, 1), ivec2(0, 3));
 
 uint blockPhase(ivec2 block) {
-#ifdef UNIFORM_PHASE
-  return 0u;
-#endif
   uint h = uint(block.x) * 0x8da6b343u ^ uint(block.y) * 0xd8163841u;
   h ^= h >> 15;
   h *= 0x2c1b3c6du;

@@ -3,10 +3,10 @@
 // where its cloud was last frame (its ray, to the depth the new samples around it saw, through
 // last frame's camera, and for the layer back through the planet's turn) and takes the history
 // there, moved by the change the new samples around it saw (correct.frag) and clamped to their
-// range, so what moved or billowed cannot linger as a ghost. Every weight, the depth, the change
-// and the range come from the 4×4 nearest samples by their distance to the pixel, so nothing
-// steps at a block's edge. When nothing changed since last frame the history is exact and used as
-// it is: a still scene converges to the full march.
+// range, so what moved or billowed cannot linger as a ghost. The samples' mean, spread and change
+// are read through a B-spline over the blocks, smooth across their edges, so nothing steps where
+// one block meets the next. When nothing changed since last frame the history is exact and used
+// as it is: a still scene converges to the full march.
 precision highp float;
 
 #include <cloud_cycle>
@@ -24,11 +24,9 @@ uniform float uCorrect;           // how much of the samples' change moves the h
 
 out vec4 fragColor;
 
-// The clamp's range: the samples' mean ± this many of their standard deviations.
-#ifndef CLIP_GAMMA
-#define CLIP_GAMMA 1.5
-#endif
-const float CLIP_SIGMAS = float(CLIP_GAMMA);
+// The clamp's range: the samples' mean ± this many of their standard deviations (1.5 and 3 moved
+// High's motion figures by under 0.005; 1 gave 0.008 at 0.1 s a frame and lost 0.01 at 1/60 s).
+const float CLIP_SIGMAS = 2.0;
 
 // A cubic B-spline over the block texels, in four bilinear fetches (each fetch weighs two texels
 // on each axis in the spline's ratio). Its kernel spans 4×4 blocks and is smooth across their
@@ -73,9 +71,6 @@ vec4 read(sampler2D t, Spline s) {
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   ivec2 block = pixel / uStride;
-#ifdef X_TRIVIAL
-  fragColor = texelFetch(uCurrent, block, 0); return;
-#endif
   if (pixel == block * uStride + marchedIn(block)) {
     fragColor = texelFetch(uCurrent, block, 0);
     return;
@@ -85,11 +80,8 @@ void main() {
     fragColor = texelFetch(uHistory, pixel, 0);
     return;
   }
-#ifdef UNIFORM_PHASE
-  vec2 texel = (gl_FragCoord.xy - vec2(marchedIn(ivec2(0))) - 0.5) / float(uStride) + 0.5;
-#else
+  // Block texels: the centre of block b is b + 0.5, where each sample is taken to stand.
   vec2 texel = gl_FragCoord.xy / float(uStride);
-#endif
   Spline s = spline(texel);
   vec4 mean = read(uCurrent, s);
   // Where no history holds this pixel: the new samples around it.
@@ -106,9 +98,6 @@ void main() {
     return;
   }
   vec4 history = historyAt(previous);
-#ifdef X_NOHIST
-  history = mean;
-#endif
 #ifdef HISTORY_UNCLAMPED
   // Test instrumentation (tests/e2e/cloud.spec.ts): the history as it is, to show what the clamp prevents.
   fragColor = history;
