@@ -67,11 +67,6 @@ export const LADDER: readonly Step[] = [
   { level: 'ultra', cycle: 1 },
 ];
 /**
- * Each step's marched pixels a frame, in High with a cycle of 16's. Auto climbs to an Ultra step
- * only on the GPU timer's measured frames, when the frame scaled by the step's pixels over the
- * current's would still leave this share of the budget free.
- */
-/**
  * The steps Auto moves between for the Quality and Reuse cycle settings: the whole ladder when both
  * are Auto, one level's cycles or one cycle's levels when one is chosen; null when both are.
  */
@@ -82,6 +77,11 @@ export function ladderFor(quality: Quality, cycle: (typeof CYCLE_CHOICES)[number
   return null;
 }
 
+/**
+ * Each step's marched pixels a frame, in High with a cycle of 16's. Auto climbs to an Ultra step
+ * only on the GPU timer's measured frames, when the frame scaled by the step's pixels over the
+ * current's would still leave this share of the budget free.
+ */
 const marched = (s: Step): number => (LEVELS[s.level].scale / LEVELS.high.scale) ** 2 * (16 / s.cycle);
 const ULTRA_ROOM = 0.5;
 /** A frame may cost this much: 30 frames a second. */

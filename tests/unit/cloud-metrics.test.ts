@@ -163,5 +163,12 @@ describe('the grid figure', () => {
     expect(gridFigure(rightBlocks, half, 8).x).toBeLessThan(1.1);
     const strip = Uint8Array.from(all, (_, i) => Number(i % W < 4 && Math.floor(i / W) < 4));
     expect(gridFigure(pic(field), strip, 8)).toEqual({ x: null, y: null });
+    // Steps in one phase only, the others empty: no figure, however many steps that one has.
+    const stripes = Uint8Array.from(all, (_, i) => Number((i % W) % 8 < 2));
+    expect(gridFigure(pic(field), stripes, 8).x).toBeNull();
+    // One row: each phase has 7 or 8 steps, under the default 32 but over a minimum of 4.
+    const row = Uint8Array.from(all, (_, i) => Number(i < 64));
+    expect(gridFigure(pic(field), row, 8).x).toBeNull();
+    expect(gridFigure(pic(field), row, 8, 4).x).not.toBeNull();
   });
 });

@@ -305,7 +305,36 @@ describe('AutoQuality and the reuse cycle', () => {
     expect(key(slow)).toBe('high/16');
   });
 
+  it('within Ultra a shorter cycle needs room too: from Ultra/4 at 15 ms, four times its pixels would not fit, and without GPU times nothing climbs', () => {
+    const a = new AutoQuality({ level: 'ultra', cycle: 4 }, BUDGET_MS);
+    expect(replaySteps(a, gpuSteps(1), 600)).toEqual([]);
+    const b = new AutoQuality({ level: 'ultra', cycle: 16 });
+    let now = 0;
+    for (let i = 0; i < 1200; i++) {
+      now += 1000 / 60;
+      b.observe({ intervalMs: 1000 / 60, gpuMs: null }, now);
+    }
+    expect(key(b)).toBe('ultra/16');
+    // One GPU time in a 12-frame window is not a measured window.
+    const g = new AutoQuality({ level: 'high', cycle: 4 });
+    let t = 0;
+    for (let i = 0; i < 1200; i++) {
+      t += 1000 / 60;
+      g.observe({ intervalMs: 1000 / 60, gpuMs: i % 12 === 0 ? 1 : null }, t);
+    }
+    expect(key(g)).toBe('high/4');
+  });
+
+  it('Ultra chosen with the cycle on Auto moves over Ultra\'s cycles', () => {
+    expect(ladderFor('ultra', 'auto')!.map(key)).toEqual(['ultra/16', 'ultra/4', 'ultra/1']);
+  });
+
   it('the step it stands at is the one it reports: hold() moves it, and a step off its ladder is refused', () => {
+    // hold() starts a fresh window: eleven slow frames before it do not count after it.
+    const h = new AutoQuality({ level: 'high', cycle: 16 });
+    for (let i = 0; i < 11; i++) h.observe({ intervalMs: 100, gpuMs: 100 }, 100 * (i + 1));
+    h.hold({ level: 'high', cycle: 16 });
+    expect(h.observe({ intervalMs: 100, gpuMs: 100 }, 1200)).toBe(false);
     const auto = new AutoQuality({ level: 'high', cycle: 16 });
     auto.hold({ level: 'ultra', cycle: 4 });
     expect([auto.level, auto.cycle]).toEqual(['ultra', 4]);
