@@ -183,8 +183,7 @@ async function measure() {
         } else {
           await open(page, base, `t=${T}&cloud.quality=${quality}&cloud.cycle=${cycle}&cloud.noiseSource=${noise}`);
         }
-        const { level, bake, baked } = await page.evaluate(() => ({ level: window.noiseLab.app.level, cycle: window.noiseLab.app.cycle, bake: window.noiseLab.app.cloud.lastBake, baked: window.noiseLab.app.cloud.baked }));
-        const atCycle = await page.evaluate(() => window.noiseLab.app.cycle);
+        const { level, cycle: atCycle, bake, baked } = await page.evaluate(() => ({ level: window.noiseLab.app.level, cycle: window.noiseLab.app.cycle, bake: window.noiseLab.app.cloud.lastBake, baked: window.noiseLab.app.cloud.baked }));
 
         const frame = await time(page);
         const picture = await still(page);
@@ -198,7 +197,7 @@ async function measure() {
         const sequenceMs = await sequence(SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit);
         const last = await shot(page);
 
-        const name = `${size}-${runName({ quality, noise })}`;
+        const name = `${size}-${runName({ quality, noise, cycle })}`;
         save(name, picture);
         save(`${name}-animated`, last);
         // What a newcomer sees: Auto's moving frame at the interval it ran at live, 0.5° a frame,
@@ -211,10 +210,10 @@ async function measure() {
           save(`${size}-auto-newcomer`, moving);
           await toSequenceEnd(page);
           await page.evaluate(() => window.noiseLab.set('cloud.quality', 'reference'));
-          const ref = await referencePicture(page, T + dt * (SEQUENCE.frames - 1));
+          const there = await referencePicture(page, T + dt * (SEQUENCE.frames - 1));
           await page.evaluate(() => window.noiseLab.set('cloud.quality', 'auto'));
-          save(`${size}-auto-newcomer-reference`, ref.picture);
-          newcomer = { dt, frameMs: median(ms.slice(-SEQUENCE.measured)), ssim: maskedSsim(moving, ref.picture, ref.mask), grid: worstGrid(moving, ref.mask, gridPeriods(level, atCycle)) };
+          save(`${size}-auto-newcomer-reference`, there.picture);
+          newcomer = { dt, frameMs: median(ms.slice(-SEQUENCE.measured)), ssim: maskedSsim(moving, there.picture, there.mask), grid: worstGrid(moving, there.mask, gridPeriods(level, atCycle)) };
           console.log(`${size} auto newcomer: ${level}/${atCycle} at ${dt} s a frame, SSIM ${newcomer.ssim.toFixed(4)} against Reference, grid ${newcomer.grid.x?.toFixed(2)} / ${newcomer.grid.y?.toFixed(2)}`);
         }
         const run = {
@@ -280,14 +279,17 @@ function levelsTables(results) {
  */
 function autoRows(results) {
   const auto = (size) => results.runs?.find((r) => r.size === size && r.quality === 'auto');
+  // Where none fits, the cheapest is the best Auto can do.
   const best = (size) => {
     const budget = auto(size)?.budgetMs;
-    const fits = (results.runs ?? []).filter((r) => r.size === size && r.quality !== 'auto' && r.noise === 'baked' && r.animated.frameMs <= budget);
-    return fits.length ? fits.reduce((a, b) => (b.animated.ssim > a.animated.ssim ? b : a)) : null;
+    const runs = (results.runs ?? []).filter((r) => r.size === size && r.quality !== 'auto' && r.noise === 'baked');
+    const fits = runs.filter((r) => r.animated.frameMs <= budget);
+    if (!fits.length) return runs.length ? runs.reduce((a, b) => (b.animated.frameMs < a.animated.frameMs ? b : a)) : null;
+    return fits.reduce((a, b) => (b.animated.ssim > a.animated.ssim ? b : a));
   };
   return [
     {
-      measure: 'Auto from a live start, animated: SSIM short of the best level and cycle whose animated frame fits Auto\'s budget here (100 ms on a software renderer)',
+      measure: 'Auto from a live start, animated: SSIM short of the best level and cycle whose animated frame fits Auto\'s budget here (100 ms on a software renderer; where none does, the cheapest)',
       value: (s) => (auto(s) && best(s) ? best(s).animated.ssim - auto(s).animated.ssim : null),
       target: goal('≤', 0.01),
       format: fixed(3),

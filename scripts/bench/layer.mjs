@@ -1,7 +1,7 @@
 // The cloud layer's runs (measureLayer), and its tables: its targets, and what they would take.
 import { maskedSsim } from '../cloud-metrics.mjs';
 import { FRAMES, REFERENCE_FRAMES, SEQUENCE, T, WARMUP, median } from './config.mjs';
-import { MOTION, measureMotion, motionQuery } from './motion.mjs';
+import { MOTION, dtName, measureMotion, motionQuery } from './motion.mjs';
 import { animate, open, referencePicture, save, shot, still, time, toSequenceEnd } from './page.mjs';
 import { cap, fixed, goal, sizeName } from './targets.mjs';
 
@@ -115,12 +115,14 @@ export function ceilingsTable(results) {
   ].join('\n')).join('\n\n');
 }
 
-/** The deck's motion: High's last frame at each interval against its own still, where it was measured. */
+/** The deck's motion: High's last frame at each interval against its own still, and its grid figure (the worse axis), where it was measured. */
 export function layerMotionTable(results) {
-  const lines = ['| Size | Still against Reference | ' + MOTION.dts.map((dt) => (dt < 0.05 ? `1/${Math.round(1 / dt)} s` : `${dt} s`)).join(' | ') + ' |', `| --- | ---: |${' ---: |'.repeat(MOTION.dts.length)}`];
+  const dts = MOTION.dts.map(dtName);
+  const lines = [`| Size | Still against Reference | ${dts.join(' | ')} | Grid: Reference's, the still's | Grid: ${dts.join(', ')} |`, `| --- | ---: |${' ---: |'.repeat(MOTION.dts.length)} ---: | ---: |`];
+  const worse = (g) => (g && g.x !== null ? Math.max(g.x, g.y).toFixed(2) : '—');
   for (const l of results.layer) {
     const high = l.motion?.runs.find((r) => r.level === 'high');
-    if (high) lines.push(`| ${sizeName(l.size)} | ${high.still.ssim.toFixed(3)} | ${high.sequences.map((q) => q.ownSsim.toFixed(3)).join(' | ')} |`);
+    if (high) lines.push(`| ${sizeName(l.size)} | ${high.still.ssim.toFixed(3)} | ${high.sequences.map((q) => q.ownSsim.toFixed(3)).join(' | ')} | ${worse(l.motion.referenceGrid)}, ${worse(high.still.grid)} | ${high.sequences.map((q) => worse(q.grid)).join(', ')} |`);
   }
   return lines.length > 2 ? lines.join('\n') : null;
 }
