@@ -44,8 +44,8 @@ import { compareCosts, costRows } from './bench/costs.mjs';
 import { ceilingsTable, layerMotionTable, layerRows, measureLayer } from './bench/layer.mjs';
 import { loadTable, measureLoad, writeLoad } from './bench/load.mjs';
 import { lookRows, measureLook } from './bench/look.mjs';
-import { MOTION, gridPeriods, measureMotion, motionRows, motionTable, worstGrid } from './bench/motion.mjs';
-import { animate, open, referencePicture, save, shot, still, time, toSequenceEnd } from './bench/page.mjs';
+import { MOTION, gridPeriods, measureMotion, motionRows, motionTable, runKey, worstGrid } from './bench/motion.mjs';
+import { animate, cloudScale, open, referencePicture, save, shot, still, time, toSequenceEnd } from './bench/page.mjs';
 import { rewriteReadme } from './bench/readme.mjs';
 import { cap, fixed, goal, judge, sizeName, targetTable } from './bench/targets.mjs';
 import { differingPixels, maskedSsim } from './cloud-metrics.mjs';
@@ -61,7 +61,7 @@ const RUNS = [
   { quality: 'low', noise: 'baked', cycle: 4 },
   { quality: 'auto', noise: 'baked' },
 ];
-const runName = ({ quality, noise, cycle }) => `${quality}${cycle && cycle !== 16 ? `-c${cycle}` : ''}${noise === 'procedural' ? '-procedural' : ''}`;
+const runName = ({ quality, noise, cycle = 16 }) => `${runKey(quality, cycle)}${noise === 'procedural' ? '-procedural' : ''}`;
 // `--runs high,low`: only these (by runName), for a short run.
 const ONLY = arg('runs', null)?.split(',');
 const RUN_LIST = RUNS.filter((r) => !ONLY || ONLY.includes(runName(r)));
@@ -207,13 +207,14 @@ async function measure() {
           const dt = Math.round(liveMs) / 1000;
           const ms = await sequence(dt, SEQUENCE.frames, SEQUENCE.orbit);
           const moving = await shot(page);
+          const scale = await cloudScale(page);
           save(`${size}-auto-newcomer`, moving);
           await toSequenceEnd(page);
           await page.evaluate(() => window.noiseLab.set('cloud.quality', 'reference'));
           const there = await referencePicture(page, T + dt * (SEQUENCE.frames - 1));
           await page.evaluate(() => window.noiseLab.set('cloud.quality', 'auto'));
           save(`${size}-auto-newcomer-reference`, there.picture);
-          newcomer = { dt, frameMs: median(ms.slice(-SEQUENCE.measured)), ssim: maskedSsim(moving, there.picture, there.mask), grid: worstGrid(moving, there.mask, gridPeriods(level, atCycle)) };
+          newcomer = { dt, frameMs: median(ms.slice(-SEQUENCE.measured)), ssim: maskedSsim(moving, there.picture, there.mask), grid: worstGrid(moving, there.mask, gridPeriods(scale, atCycle)) };
           console.log(`${size} auto newcomer: ${level}/${atCycle} at ${dt} s a frame, SSIM ${newcomer.ssim.toFixed(4)} against Reference, grid ${newcomer.grid.x?.toFixed(2)} / ${newcomer.grid.y?.toFixed(2)}`);
         }
         const run = {

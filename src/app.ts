@@ -5,7 +5,7 @@ import { Cloud, VOLUME_INPUTS, type Cycle } from './cloud';
 import { GpuTimer } from './gpu-timer';
 import { sunDirection } from './light';
 import { Planet } from './planet';
-import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, ladderFor, type Level, type Quality } from './quality';
+import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, ladderFor, type CycleChoice, type Level, type Quality } from './quality';
 import { GpuSampler } from './sampler';
 import { CustomBasis } from './custom';
 import { provideGpuNoise } from './custom/gpu';
@@ -34,7 +34,6 @@ export class NoiseLab {
   readonly cloud: Cloud;
   /** Picks the level and the cycle from the frame time, for the settings that are on Auto (null: none is). */
   auto: AutoQuality | null;
-  private autoFor = '';
 
   /** Scene time in seconds; what every moving thing reads. */
   time = 0;
@@ -161,9 +160,8 @@ export class NoiseLab {
     // A software renderer cannot reach 30 frames a second at any level: there Auto aims for 10, and never climbs to Ultra.
     const software = /swiftshader|llvmpipe|software/i.test(this.rendererName());
     this.software = software;
-    this.auto = new AutoQuality({ level: 'high', cycle: 16 }, software ? SOFTWARE_BUDGET_MS : BUDGET_MS, software);
-    this.autoFor = 'auto/auto';
-    this.level = this.auto.level;
+    this.auto = this.makeAuto();
+    this.level = this.auto?.level ?? (store.params.cloud.quality as Level);
 
     this.spin.rate = spinRate(store.params.animation.loop as number);
     this.listening.push(
@@ -181,8 +179,8 @@ export class NoiseLab {
         this.spin.since = this.time;
         this.spin.rate = spinRate(this.store.params.animation.loop as number);
       }),
-      store.on('cloud.quality', () => this.applyQuality()),
-      store.on('cloud.cycle', () => this.applyQuality()),
+      store.on('cloud.quality', () => ((this.auto = this.makeAuto()), this.applyQuality())),
+      store.on('cloud.cycle', () => ((this.auto = this.makeAuto()), this.applyQuality())),
       store.on('cloud.octaves', () => this.applyQuality()),
       store.on('view.stats', (on) => this.showStats(on as boolean)),
       store.on('light.azimuth', aimSun),
@@ -303,17 +301,22 @@ export class NoiseLab {
     return (this.gpuSampler ??= new GpuSampler(this.renderer));
   }
 
+  /**
+   * Auto for the Quality and Reuse cycle settings (null where neither is Auto, or Reference): its
+   * ladder's first step at High (High with a cycle of 16 on the whole ladder), or a chosen level's 16.
+   */
+  private makeAuto(): AutoQuality | null {
+    const { quality, cycle } = this.store.params.cloud;
+    const ladder = ladderFor(quality as Quality, cycle as CycleChoice);
+    if (!ladder) return null;
+    return new AutoQuality(ladder.find((s) => s.level === 'high') ?? ladder[0]!, this.software ? SOFTWARE_BUDGET_MS : BUDGET_MS, this.software, ladder);
+  }
+
   private applyQuality(): void {
     const chosen = this.store.params.cloud.quality as Quality;
-    const cycle = this.store.params.cloud.cycle as 'auto' | '16' | '4' | '1';
-    // A new ladder for new settings; from High with a cycle of 16, or the chosen level's 16.
-    if (this.autoFor !== `${chosen}/${cycle}`) {
-      const ladder = ladderFor(chosen, cycle);
-      this.auto = ladder && new AutoQuality(ladder.find((s) => s.level === 'high' && s.cycle === 16) ?? ladder.find((s) => s.level === 'high') ?? ladder[0]!, this.software ? SOFTWARE_BUDGET_MS : BUDGET_MS, this.software, ladder);
-      this.autoFor = `${chosen}/${cycle}`;
-    }
+    const cycle = this.store.params.cloud.cycle as CycleChoice;
     this.level = chosen === 'auto' ? this.auto!.level : chosen;
-    this.cycle = cycle !== 'auto' ? (Number(cycle) as Cycle) : this.auto ? this.auto.cycle : 16;
+    this.cycle = cycle !== 'auto' ? (Number(cycle) as Cycle) : (this.auto?.cycle ?? 16);
     this.cloud.setLevel(LEVELS[this.level], this.store.params.cloud.octaves as number);
     this.sizeCloudTarget();
     this.canvas.dataset.quality = this.level;

@@ -3,6 +3,7 @@
 export const QUALITIES = ['auto', 'low', 'medium', 'high', 'ultra', 'reference'] as const;
 /** The reuse cycle's setting: Auto's pick, or frames to march every pixel once (src/cloud/temporal.ts). */
 export const CYCLE_CHOICES = ['auto', '16', '4', '1'] as const;
+export type CycleChoice = (typeof CYCLE_CHOICES)[number];
 export type Quality = (typeof QUALITIES)[number];
 export type Level = Exclude<Quality, 'auto'>;
 
@@ -44,8 +45,9 @@ export const marchesPlain = (quality: Quality): boolean => quality !== 'auto' &&
 /** Whether a Quality setting may read the baked noise (Noise source applies): not Ultra or Reference, which compute it. */
 export const mayBake = (quality: Quality): boolean => quality === 'auto' || !LEVELS[quality].computed;
 
-/** Frames to march every pixel once under temporal reuse (src/cloud/temporal.ts). */
-export type Cycle = 16 | 4 | 1;
+/** Frames to march every pixel once under temporal reuse (src/cloud/temporal.ts): one pixel in 16 (4×4 blocks), in 4 (2×2), or every pixel. */
+export const CYCLES = [16, 4, 1] as const;
+export type Cycle = (typeof CYCLES)[number];
 /** A level and its reuse cycle: what Auto picks. */
 export interface Step {
   readonly level: Level;
@@ -70,10 +72,10 @@ export const LADDER: readonly Step[] = [
  * The steps Auto moves between for the Quality and Reuse cycle settings: the whole ladder when both
  * are Auto, one level's cycles or one cycle's levels when one is chosen; null when both are.
  */
-export function ladderFor(quality: Quality, cycle: (typeof CYCLE_CHOICES)[number]): readonly Step[] | null {
+export function ladderFor(quality: Quality, cycle: CycleChoice): readonly Step[] | null {
   if (quality === 'auto' && cycle === 'auto') return LADDER;
-  if (quality === 'auto') return (['low', 'medium', 'high', 'ultra'] as const).map((level) => ({ level, cycle: Number(cycle) as Cycle }));
-  if (cycle === 'auto' && !LEVELS[quality].plain) return ([16, 4, 1] as const).map((c) => ({ level: quality, cycle: c }));
+  if (quality === 'auto') return [...new Set(LADDER.map((s) => s.level))].map((level) => ({ level, cycle: Number(cycle) as Cycle }));
+  if (cycle === 'auto' && !LEVELS[quality].plain) return CYCLES.map((c) => ({ level: quality, cycle: c }));
   return null;
 }
 

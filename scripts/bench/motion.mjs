@@ -6,7 +6,7 @@
 // every sequence ends at the same time and camera: one still a run, one Reference a size.
 import { gridFigure, maskedSsim } from '../cloud-metrics.mjs';
 import { T, median } from './config.mjs';
-import { animate, cloudMask, open, save, shot, still } from './page.mjs';
+import { animate, cloudMask, cloudScale, open, save, shot, still } from './page.mjs';
 import { cap, goal, ISSUE_SIZES } from './targets.mjs';
 
 // Every level at every cycle but Ultra's shorter ones: a software renderer never runs those, and
@@ -20,13 +20,12 @@ const EVERY_PIXEL_FRAMES = 3;
 /** A frame interval as the tables write it. */
 export const dtName = (dt) => (dt < 0.05 ? `1/${Math.round(1 / dt)} s` : `${dt} s`);
 const dtKey = (dt) => (dt < 0.05 ? `1-${Math.round(1 / dt)}s` : `${dt}s`);
-/** The cloud target's scale at each level (src/quality.ts). */
-const SCALE = { low: 0.5, medium: 0.5, high: 0.5, ultra: 1 };
 /**
  * The canvas periods the grid figure looks at for a run: the 4×4 block's (8 canvas pixels at half
- * resolution, 4 at full), and the run's own block where that is smaller.
+ * resolution, 4 at full: `scale`, the cloud target's over the canvas's), and the run's own block
+ * where that is smaller.
  */
-export const gridPeriods = (level, cycle) => [...new Set([4, Math.round(Math.sqrt(cycle))].filter((s) => s > 1).map((s) => Math.round(s / SCALE[level])))];
+export const gridPeriods = (scale, cycle) => [...new Set([4, Math.round(Math.sqrt(cycle))].filter((s) => s > 1).map((s) => Math.round(s / scale)))];
 /** The worse axis of the grid figure at every period that applies (null: too small a region). */
 export function worstGrid(picture, mask, periods) {
   const figures = periods.map((p) => gridFigure(picture, mask, p));
@@ -85,7 +84,7 @@ export async function measureMotion(page, base, size, runs = MOTION.runs, query 
     const key = runKey(level, cycle);
     const own = await toEnd(page);
     save(`${size}-${name}-${key}-still`, own);
-    const periods = gridPeriods(level, cycle);
+    const periods = gridPeriods(await cloudScale(page), cycle);
     const run = { size, level, cycle, still: { ssim: maskedSsim(own, reference, mask), grid: worstGrid(own, mask, periods) }, sequences: [] };
     for (const dt of MOTION.dts) {
       const frames = cycle === 1 ? EVERY_PIXEL_FRAMES : Math.round(MOTION.spanS / dt) + 1;
@@ -112,7 +111,7 @@ export async function measureMotion(page, base, size, runs = MOTION.runs, query 
   return { size, cloudPixels: mask.reduce((a, b) => a + b, 0), referenceGrid, runs: results };
 }
 
-const runName = (r) => `${cap(r.level)}, cycle ${r.cycle ?? 16}`;
+const runLabel = (r) => `${cap(r.level)}, cycle ${r.cycle ?? 16}`;
 /** A run's worst grid figure: its still's and every last frame's, either axis. */
 export const worstRunGrid = (r) => Math.max(...[r.still.grid, ...r.sequences.map((s) => s.grid)].flatMap((g) => (g ? [g.x, g.y] : [])).filter((v) => v !== null && Number.isFinite(v)));
 
@@ -129,7 +128,7 @@ export function motionRows(results) {
     if (targets) {
       for (const dt of MOTION.dts) {
         rows.push({
-          measure: `${runName(r)}, at ${dtName(dt)}: last frame against its own still (SSIM)`,
+          measure: `${runLabel(r)}, at ${dtName(dt)}: last frame against its own still (SSIM)`,
           target: targets[dt],
           value: (size) => find(size, r)?.sequences.find((s) => s.dt === dt)?.ownSsim ?? null,
           format: (v) => v.toFixed(3),
@@ -137,13 +136,13 @@ export function motionRows(results) {
       }
     }
     rows.push({
-      measure: `${runName(r)}: grid figure, the worst of its still and last frames`,
+      measure: `${runLabel(r)}: grid figure, the worst of its still and last frames`,
       target: goal('≤', GRID_TARGETS['1280x720'], { at: ['1280x720'] }),
       value: (size) => (size === '1280x720' && find(size, r) ? worstRunGrid(find(size, r)) : null),
       format: (v) => v.toFixed(2),
     });
     rows.push({
-      measure: `${runName(r)}: grid figure over Reference's own`,
+      measure: `${runLabel(r)}: grid figure over Reference's own`,
       target: goal('≤', GRID_TARGETS['640x360'], { at: ['640x360'], text: `≤ +${GRID_TARGETS['640x360']}` }),
       value: (size) => {
         const m = results.motion.find((x) => x.size === size);

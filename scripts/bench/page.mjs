@@ -31,6 +31,9 @@ async function clearOverlays(page) {
   });
 }
 
+/** The cloud target's size over the canvas's, as the page's level has it (src/quality.ts LEVELS). */
+export const cloudScale = (page) => page.evaluate(() => window.noiseLab.app.cloud.uniforms.uResolution.value.x / window.noiseLab.app.canvas.width);
+
 export const shot = async (page) => PNG.sync.read(await page.locator('#scene').screenshot());
 export const save = (name, picture) => writeFileSync(`${PICTURES}/${name}.png`, PNG.sync.write(picture));
 

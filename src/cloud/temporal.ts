@@ -1,12 +1,11 @@
 // Temporal reuse: which pixels a frame marches (the cycle, src/shaders/cloud/cycle.glsl), and the
 // passes that fill in the rest from the last frame's result (correct.frag, resolve.frag).
 import * as THREE from 'three';
+import { CYCLES, type Cycle } from '../quality';
 import { shaders } from '../shaders';
 import { draw, fullscreen, disposePass, type Pass } from './pass';
 
-/** The cycles a frame can march: one pixel in 16 (4×4 blocks), one in 4 (2×2), or every pixel. */
-export const CYCLES = [16, 4, 1] as const;
-export type Cycle = (typeof CYCLES)[number];
+export { CYCLES, type Cycle };
 /** The block's side for a cycle: one pixel of each stride × stride block a frame. */
 export const strideOf = (cycle: Cycle): number => Math.round(Math.sqrt(cycle));
 
@@ -91,7 +90,7 @@ export class TemporalResolve {
     return this.pass.material;
   }
 
-  /** The correction's material, which shares the resolve's history defines. */
+  /** The resolve's and the correction's materials: both reproject the history, so both take its instrumentation defines. */
   get materials(): THREE.ShaderMaterial[] {
     return [this.pass.material, this.correction.material];
   }

@@ -57,6 +57,20 @@ function errors(a: PNG, b: PNG, mask?: Uint8Array): { mean: number; over: (level
   return { mean: d.reduce((s, x) => s + x, 0) / d.length, over: (level) => d.filter((x) => x > level).length / d.length };
 }
 
+/**
+ * High with a cycle of 16 at t = 2, planet off, at `width`×`height`: the panel put away (H) and the
+ * analysis hidden, so the cloud is framed in the whole canvas, as the bench's motion runs have it.
+ */
+async function openFramed(page: Page, width: number, height: number): Promise<void> {
+  await page.setViewportSize({ width, height });
+  await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=16');
+  await page.evaluate(async () => {
+    window.noiseLab!.gui.hide();
+    document.querySelector<HTMLElement>('#analysis')!.style.display = 'none';
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  });
+}
+
 /** The march's own output, with MARCH_STATS: how many pixels it marched, and where. */
 async function marchedPixels(page: Page, draw: 'still' | 'temporal'): Promise<{ rays: number; width: number; height: number; maxX: number; maxY: number }> {
   return page.evaluate(async (draw) => {
@@ -242,14 +256,7 @@ test.describe('temporal reuse', () => {
 
   test('at 60 frames a second the moving cloud keeps its detail: the last of 1.2 s of frames against its own still', async ({ page }) => {
     // 320×180, planet off, orbiting 5° a second; the still is drawn at the last frame's time and camera.
-    await page.setViewportSize({ width: 320, height: 180 });
-    await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=16');
-    // The panel put away (H) and the analysis hidden: the cloud framed in the whole canvas, as the bench has it.
-    await page.evaluate(async () => {
-      window.noiseLab!.gui.hide();
-      document.querySelector<HTMLElement>('#analysis')!.style.display = 'none';
-      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    });
+    await openFramed(page, 320, 180);
     const dt = 1 / 60, frames = 73;
     await page.evaluate(async ([dt, frames]) => {
       const { app } = window.noiseLab!;
@@ -293,13 +300,7 @@ test.describe('temporal reuse', () => {
 
   test('the moving cloud shows no grid: at 0.1 s a frame its luma steps do not repeat with the 4×4 block, where the clamp of before (one range a block) made them', async ({ page }) => {
     // 640×360, planet off, as the bench's motion runs: High's cloud target is 320×180, its blocks 8 canvas pixels apart.
-    await page.setViewportSize({ width: 640, height: 360 });
-    await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=16');
-    await page.evaluate(async () => {
-      window.noiseLab!.gui.hide();
-      document.querySelector<HTMLElement>('#analysis')!.style.display = 'none';
-      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    });
+    await openFramed(page, 640, 360);
     const dt = 0.1, end = 3.2, degrees = 0.5;
     await page.evaluate((t) => window.noiseLab!.renderAt(t), end);
     const own = await shoot(page);

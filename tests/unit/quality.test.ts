@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { AutoQuality, BUDGET_MS, CYCLE_CHOICES, LADDER, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS, ladderFor, marchesPlain, mayBake, type Level, type Step } from '../../src/quality';
+import { AutoQuality, BUDGET_MS, CYCLE_CHOICES, CYCLES, LADDER, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS, ladderFor, marchesPlain, mayBake, type Level, type Step } from '../../src/quality';
 import { SPEC_BY_PATH } from '../../src/params';
 
 /**
@@ -250,6 +250,7 @@ describe('AutoQuality and the reuse cycle', () => {
 
   it('moves over the whole ladder when both settings are Auto, over one level\'s cycles or one cycle\'s levels when the other is chosen', () => {
     expect(CYCLE_CHOICES).toEqual(['auto', '16', '4', '1']);
+    expect(CYCLE_CHOICES.slice(1)).toEqual(CYCLES.map(String));
     expect(ladderFor('auto', 'auto')).toBe(LADDER);
     expect(LADDER.map(key)).toEqual(['low/16', 'medium/16', 'high/16', 'high/4', 'ultra/16', 'ultra/4', 'ultra/1']);
     expect(ladderFor('auto', '4')!.map(key)).toEqual(['low/4', 'medium/4', 'high/4', 'ultra/4']);

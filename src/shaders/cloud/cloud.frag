@@ -2,8 +2,9 @@
 // march toward the sun at each sample, and Wrenninge's octaves of multiple scattering on it.
 // Drawn as a fullscreen pass. It marches every pixel (stride 1), or, with temporal reuse, one
 // pixel of each stride × stride block: this fragment's pixel is its block's corner plus the
-// block's place in the cycle (cycle.glsl), and resolve.frag fills in the rest. Either way a pixel's value depends on its pixel, the
-// camera and the time only, so the partial marches add up to the full one exactly.
+// block's place in the cycle (cycle.glsl), and resolve.frag fills in the rest. Either way a
+// pixel's value depends on its pixel, the camera and the time only, so the partial marches add up
+// to the full one exactly.
 // The march stops at the planet's depth, so the planet hides the cloud and the cloud veils it.
 precision highp float;
 
@@ -86,8 +87,7 @@ float jitter(vec2 pixel) {
 }
 
 void main() {
-  ivec2 block = ivec2(gl_FragCoord.xy);
-  vec2 pixel = min(vec2(block * uStride + marchedIn(block)), uResolution - 1.0) + 0.5;
+  vec2 pixel = marchedPixel(ivec2(gl_FragCoord.xy), uResolution);
   vec4 far = uInverseViewProjection * vec4(pixel / uResolution * 2.0 - 1.0, 1.0, 1.0);
   vec3 ro = cameraPosition - uCenter;
   vec3 rd = normalize(far.xyz / far.w - cameraPosition);

@@ -17,7 +17,7 @@ layout(location = 1) out vec4 fragSquare;  // the sample squared
 
 void main() {
   ivec2 block = ivec2(gl_FragCoord.xy);
-  vec2 pixel = min(vec2(block * uStride + marchedIn(block)), uResolution - 1.0) + 0.5;
+  vec2 pixel = marchedPixel(block, uResolution);
   vec2 previous = reproject(pixel, texelFetch(uCurrentDepth, block, 0).x);
   vec4 c = texelFetch(uCurrent, block, 0);
   fragColor = uHistoryValid && onScreen(previous) ? c - historyAt(previous) : vec4(0.0);

@@ -31,4 +31,10 @@ ivec2 marchedIn(ivec2 block) {
   return uStride == 2 ? BAYER2_AT[rank] : BAYER4_AT[rank];
 }
 
+// The centre of the pixel `block` marches this frame, in pixels; a block past the target's edge
+// marches its last row or column.
+vec2 marchedPixel(ivec2 block, vec2 resolution) {
+  return min(vec2(block * uStride + marchedIn(block)), resolution - 1.0) + 0.5;
+}
+
 #endif
