@@ -30,12 +30,12 @@ export function freshness(stepS: number): number {
 export const clipExpansion = (stepS: number): number => 0.5 * freshness(stepS);
 
 /**
- * How much of the change the new samples saw (correct.frag) moves the history: none while it is
- * fresh, where the change is mostly the samples' own detail against a resampled history and
- * spreading it only blurs; all of it from 1/30 s, where the history's coarse shape has gone stale.
- * Measured: README, Performance.
+ * How much of the change the new samples saw (correct.frag) moves the history: half of it while
+ * the history is fresh, where the change is partly the samples' own detail against a resampled
+ * history and spreading all of it only blurs; all of it from 1/30 s, where the history's coarse
+ * shape has gone stale. Measured: README, Performance.
  */
-export const correctionShare = (stepS: number): number => 1 - freshness(stepS);
+export const correctionShare = (stepS: number): number => 1 - 0.5 * freshness(stepS);
 
 /**
  * The march's block and this frame's step in the cycle, and the resolve: a pixel marched this

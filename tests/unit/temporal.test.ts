@@ -20,17 +20,17 @@ describe('the history clamp by frame interval', () => {
 });
 
 describe('the samples\' change, by frame interval', () => {
-  it('moves a stale history (1/30 s and slower, or an unknown interval) all the way, a fresh one not at all', () => {
+  it('moves a stale history (1/30 s and slower, or an unknown interval) all the way, a fresh one half way', () => {
     for (const s of [1 / 30, 0.1, 0.3, -0.1, Number.NaN]) expect(correctionShare(s)).toBe(1);
-    for (const s of [0, 1 / 120, 1 / 60]) expect(correctionShare(s)).toBe(0);
+    for (const s of [0, 1 / 120, 1 / 60]) expect(correctionShare(s)).toBeCloseTo(0.5, 12);
   });
 
   it('takes over as the clamp narrows: both follow the history\'s freshness', () => {
     for (const s of [1 / 60, 1 / 50, 1 / 40, 0.025, 1 / 30]) {
-      expect(correctionShare(s)).toBeCloseTo(1 - freshness(s), 12);
+      expect(correctionShare(s)).toBeCloseTo(1 - 0.5 * freshness(s), 12);
       expect(clipExpansion(s)).toBeCloseTo(0.5 * freshness(s), 12);
     }
-    expect(correctionShare(0.025)).toBeCloseTo((0.025 - 1 / 60) / (1 / 30 - 1 / 60), 12);
+    expect(correctionShare(0.025)).toBeCloseTo(0.5 + 0.5 * (0.025 - 1 / 60) / (1 / 30 - 1 / 60), 12);
     // Linear, off the midpoint too.
     expect(freshness(1 / 50)).toBeCloseTo(0.8, 12);
   });
