@@ -5,6 +5,7 @@ import { INTERPOLATIONS } from './noise/value';
 import { GABOR_DIRECTIONS } from './noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS } from './noise/worley';
 import { CYCLE_CHOICES, QUALITIES } from './quality';
+import { HEIGHT_RULES } from './planet-heights';
 import { DEFAULT_CODE } from './custom/default-code';
 import { MAX_CODE_BYTES, codeBytes } from './custom/codec';
 
@@ -104,7 +105,9 @@ export const SCHEMA: readonly ParamSpec[] = [
   bool('planet.enabled', 'Show planet', 'Draws the planet; off, the cloud and the sky remain.', true),
   num('planet.detail', 'Detail', 'How finely the icosphere is divided: more triangles show finer terrain and cost more.', 40, 1, 160, 1),
   ...noiseControls('planet', { octaves: 6, persistence: 0.5, frequency: 1.4, lacunarity: 2, seed: 0 }),
-  num('planet.amplitude', 'Amplitude', 'How far the terrain rises and sinks, as a share of the planet\'s radius.', 0.24, 0, 0.5, 0.001, 'uAmplitude'),
+  // The largest displacement, whatever the noise (src/planet-heights.ts): 0.123 draws Perlin's fBm as 0.24 × h did before.
+  num('planet.amplitude', 'Amplitude', 'How far the terrain rises and sinks, as a share of the planet\'s radius: the highest peak or deepest pit lies this far from the sphere, whatever the noise.', 0.123, 0, 0.5, 0.001, 'uAmplitude'),
+  choice('planet.heights', 'Heights', 'Normalised makes Amplitude the largest displacement whatever the noise, so every noise makes a planet of one size; as it comes moves a vertex to 1 + Amplitude × the noise\'s value, so each basis\'s own range shows (how links made before drew it).', HEIGHT_RULES, 'normalised'),
   num('planet.seaLevel', 'Sea level', 'The share of the surface under the sea, for any noise: -1 none, 0 half, 1 all.', 0, -1, 1, 0.01, 'uSeaLevel'),
   choice('planet.palette', 'Palette', 'How heights are coloured: terrain with a sea, a cosine palette, a banded gas giant or lunar greys, each spread over the noise\'s own range.', PALETTES, 'terrain', 'uPalette'),
 

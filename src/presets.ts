@@ -4,7 +4,12 @@ import type { Value } from './params';
 export interface Preset {
   readonly name: string;
   readonly values: Readonly<Record<string, Value>>;
+  /** Its Amplitude before Amplitude was normalised (v=2 links), for the links made then (src/url.ts). */
+  readonly amplitudeAsItCame?: number;
 }
+
+/** The default Amplitude before it was normalised: r = 1 + 0.24 × h, as the noise came. */
+export const AMPLITUDE_AS_IT_CAME = 0.24;
 
 export const PRESETS: readonly Preset[] = [
   { name: 'Blue marble', values: {} },
@@ -19,15 +24,17 @@ export const PRESETS: readonly Preset[] = [
   },
   {
     name: 'Rocky moon',
+    amplitudeAsItCame: 0.12,
     values: {
       'planet.palette': 'lunar', 'planet.fractal': 'ridged', 'planet.octaves': 6, 'planet.persistence': 0.45,
-      'planet.frequency': 1.6, 'planet.amplitude': 0.12, 'planet.seed': 11, 'planet.detail': 96, 'cloud.enabled': false,
+      'planet.frequency': 1.6, 'planet.amplitude': 0.1183, 'planet.seed': 11, 'planet.detail': 96, 'cloud.enabled': false,
     },
   },
   {
     name: 'Ocean world',
+    amplitudeAsItCame: 0.12,
     values: {
-      'planet.seaLevel': 0.5, 'planet.amplitude': 0.12, 'planet.frequency': 2.4, 'planet.octaves': 7,
+      'planet.seaLevel': 0.5, 'planet.amplitude': 0.0586, 'planet.frequency': 2.4, 'planet.octaves': 7,
       'planet.seed': 3, 'cloud.coverage': 0.5, 'cloud.density': 25, 'cloud.profile': 0.45,
       // Low, thin sheets over the sea, the islands' hills through them.
       'cloud.shape': 'layer', 'cloud.layerBase': 1.01, 'cloud.layerTop': 1.045, 'cloud.frequency': 2.2, 'cloud.warp': 0.4,
@@ -35,6 +42,7 @@ export const PRESETS: readonly Preset[] = [
   },
   {
     name: 'Gas giant',
+    amplitudeAsItCame: 0,
     values: {
       'planet.palette': 'gas giant', 'planet.amplitude': 0, 'planet.warp': 1.8, 'planet.frequency': 1.1,
       'planet.persistence': 0.55, 'planet.fractal': 'turbulence', 'cloud.enabled': false, 'view.autoRotate': true,

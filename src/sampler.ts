@@ -5,11 +5,12 @@ import { INTERPOLATIONS, type Interpolation } from './noise/value';
 import { GABOR_DEFAULTS, MAX_IMPULSES, gaborShaderValues } from './noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from './noise/worley';
 import { PermTextures } from './perm-texture';
+import { CLIMATE_TABLE } from './cloud/climate';
 import { shaders } from './shaders';
 import { setUserCode } from './custom/glsl';
 import type { COMPARES } from './params';
 
-export const SAMPLE_FUNCTIONS = ['perlin', 'value', 'value2', 'fbm', 'sineHash', 'integerHash', 'simplex', 'worley', 'gabor'] as const;
+export const SAMPLE_FUNCTIONS = ['perlin', 'value', 'value2', 'fbm', 'sineHash', 'integerHash', 'simplex', 'worley', 'gabor', 'climate'] as const;
 export type SampleFunction = (typeof SAMPLE_FUNCTIONS)[number];
 
 export interface SampleOptions {
@@ -142,6 +143,7 @@ export class GpuSampler {
           uGaborScale: { value: 1 },
           uGaborDirection: { value: new THREE.Vector3(1, 0, 0) },
           uOctaveOffset: { value: Array.from({ length: 10 }, () => new THREE.Vector3()) },
+          uClimate: { value: [...CLIMATE_TABLE] },
         },
         depthTest: false,
         depthWrite: false,

@@ -1,5 +1,5 @@
-import { SCHEMA, SPEC_BY_PATH, coerce, groupOf, keyOf, type Params, type Value } from './params';
-import { findPreset, PRESETS, type Preset } from './presets';
+import { PLANET_HEIGHT_INPUTS, SCHEMA, SPEC_BY_PATH, coerce, groupOf, keyOf, type Params, type Value } from './params';
+import { AMPLITUDE_AS_IT_CAME, findPreset, PRESETS, type Preset } from './presets';
 import { findStep, STEPS, type Step } from './steps';
 import { decodeCode, encodeCode } from './custom/codec';
 
@@ -22,6 +22,11 @@ const MAX_ENTRIES = 256;
 /** Short forms: `?stats=1` is `?view.stats=1`. */
 const ALIASES: Readonly<Record<string, string>> = { stats: 'view.stats' };
 const MAX_TIME = 1e6;
+/**
+ * The links' version: 2 since Amplitude was normalised (src/planet-heights.ts). A link that sets
+ * the planet's noise or Amplitude and has no version was made before: it keeps the rule it was made with.
+ */
+export const LINK_VERSION = 2;
 
 /**
  * Parse `location.search`, and `location.hash`, where links keep the custom basis's code (long
@@ -35,6 +40,7 @@ export function parseQuery(search: string, hash = ''): UrlState {
   let preset: Preset | null = null;
   let step: Step | null = null;
   let camera: [number, number, number] | null = null;
+  let version: number | null = null;
   let count = 0;
 
   const entries = [...new URLSearchParams(search), ...new URLSearchParams(hash.replace(/^#/, ''))];
@@ -53,6 +59,11 @@ export function parseQuery(search: string, hash = ''): UrlState {
       const v = raw.length <= 96 ? raw.split(',').map((x) => (x.trim() === '' ? NaN : Number(x))) : [];
       if (v.length === 3 && v.every(Number.isFinite) && Math.hypot(...v) > 0) camera = v as [number, number, number];
       else warnings.push(`cam: ${JSON.stringify(raw.slice(0, 64))} is not three numbers x,y,z; keeping the default view`);
+      continue;
+    }
+    if (key === 'v') {
+      version = Number(raw.slice(0, 8));
+      if (version !== LINK_VERSION) warnings.push(`v: ${JSON.stringify(raw.slice(0, 32))} is not a link version this app knows (${LINK_VERSION}); reading it as ${LINK_VERSION}`);
       continue;
     }
     if (key === 'preset') {
@@ -81,7 +92,21 @@ export function parseQuery(search: string, hash = ''): UrlState {
     if (c.warning) warnings.push(c.warning);
     if (c.ok) values.set(path, c.value);
   }
+  if (version === null && [...values.keys()].some(shapesThePlanet)) asItCame(values, preset);
   return { values, frozenTime, preset, step, camera, warnings };
+}
+
+/** Whether a control moves the planet's surface: its noise or its Amplitude. The code travels
+ * in the hash and alone does not (planet.basis=custom does). */
+const shapesThePlanet = (path: string): boolean => path === 'planet.amplitude' || (path !== 'planet.code' && PLANET_HEIGHT_INPUTS.includes(path));
+
+/**
+ * A link made before Amplitude was normalised drew r = 1 + Amplitude × h, h as the noise came:
+ * it keeps that rule, and its Amplitude (or, where it gave none, the default or its preset's of then).
+ */
+function asItCame(values: Map<string, Value>, preset: Preset | null): void {
+  if (!values.has('planet.heights')) values.set('planet.heights', 'as it comes');
+  if (!values.has('planet.amplitude')) values.set('planet.amplitude', preset?.amplitudeAsItCame ?? AMPLITUDE_AS_IT_CAME);
 }
 
 /**
@@ -96,7 +121,8 @@ export function toQuery(params: Params, view: { camera?: readonly number[]; t?: 
     const v = params[groupOf(spec)][keyOf(spec)];
     if (v !== spec.default && v !== undefined && spec.kind !== 'code') q.set(spec.path, String(v));
   }
-  const s = q.toString();
+  // A link that sets the planet says which Amplitude it means.
+  const s = [...q.keys()].some((k) => k.startsWith('planet.')) ? `v=${LINK_VERSION}&${q.toString()}` : q.toString();
   return s ? `?${s}` : '';
 }
 

@@ -6,7 +6,8 @@ import { FRAMES, PICTURES, SEQUENCE, T, WARMUP, median } from './config.mjs';
 
 /** The app opened at `query`, its first frame drawn and the overlays put away. */
 export async function open(page, base, query) {
-  await page.goto(`${base}?${query}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
+  // A link as the app writes them now (v=2: Amplitude normalised, src/url.ts).
+  await page.goto(`${base}?v=2&${query}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
   await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 600_000 });
   await clearOverlays(page);
 }

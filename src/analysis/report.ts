@@ -278,12 +278,15 @@ export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
     why: 'A texture that repeats must match across its edge, or the seam shows on every tile.',
     step: null,
   });
+  // A run of 5 evaluations a point no slower than one of 1 (a busy machine, a driver that skipped
+  // the work) leaves no time to share out: the cost is then not measured, rather than negative.
+  const timed = r.cost.nsPerSample > 0 && r.cost.reference > 0;
   out.push({
     measure: 'Cost',
-    figure: `${r.cost.nsPerSample.toFixed(0)} ns a sample on this GPU`,
-    verdict: `${fmt(r.cost.ratio)} × Improved Noise`,
-    reference: `${r.cost.reference.toFixed(0)} ns`,
-    meets: r.cost.ratio <= 1.5,
+    figure: timed ? `${r.cost.nsPerSample.toFixed(0)} ns a sample on this GPU` : `not measured: ${r.cost.repeats[1]} evaluations a point ran no slower than ${r.cost.repeats[0]}`,
+    verdict: timed ? `${fmt(r.cost.ratio)} × Improved Noise` : 'not measured',
+    reference: r.cost.reference > 0 ? `${r.cost.reference.toFixed(0)} ns` : 'not measured',
+    meets: timed ? r.cost.ratio <= 1.5 : null,
     why: 'Every sample of every octave, on every vertex and every step of the cloud’s march, pays it.',
     step: 'Value noise, cubic',
   });

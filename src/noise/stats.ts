@@ -1,4 +1,4 @@
-import { fbm, type Fbm } from './fbm';
+import { fbm, fbmD, type Fbm } from './fbm';
 
 /**
  * The mean and standard deviation of a fractal's values, from `n` points of a low-discrepancy
@@ -47,14 +47,72 @@ export function fibonacciSphere(n: number): Float64Array {
 /** How many equal shares of the surface `surfaceLevels` splits the heights into. */
 export const LEVEL_SHARES = 16;
 
+/** The heights of a noise over the unit sphere: at each sixteenth of its surface, and its extremes. */
+export interface SurfaceHeights {
+  /** The height below which 0, 1/16, …, all of the points lie, lowest first (the palettes' levels). */
+  readonly levels: number[];
+  /** The lowest and highest heights found: the points' extremes, each climbed to its peak (below). */
+  readonly lowest: number;
+  readonly highest: number;
+}
+
 /**
  * The planet's height at each sixteenth of its surface, lowest first: the values below which
  * 0, 1/16, …, all of `n` points spread evenly over the unit sphere (a Fibonacci spiral) lie.
  * The palettes colour by this share, not by the raw value, so sea level 0 is half sea and the
  * snow the highest few sixteenths, whatever the noise's range: ridged's [0, 1], Worley's
  * distances, Gabor's wide tails.
+ *
+ * The same points give the extremes that Amplitude is measured against (src/planet-heights.ts):
+ * n points miss the true peaks (Simplex's by 12% at 512 points, Gabor's by 28% at 128), so where
+ * there is a twin the 16 highest and 16 lowest points each climb the fractal's gradient along the
+ * sphere to the peak or pit they stand on.
  */
-export function surfaceLevels(s: Fbm | NoiseAt, n = 1024): number[] {
-  const heights = Float64Array.from(evaluate(s, fibonacciSphere(n))).sort();
-  return Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => heights[Math.min(n - 1, Math.round((i * (n - 1)) / LEVEL_SHARES))]!);
+export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS, steps = CLIMB_STEPS } = {}): SurfaceHeights {
+  const points = fibonacciSphere(n);
+  const values = evaluate(s, points);
+  const order = Array.from(values.keys()).sort((a, b) => values[a]! - values[b]!);
+  const levels = Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => values[order[Math.min(n - 1, Math.round((i * (n - 1)) / LEVEL_SHARES))]!]!);
+  let lowest = levels[0]!, highest = levels[LEVEL_SHARES]!;
+  if (typeof s !== 'function') {
+    const at = (k: number): [number, number, number] => [points[3 * k]!, points[3 * k + 1]!, points[3 * k + 2]!];
+    for (let i = 0; i < Math.min(climbers, n); i++) {
+      lowest = Math.min(lowest, -climb((p) => negate(fbmD(p[0], p[1], p[2], s)), at(order[i]!), steps));
+      highest = Math.max(highest, climb((p) => fbmD(p[0], p[1], p[2], s), at(order[n - 1 - i]!), steps));
+    }
+  }
+  return { levels, lowest, highest };
+}
+
+/** The palettes' levels alone. */
+export const surfaceLevels = (s: Fbm | NoiseAt, n = 1024): number[] => surfaceHeights(s, n).levels;
+
+/** How many of the highest (and of the lowest) points climb to their peak, and in how many steps at most, by default. */
+const CLIMBERS = 16, CLIMB_STEPS = 24;
+type Jet = [number, number, number, number];
+const negate = (j: Jet): Jet => [-j[0], -j[1], -j[2], -j[3]];
+
+/**
+ * The highest value of f found from p on the unit sphere: steps along f's gradient within the
+ * sphere's tangent plane, a step longer after each rise and half as long after a fall, until it
+ * is shorter than 1e-4 radians or `steps` steps were tried.
+ */
+function climb(f: (p: [number, number, number]) => Jet, p: [number, number, number], steps: number): number {
+  let here = f(p), step = 0.05;
+  for (let i = 0; i < steps && step > 1e-4; i++) {
+    const along = here[1] * p[0] + here[2] * p[1] + here[3] * p[2];
+    const t = [here[1] - along * p[0], here[2] - along * p[1], here[3] - along * p[2]];
+    const length = Math.hypot(t[0]!, t[1]!, t[2]!);
+    if (length === 0) break;
+    const q = p.map((c, a) => c + (step * t[a]!) / length);
+    const r = Math.hypot(q[0]!, q[1]!, q[2]!);
+    const next: [number, number, number] = [q[0]! / r, q[1]! / r, q[2]! / r];
+    const there = f(next);
+    if (there[0] > here[0]) {
+      p = next;
+      here = there;
+      step *= 1.2;
+    } else step *= 0.5;
+  }
+  return here[0];
 }

@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { linkOfNow } from './helpers';
 
 test.use({ viewport: { width: 800, height: 450 } });
 
@@ -30,7 +31,7 @@ test('the analysis panel plots the spectrum from a worker and follows the slider
 });
 
 test('the analysis follows Worley\'s own controls: the slice it analyses is the planet\'s noise', async ({ page }) => {
-  await page.goto('?t=1&cloud.enabled=false&planet.detail=16&planet.basis=worley');
+  await page.goto(linkOfNow('?t=1&cloud.enabled=false&planet.detail=16&planet.basis=worley'));
   const requested = () => shown(page).evaluate((el) => JSON.parse(el.dataset.shown ?? '{}') as Record<string, unknown>);
   await expect(shown(page)).toHaveAttribute('data-shown', /worley/);
   const before = await shown(page).locator('.stats').textContent();
@@ -43,7 +44,7 @@ test('the analysis follows Worley\'s own controls: the slice it analyses is the 
 
 test('for Gabor noise the panel shows its band: the spectrum peaks at F0 times the frequency', async ({ page }) => {
   for (const f0 of [2, 4]) {
-    await page.goto(`?t=1&cloud.enabled=false&planet.detail=16&planet.basis=gabor&planet.octaves=1&planet.frequency=2&planet.gaborFrequency=${f0}&planet.bandwidth=1.5&planet.impulses=16`);
+    await page.goto(linkOfNow(`?t=1&cloud.enabled=false&planet.detail=16&planet.basis=gabor&planet.octaves=1&planet.frequency=2&planet.gaborFrequency=${f0}&planet.bandwidth=1.5&planet.impulses=16`));
     await expect(shown(page)).toHaveAttribute('data-shown', /gabor/);
     const peak = Number(await shown(page).getAttribute('data-peak'));
     // The slice is 2 units across: rings are half a cycle a unit apart.

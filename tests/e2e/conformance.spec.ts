@@ -7,6 +7,7 @@ import { simplexNoise3 } from '../../src/noise/simplex';
 import { WORLEY_DISTANCES, WORLEY_RETURNS, worleyDistance3 } from '../../src/noise/worley';
 import { INTERPOLATIONS, valueNoise2, valueNoise3 } from '../../src/noise/value';
 import type { SampleFunction, SampleOptions } from '../../src/sampler';
+import { bandedCoverage } from '../../src/cloud/climate';
 import { openApp } from './helpers';
 
 /**
@@ -238,6 +239,28 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     // mediump (binary16): numbers that large are 32 apart, so fract() leaves nothing.
     expect(dMedium).toBeLessThan(20);
     expect(maxError(lattice, medium, (x, y) => sineHash(x, y)).max).toBeGreaterThan(0.5);
+  });
+
+  // The layer's coverage by latitude: climate.glsl's lookup, as the march reads it, against the
+  // table's interpolation in climate.ts (bandedCoverage, at a coverage of 0.5 so nothing caps it).
+  test('the climate bands: climate.glsl interpolates the table as bandedCoverage does, at 2000 latitudes', async ({ page }) => {
+    const latitudes = Array.from({ length: 2000 }, (_, i) => -90 + (180 * (i + 0.5)) / 2000);
+    // Points at each latitude, at radii and longitudes that vary: only the latitude may count.
+    const p = new Float32Array(latitudes.flatMap((lat, i) => {
+      const phi = (lat * Math.PI) / 180, lon = i * 2.39996, r = 1 + 0.1 * (i % 7);
+      return [r * Math.cos(phi) * Math.cos(lon), r * Math.sin(phi), r * Math.cos(phi) * Math.sin(lon)];
+    }));
+    const got = await gpu(page, 'climate', p);
+    let worst = 0, at = 0;
+    got.forEach((v, i) => {
+      const [x, y, z] = [p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!];
+      // The latitude the GPU sees: its float32 point's.
+      const lat = (Math.asin(y / Math.hypot(x, y, z)) * 180) / Math.PI;
+      const e = Math.abs(v - bandedCoverage(0.5, 1, lat) / 0.5);
+      if (e > worst) (worst = e), (at = lat);
+    });
+    // float32's asin and degrees at the poles' steep end: a few 10⁻⁶ of a multiplier of about 1.
+    expect(worst, `worst at ${at.toFixed(3)}°`).toBeLessThan(1e-4);
   });
 
   test('bad requests are refused with a clear error', async ({ page }) => {

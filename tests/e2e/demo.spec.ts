@@ -137,6 +137,24 @@ test('named looks are saved in localStorage, load back, and a corrupt store is i
   await controller(page, 'Share & save', 'Load look').locator('button').click();
   expect(await page.evaluate(() => [window.noiseLab!.params.cloud.sunlight, window.noiseLab!.params.planet.frequency])).toEqual([1, 3.3]);
 
+  // A look saved before Amplitude was normalised (no Heights): it keeps the rule it was saved with,
+  // and a look saved since keeps its own.
+  expect(await page.evaluate(() => JSON.parse(localStorage.getItem('noise-lab:presets')!).tall.folders.Planet.controllers.Heights)).toBe('normalised');
+  await page.evaluate(() => {
+    const looks = JSON.parse(localStorage.getItem('noise-lab:presets')!);
+    looks.old = JSON.parse(JSON.stringify(looks.tall));
+    delete looks.old.folders.Planet.controllers.Heights;
+    localStorage.setItem('noise-lab:presets', JSON.stringify(looks));
+  });
+  await openApp(page, '?t=1', { panel: true });
+  await folder(page, 'Share & save').locator('.lil-title').first().click();
+  await controller(page, 'Share & save', 'Saved looks').locator('select').selectOption('old');
+  await controller(page, 'Share & save', 'Load look').locator('button').click();
+  expect(await page.evaluate(() => window.noiseLab!.params.planet.heights)).toBe('as it comes');
+  await controller(page, 'Share & save', 'Saved looks').locator('select').selectOption('tall');
+  await controller(page, 'Share & save', 'Load look').locator('button').click();
+  expect(await page.evaluate(() => window.noiseLab!.params.planet.heights)).toBe('normalised');
+
   // A corrupt entry beside a good one, then a store that is not JSON at all.
   const warnings: string[] = [];
   page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));

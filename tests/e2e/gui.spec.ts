@@ -13,7 +13,7 @@ const shown = (page: Page, title: string): Promise<string[]> => folder(page, tit
 test('the panel shows the controls that apply: a basis\'s own options only while it is chosen', async ({ page }) => {
   await openApp(page, '?t=1', { panel: true });
   const expected: Record<string, string[]> = {
-    Planet: ['Show planet', 'Detail', ...noise(), 'Amplitude', 'Sea level', 'Palette'],
+    Planet: ['Show planet', 'Detail', ...noise(), 'Amplitude', 'Heights', 'Sea level', 'Palette'],
     Cloud: ['Show cloud', 'Shape', 'Quality', 'Temporal reuse', 'Reuse cycle', 'Noise source', ...noise(), 'Density', 'Coverage', 'Profile (stratus–cumulus)', 'Erosion', 'Erosion frequency', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
     Light: ['Azimuth', 'Elevation'],
     Animation: ['Speed', 'Loop (s, 0 off)', 'Pause'],
@@ -26,11 +26,11 @@ test('the panel shows the controls that apply: a basis\'s own options only while
 
   for (const basis of ['value', 'worley', 'gabor', 'simplex', 'perlin']) {
     await page.evaluate((b) => window.noiseLab!.set('planet.basis', b), basis);
-    expect(await shown(page, 'Planet'), basis).toEqual(['Show planet', 'Detail', ...noise(basis), 'Amplitude', 'Sea level', 'Palette']);
+    expect(await shown(page, 'Planet'), basis).toEqual(['Show planet', 'Detail', ...noise(basis), 'Amplitude', 'Heights', 'Sea level', 'Palette']);
   }
   // Gabor's orientation is for kernels that share one; the sea is the terrain palette's.
   await page.evaluate(() => ['planet.basis=gabor', 'planet.gaborDirections=anisotropic', 'planet.palette=lunar'].forEach((kv) => window.noiseLab!.set(kv.split('=')[0]!, kv.split('=')[1]!)));
-  expect(await shown(page, 'Planet')).toEqual(['Show planet', 'Detail', 'Basis', 'Gabor: directions', 'Gabor: F0 (cycles a cell)', 'Gabor: orientation (°)', 'Gabor: bandwidth', 'Gabor: impulses a cell', ...noise().slice(1), 'Amplitude', 'Palette']);
+  expect(await shown(page, 'Planet')).toEqual(['Show planet', 'Detail', 'Basis', 'Gabor: directions', 'Gabor: F0 (cycles a cell)', 'Gabor: orientation (°)', 'Gabor: bandwidth', 'Gabor: impulses a cell', ...noise().slice(1), 'Amplitude', 'Heights', 'Palette']);
   // Simplex does not tile, so the cloud cannot bake it: Noise source goes, and the cloud computes it.
   await page.evaluate(() => window.noiseLab!.set('cloud.basis', 'simplex'));
   await expect(controller(page, 'Cloud', 'Noise source')).toBeHidden();

@@ -35,11 +35,21 @@ export const frameCount = (page: Page): Promise<number> =>
   page.evaluate(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame ?? 0));
 
 /**
+ * A query as the app writes links now: one that sets the planet says its version (src/url.ts),
+ * or it would open as a link made before Amplitude was normalised.
+ */
+export const linkOfNow = (query: string): string => {
+  const [search, hash = ''] = query.split(/(?=#)/);
+  if (!/(^|[?&])planet\./.test(search!) || /(^|[?&])v=/.test(search!)) return query;
+  return `${search!.startsWith('?') ? `?v=2&${search!.slice(1)}` : `${search}&v=2`}${hash}`;
+};
+
+/**
  * Open the app and wait until it has drawn a frame. Narrow screens (the tests' 320×200 among
  * them) start with the panel closed: `panel: true` opens it, for tests that use its controls.
  */
 export async function openApp(page: Page, query = '?t=1', { panel = false } = {}): Promise<void> {
-  await page.goto(query);
+  await page.goto(linkOfNow(query));
   await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
   if (panel) await openPanel(page);
 }

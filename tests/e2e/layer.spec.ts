@@ -192,18 +192,22 @@ test('the layer\'s far side: rays that pass below the base beside the planet go 
 
 // Overcast (coverage 1, no erosion, dense), so every ray that crosses the deck finds cloud; the
 // terrain from the planet's own noise (sample('planet')) at points over the sphere, displaced as
-// the planet is (r = 1 + Amplitude × h).
+// the planet is (r = 1 + Amplitude × (h − centre) × scale, its uHeightFrame).
+/** The share of the ground below the deck that must be under its cloud: measured 0.87 (simplex) to 0.97 (value). */
+const LOW_UNDER_CLOUD = 0.8;
+
 test('for each basis and return, peaks that rise through the deck have no cloud on them and the ground below it is under cloud; the top stays above the base', async ({ page }) => {
-  const A = 0.3;
-  // The cosine palette has no flat sea, so the ground is where 1 + Amplitude × h puts it.
+  const A = 0.15;
+  // The cosine palette has no flat sea, so the ground is where the rule puts it.
   await openApp(page, `${WEATHER}&planet.amplitude=${A}&planet.palette=cosine&cloud.coverage=1&cloud.bands=0&cloud.erosion=0&cloud.density=100`);
   const { top, base } = await page.evaluate(() => window.noiseLab!.app.cloud.volume as { base: number; top: number });
   // Even points over the whole planet.
   const dirs = Float32Array.from(fibonacciSphere(12000));
-  // Each basis and Worley's returns: their terrain reaches from h −0.45 to 0.51 (Perlin) to
-  // 0.24 to 1.92 (f2) on the sphere, so each has its own peaks and low ground (README's table).
-  const bases = [{ 'planet.basis': 'perlin' }, { 'planet.basis': 'simplex' }, { 'planet.basis': 'value' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f1' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }];
-  let peaksSeen = 0, lowSeen = 0;
+  // Each basis and Worley's returns. Amplitude normalised, each reaches 1 ± A (Worley's about its
+  // median), so each has peaks above the deck and ground below it, and each is checked for both.
+  // Gabor's planet takes a minute to bake here; ridged and turbulence rise from the sphere and
+  // have no ground below the deck's base (1 + A · 0.24 at the least, README's table).
+  const bases = [{ 'planet.basis': 'perlin' }, { 'planet.basis': 'simplex' }, { 'planet.basis': 'value' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f1' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan' }];
   for (const basis of bases) {
     await page.evaluate((v) => Object.entries(v).forEach(([k, x]) => window.noiseLab!.set(k, x)), basis);
     const h = await page.evaluate(async (d) => Array.from(await window.noiseLab!.sample('planet', Float32Array.from(d))), Array.from(dirs));
@@ -214,11 +218,12 @@ test('for each basis and return, peaks that rise through the deck have no cloud 
     const seen = await page.evaluate(([d, heights, amplitude, w, hh]) => {
       const { app } = window.noiseLab!;
       const planet = app.planet.mesh;
+      const [centre, scale] = planet.material.uniforms.uHeightFrame!.value as number[];
       planet.updateMatrixWorld();
       app.camera.updateMatrixWorld();
       const out: [number, number, number][] = [];
       for (let i = 0; i < heights!.length; i++) {
-        const r = 1 + amplitude! * heights![i]!;
+        const r = 1 + amplitude! * (heights![i]! - centre!) * scale!;
         const p = app.camera.position.clone().set(d![i * 3]!, d![i * 3 + 1]!, d![i * 3 + 2]!).multiplyScalar(r).applyMatrix4(planet.matrixWorld);
         const toCamera = app.camera.position.clone().sub(p).normalize();
         if (toCamera.dot(p.clone().normalize()) < 0.4) continue;
@@ -236,16 +241,13 @@ test('for each basis and return, peaks that rise through the deck have no cloud 
     }
     const name = Object.values(basis).join(' ');
     console.log(`${name}, deck ${base}–${top}: ${peaks.length} peaks above it, ${peaks.filter((a) => a < 25).length} clear; ${low.length} low points, ${low.filter((a) => a > 150).length} under cloud`);
-    expect(peaks.length + low.length, name).toBeGreaterThan(200);
-    if (peaks.length > 20) expect(peaks.filter((a) => a < 25).length, name).toBeGreaterThan(0.9 * peaks.length);
-    // Measured 0.80 (simplex) to 0.92 (Perlin): a low point facing the camera may still lie behind a
-    // nearer hill that stands out of the deck, or share a half-resolution texel with one.
-    if (low.length > 100) expect(low.filter((a) => a > 150).length, name).toBeGreaterThan(0.75 * low.length);
-    if (peaks.length > 20) peaksSeen++;
-    if (low.length > 100) lowSeen++;
+    expect(peaks.length, `${name}: peaks above the deck`).toBeGreaterThan(20);
+    expect(low.length, `${name}: ground below the deck`).toBeGreaterThan(100);
+    expect(peaks.filter((a) => a < 25).length, name).toBeGreaterThan(0.9 * peaks.length);
+    // A low point facing the camera may still lie behind a nearer hill that stands out of the
+    // deck, or share a half-resolution texel with one.
+    expect(low.filter((a) => a > 150).length, name).toBeGreaterThan(LOW_UNDER_CLOUD * low.length);
   }
-  expect(peaksSeen).toBeGreaterThanOrEqual(4);
-  expect(lowSeen).toBeGreaterThanOrEqual(4);
 
   // The top stays above the base whatever the controls say, and the controls keep what was typed.
   await page.evaluate(() => (window.noiseLab!.set('cloud.layerBase', 1.1), window.noiseLab!.set('cloud.layerTop', 1.05)));

@@ -117,9 +117,9 @@ test('at the schema\'s extreme corners the planet stays a body: solid to the cor
   for (const corner of corners) {
     const { mask, width, centre, radius, core: coreRadius } = await planetMask(page, `planet.amplitude=0.5&planet.detail=64&${corner}`);
     const [cx, cy] = centre as [number, number];
-    // Perlin fBm, normalised, stays within 1.05: the surface within 1 ± 0.5 · 1.05 of the centre.
+    // Amplitude is the largest displacement (within the 10% its measure allows): the surface within 1 ± 0.5 · 1.1.
     expect(coreRadius).toBeGreaterThan(0.2);
-    const outer = radius(1 + 0.5 * 1.05) + 2, core = radius(coreRadius) * 0.9;
+    const outer = radius(1 + 0.5 * 1.1) + 2, core = radius(coreRadius) * 0.9;
     let outside = 0, holes = 0, drawn = 0;
     mask.forEach((m, i) => {
       const r = Math.hypot((i % width) + 0.5 - cx, Math.floor(i / width) + 0.5 - cy);
@@ -141,11 +141,16 @@ test('at the schema\'s extreme corners the planet stays a body: solid to the cor
   expect(holes).toBe(0);
 });
 
-// Amplitude scales the fractal as it comes (README: r = 1 + Amplitude × h): the silhouette is
-// where the displaced surface's points project furthest out, so it is measured against points
-// displaced by that rule from the planet's own noise (sample('planet')), for each basis and the
-// Worley returns whose h reaches furthest (1.92) and least far (0.14) on the sphere.
-test('the displaced radius is 1 + Amplitude × h: each basis\'s silhouette lies where its displaced points project', async ({ page }) => {
+/** How far another basis's outline may lie from Perlin's, as a share of its mean radius on screen: measured
+ * within 4% normalised (value noise's the furthest), against 34% and 13% as they come. */
+const SIZE_SPREAD = 0.05;
+
+// Amplitude is the largest displacement (README: r = 1 + Amplitude × (h − centre) / reach): the
+// silhouette is where the displaced surface's points project furthest out, so it is measured
+// against points displaced by that rule from the planet's own noise (sample('planet')) and its
+// frame (uHeightFrame), for each basis and the Worley returns whose h reaches furthest (1.92) and
+// least far (0.14) on the sphere; then the last of them as it comes (r = 1 + Amplitude × h).
+test('the displaced radius follows Amplitude\'s rule: each basis\'s silhouette lies where its displaced points project, and every basis makes a planet of one size', async ({ page }) => {
   await openApp(page, '?t=1&view.autoRotate=false&cloud.enabled=false&planet.palette=cosine&planet.detail=96');
   await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(1)));
   const empty = await shoot(page);
@@ -153,12 +158,18 @@ test('the displaced radius is 1 + Amplitude × h: each basis\'s silhouette lies 
   const [centre] = await toScreen(page, [[0, 0, 0]]);
   const mean: Record<string, number> = {};
   // Gabor's planet takes a minute to bake here: amplitude.test.ts has its range on the float64 twin.
-  const cases = [['perlin', {}], ['simplex', { 'planet.basis': 'simplex' }], ['value', { 'planet.basis': 'value' }], ['worley f2 manhattan', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan' }], ['worley f2-f1', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }]] as const;
+  const cases = [
+    ['perlin', {}], ['simplex', { 'planet.basis': 'simplex' }], ['value', { 'planet.basis': 'value' }],
+    ['worley f2 manhattan', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan' }],
+    ['worley f2-f1', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1', 'planet.distance': 'euclidean' }],
+    ['worley f2 manhattan, as it comes', { 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan', 'planet.heights': 'as it comes', 'planet.amplitude': 0.24 }],
+    ['worley f2-f1, as it comes', { 'planet.worleyReturn': 'f2-f1', 'planet.distance': 'euclidean', 'planet.heights': 'as it comes', 'planet.amplitude': 0.24 }],
+  ] as const;
   for (const [name, values] of cases) {
     await page.evaluate(async (v) => {
       for (const [k, x] of Object.entries(v)) window.noiseLab!.set(k, x);
       await window.noiseLab!.renderAt(1);
-    }, values as Record<string, string>);
+    }, values as Record<string, string | number>);
     const planet = differenceMask(await shoot(page), empty, 3);
     // Directions near the limb at 480 angles round it, about the tangent,
     // displaced by the rule and projected: in each of 48 sectors the furthest out is where the
@@ -182,10 +193,11 @@ test('the displaced radius is 1 + Amplitude × h: each basis\'s silhouette lies 
       }
       const h = await window.noiseLab!.sample('planet', new Float32Array(dirs));
       const amplitude = window.noiseLab!.params.planet.amplitude as number;
+      const [c, scale] = mesh.material.uniforms.uHeightFrame!.value as number[];
       const rect = app.canvas.getBoundingClientRect();
       return dirs.map((_, k) => k).filter((k) => k % 3 === 0).map((k3) => {
         const k = k3 / 3;
-        const s = app.camera.position.clone().set(dirs[k3]!, dirs[k3 + 1]!, dirs[k3 + 2]!).multiplyScalar(1 + amplitude * h[k]!).applyMatrix4(mesh.matrixWorld).project(app.camera);
+        const s = app.camera.position.clone().set(dirs[k3]!, dirs[k3 + 1]!, dirs[k3 + 2]!).multiplyScalar(1 + amplitude * (h[k]! - c!) * scale!).applyMatrix4(mesh.matrixWorld).project(app.camera);
         return [((s.x + 1) / 2) * rect.width, ((1 - s.y) / 2) * rect.height] as [number, number];
       });
     });
@@ -206,7 +218,61 @@ test('the displaced radius is 1 + Amplitude × h: each basis\'s silhouette lies 
     expect(errors[errors.length >> 1], name).toBeLessThan(1);
     expect(errors[Math.floor(0.9 * errors.length)], name).toBeLessThan(2);
   }
-  // As the README's table says: Worley f2 (manhattan) swells the planet, f2 − f1 sinks it.
-  expect(mean['worley f2 manhattan']! / mean.perlin!).toBeGreaterThan(1.2);
-  expect(mean['worley f2-f1']! / mean.perlin!).toBeLessThan(0.98);
+  // Normalised, every basis's outline lies within SIZE_SPREAD of Perlin's; as it comes, Worley f2
+  // (manhattan) swells the planet and f2 − f1 sinks it, as the README's table says.
+  for (const name of ['simplex', 'value', 'worley f2 manhattan', 'worley f2-f1']) expect(Math.abs(mean[name]! / mean.perlin! - 1), name).toBeLessThan(SIZE_SPREAD);
+  expect(mean['worley f2 manhattan, as it comes']! / mean.perlin!).toBeGreaterThan(1.2);
+  expect(mean['worley f2-f1, as it comes']! / mean.perlin!).toBeLessThan(0.98);
+});
+
+/** The furthest planet pixel from the planet's centre in each of `sectors` sectors round it. */
+function outline(mask: Uint8Array, width: number, centre: { x: number; y: number }, sectors = 96): number[] {
+  const out = new Array<number>(sectors).fill(0);
+  for (let i = 0; i < mask.length; i++) {
+    if (!mask[i]) continue;
+    const x = (i % width) + 0.5 - centre.x, y = Math.floor(i / width) + 0.5 - centre.y;
+    const k = Math.floor(((Math.atan2(y, x) + Math.PI) / (2 * Math.PI)) * sectors) % sectors;
+    out[k] = Math.max(out[k]!, Math.hypot(x, y));
+  }
+  return out;
+}
+
+test.describe('at 1280×720', () => {
+  test.use({ viewport: { width: 1280, height: 720 } });
+
+  // Normalising Amplitude keeps the default picture: Perlin fBm at the default 0.123 lies where
+  // r = 1 + 0.24 × h put it. A link made before (no v, setting the planet) opens as it was made.
+  test('the default planet keeps its outline within a pixel, and a link made before keeps its own', async ({ page }) => {
+    const still = '?t=1&view.autoRotate=false&cloud.enabled=false&planet.palette=cosine';
+    const planetOf = async (query: string) => {
+      await page.goto(query);
+      await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
+      await page.evaluate(() => window.noiseLab!.renderAt(1));
+      const on = await shoot(page);
+      await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(1)));
+      const mask = differenceMask(on, await shoot(page), 3);
+      const [centre] = await toScreen(page, [[0, 0, 0]]);
+      return { on, mask, width: on.width, centre: centre!, params: await page.evaluate(() => ({ ...window.noiseLab!.params.planet })) };
+    };
+    const now = await planetOf(still);
+    const before = await planetOf(`${still}&v=2&planet.heights=as%20it%20comes&planet.amplitude=0.24`);
+    expect(now.params.heights).toBe('normalised');
+    const a = outline(now.mask, now.width, now.centre), b = outline(before.mask, before.width, before.centre);
+    const mean = a.reduce((s, r) => s + r, 0) / a.length;
+    console.log(`default planet: ${mean.toFixed(1)} px in radius; outline ${Math.max(...a.map((r, k) => Math.abs(r - b[k]!))).toFixed(2)} px from 0.24 × h at most`);
+    expect(mean).toBeGreaterThan(200);
+    for (let k = 0; k < a.length; k++) expect(Math.abs(a[k]! - b[k]!), `sector ${k}`).toBeLessThanOrEqual(1);
+    // And the lit surface with it: the normals follow the same displacement.
+    const shaded = diffFraction(now.on, before.on, 2);
+    console.log(`default planet: ${(100 * shaded).toFixed(3)}% of pixels differ from 0.24 × h by more than 2 levels`);
+    expect(shaded).toBeLessThan(0.001);
+
+    // A Worley link made before normalising: as it was drawn then, the planet swollen past 1.2 ×.
+    const old = await planetOf(`${still}&planet.basis=worley&planet.worleyReturn=f2&planet.distance=manhattan`);
+    expect([old.params.heights, old.params.amplitude]).toEqual(['as it comes', 0.24]);
+    const explicit = await planetOf(`${still}&v=2&planet.basis=worley&planet.worleyReturn=f2&planet.distance=manhattan&planet.heights=as%20it%20comes&planet.amplitude=0.24`);
+    expect(diffFraction(old.on, explicit.on, 0)).toBe(0);
+    const swollen = outline(old.mask, old.width, old.centre);
+    expect(swollen.reduce((s, r) => s + r, 0) / swollen.length / mean).toBeGreaterThan(1.2);
+  });
 });

@@ -56,9 +56,17 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   expect(md).toMatch(/\| Continuity \| .* \| ✗ C1 \| C2 \|/);
   expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(9);
 
-  // Collapsed, it waits; opened again, it measures what changed meanwhile.
-  await page.locator('#analysis summary').click();
-  await page.evaluate(() => window.noiseLab!.set('planet.interpolation', 'quintic'));
+  // Collapsed, it waits; opened again, it measures what changed meanwhile. The change comes in the
+  // same task as the collapse, before the details' toggle event (a task later) hides the view.
+  const toggled = await page.evaluate(() => {
+    const details = document.querySelector('#analysis summary')!.parentElement as HTMLDetailsElement;
+    let fired = false;
+    details.addEventListener('toggle', () => (fired = true), { once: true });
+    details.open = false;
+    window.noiseLab!.set('planet.interpolation', 'quintic');
+    return fired;
+  });
+  expect(toggled, 'the change came before the toggle event').toBe(false);
   await page.waitForTimeout(1000);
   await expect(report(page)).toHaveAttribute('data-state', 'shown');
   await expect(report(page)).toHaveAttribute('data-shown', /value \(cosine\)/);

@@ -1,16 +1,33 @@
 // The first load's budget (issue 29): the entry chunk the page loads first, gzipped as the issue
 // measures it (gzip -9), and what it leaves to later chunks. Builds the app in memory.
 import { gzipSync } from 'node:zlib';
-import { build, type Rollup } from 'vite';
+import { readFileSync } from 'node:fs';
+import { build, type Logger, type Rollup } from 'vite';
 import { describe, expect, it } from 'vitest';
 
 /** The main chunk's budget, gzipped: 200 KiB. */
 const MAIN_BUDGET = 200 * 1024;
 
-async function bundle(): Promise<Rollup.OutputChunk[]> {
-  const result = await build({ logLevel: 'silent', build: { write: false } });
-  const outputs = (Array.isArray(result) ? result : [result]) as Rollup.RollupOutput[];
-  return outputs.flatMap((o) => o.output.filter((c): c is Rollup.OutputChunk => c.type === 'chunk'));
+/** The build's warnings, kept instead of printed: a plugin that stops matching says so there. */
+const warnings: string[] = [];
+const quiet = (): void => {};
+const logger: Logger = {
+  info: quiet,
+  warn: (msg) => void warnings.push(msg),
+  warnOnce: (msg) => void warnings.push(msg),
+  error: (msg) => void warnings.push(msg),
+  clearScreen: quiet,
+  hasErrorLogged: () => false,
+  hasWarned: false,
+};
+
+let built: Promise<Rollup.OutputChunk[]> | null = null;
+function bundle(): Promise<Rollup.OutputChunk[]> {
+  built ??= build({ logLevel: 'warn', customLogger: logger, build: { write: false } }).then((result) => {
+    const outputs = (Array.isArray(result) ? result : [result]) as Rollup.RollupOutput[];
+    return outputs.flatMap((o) => o.output.filter((c): c is Rollup.OutputChunk => c.type === 'chunk'));
+  });
+  return built;
 }
 
 /** The chunks the page loads before anything asks for more: the entry and what it imports statically. */
@@ -44,5 +61,16 @@ describe('the first load', () => {
     }
     // A link's code compiles at boot: the custom basis itself is in the first load.
     expect(holds(first, /\/src\/custom\/index\.ts$/)).toBe(true);
+  }, 60_000);
+
+  it('leaves lil-gui\'s inline stylesheet out (the CSP loads its file instead), and the build warns of nothing', async () => {
+    const chunks = await bundle();
+    // The stylesheet's first rule, as lil-gui's own module has it.
+    const esm = readFileSync('node_modules/lil-gui/dist/lil-gui.esm.js', 'utf8');
+    const rule = /\bvar stylesheet = `([^`]{40})/.exec(esm)?.[1];
+    expect(rule, 'lil-gui still inlines a stylesheet').toBeDefined();
+    expect(chunks.some((c) => c.code.includes(rule!)), 'lil-gui\'s stylesheet is in the bundle').toBe(false);
+    // vite.config.ts's plugins warn where they no longer find what they strip.
+    expect(warnings).toEqual([]);
   }, 60_000);
 });

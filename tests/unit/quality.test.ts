@@ -34,7 +34,8 @@ describe('quality levels', () => {
   });
 
   it('Ultra draws the cloud at the canvas\'s resolution with its noise computed; Noise source applies to the half-resolution levels and Auto', () => {
-    expect(LEVELS.ultra).toMatchObject({ scale: 1, computed: true, plain: false });
+    // Every field: its light rays keep every octave (High and below drop 2), and its march adapts its steps.
+    expect(LEVELS.ultra).toEqual({ scale: 1, steps: 96, lightSteps: 8, lightOctaveDrop: 0, adaptive: true, computed: true, plain: false });
     for (const l of ['low', 'medium', 'high'] as const) expect(LEVELS[l].scale).toBe(0.5);
     expect(QUALITIES.filter(mayBake)).toEqual(['auto', 'low', 'medium', 'high']);
   });
@@ -144,6 +145,25 @@ describe('AutoQuality', () => {
     const auto = auto16('high');
     expect(run(auto, 2, 1200, { now: 0 })).toEqual([]);
     expect(auto.level).toBe('high');
+  });
+
+  it('climbs to Ultra only where most of a window was GPU-timed: 3 or 6 of 12 frames at 1 ms are not enough, 7 are', () => {
+    /** `windows` windows of 12 frames at 60 Hz, the first `timed` of each with a GPU time of 1 ms. */
+    const feed = (auto: AutoQuality, timed: number, windows: number): string[] => {
+      const seen: string[] = [];
+      for (let w = 0, now = 0; w < windows; w++) for (let i = 0; i < 12; i++) {
+        now += 1000 / 60;
+        if (auto.observe({ intervalMs: 1000 / 60, gpuMs: i < timed ? 1 : null }, now)) seen.push(auto.level);
+      }
+      return seen;
+    };
+    for (const timed of [3, 6]) {
+      const few = auto16('high');
+      expect(feed(few, timed, 20), `${timed} of 12`).toEqual([]);
+      expect(few.level).toBe('high');
+    }
+    const most = auto16('high');
+    expect(feed(most, 7, 20)).toEqual(['ultra']);
   });
 });
 

@@ -308,7 +308,10 @@ describe('tiling', () => {
     const s: Settings = { ...six, frequency: 1.5, period: 8, tile: true };
     const p = plan(s, true);
     const tf = twin(s);
+    // A seam along each axis alone: y, then z (the last of the three shifts), then x.
     expect(tiling(at(p.tiles, (x, y, z) => tf(x, y + 0.05 * Math.sin(y), z)), 0, p.shift).verdict).toBe('seams');
+    expect(tiling(at(p.tiles, (x, y, z) => tf(x, y, z + 0.05 * Math.sin(z))), 0, p.shift).verdict).toBe('seams');
+    expect(tiling(at(p.tiles, (x, y, z) => tf(x + 0.05 * Math.sin(x), y, z)), 0, p.shift).verdict).toBe('seams');
     // 0.0003 × the shift of 16/3 units.
     const slight = tiling(at(p.tiles, (x, y, z) => tf(x, y, z) + 0.0003 * x), 0, p.shift);
     expect(slight.largest).toBeCloseTo(0.0016, 4);
@@ -387,7 +390,7 @@ describe('the report', () => {
     expect(row(table, 'Continuity').verdict).toBe('discontinuous');
     const iso = row(table, 'Isotropy');
     expect(iso.verdict).toMatch(/^axis-aligned: z lacks power/);
-    expect(iso.meets).toBe(false);
+    expect([iso.reference, iso.meets]).toEqual(['isotropic', false]);
     const tiles = row(table, 'Tiling');
     expect([tiles.verdict, tiles.meets]).toEqual(['tiles', true]);
   });
@@ -397,5 +400,31 @@ describe('the report', () => {
     expect(md).toMatch(/\| Continuity \| [^|]+ \| ✗ C0 \| C2 \|/);
     expect(md).toMatch(/\| Range \| [^|]+ \| ✓ inside \| inside \|/);
     expect(markdown({ source: 'planet', noise: 'perlin', rows: [{ ...linear[0]!, figure: 'a | b' }] })).toContain('| a \\| b |');
+  });
+
+  it('judges a broadband noise\'s Band and a seaming Period\'s Tiling against Improved Noise\'s, not their own', () => {
+    const s: Settings = { ...six, frequency: 1.5, period: 8, tile: true };
+    const p = plan(s, true);
+    const tiled = tiling(at(p.tiles, twin(s)), 0, p.shift);
+    const seams = tiling(at(p.tiles, twin({ ...s, period: 0, tile: true })), 0, p.shift);
+    const broadband = band(at(P.band, white), at(P.slope, twin({ ...six })), six);
+    const table = rows({ ...card({ ...m, band: broadband, tiling: seams }), reference: { ...m, tiling: tiled } });
+    expect(judged(row(table, 'Band'))).toEqual(['broadband', 'band-limited', false]);
+    expect(judged(row(table, 'Tiling'))).toEqual(['seams', 'tiles', false]);
+    // And the other way round: a band-limited noise against a broadband reference still meets it.
+    const flipped = rows({ ...card({ ...m, tiling: tiled }), reference: { ...m, band: broadband, tiling: seams } });
+    expect(judged(row(flipped, 'Band'))).toEqual(['band-limited', 'broadband', true]);
+    expect(judged(row(flipped, 'Tiling'))).toEqual(['tiles', 'seams', true]);
+  });
+
+  it('says a cost it could not measure, rather than a negative one that reads as met', () => {
+    const none = row(rows(card(m, { ...cost, nsPerSample: -12, ratio: -0.06 })), 'Cost');
+    expect([none.verdict, none.meets]).toEqual(['not measured', null]);
+    expect(none.figure).toBe('not measured: 5 evaluations a point ran no slower than 1');
+    expect(none.reference).toBe('200 ns');
+    const zero = row(rows(card(m, { ...cost, nsPerSample: 0, ratio: 0 })), 'Cost');
+    expect(zero.meets).toBeNull();
+    const noReference = row(rows(card(m, { ...cost, reference: -3, ratio: -100 })), 'Cost');
+    expect([noReference.verdict, noReference.reference, noReference.meets]).toEqual(['not measured', 'not measured', null]);
   });
 });

@@ -1,9 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { parseQuery } from '../../src/url';
+import { LINK_VERSION, parseQuery, toQuery } from '../../src/url';
+import { defaults } from '../../src/params';
+import { AMPLITUDE_AS_IT_CAME } from '../../src/presets';
+import { encodeCode } from '../../src/custom/codec';
 
 describe('parseQuery', () => {
   it('sets any schema parameter', () => {
-    const s = parseQuery('?planet.octaves=6&cloud.persistence=0.6&view.wireframe=1&planet.palette=cosine');
+    const s = parseQuery('?v=2&planet.octaves=6&cloud.persistence=0.6&view.wireframe=1&planet.palette=cosine');
     expect(Object.fromEntries(s.values)).toEqual({ 'planet.octaves': 6, 'cloud.persistence': 0.6, 'view.wireframe': true, 'planet.palette': 'cosine' });
     expect(s.warnings).toEqual([]);
     expect(s.frozenTime).toBeNull();
@@ -41,5 +44,50 @@ describe('parseQuery', () => {
     const q = '?' + Array.from({ length: 1000 }, () => 'planet.octaves=3').join('&');
     const s = parseQuery(q);
     expect(s.warnings.some((w) => /more than/.test(w))).toBe(true);
+  });
+
+  it('opens a link made before Amplitude was normalised as it was made: Heights as it comes, and its Amplitude of then', () => {
+    // No v, and a planet control: r = 1 + Amplitude × h, the link's Amplitude or the default of then.
+    const old = parseQuery('?t=1&planet.basis=worley&planet.worleyReturn=f2');
+    expect(old.values.get('planet.heights')).toBe('as it comes');
+    expect(old.values.get('planet.amplitude')).toBe(AMPLITUDE_AS_IT_CAME);
+    expect(AMPLITUDE_AS_IT_CAME).toBe(0.24);
+    expect(parseQuery('?planet.amplitude=0.3&planet.seed=2').values.get('planet.amplitude')).toBe(0.3);
+    // Amplitude alone is the planet's surface too.
+    expect(parseQuery('?planet.amplitude=0.3').values.get('planet.heights')).toBe('as it comes');
+    // Its preset's Amplitude of then, where the link gave none.
+    expect(parseQuery('?preset=Rocky%20moon&planet.seed=4').values.get('planet.amplitude')).toBe(0.12);
+    expect(parseQuery('?preset=Gas%20giant&planet.seed=4').values.get('planet.amplitude')).toBe(0);
+    expect(parseQuery('?preset=Weather&planet.seed=4').values.get('planet.amplitude')).toBe(0.24);
+    expect(old.warnings).toEqual([]);
+  });
+
+  it('leaves a link alone that sets nothing of the planet\'s surface, or says its version', () => {
+    // The code travels in the hash; alone it does not shape the planet (planet.basis=custom does).
+    const code = `#planet.code=${encodeCode('float noise(vec3 p) { return 0.0; }')}`;
+    expect(parseQuery('', code).values.has('planet.code')).toBe(true);
+    for (const q of ['?t=1', '?cloud.density=20', '?preset=Rocky%20moon', '?planet.detail=16&planet.enabled=0&planet.palette=lunar', '?v=2&planet.basis=worley', code]) {
+      const s = parseQuery(q.startsWith('#') ? '' : q, q.startsWith('#') ? q : '');
+      expect(s.values.has('planet.heights'), q).toBe(false);
+      expect(s.values.has('planet.amplitude'), q).toBe(false);
+    }
+    const odd = parseQuery('?v=7&planet.seed=3');
+    expect(odd.values.has('planet.heights')).toBe(false);
+    expect(odd.warnings.join()).toMatch(/v: "7" is not a link version/);
+  });
+
+  it('writes its version into a link that sets the planet, and reads it back as it was', () => {
+    const p = defaults();
+    p.planet.basis = 'worley';
+    p.planet.amplitude = 0.2;
+    const q = toQuery(p);
+    expect(q.startsWith(`?v=${LINK_VERSION}&`)).toBe(true);
+    const back = parseQuery(q);
+    expect(Object.fromEntries(back.values)).toEqual({ 'planet.basis': 'worley', 'planet.amplitude': 0.2 });
+    // A link that leaves the planet at its defaults needs no version.
+    expect(toQuery(defaults())).toBe('');
+    const cloud = defaults();
+    cloud.cloud.density = 20;
+    expect(toQuery(cloud)).toBe('?cloud.density=20');
   });
 });

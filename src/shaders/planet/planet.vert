@@ -11,6 +11,8 @@ uniform int uBakeWidth;
 #include <planet_levels>
 
 uniform float uAmplitude;
+// The height's centre and scale (src/planet-heights.ts): Amplitude is the largest displacement.
+uniform vec2 uHeightFrame;
 uniform int uPalette;
 
 out vec3 vNormal;     // world space
@@ -33,13 +35,14 @@ void main() {
     if (h < sea) { h = sea; g = vec3(0.0); }
   }
 
-  float r = 1.0 + uAmplitude * h;
+  float lift = uAmplitude * uHeightFrame.y;
+  float r = 1.0 + lift * (h - uHeightFrame.x);
   // A floor under the surface (value noise's cubic overshoots its lattice values): however the
   // noise is set, the planet stays a body instead of turning inside out.
   if (r < CORE_RADIUS) { r = CORE_RADIUS; g = vec3(0.0); }
-  // Normal of S(n) = n (1 + A h): (1 + A h) n - A (the tangential part of grad h).
+  // Normal of S(n) = n (1 + L (h - c)): r n - L (the tangential part of grad h).
   vec3 tangential = g - dot(g, n) * n;
-  vec3 objectNormal = normalize(r * n - uAmplitude * tangential);
+  vec3 objectNormal = normalize(r * n - lift * tangential);
 
   vec4 world = modelMatrix * vec4(n * r, 1.0);
   vNormal = normalize(mat3(modelMatrix) * objectNormal);

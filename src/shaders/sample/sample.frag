@@ -4,10 +4,12 @@ precision highp float;
 
 #include <noise_controls>
 #include <noise_gabor>
+#include <cloud_climate>
 
 uniform highp sampler2D uPoints;
 // SAMPLE_FUNCTION: 0 perlin, 1 value 3D, 2 value 2D, 3 fbm, 4 sine hash, 5 integer hash, 6 simplex,
-// 7 worley (the raw distance, not the fractals' 2r - 1), 8 gabor
+// 7 worley (the raw distance, not the fractals' 2r - 1), 8 gabor, 9 the layer's climate bands
+// (climate.glsl's lookup, by p's latitude)
 
 out vec4 fragColor;
 
@@ -42,6 +44,8 @@ float evaluate(vec3 p) {
   return worleyDistance3(p, uSeed);
 #elif SAMPLE_FUNCTION == 8
   return gaborNoise3(p, uSeed);
+#elif SAMPLE_FUNCTION == 9
+  return climateBands(p);
 #else
   return integerHash(int(p.x));
 #endif
