@@ -117,3 +117,155 @@ test.describe('on a phone', () => {
     expect(await page.evaluate(() => window.scrollY)).toBe(0);
   });
 });
+
+/** The boxes of every overlay shown over the canvas: the panel, the analysis view, each open editor. */
+const overlays = (page: Page): Promise<Box[]> =>
+  page.evaluate(() => [...document.querySelectorAll('.lil-gui.lil-root, #analysis, .noise-editor')].filter((el) => !(el as HTMLElement).hidden && el.getClientRects().length > 0).map((el) => {
+    const r = el.getBoundingClientRect();
+    return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+  }));
+
+/** The share of the scene's pixels (planet and cloud) under any of `boxes`. */
+function covered(mask: Uint8Array, width: number, boxes: readonly Box[]): number {
+  let scene = 0, under = 0;
+  mask.forEach((m, i) => {
+    if (!m) return;
+    scene++;
+    const x = (i % width) + 0.5, y = Math.floor(i / width) + 0.5;
+    if (boxes.some((b) => x >= b.left && x < b.right && y >= b.top && y < b.bottom)) under++;
+  });
+  return under / scene;
+}
+
+/** The most of the scene an overlay may cover at a desktop size, with any view open. */
+const MOST_COVERED = 0.02;
+
+// Each view the panel opens, and the report with an editor beside it: the framing keeps the
+// planet and the cloud clear of every overlay, the report a column in the editors' dock.
+for (const [width, height] of [[1280, 720], [1600, 900], [1920, 1080]] as const) {
+  test(`at ${width}×${height}, with the Spectrum, the Report, the code editor or the Report and the editor open, at most 2% of the scene lies under an overlay`, async ({ page }) => {
+    await page.setViewportSize({ width, height });
+    await openApp(page, '?t=2&cloud.quality=low');
+    await expect(page.locator('#analysis')).toHaveAttribute('data-shown', /octaves/);
+    const states: [string, () => Promise<void>][] = [
+      ['spectrum', async () => {}],
+      ['report', async () => {
+        await page.locator('#analysis .view-report').click();
+        await expect(page.locator('#analysis .report')).toHaveAttribute('data-state', 'shown');
+      }],
+      ['report and editor', async () => {
+        await page.evaluate(() => window.noiseLab!.editors.open('planet'));
+        await expect(page.locator('.noise-editor').first()).toBeVisible();
+      }],
+      ['editor', async () => {
+        await page.locator('#analysis .view-spectrum').click();
+        await expect(page.locator('#analysis canvas.spectrum')).toBeVisible();
+      }],
+    ];
+    for (const [name, open] of states) {
+      await open();
+      // The framing follows the overlays' new boxes (a ResizeObserver), then the frame is drawn.
+      await page.waitForTimeout(300);
+      const boxes = await overlays(page);
+      const m = await masks(page);
+      const scene = m.planet.map((p, i) => p | m.cloud[i]!);
+      const share = covered(scene, m.width, boxes);
+      console.log(`${width}×${height}, ${name}: ${boxes.length} overlays, ${(100 * share).toFixed(2)}% of the scene under them, framed at ${(await page.evaluate(() => window.noiseLab!.app.view.framing.scale)).toFixed(2)}`);
+      expect(scene.reduce((a, b) => a + b, 0), name).toBeGreaterThan(20_000);
+      expect(share, `${name}: the scene under an overlay`).toBeLessThanOrEqual(MOST_COVERED);
+      await page.evaluate(() => (window.noiseLab!.set('planet.enabled', true), window.noiseLab!.set('cloud.enabled', true)));
+    }
+  });
+}
+
+/** The box of an element's own text: its first line, where a title is. */
+const textBox = (page: Page, selector: string): Promise<Box> =>
+  page.locator(selector).first().evaluate((el) => {
+    const range = document.createRange();
+    range.selectNodeContents(el);
+    const r = range.getClientRects()[0] ?? el.getBoundingClientRect();
+    return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+  });
+const meet = (a: Box, b: Box): boolean => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+
+// The analysis view's title (its summary: Spectrum's and Report's) never runs under the panel's
+// bar or its folders, open or collapsed, on a phone and a tablet (touch: a finger's taller bar) and
+// a desktop.
+for (const [width, height, finger] of [[390, 844, true], [768, 1024, true], [1280, 720, false]] as const) {
+  test.describe(`at ${width}×${height}${finger ? ', by touch' : ''}`, () => {
+    test.use({ viewport: { width, height }, hasTouch: finger, isMobile: finger, deviceScaleFactor: 1 });
+
+    test('the Spectrum\'s and the Report\'s titles lie clear of the panel', async ({ page }) => {
+      await openApp(page, '?t=2&cloud.quality=low');
+      const analysis = page.locator('#analysis');
+      // A narrow screen starts with the overlays closed: open the analysis view as a user would.
+      if (!(await analysis.evaluate((el) => (el as HTMLDetailsElement).open))) await page.locator('#analysis summary').click();
+      for (const view of ['spectrum', 'report'] as const) {
+        await page.locator(`#analysis .view-${view}`).click();
+        if (view === 'report') await expect(page.locator('#analysis .report')).toHaveAttribute('data-state', 'shown');
+        await page.waitForTimeout(200);
+        const title = await textBox(page, '#analysis summary');
+        const panel = await rectOf(page, '.lil-gui.lil-root');
+        expect(title.right - title.left, `${view}: the title shows`).toBeGreaterThan(40);
+        expect(meet(title, panel), `${view}: title ${JSON.stringify(title)} under the panel ${JSON.stringify(panel)}`).toBe(false);
+      }
+    });
+  });
+}
+
+test.describe('with a finger', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+
+  test('where the pointer is coarse, every control the panel shows is at least 40 px tall', async ({ page }) => {
+    await openApp(page, '?t=2&cloud.quality=low', { panel: true });
+    expect(await page.evaluate(() => matchMedia('(pointer: coarse)').matches)).toBe(true);
+    const heights = await page.locator('.lil-gui .lil-controller').evaluateAll((els) => els.filter((el) => el.getClientRects().length > 0).map((el) => [el.querySelector('.lil-name')?.textContent ?? '', el.getBoundingClientRect().height] as const));
+    expect(heights.length).toBeGreaterThan(20);
+    // To the layout's rounding: a 40 px row can measure 39.9999.
+    for (const [name, h] of heights) expect(Math.round(h), name).toBeGreaterThanOrEqual(40);
+  });
+});
+
+test('with a mouse, the panel keeps its compact rows', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await openApp(page, '?t=2&cloud.quality=low', { panel: true });
+  expect(await page.evaluate(() => matchMedia('(pointer: fine)').matches)).toBe(true);
+  const h = await page.locator('.lil-gui .lil-controller').first().evaluate((el) => el.getBoundingClientRect().height);
+  expect(h).toBeLessThan(30);
+});
+
+test.describe('touch, on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+
+  test('one finger orbits the planet, two pinch to zoom, and a tap on the panel\'s bar opens it', async ({ page }) => {
+    await openApp(page, '?t=2&cloud.quality=low');
+    const cdp = await page.context().newCDPSession(page);
+    const touch = async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: [number, number][]) =>
+      cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+    const camera = () => page.evaluate(() => window.noiseLab!.app.camera.position.toArray());
+    const start = await camera();
+    // One finger across the scene: the camera turns about the planet at the same distance.
+    await touch('touchStart', [[150, 500]]);
+    for (let k = 1; k <= 8; k++) await touch('touchMove', [[150 + 15 * k, 500]]);
+    await touch('touchEnd', []);
+    const turned = await camera();
+    const angle = (p: number[]) => Math.atan2(p[0]!, p[2]!);
+    expect(Math.abs(angle(turned) - angle(start)), 'the orbit turned').toBeGreaterThan(0.2);
+    expect(Math.hypot(...turned)).toBeCloseTo(Math.hypot(...start), 3);
+    // Two fingers apart: nearer. Together again: further.
+    await touch('touchStart', [[160, 450], [230, 520]]);
+    for (let k = 1; k <= 8; k++) await touch('touchMove', [[160 - 8 * k, 450 - 8 * k], [230 + 8 * k, 520 + 8 * k]]);
+    await touch('touchEnd', []);
+    const nearer = Math.hypot(...(await camera()));
+    expect(nearer).toBeLessThan(0.9 * Math.hypot(...turned));
+    await touch('touchStart', [[96, 386], [294, 584]]);
+    for (let k = 1; k <= 8; k++) await touch('touchMove', [[96 + 8 * k, 386 + 8 * k], [294 - 8 * k, 584 - 8 * k]]);
+    await touch('touchEnd', []);
+    expect(Math.hypot(...(await camera()))).toBeGreaterThan(1.05 * nearer);
+    // The panel starts closed on a phone; a tap on its bar opens it.
+    const root = page.locator('.lil-gui.lil-root');
+    await expect(root).toHaveClass(/lil-closed/);
+    await root.locator(':scope > .lil-title').tap();
+    await expect(root).not.toHaveClass(/lil-closed/);
+  });
+});
