@@ -8,20 +8,21 @@ export type HeightRule = (typeof HEIGHT_RULES)[number];
 
 /**
  * How a noise's heights sit on the unit sphere:
- * - `signed`: gradient, value, simplex and Gabor noise, zero-mean by construction: zero on the
- *   sphere, the farther extreme at Amplitude, so the surface spans 1 ± Amplitude;
+ * - `signed`: gradient, value, simplex and Gabor noise, zero-mean by construction, and the user's
+ *   own GLSL, whose zero is where its author put it: zero on the sphere, the farther extreme at
+ *   Amplitude, so the surface spans 1 ± Amplitude (a custom basis written out as a built-in one
+ *   draws the same planet);
  * - `one-signed`: ridged and turbulence, sums of |n|-shaped octaves, never below zero: zero on the
  *   sphere and the highest crest at Amplitude, so the surface spans 1 to 1 + Amplitude;
  * - `centred`: Worley's returns, distances mapped to 2r − 1, whose zero is half a cell's distance
- *   and no middle of theirs (f2 in manhattan lies wholly above it, f2 − f1 mostly below), and the
- *   user's own GLSL, whose range the app cannot know: centred on their median, half the surface
- *   above the sphere, the farther extreme at Amplitude (a constant is then a sphere of radius 1).
+ *   and no middle of theirs (f2 in manhattan lies wholly above it, f2 − f1 mostly below): centred
+ *   on their median, half the surface above the sphere, the farther extreme at Amplitude.
  */
 export type HeightKind = 'signed' | 'one-signed' | 'centred';
 
 export function heightKind(noise: { basis?: string; fractal?: string }): HeightKind {
   if (noise.fractal === 'ridged' || noise.fractal === 'turbulence') return 'one-signed';
-  return noise.basis === 'worley' || noise.basis === 'custom' ? 'centred' : 'signed';
+  return noise.basis === 'worley' ? 'centred' : 'signed';
 }
 
 /**

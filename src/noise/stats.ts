@@ -66,7 +66,8 @@ export interface SurfaceHeights {
  * The same points give the extremes that Amplitude is measured against (src/planet-heights.ts):
  * n points miss the true peaks (Simplex's by 12% at 512 points, Gabor's by 28% at 128), so where
  * there is a twin the 16 highest and 16 lowest points each climb the fractal's gradient along the
- * sphere to the peak or pit they stand on.
+ * sphere to the peak or pit they stand on; without one (the GPU's values) they climb by a
+ * compass search, a batch of points a step.
  */
 export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS, steps = CLIMB_STEPS } = {}): SurfaceHeights {
   const points = fibonacciSphere(n);
@@ -74,15 +75,61 @@ export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS
   const order = Array.from(values.keys()).sort((a, b) => values[a]! - values[b]!);
   const levels = Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => values[order[Math.min(n - 1, Math.round((i * (n - 1)) / LEVEL_SHARES))]!]!);
   let lowest = levels[0]!, highest = levels[LEVEL_SHARES]!;
+  const at = (k: number): [number, number, number] => [points[3 * k]!, points[3 * k + 1]!, points[3 * k + 2]!];
+  const count = Math.min(climbers, n);
   if (typeof s !== 'function') {
-    const at = (k: number): [number, number, number] => [points[3 * k]!, points[3 * k + 1]!, points[3 * k + 2]!];
-    for (let i = 0; i < Math.min(climbers, n); i++) {
+    for (let i = 0; i < count; i++) {
       lowest = Math.min(lowest, -climb((p) => negate(fbmD(p[0], p[1], p[2], s)), at(order[i]!), steps));
       highest = Math.max(highest, climb((p) => fbmD(p[0], p[1], p[2], s), at(order[n - 1 - i]!), steps));
+    }
+  } else if (count > 0) {
+    // No gradient (the user's GLSL, on the GPU): a compass search, every climber's four steps
+    // along the sphere in one call, a fall halving the step. The lowest climb as -f.
+    const chosen = [...order.slice(0, count), ...order.slice(n - count)];
+    const signs = chosen.map((_, i) => (i < count ? -1 : 1));
+    const best = compass(s, chosen.map(at), chosen.map((k, i) => signs[i]! * values[k]!), signs, Math.min(steps, COMPASS_STEPS));
+    for (let i = 0; i < best.length; i++) {
+      if (signs[i]! < 0) lowest = Math.min(lowest, -best[i]!);
+      else highest = Math.max(highest, best[i]!);
     }
   }
   return { levels, lowest, highest };
 }
+
+/** The most steps the compass search takes: each is one call to the GPU. */
+const COMPASS_STEPS = 10;
+
+/** The highest sign × f each start (where sign × f is `value`) reaches by a compass search on the unit sphere, in `steps` rounds of one batch each. */
+function compass(f: NoiseAt, starts: [number, number, number][], value: number[], signs: number[], steps: number): number[] {
+  const here = starts.map((p) => [...p] as [number, number, number]);
+  const step = here.map(() => 0.05);
+  for (let round = 0; round < steps; round++) {
+    const tried: [number, number, number][] = [];
+    here.forEach((p, i) => {
+      // Two directions in the tangent plane: p × an axis away from p, and p × that.
+      const u = normalise(cross(p, Math.abs(p[1]) < 0.9 ? [0, 1, 0] : [1, 0, 0])), v = cross(p, u);
+      for (const [du, dv] of [[1, 0], [-1, 0], [0, 1], [0, -1]] as const) tried.push(normalise(p.map((c, k) => c + (du * u[k]! + dv * v[k]!) * step[i]!)));
+    });
+    const out = f(Float64Array.from(tried.flat()));
+    here.forEach((_, i) => {
+      let k = -1;
+      for (let j = 0; j < 4; j++) if (signs[i]! * out[4 * i + j]! > value[i]! && (k < 0 || out[4 * i + j]! * signs[i]! > out[4 * i + k]! * signs[i]!)) k = j;
+      if (k < 0) step[i]! *= 0.5;
+      else {
+        here[i] = tried[4 * i + k]!;
+        value[i] = signs[i]! * out[4 * i + k]!;
+        step[i]! *= 1.2;
+      }
+    });
+  }
+  return value;
+}
+
+const cross = (a: readonly number[], b: readonly number[]): [number, number, number] => [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
+const normalise = (a: readonly number[]): [number, number, number] => {
+  const l = Math.hypot(a[0]!, a[1]!, a[2]!) || 1;
+  return [a[0]! / l, a[1]! / l, a[2]! / l];
+};
 
 /** The palettes' levels alone. */
 export const surfaceLevels = (s: Fbm | NoiseAt, n = 1024): number[] => surfaceHeights(s, n).levels;

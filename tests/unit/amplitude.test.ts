@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { defaults, fbmOf, type Params } from '../../src/params';
 import { fbm } from '../../src/noise/fbm';
-import { fibonacciSphere } from '../../src/noise/stats';
+import { fibonacciSphere, surfaceHeights } from '../../src/noise/stats';
 import { permutationTable } from '../../src/noise/perlin';
 import { twinHeights } from '../../src/palette-levels';
 import { heightFrame, heightKind, type HeightRule } from '../../src/planet-heights';
@@ -60,7 +60,7 @@ describe('Amplitude is the largest displacement, whatever the noise', () => {
         expect(lowest).toBeGreaterThanOrEqual(0);
         expect(highest / amplitude).toBeGreaterThan(0.9);
       } else if (kind === 'centred') {
-        // Worley's distances (and your own GLSL) sit on the sphere by their median: half the surface above it.
+        // Worley's distances sit on the sphere by their median: half the surface above it.
         expect(Math.abs(d(h[h.length >> 1]!)) / amplitude).toBeLessThan(0.02);
         expect(lowest).toBeLessThan(-0.3 * amplitude);
         expect(highest).toBeGreaterThan(0.3 * amplitude);
@@ -95,15 +95,16 @@ describe('Amplitude is the largest displacement, whatever the noise', () => {
   it('a flat noise makes the unit sphere, not a division by zero, whatever its kind', () => {
     const flat = (c: number) => ({ levels: new Array(17).fill(c), lowest: c, highest: c });
     for (const kind of ['signed', 'one-signed', 'centred'] as const) expect(heightFrame(flat(0), kind)).toEqual({ centre: 0, scale: 0 });
-    // A constant of your own GLSL: centred on itself, so no vertex moves.
+    // Centred, a constant is centred on itself: no vertex moves.
     expect(heightFrame(flat(0.7), 'centred')).toEqual({ centre: 0.7, scale: 0 });
   });
 
-  it('sorts each noise by how its heights sit: zero-mean bases signed, ridged and turbulence one-signed, Worley and your own GLSL centred', () => {
+  it('sorts each noise by how its heights sit: zero-mean bases and your own GLSL signed, ridged and turbulence one-signed, Worley centred', () => {
     const kinds = ['perlin', 'value', 'simplex', 'gabor', 'worley', 'custom'].map((basis) => heightKind({ basis, fractal: 'fbm' }));
-    expect(kinds).toEqual(['signed', 'signed', 'signed', 'signed', 'centred', 'centred']);
+    // Your own GLSL keeps its zero on the sphere: written out as a built-in, it draws that planet.
+    expect(kinds).toEqual(['signed', 'signed', 'signed', 'signed', 'centred', 'signed']);
     for (const basis of ['perlin', 'worley', 'custom']) for (const fractal of ['ridged', 'turbulence']) expect(heightKind({ basis, fractal }), `${basis} ${fractal}`).toBe('one-signed');
-    // Your own GLSL in [0, 1]: half its surface above the sphere, its farther side at Amplitude.
+    // Distances all above zero: half their surface above the sphere, the farther side at Amplitude.
     const levels = Array.from({ length: 17 }, (_, i) => 0.2 + 0.6 * (i / 16) ** 2);
     const { centre, scale } = heightFrame({ levels, lowest: 0.2, highest: 0.8 }, 'centred');
     expect(centre).toBeCloseTo(levels[8]!, 12);
@@ -142,6 +143,25 @@ describe('the README\'s table of heights', () => {
       const cells = line!.split('|').slice(1, -1).map((c) => c.trim());
       expect(cells[1]).toBe(kind);
       cells.slice(2).forEach((c, i) => expect(Math.abs(Number(c.replace('−', '-')) - (row[i + 2] as number)), `${name}, column ${i + 3}`).toBeLessThanOrEqual(0.006));
+    });
+  }
+});
+
+describe('the reach of a noise with no twin (your own GLSL, sampled on the GPU)', () => {
+  // The GPU's values stand in as a function of points, with no gradient: the compass search.
+  for (const [name, controls] of [['Simplex', { basis: 'simplex' }], ['Worley f2', { basis: 'worley', worleyReturn: 'f2' }]] as const) {
+    it(`${name} through a function of points: its climbed extremes lie within 5% of a far denser measure's`, () => {
+      const values = planet(controls);
+      const s = { ...fbmOf(values), perm: permutationTable(values.seed as number) };
+      let calls = 0;
+      const at = (p: Float64Array) => (calls++, Float64Array.from({ length: p.length / 3 }, (_, k) => fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, s)));
+      const measured = surfaceHeights(at, 512);
+      const h = dense(values, 20000);
+      const spread = h[h.length - 1]! - h[0]!;
+      expect(Math.abs(measured.highest - h[h.length - 1]!) / spread, 'highest').toBeLessThan(0.05);
+      expect(Math.abs(measured.lowest - h[0]!) / spread, 'lowest').toBeLessThan(0.05);
+      // One call for the points and one a round: the GPU is asked a few times, not once a point.
+      expect(calls).toBeLessThanOrEqual(11);
     });
   }
 });
