@@ -106,8 +106,8 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('planet.detail', 'Detail', 'How finely the icosphere is divided: more triangles show finer terrain and cost more.', 40, 1, 160, 1),
   ...noiseControls('planet', { octaves: 6, persistence: 0.5, frequency: 1.4, lacunarity: 2, seed: 0 }),
   // The largest displacement, whatever the noise (src/planet-heights.ts): 0.123 draws Perlin's fBm as 0.24 × h did before.
-  num('planet.amplitude', 'Amplitude', 'How far the terrain rises and sinks, as a share of the planet\'s radius: the highest peak or deepest pit lies this far from the sphere, whatever the noise.', 0.123, 0, 0.5, 0.001, 'uAmplitude'),
-  choice('planet.heights', 'Heights', 'Normalised makes Amplitude the largest displacement whatever the noise, so every noise makes a planet of one size; as it comes moves a vertex to 1 + Amplitude × the noise\'s value, so each basis\'s own range shows (how links made before drew it).', HEIGHT_RULES, 'normalised'),
+  num('planet.amplitude', 'Amplitude', 'How far the highest peak or deepest pit lies from the sphere, in planet radii, whatever the noise.', 0.123, 0, 0.5, 0.001, 'uAmplitude'),
+  choice('planet.heights', 'Heights', 'Normalised: Amplitude is the largest displacement, whatever the noise; as it comes: r = 1 + Amplitude × h, so each basis\'s range shows (as older links drew it).', HEIGHT_RULES, 'normalised'),
   num('planet.seaLevel', 'Sea level', 'The share of the surface under the sea, for any noise: -1 none, 0 half, 1 all.', 0, -1, 1, 0.01, 'uSeaLevel'),
   choice('planet.palette', 'Palette', 'How heights are coloured: terrain with a sea, a cosine palette, a banded gas giant or lunar greys, each spread over the noise\'s own range.', PALETTES, 'terrain', 'uPalette'),
 

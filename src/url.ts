@@ -63,7 +63,7 @@ export function parseQuery(search: string, hash = ''): UrlState {
     }
     if (key === 'v') {
       version = Number(raw.slice(0, 8));
-      if (version !== LINK_VERSION) warnings.push(`v: ${JSON.stringify(raw.slice(0, 32))} is not a link version this app knows (${LINK_VERSION}); reading it as ${LINK_VERSION}`);
+      if (version !== LINK_VERSION) warnings.push(`v: ${JSON.stringify(raw.slice(0, 32))} is not a link version (${LINK_VERSION}): read as ${LINK_VERSION}`);
       continue;
     }
     if (key === 'preset') {

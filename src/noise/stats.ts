@@ -1,3 +1,4 @@
+import { Vector3 } from 'three';
 import { fbm, fbmD, type Fbm } from './fbm';
 
 /**
@@ -101,35 +102,27 @@ const COMPASS_STEPS = 10;
 
 /** The highest sign × f each start (where sign × f is `value`) reaches by a compass search on the unit sphere, in `steps` rounds of one batch each. */
 function compass(f: NoiseAt, starts: [number, number, number][], value: number[], signs: number[], steps: number): number[] {
-  const here = starts.map((p) => [...p] as [number, number, number]);
+  const here = starts.map((p) => new Vector3(...p));
   const step = here.map(() => 0.05);
+  const u = new Vector3(), v = new Vector3();
   for (let round = 0; round < steps; round++) {
-    const tried: [number, number, number][] = [];
-    here.forEach((p, i) => {
-      // Two directions in the tangent plane: p × an axis away from p, and p × that.
-      const u = normalise(cross(p, Math.abs(p[1]) < 0.9 ? [0, 1, 0] : [1, 0, 0])), v = cross(p, u);
-      for (const [du, dv] of [[1, 0], [-1, 0], [0, 1], [0, -1]] as const) tried.push(normalise(p.map((c, k) => c + (du * u[k]! + dv * v[k]!) * step[i]!)));
+    // Four steps along the sphere: ± p × an axis away from p, ± p × that.
+    const tried = here.flatMap((p, i) => {
+      u.crossVectors(p, Math.abs(p.y) < 0.9 ? Y : X).normalize();
+      v.crossVectors(p, u);
+      return [u, v].flatMap((d) => [1, -1].map((k) => p.clone().addScaledVector(d, k * step[i]!).normalize()));
     });
-    const out = f(Float64Array.from(tried.flat()));
+    const out = f(Float64Array.from(tried.flatMap((q) => q.toArray())));
     here.forEach((_, i) => {
       let k = -1;
-      for (let j = 0; j < 4; j++) if (signs[i]! * out[4 * i + j]! > value[i]! && (k < 0 || out[4 * i + j]! * signs[i]! > out[4 * i + k]! * signs[i]!)) k = j;
-      if (k < 0) step[i]! *= 0.5;
-      else {
-        here[i] = tried[4 * i + k]!;
-        value[i] = signs[i]! * out[4 * i + k]!;
-        step[i]! *= 1.2;
-      }
+      for (let j = 0; j < 4; j++) if (signs[i]! * out[4 * i + j]! > (k < 0 ? value[i]! : signs[i]! * out[4 * i + k]!)) k = j;
+      step[i]! *= k < 0 ? 0.5 : 1.2;
+      if (k >= 0) (here[i] = tried[4 * i + k]!), (value[i] = signs[i]! * out[4 * i + k]!);
     });
   }
   return value;
 }
-
-const cross = (a: readonly number[], b: readonly number[]): [number, number, number] => [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
-const normalise = (a: readonly number[]): [number, number, number] => {
-  const l = Math.hypot(a[0]!, a[1]!, a[2]!) || 1;
-  return [a[0]! / l, a[1]! / l, a[2]! / l];
-};
+const X = new Vector3(1, 0, 0), Y = new Vector3(0, 1, 0);
 
 /** The palettes' levels alone. */
 export const surfaceLevels = (s: Fbm | NoiseAt, n = 1024): number[] => surfaceHeights(s, n).levels;

@@ -53,6 +53,7 @@ describe('the first load', () => {
     const entry = chunks.filter((c) => c.isEntry);
     expect(entry).toHaveLength(1);
     const bytes = first.reduce((n, c) => n + gzipSync(c.code, { level: 9 }).length, 0);
+    if (process.env.BUNDLE_SIZE) console.log(`the first load: ${bytes} bytes gzipped, ${MAIN_BUDGET - bytes} under the budget`);
     expect(bytes, `the first load is ${(bytes / 1024).toFixed(1)} KiB gzipped`).toBeLessThanOrEqual(MAIN_BUDGET);
     // What only an open editor, an export, the analysis or its report needs is not in it, but is built.
     for (const later of [/@codemirror\/view/, /\/src\/custom\/editor\.ts$/, /\/src\/custom\/templates\.ts$/, /\/src\/export-image\.ts$/, /\/src\/analysis\/panel\.ts$/, /\/src\/analysis\/report\.ts$/, /\/src\/analysis\/report-view\.ts$/, /\/src\/analysis\/measures\.ts$/]) {
