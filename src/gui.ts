@@ -197,8 +197,7 @@ function applyLook(store: ParamStore, look: Saved): void {
   const values: Record<string, unknown> = {};
   for (const spec of SCHEMA) values[spec.path] = look.folders[FOLDERS[groupOf(spec)]]?.controllers[spec.name];
   // A look saved before Amplitude was normalised has no Heights: it keeps the rule it was saved with.
-  const heights = SPEC_BY_PATH.get('planet.heights')!;
-  if (values[heights.path] === undefined && look.folders[FOLDERS.planet]) values[heights.path] = 'as it comes';
+  if (look.folders[FOLDERS.planet]) values['planet.heights'] ??= 'as it comes';
   store.assign(values).forEach((w) => console.warn(`[noise-lab] saved look: ${w}`));
 }
 

@@ -3,7 +3,7 @@ import { LEVEL_SHARES, surfaceHeights, type SurfaceHeights } from './noise/stats
 import type { Fbm } from './noise/fbm';
 import { heightFrame, heightKind, type HeightRule } from './planet-heights';
 import { objectNoise } from './object-noise';
-import { gpuNoise } from './custom/gpu';
+import { compass, gpuNoise } from './custom/gpu';
 import { NOISE_INPUTS } from './params';
 import { timedIf } from './boot-timing';
 import { all, type ParamStore, type Unsubscribe } from './store';
@@ -34,7 +34,10 @@ export function paletteLevels(store: ParamStore, source: 'planet' | 'cloud'): { 
   const measureNow = (): SurfaceHeights => {
     const noise = objectNoise(store.params, source);
     const { settings } = noise;
-    if (noise.code !== null) return surfaceHeights(gpuNoise(noise), 512);
+    if (noise.code !== null) {
+      const gpu = gpuNoise(noise);
+      return surfaceHeights(gpu, 512, { search: compass(gpu) });
+    }
     return twinHeights(settings);
   };
   // Read while three uploads uniforms: the GPU cannot be asked then, so a custom basis waits for prepare().

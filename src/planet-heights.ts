@@ -2,6 +2,7 @@
 // Amplitude is the largest displacement whatever the noise (README, Planet). The reach comes from
 // the palettes' own measure of the noise on the sphere (surfaceHeights).
 import type { SurfaceHeights } from './noise/stats';
+import { documentedRange } from './noise/fbm';
 
 export const HEIGHT_RULES = ['normalised', 'as it comes'] as const;
 export type HeightRule = (typeof HEIGHT_RULES)[number];
@@ -21,7 +22,7 @@ export type HeightRule = (typeof HEIGHT_RULES)[number];
 export type HeightKind = 'signed' | 'one-signed' | 'centred';
 
 export function heightKind(noise: { basis?: string; fractal?: string }): HeightKind {
-  if (noise.fractal === 'ridged' || noise.fractal === 'turbulence') return 'one-signed';
+  if (documentedRange(noise)[0] >= 0) return 'one-signed';
   return noise.basis === 'worley' ? 'centred' : 'signed';
 }
 

@@ -121,8 +121,8 @@ export function toQuery(params: Params, view: { camera?: readonly number[]; t?: 
     const v = params[groupOf(spec)][keyOf(spec)];
     if (v !== spec.default && v !== undefined && spec.kind !== 'code') q.set(spec.path, String(v));
   }
-  // A link that sets the planet says which Amplitude it means.
-  const s = [...q.keys()].some((k) => k.startsWith('planet.')) ? `v=${LINK_VERSION}&${q.toString()}` : q.toString();
+  // A link that shapes the planet says which Amplitude it means (the rule parseQuery reads it by).
+  const s = [...q.keys()].some(shapesThePlanet) ? `v=${LINK_VERSION}&${q.toString()}` : q.toString();
   return s ? `?${s}` : '';
 }
 

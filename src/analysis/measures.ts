@@ -1,7 +1,7 @@
 // The report card's measures (issue 28): where to sample a noise, and what the samples say about
 // it. Pure functions: the report's worker runs them on the GPU's samples, the unit tests on the
 // float64 twins. Coordinates of the basis's points are in lattice cells (one octave, frequency 1).
-import { fbm, type Fbm, type Offsets } from '../noise/fbm';
+import { documentedRange, fbm, type Fbm, type Offsets } from '../noise/fbm';
 import { permutationTable } from '../noise/perlin';
 import { analyse, forEachBin, powerSpectrum2D } from './spectrum';
 import { slicePoints } from './slice';
@@ -327,10 +327,6 @@ export interface Range {
   inside: boolean;
 }
 
-/** The basis's documented range (±1, its README and its GLSL's header), under the fractal. */
-export function documentedRange(s: Settings): [number, number] {
-  return s.fractal === 'ridged' || s.fractal === 'turbulence' ? [0, 1] : [-1, 1];
-}
 
 export function range(v: ArrayLike<number>, s: Settings): Range {
   let min = Infinity, max = -Infinity, out = 0;

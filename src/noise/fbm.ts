@@ -143,6 +143,11 @@ export function basisNoise3(x: number, y: number, z: number, s: Fbm): number {
   return s.basis === 'simplex' ? simplexNoise3(x, y, z, s.perm, s.period) : improvedNoise3(x, y, z, s.perm, s.period);
 }
 
+/** The basis's documented range (±1, its README and its GLSL's header), under the fractal: ridged and turbulence sum |n|-shaped octaves, [0, 1]. */
+export function documentedRange(s: { fractal?: string }): [number, number] {
+  return s.fractal === 'ridged' || s.fractal === 'turbulence' ? [0, 1] : [-1, 1];
+}
+
 export function shapeOctave(n: number, fractal: Fractal = 'fbm'): number {
   if (fractal === 'fbm') return n;
   const a = Math.abs(n);

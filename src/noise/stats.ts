@@ -1,4 +1,3 @@
-import { Vector3 } from 'three';
 import { fbm, fbmD, type Fbm } from './fbm';
 
 /**
@@ -67,10 +66,10 @@ export interface SurfaceHeights {
  * The same points give the extremes that Amplitude is measured against (src/planet-heights.ts):
  * n points miss the true peaks (Simplex's by 12% at 512 points, Gabor's by 28% at 128), so where
  * there is a twin the 16 highest and 16 lowest points each climb the fractal's gradient along the
- * sphere to the peak or pit they stand on; without one (the GPU's values) they climb by a
- * compass search, a batch of points a step.
+ * sphere to the peak or pit they stand on; without one (the GPU's values) they climb by the
+ * caller's `search` (src/custom/gpu.ts: a compass search, a batch of points a step).
  */
-export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS, steps = CLIMB_STEPS } = {}): SurfaceHeights {
+export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS, steps = CLIMB_STEPS, search }: { climbers?: number; steps?: number; search?: Search } = {}): SurfaceHeights {
   const points = fibonacciSphere(n);
   const values = evaluate(s, points);
   const order = Array.from(values.keys()).sort((a, b) => values[a]! - values[b]!);
@@ -83,12 +82,11 @@ export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS
       lowest = Math.min(lowest, -climb((p) => negate(fbmD(p[0], p[1], p[2], s)), at(order[i]!), steps));
       highest = Math.max(highest, climb((p) => fbmD(p[0], p[1], p[2], s), at(order[n - 1 - i]!), steps));
     }
-  } else if (count > 0) {
-    // No gradient (the user's GLSL, on the GPU): a compass search, every climber's four steps
-    // along the sphere in one call, a fall halving the step. The lowest climb as -f.
+  } else if (search && count > 0) {
+    // No gradient (the user's GLSL, on the GPU): the caller's search. The lowest climb as -f.
     const chosen = [...order.slice(0, count), ...order.slice(n - count)];
     const signs = chosen.map((_, i) => (i < count ? -1 : 1));
-    const best = compass(s, chosen.map(at), chosen.map((k, i) => signs[i]! * values[k]!), signs, Math.min(steps, COMPASS_STEPS));
+    const best = search(chosen.map(at), chosen.map((k, i) => signs[i]! * values[k]!), signs);
     for (let i = 0; i < best.length; i++) {
       if (signs[i]! < 0) lowest = Math.min(lowest, -best[i]!);
       else highest = Math.max(highest, best[i]!);
@@ -97,32 +95,9 @@ export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS
   return { levels, lowest, highest };
 }
 
-/** The most steps the compass search takes: each is one call to the GPU. */
-const COMPASS_STEPS = 10;
 
-/** The highest sign × f each start (where sign × f is `value`) reaches by a compass search on the unit sphere, in `steps` rounds of one batch each. */
-function compass(f: NoiseAt, starts: [number, number, number][], value: number[], signs: number[], steps: number): number[] {
-  const here = starts.map((p) => new Vector3(...p));
-  const step = here.map(() => 0.05);
-  const u = new Vector3(), v = new Vector3();
-  for (let round = 0; round < steps; round++) {
-    // Four steps along the sphere: ± p × an axis away from p, ± p × that.
-    const tried = here.flatMap((p, i) => {
-      u.crossVectors(p, Math.abs(p.y) < 0.9 ? Y : X).normalize();
-      v.crossVectors(p, u);
-      return [u, v].flatMap((d) => [1, -1].map((k) => p.clone().addScaledVector(d, k * step[i]!).normalize()));
-    });
-    const out = f(Float64Array.from(tried.flatMap((q) => q.toArray())));
-    here.forEach((_, i) => {
-      let k = -1;
-      for (let j = 0; j < 4; j++) if (signs[i]! * out[4 * i + j]! > (k < 0 ? value[i]! : signs[i]! * out[4 * i + k]!)) k = j;
-      step[i]! *= k < 0 ? 0.5 : 1.2;
-      if (k >= 0) (here[i] = tried[4 * i + k]!), (value[i] = signs[i]! * out[4 * i + k]!);
-    });
-  }
-  return value;
-}
-const X = new Vector3(1, 0, 0), Y = new Vector3(0, 1, 0);
+/** A search for extremes without a gradient: the highest sign × f each start (where sign × f is `value`) reaches. */
+export type Search = (starts: [number, number, number][], value: number[], signs: number[]) => number[];
 
 /** The palettes' levels alone. */
 export const surfaceLevels = (s: Fbm | NoiseAt, n = 1024): number[] => surfaceHeights(s, n).levels;

@@ -11,6 +11,7 @@ import { permutationTable } from '../../src/noise/perlin';
 import { twinHeights } from '../../src/palette-levels';
 import { heightFrame, heightKind, type HeightRule } from '../../src/planet-heights';
 import { AMPLITUDE_AS_IT_CAME, PRESETS } from '../../src/presets';
+import { compass } from '../../src/custom/gpu';
 
 /** The planet's noise at the defaults with these controls. */
 const planet = (values: Record<string, string | number>): Params['planet'] => ({ ...defaults().planet, ...values });
@@ -155,7 +156,7 @@ describe('the reach of a noise with no twin (your own GLSL, sampled on the GPU)'
       const s = { ...fbmOf(values), perm: permutationTable(values.seed as number) };
       let calls = 0;
       const at = (p: Float64Array) => (calls++, Float64Array.from({ length: p.length / 3 }, (_, k) => fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, s)));
-      const measured = surfaceHeights(at, 512);
+      const measured = surfaceHeights(at, 512, { search: compass(at) });
       const h = dense(values, 20000);
       const spread = h[h.length - 1]! - h[0]!;
       expect(Math.abs(measured.highest - h[h.length - 1]!) / spread, 'highest').toBeLessThan(0.05);
