@@ -1,45 +1,14 @@
 // The noise view's hands and words: drag pans the slice, the wheel or a pinch zooms about the
-// pointer, and a box says what lies under the cursor and what storing the slice costs.
+// pointer, and the info box (./explorer-info.ts) says what lies under the cursor and what storing
+// the slice costs. Loaded with the noise view's first showing (src/main.ts).
 import type { NoiseLab } from './app';
 import { latticeValue } from './noise/hash';
 import { objectNoise } from './object-noise';
 import type { StoredInfo } from './explorer';
+import type { ExplorerInfo } from './explorer-info';
 import type { ParamStore } from './store';
 
 const ZOOM_PER_WHEEL_PIXEL = 1.0015;
-
-/** The info box: the step's text (src/steps.ts), the cursor's readout, the stored slice's cost. */
-export class ExplorerInfo {
-  readonly element = document.createElement('div');
-  private readonly step = document.createElement('p');
-  private readonly cursor = document.createElement('p');
-  private readonly storage = document.createElement('p');
-
-  constructor(parent: HTMLElement) {
-    this.element.id = 'explorer-info';
-    this.step.className = 'step';
-    this.cursor.className = 'cursor';
-    this.storage.className = 'storage';
-    this.cursor.textContent = 'Drag to pan; the wheel or a pinch zooms. The value under the cursor shows here.';
-    this.element.append(this.step, this.cursor, this.storage);
-    this.element.hidden = true;
-    parent.append(this.element);
-  }
-
-  showStep(text: string): void {
-    this.step.textContent = text;
-    this.step.hidden = text === '';
-  }
-
-  showCursor(text: string): void {
-    this.cursor.textContent = text;
-  }
-
-  showStorage(text: string): void {
-    this.storage.textContent = text;
-    this.storage.hidden = text === '';
-  }
-}
 
 /** The storage line: what the stored slice holds and loses, or why nothing is stored. */
 export function storageText(storage: string, period: number, canStore: boolean, info: StoredInfo | null): string {

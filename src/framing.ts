@@ -24,7 +24,7 @@ export interface Framing {
 
 /** Room kept between the scene and a panel or the canvas edge. */
 export const MARGIN = 12;
-/** Below this, the free space is too small to be worth it: let a panel overlap instead. */
+/** Below this share of the plain view's scale (a portrait screen's is under 1), the free space is too small to be worth it: let a panel overlap instead. */
 const MIN_SCALE = 0.45;
 
 const width = (r: Rect): number => r.right - r.left;
@@ -48,15 +48,16 @@ function fit(room: Rect, scene: Extent, h: number): Framing {
  * scale; where that is too small to be worth it, the last obstacles are let overlap, one by one.
  */
 export function frameScene(w: number, h: number, scene: Extent, obstacles: readonly Rect[]): Framing {
+  const plain = fit({ left: 0, top: 0, right: w, bottom: h }, scene, h);
   for (let n = obstacles.length; n > 0; n--) {
-    const f = clearOf(w, h, scene, obstacles.slice(0, n));
+    const f = clearOf(w, h, scene, obstacles.slice(0, n), MIN_SCALE * plain.scale);
     if (f) return f;
   }
-  return fit({ left: 0, top: 0, right: w, bottom: h }, scene, h);
+  return plain;
 }
 
-/** The best framing that avoids all of `obstacles`, or null if none reaches MIN_SCALE. Obstacles of no size (hidden panels) are ignored. */
-function clearOf(w: number, h: number, scene: Extent, obstacles: readonly Rect[]): Framing | null {
+/** The best framing that avoids all of `obstacles`, or null if none reaches `least`. Obstacles of no size (hidden panels) are ignored. */
+function clearOf(w: number, h: number, scene: Extent, obstacles: readonly Rect[], least: number): Framing | null {
   const canvas = { left: 0, top: 0, right: w, bottom: h };
   const solid = obstacles.filter((o) => width(o) > 0 && height(o) > 0 && overlaps(o, canvas));
   const xs = [...new Set([0, w, ...solid.flatMap((o) => [o.left, o.right])])].filter((x) => x >= 0 && x <= w).sort((a, b) => a - b);
@@ -70,5 +71,5 @@ function clearOf(w: number, h: number, scene: Extent, obstacles: readonly Rect[]
     const area = width(room) * height(room);
     if (!best || framing.scale > best.framing.scale + 1e-9 || (Math.abs(framing.scale - best.framing.scale) <= 1e-9 && area > best.area)) best = { framing, area };
   }
-  return best && best.framing.scale >= MIN_SCALE ? best.framing : null;
+  return best && best.framing.scale >= least ? best.framing : null;
 }

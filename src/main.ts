@@ -2,7 +2,8 @@
 import 'lil-gui/dist/lil-gui.css';
 import type GUI from 'lil-gui';
 import { analysisShell } from './analysis/shell';
-import { narrowScreen } from './layout';
+import { SHEET_QUERY, narrowScreen } from './layout';
+import type { Sheet } from './sheet';
 import { NoiseLab } from './app';
 import { timed } from './boot-timing';
 import { createGui } from './gui';
@@ -14,7 +15,7 @@ import { SOURCES, objectNoise, type Source } from './object-noise';
 import { exportGlsl } from './export-glsl';
 import type { ExportImageOptions } from './export-image';
 import type { Report } from './analysis/report';
-import { ExplorerInfo, bindExplorerInput } from './explorer-input';
+import { ExplorerInfo } from './explorer-info';
 import { ParamStore } from './store';
 import { parseQuery, toHash, toQuery } from './url';
 import { CodeEditors } from './custom/editors';
@@ -232,10 +233,12 @@ function boot(): void {
     .catch((err: unknown) => {
       analysis.querySelector('.slope')!.textContent = `Analysis unavailable: ${err instanceof Error ? err.message : String(err)}`;
     });
-  // A narrow screen starts with the panel closed (its title bar stays; one tap opens it).
-  if (narrowScreen()) gui.close();
   const info = new ExplorerInfo(document.body);
-  bindExplorerInput(canvas, store, app, info);
+  // The noise view's pointer input and readout load with its first showing.
+  let input: Promise<void> | null = null;
+  const bindInput = (): unknown => (input ??= import('./explorer-input').then(({ bindExplorerInput }) => bindExplorerInput(canvas, store, app, info)));
+  if (store.params.view.mode === 'noise') bindInput();
+  store.on('view.mode', (mode) => mode === 'noise' && bindInput());
   // A step, or none: its text, its name in the picker and on the page.
   showStep = (step) => {
     info.showStep(step ? `${step.name}. ${step.text}` : '');
@@ -251,8 +254,21 @@ function boot(): void {
   if (url.step) showStep(url.step);
   // A step describes the noise view: leaving it, the step's text and name go.
   store.on('view.mode', (mode) => mode === 'scene' && showStep(null));
-  // The editors first: the scene keeps clear of them before the panel and the overlay.
-  const avoid = (): void => app.view.avoid([...SOURCES.flatMap((s) => editors.get(s)?.element ?? []), gui.domElement, analysis]);
+  // The editors first: the scene keeps clear of them before the panel and the overlay, or the sheet.
+  let sheet: Sheet | null = null;
+  const avoid = (): void => app.view.avoid([...SOURCES.flatMap((s) => editors.get(s)?.element ?? []), ...(sheet?.active ? [sheet.element] : [gui.domElement, analysis])]);
+  // A phone held upright has the panel and the analysis as one sheet, closed at first, with the
+  // panel open inside it; another narrow screen starts with the panel closed (one tap opens it).
+  const phone = matchMedia(SHEET_QUERY);
+  const placeSheet = (): Promise<void> =>
+    sheet ? Promise.resolve() : import('./sheet').then(({ Sheet }) => {
+      sheet = new Sheet([analysis, gui.domElement], () => (gui.open(), avoid()));
+      gui.open();
+      avoid();
+    }, (err: unknown) => warn(`the phone layout could not load: ${String(err)}`));
+  const placed = phone.matches ? placeSheet() : null;
+  phone.addEventListener('change', () => void placeSheet());
+  if (narrowScreen() && !phone.matches) gui.close();
   editors.onCreate = avoid;
   editors.onError = (message) => {
     console.error(`[noise-lab] ${message}`);
@@ -294,7 +310,8 @@ function boot(): void {
     link,
   };
   performance.measure('noise-lab:ui', { start: uiStart });
-  app.start();
+  // On a phone the first frame waits for the sheet, so that it is framed clear of it.
+  void Promise.resolve(placed).then(() => app.start());
 }
 
 try {

@@ -228,7 +228,8 @@ test.describe('on a phone', () => {
   test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
   test('the panel fits and works at 390×844', async ({ page }) => {
     await openApp(page, '?t=1&cloud.quality=low');
-    await page.locator('.lil-gui.lil-root > .lil-title').tap();
+    await page.locator('#sheet .sheet-handle').tap();
+    await expect(page.locator('#sheet')).toHaveAttribute('data-state', 'half');
     const box = (await page.locator('.lil-gui.lil-root').boundingBox())!;
     expect(box.x).toBeGreaterThanOrEqual(0);
     expect(box.x + box.width).toBeLessThanOrEqual(390);

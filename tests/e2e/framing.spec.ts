@@ -80,12 +80,12 @@ test('orbiting turns about the planet\'s centre, which stays where the framing p
 test.describe('on a phone', () => {
   test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
 
-  test('the panel starts closed and the whole planet shows; opened, the panel scrolls within the screen', async ({ page }) => {
-    await openApp(page, '?t=2&cloud.quality=low');
-    const root = page.locator('.lil-gui.lil-root');
-    await expect(root).toHaveClass(/lil-closed/);
-    const title = await rectOf(page, '.lil-gui.lil-root');
+  /** The planet's box on screen, and the share of the scene (planet and cloud) under `over`. */
+  const sceneAround = async (page: Page, over: Box) => {
+    // The sheet is opaque: hidden while the frames are shot (its box stays), so that what it covers counts.
+    await page.locator('#sheet').evaluate((el) => void (el.style.visibility = 'hidden'));
     const m = await masks(page);
+    await page.locator('#sheet').evaluate((el) => void (el.style.visibility = ''));
     let minX = Infinity, maxX = -Infinity, minY = Infinity, maxY = -Infinity, n = 0;
     m.planet.forEach((v, i) => {
       if (!v) return;
@@ -93,28 +93,75 @@ test.describe('on a phone', () => {
       const x = i % m.width, y = Math.floor(i / m.width);
       minX = Math.min(minX, x); maxX = Math.max(maxX, x); minY = Math.min(minY, y); maxY = Math.max(maxY, y);
     });
-    // All of it: clear of every edge and of the title bar, and a good part of the width.
-    expect(minX).toBeGreaterThan(4);
-    expect(maxX).toBeLessThan(390 - 4);
-    expect(minY).toBeGreaterThan(title.bottom);
-    expect(maxY).toBeLessThan(844 - 4);
-    expect((maxX - minX) / 390).toBeGreaterThan(0.45);
-    expect(n).toBeGreaterThan(0.6 * (Math.PI / 4) * (maxX - minX) * (maxY - minY));
+    return { minX, maxX, minY, maxY, n, under: covered(m.planet.map((p, i) => p | m.cloud[i]!), m.width, [over]) };
+  };
+  /** The sheet once its height and the framing have settled (a short transition, then a frame). */
+  const settled = async (page: Page, state: string): Promise<Box> => {
+    await expect(page.locator('#sheet')).toHaveAttribute('data-state', state);
+    await page.waitForTimeout(400);
+    return rectOf(page, '#sheet');
+  };
 
-    await root.locator(':scope > .lil-title').tap();
-    await expect(root).not.toHaveClass(/lil-closed/);
-    const open = await rectOf(page, '.lil-gui.lil-root');
-    expect(open.bottom).toBeLessThanOrEqual(844);
-    const list = root.locator(':scope > .lil-children');
-    const { scrollHeight, clientHeight } = await list.evaluate((el) => ({ scrollHeight: el.scrollHeight, clientHeight: el.clientHeight }));
+  test('the panel and the analysis are one sheet: closed and half leave the whole scene in view, full scrolls to the last control', async ({ page }) => {
+    await openApp(page, '?t=2&cloud.quality=low');
+    expect(await page.evaluate(() => ['.lil-gui.lil-root', '#analysis'].map((s) => document.querySelector('#sheet .sheet-body')!.contains(document.querySelector(s))))).toEqual([true, true]);
+    const handle = page.locator('#sheet .sheet-handle');
+    for (const [state, height] of [['closed', 44], ['half', 422]] as const) {
+      if (state === 'half') await handle.tap();
+      const sheet = await settled(page, state);
+      expect(sheet.top).toBeCloseTo(844 - height, 0);
+      const s = await sceneAround(page, sheet);
+      // All of the planet: clear of every edge and of the sheet, and a good part of the width.
+      expect(s.minX, state).toBeGreaterThan(4);
+      expect(s.maxX, state).toBeLessThan(390 - 4);
+      expect(s.minY, state).toBeGreaterThan(4);
+      expect(s.maxY, state).toBeLessThan(sheet.top);
+      expect((s.maxX - s.minX) / 390, state).toBeGreaterThan(0.45);
+      expect(s.n, state).toBeGreaterThan(0.6 * (Math.PI / 4) * (s.maxX - s.minX) * (s.maxY - s.minY));
+      expect(s.under, `${state}: the scene under the sheet`).toBe(0);
+    }
+    // Half, with the analysis open in it: its title shows in the sheet, and the scene stays clear.
+    await page.locator('#analysis summary').tap();
+    await expect(page.locator('#analysis')).toHaveAttribute('data-shown', /octaves/);
+    const half = await settled(page, 'half');
+    expect((await rectOf(page, '#analysis summary')).top).toBeGreaterThan(half.top);
+    expect((await sceneAround(page, half)).under).toBe(0);
+
+    await handle.tap();
+    const full = await settled(page, 'full');
+    expect(full.bottom).toBeLessThanOrEqual(844);
+    const body = page.locator('#sheet .sheet-body');
+    const { scrollHeight, clientHeight } = await body.evaluate((el) => ({ scrollHeight: el.scrollHeight, clientHeight: el.clientHeight }));
     expect(scrollHeight).toBeGreaterThan(clientHeight);
-    // The last control can be reached by scrolling the panel, not the page.
-    const last = root.locator('.lil-gui > .lil-title', { hasText: 'Share & save' });
+    // The last control can be reached by scrolling the sheet, not the page.
+    const last = page.locator('.lil-gui > .lil-title', { hasText: 'Share & save' });
     await last.scrollIntoViewIfNeeded();
     const box = (await last.boundingBox())!;
     // To the pixel: scrolling may leave it on a half pixel.
     expect(Math.floor(box.y + box.height)).toBeLessThanOrEqual(844);
     expect(await page.evaluate(() => window.scrollY)).toBe(0);
+    await handle.tap();
+    await settled(page, 'closed');
+  });
+
+  test('the sheet\'s handle follows a finger, and let go it settles at the nearest of closed, half and full', async ({ page }) => {
+    await openApp(page, '?t=2&cloud.quality=low');
+    const cdp = await page.context().newCDPSession(page);
+    const drag = async (from: number, to: number) => {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: 195, y: from, id: 1 }] });
+      for (let k = 1; k <= 8; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: 195, y: from + ((to - from) * k) / 8, id: 1 }] });
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    };
+    // The handle is the sheet's top 44 px: its middle is 22 px below the sheet's top.
+    await drag(844 - 22, 500); // 366 px tall: nearest half (422)
+    expect((await settled(page, 'half')).top).toBeCloseTo(422, 0);
+    await drag(422 + 22, 120); // 746 px: nearest full (836)
+    expect((await settled(page, 'full')).top).toBeCloseTo(8, 0);
+    await drag(8 + 22, 790); // 76 px: nearest closed
+    expect((await settled(page, 'closed')).top).toBeCloseTo(800, 0);
+    // A tap is not a drag: one state on.
+    await page.locator('#sheet .sheet-handle').tap();
+    await settled(page, 'half');
   });
 });
 
@@ -198,16 +245,21 @@ for (const [width, height, finger] of [[390, 844, true], [768, 1024, true], [128
     test('the Spectrum\'s and the Report\'s titles lie clear of the panel', async ({ page }) => {
       await openApp(page, '?t=2&cloud.quality=low');
       const analysis = page.locator('#analysis');
-      // A narrow screen starts with the overlays closed: open the analysis view as a user would.
+      // A narrow screen starts with the overlays closed: open the analysis view as a user would
+      // (on a phone, in the sheet: its handle first).
+      const sheet = (await page.locator('#sheet').count()) > 0;
+      if (sheet) await page.locator('#sheet .sheet-handle').tap();
       if (!(await analysis.evaluate((el) => (el as HTMLDetailsElement).open))) await page.locator('#analysis summary').click();
       for (const view of ['spectrum', 'report'] as const) {
         await page.locator(`#analysis .view-${view}`).click();
         if (view === 'report') await expect(page.locator('#analysis .report')).toHaveAttribute('data-state', 'shown');
         await page.waitForTimeout(200);
         const title = await textBox(page, '#analysis summary');
-        const panel = await rectOf(page, '.lil-gui.lil-root');
         expect(title.right - title.left, `${view}: the title shows`).toBeGreaterThan(40);
-        expect(meet(title, panel), `${view}: title ${JSON.stringify(title)} under the panel ${JSON.stringify(panel)}`).toBe(false);
+        for (const other of sheet ? ['.lil-gui.lil-root', '#sheet .sheet-handle'] : ['.lil-gui.lil-root']) {
+          const box = await rectOf(page, other);
+          expect(meet(title, box), `${view}: title ${JSON.stringify(title)} under ${other} ${JSON.stringify(box)}`).toBe(false);
+        }
       }
     });
   });
@@ -237,7 +289,7 @@ test('with a mouse, the panel keeps its compact rows', async ({ page }) => {
 test.describe('touch, on a phone', () => {
   test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
 
-  test('one finger orbits the planet, two pinch to zoom, and a tap on the panel\'s bar opens it', async ({ page }) => {
+  test('one finger orbits the planet, two pinch to zoom, and a tap on the sheet\'s handle opens it', async ({ page }) => {
     await openApp(page, '?t=2&cloud.quality=low');
     const cdp = await page.context().newCDPSession(page);
     const touch = async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: [number, number][]) =>
@@ -262,10 +314,13 @@ test.describe('touch, on a phone', () => {
     for (let k = 1; k <= 8; k++) await touch('touchMove', [[96 + 8 * k, 386 + 8 * k], [294 - 8 * k, 584 - 8 * k]]);
     await touch('touchEnd', []);
     expect(Math.hypot(...(await camera()))).toBeGreaterThan(1.05 * nearer);
-    // The panel starts closed on a phone; a tap on its bar opens it.
-    const root = page.locator('.lil-gui.lil-root');
-    await expect(root).toHaveClass(/lil-closed/);
-    await root.locator(':scope > .lil-title').tap();
-    await expect(root).not.toHaveClass(/lil-closed/);
+    // The sheet starts closed on a phone; a tap on its handle opens it, the panel's controls in view.
+    const sheet = page.locator('#sheet');
+    await expect(sheet).toHaveAttribute('data-state', 'closed');
+    const preset = page.locator('.lil-gui.lil-root .lil-controller').first();
+    expect(await preset.evaluate((el) => el.getBoundingClientRect().top)).toBeGreaterThanOrEqual(844);
+    await sheet.locator('.sheet-handle').tap();
+    await expect(sheet).toHaveAttribute('data-state', 'half');
+    await expect.poll(() => preset.evaluate((el) => el.getBoundingClientRect().bottom)).toBeLessThan(844);
   });
 });

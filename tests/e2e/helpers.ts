@@ -55,11 +55,15 @@ export async function openApp(page: Page, query = '?t=1', { panel = false } = {}
 }
 
 /**
- * Open the panel if it is closed, and wait for its controls to show. Its folders open too (only
+ * Open the panel if it is closed (a phone's sheet to full), and wait for its controls to show. Its folders open too (only
  * Planet starts open), except Share & save, which the tests open by its title as a user does.
  */
 export async function openPanel(page: Page): Promise<void> {
   const root = page.locator('.lil-gui.lil-root');
+  // A phone's panel is in the sheet (src/sheet.ts): a tap on its handle goes one state on, to full.
+  const sheet = page.locator('#sheet');
+  for (let n = 0; n < 2 && (await sheet.count()) > 0 && (await sheet.getAttribute('data-state')) !== 'full'; n++) await sheet.locator('.sheet-handle').click();
+  if ((await sheet.count()) > 0) await expect(sheet).toHaveAttribute('data-state', 'full');
   if (await root.evaluate((el) => el.classList.contains('lil-closed'))) await root.locator(':scope > .lil-title').click();
   await expect(root).not.toHaveClass(/lil-closed/);
   await page.evaluate(() => window.noiseLab!.gui.folders.forEach((f) => f._title !== 'Share & save' && f.open()));
