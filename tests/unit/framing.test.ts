@@ -34,6 +34,15 @@ describe('framing the scene', () => {
     });
   }
 
+  it('on a portrait phone, whose plain view is already under half size, keeps the scene above a half-screen sheet at that size', () => {
+    const plain = box(390, 844, []);
+    expect(plain.scale).toBeLessThan(0.45);
+    const sheet = { left: 0, right: 390, top: 422, bottom: 844 };
+    const b = box(390, 844, [sheet]);
+    expect(clear(b, sheet)).toBe(true);
+    expect(b.scale).toBeCloseTo(plain.scale, 6);
+  });
+
   it('uses the room a closed panel gives back, and ignores a hidden one', () => {
     const open = box(1280, 720, [panel(1280, 720)]);
     const closed = box(1280, 720, [{ left: 1020, right: 1265, top: 0, bottom: 28 }]);
