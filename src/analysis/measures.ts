@@ -32,6 +32,8 @@ export const RANGE_POINTS = 8192;
 export const SLOPE_N = 128;
 export const SLOPE_EXTENT = 2;
 export const TILE_POINTS = 512;
+/** Points along each of the two faces of a tile the Tiling picture draws. */
+export const EDGE_POINTS = 64;
 
 export type Settings = Omit<Fbm, 'perm'>;
 
@@ -54,12 +56,14 @@ export interface Plan {
   range: Float64Array;
   slope: Float64Array;
   tiles: Float64Array;
+  /** Where a Period is set: a line on the tile's face x = −shift/2, then the same line on its face x = +shift/2. */
+  edges: Float64Array;
   /** The tiling's shift in units (the period over the frequency), or 0 for none. */
   shift: number;
 }
 
 export const BASIS_PARTS = ['lines', 'slices', 'band', 'lattice', 'elsewhere'] as const;
-export const NOISE_PARTS = ['range', 'slope', 'tiles'] as const;
+export const NOISE_PARTS = ['range', 'slope', 'tiles', 'edges'] as const;
 export type Part = (typeof BASIS_PARTS)[number] | (typeof NOISE_PARTS)[number];
 export type Values = Record<Part, ArrayLike<number>>;
 
@@ -111,7 +115,15 @@ export function plan(s: Settings, tile: boolean): Plan {
     for (const p of base) tiles.push(...p);
     for (let a = 0; a < 3; a++) for (const p of base) tiles.push(...p.map((c, b) => (b === a ? c - Math.sign(c) * shift : c)));
   }
-  const made = { lines, slices, band, lattice, elsewhere, range, slope: slicePoints(SLOPE_N, SLOPE_EXTENT), tiles: Float64Array.from(tiles), shift };
+  const edges = new Float64Array(shift ? 6 * EDGE_POINTS : 0);
+  for (let face = 0, o = 0; shift && face < 2; face++) {
+    for (let i = 0; i < EDGE_POINTS; i++, o += 3) {
+      edges[o] = (face - 0.5) * shift;
+      edges[o + 1] = (i / (EDGE_POINTS - 1) - 0.5) * Math.min(4, shift);
+      edges[o + 2] = 0.37 * Math.min(4, shift);
+    }
+  }
+  const made = { lines, slices, band, lattice, elsewhere, range, slope: slicePoints(SLOPE_N, SLOPE_EXTENT), tiles: Float64Array.from(tiles), edges, shift };
   planned = { key, plan: made };
   return made;
 }
@@ -141,6 +153,49 @@ export interface Continuity {
   order1: number;
   order2: number;
   verdict: Order;
+  plot: LinePlot;
+}
+
+/**
+ * The Continuity picture: one line across a wall (the one whose jump is largest, in f′ where
+ * the verdict is C0 or worse, else in f″), its f′ between neighbouring samples and its f″ at the
+ * inner ones, at positions in cells from the wall. A step is the largest change from one entry to
+ * the next, where it is STEPPED times the line's median change; null where there is none.
+ */
+export interface LinePlot {
+  x1: number[];
+  f1: number[];
+  x2: number[];
+  f2: number[];
+  /** Where each step lies (halfway between its two entries), in cells from the wall. */
+  step1: number | null;
+  step2: number | null;
+}
+
+/** A change this many times the line's median change is a step: a smooth f′ changes by f″·h. */
+const STEPPED = 10;
+
+/** The largest change between neighbours of `f` at positions `x`, where it is a step. */
+function stepOf(x: number[], f: number[]): number | null {
+  const d = f.slice(1).map((v, i) => Math.abs(v - f[i]!));
+  const sorted = [...d].sort((a, b) => a - b);
+  const median = sorted[Math.floor(sorted.length / 2)]!;
+  const k = d.indexOf(sorted[sorted.length - 1]!);
+  return d[k]! > STEPPED * median && d[k]! > 0 ? (x[k]! + x[k + 1]!) / 2 : null;
+}
+
+function linePlot(values: ArrayLike<number>, l: number): LinePlot {
+  const o = l * LINE;
+  const x1: number[] = [], f1: number[] = [], x2: number[] = [], f2: number[] = [];
+  for (let j = 0; j < LINE - 1; j++) {
+    x1.push((j + 0.5 - HALF) * STEP);
+    f1.push((values[o + j + 1]! - values[o + j]!) / STEP);
+  }
+  for (let j = 1; j < LINE - 1; j++) {
+    x2.push((j - HALF) * STEP);
+    f2.push((values[o + j + 1]! - 2 * values[o + j]! + values[o + j - 1]!) / (STEP * STEP));
+  }
+  return { x1, f1, x2, f2, step1: stepOf(x1, f1), step2: stepOf(x2, f2) };
 }
 
 /** A jump counts where it is this large against the derivative's size inside the cells... */
@@ -163,6 +218,8 @@ function jumps(v: ArrayLike<number>, o: number, c: number, m: number, h: number)
 export function continuity(values: ArrayLike<number>): Continuity {
   const steps = MULTIPLES.map((m) => m * STEP);
   const wall1: number[] = [], wall2: number[] = [], inside1: number[] = [], inside2: number[] = [];
+  // Each line's jumps at the finest step: the picture's line is the one that jumps most.
+  let fine1: number[] = [], fine2: number[] = [];
   for (const m of MULTIPLES) {
     const w1: number[] = [], w2: number[] = [];
     let i1 = 0, i2 = 0;
@@ -178,6 +235,7 @@ export function continuity(values: ArrayLike<number>): Continuity {
         i2 = Math.max(i2, q);
       }
     }
+    if (m === MULTIPLES[0]) (fine1 = w1), (fine2 = w2);
     wall1.push(rms(w1));
     wall2.push(rms(w2));
     inside1.push(i1);
@@ -202,7 +260,9 @@ export function continuity(values: ArrayLike<number>): Continuity {
   // Inside, f″'s largest "jump" (2h f‴ where smooth) shrinks too unevenly to judge by: the walls' alone.
   const o1 = order(wall1, inside1, slope), o2 = order(wall2, [0, 0, 0], curvature);
   const verdict: Order = o1 < -0.5 ? 'C-1' : o1 < SHRINKS1 ? 'C0' : o2 < SHRINKS2 ? 'C1' : 'C2';
-  return { steps, wall1, wall2, inside1, inside2, slope, curvature, jump1: rel(wall1[0]!, slope), jump2: rel(wall2[0]!, curvature), order1: exponent(wall1[0]!, wall1[2]!), order2: exponent(wall2[0]!, wall2[2]!), verdict };
+  const by = verdict === 'C-1' || verdict === 'C0' ? fine1 : fine2;
+  const line = by.indexOf(Math.max(...by));
+  return { steps, wall1, wall2, inside1, inside2, slope, curvature, jump1: rel(wall1[0]!, slope), jump2: rel(wall2[0]!, curvature), order1: exponent(wall1[0]!, wall1[2]!), order2: exponent(wall2[0]!, wall2[2]!), verdict, plot: linePlot(values, line) };
 }
 
 export interface Isotropy {
@@ -220,6 +280,12 @@ export interface Isotropy {
   verdict: 'isotropic' | 'axis-aligned' | 'directional';
   /** For axis-aligned: the axis whose share is furthest from 1/8; for directional: the slice's plane and angle. */
   detail: string;
+  /**
+   * The Isotropy picture: the three slices' power, each as a share of its own within the measured
+   * ring (3 ≤ r ≤ n/2), averaged; n × n, row by row, frequency 0 at column and row n/2 − 1 (kx =
+   * column − n/2 + 1, ky = row − n/2 + 1). Its share on the axes' sectors within the ring is `axes`.
+   */
+  plot: { n: number; power: number[] };
 }
 
 /** Below this lean in every slice, a noise is round; Improved Noise's is about 0.1. */
@@ -229,12 +295,14 @@ const ON_AXIS = 11.25;
 const PLANES = ['xy', 'xz', 'yz'] as const;
 
 /** The power spectrum's sectors and lean, of one n × n slice. */
-function directions(power: Float64Array, n: number): { shares: number[]; lean: number; angle: number } {
+/** Within the ring the directions are measured over: the first rings carry the window's leakage, and a disc, not the square (its corners are all diagonal). */
+const inRing = (r: number, n: number): boolean => r >= 3 && r <= n / 2;
+
+function directions(power: Float64Array, n: number): { shares: number[]; lean: number; angle: number; total: number } {
   const sectors = new Array<number>(8).fill(0);
   let total = 0, xx = 0, yy = 0, xy = 0;
   forEachBin(n, (kx, ky, r, index) => {
-    // A disc, not the square: its corners are all diagonal. The first rings carry the window's leakage.
-    if (r < 3 || r > n / 2) return;
+    if (!inRing(r, n)) return;
     const p = power[index]!;
     const s = Math.round((Math.atan2(ky, kx) + Math.PI) / (Math.PI / 8)) % 8;
     sectors[s]! += p;
@@ -245,7 +313,16 @@ function directions(power: Float64Array, n: number): { shares: number[]; lean: n
   });
   const lean = Math.hypot(xx - yy, 2 * xy) / (xx + yy || 1);
   const angle = (((0.5 * Math.atan2(2 * xy, xx - yy) * 180) / Math.PI) + 180) % 180;
-  return { shares: sectors.map((p) => p / (total || 1)), lean, angle };
+  return { shares: sectors.map((p) => p / (total || 1)), lean, angle, total };
+}
+
+/** The slices' power as shares of their own totals, averaged, with frequency 0 in the middle. */
+function meanSpectrum(spectra: Float64Array[], totals: number[], n: number): number[] {
+  const out = new Array<number>(n * n).fill(0);
+  spectra.forEach((p, k) => forEachBin(n, (kx, ky, _r, index) => {
+    out[(ky + n / 2 - 1) * n + kx + n / 2 - 1]! += p[index]! / (totals[k]! || 1) / spectra.length;
+  }));
+  return out.map((v) => Number(v.toPrecision(4)));
 }
 
 /** From the power spectra (powerSpectrum2D) of three slices on the lattice's planes: xy, xz, yz, each n × n. */
@@ -262,7 +339,7 @@ export function isotropy(spectra: Float64Array[], n = SLICE): Isotropy {
   const far = [0, 1, 2].reduce((b, i) => (Math.abs(Math.log(along[i]! * 8)) > Math.abs(Math.log(along[b]! * 8)) ? i : b), 0);
   const verdict = off ? 'directional' : leaning.length ? 'axis-aligned' : 'isotropic';
   const detail = off ? `${off.angle.toFixed(0)}° in ${PLANES[off.i]}` : leaning.length ? `${'xyz'[far]} ${along[far]! < 1 / 8 ? 'lacks' : 'holds'} power (${(along[far]! * 100).toFixed(0)}%, 12.5% round)` : '';
-  return { sectors, axes: sectors[0]! + sectors[4]!, along, anisotropy: d.map((x) => x.lean), angle: d.map((x) => x.angle), verdict, detail };
+  return { sectors, axes: sectors[0]! + sectors[4]!, along, anisotropy: d.map((x) => x.lean), angle: d.map((x) => x.angle), verdict, detail, plot: { n, power: meanSpectrum(spectra, d.map((x) => x.total), n) } };
 }
 
 export interface Band {
@@ -272,6 +349,8 @@ export interface Band {
   /** One octave of the basis: the power's share above twice its lattice frequency. */
   high: number;
   verdict: 'band-limited' | 'broadband';
+  /** The Band picture, the Spectrum view's plot: the noise's radial power by frequency (cycles across its slice), and the octaves' band. */
+  plot: { k: number[]; power: number[]; band: [number, number] };
 }
 
 /** Above twice the lattice frequency, a basis should have next to nothing: the next octave's band. */
@@ -290,7 +369,7 @@ export function band(slice: ArrayLike<number>, noiseSlice: ArrayLike<number>, s:
   });
   const a = analyse({ ...s }, SLOPE_N, SLOPE_EXTENT, [0, 0, 0], [], Float64Array.from(noiseSlice));
   const share = high / (total || 1);
-  return { slope: a.slope, theory: a.theory, high: share, verdict: share < HIGH_SHARE ? 'band-limited' : 'broadband' };
+  return { slope: a.slope, theory: a.theory, high: share, verdict: share < HIGH_SHARE ? 'band-limited' : 'broadband', plot: { k: Array.from(a.k), power: Array.from(a.power, (p) => Number(p.toPrecision(4))), band: a.band } };
 }
 
 export interface Lattice {
@@ -299,6 +378,33 @@ export interface Lattice {
   elsewhere: number;
   ratio: number;
   verdict: 'zero at the lattice' | 'peaks at the lattice' | 'no lattice signature';
+  /** The Lattice picture: histograms of the values at lattice points and elsewhere, over the same bins. */
+  plot: Histograms;
+}
+
+/** Counts in `bins` equal bins from `lo` to `hi`, for each of `series`. */
+export interface Histograms {
+  lo: number;
+  hi: number;
+  counts: number[][];
+}
+
+export const HISTOGRAM_BINS = 32;
+
+function histograms(series: ArrayLike<number>[], lo: number, hi: number): Histograms {
+  const w = (hi - lo) / HISTOGRAM_BINS || 1;
+  const counts = series.map((v) => {
+    const c = new Array<number>(HISTOGRAM_BINS).fill(0);
+    for (let i = 0; i < v.length; i++) c[Math.min(HISTOGRAM_BINS - 1, Math.max(0, Math.floor((v[i]! - lo) / w)))]!++;
+    return c;
+  });
+  return { lo, hi, counts };
+}
+
+function extremes(series: ArrayLike<number>[]): [number, number] {
+  let lo = Infinity, hi = -Infinity;
+  for (const v of series) for (let i = 0; i < v.length; i++) (lo = Math.min(lo, v[i]!)), (hi = Math.max(hi, v[i]!));
+  return [lo, hi];
 }
 
 function std(v: ArrayLike<number>): { mean: number; std: number } {
@@ -313,7 +419,8 @@ function std(v: ArrayLike<number>): { mean: number; std: number } {
 export function lattice(at: ArrayLike<number>, elsewhere: ArrayLike<number>): Lattice {
   const a = std(at).std, b = std(elsewhere).std;
   const ratio = a / (b || 1);
-  return { atLattice: a, elsewhere: b, ratio, verdict: ratio < 0.25 ? 'zero at the lattice' : ratio > 1.25 ? 'peaks at the lattice' : 'no lattice signature' };
+  const [lo, hi] = extremes([at, elsewhere]);
+  return { atLattice: a, elsewhere: b, ratio, verdict: ratio < 0.25 ? 'zero at the lattice' : ratio > 1.25 ? 'peaks at the lattice' : 'no lattice signature', plot: histograms([at, elsewhere], lo, hi) };
 }
 
 export interface Range {
@@ -325,6 +432,8 @@ export interface Range {
   documented: [number, number];
   outside: number;
   inside: boolean;
+  /** The Range picture: the samples' histogram over the documented range and the samples' own, whichever is wider. */
+  plot: Histograms;
 }
 
 
@@ -338,7 +447,7 @@ export function range(v: ArrayLike<number>, s: Settings): Range {
     if (x < lo || x > hi) out++;
   }
   const m = std(v);
-  return { min, max, mean: m.mean, std: m.std, documented: [lo, hi], outside: out / v.length, inside: out === 0 };
+  return { min, max, mean: m.mean, std: m.std, documented: [lo, hi], outside: out / v.length, inside: out === 0, plot: histograms([v], Math.min(lo, min), Math.max(hi, max)) };
 }
 
 export interface Tiling {
@@ -346,15 +455,19 @@ export interface Tiling {
   period: number;
   largest: number;
   verdict: 'tiles' | 'seams';
+  /** The Tiling picture: the noise along one line on each of two opposite faces of a tile (x = ∓ period/2), by y in units. */
+  plot: { y: number[]; a: number[]; b: number[] };
 }
 
 /** A seam a user could see is far above float32's error on the shifted points (≤ 10⁻⁴). */
 const SEAM = 1e-3;
 
-export function tiling(v: ArrayLike<number>, from: number, shift: number): Tiling {
+export function tiling(v: ArrayLike<number>, from: number, shift: number, edges: ArrayLike<number> = [], along: ArrayLike<number> = []): Tiling {
   let largest = 0;
   for (let a = 1; a <= 3; a++) for (let i = 0; i < TILE_POINTS; i++) largest = Math.max(largest, Math.abs(v[from + a * TILE_POINTS + i]! - v[from + i]!));
-  return { period: shift, largest, verdict: largest <= SEAM ? 'tiles' : 'seams' };
+  const face = (k: number): number[] => Array.from({ length: edges.length / 2 }, (_, i) => edges[k * (edges.length / 2) + i]!);
+  const y = Array.from({ length: edges.length / 2 }, (_, i) => along[3 * i + 1]!);
+  return { period: shift, largest, verdict: largest <= SEAM ? 'tiles' : 'seams', plot: { y, a: face(0), b: face(1) } };
 }
 
 export interface Measures {
@@ -376,7 +489,7 @@ export function measure(s: Settings, p: Plan, v: Values): Measures {
     isotropy: isotropy(spectra),
     band: band(v.band, v.slope, s),
     lattice: lattice(v.lattice, v.elsewhere),
-    tiling: p.shift ? tiling(v.tiles, 0, p.shift) : null,
+    tiling: p.shift ? tiling(v.tiles, 0, p.shift, v.edges, p.edges) : null,
   };
 }
 

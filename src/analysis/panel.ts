@@ -4,6 +4,7 @@ import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
 import { gpuNoise } from '../custom/gpu';
 import { slicePoints } from './slice';
 import { HISTOGRAM_HEIGHT as HIST_H, SPECTRUM_SIZE } from './shell';
+import { COLOURS, bars, plotSpectrum } from './plots';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import type { Analysis } from './spectrum';
 import type { AnalysisRequest } from './worker';
@@ -180,43 +181,7 @@ export class AnalysisPanel {
 
   private draw(a: Analysis, spec: Omit<Fbm, 'perm'>): void {
     const ctx = this.spectrum.getContext('2d')!;
-    ctx.clearRect(0, 0, W, H);
-    const lx = Array.from(a.k, Math.log10);
-    const ly = Array.from(a.power, (p) => Math.log10(Math.max(p, 1e-30)));
-    const xMin = lx[0]!, xMax = lx[lx.length - 1]!;
-    const finite = ly.filter(Number.isFinite);
-    const yMax = Math.max(...finite), yMin = Math.max(Math.min(...finite), yMax - 12);
-    const X = (x: number): number => 6 + ((x - xMin) / (xMax - xMin)) * (W - 12);
-    const Y = (y: number): number => 6 + ((yMax - y) / (yMax - yMin || 1)) * (H - 12);
-
-    const [b0, b1] = a.band.map(Math.log10) as [number, number];
-    ctx.fillStyle = 'rgba(120, 160, 255, 0.12)';
-    ctx.fillRect(X(b0), 0, X(b1) - X(b0), H);
-    ctx.strokeStyle = '#9fc2ff';
-    ctx.lineWidth = 1.25;
-    ctx.beginPath();
-    lx.forEach((x, i) => (i ? ctx.lineTo(X(x), Y(ly[i]!)) : ctx.moveTo(X(x), Y(ly[i]!))));
-    ctx.stroke();
-
-    // Both lines pass through the measured curve's mean over the band.
-    const inBand = lx.map((x, i) => [x, ly[i]!] as const).filter(([x]) => x >= b0 && x <= b1);
-    const cx = inBand.reduce((s, [x]) => s + x, 0) / Math.max(1, inBand.length);
-    const cy = inBand.reduce((s, [, y]) => s + y, 0) / Math.max(1, inBand.length);
-    const line = (slope: number, color: string, dash: number[]): void => {
-      ctx.strokeStyle = color;
-      ctx.setLineDash(dash);
-      ctx.beginPath();
-      ctx.moveTo(X(b0), Y(cy + slope * (b0 - cx)));
-      ctx.lineTo(X(b1), Y(cy + slope * (b1 - cx)));
-      ctx.stroke();
-      ctx.setLineDash([]);
-    };
-    ctx.fillStyle = 'rgba(223, 230, 243, 0.6)';
-    ctx.fillText('log power', 8, 14);
-    ctx.fillText('log frequency →', W - 88, H - 6);
-    if (a.theory !== null) line(a.theory, '#ffcc66', [4, 3]);
-    if (Number.isFinite(a.slope)) line(a.slope, '#ff7a7a', []);
-
+    const X = plotSpectrum(ctx, W, H, a);
     const fmt = (v: number): string => v.toFixed(2).replace('-', '−');
     const fitted = document.createElement('span');
     fitted.className = 'fitted';
@@ -243,13 +208,8 @@ export class AnalysisPanel {
 
     const hctx = this.hist.getContext('2d')!;
     hctx.clearRect(0, 0, W, HIST_H);
-    const peak = Math.max(...a.histogram.counts);
-    const bw = W / a.histogram.counts.length;
-    hctx.fillStyle = '#9fc2ff';
-    a.histogram.counts.forEach((c, i) => {
-      const h = (c / peak) * (HIST_H - 2);
-      hctx.fillRect(i * bw + 0.5, HIST_H - h, bw - 1, h);
-    });
+    hctx.fillStyle = COLOURS.curve;
+    bars(hctx, Array.from(a.histogram.counts), 0, HIST_H, W, HIST_H - 2);
     const { min, max, mean } = a.histogram;
     this.stats.textContent = `min ${fmt(min)} · mean ${fmt(mean)} · max ${fmt(max)}`;
   }

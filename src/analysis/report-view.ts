@@ -6,6 +6,7 @@ import { NOISE_PATHS } from '../params';
 import type { Source } from '../object-noise';
 import { all, type ParamStore, type Unsubscribe } from '../store';
 import { makeReport, mark, markdown, type Report } from './report';
+import { picture } from './report-pictures';
 
 export class ReportView {
   readonly element: HTMLElement;
@@ -17,6 +18,8 @@ export class ReportView {
   private pending = false;
   private changedAt = performance.now();
   private shown: Report | null = null;
+  /** The shown report's pictures, by measure: Copy report carries them. */
+  private readonly pictures = new Map<string, HTMLCanvasElement>();
   private active = false;
 
   constructor(
@@ -82,6 +85,7 @@ export class ReportView {
 
   private render(r: Report): void {
     this.shown = r;
+    this.pictures.clear();
     this.status.textContent = `The ${r.source}'s noise: ${r.noise}. Measured in ${Math.round(r.ms)} ms.`;
     const base = `${location.origin}${location.pathname}`;
     const rows = r.rows.flatMap((x) => {
@@ -101,11 +105,18 @@ export class ReportView {
         step.append(a);
       } else step.textContent = '—';
       tr.append(step);
+      // Under the row, its picture beside why it matters.
       const why = document.createElement('tr');
       why.className = 'why';
       const td = document.createElement('td');
       td.colSpan = 5;
-      td.textContent = x.why;
+      const body = document.createElement('div');
+      const text = document.createElement('span');
+      text.textContent = x.why;
+      const art = picture(x.measure, r);
+      if (art) this.pictures.set(x.measure, art);
+      body.append(...(art ? [art] : []), text);
+      td.append(body);
       why.append(td);
       return [tr, why];
     });
@@ -119,7 +130,10 @@ export class ReportView {
   /** The table as Markdown, to the clipboard (and kept on the element for whoever cannot reach it). */
   private copyMarkdown(): void {
     if (!this.shown) return;
-    const text = markdown(this.shown, `${location.origin}${location.pathname}`);
+    // The pictures as data-URI PNGs: the text stays whole in one paste, and Markdown viewers
+    // that allow data URIs (editors, notebooks; not GitHub's, which drops them) show them.
+    const pictures = Object.fromEntries([...this.pictures].map(([m, c]) => [m, c.toDataURL('image/png')]));
+    const text = markdown(this.shown, `${location.origin}${location.pathname}`, pictures);
     this.element.dataset.markdown = text;
     navigator.clipboard?.writeText(text).catch(() => console.warn('[noise-lab] could not reach the clipboard; noiseLab.report(source) returns the same report'));
   }

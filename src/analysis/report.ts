@@ -297,14 +297,16 @@ const cell = (s: string): string => s.replace(/\|/g, '\\|');
 /** ✓ where the noise meets Improved Noise's verdict, ✗ where not, nothing where there is none. */
 export const mark = (r: Row): string => (r.meets === null ? '' : r.meets ? '✓ ' : '✗ ');
 
-/** The table as Markdown, with the lecture's steps as links relative to the app's address. */
-export function markdown(r: Pick<Report, 'rows' | 'noise' | 'source'>, base = ''): string {
+/** The table as Markdown, with the lecture's steps as links relative to the app's address, and
+ * each row's picture where `pictures` has one (an image URL by measure: the view's data URIs). */
+export function markdown(r: Pick<Report, 'rows' | 'noise' | 'source'>, base = '', pictures: Readonly<Record<string, string>> = {}): string {
   const link = (step: string | null): string => (step ? `[${step}](${base}?step=${encodeURIComponent(step)})` : '—');
+  const art = (measure: string): string => (pictures[measure] ? `![${measure}](${pictures[measure]})` : '—');
   return [
     `Report card: the ${r.source}'s noise, ${r.noise}`,
     '',
-    '| Measure | Figure | Verdict | Improved Noise | Why it matters | Step |',
-    '| --- | --- | --- | --- | --- | --- |',
-    ...r.rows.map((x) => `| ${x.measure} | ${cell(x.figure)} | ${mark(x)}${cell(x.verdict)} | ${cell(x.reference)} | ${cell(x.why)} | ${link(x.step)} |`),
+    '| Measure | Figure | Verdict | Improved Noise | Why it matters | Step | Picture |',
+    '| --- | --- | --- | --- | --- | --- | --- |',
+    ...r.rows.map((x) => `| ${x.measure} | ${cell(x.figure)} | ${mark(x)}${cell(x.verdict)} | ${cell(x.reference)} | ${cell(x.why)} | ${link(x.step)} | ${art(x.measure)} |`),
   ].join('\n');
 }

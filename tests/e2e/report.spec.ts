@@ -42,6 +42,15 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   await expect(report(page).locator('tbody tr[data-measure]')).toHaveCount(7);
   // Each row's step opens that step of the lecture.
   await expect(report(page).locator('tr[data-measure="Continuity"] a')).toHaveAttribute('href', /\?step=Value%20noise%2C%20quintic$/);
+  // A picture under each row that has one (no Period: no Tiling's; Cost has none), each drawn.
+  const drawn = await report(page).locator('canvas.picture').evaluateAll((cs) => cs.map((c) => {
+    const d = (c as HTMLCanvasElement).getContext('2d')!.getImageData(0, 0, (c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height).data;
+    let lit = 0;
+    for (let i = 3; i < d.length; i += 4) lit += d[i]! > 0 ? 1 : 0;
+    return [c.closest('tr')!.previousElementSibling!.getAttribute('data-measure'), lit / (d.length / 4)] as const;
+  }));
+  expect(drawn.map(([m]) => m)).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice']);
+  for (const [m, lit] of drawn) expect(lit, `${m}'s picture drawn`).toBeGreaterThan(0.02);
 
   await page.evaluate(() => (window.noiseLab!.set('planet.basis', 'value'), window.noiseLab!.set('planet.interpolation', 'linear')));
   const linear = await shows(page, /value \(linear\)/);
@@ -55,6 +64,9 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   expect(md).toContain("Report card: the planet's noise, value (cosine); fbm, 6 octaves");
   expect(md).toMatch(/\| Continuity \| .* \| ✗ C1 \| C2 \|/);
   expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(9);
+  // The pictures go with it, as data-URI PNGs in their rows' last column.
+  const art = md.split('\n').filter((l) => l.startsWith('| ')).slice(2).map((l) => /\| !\[(\w+)\]\(data:image\/png;base64,[A-Za-z0-9+/=]{400,}\) \|$/.exec(l)?.[1] ?? null);
+  expect(art).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', null, null]);
 
   // Collapsed, it waits; opened again, it measures what changed meanwhile. The change comes in the
   // same task as the collapse, before the details' toggle event (a task later) hides the view.
@@ -106,6 +118,38 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   expect(r.reference).toBe('band-limited');
   expect(r.rows).toBe(7);
   await expect(page.evaluate(() => window.noiseLab!.report('sky' as 'planet'))).rejects.toThrow(/'planet' or 'cloud'/);
+});
+
+test('each picture shows its measure, from the GPU\'s samples: linear value noise\'s f′ steps at the wall it marks, Improved Noise\'s has no step; the spectrum\'s power on the axes is the row\'s figure', async ({ page }) => {
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16&planet.octaves=1');
+  const pictured = (basis: string, interpolation: string) => page.evaluate(async ([b, i]) => {
+    window.noiseLab!.set('planet.basis', b!);
+    window.noiseLab!.set('planet.interpolation', i!);
+    const r = await window.noiseLab!.report('planet');
+    const p = r.continuity.plot;
+    // Where f′ changes most from one entry to the next, found afresh from the plotted series.
+    let k = 0;
+    for (let j = 1; j < p.f1.length - 1; j++) if (Math.abs(p.f1[j + 1]! - p.f1[j]!) > Math.abs(p.f1[k + 1]! - p.f1[k]!)) k = j;
+    const { n, power } = r.isotropy.plot;
+    let axes = 0, total = 0;
+    power.forEach((v, j) => {
+      const kx = (j % n) - n / 2 + 1, ky = Math.floor(j / n) - n / 2 + 1, radius = Math.hypot(kx, ky);
+      if (radius < 3 || radius > n / 2) return;
+      total += v;
+      const a = ((Math.atan2(ky, kx) * 180) / Math.PI + 360) % 180;
+      if (Math.min(a, 180 - a) < 11.25 || Math.abs(a - 90) < 11.25) axes += v;
+    });
+    return { largest: (p.x1[k]! + p.x1[k + 1]!) / 2, step1: p.step1, step2: p.step2, axes: axes / total, figure: r.isotropy.axes, row: r.rows.find((x) => x.measure === 'Isotropy')!.figure };
+  }, [basis, interpolation]);
+  const linear = await pictured('value', 'linear');
+  expect(linear.step1).toBe(0);
+  expect(linear.largest).toBe(0);
+  const perlin = await pictured('perlin', 'quintic');
+  expect([perlin.step1, perlin.step2]).toEqual([null, null]);
+  for (const x of [linear, perlin]) {
+    expect(x.axes).toBeCloseTo(x.figure, 3);
+    expect(x.row).toContain(`axes ${(100 * x.axes).toFixed(1)}%`);
+  }
 });
 
 test('a Period: the report finds the noise tiles, on the GPU to float32', async ({ page }) => {

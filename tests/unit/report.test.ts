@@ -5,8 +5,8 @@ import { describe, expect, it } from 'vitest';
 import { fbm, type Fbm } from '../../src/noise/fbm';
 import { integerHashBits } from '../../src/noise/hash';
 import { fade, lerp, permutationTable } from '../../src/noise/perlin';
-import { BASIS_PARTS, NOISE_PARTS, SLICE, basisSettings, band, continuity, isotropy, lattice, measure, plan, range, tiling, twinValues, type Measures, type Part, type Settings } from '../../src/analysis/measures';
-import { powerSpectrum2D } from '../../src/analysis/spectrum';
+import { BASIS_PARTS, EDGE_POINTS, LATTICE_POINTS, NOISE_PARTS, RANGE_POINTS, SLICE, STEP, basisSettings, band, continuity, isotropy, lattice, measure, plan, range, tiling, twinValues, type Measures, type Part, type Settings } from '../../src/analysis/measures';
+import { fitSlope, powerSpectrum2D } from '../../src/analysis/spectrum';
 import { markdown, rows, type Cost, type Row } from '../../src/analysis/report';
 import { findStep } from '../../src/steps';
 
@@ -319,6 +319,101 @@ describe('tiling', () => {
   });
 });
 
+// Each row's picture (issue 37) comes from the measure's own samples: what it shows is what the
+// figure says.
+describe('the pictures', () => {
+  const plotOf = (f: F) => continuity(at(P.lines, f)).plot;
+  /** Where along the line f′ (or f″) changes most from one entry to the next, found afresh from the plotted series. */
+  const largestChange = (x: number[], f: number[]): number => {
+    let k = 0;
+    for (let i = 1; i < f.length - 1; i++) if (Math.abs(f[i + 1]! - f[i]!) > Math.abs(f[k + 1]! - f[k]!)) k = i;
+    return (x[k]! + x[k + 1]!) / 2;
+  };
+
+  it('Continuity: linear value noise\'s f′ steps at the wall it marks, cosine\'s and the 3t² − 2t³ fade\'s f″ do, and Improved Noise has no step', () => {
+    const linear = plotOf(twin({ basis: 'value', interpolation: 'linear' }));
+    expect(linear.f1).toHaveLength(64);
+    expect(linear.f2).toHaveLength(63);
+    expect(linear.step1).toBe(0);
+    expect(largestChange(linear.x1, linear.f1)).toBe(0);
+    for (const f of [twin({ basis: 'value', interpolation: 'cosine' }), improvedLike(smoothstep, twelve)]) {
+      const p = plotOf(f);
+      expect(p.step1).toBeNull();
+      expect(Math.abs(p.step2!)).toBeLessThanOrEqual(STEP / 2);
+      expect(Math.abs(largestChange(p.x2, p.f2))).toBeLessThanOrEqual(STEP / 2);
+    }
+    const perlin = plotOf(twin({ basis: 'perlin' }));
+    expect([perlin.step1, perlin.step2]).toEqual([null, null]);
+    // f′ is f's change over a step: its sum over the line is f's change across it.
+    const v = at(P.lines, twin({ basis: 'perlin' }));
+    expect(perlin.f1.every(Number.isFinite)).toBe(true);
+    expect(Math.max(...perlin.f1.map(Math.abs))).toBeGreaterThan(0.1);
+    expect(v.length).toBe(P.lines.length / 3);
+  });
+
+  it('Isotropy: the picture\'s power on the axes\' sectors is the row\'s figure, round or not', () => {
+    /** The axes' share, counted afresh on the picture: sectors of 22.5° about 0° and 90°, in the ring 3 ≤ r ≤ n/2. */
+    const axesOf = ({ n, power }: { n: number; power: number[] }): number => {
+      let axes = 0, total = 0;
+      power.forEach((p, i) => {
+        const kx = (i % n) - n / 2 + 1, ky = Math.floor(i / n) - n / 2 + 1, r = Math.hypot(kx, ky);
+        if (r < 3 || r > n / 2) return;
+        total += p;
+        const a = ((Math.atan2(ky, kx) * 180) / Math.PI + 360) % 180;
+        if (Math.min(a, 180 - a) < 11.25 || Math.abs(a - 90) < 11.25) axes += p;
+      });
+      return axes / total;
+    };
+    const round = isotropy(spectra(twin({ basis: 'perlin' })));
+    const flatZ = isotropy(spectra(improvedLike(fade, flat)));
+    const value = isotropy(spectra(twin({ basis: 'value', interpolation: 'linear' })));
+    for (const i of [round, flatZ, value]) {
+      expect(i.plot.power).toHaveLength(SLICE * SLICE);
+      expect(axesOf(i.plot)).toBeCloseTo(i.axes, 3);
+    }
+    // Not one share for every noise: 0.27, 0.22 and 0.20 here.
+    expect(axesOf(round.plot) - axesOf(value.plot)).toBeGreaterThan(0.05);
+    // Frequency 0 in the middle: the slices' mean is near zero, so the middle is dark beside its ring.
+    const n = SLICE, mid = (n / 2 - 1) * n + n / 2 - 1;
+    expect(round.plot.power[mid]!).toBeLessThan(Math.max(...round.plot.power) / 10);
+  });
+
+  it('Band: the picture\'s spectrum fits the row\'s slope over the band it shades', () => {
+    const b = measure(six, P, twinValues(six, P)).band;
+    expect(b.plot.band).toEqual(expect.any(Array));
+    const [lo, hi] = b.plot.band;
+    expect(fitSlope(Float64Array.from(b.plot.k), Float64Array.from(b.plot.power), lo, hi)).toBeCloseTo(b.slope, 2);
+  });
+
+  it('Lattice and Range: histograms of every sample, on bins that hold them all and the documented range', () => {
+    const v = twinValues({ ...six, basis: 'value', interpolation: 'linear' }, P);
+    const l = lattice(v.lattice, v.elsewhere);
+    const sum = (c: number[]): number => c.reduce((a, b) => a + b, 0);
+    expect(l.plot.counts.map(sum)).toEqual([LATTICE_POINTS, LATTICE_POINTS]);
+    // Value noise peaks at the lattice: its values there fill the outer bins more than elsewhere's do.
+    const outer = (c: number[]): number => sum(c.slice(0, 6)) + sum(c.slice(-6));
+    expect(outer(l.plot.counts[0]!)).toBeGreaterThan(2 * outer(l.plot.counts[1]!));
+    const r = range(v.range, six);
+    expect(sum(r.plot.counts[0]!)).toBe(RANGE_POINTS);
+    expect(r.plot.lo).toBeLessThanOrEqual(r.documented[0]);
+    expect(r.plot.hi).toBeGreaterThanOrEqual(r.documented[1]);
+    const loud = range(Float64Array.from(v.range, (x) => 3 * x), six);
+    expect(loud.plot.hi).toBe(loud.max);
+  });
+
+  it('Tiling: a tile\'s two faces match where a Period tiles, and differ where the noise does not tile', () => {
+    const s: Settings = { ...six, frequency: 1.5, period: 8, tile: true };
+    const p = plan(s, true);
+    expect(p.edges).toHaveLength(6 * EDGE_POINTS);
+    const faces = (f: F) => tiling(at(p.tiles, f), 0, p.shift, at(p.edges, f), p.edges).plot;
+    const tiled = faces(twin(s));
+    expect(tiled.y).toHaveLength(EDGE_POINTS);
+    expect(Math.max(...tiled.a.map((a, i) => Math.abs(a - tiled.b[i]!)))).toBeLessThan(1e-5);
+    const seams = faces(twin({ ...s, period: 0 }));
+    expect(Math.max(...seams.a.map((a, i) => Math.abs(a - seams.b[i]!)))).toBeGreaterThan(0.1);
+  });
+});
+
 describe('the report', () => {
   const values = twinValues(six, P);
   const m = measure(six, P, values);
@@ -351,7 +446,7 @@ describe('the report', () => {
     // The plan's points do not depend on the basis: subject and reference are sampled alike.
     expect(plan({ ...six, basis: 'value' }, false).lines).toEqual(P.lines);
     const parts: Part[] = [...BASIS_PARTS, ...NOISE_PARTS];
-    expect(parts).toHaveLength(8);
+    expect(parts).toHaveLength(9);
     // The range's points span 16 first-octave cells, whatever the frequency (the plan is kept for the same settings only).
     const extent = (p: ReturnType<typeof plan>): number => Math.max(...Array.from(p.range, Math.abs));
     expect(extent(plan({ ...six, frequency: 0.5 }, false))).toBeGreaterThan(15);
