@@ -33,7 +33,7 @@ function contentSecurityPolicy(): Plugin {
  * The build ships the shaders (`src/shaders/**?raw`) without their comments: a third of their
  * bytes, and nothing the GPU reads. Copy GLSL drops them anyway, so its text is the same in dev.
  */
-function shadersWithoutComments(): Plugin {
+export function shadersWithoutComments(): Plugin {
   const shaderFile = /\/src\/shaders\/.+\.(glsl|frag|vert)\?raw$/;
   return {
     name: 'noise-lab-shaders-without-comments',

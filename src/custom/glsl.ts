@@ -2,7 +2,9 @@
 // prototype of userNoise finds it, and checked on its own before any material sees it.
 import type { ParamStore, Unsubscribe } from '../store';
 import { all } from '../store';
-import { expandIncludes } from '../shaders';
+import { ShaderChunk } from 'three';
+import '../shaders';
+import { expandIncludes } from '../shaders/includes';
 
 /** The source-string number the user's code compiles as: its errors say `1:LINE`, the app's `0:LINE`. */
 const USER_STRING = 1;
@@ -87,7 +89,7 @@ export function checkCode(gl: WebGL2RenderingContext, code: string): CodeError[]
     for (const [type, body] of [[gl.VERTEX_SHADER, PROBE_VERTEX], [gl.FRAGMENT_SHADER, PROBE_FRAGMENT]] as const) {
       const shader = gl.createShader(type)!;
       shaders.push(shader);
-      gl.shaderSource(shader, `#version 300 es\n${PRECISION}${expandIncludes(body)}${block}`);
+      gl.shaderSource(shader, `#version 300 es\n${PRECISION}${expandIncludes(body, (name) => (ShaderChunk as Record<string, string>)[name])}${block}`);
       gl.compileShader(shader);
       if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) errors.push(...parseLog(gl.getShaderInfoLog(shader) ?? 'the shader did not compile'));
       gl.attachShader(program, shader);

@@ -4,7 +4,6 @@ import { ShaderChunk } from 'three';
 import hash from './noise/hash.glsl?raw';
 import perlin from './noise/perlin.glsl?raw';
 import permTextures from './noise/perm-textures.glsl?raw';
-import permArray from './noise/perm-array.glsl?raw';
 import baked from './noise/baked.glsl?raw';
 import value from './noise/value.glsl?raw';
 import simplex from './noise/simplex.glsl?raw';
@@ -65,20 +64,3 @@ export const shaders = {
   explorer: { vertex: screenVert, fragment: explorerFrag },
 } as const;
 
-/**
- * `source` with each `#include <name>` line replaced by `chunk(name)`, itself expanded: what three
- * does as it compiles (its resolver is private), for the custom basis's probe and for exports.
- * `chunk` gives three's own chunks by default; it may give '' to leave one out. An unknown chunk, or
- * includes nested over 16 deep, throws.
- */
-export function expandIncludes(source: string, chunk: (name: string) => string | undefined = (name) => (ShaderChunk as Record<string, string>)[name], depth = 0): string {
-  if (depth > 16) throw new Error('shader includes nest too deep');
-  return source.replace(/^[ \t]*#include +<([\w.]+)>[^\n]*$/gm, (_, name: string) => {
-    const text = chunk(name);
-    if (text === undefined) throw new Error(`unknown shader chunk <${name}>`);
-    return expandIncludes(text, chunk, depth + 1);
-  });
-}
-
-/** Chunks an export (src/export-glsl.ts) swaps in: Perlin's table as a const array, not textures. */
-export const exportChunks: Readonly<Record<string, string>> = { noise_perm: permArray };

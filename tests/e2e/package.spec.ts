@@ -1,0 +1,199 @@
+// The noise package (issue 38) as a user gets it: built, packed with `npm pack`, installed into a
+// fresh directory outside the repository, then used from Node, from a three.js page that Vite
+// builds there, and from a bundler that keeps only what is imported. The README's examples are
+// the ones run here, taken from its text.
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { expect, test } from '@playwright/test';
+import { build, preview, type PreviewServer, type Rollup } from 'vite';
+import { fractal as sourceFractal } from '../../src/noise/index';
+import { openApp, watch } from './helpers';
+
+const ROOT = new URL('../../', import.meta.url).pathname;
+const PACKAGE = join(ROOT, 'packages/noise');
+/** The environment a user's shell has: the test runner's FORCE_COLOR would colour Node's numbers. */
+const { FORCE_COLOR: _, ...env } = process.env;
+const npm = (args: string[], cwd: string): string => execFileSync('npm', args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+/** Node, run in `cwd` as a user runs it there. */
+const node = (args: string[], cwd: string): string => execFileSync(process.execPath, args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+
+/** The README's package examples, by file name: each code block after a `<!-- package example: NAME -->` line. */
+function examples(): Record<string, string> {
+  const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+  const out: Record<string, string> = {};
+  for (const m of readme.matchAll(/<!-- package example: ([\w.]+) -->\n```\w*\n([\s\S]*?)\n```/g)) out[m[1]!] = `${m[2]!}\n`;
+  return out;
+}
+
+/** The page that draws each noise with the helper into a float target and reads it back, beside the installed twins at the same float32 points. */
+const COMPARE = `import * as THREE from 'three';
+import { noiseMaterial } from '@noise-lab/noise/three';
+import { fractal } from '@noise-lab/noise';
+const W = 48, H = 24;
+const renderer = new THREE.WebGLRenderer();
+renderer.setSize(W, H);
+const target = new THREE.WebGLRenderTarget(W, H, { type: THREE.FloatType });
+const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
+const f = Math.fround;
+window.compare = (settings) => {
+  const material = noiseMaterial(settings, {
+    vertexShader: 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }',
+    fragmentShader: 'out vec4 color; void main() { vec3 p = vec3(gl_FragCoord.xy * vec2(0.173, 0.231) - 3.0, 0.61); color = vec4(noiseLab(p), 0.0, 0.0, 1.0); }',
+  });
+  const scene = new THREE.Scene();
+  scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+  renderer.setRenderTarget(target);
+  renderer.render(scene, camera);
+  const gpu = new Float32Array(4 * W * H);
+  renderer.readRenderTargetPixels(target, 0, 0, W, H, gpu);
+  renderer.setRenderTarget(null);
+  let largest = 0, spread = 0;
+  for (let j = 0; j < H; j++) for (let i = 0; i < W; i++) {
+    const x = f(f(f(i + 0.5) * f(0.173)) - 3), y = f(f(f(j + 0.5) * f(0.231)) - 3), z = f(0.61);
+    const twin = fractal(x, y, z, { octaves: 6, persistence: 0.5, lacunarity: 2, frequency: 1, ...settings });
+    largest = Math.max(largest, Math.abs(gpu[4 * (j * W + i)] - twin));
+    spread = Math.max(spread, Math.abs(twin));
+  }
+  material.dispose();
+  return { largest, spread, points: W * H };
+};
+document.body.dataset.ready = '1';
+`;
+
+let dir = '';
+let server: PreviewServer | null = null;
+let base = '';
+
+test.beforeAll(async ({}, info) => {
+  info.setTimeout(180_000);
+  npm(['run', 'package'], ROOT);
+  dir = mkdtempSync(join(tmpdir(), 'noise-lab-package-'));
+  npm(['pack', '--pack-destination', dir, '--silent'], PACKAGE);
+  const tarball = readdirSync(dir).find((f) => f.endsWith('.tgz'))!;
+  writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'a-user', private: true, type: 'module' }));
+  // As a user installs it: the tarball, and three beside it (from this machine, so offline).
+  npm(['install', join(dir, tarball), join(ROOT, 'node_modules/three'), '--offline', '--no-audit', '--no-fund'], dir);
+  for (const [name, code] of Object.entries(examples())) writeFileSync(join(dir, name), code);
+  writeFileSync(join(dir, 'compare.js'), COMPARE);
+  writeFileSync(join(dir, 'index.html'), '<!doctype html><link rel="icon" href="data:,"><body style="margin:0"><script type="module" src="./scene.js"></script></body>');
+  writeFileSync(join(dir, 'compare.html'), '<!doctype html><link rel="icon" href="data:,"><body><script type="module" src="./compare.js"></script></body>');
+  await build({ root: dir, configFile: false, logLevel: 'warn', build: { outDir: 'dist', rollupOptions: { input: { index: join(dir, 'index.html'), compare: join(dir, 'compare.html') } } } });
+  server = await preview({ root: dir, configFile: false, logLevel: 'warn', preview: { port: 4391, host: '127.0.0.1' } });
+  base = server.resolvedUrls!.local[0]!;
+});
+
+test.afterAll(async () => {
+  await server?.close();
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
+
+test('installed from its tarball, the README\'s CPU and GLSL examples run in Node as written, and give the twins\' values', () => {
+  expect(dir.startsWith(ROOT)).toBe(false);
+  const ex = examples();
+  expect(Object.keys(ex).sort()).toEqual(['cpu.mjs', 'glsl.mjs', 'scene.js']);
+  const [first, second] = node(['cpu.mjs'], dir).trim().split('\n');
+  expect(first).toBe('0.13691995878400012');
+  const height = sourceFractal(0.3, 0.7, 1.1, { basis: 'perlin', octaves: 6, persistence: 0.5, lacunarity: 2, frequency: 1.4 });
+  expect(second!.split(' ').map(Number)[0]).toBe(height);
+  expect(node(['glsl.mjs'], dir).trim()).toMatch(/^\/\/ noiseLab: procedural noise exported from Noise Lab \d+\.\d+\.\d+, @noise-lab\/noise's simplex ridged\.$/);
+  // The entry points are the exports map's: a path inside the package is not one.
+  expect(() => node(['--input-type=module', '-e', "await import('@noise-lab/noise/dist/index.js')"], dir)).toThrow(/ERR_PACKAGE_PATH_NOT_EXPORTED/);
+});
+
+test('the installed twins match the app\'s noiseLab.sample at 3,000 points, to 1e-4', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=8');
+  const cases: { fn: string; options: Record<string, unknown>; n: number; twin: string }[] = [
+    { fn: 'perlin', options: {}, n: 1000, twin: 'perlin(x, y, z)' },
+    { fn: 'value', options: { interpolation: 'cubic' }, n: 500, twin: "value(x, y, z, 'cubic')" },
+    { fn: 'simplex', options: {}, n: 500, twin: 'simplex(x, y, z)' },
+    { fn: 'fbm', options: { basis: 'perlin', fractal: 'ridged', octaves: 5, persistence: 0.5, lacunarity: 2, frequency: 1.3, warp: 0.3, seed: 7 }, n: 500, twin: "fractal(x, y, z, { basis: 'perlin', fractal: 'ridged', octaves: 5, persistence: 0.5, lacunarity: 2, frequency: 1.3, warp: 0.3, seed: 7 })" },
+    { fn: 'fbm', options: { basis: 'worley', octaves: 3, persistence: 0.5, lacunarity: 2, frequency: 1.1, period: 4 }, n: 300, twin: "fractal(x, y, z, { basis: 'worley', octaves: 3, persistence: 0.5, lacunarity: 2, frequency: 1.1, period: 4 })" },
+    { fn: 'gabor', options: { frequency: 2, impulses: 8 }, n: 200, twin: 'gabor(x, y, z, { frequency: 2, impulses: 8 })' },
+  ];
+  let s = 38;
+  const rnd = (): number => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+  let total = 0;
+  for (const c of cases) {
+    const points = Array.from({ length: 3 * c.n }, () => Math.fround((rnd() * 2 - 1) * 6));
+    const gpu = await page.evaluate(async ([fn, pts, o]) => Array.from(await window.noiseLab!.sample(fn as 'perlin', new Float32Array(pts as number[]), o as object)), [c.fn, points, c.options] as const);
+    writeFileSync(join(dir, 'points.json'), JSON.stringify(points));
+    const script = `import { readFileSync } from 'node:fs';
+import { perlin, value, simplex, fractal, gabor } from '@noise-lab/noise';
+const p = JSON.parse(readFileSync('points.json', 'utf8'));
+const out = [];
+for (let i = 0; i < p.length; i += 3) { const [x, y, z] = [p[i], p[i + 1], p[i + 2]]; out.push(${c.twin}); }
+console.log(JSON.stringify(out));`;
+    const twins = JSON.parse(node(['--input-type=module', '-e', script], dir)) as number[];
+    expect(twins).toHaveLength(c.n);
+    const largest = Math.max(...twins.map((t, i) => Math.abs(t - gpu[i]!)));
+    console.log(`${c.fn} ${JSON.stringify(c.options)}: ${c.n} points, largest difference ${largest.toExponential(2)}`);
+    expect(largest, c.fn).toBeLessThanOrEqual(1e-4);
+    expect(Math.max(...twins.map(Math.abs)), `${c.fn} is not flat`).toBeGreaterThan(0.2);
+    total += c.n;
+  }
+  expect(total).toBe(3000);
+});
+
+test('a three.js page built with Vite from the install: the helper\'s GPU values match the installed twins to 1e-4, and the README\'s scene draws', async ({ page }) => {
+  const w = watch(page);
+  await page.goto(`${base}compare.html`);
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  const settings = [
+    {},
+    { basis: 'value', interpolation: 'linear', octaves: 3 },
+    { basis: 'simplex', fractal: 'turbulence', octaves: 4, frequency: 1.7 },
+    { basis: 'worley', worleyReturn: 'f2-f1', distance: 'chebyshev', octaves: 2 },
+    { basis: 'perlin', period: 4, seed: 3, warp: 0.25 },
+    { basis: 'gabor', octaves: 1, gaborFrequency: 2, impulses: 6 },
+  ];
+  for (const s of settings) {
+    const r = await page.evaluate((x) => (window as unknown as { compare(s: object): { largest: number; spread: number; points: number } }).compare(x), s);
+    console.log(`${JSON.stringify(s)}: ${r.points} pixels, largest difference ${r.largest.toExponential(2)}`);
+    expect(r.largest, JSON.stringify(s)).toBeLessThanOrEqual(1e-4);
+    expect(r.spread, `${JSON.stringify(s)} is not flat`).toBeGreaterThan(0.1);
+  }
+  // The README's three.js example: the sphere drawn in the noise's greys, the background black.
+  await page.setViewportSize({ width: 320, height: 200 });
+  await page.goto(base);
+  await page.waitForTimeout(1000);
+  const shot = await page.locator('canvas').screenshot();
+  const { PNG } = await import('pngjs');
+  const png = PNG.sync.read(shot);
+  let lit = 0;
+  const greys = new Set<number>();
+  for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 30) (lit++, greys.add(png.data[i]!));
+  expect(lit / (png.width * png.height)).toBeGreaterThan(0.1);
+  expect(greys.size).toBeGreaterThan(40);
+  expect(w.errors).toEqual([]);
+});
+
+test('importing only perlin costs under 5 KB gzipped, bundled from the install', async () => {
+  const entry = join(dir, 'only-perlin.js');
+  writeFileSync(entry, "import { perlin } from '@noise-lab/noise';\nconsole.log(perlin(3.14, 42, 7));\n");
+  const result = await build({ root: dir, configFile: false, logLevel: 'warn', build: { write: false, minify: true, lib: { entry, formats: ['es'], fileName: 'only-perlin' } } });
+  const chunks = (Array.isArray(result) ? result : [result]).flatMap((o) => (o as Rollup.RollupOutput).output).filter((c): c is Rollup.OutputChunk => c.type === 'chunk');
+  const bytes = chunks.reduce((n, c) => n + gzipSync(c.code, { level: 9 }).length, 0);
+  console.log(`import { perlin }: ${bytes} bytes gzipped`);
+  expect(bytes).toBeLessThan(5 * 1024);
+  // And the whole entry is more: the bundle kept only Perlin.
+  writeFileSync(entry, "import * as all from '@noise-lab/noise';\nconsole.log(Object.values(all).length);\n");
+  const whole = await build({ root: dir, configFile: false, logLevel: 'warn', build: { write: false, minify: true, lib: { entry, formats: ['es'], fileName: 'all' } } });
+  const wholeBytes = (Array.isArray(whole) ? whole : [whole]).flatMap((o) => (o as Rollup.RollupOutput).output).filter((c): c is Rollup.OutputChunk => c.type === 'chunk').reduce((n, c) => n + gzipSync(c.code, { level: 9 }).length, 0);
+  expect(wholeBytes).toBeGreaterThan(2 * bytes);
+});
+
+test('npm publish --dry-run lists the built modules, their declarations, the README and package.json: no tests, no app, no pictures', () => {
+  const out = JSON.parse(npm(['publish', '--dry-run', '--json'], PACKAGE)) as Record<string, { name: string; version: string; files: { path: string }[] }>;
+  const pkg = out['@noise-lab/noise']!;
+  expect(pkg.version).toBe(JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8')).version);
+  const files = pkg.files.map((f) => f.path);
+  expect(files).toEqual(expect.arrayContaining(['package.json', 'README.md', 'dist/index.js', 'dist/glsl.js', 'dist/three.js', 'dist/types/packages/noise/src/index.d.ts']));
+  for (const f of files) {
+    expect(f, f).toMatch(/^(package\.json|README\.md|dist\/.+\.(js|d\.ts))$/);
+    expect(f, f).not.toMatch(/test|spec|\.png$|\/app\.|main\.|bench|sampler|gui/);
+  }
+});
