@@ -50,7 +50,7 @@ export function shadersWithoutComments(): Plugin {
 
 /**
  * lil-gui carries its stylesheet as a string to inject; under the CSP the page loads it as a file
- * instead (src/gui.ts makes the GUI with injectStyles: false), so the build drops the string:
+ * instead (src/panel/gui.ts makes the GUI with injectStyles: false), so the build drops the string:
  * 2.5 KiB of the first load, gzipped.
  */
 function lilGuiWithoutItsStylesheet(): Plugin {

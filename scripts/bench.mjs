@@ -11,7 +11,7 @@
 //   motion.mjs   the moving cloud: each level's last frame at 1/60, 1/30 and 0.1 s a frame
 //                against its own still and Reference's, and the mosaic figure;
 //   costs.mjs    with --against DIR, High's frames against another build's;
-//   bases.mjs    each basis's cost per sample, all in one page (src/sampler.ts time());
+//   bases.mjs    each basis's cost per sample, all in one page (src/gpu/sampler.ts time());
 //   layer.mjs    the cloud layer (Weather): High and Low still and animated against its own
 //                Reference, and at 640x360 what its SSIM targets would take (LAYER_CEILINGS);
 //   look.mjs     the look (planet off, High, still at T): silhouettes, edge, light from three suns,

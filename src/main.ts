@@ -2,22 +2,22 @@
 import 'lil-gui/dist/lil-gui.css';
 import type GUI from 'lil-gui';
 import { analysisShell } from './analysis/shell';
-import { SHEET_QUERY, narrowScreen } from './layout';
-import type { Sheet } from './sheet';
-import { NoiseLab } from './app';
-import { timed } from './boot-timing';
-import { createGui } from './gui';
-import { NOISE_INPUTS, SCHEMA, SPEC_BY_PATH, groupOf, type Value } from './params';
-import { findStep, type Step } from './steps';
-import { findPreset, PRESETS, type Preset } from './presets';
-import type { SampleFunction, SampleOptions } from './sampler';
-import { SOURCES, objectNoise, type Source } from './object-noise';
-import { exportGlsl } from './export-glsl';
-import type { ExportImageOptions } from './export-image';
+import { SHEET_QUERY, narrowScreen } from './panel/layout';
+import type { Sheet } from './panel/sheet';
+import { NoiseLab } from './scene/app';
+import { timed } from './scene/boot-timing';
+import { createGui } from './panel/gui';
+import { NOISE_INPUTS, SCHEMA, SPEC_BY_PATH, groupOf, type Value } from './panel/params';
+import { findStep, type Step } from './noise-view/steps';
+import { findPreset, PRESETS, type Preset } from './panel/presets';
+import type { SampleFunction, SampleOptions } from './gpu/sampler';
+import { SOURCES, objectNoise, type Source } from './scene/object-noise';
+import { exportGlsl } from './exports/glsl';
+import type { ExportImageOptions } from './exports/image';
 import type { Report } from './analysis/report';
-import { ExplorerInfo } from './explorer-info';
-import { ParamStore } from './store';
-import { parseQuery, toHash, toQuery } from './url';
+import { ExplorerInfo } from './noise-view/info';
+import { ParamStore } from './panel/store';
+import { parseQuery, toHash, toQuery } from './panel/url';
 import { CodeEditors } from './custom/editors';
 import { isEditorEvent } from './custom/editor-dom';
 
@@ -77,7 +77,7 @@ function hasWebGL2(): boolean {
 }
 
 /** The image export, fetched when first used: no first frame needs it. */
-const loadExport = (): Promise<typeof import('./export-image')> => import('./export-image');
+const loadExport = (): Promise<typeof import('./exports/image')> => import('./exports/image');
 /** The report card, fetched when first asked for. */
 const loadReport = (): Promise<typeof import('./analysis/report')> => import('./analysis/report');
 
@@ -236,7 +236,7 @@ function boot(): void {
   const info = new ExplorerInfo(document.body);
   // The noise view's pointer input and readout load with its first showing.
   let input: Promise<void> | null = null;
-  const bindInput = (): unknown => (input ??= import('./explorer-input').then(({ bindExplorerInput }) => bindExplorerInput(canvas, store, app, info)));
+  const bindInput = (): unknown => (input ??= import('./noise-view/input').then(({ bindExplorerInput }) => bindExplorerInput(canvas, store, app, info)));
   if (store.params.view.mode === 'noise') bindInput();
   store.on('view.mode', (mode) => mode === 'noise' && bindInput());
   // A step, or none: its text, its name in the picker and on the page.
@@ -261,7 +261,7 @@ function boot(): void {
   // panel open inside it; another narrow screen starts with the panel closed (one tap opens it).
   const phone = matchMedia(SHEET_QUERY);
   const placeSheet = (): Promise<void> =>
-    sheet ? Promise.resolve() : import('./sheet').then(({ Sheet }) => {
+    sheet ? Promise.resolve() : import('./panel/sheet').then(({ Sheet }) => {
       sheet = new Sheet([analysis, gui.domElement], () => (gui.open(), avoid()));
       gui.open();
       avoid();

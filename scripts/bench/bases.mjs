@@ -1,4 +1,4 @@
-// Each basis's cost per sample (src/sampler.ts time()), all in one page, and its table.
+// Each basis's cost per sample (src/gpu/sampler.ts time()), all in one page, and its table.
 const BASES = ['perlin', 'value', 'simplex', 'worley', 'gabor'];
 
 /**

@@ -6,7 +6,7 @@ import { FRAMES, PICTURES, SEQUENCE, T, WARMUP, median } from './config.mjs';
 
 /** The app opened at `query`, its first frame drawn and the overlays put away. */
 export async function open(page, base, query) {
-  // A link as the app writes them now (v=2: Amplitude normalised, src/url.ts).
+  // A link as the app writes them now (v=2: Amplitude normalised, src/panel/url.ts).
   await page.goto(`${base}?v=2&${query}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
   await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 600_000 });
   await clearOverlays(page);
@@ -32,7 +32,7 @@ async function clearOverlays(page) {
   });
 }
 
-/** The cloud target's size over the canvas's, as the page's level has it (src/quality.ts LEVELS). */
+/** The cloud target's size over the canvas's, as the page's level has it (src/cloud/quality.ts LEVELS). */
 export const cloudScale = (page) => page.evaluate(() => window.noiseLab.app.cloud.uniforms.uResolution.value.x / window.noiseLab.app.canvas.width);
 
 export const shot = async (page) => PNG.sync.read(await page.locator('#scene').screenshot());

@@ -1,14 +1,14 @@
 import type { Fbm } from '../noise/fbm';
-import { NOISE_PATHS, SCHEMA } from '../params';
-import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
+import { NOISE_PATHS, SCHEMA } from '../panel/params';
+import { objectNoise, type ObjectNoise, type Source } from '../scene/object-noise';
 import { gpuNoise } from '../custom/gpu';
 import { slicePoints } from './slice';
 import { HISTOGRAM_HEIGHT as HIST_H, SPECTRUM_SIZE } from './shell';
 import { COLOURS, bars, plotSpectrum } from './plots';
-import { all, type ParamStore, type Unsubscribe } from '../store';
+import { all, type ParamStore, type Unsubscribe } from '../panel/store';
 import type { Analysis } from './spectrum';
 import type { AnalysisRequest } from './worker';
-import type { GpuSampler } from '../sampler';
+import type { GpuSampler } from '../gpu/sampler';
 import type { ReportView } from './report-view';
 
 // The planet samples fBm on the unit sphere: a slice through it, 2 units wide, is what it sees.

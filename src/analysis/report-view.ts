@@ -1,10 +1,10 @@
 // The analysis panel's Report view: the report card of the noise the panel shows, one row a
 // measure, measured again when the noise or its code changes. Its own chunk, with ./report.ts.
 import './report.css';
-import type { GpuSampler } from '../sampler';
-import { NOISE_PATHS } from '../params';
-import type { Source } from '../object-noise';
-import { all, type ParamStore, type Unsubscribe } from '../store';
+import type { GpuSampler } from '../gpu/sampler';
+import { NOISE_PATHS } from '../panel/params';
+import type { Source } from '../scene/object-noise';
+import { all, type ParamStore, type Unsubscribe } from '../panel/store';
 import { makeReport, mark, markdown, type Report } from './report';
 import { picture } from './report-pictures';
 

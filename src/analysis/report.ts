@@ -3,9 +3,9 @@
 // between them, and measured in a worker (./report-worker.ts) against Improved Noise's float64
 // twin at the same points. Its own chunk: fetched when the Report view opens or noiseLab.report()
 // is called.
-import type { GpuSampler } from '../sampler';
-import { objectNoise, type ObjectNoise, type Source } from '../object-noise';
-import type { Params } from '../params';
+import type { GpuSampler } from '../gpu/sampler';
+import { objectNoise, type ObjectNoise, type Source } from '../scene/object-noise';
+import type { Params } from '../panel/params';
 import { BASIS_PARTS, NOISE_PARTS, basisSettings, plan, type Measures, type Part, type Plan, type Settings } from './measures';
 import type { ReportRequest, ReportResult } from './report-worker';
 

@@ -1,6 +1,6 @@
 // The analysis panel's frame, made at boot so the scene is framed clear of it from the first frame;
 // what fills it (./panel.ts, the spectrum's worker) loads after that frame.
-import { narrowScreen } from '../layout';
+import { narrowScreen } from '../panel/layout';
 
 /** The spectrum's canvas, and the histogram's height below it, in pixels. */
 export const SPECTRUM_SIZE = [240, 130] as const;

@@ -1,19 +1,19 @@
 // The raymarched cloud: its march (cloud.frag) and how its passes fit together. The temporal
 // resolve, the shadow map and the baked noise are beside this file.
 import * as THREE from 'three';
-import { CLOUD_TIME_SCALE } from '../clock';
-import { MULTI_SCATTER } from '../light';
+import { CLOUD_TIME_SCALE } from '../scene/clock';
+import { MULTI_SCATTER } from '../scene/light';
 import { PERIODIC_BASES, layerFlow, octaveFrequency, octaveOffset, octaveSpin } from '../noise/fbm';
-import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../params';
+import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../panel/params';
 import { fbmStats } from '../noise/stats';
-import { objectNoise } from '../object-noise';
+import { objectNoise } from '../scene/object-noise';
 import { followCode } from '../custom/glsl';
 import { gpuNoise } from '../custom/gpu';
-import { gaborUniforms } from '../gabor-uniforms';
-import { PermTextures, setDefine, setPeriodDefines } from '../perm-texture';
+import { gaborUniforms } from '../gpu/gabor-uniforms';
+import { PermTextures, setDefine, setPeriodDefines } from '../gpu/perm-texture';
 import { shaders } from '../shaders';
-import type { LevelSettings } from '../quality';
-import { all, type ParamStore, type Unsubscribe } from '../store';
+import type { LevelSettings } from './quality';
+import { all, type ParamStore, type Unsubscribe } from '../panel/store';
 import { EROSION_PERIOD, NoiseBake } from './bake';
 import { CLIMATE_TABLE } from './climate';
 import { cloudLattice } from './lattice';

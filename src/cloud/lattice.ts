@@ -1,6 +1,6 @@
 // The lattice the cloud's noise repeats after, computed or baked alike (./bake.ts bakes one period
-// of it). Apart from the bake, so what only needs the lattice (src/object-noise.ts) needs no GPU code.
-import { tilePeriod, type Params } from '../params';
+// of it). Apart from the bake, so what only needs the lattice (src/scene/object-noise.ts) needs no GPU code.
+import { tilePeriod, type Params } from '../panel/params';
 
 /**
  * The basis over one period of its lattice at BAKE_TEXELS_PER_CELL texels a cell, in one

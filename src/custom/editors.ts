@@ -3,10 +3,10 @@
 // line and the error markers. The Compare with readout is measured here, on the GPU.
 // The editor itself (CodeMirror, ./editor.ts) is its own chunk, fetched the first time one opens:
 // most visitors never open it, and a link's code compiles without it (src/custom/index.ts).
-import type { NoiseLab } from '../app';
-import { SOURCES, type Source } from '../object-noise';
-import { COMPARES } from '../params';
-import { all, type Unsubscribe } from '../store';
+import type { NoiseLab } from '../scene/app';
+import { SOURCES, type Source } from '../scene/object-noise';
+import { COMPARES } from '../panel/params';
+import { all, type Unsubscribe } from '../panel/store';
 import type { CodeEditor } from './editor';
 import type { CodeReport } from './index';
 

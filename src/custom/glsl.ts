@@ -1,7 +1,7 @@
 // The user's GLSL in the app's shaders: appended after a material's own code, where fbm.glsl's
 // prototype of userNoise finds it, and checked on its own before any material sees it.
-import type { ParamStore, Unsubscribe } from '../store';
-import { all } from '../store';
+import type { ParamStore, Unsubscribe } from '../panel/store';
+import { all } from '../panel/store';
 import { ShaderChunk } from 'three';
 import '../shaders';
 import { expandIncludes } from '../shaders/includes';

@@ -2,9 +2,9 @@
 // through the store, and the store takes it only once it compiles (the guard below), so the last
 // working code stays on screen while the user types. A GPU that gives up on it falls back.
 import type * as THREE from 'three';
-import { SPEC_BY_PATH } from '../params';
-import { SOURCES, type Source } from '../object-noise';
-import { all, type ParamStore, type Unsubscribe } from '../store';
+import { SPEC_BY_PATH } from '../panel/params';
+import { SOURCES, type Source } from '../scene/object-noise';
+import { all, type ParamStore, type Unsubscribe } from '../panel/store';
 import { checkCode, parseLog, userBlock, type CodeError } from './glsl';
 import { DEFAULT_CODE } from './default-code';
 

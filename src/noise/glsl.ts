@@ -1,6 +1,6 @@
 // The noise's GLSL as one self-contained function, float noiseLab(vec3 p): the app's own chunks
 // (src/shaders/noise) inlined, every uniform a constant, every code path's define written out,
-// and Perlin's table a const array. Copy GLSL (src/export-glsl.ts) and the package's `glsl()`
+// and Perlin's table a const array. Copy GLSL (src/exports/glsl.ts) and the package's `glsl()`
 // (packages/noise) both write it here, with their own words for the settings.
 import hash from '../shaders/noise/hash.glsl?raw';
 import perlin from '../shaders/noise/perlin.glsl?raw';

@@ -1,4 +1,4 @@
-// GLSL without its comments: for exports (src/export-glsl.ts), and for the build, which ships the
+// GLSL without its comments: for exports (src/exports/glsl.ts), and for the build, which ships the
 // shaders without them (vite.config.ts). Pure text, so the build's config can import it.
 
 /** The text without its comments; a line that held only a comment goes, and runs of blank lines close up. */

@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { hideOverlays, meanLuma, openApp, shoot, watch } from './helpers';
-import { PRESETS } from '../../src/presets';
+import { PRESETS } from '../../src/panel/presets';
 
 test('boots with no console error, on WebGL2, with every request on the page\'s origin', async ({ page }) => {
   const w = watch(page);

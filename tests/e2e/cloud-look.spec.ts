@@ -4,7 +4,7 @@ import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { clippedShare, count, edgeWidth, flipRows, lightRatios, luma, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
 import { diffFraction, openApp, shoot } from './helpers';
-import { PRESETS } from '../../src/presets';
+import { PRESETS } from '../../src/panel/presets';
 
 test.use({ viewport: { width: 640, height: 360 } });
 

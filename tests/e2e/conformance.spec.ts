@@ -6,7 +6,7 @@ import { gaborNoise3 } from '../../src/noise/gabor';
 import { simplexNoise3 } from '../../src/noise/simplex';
 import { WORLEY_DISTANCES, WORLEY_RETURNS, worleyDistance3 } from '../../src/noise/worley';
 import { INTERPOLATIONS, valueNoise2, valueNoise3 } from '../../src/noise/value';
-import type { SampleFunction, SampleOptions } from '../../src/sampler';
+import type { SampleFunction, SampleOptions } from '../../src/gpu/sampler';
 import { bandedCoverage } from '../../src/cloud/climate';
 import { openApp } from './helpers';
 

@@ -35,7 +35,7 @@ export const frameCount = (page: Page): Promise<number> =>
   page.evaluate(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame ?? 0));
 
 /**
- * A query as the app writes links now: one that sets the planet says its version (src/url.ts),
+ * A query as the app writes links now: one that sets the planet says its version (src/panel/url.ts),
  * or it would open as a link made before Amplitude was normalised.
  */
 export const linkOfNow = (query: string): string => {
@@ -60,7 +60,7 @@ export async function openApp(page: Page, query = '?t=1', { panel = false } = {}
  */
 export async function openPanel(page: Page): Promise<void> {
   const root = page.locator('.lil-gui.lil-root');
-  // A phone's panel is in the sheet (src/sheet.ts): a tap on its handle goes one state on, to full.
+  // A phone's panel is in the sheet (src/panel/sheet.ts): a tap on its handle goes one state on, to full.
   const sheet = page.locator('#sheet');
   for (let n = 0; n < 2 && (await sheet.count()) > 0 && (await sheet.getAttribute('data-state')) !== 'full'; n++) await sheet.locator('.sheet-handle').click();
   if ((await sheet.count()) > 0) await expect(sheet).toHaveAttribute('data-state', 'full');

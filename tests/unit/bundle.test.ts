@@ -56,7 +56,7 @@ describe('the first load', () => {
     if (process.env.BUNDLE_SIZE) console.log(`the first load: ${bytes} bytes gzipped, ${MAIN_BUDGET - bytes} under the budget`);
     expect(bytes, `the first load is ${(bytes / 1024).toFixed(1)} KiB gzipped`).toBeLessThanOrEqual(MAIN_BUDGET);
     // What only an open editor, an export, the analysis or its report needs is not in it, but is built.
-    for (const later of [/@codemirror\/view/, /\/src\/custom\/editor\.ts$/, /\/src\/custom\/templates\.ts$/, /\/src\/export-image\.ts$/, /\/src\/analysis\/panel\.ts$/, /\/src\/analysis\/report\.ts$/, /\/src\/analysis\/report-view\.ts$/, /\/src\/analysis\/measures\.ts$/]) {
+    for (const later of [/@codemirror\/view/, /\/src\/custom\/editor\.ts$/, /\/src\/custom\/templates\.ts$/, /\/src\/exports\/image\.ts$/, /\/src\/analysis\/panel\.ts$/, /\/src\/analysis\/report\.ts$/, /\/src\/analysis\/report-view\.ts$/, /\/src\/analysis\/measures\.ts$/]) {
       expect(holds(first, later), `${later} is in the first load`).toBe(false);
       expect(holds(chunks, later), `${later} is built`).toBe(true);
     }

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { CLIMATE_TABLE, bandedCoverage, climateProfile } from '../../src/cloud/climate';
-import { findPreset } from '../../src/presets';
-import { defaults, fbmOf, type Params } from '../../src/params';
+import { findPreset } from '../../src/panel/presets';
+import { defaults, fbmOf, type Params } from '../../src/panel/params';
 import { fbm } from '../../src/noise/fbm';
 import { fbmStats } from '../../src/noise/stats';
 

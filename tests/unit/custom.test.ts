@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { MAX_CODE_BYTES, decodeCode, encodeCode } from '../../src/custom/codec';
 import { parseLog, userBlock } from '../../src/custom/glsl';
 import { DEFAULT_CODE, TEMPLATES } from '../../src/custom/templates';
-import { SPEC_BY_PATH, coerce, defaults } from '../../src/params';
-import { parseQuery, toHash, toQuery } from '../../src/url';
+import { SPEC_BY_PATH, coerce, defaults } from '../../src/panel/params';
+import { parseQuery, toHash, toQuery } from '../../src/panel/url';
 
 describe('the custom basis\'s code in links', () => {
   it('round-trips every template, and text beyond ASCII, exactly, in URL-safe characters', () => {

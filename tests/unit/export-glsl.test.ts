@@ -1,11 +1,11 @@
 import { readFileSync } from 'node:fs';
 import { ShaderChunk } from 'three';
 import { describe, expect, it } from 'vitest';
-import { USER_CODE_MARK, exportGlsl } from '../../src/export-glsl';
+import { USER_CODE_MARK, exportGlsl } from '../../src/exports/glsl';
 import { stripComments } from '../../src/shaders/strip';
 import { DEFAULT_CODE } from '../../src/custom/templates';
 import { BASES } from '../../src/noise/fbm';
-import { defaults, type Params } from '../../src/params';
+import { defaults, type Params } from '../../src/panel/params';
 import '../../src/shaders';
 
 const { version } = JSON.parse(readFileSync(new URL('../../package.json', import.meta.url), 'utf8')) as { version: string };

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { SCHEMA, SPEC_BY_PATH, coerce, defaults, fbmOf, groupOf, keyOf, tilePeriod, type NumberSpec } from '../../src/params';
-import { ParamStore } from '../../src/store';
-import { MULTI_SCATTER, sunDirection } from '../../src/light';
+import { SCHEMA, SPEC_BY_PATH, coerce, defaults, fbmOf, groupOf, keyOf, tilePeriod, type NumberSpec } from '../../src/panel/params';
+import { ParamStore } from '../../src/panel/store';
+import { MULTI_SCATTER, sunDirection } from '../../src/scene/light';
 
 const spec = (path: string) => SPEC_BY_PATH.get(path)!;
 

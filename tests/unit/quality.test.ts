@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { AutoQuality, BUDGET_MS, CYCLE_CHOICES, CYCLES, LADDER, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS, ladderFor, marchesPlain, mayBake, type Level, type Step } from '../../src/quality';
-import { SPEC_BY_PATH } from '../../src/params';
+import { AutoQuality, BUDGET_MS, CYCLE_CHOICES, CYCLES, LADDER, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS, ladderFor, marchesPlain, mayBake, type Level, type Step } from '../../src/cloud/quality';
+import { SPEC_BY_PATH } from '../../src/panel/params';
 
 /**
  * Feed `n` frames that each cost `ms` on a display refreshing every `displayMs`: a frame takes

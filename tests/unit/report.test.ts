@@ -8,7 +8,7 @@ import { fade, lerp, permutationTable } from '../../src/noise/perlin';
 import { BASIS_PARTS, EDGE_POINTS, LATTICE_POINTS, NOISE_PARTS, RANGE_POINTS, SLICE, STEP, basisSettings, band, continuity, isotropy, lattice, measure, plan, range, tiling, twinValues, type Measures, type Part, type Settings } from '../../src/analysis/measures';
 import { fitSlope, powerSpectrum2D } from '../../src/analysis/spectrum';
 import { markdown, rows, type Cost, type Row } from '../../src/analysis/report';
-import { findStep } from '../../src/steps';
+import { findStep } from '../../src/noise-view/steps';
 
 type F = (x: number, y: number, z: number) => number;
 const one: Fbm = { octaves: 1, persistence: 0.5, lacunarity: 2, frequency: 1 };

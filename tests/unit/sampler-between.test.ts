@@ -3,7 +3,7 @@
 // A stand-in WebGL2 context whose fence passes when the test says, and a stand-in display.
 import type * as THREE from 'three';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { GpuSampler } from '../../src/sampler';
+import { GpuSampler } from '../../src/gpu/sampler';
 
 const TIMEOUT_EXPIRED = 0x911b, CONDITION_SATISFIED = 0x911c, WAIT_FAILED = 0x911d;
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { LINK_VERSION, parseQuery, toQuery } from '../../src/url';
-import { defaults } from '../../src/params';
-import { AMPLITUDE_AS_IT_CAME } from '../../src/presets';
+import { LINK_VERSION, parseQuery, toQuery } from '../../src/panel/url';
+import { defaults } from '../../src/panel/params';
+import { AMPLITUDE_AS_IT_CAME } from '../../src/panel/presets';
 import { encodeCode } from '../../src/custom/codec';
 
 describe('parseQuery', () => {

@@ -1,10 +1,10 @@
-// The noise view (src/explorer.ts): the slice z = uSliceZ through one object's noise, computed by
+// The noise view (src/noise-view/explorer.ts): the slice z = uSliceZ through one object's noise, computed by
 // the same fbm with that object's uniforms and defines, coloured, with the lattice's cell lines at
 // the first octave's frequency. Variants:
 //   STORED:      read the noise from uStored, the slice stored over one period (the lecture's
 //                explicit noise), filtered bilinearly, instead of computing it;
 //   STORE_SLICE: write the noise at uRegionOrigin + fragment × uRegionStep, one texel a fragment:
-//                the stored slice, and the image exports (src/export-image.ts);
+//                the stored slice, and the image exports (src/exports/image.ts);
 //   STORE_ERROR: write |stored - computed| there, for the largest-error readout.
 precision highp float;
 
@@ -22,7 +22,7 @@ uniform int uColormap;   // 0 grey, 1 viridis, 2 the planet's palette
 uniform int uSurface;    // 0 the slice z = uSliceZ, 1 the sphere of radius uSurfaceRadius, unrolled
 uniform float uSurfaceRadius;
 uniform int uLayer;      // 0 the noise, 1 the lattice hash alone: one random value a cell,
-                         // 2 the basis minus the function COMPARE_BASIS names (src/explorer.ts)
+                         // 2 the basis minus the function COMPARE_BASIS names (src/noise-view/explorer.ts)
 #if defined(STORED) || defined(STORE_ERROR)
 uniform highp sampler2D uStored;
 uniform float uStoredCells;   // the period, in lattice cells at the first octave's frequency
@@ -95,7 +95,7 @@ vec3 colour(float v, vec3 p) {
 }
 
 // The noise's point at view coordinates uv: on the slice, or with the sphere, uv as arc lengths
-// on it: longitude from +z toward +x, latitude up (src/explorer.ts unrollSphere). False beyond
+// on it: longitude from +z toward +x, latitude up (src/noise-view/explorer.ts unrollSphere). False beyond
 // the poles, where the sphere has nothing.
 bool surfacePoint(vec2 uv, out vec3 p) {
   p = vec3(uv, uSliceZ);

@@ -1,4 +1,4 @@
-// Perlin's table as a const array, PERM[512] (declared by the export, src/export-glsl.ts, before
+// Perlin's table as a const array, PERM[512] (declared by the export, src/exports/glsl.ts, before
 // this), looked up as Perlin does: corner (x, y, z) hashes to p[p[p[x] + y] + z]. The same
 // hashes as perm-textures.glsl, which the app uses.
 #ifndef NOISE_PERM

@@ -1,4 +1,4 @@
-// Perlin's table p[] in two textures (src/perm-texture.ts), so the 14 dependent lookups of a
+// Perlin's table p[] in two textures (src/gpu/perm-texture.ts), so the 14 dependent lookups of a
 // cell take 5 texelFetches:
 //   uPermCell, 256x256 RGBA8: texel (X, Y) = p[A], p[A+1], p[B], p[B+1], A = p[X] + Y, B = p[X+1] + Y
 //   uPermPair, 512x1 RG8:     texel i = p[i], p[i+1]
@@ -16,7 +16,7 @@ ivec2 nl_permPair(int i) { return ivec2(texelFetch(uPermPair, ivec2(i, 0), 0).rg
 
 #ifdef NOISE_PERIOD
 // The same hashes with each corner's lattice point wrapped (mod NOISE_PERIOD) first, from tables
-// laid out for that period (src/perm-texture.ts): uPermPair is 256xP, texel (i, Z) = p[i + Z],
+// laid out for that period (src/gpu/perm-texture.ts): uPermPair is 256xP, texel (i, Z) = p[i + Z],
 // p[i + (Z + 1) mod P].
 void nl_cornerHashes(ivec3 c, out ivec4 lo, out ivec4 hi) {
   ivec3 w = nl_wrapCell(c);

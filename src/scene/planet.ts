@@ -1,12 +1,12 @@
 import * as THREE from 'three';
-import { PLANET_HEIGHT_INPUTS, tilePeriod } from './params';
-import { gaborUniforms } from './gabor-uniforms';
-import { PermTextures } from './perm-texture';
+import { PLANET_HEIGHT_INPUTS, tilePeriod } from '../panel/params';
+import { gaborUniforms } from '../gpu/gabor-uniforms';
+import { PermTextures } from '../gpu/perm-texture';
 import { followPeriod } from './object-noise';
-import { followCode } from './custom/glsl';
+import { followCode } from '../custom/glsl';
 import { paletteLevels } from './palette-levels';
-import { shaders } from './shaders';
-import { all, type ParamStore, type Unsubscribe } from './store';
+import { shaders } from '../shaders';
+import { all, type ParamStore, type Unsubscribe } from '../panel/store';
 
 const BAKE_WIDTH = 1024;
 /** No point of the surface comes nearer the centre than this, in radii (planet.vert). */

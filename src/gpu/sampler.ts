@@ -1,14 +1,14 @@
 import * as THREE from 'three';
-import { BASES, FRACTALS, type Basis, type Fractal, type Offsets } from './noise/fbm';
-import type { ObjectNoise } from './object-noise';
-import { INTERPOLATIONS, type Interpolation } from './noise/value';
-import { GABOR_DEFAULTS, MAX_IMPULSES, gaborShaderValues } from './noise/gabor';
-import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from './noise/worley';
+import { BASES, FRACTALS, type Basis, type Fractal, type Offsets } from '../noise/fbm';
+import type { ObjectNoise } from '../scene/object-noise';
+import { INTERPOLATIONS, type Interpolation } from '../noise/value';
+import { GABOR_DEFAULTS, MAX_IMPULSES, gaborShaderValues } from '../noise/gabor';
+import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from '../noise/worley';
 import { PermTextures } from './perm-texture';
-import { CLIMATE_TABLE } from './cloud/climate';
-import { shaders } from './shaders';
-import { setUserCode } from './custom/glsl';
-import type { COMPARES } from './params';
+import { CLIMATE_TABLE } from '../cloud/climate';
+import { shaders } from '../shaders';
+import { setUserCode } from '../custom/glsl';
+import type { COMPARES } from '../panel/params';
 
 export const SAMPLE_FUNCTIONS = ['perlin', 'value', 'value2', 'fbm', 'sineHash', 'integerHash', 'simplex', 'worley', 'gabor', 'climate'] as const;
 export type SampleFunction = (typeof SAMPLE_FUNCTIONS)[number];
@@ -294,7 +294,7 @@ export class GpuSampler {
     await this.renderer.compileAsync(this.quad, this.camera, this.scene);
   }
 
-  /** An object's noise (src/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
+  /** An object's noise (src/scene/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
   sampleNoise(noise: ObjectNoise, points: Float32Array): Float32Array {
     const s = noise.settings;
     this.code = noise.code;
@@ -386,7 +386,7 @@ export class GpuSampler {
     u.uJitter!.value = jitter;
     const seed = Math.trunc(options.seed ?? 0);
     u.uSeed!.value = seed;
-    // Perlin's tables are laid out for the period (src/perm-texture.ts).
+    // Perlin's tables are laid out for the period (src/gpu/perm-texture.ts).
     this.perm.setPeriod(period);
     if (seed !== this.permSeed) {
       this.perm.reseed(seed);

@@ -1,12 +1,12 @@
 // The noise view's hands and words: drag pans the slice, the wheel or a pinch zooms about the
-// pointer, and the info box (./explorer-info.ts) says what lies under the cursor and what storing
+// pointer, and the info box (./info.ts) says what lies under the cursor and what storing
 // the slice costs. Loaded with the noise view's first showing (src/main.ts).
-import type { NoiseLab } from './app';
-import { latticeValue } from './noise/hash';
-import { objectNoise } from './object-noise';
+import type { NoiseLab } from '../scene/app';
+import { latticeValue } from '../noise/hash';
+import { objectNoise } from '../scene/object-noise';
 import type { StoredInfo } from './explorer';
-import type { ExplorerInfo } from './explorer-info';
-import type { ParamStore } from './store';
+import type { ExplorerInfo } from './info';
+import type { ParamStore } from '../panel/store';
 
 const ZOOM_PER_WHEEL_PIXEL = 1.0015;
 

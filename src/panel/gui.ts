@@ -3,7 +3,7 @@ import { applies, inertReason, type Capabilities } from './applies';
 import { narrowScreen } from './layout';
 import { SCHEMA, SPEC_BY_PATH, groupOf, keyOf, type Group, type ParamSpec } from './params';
 import { PRESETS } from './presets';
-import { STEPS } from './steps';
+import { STEPS } from '../noise-view/steps';
 import type { ParamStore } from './store';
 
 const FOLDERS: Record<Group, string> = { planet: 'Planet', cloud: 'Cloud', light: 'Light', animation: 'Animation', view: 'View', explorer: 'Noise view', export: 'Export' };
@@ -50,7 +50,7 @@ export function createGui(store: ParamStore, actions: GuiActions, can: Capabilit
 
   const folders = new Map<Group, GUI>();
   for (const [group, title] of Object.entries(FOLDERS) as [Group, string][]) folders.set(group, gui.addFolder(title).open(narrowScreen() || OPEN_FOLDERS.has(group)));
-  // The lecture's steps head the noise view's folder (src/steps.ts).
+  // The lecture's steps head the noise view's folder (src/noise-view/steps.ts).
   const step = { step: '' };
   explain(folders.get('explorer')!.add(step, 'step', STEPS.map((s) => s.name)).name('Step').onChange((name: string) => actions.applyStep(name)),
     "One step of the lecture: it sets the planet's noise, opens the noise view and says what to look for.");
@@ -60,7 +60,7 @@ export function createGui(store: ParamStore, actions: GuiActions, can: Capabilit
   explain(folders.get('export')!.add(actions, 'copyGlsl').name('Copy GLSL'), "Copies the source's noise as one self-contained GLSL function.");
 
   addShareFolder(gui, store, actions);
-  // Show only what can change the picture now, and say why where it cannot (src/applies.ts).
+  // Show only what can change the picture now, and say why where it cannot (src/panel/applies.ts).
   const follow = (): void => {
     for (const c of gui.controllersRecursive()) {
       const path = c.domElement.dataset.path;

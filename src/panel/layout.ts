@@ -8,7 +8,7 @@ export function narrowScreen(): boolean {
 }
 
 /**
- * Where the panel and the analysis view are one sheet at the bottom (src/sheet.ts, loaded only
+ * Where the panel and the analysis view are one sheet at the bottom (src/panel/sheet.ts, loaded only
  * here): a narrow screen tall enough for half a screen of controls, a phone held upright.
  */
 export const SHEET_QUERY = `(max-width: ${NARROW_SCREEN_PX - 1}px) and (min-height: 480px)`;

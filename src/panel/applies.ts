@@ -1,9 +1,9 @@
-// Which controls can change what is on screen now. The panel shows only those (src/gui.ts), so a
+// Which controls can change what is on screen now. The panel shows only those (src/panel/gui.ts), so a
 // newcomer never meets a slider that does nothing: another basis's options, the cloud's light in
 // the noise view, the slice's controls in the scene.
-import { PERIODIC_BASES } from './noise/fbm';
+import { PERIODIC_BASES } from '../noise/fbm';
 import { GABOR_CONTROLS, NOISE_INPUTS, tilePeriod, type Params } from './params';
-import { marchesPlain, mayBake, type Quality } from './quality';
+import { marchesPlain, mayBake, type Quality } from '../cloud/quality';
 
 /** What the machine and the page allow, which the parameters alone do not say. */
 export interface Capabilities {

@@ -1,4 +1,4 @@
-// Encodes an image export off the main thread (src/export-image.ts): the values mapped from their
+// Encodes an image export off the main thread (src/exports/image.ts): the values mapped from their
 // range to 0–255 or 0–65535, greyscale, the range written as a text chunk. NaN (no point there:
 // beyond the unrolled sphere's poles) is 0.
 import { encode } from 'fast-png';

@@ -4,7 +4,7 @@ import type { Value } from './params';
 export interface Preset {
   readonly name: string;
   readonly values: Readonly<Record<string, Value>>;
-  /** Its Amplitude before Amplitude was normalised (v=2 links), for the links made then (src/url.ts). */
+  /** Its Amplitude before Amplitude was normalised (v=2 links), for the links made then (src/panel/url.ts). */
   readonly amplitudeAsItCame?: number;
 }
 

@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { permutationTable } from './noise/perlin';
+import { permutationTable } from '../noise/perlin';
 
 /**
  * Perlin's table p[] for perlin.glsl, laid out so a cell's 14 lookups take 5 texelFetches:

@@ -1,12 +1,12 @@
 // What "the planet's noise" and "the cloud's noise" are, in one place: the sampler, the noise
 // view and the exports all ask here, so each shows exactly what the object's shaders compute.
-import { cloudLattice } from './cloud/lattice';
+import { cloudLattice } from '../cloud/lattice';
 import { CLOUD_TIME_SCALE } from './clock';
-import { octaveOffset, type Fbm, type Offsets } from './noise/fbm';
-import { fbmOf, tilePeriod, type Params } from './params';
-import { setPeriodDefines, type PermTextures } from './perm-texture';
-import { all, type ParamStore, type Unsubscribe } from './store';
-import { codeOf } from './custom/glsl';
+import { octaveOffset, type Fbm, type Offsets } from '../noise/fbm';
+import { fbmOf, tilePeriod, type Params } from '../panel/params';
+import { setPeriodDefines, type PermTextures } from '../gpu/perm-texture';
+import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import { codeOf } from '../custom/glsl';
 
 export const SOURCES = ['planet', 'cloud'] as const;
 export type Source = (typeof SOURCES)[number];

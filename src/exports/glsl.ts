@@ -1,12 +1,12 @@
 // "Copy GLSL": an object's noise as one self-contained GLSL ES 3.00 function, float noiseLab(vec3 p),
 // written by src/noise/glsl.ts (the package's GLSL too), with the panel's words for its settings.
 // The chunks' comments are about the app (its renderer, its controls) and are left out.
-import { version } from '../package.json';
-import { noiseGlsl } from './noise/glsl';
-import { objectNoise, type ObjectNoise, type Source } from './object-noise';
-import type { Params } from './params';
+import { version } from '../../package.json';
+import { noiseGlsl } from '../noise/glsl';
+import { objectNoise, type ObjectNoise, type Source } from '../scene/object-noise';
+import type { Params } from '../panel/params';
 
-export { USER_CODE_MARK } from './noise/glsl';
+export { USER_CODE_MARK } from '../noise/glsl';
 
 /** The settings as the panel names them, only those the basis reads. */
 function settingsOf(source: Source, values: Params['planet'], noise: ObjectNoise, time: number): string[] {

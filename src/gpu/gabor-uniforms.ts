@@ -1,6 +1,6 @@
 import * as THREE from 'three';
-import { gaborShaderValues } from './noise/gabor';
-import { all, type ParamStore, type Unsubscribe } from './store';
+import { gaborShaderValues } from '../noise/gabor';
+import { all, type ParamStore, type Unsubscribe } from '../panel/store';
 
 const INPUTS = ['gaborFrequency', 'orientation', 'bandwidth', 'impulses'] as const;
 

@@ -1,20 +1,20 @@
 import * as THREE from 'three';
 import type Stats from 'three/addons/libs/stats.module.js';
 import { ViewCamera } from './camera';
-import { Cloud, VOLUME_INPUTS, type Cycle } from './cloud';
-import { GpuTimer } from './gpu-timer';
+import { Cloud, VOLUME_INPUTS, type Cycle } from '../cloud';
+import { GpuTimer } from '../gpu/timer';
 import { sunDirection } from './light';
 import { Planet } from './planet';
-import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, ladderFor, type CycleChoice, type Level, type Quality } from './quality';
-import { GpuSampler } from './sampler';
-import { CustomBasis } from './custom';
-import { provideGpuNoise } from './custom/gpu';
-import { shaders } from './shaders';
+import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, ladderFor, type CycleChoice, type Level, type Quality } from '../cloud/quality';
+import { GpuSampler } from '../gpu/sampler';
+import { CustomBasis } from '../custom';
+import { provideGpuNoise } from '../custom/gpu';
+import { shaders } from '../shaders';
 import { CLOUD_TIME_SCALE, spinRate } from './clock';
-import { Explorer } from './explorer';
+import { Explorer } from '../noise-view/explorer';
 import { timedIf } from './boot-timing';
 import type { Source } from './object-noise';
-import { all, type ParamStore, type Unsubscribe } from './store';
+import { all, type ParamStore, type Unsubscribe } from '../panel/store';
 
 const MAX_PIXEL_RATIO = 2;
 const MAX_SEQUENCE = 10_000;
@@ -79,7 +79,7 @@ export class NoiseLab {
     this.invalidate();
   };
 
-  /** One strip of an image export: the source's noise at a grid of the view's points (src/explorer.ts). */
+  /** One strip of an image export: the source's noise at a grid of the view's points (src/noise-view/explorer.ts). */
   renderRegion(source: Source, origin: readonly [number, number], step: number, width: number, rows: number): Float32Array {
     this.syncCloudTime();
     return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);
@@ -150,7 +150,7 @@ export class NoiseLab {
     this.view = new ViewCamera(canvas, this.cloud.volume, () => this.invalidate());
     // The Cloud has its shell from these first (it listened first): frame what it fills now.
     for (const path of VOLUME_INPUTS) this.listening.push(store.on(path, () => this.view.setCloud(this.cloud.volume)));
-    // The noise view pans and zooms its slice (src/explorer-input.ts): the orbit rests meanwhile.
+    // The noise view pans and zooms its slice (src/noise-view/input.ts): the orbit rests meanwhile.
     const showMode = (): void => void (this.view.controls.enabled = store.params.view.mode === 'scene');
     showMode();
     this.listening.push(store.on('view.mode', showMode));
@@ -353,7 +353,7 @@ export class NoiseLab {
       this.time += dt * (speed as number);
       this.dirty = true;
     }
-    // A report waits for the GPU to drain (src/sampler.ts between()): no frame joins the queue
+    // A report waits for the GPU to drain (src/gpu/sampler.ts between()): no frame joins the queue
     // meanwhile (time goes on, as over any frame the GPU is slow to give). Auto skips the interval.
     if (this.gpuSampler?.holding) {
       this.lastFrameAt = null;
@@ -428,7 +428,7 @@ export class NoiseLab {
       this.drawn();
       return;
     }
-    // The first frame's parts are timed (src/boot-timing.ts): it also compiles and bakes.
+    // The first frame's parts are timed (src/scene/boot-timing.ts): it also compiles and bakes.
     const first = this.frame === 0;
     timedIf(first, 'planet-bake', () => this.planet.update(r));
     timedIf(first, 'cloud-bake', () => this.cloud.prepare(r, !reuse));

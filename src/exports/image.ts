@@ -1,10 +1,10 @@
 // "Save noise PNG": the noise view's source as a greyscale PNG, 8 or 16 bits, of what the view
 // shows (a square as wide as it, on the slice or the unrolled sphere) or, tiled, of exactly one
 // period of the slice, which then repeats seamlessly. Computed by the same GLSL in strips,
-// encoded in a worker (src/export-worker.ts).
-import type { NoiseLab } from './app';
-import { SOURCES, objectNoise, type Source } from './object-noise';
-import type { EncodeRequest, EncodeResult } from './export-worker';
+// encoded in a worker (src/exports/png-worker.ts).
+import type { NoiseLab } from '../scene/app';
+import { SOURCES, objectNoise, type Source } from '../scene/object-noise';
+import type { EncodeRequest, EncodeResult } from './png-worker';
 
 export interface ExportImageOptions {
   source?: Source;
@@ -60,7 +60,7 @@ export async function exportImage(app: NoiseLab, options: ExportImageOptions = {
     ? `over ${over}, z ${p.explorer.z}${tile ? `; tiles every ${extent}` : ''}`
     : `on the sphere of radius ${app.explorer.surfaceRadiusOf(source)} unrolled (arc lengths: longitude x / r from +z toward +x, latitude y / r), over ${over}; 0 beyond the poles`;
   const text = { Software: 'Noise Lab', Description: `${source} noise (${s.basis} ${s.fractal}, ${s.octaves} octaves, frequency ${s.frequency}, seed ${s.seed}) ${where}` };
-  const worker = new Worker(new URL('./export-worker.ts', import.meta.url), { type: 'module' });
+  const worker = new Worker(new URL('./png-worker.ts', import.meta.url), { type: 'module' });
   try {
     const result = await new Promise<EncodeResult>((resolve, reject) => {
       worker.onmessage = (e: MessageEvent<EncodeResult>) => resolve(e.data);

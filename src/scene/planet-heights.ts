@@ -1,8 +1,8 @@
 // How Amplitude reaches the planet's surface: r = 1 + Amplitude × (h − centre) / reach, so that
 // Amplitude is the largest displacement whatever the noise (README, Planet). The reach comes from
 // the palettes' own measure of the noise on the sphere (surfaceHeights).
-import type { SurfaceHeights } from './noise/stats';
-import { documentedRange } from './noise/fbm';
+import type { SurfaceHeights } from '../noise/stats';
+import { documentedRange } from '../noise/fbm';
 
 export const HEIGHT_RULES = ['normalised', 'as it comes'] as const;
 export type HeightRule = (typeof HEIGHT_RULES)[number];

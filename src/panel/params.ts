@@ -1,13 +1,13 @@
 // The one parameter schema. GUI ranges, shader uniforms and URL parsing all read it:
 // adding a control is one entry here.
-import { BASES, FRACTALS, PERIODIC_BASES, type Fbm } from './noise/fbm';
-import { INTERPOLATIONS } from './noise/value';
-import { GABOR_DIRECTIONS } from './noise/gabor';
-import { WORLEY_DISTANCES, WORLEY_RETURNS } from './noise/worley';
-import { CYCLE_CHOICES, QUALITIES } from './quality';
-import { HEIGHT_RULES } from './planet-heights';
-import { DEFAULT_CODE } from './custom/default-code';
-import { MAX_CODE_BYTES, codeBytes } from './custom/codec';
+import { BASES, FRACTALS, PERIODIC_BASES, type Fbm } from '../noise/fbm';
+import { INTERPOLATIONS } from '../noise/value';
+import { GABOR_DIRECTIONS } from '../noise/gabor';
+import { WORLEY_DISTANCES, WORLEY_RETURNS } from '../noise/worley';
+import { CYCLE_CHOICES, QUALITIES } from '../cloud/quality';
+import { HEIGHT_RULES } from '../scene/planet-heights';
+import { DEFAULT_CODE } from '../custom/default-code';
+import { MAX_CODE_BYTES, codeBytes } from '../custom/codec';
 
 export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view' | 'explorer' | 'export';
 
@@ -105,7 +105,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   bool('planet.enabled', 'Show planet', 'Draws the planet; off, the cloud and the sky remain.', true),
   num('planet.detail', 'Detail', 'How finely the icosphere is divided: more triangles show finer terrain and cost more.', 40, 1, 160, 1),
   ...noiseControls('planet', { octaves: 6, persistence: 0.5, frequency: 1.4, lacunarity: 2, seed: 0 }),
-  // The largest displacement, whatever the noise (src/planet-heights.ts): 0.123 draws Perlin's fBm as 0.24 × h did before.
+  // The largest displacement, whatever the noise (src/scene/planet-heights.ts): 0.123 draws Perlin's fBm as 0.24 × h did before.
   num('planet.amplitude', 'Amplitude', 'How far the highest peak or deepest pit lies from the sphere, in planet radii, whatever the noise.', 0.123, 0, 0.5, 0.001, 'uAmplitude'),
   choice('planet.heights', 'Heights', 'Normalised: Amplitude is the largest displacement, whatever the noise; as it comes: r = 1 + Amplitude × h, so each basis\'s range shows (as older links drew it).', HEIGHT_RULES, 'normalised'),
   num('planet.seaLevel', 'Sea level', 'The share of the surface under the sea, for any noise: -1 none, 0 half, 1 all.', 0, -1, 1, 0.01, 'uSeaLevel'),
@@ -138,7 +138,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('cloud.multiScatter', 'Scattering octaves', 'How many orders of multiple scattering light the cloud\'s inside.', 4, 1, 8, 1, 'uMultiScatter'),
   num('cloud.powder', 'Powder', 'Darkens the cloud\'s thin, sunward parts, where light has scattered too little to brighten them.', 0.5, 0, 1, 0.01, 'uPowder'),
 
-  // Where the sun is (src/light.ts): the planet's shading, the cloud's light and the sky follow.
+  // Where the sun is (src/scene/light.ts): the planet's shading, the cloud's light and the sky follow.
   num('light.azimuth', 'Azimuth', 'The sun\'s direction around the vertical, in degrees.', 8.5, 0, 360, 0.1),
   num('light.elevation', 'Elevation', 'The sun\'s height above the horizon, in degrees; below 0 it sets.', 19.1, -90, 90, 0.1),
 
@@ -147,7 +147,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   num('animation.loop', 'Loop (s, 0 off)', 'Seconds after which everything that moves is back where it started, for looping captures (0 off).', 0, 0, 120, 0.5),
   bool('animation.paused', 'Pause', 'Holds scene time (shortcut: Space).', false),
 
-  // The scene, or a 2D slice of one object's noise (src/explorer.ts).
+  // The scene, or a 2D slice of one object's noise (src/noise-view/explorer.ts).
   choice('view.mode', 'Show', 'The 3D scene, or a flat slice through one object\'s noise.', VIEW_MODES, 'scene'),
   bool('view.wireframe', 'Wireframe', 'Shows the triangles of the planet\'s icosphere.', false),
   bool('view.autoRotate', 'Auto-rotate', 'Turns the planet about its axis as time runs.', true),
@@ -157,7 +157,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   choice('explorer.source', 'Noise of', 'Whose noise the slice shows: the planet\'s or the cloud\'s, each with its own settings.', ['planet', 'cloud'], 'planet'),
   // The lattice hash alone (one random value a cell, the lecture's white noise), or the noise.
   choice('explorer.layer', 'Layer', 'The noise; the lattice\'s hash alone, one random value per cell, the lecture\'s white noise; or the difference between the basis and the function it is compared with, black where they agree.', LAYERS, 'noise', 'uLayer'),
-  // Solid texturing: the noise on a sphere about the centre, unrolled (src/explorer.ts).
+  // Solid texturing: the noise on a sphere about the centre, unrolled (src/noise-view/explorer.ts).
   choice('explorer.surface', 'Surface', 'A flat slice through the 3D noise, or the noise on a sphere\'s surface unrolled, longitude across and latitude up, in units of arc: the planet\'s at its radius, the cloud layer\'s at the middle of its shell, with no seam and no pinched poles.', SURFACES, 'plane', 'uSurface'),
   num('explorer.x', 'Centre x', 'Where the slice\'s centre lies along x, in noise units (drag the view to pan).', 0, -1000, 1000, 0.001, 'uViewX'),
   num('explorer.y', 'Centre y', 'Where the slice\'s centre lies along y, in noise units (drag the view to pan).', 0, -1000, 1000, 0.001, 'uViewY'),
@@ -169,7 +169,7 @@ export const SCHEMA: readonly ParamSpec[] = [
   choice('explorer.storage', 'Storage', 'Compute the noise for each pixel, or store one period of it in a texture and read that back filtered: the lecture\'s explicit noise.', STORAGES, 'procedural'),
   num('explorer.texels', 'Texels a cell', 'How many texels store each lattice cell when the slice is stored: fewer show the filter\'s error.', 8, 2, 64, 1),
 
-  // Exports of the noise view's source (src/export-image.ts, src/export-glsl.ts).
+  // Exports of the noise view's source (src/exports/image.ts, src/exports/glsl.ts).
   num('export.size', 'Size (px)', 'The exported PNG\'s width and height, in pixels.', 1024, 64, 4096, 1),
   choice('export.bits', 'Bits', '8 or 16 bits per pixel in the exported PNG.', ['8', '16'], '16'),
   bool('export.tile', 'Tile (needs a Period)', 'Export one period of the noise, so that the PNG tiles without a seam.', false),
