@@ -2,7 +2,8 @@
 // project's, its ES modules with Vite, its declarations with tsc. `npm run package`; the package
 // test (tests/e2e/package.spec.ts) runs it, packs the result and installs it as a user would.
 import { execFileSync } from 'node:child_process';
-import { readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { build } from 'vite';
 
@@ -17,3 +18,17 @@ if (manifest.version !== project.version) {
 }
 await build({ configFile: `${dir}vite.config.ts`, logLevel: 'warn' });
 execFileSync(process.execPath, [`${root}node_modules/typescript/bin/tsc`, '-p', `${dir}tsconfig.json`], { stdio: 'inherit' });
+
+// The declarations as Node's ESM resolution reads them (a user's `moduleResolution: nodenext`):
+// relative specifiers with their extension, which the app's bundler resolution leaves out.
+for (const entry of readdirSync(`${dir}dist/types`, { recursive: true })) {
+  const file = join(`${dir}dist/types`, String(entry));
+  if (!file.endsWith('.d.ts')) continue;
+  const text = readFileSync(file, 'utf8').replace(/(from\s+|import\()(['"])(\.{1,2}\/[^'"]+?)\2/g, (m, lead, q, spec) => {
+    if (/\.(js|json)$/.test(spec)) return m;
+    const at = join(dirname(file), spec);
+    const to = existsSync(`${at}.d.ts`) ? `${spec}.js` : existsSync(join(at, 'index.d.ts')) ? `${spec}/index.js` : null;
+    return to ? `${lead}${q}${to}${q}` : m;
+  });
+  writeFileSync(file, text);
+}

@@ -32,17 +32,20 @@ function examples(): Record<string, string> {
 const COMPARE = `import * as THREE from 'three';
 import { noiseMaterial } from '@noise-lab/noise/three';
 import { fractal } from '@noise-lab/noise';
+import * as GLSL from '@noise-lab/noise/glsl';
 const W = 48, H = 24;
 const renderer = new THREE.WebGLRenderer();
 renderer.setSize(W, H);
 const target = new THREE.WebGLRenderTarget(W, H, { type: THREE.FloatType });
 const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
 const f = Math.fround;
-window.compare = (settings) => {
-  const material = noiseMaterial(settings, {
-    vertexShader: 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }',
-    fragmentShader: 'out vec4 color; void main() { vec3 p = vec3(gl_FragCoord.xy * vec2(0.173, 0.231) - 3.0, 0.61); color = vec4(noiseLab(p), 0.0, 0.0, 1.0); }',
-  });
+const vertexShader = 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }';
+const main = 'out vec4 color; void main() { vec3 p = vec3(gl_FragCoord.xy * vec2(0.173, 0.231) - 3.0, 0.61); color = vec4(noiseLab(p), 0.0, 0.0, 1.0); }';
+// The helper's material (its controls uniforms), or one of the constants' texts in a plain ShaderMaterial.
+window.compare = (settings, text) => {
+  const material = text
+    ? new THREE.ShaderMaterial({ glslVersion: THREE.GLSL3, vertexShader, fragmentShader: GLSL[text] + main })
+    : noiseMaterial(settings, { vertexShader, fragmentShader: main });
   const scene = new THREE.Scene();
   scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
   renderer.setRenderTarget(target);
@@ -99,6 +102,20 @@ test('installed from its tarball, the README\'s CPU and GLSL examples run in Nod
   const height = sourceFractal(0.3, 0.7, 1.1, { basis: 'perlin', octaves: 6, persistence: 0.5, lacunarity: 2, frequency: 1.4 });
   expect(second!.split(' ').map(Number)[0]).toBe(height);
   expect(node(['glsl.mjs'], dir).trim()).toMatch(/^\/\/ noiseLab: procedural noise exported from Noise Lab \d+\.\d+\.\d+, @noise-lab\/noise's simplex ridged\.$/);
+  // Typed: a user's TypeScript finds the declarations through the exports map.
+  writeFileSync(join(dir, 'typed.ts'), "import { fractal, perlin, type FractalSettings } from '@noise-lab/noise';\nimport { glsl, PERLIN } from '@noise-lab/noise/glsl';\nconst s: FractalSettings = { octaves: 4, persistence: 0.5, lacunarity: 2, frequency: 1, basis: 'simplex' };\nconst n: number = perlin(1, 2, 3) + fractal(0, 0, 0, s);\nconst t: string = glsl(s) + PERLIN;\nexport { n, t };\n");
+  /** tsc's complaints about `file`, as a user's strict project with Node's resolution has them ('' for none). */
+  const tsc = (file: string): string => {
+    try {
+      node([join(ROOT, 'node_modules/typescript/bin/tsc'), '--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--skipLibCheck', file], dir);
+      return '';
+    } catch (err) {
+      return String((err as { stdout?: string }).stdout);
+    }
+  };
+  expect(tsc('typed.ts')).toBe('');
+  writeFileSync(join(dir, 'wrong.ts'), "import { perlin } from '@noise-lab/noise';\nconst s: string = perlin(1, 2, 3);\nexport { s };\n");
+  expect(tsc('wrong.ts')).toMatch(/wrong\.ts\(2,7\): error TS2322: Type 'number' is not assignable to type 'string'/);
   // The entry points are the exports map's: a path inside the package is not one.
   expect(() => node(['--input-type=module', '-e', "await import('@noise-lab/noise/dist/index.js')"], dir)).toThrow(/ERR_PACKAGE_PATH_NOT_EXPORTED/);
 });
@@ -150,11 +167,13 @@ test('a three.js page built with Vite from the install: the helper\'s GPU values
     { basis: 'perlin', period: 4, seed: 3, warp: 0.25 },
     { basis: 'gabor', octaves: 1, gaborFrequency: 2, impulses: 6 },
   ];
-  for (const s of settings) {
-    const r = await page.evaluate((x) => (window as unknown as { compare(s: object): { largest: number; spread: number; points: number } }).compare(x), s);
-    console.log(`${JSON.stringify(s)}: ${r.points} pixels, largest difference ${r.largest.toExponential(2)}`);
-    expect(r.largest, JSON.stringify(s)).toBeLessThanOrEqual(1e-4);
-    expect(r.spread, `${JSON.stringify(s)} is not flat`).toBeGreaterThan(0.1);
+  const texts = [['PERLIN', 'perlin'], ['VALUE', 'value'], ['SIMPLEX', 'simplex'], ['WORLEY', 'worley'], ['GABOR', 'gabor']] as const;
+  for (const [s, text] of [...settings.map((x) => [x, null] as const), ...texts.map(([t, basis]) => [{ basis }, t] as const)]) {
+    const r = await page.evaluate(([x, t]) => (window as unknown as { compare(s: object, t: string | null): { largest: number; spread: number; points: number } }).compare(x, t), [s, text] as const);
+    const name = `${text ?? 'noiseMaterial'} ${JSON.stringify(s)}`;
+    console.log(`${name}: ${r.points} pixels, largest difference ${r.largest.toExponential(2)}`);
+    expect(r.largest, name).toBeLessThanOrEqual(1e-4);
+    expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);
   }
   // The README's three.js example: the sphere drawn in the noise's greys, the background black.
   await page.setViewportSize({ width: 320, height: 200 });

@@ -41,3 +41,10 @@ export function glsl(options: GlslOptions = {}): string {
     { uniforms: options.uniforms === true },
   );
 }
+
+/** Each basis's fBm as the app's defaults have it (6 octaves, persistence ½, lacunarity 2, frequency 1), as text to import. */
+export const PERLIN = /* @__PURE__ */ glsl({ basis: 'perlin' });
+export const VALUE = /* @__PURE__ */ glsl({ basis: 'value' });
+export const SIMPLEX = /* @__PURE__ */ glsl({ basis: 'simplex' });
+export const WORLEY = /* @__PURE__ */ glsl({ basis: 'worley' });
+export const GABOR = /* @__PURE__ */ glsl({ basis: 'gabor' });
