@@ -12,8 +12,8 @@ import { slicePoints } from './slice';
 export const STEP = 1 / 64;
 export const MULTIPLES = [1, 2, 4] as const;
 /** Points each side of the wall on a line: the line spans half a cell each way. */
-const HALF = 32;
-const LINE = 2 * HALF + 1;
+export const HALF = 32;
+export const LINE = 2 * HALF + 1;
 export const LINES = 192;
 /** The basis's three slices for its directions, on lattice planes: SLICE² samples over
  * SLICE_CELLS cells each. Over fewer cells a slice's few lattice values lean one way by chance
@@ -163,6 +163,8 @@ export interface Continuity {
  * the next, where it is STEPPED times the line's median change; null where there is none.
  */
 export interface LinePlot {
+  /** Which of the plan's lines it is. */
+  line: number;
   x1: number[];
   f1: number[];
   x2: number[];
@@ -195,7 +197,7 @@ function linePlot(values: ArrayLike<number>, l: number): LinePlot {
     x2.push((j - HALF) * STEP);
     f2.push((values[o + j + 1]! - 2 * values[o + j]! + values[o + j - 1]!) / (STEP * STEP));
   }
-  return { x1, f1, x2, f2, step1: stepOf(x1, f1), step2: stepOf(x2, f2) };
+  return { line: l, x1, f1, x2, f2, step1: stepOf(x1, f1), step2: stepOf(x2, f2) };
 }
 
 /** A jump counts where it is this large against the derivative's size inside the cells... */

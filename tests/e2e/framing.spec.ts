@@ -162,6 +162,38 @@ test.describe('on a phone', () => {
     // A tap is not a drag: one state on.
     await page.locator('#sheet .sheet-handle').tap();
     await settled(page, 'half');
+    // A mouse's drag ends in a click on the handle: that click moves it no further.
+    await page.mouse.move(195, 422 + 22);
+    await page.mouse.down();
+    await page.mouse.move(195, 100, { steps: 8 });
+    await page.mouse.up();
+    expect((await settled(page, 'full')).top).toBeCloseTo(8, 0);
+  });
+
+  test('a screen that becomes a phone\'s takes the sheet, the panel open inside it', async ({ page }) => {
+    // Narrow and short first: the overlays, the panel closed. Then upright: the sheet.
+    await page.setViewportSize({ width: 320, height: 400 });
+    await openApp(page, '?t=2&cloud.quality=low');
+    await expect(page.locator('#sheet')).toHaveCount(0);
+    await expect(page.locator('.lil-gui.lil-root')).toHaveClass(/lil-closed/);
+    await page.setViewportSize({ width: 390, height: 844 });
+    await expect(page.locator('#sheet')).toHaveAttribute('data-state', 'closed');
+    await page.locator('#sheet .sheet-handle').tap();
+    await settled(page, 'half');
+    const first = await page.locator('.lil-gui.lil-root .lil-controller').first().evaluate((el) => el.getBoundingClientRect().toJSON() as Box);
+    expect(first.top).toBeGreaterThan(422);
+    expect(first.bottom).toBeLessThan(844);
+    // And back: the overlays again, the scene framed clear of them.
+    await page.setViewportSize({ width: 320, height: 400 });
+    await expect(page.locator('#sheet')).toHaveCount(0);
+    expect(await page.evaluate(() => document.querySelector('.lil-gui.lil-root')!.parentElement === document.body)).toBe(true);
+    // Closed there, the panel opens again in the sheet: the sheet has no other way to open it.
+    await page.locator('.lil-gui.lil-root > .lil-title').click();
+    await expect(page.locator('.lil-gui.lil-root')).toHaveClass(/lil-closed/);
+    await page.setViewportSize({ width: 390, height: 844 });
+    await settled(page, 'half');
+    await expect(page.locator('.lil-gui.lil-root')).not.toHaveClass(/lil-closed/);
+    expect(await page.locator('.lil-gui.lil-root .lil-controller').first().evaluate((el) => el.getBoundingClientRect().bottom)).toBeLessThan(844);
   });
 });
 

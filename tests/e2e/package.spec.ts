@@ -30,7 +30,7 @@ function examples(): Record<string, string> {
 
 /** The page that draws each noise with the helper into a float target and reads it back, beside the installed twins at the same float32 points. */
 const COMPARE = `import * as THREE from 'three';
-import { noiseMaterial } from '@noise-lab/noise/three';
+import { addNoise, noiseChunk, noiseMaterial } from '@noise-lab/noise/three';
 import { fractal } from '@noise-lab/noise';
 import * as GLSL from '@noise-lab/noise/glsl';
 const W = 48, H = 24;
@@ -42,10 +42,25 @@ const f = Math.fround;
 const vertexShader = 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }';
 const main = 'out vec4 color; void main() { vec3 p = vec3(gl_FragCoord.xy * vec2(0.173, 0.231) - 3.0, 0.61); color = vec4(noiseLab(p), 0.0, 0.0, 1.0); }';
 // The helper's material (its controls uniforms), or one of the constants' texts in a plain ShaderMaterial.
-window.compare = (settings, text) => {
-  const material = text
-    ? new THREE.ShaderMaterial({ glslVersion: THREE.GLSL3, vertexShader, fragmentShader: GLSL[text] + main })
-    : noiseMaterial(settings, { vertexShader, fragmentShader: main });
+/** Three's own material with the noise added in onBeforeCompile, its controls then changed by set(). */
+function hooked(settings, changes) {
+  const chunk = noiseChunk(settings);
+  const material = new THREE.MeshBasicMaterial();
+  material.onBeforeCompile = (shader) => {
+    addNoise(shader, chunk);
+    shader.vertexShader = shader.vertexShader.replace('#include <project_vertex>', 'gl_Position = vec4(position.xy, 0.0, 1.0);');
+    shader.fragmentShader = shader.fragmentShader.replace('#include <dithering_fragment>', '#include <dithering_fragment>\\n  gl_FragColor = vec4(noiseLab(vec3(gl_FragCoord.xy * vec2(0.173, 0.231) - 3.0, 0.61)), 0.0, 0.0, 1.0);');
+  };
+  chunk.set(changes);
+  return material;
+}
+window.compare = (settings, text, changes) => {
+  const material = changes
+    ? hooked(settings, changes)
+    : text
+      ? new THREE.ShaderMaterial({ glslVersion: THREE.GLSL3, vertexShader, fragmentShader: GLSL[text] + main })
+      : noiseMaterial(settings, { vertexShader, fragmentShader: main });
+  settings = { ...settings, ...changes };
   const scene = new THREE.Scene();
   scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
   renderer.setRenderTarget(target);
@@ -168,9 +183,15 @@ test('a three.js page built with Vite from the install: the helper\'s GPU values
     { basis: 'gabor', octaves: 1, gaborFrequency: 2, impulses: 6 },
   ];
   const texts = [['PERLIN', 'perlin'], ['VALUE', 'value'], ['SIMPLEX', 'simplex'], ['WORLEY', 'worley'], ['GABOR', 'gabor']] as const;
-  for (const [s, text] of [...settings.map((x) => [x, null] as const), ...texts.map(([t, basis]) => [{ basis }, t] as const)]) {
-    const r = await page.evaluate(([x, t]) => (window as unknown as { compare(s: object, t: string | null): { largest: number; spread: number; points: number } }).compare(x, t), [s, text] as const);
-    const name = `${text ?? 'noiseMaterial'} ${JSON.stringify(s)}`;
+  // Added to three's MeshBasicMaterial in onBeforeCompile, then its uniforms changed before the draw.
+  const hooks = [[{ basis: 'simplex', octaves: 6 }, { octaves: 2, persistence: 0.7, frequency: 1.9, warp: 0.2 }], [{ basis: 'gabor', octaves: 1 }, { gaborFrequency: 3, bandwidth: 2.5 }]] as const;
+  for (const [s, text, changes] of [
+    ...settings.map((x) => [x, null, null] as const),
+    ...texts.map(([t, basis]) => [{ basis }, t, null] as const),
+    ...hooks.map(([x, c]) => [x, null, c] as const),
+  ]) {
+    const r = await page.evaluate(([x, t, c]) => (window as unknown as { compare(s: object, t: string | null, c: object | null): { largest: number; spread: number; points: number } }).compare(x, t, c), [s, text, changes] as const);
+    const name = `${text ?? (changes ? `addNoise, then set(${JSON.stringify(changes)})` : 'noiseMaterial')} ${JSON.stringify(s)}`;
     console.log(`${name}: ${r.points} pixels, largest difference ${r.largest.toExponential(2)}`);
     expect(r.largest, name).toBeLessThanOrEqual(1e-4);
     expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);

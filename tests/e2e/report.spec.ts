@@ -17,6 +17,10 @@ const WHITE = TEMPLATES.find((t) => t.name === 'White noise')!.code;
 const report = (page: Page) => page.locator('#analysis .report');
 const verdicts = async (page: Page): Promise<Record<string, string>> => JSON.parse((await report(page).getAttribute('data-verdicts')) ?? '{}') as Record<string, string>;
 
+/** A row's picture as a PNG data URI. */
+const pictureOf = (page: Page, measure: string): Promise<string> =>
+  report(page).locator(`tr[data-measure="${measure}"] + tr canvas.picture`).evaluate((c) => (c as HTMLCanvasElement).toDataURL('image/png'));
+
 /** Wait for the table to show the noise described by `noise` (the report's own words). */
 async function shows(page: Page, noise: RegExp): Promise<Record<string, string>> {
   await expect(report(page)).toHaveAttribute('data-shown', noise, { timeout: 30_000 });
@@ -51,10 +55,26 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   }));
   expect(drawn.map(([m]) => m)).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice']);
   for (const [m, lit] of drawn) expect(lit, `${m}'s picture drawn`).toBeGreaterThan(0.02);
+  const perlinContinuity = await pictureOf(page, 'Continuity');
 
   await page.evaluate(() => (window.noiseLab!.set('planet.basis', 'value'), window.noiseLab!.set('planet.interpolation', 'linear')));
   const linear = await shows(page, /value \(linear\)/);
   expect(linear).toMatchObject({ Continuity: 'C0', Lattice: 'peaks at the lattice' });
+  // The pictures are the noise's own, not Improved Noise's beside it: Continuity's changes with
+  // the basis, and the Lattice's two histograms differ (bar by bar, right of their labels).
+  expect(await pictureOf(page, 'Continuity')).not.toBe(perlinContinuity);
+  const halves = await report(page).locator('tr[data-measure="Lattice"] + tr canvas.picture').evaluate((c) => {
+    const canvas = c as HTMLCanvasElement;
+    const d = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+    const lit = (x: number, y0: number, y1: number): number => {
+      let n = 0;
+      for (let y = y0; y < y1; y++) n += d[4 * (y * canvas.width + x) + 3]! > 0 ? 1 : 0;
+      return n;
+    };
+    const columns = Array.from({ length: Math.floor(canvas.width * 0.4) }, (_, i) => Math.floor(canvas.width * 0.58) + i);
+    return [columns.map((x) => lit(x, 0, canvas.height / 2)), columns.map((x) => lit(x, canvas.height / 2, canvas.height))];
+  });
+  expect(halves[0]).not.toEqual(halves[1]);
   await page.evaluate(() => window.noiseLab!.set('planet.interpolation', 'cosine'));
   expect((await shows(page, /value \(cosine\)/)).Continuity).toBe('C1');
   await expect(report(page).locator('tr[data-measure="Continuity"]')).toHaveClass('misses');
@@ -67,6 +87,10 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   // The pictures go with it, as data-URI PNGs in their rows' last column.
   const art = md.split('\n').filter((l) => l.startsWith('| ')).slice(2).map((l) => /\| !\[(\w+)\]\(data:image\/png;base64,[A-Za-z0-9+/=]{400,}\) \|$/.exec(l)?.[1] ?? null);
   expect(art).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', null, null]);
+  // Each row carries its own picture, as the view draws it.
+  const uris = [...md.matchAll(/!\[(\w+)\]\((data:image\/png;base64,[A-Za-z0-9+/=]+)\)/g)].map((m) => [m[1]!, m[2]!] as const);
+  expect(new Set(uris.map(([, u]) => u)).size).toBe(5);
+  for (const [m, uri] of uris) expect(uri, m).toBe(await pictureOf(page, m));
 
   // Collapsed, it waits; opened again, it measures what changed meanwhile. The change comes in the
   // same task as the collapse, before the details' toggle event (a task later) hides the view.

@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { fbm, type Fbm } from '../../src/noise/fbm';
 import { integerHashBits } from '../../src/noise/hash';
 import { fade, lerp, permutationTable } from '../../src/noise/perlin';
-import { BASIS_PARTS, EDGE_POINTS, LATTICE_POINTS, NOISE_PARTS, RANGE_POINTS, SLICE, STEP, basisSettings, band, continuity, isotropy, lattice, measure, plan, range, tiling, twinValues, type Measures, type Part, type Settings } from '../../src/analysis/measures';
+import { BASIS_PARTS, EDGE_POINTS, HALF, LATTICE_POINTS, LINE, LINES, NOISE_PARTS, RANGE_POINTS, SLICE, STEP, basisSettings, band, continuity, isotropy, lattice, measure, plan, range, tiling, twinValues, type Measures, type Part, type Settings } from '../../src/analysis/measures';
 import { fitSlope, powerSpectrum2D } from '../../src/analysis/spectrum';
 import { markdown, rows, type Cost, type Row } from '../../src/analysis/report';
 import { findStep } from '../../src/noise-view/steps';
@@ -344,11 +344,16 @@ describe('the pictures', () => {
     }
     const perlin = plotOf(twin({ basis: 'perlin' }));
     expect([perlin.step1, perlin.step2]).toEqual([null, null]);
-    // f′ is f's change over a step: its sum over the line is f's change across it.
-    const v = at(P.lines, twin({ basis: 'perlin' }));
-    expect(perlin.f1.every(Number.isFinite)).toBe(true);
     expect(Math.max(...perlin.f1.map(Math.abs))).toBeGreaterThan(0.1);
-    expect(v.length).toBe(P.lines.length / 3);
+    // The plotted f′ is f's change over each step of its line, f″ the second difference, and
+    // the line is the one whose f′ changes most at the wall.
+    const v = at(P.lines, twin({ basis: 'value', interpolation: 'linear' }));
+    const o = linear.line * LINE;
+    linear.f1.forEach((d, j) => expect(d).toBe((v[o + j + 1]! - v[o + j]!) / STEP));
+    linear.f2.forEach((d, j) => expect(d).toBe((v[o + j + 2]! - 2 * v[o + j + 1]! + v[o + j]!) / (STEP * STEP)));
+    const wallChange = (l: number): number => Math.abs(v[l * LINE + HALF + 1]! - 2 * v[l * LINE + HALF]! + v[l * LINE + HALF - 1]!);
+    for (let l = 0; l < LINES; l++) expect(wallChange(l), `line ${l}`).toBeLessThanOrEqual(wallChange(linear.line) * (1 + 1e-9));
+    expect(linear.line).not.toBe(0);
   });
 
   it('Isotropy: the picture\'s power on the axes\' sectors is the row\'s figure, round or not', () => {
@@ -408,6 +413,9 @@ describe('the pictures', () => {
     const faces = (f: F) => tiling(at(p.tiles, f), 0, p.shift, at(p.edges, f), p.edges).plot;
     const tiled = faces(twin(s));
     expect(tiled.y).toHaveLength(EDGE_POINTS);
+    // Along y across the face, evenly, as wide as the tile or 4 units.
+    const span = Math.min(4, p.shift);
+    tiled.y.forEach((y, i) => expect(y).toBeCloseTo((i / (EDGE_POINTS - 1) - 0.5) * span, 12));
     expect(Math.max(...tiled.a.map((a, i) => Math.abs(a - tiled.b[i]!)))).toBeLessThan(1e-5);
     const seams = faces(twin({ ...s, period: 0 }));
     expect(Math.max(...seams.a.map((a, i) => Math.abs(a - seams.b[i]!)))).toBeGreaterThan(0.1);
