@@ -1,7 +1,8 @@
-// On a phone held upright the panel and the analysis view are one sheet at the bottom of the
-// screen: closed (its handle), half or full. The scene is framed in what it leaves (camera.ts).
+// On a phone the panel and the analysis view are one sheet: at the bottom of the screen held
+// upright, at its right held sideways. Closed (its handle), half or full; the scene is framed in
+// what it leaves (src/scene/camera.ts).
 
-import { SHEET_QUERY } from './layout';
+import { SHEET_QUERY, SIDE_SHEET_QUERY } from './layout';
 
 export type SheetState = 'closed' | 'half' | 'full';
 /** A tap on the handle goes one state on. */
@@ -11,7 +12,7 @@ const HANDLE_PX = 44;
 /** A drag shorter than this is a tap. */
 const SLOP_PX = 6;
 
-/** The sheet's height in a state, for a window `h` tall: full leaves a strip of the scene showing, so it reads as a sheet. */
+/** The sheet's size across the screen in a state, for a window `h` tall (or wide, at the side): full leaves a strip of the scene showing, so it reads as a sheet. */
 function heightOf(state: SheetState, h: number): number {
   return state === 'closed' ? HANDLE_PX : state === 'half' ? Math.round(h / 2) : h - 8;
 }
@@ -21,6 +22,7 @@ export class Sheet {
   private readonly handle = document.createElement('button');
   private readonly body = document.createElement('div');
   private readonly media = matchMedia(SHEET_QUERY);
+  private readonly sideways = matchMedia(SIDE_SHEET_QUERY);
   private state: SheetState = 'closed';
   private dragged = false;
 
@@ -44,10 +46,13 @@ export class Sheet {
       if (!this.dragged) this.set(NEXT[this.state]);
     });
     this.handle.addEventListener('pointerdown', (e) => this.drag(e));
-    this.media.addEventListener('change', () => {
-      this.place();
-      this.onLayout();
-    });
+    for (const m of [this.media, this.sideways]) {
+      m.addEventListener('change', () => {
+        this.place();
+        if (this.active) this.set(this.state);
+        this.onLayout();
+      });
+    }
     addEventListener('resize', () => this.active && this.set(this.state));
     this.place();
   }
@@ -65,13 +70,22 @@ export class Sheet {
     this.state = state;
     this.element.dataset.state = state;
     this.handle.setAttribute('aria-expanded', String(state !== 'closed'));
-    this.setHeight(heightOf(state, innerHeight));
+    this.setSize(heightOf(state, this.across()));
   }
 
-  private setHeight(px: number): void {
-    this.element.style.height = `${px}px`;
-    // The editors dock above the sheet (src/style.css).
-    document.documentElement.style.setProperty('--sheet-h', `${px}px`);
+  /** The window's size along the sheet's way of opening: its height, or its width at the side. */
+  private across(): number {
+    return this.sideways.matches ? innerWidth : innerHeight;
+  }
+
+  private setSize(px: number): void {
+    const side = this.sideways.matches;
+    this.element.classList.toggle('side', side);
+    this.element.style.height = side ? '' : `${px}px`;
+    this.element.style.width = side ? `${px}px` : '';
+    // The editors dock above the sheet, or beside it (src/style.css).
+    document.documentElement.style.setProperty('--sheet-h', side ? '0px' : `${px}px`);
+    document.documentElement.style.setProperty('--sheet-w', side ? `${px}px` : '0px');
   }
 
   /** Into the sheet on a phone's screen, back onto the page elsewhere. */
@@ -85,21 +99,25 @@ export class Sheet {
       document.body.append(...this.parts);
       this.element.remove();
       document.documentElement.style.removeProperty('--sheet-h');
+      document.documentElement.style.removeProperty('--sheet-w');
     }
   }
 
   /** The handle follows the finger; let go, the sheet settles at the nearest state. */
   private drag(down: PointerEvent): void {
     this.dragged = false;
-    const start = this.element.getBoundingClientRect().height;
+    const side = this.sideways.matches;
+    const size = (): number => (side ? this.element.getBoundingClientRect().width : this.element.getBoundingClientRect().height);
+    const start = size();
     let moved = false;
     this.handle.setPointerCapture(down.pointerId);
     const move = (e: PointerEvent): void => {
-      const dy = down.clientY - e.clientY;
-      if (!moved && Math.abs(dy) < SLOP_PX) return;
+      // Towards the middle of the screen opens it: up from the bottom, left from the right.
+      const d = side ? down.clientX - e.clientX : down.clientY - e.clientY;
+      if (!moved && Math.abs(d) < SLOP_PX) return;
       moved = true;
       this.element.classList.add('dragging');
-      this.setHeight(Math.min(heightOf('full', innerHeight), Math.max(HANDLE_PX, start + dy)));
+      this.setSize(Math.min(heightOf('full', this.across()), Math.max(HANDLE_PX, start + d)));
     };
     const up = (): void => {
       this.handle.removeEventListener('pointermove', move);
@@ -108,9 +126,9 @@ export class Sheet {
       this.element.classList.remove('dragging');
       if (!moved) return;
       this.dragged = true;
-      const h = this.element.getBoundingClientRect().height;
+      const h = size(), across = this.across();
       const states: SheetState[] = ['closed', 'half', 'full'];
-      this.set(states.reduce((a, b) => (Math.abs(heightOf(b, innerHeight) - h) < Math.abs(heightOf(a, innerHeight) - h) ? b : a)));
+      this.set(states.reduce((a, b) => (Math.abs(heightOf(b, across) - h) < Math.abs(heightOf(a, across) - h) ? b : a)));
     };
     this.handle.addEventListener('pointermove', move);
     this.handle.addEventListener('pointerup', up);

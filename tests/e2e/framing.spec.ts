@@ -170,6 +170,42 @@ test.describe('on a phone', () => {
     expect((await settled(page, 'full')).top).toBeCloseTo(8, 0);
   });
 
+  test.describe('held sideways, 844×390', () => {
+    test.use({ viewport: { width: 844, height: 390 } });
+
+    test('the sheet opens from the right: closed and half leave the whole scene in view, and a drag across settles at the nearest state', async ({ page }) => {
+      await openApp(page, '?t=2&cloud.quality=low');
+      await expect(page.locator('#sheet')).toHaveClass(/side/);
+      for (const [state, width] of [['closed', 44], ['half', 422]] as const) {
+        if (state === 'half') await page.locator('#sheet .sheet-handle').tap();
+        const sheet = await settled(page, state);
+        expect([sheet.left, sheet.top, sheet.bottom]).toEqual([844 - width, 0, 390]);
+        const s = await sceneAround(page, sheet);
+        expect(s.minX, state).toBeGreaterThan(4);
+        expect(s.maxX, state).toBeLessThan(sheet.left);
+        expect(s.minY, state).toBeGreaterThan(4);
+        expect(s.maxY, state).toBeLessThan(390 - 4);
+        expect(s.n, state).toBeGreaterThan(0.6 * (Math.PI / 4) * (s.maxX - s.minX) * (s.maxY - s.minY));
+        expect(s.under, `${state}: the scene under the sheet`).toBe(0);
+      }
+      // Closed, the planet is as large as on a desktop: the overlays no longer squeeze it.
+      await page.locator('#sheet .sheet-handle').tap();
+      await page.locator('#sheet .sheet-handle').tap();
+      await settled(page, 'closed');
+      expect(await page.evaluate(() => window.noiseLab!.app.view.framing.scale)).toBe(1);
+      const cdp = await page.context().newCDPSession(page);
+      const drag = async (from: number, to: number) => {
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from, y: 195, id: 1 }] });
+        for (let k = 1; k <= 8; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from + ((to - from) * k) / 8, y: 195, id: 1 }] });
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+      };
+      await drag(844 - 22, 420); // 446 px wide: nearest half (422)
+      expect((await settled(page, 'half')).left).toBeCloseTo(422, 0);
+      await drag(422 + 22, 60); // 806 px: nearest full (836)
+      expect((await settled(page, 'full')).left).toBeCloseTo(8, 0);
+    });
+  });
+
   test('a screen that becomes a phone\'s takes the sheet, the panel open inside it', async ({ page }) => {
     // Narrow and short first: the overlays, the panel closed. Then upright: the sheet.
     await page.setViewportSize({ width: 320, height: 400 });
