@@ -260,11 +260,14 @@ function boot(): void {
   // A phone held upright has the panel and the analysis as one sheet, closed at first, with the
   // panel open inside it; another narrow screen starts with the panel closed (one tap opens it).
   const phone = matchMedia(SHEET_QUERY);
+  // The panel opens in the sheet (the sheet's handle is its only way in), and the framing follows.
+  const laidOut = (): void => (gui.open(), avoid());
+  // The sheet's module loads the first time a screen is a phone's; from then on it moves the
+  // parts in and out itself as the screen changes.
   const placeSheet = (): Promise<void> =>
     sheet ? Promise.resolve() : import('./panel/sheet').then(({ Sheet }) => {
-      sheet = new Sheet([analysis, gui.domElement], () => (gui.open(), avoid()));
-      gui.open();
-      avoid();
+      sheet = new Sheet([analysis, gui.domElement], laidOut);
+      laidOut();
     }, (err: unknown) => warn(`the phone layout could not load: ${String(err)}`));
   const placed = phone.matches ? placeSheet() : null;
   phone.addEventListener('change', () => void placeSheet());

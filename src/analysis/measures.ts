@@ -3,7 +3,7 @@
 // float64 twins. Coordinates of the basis's points are in lattice cells (one octave, frequency 1).
 import { documentedRange, fbm, type Fbm, type Offsets } from '../noise/fbm';
 import { permutationTable } from '../noise/perlin';
-import { analyse, forEachBin, powerSpectrum2D } from './spectrum';
+import { analyse, binCounts, forEachBin, powerSpectrum2D } from './spectrum';
 import { slicePoints } from './slice';
 
 /** The finest step of the lines across the walls (a power of two: exact in float32), and the
@@ -394,13 +394,7 @@ export interface Histograms {
 export const HISTOGRAM_BINS = 32;
 
 function histograms(series: ArrayLike<number>[], lo: number, hi: number): Histograms {
-  const w = (hi - lo) / HISTOGRAM_BINS || 1;
-  const counts = series.map((v) => {
-    const c = new Array<number>(HISTOGRAM_BINS).fill(0);
-    for (let i = 0; i < v.length; i++) c[Math.min(HISTOGRAM_BINS - 1, Math.max(0, Math.floor((v[i]! - lo) / w)))]!++;
-    return c;
-  });
-  return { lo, hi, counts };
+  return { lo, hi, counts: series.map((v) => binCounts(v, lo, hi, HISTOGRAM_BINS)) };
 }
 
 function extremes(series: ArrayLike<number>[]): [number, number] {

@@ -1,6 +1,6 @@
 // The report card's pictures (issue 37): one small plot a row, drawn from the report's JSON (each
 // measure's `plot`), so that the console API and Copy report carry what the table shows.
-import type { Report } from './report';
+import { fmt, type Report } from './report';
 import type { Histograms } from './measures';
 import { COLOURS, bars, plotSpectrum, polyline } from './plots';
 
@@ -133,12 +133,13 @@ const DRAW: Record<string, Draw> = {
 
   Lattice(ctx, w, h, r) {
     const p: Histograms = r.lattice.plot;
-    const peak = Math.max(...p.counts.flat());
     const half = (h - 2) / 2;
+    // Each to its own tallest bin: Improved Noise's lattice values are all one bin, which would
+    // flatten the other histogram on a shared scale. The bins are shared, so the widths compare.
     ctx.fillStyle = COLOURS.theory;
-    bars(ctx, p.counts[0]!, 2, half, w - 4, half - 2, peak);
+    bars(ctx, p.counts[0]!, 2, half, w - 4, half - 2);
     ctx.fillStyle = COLOURS.curve;
-    bars(ctx, p.counts[1]!, 2, h - 1, w - 4, half - 2, peak);
+    bars(ctx, p.counts[1]!, 2, h - 1, w - 4, half - 2);
     label(ctx, 'at lattice points', 3, 9, COLOURS.theory);
     label(ctx, 'elsewhere', 3, half + 10, COLOURS.curve);
     return `Histograms of the basis at lattice points and elsewhere, from ${fmt(p.lo)} to ${fmt(p.hi)}`;
@@ -172,5 +173,4 @@ const DRAW: Record<string, Draw> = {
   },
 };
 
-const fmt = (v: number, digits = 2): string => v.toFixed(digits).replace('-', '−');
 const pct = (v: number): string => `${(100 * v).toFixed(0)}%`;

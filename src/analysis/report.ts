@@ -212,7 +212,8 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   return { ...partial, rows: rows(partial), ms: end - start, phases: { compile: compiled - start, sample: sampled - compiled, cost: timed - sampled, measure: end - timed, longest } };
 }
 
-const fmt = (v: number, digits = 2): string => (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');
+/** A figure as the table writes it, with a true minus sign. */
+export const fmt = (v: number, digits = 2): string => (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');
 const pct = (v: number): string => `${(100 * v).toFixed(v < 0.01 ? 2 : 1)}%`;
 const ORDER = ['C-1', 'C0', 'C1', 'C2'];
 const order = (o: string): string => (o === 'C-1' ? 'discontinuous' : o);

@@ -113,6 +113,14 @@ export function octaveBand(s: Fbm, extent: number, n: number): [number, number] 
   return [Math.max(1, lo), Math.min(hi, 0.8 * (n / 2))];
 }
 
+/** Counts of `data` in `bins` equal bins from `lo` to `hi`; values beyond them count in the end bins. */
+export function binCounts(data: ArrayLike<number>, lo: number, hi: number, bins: number): number[] {
+  const counts = new Array<number>(bins).fill(0);
+  const width = hi - lo || 1;
+  for (let i = 0; i < data.length; i++) counts[Math.min(bins - 1, Math.max(0, Math.floor(((data[i]! - lo) / width) * bins)))]!++;
+  return counts;
+}
+
 export function histogram(data: Float64Array, bins: number): Analysis['histogram'] {
   let min = Infinity, max = -Infinity, mean = 0;
   for (const v of data) {
@@ -121,10 +129,7 @@ export function histogram(data: Float64Array, bins: number): Analysis['histogram
     mean += v;
   }
   mean /= data.length;
-  const counts = new Uint32Array(bins);
-  const width = max - min || 1;
-  for (const v of data) counts[Math.min(bins - 1, Math.floor(((v - min) / width) * bins))]!++;
-  return { counts, min, max, mean };
+  return { counts: Uint32Array.from(binCounts(data, min, max, bins)), min, max, mean };
 }
 
 /** The slice's spectrum and histogram; `samples` are its values where they come from elsewhere (the GPU). */

@@ -13,11 +13,10 @@ import fbm from '../shaders/noise/fbm.glsl?raw';
 import controls from '../shaders/noise/controls.glsl?raw';
 import { expandIncludes } from '../shaders/includes';
 import { stripComments } from '../shaders/strip';
-import { BASES, FRACTALS, type Fbm, type Offsets } from './fbm';
-import { GABOR_DIRECTIONS, gaborShaderValues } from './gabor';
+import { CODE_PATHS } from './code-paths';
+import type { Fbm, Offsets } from './fbm';
+import { gaborShaderValues } from './gabor';
 import { permutationTable } from './perlin';
-import { INTERPOLATIONS } from './value';
-import { WORLEY_DISTANCES, WORLEY_RETURNS } from './worley';
 
 /** What the GLSL is written for: the twins' settings, and how the lattice wraps and the octaves drift. */
 export interface GlslNoise {
@@ -85,18 +84,14 @@ export function glslRange(s: Omit<Fbm, 'perm'>): string[] {
   return [n];
 }
 
-/** The code paths' defines: each choice's index in its list, as the app's uniforms' defines are. */
+/** The code paths' defines for `n`'s settings, then its period's. */
 function defines(n: GlslNoise): string[] {
   const s = n.settings;
-  const index = (list: readonly string[], v: string | undefined, fallback: string): number => list.indexOf(v ?? fallback);
-  const out = [
-    `#define NOISE_BASIS ${index(BASES, s.basis, 'perlin')}`,
-    `#define NOISE_INTERPOLATION ${index(INTERPOLATIONS, s.interpolation, 'quintic')}`,
-    `#define WORLEY_RETURN ${index(WORLEY_RETURNS, s.worleyReturn, 'f1')}`,
-    `#define WORLEY_DISTANCE ${index(WORLEY_DISTANCES, s.distance, 'euclidean')}`,
-    `#define GABOR_DIRECTIONS ${GABOR_DIRECTIONS.indexOf(s.isotropic === false ? 'anisotropic' : 'isotropic')}`,
-    `#define NOISE_FRACTAL ${index(FRACTALS, s.fractal, 'fbm')}`,
-  ];
+  const chosen: Record<keyof typeof CODE_PATHS, string> = {
+    basis: s.basis ?? 'perlin', interpolation: s.interpolation ?? 'quintic', worleyReturn: s.worleyReturn ?? 'f1',
+    distance: s.distance ?? 'euclidean', gaborDirections: s.isotropic === false ? 'anisotropic' : 'isotropic', fractal: s.fractal ?? 'fbm',
+  };
+  const out = Object.entries(CODE_PATHS).map(([key, { define, options }]) => `#define ${define} ${(options as readonly string[]).indexOf(chosen[key as keyof typeof CODE_PATHS])}`);
   if (n.lattice) out.push(`#define NOISE_PERIOD ${n.lattice}`);
   if (n.tile) out.push('#define TILE_OCTAVES');
   return out;

@@ -1,13 +1,11 @@
 // The one parameter schema. GUI ranges, shader uniforms and URL parsing all read it:
 // adding a control is one entry here.
-import { BASES, FRACTALS, PERIODIC_BASES, type Fbm } from '../noise/fbm';
-import { INTERPOLATIONS } from '../noise/value';
-import { GABOR_DIRECTIONS } from '../noise/gabor';
-import { WORLEY_DISTANCES, WORLEY_RETURNS } from '../noise/worley';
+import { PERIODIC_BASES, type Fbm } from '../noise/fbm';
 import { CYCLE_CHOICES, QUALITIES } from '../cloud/quality';
 import { HEIGHT_RULES } from '../scene/planet-heights';
 import { DEFAULT_CODE } from '../custom/default-code';
 import { MAX_CODE_BYTES, codeBytes } from '../custom/codec';
+import { CODE_PATHS } from '../noise/code-paths';
 
 export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view' | 'explorer' | 'export';
 
@@ -74,22 +72,22 @@ export const CLOUD_SHAPES = ['box', 'layer'] as const;
 /** The noise controls planet and cloud share, each with its own values. */
 function noiseControls(g: 'planet' | 'cloud', d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number }): ParamSpec[] {
   return [
-    variant(`${g}.basis`, 'Basis', 'The noise each octave is made of: Perlin\'s gradients, value noise, simplex, Worley\'s cells, Gabor\'s kernels, or your own GLSL (custom).', BASES, 'perlin', 'NOISE_BASIS'),
+    variant(`${g}.basis`, 'Basis', 'The noise each octave is made of: Perlin\'s gradients, value noise, simplex, Worley\'s cells, Gabor\'s kernels, or your own GLSL (custom).', CODE_PATHS.basis.options, 'perlin', CODE_PATHS.basis.define),
     { kind: 'code', path: `${g}.code`, name: 'Code', help: 'Your own noise, a GLSL function float userNoise(vec3 p): the custom basis.', default: DEFAULT_CODE },
     choice(`${g}.compare`, 'Compare with', 'The built-in function the difference layer and the code editor\'s readout set the basis beside: Perlin, value noise (with the Interpolation above), simplex, or Worley\'s distance (f1 unless the cells\' controls say otherwise).', COMPARES, 'perlin'),
-    variant(`${g}.interpolation`, 'Interpolation', 'How value noise blends the random values at a cell\'s corners: linear shows the lattice, the smoother curves hide it.', INTERPOLATIONS, 'quintic', 'NOISE_INTERPOLATION'),
+    variant(`${g}.interpolation`, 'Interpolation', 'How value noise blends the random values at a cell\'s corners: linear shows the lattice, the smoother curves hide it.', CODE_PATHS.interpolation.options, 'quintic', CODE_PATHS.interpolation.define),
     // Worley only: f1 the nearest feature point's distance, f2 the second's, f2-f1 the borders.
-    variant(`${g}.worleyReturn`, 'Cells: f1 near, f2 next', 'What Worley noise returns: the distance to the nearest feature point (f1), to the next nearest (f2), or their difference, which traces the cells\' borders.', WORLEY_RETURNS, 'f1', 'WORLEY_RETURN'),
-    variant(`${g}.distance`, 'Cells: distance', 'How Worley noise measures distance: euclidean makes round cells, manhattan diamonds, chebyshev squares.', WORLEY_DISTANCES, 'euclidean', 'WORLEY_DISTANCE'),
+    variant(`${g}.worleyReturn`, 'Cells: f1 near, f2 next', 'What Worley noise returns: the distance to the nearest feature point (f1), to the next nearest (f2), or their difference, which traces the cells\' borders.', CODE_PATHS.worleyReturn.options, 'f1', CODE_PATHS.worleyReturn.define),
+    variant(`${g}.distance`, 'Cells: distance', 'How Worley noise measures distance: euclidean makes round cells, manhattan diamonds, chebyshev squares.', CODE_PATHS.distance.options, 'euclidean', CODE_PATHS.distance.define),
     num(`${g}.jitter`, 'Cells: jitter', 'How far each cell\'s feature point strays from the cell\'s centre: 0 is a regular grid, 1 fully random.', 1, 0, 1, 0.01, 'uJitter'),
     // Gabor only: kernels in random directions or one, their cosine's frequency F0 (cycles per
     // lattice cell), the one direction, the Gaussian's bandwidth, and impulses per cell.
-    variant(`${g}.gaborDirections`, 'Gabor: directions', 'Gabor kernels pointing every way (isotropic) or all along one orientation (anisotropic).', GABOR_DIRECTIONS, 'isotropic', 'GABOR_DIRECTIONS'),
+    variant(`${g}.gaborDirections`, 'Gabor: directions', 'Gabor kernels pointing every way (isotropic) or all along one orientation (anisotropic).', CODE_PATHS.gaborDirections.options, 'isotropic', CODE_PATHS.gaborDirections.define),
     num(`${g}.gaborFrequency`, 'Gabor: F0 (cycles a cell)', 'The frequency of each Gabor kernel\'s cosine, in cycles per lattice cell.', 2, 0.25, 8, 0.01, 'uGaborFrequency'),
     num(`${g}.orientation`, 'Gabor: orientation (°)', 'The one direction of the anisotropic Gabor kernels, in degrees.', 0, 0, 180, 1),
     num(`${g}.bandwidth`, 'Gabor: bandwidth', 'The width of each Gabor kernel\'s Gaussian: larger makes shorter kernels with a broader spectrum.', 2, 1.5, 4, 0.01, 'uGaborBandwidth'),
     num(`${g}.impulses`, 'Gabor: impulses a cell', 'How many Gabor kernels each lattice cell scatters: more is smoother and slower.', 8, 1, 32, 1),
-    variant(`${g}.fractal`, 'Fractal', 'How the octaves combine: fBm adds them, ridged folds each into sharp crests, turbulence adds their absolute values.', FRACTALS, 'fbm', 'NOISE_FRACTAL'),
+    variant(`${g}.fractal`, 'Fractal', 'How the octaves combine: fBm adds them, ridged folds each into sharp crests, turbulence adds their absolute values.', CODE_PATHS.fractal.options, 'fbm', CODE_PATHS.fractal.define),
     num(`${g}.octaves`, 'Octaves', 'How many layers of noise are added, each finer than the one before.', d.octaves, 1, 10, 1, 'uOctaves'),
     num(`${g}.persistence`, 'Persistence', 'Each octave\'s amplitude against the one before: low is smooth, high is rough.', d.persistence, 0, 1, 0.01, 'uPersistence'),
     num(`${g}.frequency`, 'Frequency', 'The first octave\'s frequency, in lattice cells per unit: higher makes smaller features.', d.frequency, 0.1, 8, 0.01, 'uFrequency'),

@@ -14,6 +14,16 @@ const rectOf = (page: Page, selector: string): Promise<Box> =>
     return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
   });
 
+/** Fingers dragged by touch events (CDP), each in 8 steps on a straight line from its start to its end. */
+async function fingers(page: Page, from: [number, number][], to: [number, number][]): Promise<void> {
+  const cdp = await page.context().newCDPSession(page);
+  const at = (k: number) => from.map(([x, y], id) => ({ x: x + ((to[id]![0] - x) * k) / 8, y: y + ((to[id]![1] - y) * k) / 8, id }));
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+  for (let k = 1; k <= 8; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(k) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+}
+
 const inside = (mask: Uint8Array, width: number, box: Box): number => {
   let n = 0;
   for (let y = Math.max(0, Math.floor(box.top)); y < Math.ceil(box.bottom); y++) {
@@ -82,10 +92,8 @@ test.describe('on a phone', () => {
 
   /** The planet's box on screen, and the share of the scene (planet and cloud) under `over`. */
   const sceneAround = async (page: Page, over: Box) => {
-    // The sheet is opaque: hidden while the frames are shot (its box stays), so that what it covers counts.
-    await page.locator('#sheet').evaluate((el) => void (el.style.visibility = 'hidden'));
+    // The frames are shot with the overlays hidden (the sheet too: it is opaque), so what it covers counts.
     const m = await masks(page);
-    await page.locator('#sheet').evaluate((el) => void (el.style.visibility = ''));
     let minX = Infinity, maxX = -Infinity, minY = Infinity, maxY = -Infinity, n = 0;
     m.planet.forEach((v, i) => {
       if (!v) return;
@@ -146,12 +154,7 @@ test.describe('on a phone', () => {
 
   test('the sheet\'s handle follows a finger, and let go it settles at the nearest of closed, half and full', async ({ page }) => {
     await openApp(page, '?t=2&cloud.quality=low');
-    const cdp = await page.context().newCDPSession(page);
-    const drag = async (from: number, to: number) => {
-      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: 195, y: from, id: 1 }] });
-      for (let k = 1; k <= 8; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: 195, y: from + ((to - from) * k) / 8, id: 1 }] });
-      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-    };
+    const drag = (from: number, to: number) => fingers(page, [[195, from]], [[195, to]]);
     // The handle is the sheet's top 44 px: its middle is 22 px below the sheet's top.
     await drag(844 - 22, 500); // 366 px tall: nearest half (422)
     expect((await settled(page, 'half')).top).toBeCloseTo(422, 0);
@@ -193,12 +196,7 @@ test.describe('on a phone', () => {
       await page.locator('#sheet .sheet-handle').tap();
       await settled(page, 'closed');
       expect(await page.evaluate(() => window.noiseLab!.app.view.framing.scale)).toBe(1);
-      const cdp = await page.context().newCDPSession(page);
-      const drag = async (from: number, to: number) => {
-        await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from, y: 195, id: 1 }] });
-        for (let k = 1; k <= 8; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from + ((to - from) * k) / 8, y: 195, id: 1 }] });
-        await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-      };
+      const drag = (from: number, to: number) => fingers(page, [[from, 195]], [[to, 195]]);
       await drag(844 - 22, 420); // 446 px wide: nearest half (422)
       expect((await settled(page, 'half')).left).toBeCloseTo(422, 0);
       await drag(422 + 22, 60); // 806 px: nearest full (836)
@@ -359,28 +357,19 @@ test.describe('touch, on a phone', () => {
 
   test('one finger orbits the planet, two pinch to zoom, and a tap on the sheet\'s handle opens it', async ({ page }) => {
     await openApp(page, '?t=2&cloud.quality=low');
-    const cdp = await page.context().newCDPSession(page);
-    const touch = async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: [number, number][]) =>
-      cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
     const camera = () => page.evaluate(() => window.noiseLab!.app.camera.position.toArray());
     const start = await camera();
     // One finger across the scene: the camera turns about the planet at the same distance.
-    await touch('touchStart', [[150, 500]]);
-    for (let k = 1; k <= 8; k++) await touch('touchMove', [[150 + 15 * k, 500]]);
-    await touch('touchEnd', []);
+    await fingers(page, [[150, 500]], [[270, 500]]);
     const turned = await camera();
     const angle = (p: number[]) => Math.atan2(p[0]!, p[2]!);
     expect(Math.abs(angle(turned) - angle(start)), 'the orbit turned').toBeGreaterThan(0.2);
     expect(Math.hypot(...turned)).toBeCloseTo(Math.hypot(...start), 3);
     // Two fingers apart: nearer. Together again: further.
-    await touch('touchStart', [[160, 450], [230, 520]]);
-    for (let k = 1; k <= 8; k++) await touch('touchMove', [[160 - 8 * k, 450 - 8 * k], [230 + 8 * k, 520 + 8 * k]]);
-    await touch('touchEnd', []);
+    await fingers(page, [[160, 450], [230, 520]], [[96, 386], [294, 584]]);
     const nearer = Math.hypot(...(await camera()));
     expect(nearer).toBeLessThan(0.9 * Math.hypot(...turned));
-    await touch('touchStart', [[96, 386], [294, 584]]);
-    for (let k = 1; k <= 8; k++) await touch('touchMove', [[96 + 8 * k, 386 + 8 * k], [294 - 8 * k, 584 - 8 * k]]);
-    await touch('touchEnd', []);
+    await fingers(page, [[96, 386], [294, 584]], [[160, 450], [230, 520]]);
     expect(Math.hypot(...(await camera()))).toBeGreaterThan(1.05 * nearer);
     // The sheet starts closed on a phone; a tap on its handle opens it, the panel's controls in view.
     const sheet = page.locator('#sheet');

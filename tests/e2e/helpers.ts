@@ -7,7 +7,7 @@ import { PNG } from 'pngjs';
  */
 export async function hideOverlays(page: Page, hidden = true): Promise<void> {
   await page.evaluate((h) => {
-    for (const el of document.querySelectorAll<HTMLElement>('.lil-gui.lil-root, #analysis, #stats, #explorer-info, .noise-editor')) el.style.visibility = h ? 'hidden' : '';
+    for (const el of document.querySelectorAll<HTMLElement>('.lil-gui.lil-root, #analysis, #sheet, #stats, #explorer-info, .noise-editor')) el.style.visibility = h ? 'hidden' : '';
   }, hidden);
 }
 

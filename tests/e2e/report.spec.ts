@@ -5,6 +5,7 @@ import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { TEMPLATES } from '../../src/custom/templates';
 import { openApp, watch } from './helpers';
+import { axesShare, largestChange } from '../shared/pictures';
 
 test.use({ viewport: { width: 1280, height: 720 } });
 
@@ -146,25 +147,17 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
 
 test('each picture shows its measure, from the GPU\'s samples: linear value noise\'s f′ steps at the wall it marks, Improved Noise\'s has no step; the spectrum\'s power on the axes is the row\'s figure', async ({ page }) => {
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16&planet.octaves=1');
-  const pictured = (basis: string, interpolation: string) => page.evaluate(async ([b, i]) => {
-    window.noiseLab!.set('planet.basis', b!);
-    window.noiseLab!.set('planet.interpolation', i!);
-    const r = await window.noiseLab!.report('planet');
-    const p = r.continuity.plot;
-    // Where f′ changes most from one entry to the next, found afresh from the plotted series.
-    let k = 0;
-    for (let j = 1; j < p.f1.length - 1; j++) if (Math.abs(p.f1[j + 1]! - p.f1[j]!) > Math.abs(p.f1[k + 1]! - p.f1[k]!)) k = j;
-    const { n, power } = r.isotropy.plot;
-    let axes = 0, total = 0;
-    power.forEach((v, j) => {
-      const kx = (j % n) - n / 2 + 1, ky = Math.floor(j / n) - n / 2 + 1, radius = Math.hypot(kx, ky);
-      if (radius < 3 || radius > n / 2) return;
-      total += v;
-      const a = ((Math.atan2(ky, kx) * 180) / Math.PI + 360) % 180;
-      if (Math.min(a, 180 - a) < 11.25 || Math.abs(a - 90) < 11.25) axes += v;
-    });
-    return { largest: (p.x1[k]! + p.x1[k + 1]!) / 2, step1: p.step1, step2: p.step2, axes: axes / total, figure: r.isotropy.axes, row: r.rows.find((x) => x.measure === 'Isotropy')!.figure };
-  }, [basis, interpolation]);
+  // The plots come back from the page; what they show is counted here, apart from the drawing code.
+  const pictured = async (basis: string, interpolation: string) => {
+    const r = await page.evaluate(async ([b, i]) => {
+      window.noiseLab!.set('planet.basis', b!);
+      window.noiseLab!.set('planet.interpolation', i!);
+      const report = await window.noiseLab!.report('planet');
+      return { continuity: report.continuity.plot, isotropy: report.isotropy.plot, figure: report.isotropy.axes, row: report.rows.find((x) => x.measure === 'Isotropy')!.figure };
+    }, [basis, interpolation]);
+    const p = r.continuity;
+    return { largest: largestChange(p.x1, p.f1), step1: p.step1, step2: p.step2, axes: axesShare(r.isotropy), figure: r.figure, row: r.row };
+  };
   const linear = await pictured('value', 'linear');
   expect(linear.step1).toBe(0);
   expect(linear.largest).toBe(0);

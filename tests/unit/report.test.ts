@@ -9,6 +9,7 @@ import { BASIS_PARTS, EDGE_POINTS, HALF, LATTICE_POINTS, LINE, LINES, NOISE_PART
 import { fitSlope, powerSpectrum2D } from '../../src/analysis/spectrum';
 import { markdown, rows, type Cost, type Row } from '../../src/analysis/report';
 import { findStep } from '../../src/noise-view/steps';
+import { axesShare, largestChange } from '../shared/pictures';
 
 type F = (x: number, y: number, z: number) => number;
 const one: Fbm = { octaves: 1, persistence: 0.5, lacunarity: 2, frequency: 1 };
@@ -323,12 +324,6 @@ describe('tiling', () => {
 // figure says.
 describe('the pictures', () => {
   const plotOf = (f: F) => continuity(at(P.lines, f)).plot;
-  /** Where along the line f′ (or f″) changes most from one entry to the next, found afresh from the plotted series. */
-  const largestChange = (x: number[], f: number[]): number => {
-    let k = 0;
-    for (let i = 1; i < f.length - 1; i++) if (Math.abs(f[i + 1]! - f[i]!) > Math.abs(f[k + 1]! - f[k]!)) k = i;
-    return (x[k]! + x[k + 1]!) / 2;
-  };
 
   it('Continuity: linear value noise\'s f′ steps at the wall it marks, cosine\'s and the 3t² − 2t³ fade\'s f″ do, and Improved Noise has no step', () => {
     const linear = plotOf(twin({ basis: 'value', interpolation: 'linear' }));
@@ -357,27 +352,15 @@ describe('the pictures', () => {
   });
 
   it('Isotropy: the picture\'s power on the axes\' sectors is the row\'s figure, round or not', () => {
-    /** The axes' share, counted afresh on the picture: sectors of 22.5° about 0° and 90°, in the ring 3 ≤ r ≤ n/2. */
-    const axesOf = ({ n, power }: { n: number; power: number[] }): number => {
-      let axes = 0, total = 0;
-      power.forEach((p, i) => {
-        const kx = (i % n) - n / 2 + 1, ky = Math.floor(i / n) - n / 2 + 1, r = Math.hypot(kx, ky);
-        if (r < 3 || r > n / 2) return;
-        total += p;
-        const a = ((Math.atan2(ky, kx) * 180) / Math.PI + 360) % 180;
-        if (Math.min(a, 180 - a) < 11.25 || Math.abs(a - 90) < 11.25) axes += p;
-      });
-      return axes / total;
-    };
     const round = isotropy(spectra(twin({ basis: 'perlin' })));
     const flatZ = isotropy(spectra(improvedLike(fade, flat)));
     const value = isotropy(spectra(twin({ basis: 'value', interpolation: 'linear' })));
     for (const i of [round, flatZ, value]) {
       expect(i.plot.power).toHaveLength(SLICE * SLICE);
-      expect(axesOf(i.plot)).toBeCloseTo(i.axes, 3);
+      expect(axesShare(i.plot)).toBeCloseTo(i.axes, 3);
     }
     // Not one share for every noise: 0.27, 0.22 and 0.20 here.
-    expect(axesOf(round.plot) - axesOf(value.plot)).toBeGreaterThan(0.05);
+    expect(axesShare(round.plot) - axesShare(value.plot)).toBeGreaterThan(0.05);
     // Frequency 0 in the middle: the slices' mean is near zero, so the middle is dark beside its ring.
     const n = SLICE, mid = (n / 2 - 1) * n + n / 2 - 1;
     expect(round.plot.power[mid]!).toBeLessThan(Math.max(...round.plot.power) / 10);

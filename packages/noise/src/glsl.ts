@@ -1,6 +1,6 @@
 // The GLSL as strings: float noiseLab(vec3 p) for a chosen noise, with Copy GLSL's header.
 import { version } from '../package.json';
-import { MAX_OCTAVES, glslRange, glslValues, noiseGlsl, type GlslValue } from '../../../src/noise/glsl';
+import { MAX_OCTAVES, glslRange, glslValues, noiseGlsl, type GlslNoise, type GlslValue } from '../../../src/noise/glsl';
 import type { FractalSettings } from '../../../src/noise/index';
 
 export { MAX_OCTAVES, glslRange, glslValues, type GlslValue };
@@ -22,6 +22,12 @@ export function settingsOf(options: Partial<FractalSettings> = {}): FractalSetti
   return { ...settings, tile: settings.tile ?? (settings.period ?? 0) > 0 };
 }
 
+/** What the GLSL is written for: the settings, their period as the lattice's wrap, no drift, no code of the user's. */
+export function glslNoise(settings: FractalSettings): GlslNoise {
+  const period = settings.period ?? 0;
+  return { settings, lattice: period, tile: settings.tile ?? period > 0, offsets: [], code: null };
+}
+
 /** The settings in the header's words. */
 function words(s: FractalSettings): string[] {
   const { perm: _, tile: __, ...shown } = s as FractalSettings & { perm?: unknown };
@@ -34,9 +40,8 @@ function words(s: FractalSettings): string[] {
  */
 export function glsl(options: GlslOptions = {}): string {
   const settings = settingsOf(options);
-  const period = settings.period ?? 0;
   return noiseGlsl(
-    { settings, lattice: period, tile: settings.tile ?? period > 0, offsets: [], code: null },
+    glslNoise(settings),
     { title: `@noise-lab/noise's ${settings.basis ?? 'perlin'} ${settings.fractal ?? 'fbm'}`, settings: words(settings), where: 'Evaluate it anywhere: p in your own units', version },
     { uniforms: options.uniforms === true },
   );

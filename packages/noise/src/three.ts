@@ -1,7 +1,7 @@
 // A chosen noise in three.js: a ShaderMaterial that draws it, or the text and uniforms to add to
 // a material of your own (onBeforeCompile). three is this entry's peer dependency alone.
 import * as THREE from 'three';
-import { glsl, glslValues, settingsOf, type GlslOptions } from './glsl';
+import { glsl, glslNoise, glslValues, settingsOf, type GlslOptions } from './glsl';
 import type { FractalSettings } from '../../../src/noise/index';
 
 export interface NoiseChunk {
@@ -13,21 +13,16 @@ export interface NoiseChunk {
   set(settings: Partial<FractalSettings>): void;
 }
 
-const toThree = (v: unknown): unknown => (Array.isArray(v) ? (typeof v[0] === 'number' && v.length === 3 && !Array.isArray(v[0]) ? new THREE.Vector3(...(v as [number, number, number])) : v.map(toThree)) : v);
+/** A GLSL value as three's uniforms take it: a vec3 as a Vector3, arrays element by element. */
+const toThree = (v: unknown): unknown => (!Array.isArray(v) ? v : typeof v[0] === 'number' && v.length === 3 ? new THREE.Vector3(...(v as [number, number, number])) : v.map(toThree));
 
 /** A noise's GLSL with its controls as uniforms. */
 export function noiseChunk(options: Omit<GlslOptions, 'uniforms'> = {}): NoiseChunk {
   let settings = settingsOf(options);
-  const period = settings.period ?? 0;
-  const noise = () => ({ settings, lattice: period, tile: settings.tile ?? period > 0, offsets: [], code: null });
   const uniforms: Record<string, THREE.IUniform> = {};
+  // The same uniform objects throughout: a material that holds them sees each set().
   const update = (): void => {
-    for (const [name, v] of Object.entries(glslValues(noise()))) {
-      // The octaves' offsets are arrays of Vector3; the rest plain values or a Vector3.
-      if (name === 'uOctaveOffset') uniforms[name] ??= { value: toThree(v) };
-      else if (uniforms[name]) uniforms[name].value = toThree(v);
-      else uniforms[name] = { value: toThree(v) };
-    }
+    for (const [name, v] of Object.entries(glslValues(glslNoise(settings)))) (uniforms[name] ??= { value: null }).value = toThree(v);
   };
   update();
   return {
