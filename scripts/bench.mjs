@@ -376,7 +376,7 @@ if (!README_FROM) {
       console.warn(`${out} was measured under other flags, browser or renderer: this run goes to ${written}`);
     }
   }
-  writeFileSync(written, JSON.stringify(results, null, 2) + '\n');
+  writeFileSync(written, `${JSON.stringify(results, null, 2)}\n`);
 
   const pad = (s, n) => String(s).padStart(n);
   console.log(`\nRenderer: ${results.renderer}\nMachine: ${results.machine}; Chromium ${results.browser}`);

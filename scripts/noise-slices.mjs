@@ -37,7 +37,7 @@ const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromi
 const browser = await chromium.launch({ executablePath, args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking'] });
 try {
   const page = await browser.newPage({ viewport: { width: 64, height: 64 } });
-  await page.goto(server.resolvedUrls.local[0] + '?t=0&planet.enabled=false&cloud.enabled=false');
+  await page.goto(`${server.resolvedUrls.local[0]}?t=0&planet.enabled=false&cloud.enabled=false`);
   await page.waitForFunction(() => window.noiseLab);
   mkdirSync('docs/noise', { recursive: true });
   for (const [name, [fn, options]] of Object.entries(SLICES)) {

@@ -43,7 +43,7 @@ const browser = await chromium.launch({ executablePath, args: [...flags, '--disa
 const lines = [];
 try {
   const page = await browser.newPage({ viewport: { width: 320, height: 200 } });
-  await page.goto(server.resolvedUrls.local[0] + '?t=1&cloud.enabled=false&planet.detail=16');
+  await page.goto(`${server.resolvedUrls.local[0]}?t=1&cloud.enabled=false&planet.detail=16`);
   await page.waitForFunction(() => window.noiseLab && Number(document.querySelector('#scene')?.dataset.frame) > 0);
   for (const [name, values] of CASES) {
     const r = await page.evaluate(async (v) => {

@@ -45,7 +45,7 @@ try {
     return { renderer: app.rendererName(), frames };
   }, [seconds * 1000, STEPS]);
   const out = `tests/unit/fixtures/auto-frames-${name}.json`;
-  writeFileSync(out, JSON.stringify({ recorded: new Date().toISOString(), browser: browser.version(), size: '640x360', ...recorded }, null, 1) + '\n');
+  writeFileSync(out, `${JSON.stringify({ recorded: new Date().toISOString(), browser: browser.version(), size: '640x360', ...recorded }, null, 1)}\n`);
   console.log(`${out} on ${recorded.renderer}: ${STEPS.map((l) => `${l} ${recorded.frames[l].length} frames`).join(', ')}`);
 } finally {
   await browser.close();

@@ -128,10 +128,10 @@ export function loadTable(load) {
 export function writeLoad(load, { out = 'bench/results.json', readme = 'README.md' } = {}) {
   const results = existsSync(out) ? JSON.parse(readFileSync(out, 'utf8')) : {};
   results.load = { date: new Date().toISOString(), ...load };
-  writeFileSync(out, JSON.stringify(results, null, 2) + '\n');
+  writeFileSync(out, `${JSON.stringify(results, null, 2)}\n`);
   if (!readme) return;
   const text = readFileSync(readme, 'utf8');
-  const block = /^(<!-- bench:load -->\n)[^]*?^(<!-- \/bench:load -->)$/m;
+  const block = /^(<!-- bench:load -->\n)[\s\S]*?^(<!-- \/bench:load -->)$/m;
   if (!block.test(text)) throw new Error(`${readme} has no <!-- bench:load --> … <!-- /bench:load --> lines`);
   writeFileSync(readme, text.replace(block, (_, open, close) => `${open}\n${loadTable(load)}\n\n${close}`));
 }

@@ -63,11 +63,11 @@ async function sunFromView(page, sun) {
 export async function measureLook(page, base, size) {
   await open(page, base, LOOK_QUERY);
   const defaults = await page.evaluate(() => JSON.parse(JSON.stringify(window.noiseLab.params)));
-  const valueOf = (path) => defaults[path.split('.')[0]][path.split('.')[1]];
+  const defaultOf = (path) => defaults[path.split('.')[0]][path.split('.')[1]];
   // A setting the defaults already have is the defaults' frames: drawn once.
   const drawn = new Map();
   const framesWith = async (values) => {
-    const key = JSON.stringify(Object.entries(values).filter(([p, v]) => valueOf(p) !== v));
+    const key = JSON.stringify(Object.entries(values).filter(([p, v]) => defaultOf(p) !== v));
     if (!drawn.has(key)) {
       const before = await assign(page, values);
       drawn.set(key, await cloudFrames(page));

@@ -42,7 +42,7 @@ export const runKey = (level, cycle) => (cycle === 16 ? level : `${level}-c${cyc
 
 // Issue 35's targets, the last frame against the level's own still: a cycle of 16 (what a software
 // renderer runs) and of 4 (a GPU's).
-const ownStill = (high, mid, slow) => ({ [1 / 60]: goal('≥', high, { at: ISSUE_SIZES }), [1 / 30]: goal('≥', mid, { at: ISSUE_SIZES }), [0.1]: goal('≥', slow, { at: ISSUE_SIZES }) });
+const ownStill = (high, mid, slow) => ({ [1 / 60]: goal('≥', high, { at: ISSUE_SIZES }), [1 / 30]: goal('≥', mid, { at: ISSUE_SIZES }), 0.1: goal('≥', slow, { at: ISSUE_SIZES }) });
 export const MOTION_TARGETS = {
   16: { high: ownStill(0.96, 0.94, 0.9), medium: ownStill(0.96, 0.94, 0.9), low: ownStill(0.93, 0.9, 0.87) },
   4: { high: ownStill(0.97, 0.97, 0.93), medium: ownStill(0.97, 0.97, 0.93) },

@@ -204,7 +204,7 @@ function applyLook(store: ParamStore, look: Saved): void {
 /** lil-gui's save(), without the Preset picker and this folder: a look is the parameters only. The code, edited outside the panel, is added by its name. */
 function snapshot(gui: GUI, store: ParamStore): Saved {
   const s = gui.save() as Saved;
-  delete s.controllers['Preset'];
+  delete s.controllers.Preset;
   delete s.folders[SHARE_FOLDER];
   for (const spec of SCHEMA) if (spec.kind === 'code') s.folders[FOLDERS[groupOf(spec)]]!.controllers[spec.name] = store.get(spec.path);
   return s;

@@ -501,7 +501,7 @@ export function describeShaderError(gl: WebGLRenderingContext, program: WebGLPro
     const lines = (gl.getShaderSource(shader) ?? '').split('\n');
     const at = /ERROR:\s*\d+:(\d+)/.exec(log);
     const n = at ? Number(at[1]) : 0;
-    parts.push(`${kind} shader: ${log}` + (n > 0 && lines[n - 1] !== undefined ? `\n  line ${n}: ${lines[n - 1]!.trim()}` : ''));
+    parts.push(`${kind} shader: ${log}${n > 0 && lines[n - 1] !== undefined ? `\n  line ${n}: ${lines[n - 1]!.trim()}` : ''}`);
   }
   if (parts.length === 0) parts.push(`link: ${(gl.getProgramInfoLog(program) ?? '').trim()}`);
   return `A shader failed to compile.\n${parts.join('\n')}`;

@@ -17,7 +17,7 @@ import { compass } from '../../src/custom/gpu';
 const planet = (values: Record<string, string | number>): Params['planet'] => ({ ...defaults().planet, ...values });
 
 /** The README's rows, in its order: the name, then the controls. */
-export const CASES: [string, Record<string, string | number>][] = [
+const CASES: [string, Record<string, string | number>][] = [
   ['Perlin fBm (the default)', {}],
   ['Perlin, ridged', { fractal: 'ridged' }],
   ['Perlin, turbulence', { fractal: 'turbulence' }],

@@ -41,7 +41,7 @@ describe('parseQuery', () => {
   });
 
   it('stops reading after a bounded number of entries', () => {
-    const q = '?' + Array.from({ length: 1000 }, () => 'planet.octaves=3').join('&');
+    const q = `?${Array.from({ length: 1000 }, () => 'planet.octaves=3').join('&')}`;
     const s = parseQuery(q);
     expect(s.warnings.some((w) => /more than/.test(w))).toBe(true);
   });

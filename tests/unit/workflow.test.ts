@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 function jobs(yaml: string): Map<string, string> {
   const body = yaml.slice(yaml.indexOf('\njobs:') + 6);
   const out = new Map<string, string>();
-  for (const part of body.split(/\n(?=  [a-z][\w-]*:\s*$)/m)) {
+  for (const part of body.split(/\n(?= {2}[a-z][\w-]*:\s*$)/m)) {
     const m = /^\s*([a-z][\w-]*):/.exec(part);
     if (m) out.set(m[1]!, part);
   }
