@@ -25,7 +25,11 @@ function contentSecurityPolicy(): Plugin {
   return {
     name: 'noise-lab-csp',
     apply: 'build',
-    transformIndexHtml: (html) => html.replace('<meta charset="utf-8" />', `<meta charset="utf-8" />\n    <meta http-equiv="Content-Security-Policy" content="${CSP}" />`),
+    transformIndexHtml: (html) =>
+      html.replace(
+        '<meta charset="utf-8" />',
+        `<meta charset="utf-8" />\n    <meta http-equiv="Content-Security-Policy" content="${CSP}" />`,
+      ),
   };
 }
 
@@ -75,7 +79,9 @@ export default defineConfig({
   plugins: [contentSecurityPolicy(), shadersWithoutComments(), lilGuiWithoutItsStylesheet()],
   resolve: {
     // lil-gui's package exports do not list its stylesheet; under the CSP it must be a file.
-    alias: { 'lil-gui/dist/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)) },
+    alias: {
+      'lil-gui/dist/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)),
+    },
   },
   build: { target: 'es2022', chunkSizeWarningLimit: 1024 },
   test: {

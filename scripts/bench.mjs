@@ -39,7 +39,26 @@ import os from 'node:os';
 import { preview } from 'vite';
 import { basesTable, basisCosts } from './bench/bases.mjs';
 import { executablePath, flags } from './bench/browser.mjs';
-import { AGAINST, BASES_ONLY, FRAMES, LAYER_ONLY, LOAD_ONLY, MOTION_ONLY, NO_BASES, NO_README, PICTURES, README_FROM, REFERENCE_FRAMES, SEQUENCE, SIZES, T, WARMUP, arg, median, seconds } from './bench/config.mjs';
+import {
+  AGAINST,
+  BASES_ONLY,
+  FRAMES,
+  LAYER_ONLY,
+  LOAD_ONLY,
+  MOTION_ONLY,
+  NO_BASES,
+  NO_README,
+  PICTURES,
+  README_FROM,
+  REFERENCE_FRAMES,
+  SEQUENCE,
+  SIZES,
+  T,
+  WARMUP,
+  arg,
+  median,
+  seconds,
+} from './bench/config.mjs';
 import { compareCosts, costRows } from './bench/costs.mjs';
 import { ceilingsTable, layerMotionTable, layerRows, measureLayer } from './bench/layer.mjs';
 import { loadTable, measureLoad, writeLoad } from './bench/load.mjs';
@@ -61,7 +80,8 @@ const RUNS = [
   { quality: 'low', noise: 'baked', cycle: 4 },
   { quality: 'auto', noise: 'baked' },
 ];
-const runName = ({ quality, noise, cycle = 16 }) => `${runKey(quality, cycle)}${noise === 'procedural' ? '-procedural' : ''}`;
+const runName = ({ quality, noise, cycle = 16 }) =>
+  `${runKey(quality, cycle)}${noise === 'procedural' ? '-procedural' : ''}`;
 // `--runs high,low`: only these (by runName), for a short run.
 const ONLY = arg('runs', null)?.split(',');
 const RUN_LIST = RUNS.filter((r) => !ONLY || ONLY.includes(runName(r)));
@@ -78,15 +98,24 @@ async function measurePaused(page, base, size) {
   const sequence = (dt, frames, orbit) => animate(page, dt, frames, orbit);
   const animatedMs = median((await sequence(SEQUENCE.dt, SEQUENCE.frames, SEQUENCE.orbit)).slice(-SEQUENCE.measured));
   const orbitMs = await sequence(0, PAUSED.frames, PAUSED.orbit);
-  const stoppedMs = await page.evaluate(({ t, n }) => window.noiseLab.app.renderSequence(t, 0, n), { t: T, n: PAUSED.stopped });
+  const stoppedMs = await page.evaluate(({ t, n }) => window.noiseLab.app.renderSequence(t, 0, n), {
+    t: T,
+    n: PAUSED.stopped,
+  });
   const stopped = await shot(page);
   const converged = await still(page);
   const orbitMedian = median(orbitMs.slice(-PAUSED.measured));
   const paused = {
-    size, quality: 'high', orbit: { frameMs: orbitMedian, wallMs: orbitMs }, animatedMs, ratio: orbitMedian / animatedMs,
+    size,
+    quality: 'high',
+    orbit: { frameMs: orbitMedian, wallMs: orbitMs },
+    animatedMs,
+    ratio: orbitMedian / animatedMs,
     stopped: { frames: PAUSED.stopped, wallMs: stoppedMs, differingPixels: differingPixels(stopped, converged) },
   };
-  console.log(`${size} paused orbit ${orbitMedian.toFixed(1)} ms, ${paused.ratio.toFixed(2)} × animated; stopped ${PAUSED.stopped} frames: ${paused.stopped.differingPixels} pixels differ from renderAt`);
+  console.log(
+    `${size} paused orbit ${orbitMedian.toFixed(1)} ms, ${paused.ratio.toFixed(2)} × animated; stopped ${PAUSED.stopped} frames: ${paused.stopped.differingPixels} pixels differ from renderAt`,
+  );
   return paused;
 }
 
@@ -96,9 +125,25 @@ async function measure() {
   const base = server.resolvedUrls.local[0];
   const browser = await chromium.launch({ executablePath, args: [...flags, '--disable-background-networking'] });
   const results = {
-    date: new Date().toISOString(), machine: `${os.cpus().length} × ${os.cpus()[0]?.model ?? 'CPU'}, ${Math.round(os.totalmem() / 2 ** 30)} GiB`, browser: browser.version(), flags,
-    frames: FRAMES, warmup: WARMUP, referenceFrames: REFERENCE_FRAMES, t: T, sequence: SEQUENCE, sizes: SIZES.map(([w, h]) => `${w}x${h}`),
-    motionSequence: MOTION, pausedSequence: PAUSED, reference: [], runs: [], motion: [], paused: [], look: [], layer: [], seconds: { sizes: {} },
+    date: new Date().toISOString(),
+    machine: `${os.cpus().length} × ${os.cpus()[0]?.model ?? 'CPU'}, ${Math.round(os.totalmem() / 2 ** 30)} GiB`,
+    browser: browser.version(),
+    flags,
+    frames: FRAMES,
+    warmup: WARMUP,
+    referenceFrames: REFERENCE_FRAMES,
+    t: T,
+    sequence: SEQUENCE,
+    sizes: SIZES.map(([w, h]) => `${w}x${h}`),
+    motionSequence: MOTION,
+    pausedSequence: PAUSED,
+    reference: [],
+    runs: [],
+    motion: [],
+    paused: [],
+    look: [],
+    layer: [],
+    seconds: { sizes: {} },
   };
   try {
     mkdirSync(PICTURES, { recursive: true });
@@ -113,7 +158,10 @@ async function measure() {
         results.renderer ??= await page.evaluate(() => window.noiseLab.app.rendererName());
         results.bases = await basisCosts(page);
         const perlin = results.bases[0].nsPerSample;
-        for (const b of results.bases) console.log(`basis ${b.basis.padEnd(8)} ${b.nsPerSample.toFixed(1)} ns a sample, ${(b.nsPerSample / perlin).toFixed(2)} × Perlin`);
+        for (const b of results.bases)
+          console.log(
+            `basis ${b.basis.padEnd(8)} ${b.nsPerSample.toFixed(1)} ns a sample, ${(b.nsPerSample / perlin).toFixed(2)} × Perlin`,
+          );
         if (BASES_ONLY) break;
       }
       if ((LAYER_ONLY || MOTION_ONLY) && !results.renderer) {
@@ -145,7 +193,9 @@ async function measure() {
       const refFrame = await time(page, REFERENCE_FRAMES, 0);
       await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
       const refCloud = await time(page, REFERENCE_FRAMES, 0);
-      await page.evaluate(() => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)));
+      await page.evaluate(
+        () => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)),
+      );
       const refPlanet = await time(page, REFERENCE_FRAMES, 0);
       await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
       const tEnd = T + SEQUENCE.dt * (SEQUENCE.frames - 1);
@@ -154,21 +204,34 @@ async function measure() {
       save(`${size}-reference`, ref.picture);
       save(`${size}-reference-animated`, refEnd.picture);
       results.reference.push({
-        size, frameMs: refFrame.wall, cloudMs: refCloud.wall, planetMs: refPlanet.wall, gpu: { frameMs: refFrame.gpu, cloudMs: refCloud.gpu, planetMs: refPlanet.gpu },
-        cloudPixels: ref.pixels, animatedCloudPixels: refEnd.pixels,
+        size,
+        frameMs: refFrame.wall,
+        cloudMs: refCloud.wall,
+        planetMs: refPlanet.wall,
+        gpu: { frameMs: refFrame.gpu, cloudMs: refCloud.gpu, planetMs: refPlanet.gpu },
+        cloudPixels: ref.pixels,
+        animatedCloudPixels: refEnd.pixels,
       });
       phases.reference = seconds(t1);
-      console.log(`${size} reference: frame ${refFrame.wall.toFixed(0)} ms, planet off ${refCloud.wall.toFixed(0)} ms, planet ${refPlanet.wall.toFixed(1)} ms  [${phases.reference} s]`);
+      console.log(
+        `${size} reference: frame ${refFrame.wall.toFixed(0)} ms, planet off ${refCloud.wall.toFixed(0)} ms, planet ${refPlanet.wall.toFixed(1)} ms  [${phases.reference} s]`,
+      );
 
       const t2 = Date.now();
       for (const { quality, noise, cycle = 16 } of RUN_LIST) {
         const t3 = Date.now();
-        let levelsSeen = null, liveMs = null, budgetMs = null;
+        let levelsSeen = null,
+          liveMs = null,
+          budgetMs = null;
         if (quality === 'auto') {
           // Auto adapts only while time runs: watch it live for 12 s, then freeze; it holds its
           // level and cycle. The last 6 s's frames give the interval it runs at.
           await open(page, base, `cloud.quality=auto&cloud.noiseSource=${noise}`);
-          ({ seen: levelsSeen, liveMs, budgetMs } = await page.evaluate(async () => {
+          ({
+            seen: levelsSeen,
+            liveMs,
+            budgetMs,
+          } = await page.evaluate(async () => {
             const { app } = window.noiseLab;
             const seen = [];
             let from = null;
@@ -177,19 +240,35 @@ async function measure() {
               if (i === 12) from = { frame: app.frame, at: performance.now() };
               await new Promise((r) => setTimeout(r, 500));
             }
-            return { seen, liveMs: (performance.now() - from.at) / Math.max(1, app.frame - from.frame), budgetMs: app.auto.budgetMs };
+            return {
+              seen,
+              liveMs: (performance.now() - from.at) / Math.max(1, app.frame - from.frame),
+              budgetMs: app.auto.budgetMs,
+            };
           }));
           await page.evaluate((t) => (window.noiseLab.app.view.reset(), window.noiseLab.renderAt(t)), T);
         } else {
           await open(page, base, `t=${T}&cloud.quality=${quality}&cloud.cycle=${cycle}&cloud.noiseSource=${noise}`);
         }
-        const { level, cycle: atCycle, bake, baked } = await page.evaluate(() => ({ level: window.noiseLab.app.level, cycle: window.noiseLab.app.cycle, bake: window.noiseLab.app.cloud.lastBake, baked: window.noiseLab.app.cloud.baked }));
+        const {
+          level,
+          cycle: atCycle,
+          bake,
+          baked,
+        } = await page.evaluate(() => ({
+          level: window.noiseLab.app.level,
+          cycle: window.noiseLab.app.cycle,
+          bake: window.noiseLab.app.cloud.lastBake,
+          baked: window.noiseLab.app.cloud.baked,
+        }));
 
         const frame = await time(page);
         const picture = await still(page);
         await page.evaluate(() => window.noiseLab.set('planet.enabled', false));
         const cloud = await time(page);
-        await page.evaluate(() => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)));
+        await page.evaluate(
+          () => (window.noiseLab.set('planet.enabled', true), window.noiseLab.set('cloud.enabled', false)),
+        );
         const planet = await time(page);
         await page.evaluate(() => window.noiseLab.set('cloud.enabled', true));
 
@@ -214,17 +293,44 @@ async function measure() {
           const there = await referencePicture(page, T + dt * (SEQUENCE.frames - 1));
           await page.evaluate(() => window.noiseLab.set('cloud.quality', 'auto'));
           save(`${size}-auto-newcomer-reference`, there.picture);
-          newcomer = { dt, frameMs: median(ms.slice(-SEQUENCE.measured)), ssim: maskedSsim(moving, there.picture, there.mask), grid: worstGrid(moving, there.mask, gridPeriods(scale, atCycle)) };
-          console.log(`${size} auto newcomer: ${level}/${atCycle} at ${dt} s a frame, SSIM ${newcomer.ssim.toFixed(4)} against Reference, grid ${newcomer.grid.x?.toFixed(2)} / ${newcomer.grid.y?.toFixed(2)}`);
+          newcomer = {
+            dt,
+            frameMs: median(ms.slice(-SEQUENCE.measured)),
+            ssim: maskedSsim(moving, there.picture, there.mask),
+            grid: worstGrid(moving, there.mask, gridPeriods(scale, atCycle)),
+          };
+          console.log(
+            `${size} auto newcomer: ${level}/${atCycle} at ${dt} s a frame, SSIM ${newcomer.ssim.toFixed(4)} against Reference, grid ${newcomer.grid.x?.toFixed(2)} / ${newcomer.grid.y?.toFixed(2)}`,
+          );
         }
         const run = {
-          size, quality, cycle: atCycle, noise: baked ? 'baked' : 'procedural', level, levelsSeen, liveMs, budgetMs, newcomer,
-          still: { frameMs: frame.wall, cloudMs: cloud.wall, planetMs: planet.wall, gpu: { frameMs: frame.gpu, cloudMs: cloud.gpu, planetMs: planet.gpu }, ssim: maskedSsim(picture, ref.picture, ref.mask) },
-          animated: { frameMs: median(sequenceMs.slice(-SEQUENCE.measured)), wallMs: sequenceMs, ssim: maskedSsim(last, refEnd.picture, refEnd.mask) },
+          size,
+          quality,
+          cycle: atCycle,
+          noise: baked ? 'baked' : 'procedural',
+          level,
+          levelsSeen,
+          liveMs,
+          budgetMs,
+          newcomer,
+          still: {
+            frameMs: frame.wall,
+            cloudMs: cloud.wall,
+            planetMs: planet.wall,
+            gpu: { frameMs: frame.gpu, cloudMs: cloud.gpu, planetMs: planet.gpu },
+            ssim: maskedSsim(picture, ref.picture, ref.mask),
+          },
+          animated: {
+            frameMs: median(sequenceMs.slice(-SEQUENCE.measured)),
+            wallMs: sequenceMs,
+            ssim: maskedSsim(last, refEnd.picture, refEnd.mask),
+          },
           bake: baked ? bake : null,
         };
         results.runs.push(run);
-        console.log(`${size} ${quality.padEnd(6)} ${run.noise.padEnd(10)} (${level}) still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}; animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}${bake && baked ? `; bake ${bake.ms.toFixed(0)} ms` : ''}`);
+        console.log(
+          `${size} ${quality.padEnd(6)} ${run.noise.padEnd(10)} (${level}) still ${run.still.frameMs.toFixed(0)} ms SSIM ${run.still.ssim.toFixed(4)}; animated ${run.animated.frameMs.toFixed(1)} ms SSIM ${run.animated.ssim.toFixed(4)}${bake && baked ? `; bake ${bake.ms.toFixed(0)} ms` : ''}`,
+        );
         console.log(`  [${seconds(t3)} s]`);
       }
       phases.levels = seconds(t2);
@@ -239,8 +345,17 @@ async function measure() {
       results.look.push(look);
       phases.look = seconds(t4);
       const behind = look.light.behind;
-      console.log(`${size} look: silhouette ${Object.entries(look.silhouette).map(([k, v]) => `${k} ${v.toFixed(3)}`).join(', ')}; edge ${look.edgePx} px; side ${look.light.side.litOverShaded.toFixed(2)}, high ${look.light.high.topOverBase.toFixed(2)}, behind ${behind.rimOverCore.ratio.toFixed(2)} (the sun ${behind.angleDeg.toFixed(1)}° from the view); powder ${look.powder.meanDifference.toFixed(2)}/255  [${phases.look} s]`);
-      for (const c of look.clipping) console.log(`  ${c.preset.padEnd(12)} ${c.cloud ? `${(c.share * 100).toFixed(3)}% of ${c.pixels} cloud pixels clipped` : 'no cloud'}`);
+      console.log(
+        `${size} look: silhouette ${Object.entries(look.silhouette)
+          .map(([k, v]) => `${k} ${v.toFixed(3)}`)
+          .join(
+            ', ',
+          )}; edge ${look.edgePx} px; side ${look.light.side.litOverShaded.toFixed(2)}, high ${look.light.high.topOverBase.toFixed(2)}, behind ${behind.rimOverCore.ratio.toFixed(2)} (the sun ${behind.angleDeg.toFixed(1)}° from the view); powder ${look.powder.meanDifference.toFixed(2)}/255  [${phases.look} s]`,
+      );
+      for (const c of look.clipping)
+        console.log(
+          `  ${c.preset.padEnd(12)} ${c.cloud ? `${(c.share * 100).toFixed(3)}% of ${c.pixels} cloud pixels clipped` : 'no cloud'}`,
+        );
       await page.close();
     }
     if (AGAINST) results.costs = await compareCosts(browser, AGAINST);
@@ -257,21 +372,27 @@ const sizesOf = (results) => results.sizes ?? [...new Set(results.reference.map(
 
 function levelsTables(results) {
   const mib = (bytes) => `${(bytes / 2 ** 20).toFixed(1)} MiB`;
-  return results.reference.map((ref) => {
-    const rows = results.runs.filter((r) => r.size === ref.size).map((r) => {
-      // Auto's levels in the order it went through them.
-      const level = r.levelsSeen?.length ? r.levelsSeen.filter((l, i, all) => i === 0 || all[i - 1] !== l).join(' → ') : `${r.level}/${r.cycle ?? 16}`;
-      const bake = r.bake ? `${r.bake.ms.toFixed(0)} ms, ${mib(r.bake.bytes)}` : '';
-      return `| ${cap(r.quality)} | ${r.noise} | ${level} | ${r.still.frameMs.toFixed(0)} ms | ${r.still.ssim.toFixed(3)} | ${r.animated.frameMs.toFixed(1)} ms | ${r.animated.ssim.toFixed(3)} | ${bake} |`;
-    });
-    return [
-      `**${sizeName(ref.size)}**: Reference takes ${ref.frameMs.toFixed(0)} ms a frame (a frame with the planet off: ${ref.cloudMs.toFixed(0)} ms); the cloud covers ${ref.cloudPixels.toLocaleString('en-US')} pixels at t = ${results.t} and ${ref.animatedCloudPixels.toLocaleString('en-US')} where the animated run ends.`,
-      '',
-      '| Quality | Noise | Level / cycle | Still: whole frame | Still: SSIM | Animated: whole frame | Animated: SSIM of the last frame | Bake |',
-      '| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |',
-      ...rows,
-    ].join('\n');
-  }).join('\n\n');
+  return results.reference
+    .map((ref) => {
+      const rows = results.runs
+        .filter((r) => r.size === ref.size)
+        .map((r) => {
+          // Auto's levels in the order it went through them.
+          const level = r.levelsSeen?.length
+            ? r.levelsSeen.filter((l, i, all) => i === 0 || all[i - 1] !== l).join(' → ')
+            : `${r.level}/${r.cycle ?? 16}`;
+          const bake = r.bake ? `${r.bake.ms.toFixed(0)} ms, ${mib(r.bake.bytes)}` : '';
+          return `| ${cap(r.quality)} | ${r.noise} | ${level} | ${r.still.frameMs.toFixed(0)} ms | ${r.still.ssim.toFixed(3)} | ${r.animated.frameMs.toFixed(1)} ms | ${r.animated.ssim.toFixed(3)} | ${bake} |`;
+        });
+      return [
+        `**${sizeName(ref.size)}**: Reference takes ${ref.frameMs.toFixed(0)} ms a frame (a frame with the planet off: ${ref.cloudMs.toFixed(0)} ms); the cloud covers ${ref.cloudPixels.toLocaleString('en-US')} pixels at t = ${results.t} and ${ref.animatedCloudPixels.toLocaleString('en-US')} where the animated run ends.`,
+        '',
+        '| Quality | Noise | Level / cycle | Still: whole frame | Still: SSIM | Animated: whole frame | Animated: SSIM of the last frame | Bake |',
+        '| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |',
+        ...rows,
+      ].join('\n');
+    })
+    .join('\n\n');
 }
 
 /**
@@ -285,18 +406,30 @@ function autoRows(results) {
     const budget = auto(size)?.budgetMs;
     const runs = (results.runs ?? []).filter((r) => r.size === size && r.quality !== 'auto' && r.noise === 'baked');
     const fits = runs.filter((r) => r.animated.frameMs <= budget);
-    if (!fits.length) return runs.length ? runs.reduce((a, b) => (b.animated.frameMs < a.animated.frameMs ? b : a)) : null;
+    if (!fits.length)
+      return runs.length ? runs.reduce((a, b) => (b.animated.frameMs < a.animated.frameMs ? b : a)) : null;
     return fits.reduce((a, b) => (b.animated.ssim > a.animated.ssim ? b : a));
   };
   return [
     {
-      measure: 'Auto from a live start, animated: SSIM short of the best level and cycle whose animated frame fits Auto\'s budget here (100 ms on a software renderer; where none does, the cheapest)',
+      measure:
+        "Auto from a live start, animated: SSIM short of the best level and cycle whose animated frame fits Auto's budget here (100 ms on a software renderer; where none does, the cheapest)",
       value: (s) => (auto(s) && best(s) ? best(s).animated.ssim - auto(s).animated.ssim : null),
       target: goal('≤', 0.01),
       format: fixed(3),
     },
-    { measure: 'The default page, Auto settled: its moving frame at its own interval against Reference (SSIM)', value: (s) => auto(s)?.newcomer?.ssim, target: goal('≥', 0.9, { at: ['1280x720'] }), format: fixed(3) },
-    { measure: 'The default page, Auto settled: its moving frame\'s grid figure (the worse axis)', value: (s) => (auto(s)?.newcomer ? Math.max(auto(s).newcomer.grid.x, auto(s).newcomer.grid.y) : null), target: goal('≤', 1.25, { at: ['1280x720'] }), format: fixed(2) },
+    {
+      measure: 'The default page, Auto settled: its moving frame at its own interval against Reference (SSIM)',
+      value: (s) => auto(s)?.newcomer?.ssim,
+      target: goal('≥', 0.9, { at: ['1280x720'] }),
+      format: fixed(3),
+    },
+    {
+      measure: "The default page, Auto settled: its moving frame's grid figure (the worse axis)",
+      value: (s) => (auto(s)?.newcomer ? Math.max(auto(s).newcomer.grid.x, auto(s).newcomer.grid.y) : null),
+      target: goal('≤', 1.25, { at: ['1280x720'] }),
+      format: fixed(2),
+    },
   ];
 }
 
@@ -306,8 +439,18 @@ function movingRows(results) {
   return [
     ...(results.motion?.length ? motionRows(results) : []),
     ...(results.runs?.some((r) => r.quality === 'auto') ? autoRows(results) : []),
-    { measure: 'High, time paused, orbiting: frame time over the animated one\'s', value: (s) => paused(s)?.ratio, target: goal('≤', 1.2), format: fixed(2, ' ×') },
-    { measure: `High, then ${PAUSED.stopped} frames with the camera stopped: pixels that differ from renderAt`, value: (s) => paused(s)?.stopped.differingPixels, target: goal('=', 0, { text: '0' }), format: String },
+    {
+      measure: "High, time paused, orbiting: frame time over the animated one's",
+      value: (s) => paused(s)?.ratio,
+      target: goal('≤', 1.2),
+      format: fixed(2, ' ×'),
+    },
+    {
+      measure: `High, then ${PAUSED.stopped} frames with the camera stopped: pixels that differ from renderAt`,
+      value: (s) => paused(s)?.stopped.differingPixels,
+      target: goal('=', 0, { text: '0' }),
+      format: String,
+    },
     ...(results.costs ? costRows(results) : []),
   ];
 }
@@ -330,8 +473,18 @@ function blocks(results) {
 
 /** Every target measured, and whether it is met. */
 function checks(results) {
-  const groups = { look: results.look?.length ? lookRows(results) : [], motion: results.motion?.length || results.paused?.length ? movingRows(results) : [], layer: results.layer?.length ? layerRows(results) : [] };
-  return Object.entries(groups).flatMap(([group, rows]) => rows.flatMap((row) => sizesOf(results).map((size) => ({ group, size, measure: row.measure, target: row.target?.text, ...judge(row, size) })).filter((c) => c.met !== null)));
+  const groups = {
+    look: results.look?.length ? lookRows(results) : [],
+    motion: results.motion?.length || results.paused?.length ? movingRows(results) : [],
+    layer: results.layer?.length ? layerRows(results) : [],
+  };
+  return Object.entries(groups).flatMap(([group, rows]) =>
+    rows.flatMap((row) =>
+      sizesOf(results)
+        .map((size) => ({ group, size, measure: row.measure, target: row.target?.text, ...judge(row, size) }))
+        .filter((c) => c.met !== null),
+    ),
+  );
 }
 
 if (LOAD_ONLY) {
@@ -342,7 +495,8 @@ if (LOAD_ONLY) {
 }
 let results = README_FROM ? JSON.parse(readFileSync(README_FROM, 'utf8')) : await measure();
 // A full run measures the first load too (after the rest, on the same build).
-if (!README_FROM && !LAYER_ONLY && !BASES_ONLY && !MOTION_ONLY) results.load = { date: new Date().toISOString(), ...(await measureLoad()) };
+if (!README_FROM && !LAYER_ONLY && !BASES_ONLY && !MOTION_ONLY)
+  results.load = { date: new Date().toISOString(), ...(await measureLoad()) };
 let written = null;
 if (!README_FROM) {
   results.checks = checks(results);
@@ -352,16 +506,26 @@ if (!README_FROM) {
   // A layer-only (or motion-only, or bases-only) run replaces the layer's (the motion's, the paused
   // run's and the costs'; the bases') figures at its sizes in an earlier full run's file and keeps
   // the rest; a run under other flags or another browser goes beside it instead.
-  const partial = LAYER_ONLY ? { keys: ['layer'], group: 'layer', name: 'layer' } : MOTION_ONLY ? { keys: ['motion', 'paused'], group: 'motion', name: 'motion' } : BASES_ONLY ? { keys: ['bases'], group: 'bases', name: 'bases' } : null;
+  const partial = LAYER_ONLY
+    ? { keys: ['layer'], group: 'layer', name: 'layer' }
+    : MOTION_ONLY
+      ? { keys: ['motion', 'paused'], group: 'motion', name: 'motion' }
+      : BASES_ONLY
+        ? { keys: ['bases'], group: 'bases', name: 'bases' }
+        : null;
   if (partial && existsSync(out)) {
     const full = JSON.parse(readFileSync(out, 'utf8'));
-    const same = JSON.stringify(full.flags) === JSON.stringify(results.flags) && full.browser === results.browser && full.renderer === results.renderer;
+    const same =
+      JSON.stringify(full.flags) === JSON.stringify(results.flags) &&
+      full.browser === results.browser &&
+      full.renderer === results.renderer;
     if (full.runs?.length && same) {
       const sizes = results.seconds.sizes ? Object.keys(results.seconds.sizes) : [];
       // The motion's entries before this table's form (one per level and interval) go.
       const keep = (key) => (l) => !sizes.includes(l.size) && (key !== 'motion' || l.runs);
       // The bases are one table for the machine, not one a size: a bases-only run replaces it.
-      for (const key of partial.keys) full[key] = key === 'bases' ? results.bases : (full[key] ?? []).filter(keep(key)).concat(results[key]);
+      for (const key of partial.keys)
+        full[key] = key === 'bases' ? results.bases : (full[key] ?? []).filter(keep(key)).concat(results[key]);
       if (MOTION_ONLY) {
         full.motionSequence = results.motionSequence;
         delete full.motionDts;
@@ -369,7 +533,12 @@ if (!README_FROM) {
       }
       const ours = (c) => c.group === partial.group && sizes.includes(c.size);
       full.checks = (full.checks ?? []).filter((c) => !ours(c)).concat(results.checks.filter(ours));
-      full[`${partial.name}Run`] = { date: results.date, sizes, note: `these sizes of results.${partial.keys.join(' and results.')} are from this later --${partial.name}-only run`, seconds: results.seconds };
+      full[`${partial.name}Run`] = {
+        date: results.date,
+        sizes,
+        note: `these sizes of results.${partial.keys.join(' and results.')} are from this later --${partial.name}-only run`,
+        seconds: results.seconds,
+      };
       results = full;
     } else if (full.runs?.length) {
       written = out.replace(/(\.json)?$/, `.${partial.name}-only.json`);
@@ -382,7 +551,9 @@ if (!README_FROM) {
   console.log(`\nRenderer: ${results.renderer}\nMachine: ${results.machine}; Chromium ${results.browser}`);
   console.log('\nsize      quality  noise       level    still ms  SSIM    animated ms  SSIM    bake ms');
   for (const r of LAYER_ONLY || MOTION_ONLY ? [] : results.runs) {
-    console.log(`${r.size.padEnd(9)} ${r.quality.padEnd(8)} ${r.noise.padEnd(11)} ${r.level.padEnd(8)} ${pad(r.still.frameMs.toFixed(0), 8)}  ${r.still.ssim.toFixed(4)} ${pad(r.animated.frameMs.toFixed(1), 11)}  ${r.animated.ssim.toFixed(4)} ${pad(r.bake ? r.bake.ms.toFixed(0) : '', 8)}`);
+    console.log(
+      `${r.size.padEnd(9)} ${r.quality.padEnd(8)} ${r.noise.padEnd(11)} ${r.level.padEnd(8)} ${pad(r.still.frameMs.toFixed(0), 8)}  ${r.still.ssim.toFixed(4)} ${pad(r.animated.frameMs.toFixed(1), 11)}  ${r.animated.ssim.toFixed(4)} ${pad(r.bake ? r.bake.ms.toFixed(0) : '', 8)}`,
+    );
   }
   const { look, motion, layer, 'layer-ceilings': ceilings } = blocks(results);
   if (layer) console.log(`\nLayer\n${layer}`);
@@ -391,9 +562,17 @@ if (!README_FROM) {
   if (motion) console.log(`\nMotion\n${motion}`);
   if (results.motion?.some((m) => m.runs)) console.log(`\n${motionTable(results)}`);
   const missed = results.checks.filter((c) => !c.met);
-  console.log(`\n${results.checks.length - missed.length} of ${results.checks.length} targets met${missed.length ? `; missed: ${missed.map((c) => `${c.measure} at ${c.size}`).join('; ')}` : ''}`);
-  const phase = Object.entries(took.sizes).map(([size, p]) => `${size}: ${Object.entries(p).map(([k, s]) => `${k} ${s} s`).join(', ')}`);
+  console.log(
+    `\n${results.checks.length - missed.length} of ${results.checks.length} targets met${missed.length ? `; missed: ${missed.map((c) => `${c.measure} at ${c.size}`).join('; ')}` : ''}`,
+  );
+  const phase = Object.entries(took.sizes).map(
+    ([size, p]) =>
+      `${size}: ${Object.entries(p)
+        .map(([k, s]) => `${k} ${s} s`)
+        .join(', ')}`,
+  );
   console.log(`\nwrote ${written}; the run took ${(took.total / 60).toFixed(1)} min (${phase.join('; ')})`);
 }
 // A layer-only run that went beside the full run's file leaves the README to that file's figures.
-if (!NO_README && !((LAYER_ONLY || MOTION_ONLY || BASES_ONLY) && written !== arg('out', 'bench/results.json'))) rewriteReadme(blocks(results));
+if (!NO_README && !((LAYER_ONLY || MOTION_ONLY || BASES_ONLY) && written !== arg('out', 'bench/results.json')))
+  rewriteReadme(blocks(results));

@@ -15,8 +15,16 @@ export function opacityMask(withCloud: Picture, without: Picture, level?: number
 export function count(mask: Uint8Array | readonly number[]): number;
 export function silhouetteChange(a: Mask, b: Mask): number;
 export function edgeDistance(mask: Mask, width: number, height: number): Int32Array;
-export function edgeWidth(withCloud: Picture, without: Picture, mask: Mask, options?: { share?: number; interior?: number }): { px: number; interior: number };
-export function lightRatios(cloud: Picture, opaque?: number): { opaquePixels: number; litOverShaded: number; topOverBase: number };
+export function edgeWidth(
+  withCloud: Picture,
+  without: Picture,
+  mask: Mask,
+  options?: { share?: number; interior?: number },
+): { px: number; interior: number };
+export function lightRatios(
+  cloud: Picture,
+  opaque?: number,
+): { opaquePixels: number; litOverShaded: number; topOverBase: number };
 export function rightOverLeft(cloud: Picture, opaque?: number): number;
 export function rimOverCore(cloud: Picture): { rim: number; core: number; ratio: number };
 export function clippedShare(picture: Picture, mask: Mask): number;
@@ -28,4 +36,9 @@ export function blockEnergyShare(a: Picture, b: Picture, mask: Uint8Array, perio
 /** Mean SSIM over the windows centred in the mask; null where it is empty. */
 export function maskedSsim(a: Picture, b: Picture, mask: Uint8Array): number | null;
 /** The grid figure: per axis, the largest phase's mean luma step (modulo `period`) over the median phase's; about 1 without a grid. */
-export function gridFigure(picture: Picture, mask: Mask, period: number, minSteps?: number): { x: number | null; y: number | null };
+export function gridFigure(
+  picture: Picture,
+  mask: Mask,
+  period: number,
+  minSteps?: number,
+): { x: number | null; y: number | null };

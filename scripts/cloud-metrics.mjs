@@ -32,7 +32,8 @@ export const count = (mask) => mask.reduce((n, m) => n + m, 0);
 
 /** 1 − IoU of two masks: the share of their union that only one of them covers. */
 export function silhouetteChange(a, b) {
-  let both = 0, either = 0;
+  let both = 0,
+    either = 0;
   for (let i = 0; i < a.length; i++) {
     both += a[i] & b[i];
     either += a[i] | b[i];
@@ -49,9 +50,11 @@ export function edgeDistance(mask, width, height) {
   let frontier = [];
   for (let i = 0; i < mask.length; i++) {
     if (!mask[i]) continue;
-    const x = i % width, y = (i / width) | 0;
+    const x = i % width,
+      y = (i / width) | 0;
     let edge = x === 0 || y === 0 || x === width - 1 || y === height - 1;
-    for (let dy = -1; dy <= 1 && !edge; dy++) for (let dx = -1; dx <= 1 && !edge; dx++) edge = !mask[i + dy * width + dx];
+    for (let dy = -1; dy <= 1 && !edge; dy++)
+      for (let dx = -1; dx <= 1 && !edge; dx++) edge = !mask[i + dy * width + dx];
     if (edge) {
       d[i] = 1;
       frontier.push(i);
@@ -60,7 +63,8 @@ export function edgeDistance(mask, width, height) {
   for (let k = 2; frontier.length; k++) {
     const next = [];
     for (const i of frontier) {
-      const x = i % width, y = (i / width) | 0;
+      const x = i % width,
+        y = (i / width) | 0;
       for (let dy = -1; dy <= 1; dy++) {
         for (let dx = -1; dx <= 1; dx++) {
           const j = (y + dy) * width + x + dx;
@@ -103,7 +107,8 @@ export function edgeWidth(withCloud, without, mask, { share = 0.8, interior = 12
  */
 export function lightRatios(cloud, opaque = 0.9) {
   const pixels = [];
-  let top = Infinity, bottom = -Infinity;
+  let top = Infinity,
+    bottom = -Infinity;
   for (let i = 0; i < cloud.width * cloud.height; i++) {
     if (cloud.data[i * 4 + 3] < opaque * 255) continue;
     const y = (i / cloud.width) | 0;
@@ -129,9 +134,12 @@ export function lightRatios(cloud, opaque = 0.9) {
  */
 export function rightOverLeft(cloud, opaque = 0.9) {
   const pixels = [];
-  for (let i = 0; i < cloud.width * cloud.height; i++) if (cloud.data[i * 4 + 3] >= opaque * 255) pixels.push({ x: i % cloud.width, l: luma(cloud, i) });
+  for (let i = 0; i < cloud.width * cloud.height; i++)
+    if (cloud.data[i * 4 + 3] >= opaque * 255) pixels.push({ x: i % cloud.width, l: luma(cloud, i) });
   const mid = median(pixels.map((p) => p.x));
-  return median(pixels.filter((p) => p.x > mid).map((p) => p.l)) / median(pixels.filter((p) => p.x < mid).map((p) => p.l));
+  return (
+    median(pixels.filter((p) => p.x > mid).map((p) => p.l)) / median(pixels.filter((p) => p.x < mid).map((p) => p.l))
+  );
 }
 
 /**
@@ -139,7 +147,8 @@ export function rightOverLeft(cloud, opaque = 0.9) {
  * to 0.6) against that of the thick core (alpha ≥ 0.98), each as light per unit of coverage.
  */
 export function rimOverCore(cloud) {
-  const rim = [], core = [];
+  const rim = [],
+    core = [];
   for (let i = 0; i < cloud.width * cloud.height; i++) {
     const a = cloud.data[i * 4 + 3] / 255;
     if (a >= 0.1 && a <= 0.6) rim.push(luma(cloud, i) / a);
@@ -150,7 +159,8 @@ export function rimOverCore(cloud) {
 
 /** Share of the masked pixels whose brightest channel is clipped (≥ 254). */
 export function clippedShare(picture, mask) {
-  let n = 0, clipped = 0;
+  let n = 0,
+    clipped = 0;
   for (let i = 0; i < mask.length; i++) {
     if (!mask[i]) continue;
     n++;
@@ -161,14 +171,17 @@ export function clippedShare(picture, mask) {
 
 /** The march target as it is read (bottom row first) turned into a picture, top row first. */
 export function flipRows({ width, height, data }) {
-  const src = Uint8Array.from(data), out = new Uint8Array(src.length);
-  for (let y = 0; y < height; y++) out.set(src.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+  const src = Uint8Array.from(data),
+    out = new Uint8Array(src.length);
+  for (let y = 0; y < height; y++)
+    out.set(src.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
   return { width, height, data: out };
 }
 
 /** Mean absolute difference per channel (R, G, B), 0–255, of two pictures over the masked pixels. */
 export function meanAbsDifference(a, b, mask) {
-  let sum = 0, n = 0;
+  let sum = 0,
+    n = 0;
   for (let i = 0; i < mask.length; i++) {
     if (!mask[i]) continue;
     for (let c = 0; c < 3; c++) sum += Math.abs(a.data[i * 4 + c] - b.data[i * 4 + c]);
@@ -181,7 +194,12 @@ export function meanAbsDifference(a, b, mask) {
 export function differingPixels(a, b) {
   let n = 0;
   for (let i = 0; i < a.width * a.height; i++) {
-    if (a.data[i * 4] !== b.data[i * 4] || a.data[i * 4 + 1] !== b.data[i * 4 + 1] || a.data[i * 4 + 2] !== b.data[i * 4 + 2]) n++;
+    if (
+      a.data[i * 4] !== b.data[i * 4] ||
+      a.data[i * 4 + 1] !== b.data[i * 4 + 1] ||
+      a.data[i * 4 + 2] !== b.data[i * 4 + 2]
+    )
+      n++;
   }
   return n;
 }
@@ -197,39 +215,62 @@ const pow2 = (n) => 2 ** Math.ceil(Math.log2(Math.max(2, n)));
  * the spectrum those bins are, (period − 1) (1/W + 1/H).
  */
 export function blockEnergyShare(a, b, mask, period) {
-  let x0 = Infinity, y0 = Infinity, x1 = -1, y1 = -1;
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -1,
+    y1 = -1;
   for (let i = 0; i < mask.length; i++) {
     if (!mask[i]) continue;
-    const x = i % a.width, y = Math.floor(i / a.width);
-    x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+    const x = i % a.width,
+      y = Math.floor(i / a.width);
+    x0 = Math.min(x0, x);
+    x1 = Math.max(x1, x);
+    y0 = Math.min(y0, y);
+    y1 = Math.max(y1, y);
   }
   if (x1 < 0) return null;
-  const w = pow2(x1 - x0 + 1), h = pow2(y1 - y0 + 1);
-  if (w % period || h % period) throw new Error(`blockEnergyShare: a period of ${period} pixels does not divide ${w}×${h}`);
+  const w = pow2(x1 - x0 + 1),
+    h = pow2(y1 - y0 + 1);
+  if (w % period || h % period)
+    throw new Error(`blockEnergyShare: a period of ${period} pixels does not divide ${w}×${h}`);
   const d = new Float64Array(w * h);
-  let sum = 0, n = 0;
-  for (let y = y0; y <= y1; y++) for (let x = x0; x <= x1; x++) {
-    const i = y * a.width + x;
-    if (!mask[i]) continue;
-    const v = luma(a, i) - luma(b, i);
-    d[(y - y0) * w + (x - x0)] = v;
-    sum += v;
-    n++;
-  }
+  let sum = 0,
+    n = 0;
+  for (let y = y0; y <= y1; y++)
+    for (let x = x0; x <= x1; x++) {
+      const i = y * a.width + x;
+      if (!mask[i]) continue;
+      const v = luma(a, i) - luma(b, i);
+      d[(y - y0) * w + (x - x0)] = v;
+      sum += v;
+      n++;
+    }
   const mean = sum / n;
-  for (let y = y0; y <= y1; y++) for (let x = x0; x <= x1; x++) if (mask[y * a.width + x]) d[(y - y0) * w + (x - x0)] -= mean;
+  for (let y = y0; y <= y1; y++)
+    for (let x = x0; x <= x1; x++) if (mask[y * a.width + x]) d[(y - y0) * w + (x - x0)] -= mean;
   // Rows, then columns.
-  const re = new Float64Array(w * h), im = new Float64Array(w * h);
-  const rowFft = new FFT(w), rowOut = rowFft.createComplexArray();
+  const re = new Float64Array(w * h),
+    im = new Float64Array(w * h);
+  const rowFft = new FFT(w),
+    rowOut = rowFft.createComplexArray();
   for (let y = 0; y < h; y++) {
     rowFft.realTransform(rowOut, d.subarray(y * w, (y + 1) * w));
     rowFft.completeSpectrum(rowOut);
-    for (let x = 0; x < w; x++) { re[y * w + x] = rowOut[2 * x]; im[y * w + x] = rowOut[2 * x + 1]; }
+    for (let x = 0; x < w; x++) {
+      re[y * w + x] = rowOut[2 * x];
+      im[y * w + x] = rowOut[2 * x + 1];
+    }
   }
-  const colFft = new FFT(h), col = colFft.createComplexArray(), colOut = colFft.createComplexArray();
-  let total = 0, harmonics = 0;
+  const colFft = new FFT(h),
+    col = colFft.createComplexArray(),
+    colOut = colFft.createComplexArray();
+  let total = 0,
+    harmonics = 0;
   for (let x = 0; x < w; x++) {
-    for (let y = 0; y < h; y++) { col[2 * y] = re[y * w + x]; col[2 * y + 1] = im[y * w + x]; }
+    for (let y = 0; y < h; y++) {
+      col[2 * y] = re[y * w + x];
+      col[2 * y + 1] = im[y * w + x];
+    }
     colFft.transform(colOut, col);
     for (let y = 0; y < h; y++) {
       if (x === 0 && y === 0) continue;
@@ -245,8 +286,10 @@ export function blockEnergyShare(a, b, mask, period) {
 export function maskedSsim(a, b, mask) {
   const img = (p) => ({ data: new Uint8ClampedArray(p.data), width: p.width, height: p.height });
   const { ssim_map: map } = ssim(img(a), img(b), { ssim: 'original', downsample: false });
-  const offX = (a.width - map.width) / 2, offY = (a.height - map.height) / 2;
-  let sum = 0, n = 0;
+  const offX = (a.width - map.width) / 2,
+    offY = (a.height - map.height) / 2;
+  let sum = 0,
+    n = 0;
   for (let y = 0; y < map.height; y++) {
     for (let x = 0; x < map.width; x++) {
       if (!mask[Math.round(y + offY) * a.width + Math.round(x + offX)]) continue;
@@ -267,10 +310,12 @@ export function maskedSsim(a, b, mask) {
 export function gridFigure(picture, mask, period, minSteps = 32) {
   const { width, height } = picture;
   const axis = (dx, dy) => {
-    const sum = new Float64Array(period), n = new Float64Array(period);
+    const sum = new Float64Array(period),
+      n = new Float64Array(period);
     for (let y = 0; y + dy < height; y++) {
       for (let x = 0; x + dx < width; x++) {
-        const i = y * width + x, j = i + dy * width + dx;
+        const i = y * width + x,
+          j = i + dy * width + dx;
         if (!mask[i] || !mask[j]) continue;
         const phase = (dx ? x : y) % period;
         sum[phase] += Math.abs(luma(picture, i) - luma(picture, j));

@@ -17,18 +17,27 @@ if (manifest.version !== project.version) {
   console.log(`packages/noise: version ${project.version}, the project's`);
 }
 await build({ configFile: `${dir}vite.config.ts`, logLevel: 'warn' });
-execFileSync(process.execPath, [`${root}node_modules/typescript/bin/tsc`, '-p', `${dir}tsconfig.json`], { stdio: 'inherit' });
+execFileSync(process.execPath, [`${root}node_modules/typescript/bin/tsc`, '-p', `${dir}tsconfig.json`], {
+  stdio: 'inherit',
+});
 
 // The declarations as Node's ESM resolution reads them (a user's `moduleResolution: nodenext`):
 // relative specifiers with their extension, which the app's bundler resolution leaves out.
 for (const entry of readdirSync(`${dir}dist/types`, { recursive: true })) {
   const file = join(`${dir}dist/types`, String(entry));
   if (!file.endsWith('.d.ts')) continue;
-  const text = readFileSync(file, 'utf8').replace(/(from\s+|import\()(['"])(\.{1,2}\/[^'"]+?)\2/g, (m, lead, q, spec) => {
-    if (/\.(js|json)$/.test(spec)) return m;
-    const at = join(dirname(file), spec);
-    const to = existsSync(`${at}.d.ts`) ? `${spec}.js` : existsSync(join(at, 'index.d.ts')) ? `${spec}/index.js` : null;
-    return to ? `${lead}${q}${to}${q}` : m;
-  });
+  const text = readFileSync(file, 'utf8').replace(
+    /(from\s+|import\()(['"])(\.{1,2}\/[^'"]+?)\2/g,
+    (m, lead, q, spec) => {
+      if (/\.(js|json)$/.test(spec)) return m;
+      const at = join(dirname(file), spec);
+      const to = existsSync(`${at}.d.ts`)
+        ? `${spec}.js`
+        : existsSync(join(at, 'index.d.ts'))
+          ? `${spec}/index.js`
+          : null;
+      return to ? `${lead}${q}${to}${q}` : m;
+    },
+  );
   writeFileSync(file, text);
 }

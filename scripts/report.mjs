@@ -15,7 +15,10 @@ const CASES = [
   ['simplex', { 'planet.basis': 'simplex' }],
   ['worley f1', { 'planet.basis': 'worley' }],
   ['gabor, isotropic', { 'planet.basis': 'gabor', 'planet.gaborDirections': 'isotropic' }],
-  ['gabor, anisotropic 30°', { 'planet.basis': 'gabor', 'planet.gaborDirections': 'anisotropic', 'planet.orientation': 30 }],
+  [
+    'gabor, anisotropic 30°',
+    { 'planet.basis': 'gabor', 'planet.gaborDirections': 'anisotropic', 'planet.orientation': 30 },
+  ],
   ['Improved Noise, period 8', { 'planet.basis': 'perlin', 'planet.period': 8 }],
 ];
 
@@ -24,7 +27,12 @@ const pct = (v) => `${(100 * v).toFixed(v < 0.01 ? 2 : 1)}%`;
 
 /** One line of the table: each measure's verdict and the figure it rests on. */
 function line(name, r) {
-  const c = r.continuity, i = r.isotropy, b = r.band, l = r.lattice, g = r.range, t = r.tiling;
+  const c = r.continuity,
+    i = r.isotropy,
+    b = r.band,
+    l = r.lattice,
+    g = r.range,
+    t = r.tiling;
   const cells = [
     `**${name}**`,
     `${g.inside ? 'inside' : `${pct(g.outside)} outside`}: ${f(g.min)} to ${f(g.max)}, std ${f(g.std)}`,

@@ -12,8 +12,14 @@ try {
   const page = await browser.newPage({ viewport: { width: Number(width), height: Number(height) } });
   page.on('console', (m) => m.type() === 'error' && console.error(m.text()));
   await page.goto(base + query);
-  await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 60_000 });
-  await page.waitForFunction(() => !document.querySelector('#analysis') || document.querySelector('#analysis').dataset.shown, null, { timeout: 30_000 });
+  await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, {
+    timeout: 60_000,
+  });
+  await page.waitForFunction(
+    () => !document.querySelector('#analysis') || document.querySelector('#analysis').dataset.shown,
+    null,
+    { timeout: 30_000 },
+  );
   // The panel put away as H does, and the analysis overlay, so the scene is framed without them (SHOW_GUI=1 keeps both).
   if (!process.env.SHOW_GUI) {
     await page.evaluate(async () => {

@@ -88,7 +88,12 @@ const warn = (w: string | undefined): void => void (w && console.warn(`[noise-la
  * sets. Not the custom basis's code: that is the user's own, and a preset leaves it alone.
  */
 const LOOK = new Set([
-  ...SCHEMA.filter((s) => ['planet', 'cloud', 'light'].includes(groupOf(s)) && !['cloud.quality', 'cloud.cycle'].includes(s.path) && s.kind !== 'code').map((s) => s.path),
+  ...SCHEMA.filter(
+    (s) =>
+      ['planet', 'cloud', 'light'].includes(groupOf(s)) &&
+      !['cloud.quality', 'cloud.cycle'].includes(s.path) &&
+      s.kind !== 'code',
+  ).map((s) => s.path),
   ...PRESETS.flatMap((p) => Object.keys(p.values)),
 ]);
 
@@ -98,11 +103,17 @@ function applyPreset(store: ParamStore, preset: Preset): void {
 }
 
 /** The planet's noise controls and the noise view that a step of the lecture sets (the rest stays). */
-const STEP_SCOPE = new Set(['view.mode', ...NOISE_INPUTS.filter((k) => k !== 'code').map((k) => `planet.${k}`), ...SCHEMA.filter((s) => groupOf(s) === 'explorer').map((s) => s.path)]);
+const STEP_SCOPE = new Set([
+  'view.mode',
+  ...NOISE_INPUTS.filter((k) => k !== 'code').map((k) => `planet.${k}`),
+  ...SCHEMA.filter((s) => groupOf(s) === 'explorer').map((s) => s.path),
+]);
 
 /** A step: its values over the defaults, in the noise view of the planet's noise. */
 function applyStep(store: ParamStore, step: Step): void {
-  store.assign({ 'view.mode': 'noise', 'explorer.source': 'planet', ...step.values }, (spec) => STEP_SCOPE.has(spec.path)).forEach(warn);
+  store
+    .assign({ 'view.mode': 'noise', 'explorer.source': 'planet', ...step.values }, (spec) => STEP_SCOPE.has(spec.path))
+    .forEach(warn);
 }
 
 function download(blob: Blob, name: string): void {
@@ -116,7 +127,8 @@ function download(blob: Blob, name: string): void {
 function bindKeys(store: ParamStore, gui: GUI, savePng: () => void): void {
   window.addEventListener('keydown', (e) => {
     const t = e.target as HTMLElement | null;
-    if (e.repeat || e.ctrlKey || e.metaKey || e.altKey || (t && /^(INPUT|SELECT|TEXTAREA|BUTTON)$/.test(t.tagName))) return;
+    if (e.repeat || e.ctrlKey || e.metaKey || e.altKey || (t && /^(INPUT|SELECT|TEXTAREA|BUTTON)$/.test(t.tagName)))
+      return;
     // Typing code is not a shortcut (the editor is in a shadow root: the target is its host).
     if (isEditorEvent(e)) return;
     if (e.code === 'Space') {
@@ -135,7 +147,9 @@ function boot(): void {
   const canvas = document.getElementById('scene') as HTMLCanvasElement;
   if (!hasWebGL2()) {
     canvas.remove();
-    showMessage('Noise Lab needs WebGL2, and this browser does not offer it. Try a current Chrome, Firefox or Safari, or turn on hardware acceleration.');
+    showMessage(
+      'Noise Lab needs WebGL2, and this browser does not offer it. Try a current Chrome, Firefox or Safari, or turn on hardware acceleration.',
+    );
     return;
   }
 
@@ -156,14 +170,19 @@ function boot(): void {
   if (url.camera) app.view.lookFrom(url.camera);
   const editors = new CodeEditors(app);
   for (const [path, code] of codes) app.custom.load(path.slice(0, path.indexOf('.')) as Source, code as string);
-  for (const w of url.warnings) if (/^(planet|cloud)\.code: /.test(w)) app.custom.warn(w.slice(0, w.indexOf('.')) as Source, w);
+  for (const w of url.warnings)
+    if (/^(planet|cloud)\.code: /.test(w)) app.custom.warn(w.slice(0, w.indexOf('.')) as Source, w);
   app.onShaderError = (message) => {
     console.error(`[noise-lab] ${message}`);
     showMessage(message);
   };
-  const link = (): string => `${location.origin}${location.pathname}${toQuery(store.params, { camera: app.view.position ?? undefined, t: app.frozenTime })}${toHash(store.params)}`;
+  const link = (): string =>
+    `${location.origin}${location.pathname}${toQuery(store.params, { camera: app.view.position ?? undefined, t: app.frozenTime })}${toHash(store.params)}`;
   const savePng = (): void => {
-    app.savePng().then((blob) => download(blob, 'noise-lab.png'), (err: unknown) => console.warn(`[noise-lab] Save PNG: ${String(err)}`));
+    app.savePng().then(
+      (blob) => download(blob, 'noise-lab.png'),
+      (err: unknown) => console.warn(`[noise-lab] Save PNG: ${String(err)}`),
+    );
   };
   // The Preset dropdown names the preset applied last, however it was applied.
   const showPreset = (name: string): void => {
@@ -179,51 +198,63 @@ function boot(): void {
     showPreset(p.name);
     return true;
   };
-  const gui = createGui(store, {
-    reset: () => {
-      store.reset();
-      app.view.reset();
-      showPreset(PRESETS[0]!.name);
+  const gui = createGui(
+    store,
+    {
+      reset: () => {
+        store.reset();
+        app.view.reset();
+        showPreset(PRESETS[0]!.name);
+      },
+      applyPreset: (name) => void usePreset(name),
+      copyLink: () => {
+        const href = link();
+        history.replaceState(null, '', href);
+        navigator.clipboard
+          ?.writeText(href)
+          .catch(() => warn(`could not reach the clipboard; the link is in the address bar: ${href}`));
+      },
+      savePng,
+      exportPng: () => {
+        const button = gui.controllersRecursive().find((c) => c.property === 'exportPng');
+        loadExport()
+          .then(({ exportImage, LARGE_EXPORT }) => {
+            const large = (store.params.export.size as number) >= LARGE_EXPORT;
+            const progress = (f: number): void => void (large && button?.name(`Saving… ${Math.round(f * 100)}%`));
+            return exportImage(app, {}, progress);
+          })
+          .then(
+            ({ blob }) => download(blob, `noise-lab-${store.params.explorer.source as string}.png`),
+            (err: unknown) => {
+              console.warn(`[noise-lab] ${err instanceof Error ? err.message : String(err)}`);
+              showMessage(err instanceof Error ? err.message : String(err));
+            },
+          )
+          .finally(() => button?.name('Save noise PNG'));
+      },
+      applyStep: (name) => {
+        const step = findStep(name);
+        if (!step) return;
+        applyStep(store, step);
+        showStep(step);
+      },
+      editCode: (source) => editors.openOrSay(source),
+      copyGlsl: () => {
+        const text = exportGlsl(store.params, store.params.explorer.source as Source, app.time);
+        navigator.clipboard
+          ?.writeText(text)
+          .catch(() => warn('could not reach the clipboard; noiseLab.exportGlsl(source) returns the same text'));
+      },
     },
-    applyPreset: (name) => void usePreset(name),
-    copyLink: () => {
-      const href = link();
-      history.replaceState(null, '', href);
-      navigator.clipboard?.writeText(href).catch(() => warn(`could not reach the clipboard; the link is in the address bar: ${href}`));
+    {
+      floatTargets: app.cloud.canReuse,
+      storeSlice: app.explorer.canStore,
+      get frozenTime() {
+        return app.frozenTime !== null;
+      },
     },
-    savePng,
-    exportPng: () => {
-      const button = gui.controllersRecursive().find((c) => c.property === 'exportPng');
-      loadExport()
-        .then(({ exportImage, LARGE_EXPORT }) => {
-          const large = (store.params.export.size as number) >= LARGE_EXPORT;
-          const progress = (f: number): void => void (large && button?.name(`Saving… ${Math.round(f * 100)}%`));
-          return exportImage(app, {}, progress);
-        })
-        .then(({ blob }) => download(blob, `noise-lab-${store.params.explorer.source as string}.png`), (err: unknown) => {
-          console.warn(`[noise-lab] ${err instanceof Error ? err.message : String(err)}`);
-          showMessage(err instanceof Error ? err.message : String(err));
-        })
-        .finally(() => button?.name('Save noise PNG'));
-    },
-    applyStep: (name) => {
-      const step = findStep(name);
-      if (!step) return;
-      applyStep(store, step);
-      showStep(step);
-    },
-    editCode: (source) => editors.openOrSay(source),
-    copyGlsl: () => {
-      const text = exportGlsl(store.params, store.params.explorer.source as Source, app.time);
-      navigator.clipboard?.writeText(text).catch(() => warn('could not reach the clipboard; noiseLab.exportGlsl(source) returns the same text'));
-    },
-  }, {
-    floatTargets: app.cloud.canReuse,
-    storeSlice: app.explorer.canStore,
-    get frozenTime() {
-      return app.frozenTime !== null;
-    },
-  }, url.preset?.name);
+    url.preset?.name,
+  );
   bindKeys(store, gui, savePng);
   // The analysis panel now, so the framing keeps clear of it; what fills it after the first frame.
   const analysis = analysisShell(document.body);
@@ -231,12 +262,16 @@ function boot(): void {
     .then(() => import('./analysis/panel'))
     .then(({ AnalysisPanel }) => new AnalysisPanel(store, analysis, () => app.time, app.sampler))
     .catch((err: unknown) => {
-      analysis.querySelector('.slope')!.textContent = `Analysis unavailable: ${err instanceof Error ? err.message : String(err)}`;
+      analysis.querySelector('.slope')!.textContent =
+        `Analysis unavailable: ${err instanceof Error ? err.message : String(err)}`;
     });
   const info = new ExplorerInfo(document.body);
   // The noise view's pointer input and readout load with its first showing.
   let input: Promise<void> | null = null;
-  const bindInput = (): unknown => (input ??= import('./noise-view/input').then(({ bindExplorerInput }) => bindExplorerInput(canvas, store, app, info)));
+  const bindInput = (): unknown =>
+    (input ??= import('./noise-view/input').then(({ bindExplorerInput }) =>
+      bindExplorerInput(canvas, store, app, info),
+    ));
   if (store.params.view.mode === 'noise') bindInput();
   store.on('view.mode', (mode) => mode === 'noise' && bindInput());
   // A step, or none: its text, its name in the picker and on the page.
@@ -256,7 +291,11 @@ function boot(): void {
   store.on('view.mode', (mode) => mode === 'scene' && showStep(null));
   // The editors first: the scene keeps clear of them before the panel and the overlay, or the sheet.
   let sheet: Sheet | null = null;
-  const avoid = (): void => app.view.avoid([...SOURCES.flatMap((s) => editors.get(s)?.element ?? []), ...(sheet?.active ? [sheet.element] : [gui.domElement, analysis])]);
+  const avoid = (): void =>
+    app.view.avoid([
+      ...SOURCES.flatMap((s) => editors.get(s)?.element ?? []),
+      ...(sheet?.active ? [sheet.element] : [gui.domElement, analysis]),
+    ]);
   // A phone held upright has the panel and the analysis as one sheet, closed at first, with the
   // panel open inside it; another narrow screen starts with the panel closed (one tap opens it).
   const phone = matchMedia(SHEET_QUERY);
@@ -265,10 +304,15 @@ function boot(): void {
   // The sheet's module loads the first time a screen is a phone's; from then on it moves the
   // parts in and out itself as the screen changes.
   const placeSheet = (): Promise<void> =>
-    sheet ? Promise.resolve() : import('./panel/sheet').then(({ Sheet }) => {
-      sheet = new Sheet([analysis, gui.domElement], laidOut);
-      laidOut();
-    }, (err: unknown) => warn(`the phone layout could not load: ${String(err)}`));
+    sheet
+      ? Promise.resolve()
+      : import('./panel/sheet').then(
+          ({ Sheet }) => {
+            sheet = new Sheet([analysis, gui.domElement], laidOut);
+            laidOut();
+          },
+          (err: unknown) => warn(`the phone layout could not load: ${String(err)}`),
+        );
   const placed = phone.matches ? placeSheet() : null;
   phone.addEventListener('change', () => void placeSheet());
   if (narrowScreen() && !phone.matches) gui.close();
@@ -296,17 +340,20 @@ function boot(): void {
     },
     renderSequence: async (t0, dt, n, options) => app.renderSequence(t0, dt, n, options),
     exportGlsl: (source) => {
-      if (source !== 'planet' && source !== 'cloud') throw new TypeError(`exportGlsl: the source is 'planet' or 'cloud', not ${JSON.stringify(source)}`);
+      if (source !== 'planet' && source !== 'cloud')
+        throw new TypeError(`exportGlsl: the source is 'planet' or 'cloud', not ${JSON.stringify(source)}`);
       return exportGlsl(store.params, source, app.time);
     },
     exportImage: async (options) => (await (await loadExport()).exportImage(app, options)).blob,
     sample: async (fn, points, options) => {
       if (fn !== 'planet' && fn !== 'cloud') return app.sampler.sample(fn, points, options);
-      if (options !== undefined) throw new TypeError(`sample: '${fn}' is that object's noise as its controls set it, and takes no options`);
+      if (options !== undefined)
+        throw new TypeError(`sample: '${fn}' is that object's noise as its controls set it, and takes no options`);
       return app.sampler.sampleNoise(objectNoise(store.params, fn, app.time), points);
     },
     report: async (source) => {
-      if (source !== 'planet' && source !== 'cloud') throw new TypeError(`report: the source is 'planet' or 'cloud', not ${JSON.stringify(source)}`);
+      if (source !== 'planet' && source !== 'cloud')
+        throw new TypeError(`report: the source is 'planet' or 'cloud', not ${JSON.stringify(source)}`);
       return (await loadReport()).makeReport(app.sampler, store.params, source, app.time);
     },
     preset: usePreset,

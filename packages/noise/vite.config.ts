@@ -14,7 +14,10 @@ export default defineConfig({
     outDir: here('dist'),
     emptyOutDir: true,
     minify: false,
-    lib: { entry: { index: here('src/index.ts'), glsl: here('src/glsl.ts'), three: here('src/three.ts') }, formats: ['es'] },
+    lib: {
+      entry: { index: here('src/index.ts'), glsl: here('src/glsl.ts'), three: here('src/three.ts') },
+      formats: ['es'],
+    },
     rollupOptions: { external: ['three'], output: { chunkFileNames: 'shared/[name]-[hash].js' } },
   },
 });

@@ -9,10 +9,14 @@ const BASES = ['perlin', 'value', 'simplex', 'worley', 'gabor'];
  * rounds' own slopes. It waits for the analysis worker's first job, which would share the CPU.
  */
 export async function basisCosts(page) {
-  await page.waitForFunction(() => document.querySelector('#analysis')?.dataset.shown !== undefined, null, { timeout: 120_000 });
+  await page.waitForFunction(() => document.querySelector('#analysis')?.dataset.shown !== undefined, null, {
+    timeout: 120_000,
+  });
   return page.evaluate((bases) => {
     const sampler = window.noiseLab.app.sampler;
-    const count = 1 << 15, lo = 1, hi = 5;
+    const count = 1 << 15,
+      lo = 1,
+      hi = 5;
     const slope = (a, b) => ((b - a) / ((hi - lo) * count)) * 1e6;
     const seen = Object.fromEntries(bases.map((b) => [b, []]));
     const fastest = Object.fromEntries(bases.map((b) => [b, [Infinity, Infinity]]));
@@ -36,6 +40,9 @@ export function basesTable(results) {
   return [
     '| Basis | Cost a sample | Against Perlin | Spread over 7 rounds |',
     '| --- | ---: | ---: | ---: |',
-    ...results.bases.map((b) => `| ${b.basis} | ${b.nsPerSample.toFixed(0)} ns | ${(b.nsPerSample / perlin).toFixed(2)} × | ${b.spread[0].toFixed(0)}–${b.spread[1].toFixed(0)} ns |`),
+    ...results.bases.map(
+      (b) =>
+        `| ${b.basis} | ${b.nsPerSample.toFixed(0)} ns | ${(b.nsPerSample / perlin).toFixed(2)} × | ${b.spread[0].toFixed(0)}–${b.spread[1].toFixed(0)} ns |`,
+    ),
   ].join('\n');
 }

@@ -3,7 +3,9 @@ export const arg = (name, fallback) => {
   const i = process.argv.indexOf(`--${name}`);
   return i > 0 ? process.argv[i + 1] : fallback;
 };
-export const SIZES = arg('sizes', '640x360,1280x720').split(',').map((s) => s.split('x').map(Number));
+export const SIZES = arg('sizes', '640x360,1280x720')
+  .split(',')
+  .map((s) => s.split('x').map(Number));
 export const FRAMES = Math.max(3, Number(arg('frames', 10)));
 export const WARMUP = 2;
 // Reference takes 30 s to 2 min a frame on software: one, after the picture it has just drawn

@@ -24,7 +24,10 @@ async function frames(page, base, level) {
 
 /** Each level's still and animated frame for each build, ROUNDS turns each; the medians, and this build's over the other's. */
 export async function compareCosts(browser, against) {
-  const servers = { now: await preview({ preview: { port: 0, host: '127.0.0.1' }, build: { outDir: 'dist' }, logLevel: 'silent' }), against: await preview({ preview: { port: 0, host: '127.0.0.1' }, build: { outDir: against }, logLevel: 'silent' }) };
+  const servers = {
+    now: await preview({ preview: { port: 0, host: '127.0.0.1' }, build: { outDir: 'dist' }, logLevel: 'silent' }),
+    against: await preview({ preview: { port: 0, host: '127.0.0.1' }, build: { outDir: against }, logLevel: 'silent' }),
+  };
   const page = await browser.newPage({ viewport: { width: SIZE[0], height: SIZE[1] }, deviceScaleFactor: 1 });
   page.setDefaultTimeout(600_000);
   const levels = {};
@@ -32,14 +35,21 @@ export async function compareCosts(browser, against) {
     for (const level of LEVELS) {
       const seen = { now: [], against: [] };
       for (let round = 0; round < ROUNDS; round++) {
-        for (const key of round % 2 ? ['against', 'now'] : ['now', 'against']) seen[key].push(await frames(page, servers[key].resolvedUrls.local[0], level));
+        for (const key of round % 2 ? ['against', 'now'] : ['now', 'against'])
+          seen[key].push(await frames(page, servers[key].resolvedUrls.local[0], level));
       }
       const of = (key, kind) => median(seen[key].map((f) => f[kind]));
-      const r = { now: { still: of('now', 'still'), animated: of('now', 'animated') }, other: { still: of('against', 'still'), animated: of('against', 'animated') }, frames: seen };
+      const r = {
+        now: { still: of('now', 'still'), animated: of('now', 'animated') },
+        other: { still: of('against', 'still'), animated: of('against', 'animated') },
+        frames: seen,
+      };
       r.ratio = { still: r.now.still / r.other.still, animated: r.now.animated / r.other.animated };
       levels[level] = r;
       const ms = (v, d) => (Number.isFinite(v) ? v.toFixed(d) : '—');
-      console.log(`costs of ${level} at ${SIZE.join('x')} against ${against}: still ${ms(r.now.still, 0)} / ${ms(r.other.still, 0)} ms (${ms(r.ratio.still, 2)} ×), animated ${ms(r.now.animated, 1)} / ${ms(r.other.animated, 1)} ms (${ms(r.ratio.animated, 2)} ×)`);
+      console.log(
+        `costs of ${level} at ${SIZE.join('x')} against ${against}: still ${ms(r.now.still, 0)} / ${ms(r.other.still, 0)} ms (${ms(r.ratio.still, 2)} ×), animated ${ms(r.now.animated, 1)} / ${ms(r.other.animated, 1)} ms (${ms(r.ratio.animated, 2)} ×)`,
+      );
     }
   } finally {
     await page.close();

@@ -15,11 +15,23 @@ import { executablePath, flags } from './browser.mjs';
 import { median } from './config.mjs';
 
 /** The budget's size, and the size the issue's 4.8 s was measured at. */
-export const LOAD_SIZES = [[640, 360], [1280, 720]];
+export const LOAD_SIZES = [
+  [640, 360],
+  [1280, 720],
+];
 const LOADS = 5;
 /** The first frame's parts, in the order the app draws them. */
-const PARTS = ['app', 'ui', 'planet-bake', 'cloud-bake', 'cloud-shadow', 'planet-draw', 'cloud-march', 'composite', 'first-frame-finish'];
-
+const PARTS = [
+  'app',
+  'ui',
+  'planet-bake',
+  'cloud-bake',
+  'cloud-shadow',
+  'planet-draw',
+  'cloud-march',
+  'composite',
+  'first-frame-finish',
+];
 
 /** Each script the build emits, its size raw and gzipped, and whether index.html loads it (or preloads it) first. */
 export function chunkSizes(dist = 'dist') {
@@ -30,7 +42,12 @@ export function chunkSizes(dist = 'dist') {
     .filter((f) => f.endsWith('.js'))
     .map((f) => {
       const bytes = readFileSync(join(assets, f));
-      return { file: `assets/${f}`, raw: statSync(join(assets, f)).size, gzip: gzipSync(bytes, { level: 9 }).length, first: first.has(`assets/${f}`) };
+      return {
+        file: `assets/${f}`,
+        raw: statSync(join(assets, f)).size,
+        gzip: gzipSync(bytes, { level: 9 }).length,
+        first: first.has(`assets/${f}`),
+      };
     })
     .sort((a, b) => Number(b.first) - Number(a.first) || b.gzip - a.gzip);
 }
@@ -56,19 +73,22 @@ export async function firstFrames(browser, base, [width, height], loads = LOADS)
     });
     await page.goto(base);
     await page.waitForFunction(() => window.__firstFrameAt !== undefined, null, { timeout: 120_000 });
-    runs.push(await page.evaluate(() => {
-      const nav = performance.getEntriesByType('navigation')[0];
-      const script = performance.getEntriesByType('resource').find((e) => /\/assets\/index-[\w-]+\.js$/.test(e.name));
-      const parts = {};
-      for (const e of performance.getEntriesByType('measure')) if (e.name.startsWith('noise-lab:') && !(e.name.slice(10) in parts)) parts[e.name.slice(10)] = e.duration;
-      return {
-        firstFrameMs: window.__firstFrameAt,
-        // From the script's arrival to the boot's first line: parsing and running the bundle's modules.
-        scriptMs: script?.responseEnd ?? nav.responseEnd,
-        bootMs: performance.getEntriesByName('noise-lab:boot')[0]?.startTime ?? null,
-        parts,
-      };
-    }));
+    runs.push(
+      await page.evaluate(() => {
+        const nav = performance.getEntriesByType('navigation')[0];
+        const script = performance.getEntriesByType('resource').find((e) => /\/assets\/index-[\w-]+\.js$/.test(e.name));
+        const parts = {};
+        for (const e of performance.getEntriesByType('measure'))
+          if (e.name.startsWith('noise-lab:') && !(e.name.slice(10) in parts)) parts[e.name.slice(10)] = e.duration;
+        return {
+          firstFrameMs: window.__firstFrameAt,
+          // From the script's arrival to the boot's first line: parsing and running the bundle's modules.
+          scriptMs: script?.responseEnd ?? nav.responseEnd,
+          bootMs: performance.getEntriesByName('noise-lab:boot')[0]?.startTime ?? null,
+          parts,
+        };
+      }),
+    );
     await context.close();
   }
   const parts = {};
@@ -90,7 +110,12 @@ export async function firstFrames(browser, base, [width, height], loads = LOADS)
 
 /** The chunks and the first frames of the build in `dist`, served under /noise-lab/ as on Pages. */
 export async function measureLoad({ dist = 'dist' } = {}) {
-  const server = await preview({ preview: { port: 0, host: '127.0.0.1' }, build: { outDir: dist }, base: '/noise-lab/', logLevel: 'silent' });
+  const server = await preview({
+    preview: { port: 0, host: '127.0.0.1' },
+    build: { outDir: dist },
+    base: '/noise-lab/',
+    logLevel: 'silent',
+  });
   const browser = await chromium.launch({ executablePath, args: flags });
   try {
     const base = server.resolvedUrls.local[0];
@@ -107,10 +132,15 @@ const kib = (bytes) => (bytes / 1024).toFixed(1);
 
 /** The README's table: each chunk, then the first frame and its parts. */
 export function loadTable(load) {
-  const rows = load.chunks.map((c) => `| \`${c.file.replace(/-[\w-]{8}\.js$/, '-*.js')}\` | ${c.first ? 'first load' : 'when asked for'} | ${kib(c.raw)} | ${kib(c.gzip)} |`);
+  const rows = load.chunks.map(
+    (c) =>
+      `| \`${c.file.replace(/-[\w-]{8}\.js$/, '-*.js')}\` | ${c.first ? 'first load' : 'when asked for'} | ${kib(c.raw)} | ${kib(c.gzip)} |`,
+  );
   const firstLoad = load.chunks.filter((c) => c.first).reduce((n, c) => n + c.gzip, 0);
   const frames = load.firstFrame.map((f) => {
-    const parts = Object.entries(f.parts).map(([name, ms]) => `${name} ${ms.toFixed(0)}`).join(', ');
+    const parts = Object.entries(f.parts)
+      .map(([name, ms]) => `${name} ${ms.toFixed(0)}`)
+      .join(', ');
     return `At ${f.size}: ${f.firstFrameMs.toFixed(0)} ms (median of ${f.loads} fresh loads: ${f.runsMs.map((ms) => ms.toFixed(0)).join(', ')}); the script had arrived at ${f.scriptArrivedMs.toFixed(0)} ms${f.bootStartMs === null ? '' : ` and the boot began at ${f.bootStartMs.toFixed(0)} ms`}; the first frame's parts, median ms: ${parts || '(not measured by this build)'}.`;
   });
   return [
@@ -133,7 +163,10 @@ export function writeLoad(load, { out = 'bench/results.json', readme = 'README.m
   const text = readFileSync(readme, 'utf8');
   const block = /^(<!-- bench:load -->\n)[\s\S]*?^(<!-- \/bench:load -->)$/m;
   if (!block.test(text)) throw new Error(`${readme} has no <!-- bench:load --> … <!-- /bench:load --> lines`);
-  writeFileSync(readme, text.replace(block, (_, open, close) => `${open}\n${loadTable(load)}\n\n${close}`));
+  writeFileSync(
+    readme,
+    text.replace(block, (_, open, close) => `${open}\n${loadTable(load)}\n\n${close}`),
+  );
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {

@@ -1,6 +1,16 @@
 // The look (measureLook): how far the silhouette moves with seed, basis and octaves, the edge, the
 // light from three suns, powder, and each preset's clipping (cloud-metrics.mjs); and its table.
-import { clippedShare, count, edgeWidth, flipRows, lightRatios, meanAbsDifference, opacityMask, rimOverCore, silhouetteChange } from '../cloud-metrics.mjs';
+import {
+  clippedShare,
+  count,
+  edgeWidth,
+  flipRows,
+  lightRatios,
+  meanAbsDifference,
+  opacityMask,
+  rimOverCore,
+  silhouetteChange,
+} from '../cloud-metrics.mjs';
 import { T } from './config.mjs';
 import { assign, open, still } from './page.mjs';
 import { fixed, goal } from './targets.mjs';
@@ -34,16 +44,19 @@ async function cloudFrames(page) {
 
 /** The cloud pass's own target after a still at T, top row first. */
 async function cloudTarget(page) {
-  return flipRows(await page.evaluate(async (t) => {
-    await window.noiseLab.renderAt(t);
-    const { width, height, data } = window.noiseLab.app.readCloudTarget();
-    return { width, height, data: Array.from(data) };
-  }, T));
+  return flipRows(
+    await page.evaluate(async (t) => {
+      await window.noiseLab.renderAt(t);
+      const { width, height, data } = window.noiseLab.app.readCloudTarget();
+      return { width, height, data: Array.from(data) };
+    }, T),
+  );
 }
 
 /** The unit vector toward the sun, as src/scene/light.ts sunDirection gives it. */
 function sunDirection(azimuthDeg, elevationDeg) {
-  const az = (azimuthDeg * Math.PI) / 180, el = (elevationDeg * Math.PI) / 180;
+  const az = (azimuthDeg * Math.PI) / 180,
+    el = (elevationDeg * Math.PI) / 180;
   return [Math.cos(el) * Math.cos(az), Math.sin(el), Math.cos(el) * Math.sin(az)];
 }
 
@@ -78,15 +91,25 @@ export async function measureLook(page, base, size) {
 
   const plain = await framesWith({});
   const silhouette = {};
-  for (const { key, a, b } of SILHOUETTES) silhouette[key] = silhouetteChange((await framesWith(a)).mask, (await framesWith(b)).mask);
+  for (const { key, a, b } of SILHOUETTES)
+    silhouette[key] = silhouetteChange((await framesWith(a)).mask, (await framesWith(b)).mask);
   const edge = edgeWidth(plain.withCloud, plain.without, plain.mask);
 
   const light = {};
   for (const sun of SUNS) {
     const before = await assign(page, { 'light.azimuth': sun.azimuth, 'light.elevation': sun.elevation });
     const target = await cloudTarget(page);
-    light[sun.key] = { azimuth: sun.azimuth, elevation: sun.elevation, angleDeg: await sunFromView(page, sun), ...lightRatios(target), rimOverCore: rimOverCore(target) };
-    if (light[sun.key].angleDeg > sun.within) console.warn(`  the ${sun.key} sun is ${light[sun.key].angleDeg.toFixed(1)}° from the view, not within ${sun.within}°`);
+    light[sun.key] = {
+      azimuth: sun.azimuth,
+      elevation: sun.elevation,
+      angleDeg: await sunFromView(page, sun),
+      ...lightRatios(target),
+      rimOverCore: rimOverCore(target),
+    };
+    if (light[sun.key].angleDeg > sun.within)
+      console.warn(
+        `  the ${sun.key} sun is ${light[sun.key].angleDeg.toFixed(1)}° from the view, not within ${sun.within}°`,
+      );
     await assign(page, before);
   }
 
@@ -97,7 +120,9 @@ export async function measureLook(page, base, size) {
     await assign(page, before);
   }
 
-  const presets = await page.evaluate(() => [...window.noiseLab.gui.controllers.find((c) => c.property === 'preset').$select.options].map((o) => o.textContent));
+  const presets = await page.evaluate(() =>
+    [...window.noiseLab.gui.controllers.find((c) => c.property === 'preset').$select.options].map((o) => o.textContent),
+  );
   const clipping = [];
   for (const preset of presets) {
     await open(page, base, `preset=${encodeURIComponent(preset)}&t=${T}&cloud.quality=high`);
@@ -110,8 +135,15 @@ export async function measureLook(page, base, size) {
   }
 
   return {
-    size, opacityLevel: OPACITY_LEVEL, cloudPixels: count(plain.mask), silhouette, edgePx: edge.px, edgeInterior: edge.interior, light,
-    powder: { meanDifference: meanAbsDifference(powder[0], powder[1], plain.mask) }, clipping,
+    size,
+    opacityLevel: OPACITY_LEVEL,
+    cloudPixels: count(plain.mask),
+    silhouette,
+    edgePx: edge.px,
+    edgeInterior: edge.interior,
+    light,
+    powder: { meanDifference: meanAbsDifference(powder[0], powder[1], plain.mask) },
+    clipping,
   };
 }
 
@@ -123,14 +155,54 @@ export function lookRows(results) {
   const deg = (v) => `${v < 0 ? '−' : ''}${Math.abs(v)}°`;
   const place = (key) => `azimuth ${deg(sun(key).azimuth)}, elevation ${deg(sun(key).elevation)}`;
   return [
-    { measure: 'Silhouette change (1 − IoU), the defaults against seed 7', value: (s) => at(s)?.silhouette.seed, target: goal('≥', 0.35), format: fixed(3) },
-    { measure: 'Silhouette change, Perlin against Worley', value: (s) => at(s)?.silhouette.basis, target: goal('≥', 0.35), format: fixed(3) },
-    { measure: 'Silhouette change, 2 octaves against 6', value: (s) => at(s)?.silhouette.octaves, target: goal('≥', 0.1, { text: '≥ 0.10' }), format: fixed(3) },
-    { measure: 'Edge: pixels in from the silhouette to 80% of the inside\'s light', value: (s) => at(s)?.edgePx, target: goal('≤', 5, { at: ['640x360'], text: '≤ 5 px' }), format: (v) => `${v} px` },
-    { measure: `Sun to the side (${place('side')}): lit third over shaded third`, value: (s) => at(s)?.light.side.litOverShaded, target: goal('≥', 2), format: fixed(2) },
-    { measure: `Sun high (${place('high')}): top third over base third`, value: (s) => at(s)?.light.high.topOverBase, target: goal('≥', 1.5), format: fixed(2) },
-    { measure: `Sun behind (${place('behind')}, ${sun('behind').angleDeg.toFixed(1)}° from the view): rim over core`, value: (s) => at(s)?.light.behind.rimOverCore.ratio, target: goal('≥', 1.25), format: fixed(2) },
-    { measure: 'Powder 0 against 1: mean difference over the cloud', value: (s) => at(s)?.powder.meanDifference, target: null, format: fixed(1, ' /255') },
+    {
+      measure: 'Silhouette change (1 − IoU), the defaults against seed 7',
+      value: (s) => at(s)?.silhouette.seed,
+      target: goal('≥', 0.35),
+      format: fixed(3),
+    },
+    {
+      measure: 'Silhouette change, Perlin against Worley',
+      value: (s) => at(s)?.silhouette.basis,
+      target: goal('≥', 0.35),
+      format: fixed(3),
+    },
+    {
+      measure: 'Silhouette change, 2 octaves against 6',
+      value: (s) => at(s)?.silhouette.octaves,
+      target: goal('≥', 0.1, { text: '≥ 0.10' }),
+      format: fixed(3),
+    },
+    {
+      measure: "Edge: pixels in from the silhouette to 80% of the inside's light",
+      value: (s) => at(s)?.edgePx,
+      target: goal('≤', 5, { at: ['640x360'], text: '≤ 5 px' }),
+      format: (v) => `${v} px`,
+    },
+    {
+      measure: `Sun to the side (${place('side')}): lit third over shaded third`,
+      value: (s) => at(s)?.light.side.litOverShaded,
+      target: goal('≥', 2),
+      format: fixed(2),
+    },
+    {
+      measure: `Sun high (${place('high')}): top third over base third`,
+      value: (s) => at(s)?.light.high.topOverBase,
+      target: goal('≥', 1.5),
+      format: fixed(2),
+    },
+    {
+      measure: `Sun behind (${place('behind')}, ${sun('behind').angleDeg.toFixed(1)}° from the view): rim over core`,
+      value: (s) => at(s)?.light.behind.rimOverCore.ratio,
+      target: goal('≥', 1.25),
+      format: fixed(2),
+    },
+    {
+      measure: 'Powder 0 against 1: mean difference over the cloud',
+      value: (s) => at(s)?.powder.meanDifference,
+      target: null,
+      format: fixed(1, ' /255'),
+    },
     ...first.clipping.map(({ preset }) => ({
       measure: `${preset}, planet on: cloud pixels clipped`,
       value: (s) => {

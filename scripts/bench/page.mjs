@@ -8,7 +8,9 @@ import { FRAMES, PICTURES, SEQUENCE, T, WARMUP, median } from './config.mjs';
 export async function open(page, base, query) {
   // A link as the app writes them now (v=2: Amplitude normalised, src/panel/url.ts).
   await page.goto(`${base}?v=2&${query}`, { waitUntil: 'domcontentloaded', timeout: 600_000 });
-  await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, { timeout: 600_000 });
+  await page.waitForFunction(() => Number(document.querySelector('#scene')?.dataset.frame) > 0, null, {
+    timeout: 600_000,
+  });
   await clearOverlays(page);
 }
 
@@ -33,7 +35,8 @@ async function clearOverlays(page) {
 }
 
 /** The cloud target's size over the canvas's, as the page's level has it (src/cloud/quality.ts LEVELS). */
-export const cloudScale = (page) => page.evaluate(() => window.noiseLab.app.cloud.uniforms.uResolution.value.x / window.noiseLab.app.canvas.width);
+export const cloudScale = (page) =>
+  page.evaluate(() => window.noiseLab.app.cloud.uniforms.uResolution.value.x / window.noiseLab.app.canvas.width);
 
 export const shot = async (page) => PNG.sync.read(await page.locator('#scene').screenshot());
 export const save = (name, picture) => writeFileSync(`${PICTURES}/${name}.png`, PNG.sync.write(picture));
@@ -58,7 +61,10 @@ export async function assign(page, values) {
 
 /** The camera where the animated run ends: the start view turned by all its orbits. */
 export async function toSequenceEnd(page) {
-  await page.evaluate((turn) => (window.noiseLab.app.view.reset(), window.noiseLab.app.view.orbit(turn)), SEQUENCE.orbit * (SEQUENCE.frames - 1));
+  await page.evaluate(
+    (turn) => (window.noiseLab.app.view.reset(), window.noiseLab.app.view.orbit(turn)),
+    SEQUENCE.orbit * (SEQUENCE.frames - 1),
+  );
 }
 
 /** Pixels where the frame with the cloud differs from the one without it. */
@@ -85,10 +91,13 @@ export async function referencePicture(page, t) {
  * frames dt apart, orbiting `orbit` degrees a frame; their wall times.
  */
 export async function animate(page, dt, frames, orbit, t = T, turn = 0) {
-  return page.evaluate(async ({ t, dt, frames, orbit, turn }) => {
-    window.noiseLab.app.view.reset();
-    if (turn) window.noiseLab.app.view.orbit(-turn);
-    await window.noiseLab.renderAt(t);
-    return window.noiseLab.app.renderSequence(t, dt, frames, { orbit });
-  }, { t, dt, frames, orbit, turn });
+  return page.evaluate(
+    async ({ t, dt, frames, orbit, turn }) => {
+      window.noiseLab.app.view.reset();
+      if (turn) window.noiseLab.app.view.orbit(-turn);
+      await window.noiseLab.renderAt(t);
+      return window.noiseLab.app.renderSequence(t, dt, frames, { orbit });
+    },
+    { t, dt, frames, orbit, turn },
+  );
 }

@@ -13,7 +13,9 @@ export function rewriteReadme(tables, path = 'README.md', prefix = 'bench:') {
     // Markers on lines of their own, so prose can name them.
     const block = new RegExp(`^(<!-- ${prefix}${name} -->\\n)[^]*?^(<!-- /${prefix}${name} -->)$`, 'm');
     if (!block.test(text)) {
-      console.warn(`${path} has no <!-- ${prefix}${name} --> … <!-- /${prefix}${name} --> lines: its table is not written`);
+      console.warn(
+        `${path} has no <!-- ${prefix}${name} --> … <!-- /${prefix}${name} --> lines: its table is not written`,
+      );
       continue;
     }
     text = text.replace(block, (_, open, close) => `${open}\n${body}\n\n${close}`);

@@ -3,12 +3,20 @@
 export const sizeName = (size) => size.replace('x', '×');
 // Issue 16's targets; `at`: at those sizes only.
 export const ISSUE_SIZES = ['640x360', '1280x720'];
-export const goal = (op, value, { at = null, text = `${op} ${value}` } = {}) => ({ op, value, at, text: at ? `${text} at ${at.map(sizeName).join(' and ')}` : text });
+export const goal = (op, value, { at = null, text = `${op} ${value}` } = {}) => ({
+  op,
+  value,
+  at,
+  text: at ? `${text} at ${at.map(sizeName).join(' and ')}` : text,
+});
 const MET = { '≥': (v, t) => v >= t, '≤': (v, t) => v <= t, '<': (v, t) => v < t, '=': (v, t) => v === t };
 
 // How the tables write words and numbers.
 export const cap = (s) => s[0].toUpperCase() + s.slice(1);
-export const fixed = (digits, unit = '') => (v) => `${v.toFixed(digits)}${unit}`;
+export const fixed =
+  (digits, unit = '') =>
+  (v) =>
+    `${v.toFixed(digits)}${unit}`;
 
 /**
  * The value at a size, and whether it meets the row's target there (null: no target there, or not
@@ -16,7 +24,8 @@ export const fixed = (digits, unit = '') => (v) => `${v.toFixed(digits)}${unit}`
  */
 export function judge(row, size) {
   const value = row.value(size);
-  const applies = row.target && (!row.target.at || row.target.at.includes(size)) && (typeof value === 'number' || value === null);
+  const applies =
+    row.target && (!row.target.at || row.target.at.includes(size)) && (typeof value === 'number' || value === null);
   return { value, met: applies ? Number.isFinite(value) && MET[row.target.op](value, row.target.value) : null };
 }
 
@@ -31,6 +40,8 @@ export function targetTable(rows, sizes) {
   return [
     `| Measure | Target | ${sizes.map(sizeName).join(' | ')} |`,
     `| --- | --- |${' ---: |'.repeat(sizes.length)}`,
-    ...rows.map((row) => `| ${row.measure} | ${row.target?.text ?? ''} | ${sizes.map((s) => cell(row, s)).join(' | ')} |`),
+    ...rows.map(
+      (row) => `| ${row.measure} | ${row.target?.text ?? ''} | ${sizes.map((s) => cell(row, s)).join(' | ')} |`,
+    ),
   ].join('\n');
 }

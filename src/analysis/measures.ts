@@ -22,7 +22,8 @@ export const LINES = 192;
 export const SLICE = 128;
 export const SLICE_CELLS = 32;
 /** Gabor's features are 1/F0 wide, not a cell: its slices are narrower, 4 samples a cycle at least. */
-export const sliceCells = (s: Settings): number => (s.basis === 'gabor' ? Math.min(SLICE_CELLS, SLICE_CELLS / (s.gaborFrequency ?? 2)) : SLICE_CELLS);
+export const sliceCells = (s: Settings): number =>
+  s.basis === 'gabor' ? Math.min(SLICE_CELLS, SLICE_CELLS / (s.gaborFrequency ?? 2)) : SLICE_CELLS;
 const SLICE_PLANE = 5;
 export const BAND_CELLS = 16;
 const BAND_Z = 5.37;
@@ -40,7 +41,7 @@ export type Settings = Omit<Fbm, 'perm'>;
 /** A small LCG, so the same settings always sample the same points. */
 function random(seed: number): () => number {
   let s = seed >>> 0;
-  return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+  return () => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
 }
 
 /** The points of each measure: one octave of the basis at frequency 1 (the lines across the
@@ -77,8 +78,11 @@ export function plan(s: Settings, tile: boolean): Plan {
   for (let l = 0, o = 0; l < LINES; l++) {
     const axis = l % 3;
     // A wall at a whole number, the other coordinates well inside their cells (no other wall near the line).
-    const p = [0, 1, 2].map((a) => (a === axis ? Math.floor(r() * 16) - 8 : Math.floor(r() * 16) - 8 + 0.15 + 0.7 * r()));
-    for (let j = -HALF; j <= HALF; j++, o += 3) for (let a = 0; a < 3; a++) lines[o + a] = a === axis ? p[a]! + j * STEP : p[a]!;
+    const p = [0, 1, 2].map((a) =>
+      a === axis ? Math.floor(r() * 16) - 8 : Math.floor(r() * 16) - 8 + 0.15 + 0.7 * r(),
+    );
+    for (let j = -HALF; j <= HALF; j++, o += 3)
+      for (let a = 0; a < 3; a++) lines[o + a] = a === axis ? p[a]! + j * STEP : p[a]!;
   }
   // On a lattice plane: there the noise is its gradients' (or values') own 2D pattern, and a set
   // of gradients with no z has no power along z.
@@ -87,7 +91,8 @@ export function plan(s: Settings, tile: boolean): Plan {
   for (let plane = 0, o = 0; plane < 3; plane++) {
     for (let j = 0; j < SLICE; j++) {
       for (let i = 0; i < SLICE; i++, o += 3) {
-        const a = ((i + 0.5) / SLICE) * cells, b = ((j + 0.5) / SLICE) * cells;
+        const a = ((i + 0.5) / SLICE) * cells,
+          b = ((j + 0.5) / SLICE) * cells;
         slices[o + (plane === 2 ? 1 : 0)] = a;
         slices[o + (plane === 0 ? 1 : 2)] = b;
         slices[o + 2 - plane] = SLICE_PLANE;
@@ -113,7 +118,8 @@ export function plan(s: Settings, tile: boolean): Plan {
     // p, then p moved a period towards the origin along each axis: float32 keeps both near the origin.
     const base = Array.from({ length: TILE_POINTS }, () => [0, 1, 2].map(() => (2 * r() - 1) * Math.min(4, shift)));
     for (const p of base) tiles.push(...p);
-    for (let a = 0; a < 3; a++) for (const p of base) tiles.push(...p.map((c, b) => (b === a ? c - Math.sign(c) * shift : c)));
+    for (let a = 0; a < 3; a++)
+      for (const p of base) tiles.push(...p.map((c, b) => (b === a ? c - Math.sign(c) * shift : c)));
   }
   const edges = new Float64Array(shift ? 6 * EDGE_POINTS : 0);
   for (let face = 0, o = 0; shift && face < 2; face++) {
@@ -123,7 +129,18 @@ export function plan(s: Settings, tile: boolean): Plan {
       edges[o + 2] = 0.37 * Math.min(4, shift);
     }
   }
-  const made = { lines, slices, band, lattice, elsewhere, range, slope: slicePoints(SLOPE_N, SLOPE_EXTENT), tiles: Float64Array.from(tiles), edges, shift };
+  const made = {
+    lines,
+    slices,
+    band,
+    lattice,
+    elsewhere,
+    range,
+    slope: slicePoints(SLOPE_N, SLOPE_EXTENT),
+    tiles: Float64Array.from(tiles),
+    edges,
+    shift,
+  };
   planned = { key, plan: made };
   return made;
 }
@@ -188,7 +205,10 @@ function stepOf(x: number[], f: number[]): number | null {
 
 function linePlot(values: ArrayLike<number>, l: number): LinePlot {
   const o = l * LINE;
-  const x1: number[] = [], f1: number[] = [], x2: number[] = [], f2: number[] = [];
+  const x1: number[] = [],
+    f1: number[] = [],
+    x2: number[] = [],
+    f2: number[] = [];
   for (let j = 0; j < LINE - 1; j++) {
     x1.push((j + 0.5 - HALF) * STEP);
     f1.push((values[o + j + 1]! - values[o + j]!) / STEP);
@@ -207,11 +227,16 @@ const SHRINKS1 = 1;
 const SHRINKS2 = 0.5;
 
 const rms = (a: number[]): number => Math.sqrt(a.reduce((s, v) => s + v * v, 0) / Math.max(1, a.length));
-const exponent = (fine: number, coarse: number): number => Math.log2(Math.max(coarse, 1e-300) / Math.max(fine, 1e-300)) / Math.log2(MULTIPLES[2] / MULTIPLES[0]);
+const exponent = (fine: number, coarse: number): number =>
+  Math.log2(Math.max(coarse, 1e-300) / Math.max(fine, 1e-300)) / Math.log2(MULTIPLES[2] / MULTIPLES[0]);
 
 /** Jumps of f′ and f″ from one-sided stencils at index c of a line, step m: right minus left. */
 function jumps(v: ArrayLike<number>, o: number, c: number, m: number, h: number): [number, number] {
-  const f = v[o + c]!, l1 = v[o + c - m]!, l2 = v[o + c - 2 * m]!, r1 = v[o + c + m]!, r2 = v[o + c + 2 * m]!;
+  const f = v[o + c]!,
+    l1 = v[o + c - m]!,
+    l2 = v[o + c - 2 * m]!,
+    r1 = v[o + c + m]!,
+    r2 = v[o + c + 2 * m]!;
   const d = (-3 * f + 4 * r1 - r2 - (3 * f - 4 * l1 + l2)) / (2 * h);
   const s = (f - 2 * r1 + r2 - (f - 2 * l1 + l2)) / (h * h);
   return [Math.abs(d), Math.abs(s)];
@@ -219,12 +244,18 @@ function jumps(v: ArrayLike<number>, o: number, c: number, m: number, h: number)
 
 export function continuity(values: ArrayLike<number>): Continuity {
   const steps = MULTIPLES.map((m) => m * STEP);
-  const wall1: number[] = [], wall2: number[] = [], inside1: number[] = [], inside2: number[] = [];
+  const wall1: number[] = [],
+    wall2: number[] = [],
+    inside1: number[] = [],
+    inside2: number[] = [];
   // Each line's jumps at the finest step: the picture's line is the one that jumps most.
-  let fine1: number[] = [], fine2: number[] = [];
+  let fine1: number[] = [],
+    fine2: number[] = [];
   for (const m of MULTIPLES) {
-    const w1: number[] = [], w2: number[] = [];
-    let i1 = 0, i2 = 0;
+    const w1: number[] = [],
+      w2: number[] = [];
+    let i1 = 0,
+      i2 = 0;
     for (let l = 0; l < LINES; l++) {
       const o = l * LINE;
       const [a, b] = jumps(values, o, HALF, m, m * STEP);
@@ -243,7 +274,8 @@ export function continuity(values: ArrayLike<number>): Continuity {
     inside1.push(i1);
     inside2.push(i2);
   }
-  const d1: number[] = [], d2: number[] = [];
+  const d1: number[] = [],
+    d2: number[] = [];
   for (let l = 0; l < LINES; l++) {
     const o = l * LINE;
     for (let c = 2; c <= 2 * HALF - 2; c++) {
@@ -252,7 +284,8 @@ export function continuity(values: ArrayLike<number>): Continuity {
       d2.push((values[o + c + 2]! - 2 * values[o + c]! + values[o + c - 2]!) / (4 * STEP * STEP));
     }
   }
-  const slope = rms(d1), curvature = rms(d2);
+  const slope = rms(d1),
+    curvature = rms(d2);
   const rel = (j: number, size: number): number => j / Math.max(size, 1e-12);
   // A jump at the wall, or a crease anywhere inside: whichever shrinks more slowly, if it is large enough to matter.
   const order = (wall: number[], inside: number[], size: number): number => {
@@ -260,11 +293,26 @@ export function continuity(values: ArrayLike<number>): Continuity {
     return candidates.length ? Math.min(...candidates) : Infinity;
   };
   // Inside, f″'s largest "jump" (2h f‴ where smooth) shrinks too unevenly to judge by: the walls' alone.
-  const o1 = order(wall1, inside1, slope), o2 = order(wall2, [0, 0, 0], curvature);
+  const o1 = order(wall1, inside1, slope),
+    o2 = order(wall2, [0, 0, 0], curvature);
   const verdict: Order = o1 < -0.5 ? 'C-1' : o1 < SHRINKS1 ? 'C0' : o2 < SHRINKS2 ? 'C1' : 'C2';
   const by = verdict === 'C-1' || verdict === 'C0' ? fine1 : fine2;
   const line = by.indexOf(Math.max(...by));
-  return { steps, wall1, wall2, inside1, inside2, slope, curvature, jump1: rel(wall1[0]!, slope), jump2: rel(wall2[0]!, curvature), order1: exponent(wall1[0]!, wall1[2]!), order2: exponent(wall2[0]!, wall2[2]!), verdict, plot: linePlot(values, line) };
+  return {
+    steps,
+    wall1,
+    wall2,
+    inside1,
+    inside2,
+    slope,
+    curvature,
+    jump1: rel(wall1[0]!, slope),
+    jump2: rel(wall2[0]!, curvature),
+    order1: exponent(wall1[0]!, wall1[2]!),
+    order2: exponent(wall2[0]!, wall2[2]!),
+    verdict,
+    plot: linePlot(values, line),
+  };
 }
 
 export interface Isotropy {
@@ -302,7 +350,10 @@ const inRing = (r: number, n: number): boolean => r >= 3 && r <= n / 2;
 
 function directions(power: Float64Array, n: number): { shares: number[]; lean: number; angle: number; total: number } {
   const sectors = new Array<number>(8).fill(0);
-  let total = 0, xx = 0, yy = 0, xy = 0;
+  let total = 0,
+    xx = 0,
+    yy = 0,
+    xy = 0;
   forEachBin(n, (kx, ky, r, index) => {
     if (!inRing(r, n)) return;
     const p = power[index]!;
@@ -314,16 +365,18 @@ function directions(power: Float64Array, n: number): { shares: number[]; lean: n
     xy += (p * kx * ky) / (r * r);
   });
   const lean = Math.hypot(xx - yy, 2 * xy) / (xx + yy || 1);
-  const angle = (((0.5 * Math.atan2(2 * xy, xx - yy) * 180) / Math.PI) + 180) % 180;
+  const angle = ((0.5 * Math.atan2(2 * xy, xx - yy) * 180) / Math.PI + 180) % 180;
   return { shares: sectors.map((p) => p / (total || 1)), lean, angle, total };
 }
 
 /** The slices' power as shares of their own totals, averaged, with frequency 0 in the middle. */
 function meanSpectrum(spectra: Float64Array[], totals: number[], n: number): number[] {
   const out = new Array<number>(n * n).fill(0);
-  spectra.forEach((p, k) => forEachBin(n, (kx, ky, _r, index) => {
-    out[(ky + n / 2 - 1) * n + kx + n / 2 - 1]! += p[index]! / (totals[k]! || 1) / spectra.length;
-  }));
+  spectra.forEach((p, k) =>
+    forEachBin(n, (kx, ky, _r, index) => {
+      out[(ky + n / 2 - 1) * n + kx + n / 2 - 1]! += p[index]! / (totals[k]! || 1) / spectra.length;
+    }),
+  );
   return out.map((v) => Number(v.toPrecision(4)));
 }
 
@@ -336,12 +389,38 @@ export function isotropy(spectra: Float64Array[], n = SLICE): Isotropy {
   // A slice that leans off the axes is one direction (an axis-aligned one leans on them in its
   // slices); one that leans on an axis, with none off them, is the lattice's.
   const onAxis = (angle: number): boolean => Math.min(angle, Math.abs(angle - 90), 180 - angle) <= ON_AXIS;
-  const leaning = d.map((x, i) => ({ ...x, i })).filter((x) => x.lean >= ROUND).sort((a, b) => b.lean - a.lean);
+  const leaning = d
+    .map((x, i) => ({ ...x, i }))
+    .filter((x) => x.lean >= ROUND)
+    .sort((a, b) => b.lean - a.lean);
   const off = leaning.find((x) => !onAxis(x.angle));
-  const far = [0, 1, 2].reduce((b, i) => (Math.abs(Math.log(along[i]! * 8)) > Math.abs(Math.log(along[b]! * 8)) ? i : b), 0);
+  const far = [0, 1, 2].reduce(
+    (b, i) => (Math.abs(Math.log(along[i]! * 8)) > Math.abs(Math.log(along[b]! * 8)) ? i : b),
+    0,
+  );
   const verdict = off ? 'directional' : leaning.length ? 'axis-aligned' : 'isotropic';
-  const detail = off ? `${off.angle.toFixed(0)}° in ${PLANES[off.i]}` : leaning.length ? `${'xyz'[far]} ${along[far]! < 1 / 8 ? 'lacks' : 'holds'} power (${(along[far]! * 100).toFixed(0)}%, 12.5% round)` : '';
-  return { sectors, axes: sectors[0]! + sectors[4]!, along, anisotropy: d.map((x) => x.lean), angle: d.map((x) => x.angle), verdict, detail, plot: { n, power: meanSpectrum(spectra, d.map((x) => x.total), n) } };
+  const detail = off
+    ? `${off.angle.toFixed(0)}° in ${PLANES[off.i]}`
+    : leaning.length
+      ? `${'xyz'[far]} ${along[far]! < 1 / 8 ? 'lacks' : 'holds'} power (${(along[far]! * 100).toFixed(0)}%, 12.5% round)`
+      : '';
+  return {
+    sectors,
+    axes: sectors[0]! + sectors[4]!,
+    along,
+    anisotropy: d.map((x) => x.lean),
+    angle: d.map((x) => x.angle),
+    verdict,
+    detail,
+    plot: {
+      n,
+      power: meanSpectrum(
+        spectra,
+        d.map((x) => x.total),
+        n,
+      ),
+    },
+  };
 }
 
 export interface Band {
@@ -363,7 +442,8 @@ export function band(slice: ArrayLike<number>, noiseSlice: ArrayLike<number>, s:
   const power = powerSpectrum2D(Float64Array.from(slice), n);
   // Bins are cycles across the slice: twice the lattice frequency is 2 × BAND_CELLS.
   const cut = 2 * BAND_CELLS;
-  let high = 0, total = 0;
+  let high = 0,
+    total = 0;
   forEachBin(n, (_kx, _ky, r, index) => {
     if (r < 1) return;
     total += power[index]!;
@@ -371,7 +451,13 @@ export function band(slice: ArrayLike<number>, noiseSlice: ArrayLike<number>, s:
   });
   const a = analyse({ ...s }, SLOPE_N, SLOPE_EXTENT, [0, 0, 0], [], Float64Array.from(noiseSlice));
   const share = high / (total || 1);
-  return { slope: a.slope, theory: a.theory, high: share, verdict: share < HIGH_SHARE ? 'band-limited' : 'broadband', plot: { k: Array.from(a.k), power: Array.from(a.power, (p) => Number(p.toPrecision(4))), band: a.band } };
+  return {
+    slope: a.slope,
+    theory: a.theory,
+    high: share,
+    verdict: share < HIGH_SHARE ? 'band-limited' : 'broadband',
+    plot: { k: Array.from(a.k), power: Array.from(a.power, (p) => Number(p.toPrecision(4))), band: a.band },
+  };
 }
 
 export interface Lattice {
@@ -398,7 +484,8 @@ function histograms(series: ArrayLike<number>[], lo: number, hi: number): Histog
 }
 
 function extremes(series: ArrayLike<number>[]): [number, number] {
-  let lo = Infinity, hi = -Infinity;
+  let lo = Infinity,
+    hi = -Infinity;
   for (const v of series) for (let i = 0; i < v.length; i++) (lo = Math.min(lo, v[i]!)), (hi = Math.max(hi, v[i]!));
   return [lo, hi];
 }
@@ -413,10 +500,17 @@ function std(v: ArrayLike<number>): { mean: number; std: number } {
 }
 
 export function lattice(at: ArrayLike<number>, elsewhere: ArrayLike<number>): Lattice {
-  const a = std(at).std, b = std(elsewhere).std;
+  const a = std(at).std,
+    b = std(elsewhere).std;
   const ratio = a / (b || 1);
   const [lo, hi] = extremes([at, elsewhere]);
-  return { atLattice: a, elsewhere: b, ratio, verdict: ratio < 0.25 ? 'zero at the lattice' : ratio > 1.25 ? 'peaks at the lattice' : 'no lattice signature', plot: histograms([at, elsewhere], lo, hi) };
+  return {
+    atLattice: a,
+    elsewhere: b,
+    ratio,
+    verdict: ratio < 0.25 ? 'zero at the lattice' : ratio > 1.25 ? 'peaks at the lattice' : 'no lattice signature',
+    plot: histograms([at, elsewhere], lo, hi),
+  };
 }
 
 export interface Range {
@@ -432,9 +526,10 @@ export interface Range {
   plot: Histograms;
 }
 
-
 export function range(v: ArrayLike<number>, s: Settings): Range {
-  let min = Infinity, max = -Infinity, out = 0;
+  let min = Infinity,
+    max = -Infinity,
+    out = 0;
   const [lo, hi] = documentedRange(s);
   for (let i = 0; i < v.length; i++) {
     const x = v[i]!;
@@ -443,7 +538,16 @@ export function range(v: ArrayLike<number>, s: Settings): Range {
     if (x < lo || x > hi) out++;
   }
   const m = std(v);
-  return { min, max, mean: m.mean, std: m.std, documented: [lo, hi], outside: out / v.length, inside: out === 0, plot: histograms([v], Math.min(lo, min), Math.max(hi, max)) };
+  return {
+    min,
+    max,
+    mean: m.mean,
+    std: m.std,
+    documented: [lo, hi],
+    outside: out / v.length,
+    inside: out === 0,
+    plot: histograms([v], Math.min(lo, min), Math.max(hi, max)),
+  };
 }
 
 export interface Tiling {
@@ -458,10 +562,19 @@ export interface Tiling {
 /** A seam a user could see is far above float32's error on the shifted points (≤ 10⁻⁴). */
 const SEAM = 1e-3;
 
-export function tiling(v: ArrayLike<number>, from: number, shift: number, edges: ArrayLike<number> = [], along: ArrayLike<number> = []): Tiling {
+export function tiling(
+  v: ArrayLike<number>,
+  from: number,
+  shift: number,
+  edges: ArrayLike<number> = [],
+  along: ArrayLike<number> = [],
+): Tiling {
   let largest = 0;
-  for (let a = 1; a <= 3; a++) for (let i = 0; i < TILE_POINTS; i++) largest = Math.max(largest, Math.abs(v[from + a * TILE_POINTS + i]! - v[from + i]!));
-  const face = (k: number): number[] => Array.from({ length: edges.length / 2 }, (_, i) => edges[k * (edges.length / 2) + i]!);
+  for (let a = 1; a <= 3; a++)
+    for (let i = 0; i < TILE_POINTS; i++)
+      largest = Math.max(largest, Math.abs(v[from + a * TILE_POINTS + i]! - v[from + i]!));
+  const face = (k: number): number[] =>
+    Array.from({ length: edges.length / 2 }, (_, i) => edges[k * (edges.length / 2) + i]!);
   const y = Array.from({ length: edges.length / 2 }, (_, i) => along[3 * i + 1]!);
   return { period: shift, largest, verdict: largest <= SEAM ? 'tiles' : 'seams', plot: { y, a: face(0), b: face(1) } };
 }
@@ -478,7 +591,12 @@ export interface Measures {
 /** Every measure, from the values at the plan's points. */
 export function measure(s: Settings, p: Plan, v: Values): Measures {
   const slice = SLICE * SLICE;
-  const spectra = [0, 1, 2].map((k) => powerSpectrum2D(Float64Array.from({ length: slice }, (_, i) => v.slices[k * slice + i]!), SLICE));
+  const spectra = [0, 1, 2].map((k) =>
+    powerSpectrum2D(
+      Float64Array.from({ length: slice }, (_, i) => v.slices[k * slice + i]!),
+      SLICE,
+    ),
+  );
   return {
     range: range(v.range, s),
     continuity: continuity(v.lines),
@@ -497,7 +615,10 @@ export function basisSettings(s: Settings): Settings {
 /** A twin's values at the plan's points (src/noise): the basis's parts one octave, the noise's as set. */
 export function twinValues(s: Settings, p: Plan, offsets: Offsets = []): Values {
   const perm = permutationTable(s.seed ?? 0);
-  const at = (points: Float64Array, spec: Fbm, o: Offsets): Float64Array => Float64Array.from({ length: points.length / 3 }, (_, i) => fbm(points[3 * i]!, points[3 * i + 1]!, points[3 * i + 2]!, spec, o));
+  const at = (points: Float64Array, spec: Fbm, o: Offsets): Float64Array =>
+    Float64Array.from({ length: points.length / 3 }, (_, i) =>
+      fbm(points[3 * i]!, points[3 * i + 1]!, points[3 * i + 2]!, spec, o),
+    );
   const values = {} as Values;
   for (const part of BASIS_PARTS) values[part] = at(p[part], { ...basisSettings(s), perm }, []);
   for (const part of NOISE_PARTS) values[part] = at(p[part], { ...s, perm }, offsets);

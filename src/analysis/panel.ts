@@ -43,7 +43,12 @@ export class AnalysisPanel {
   private report: ReportView | null = null;
   private readonly spectrumParts: HTMLElement[];
 
-  constructor(private readonly store: ParamStore, readonly element: HTMLDetailsElement, private readonly timeNow: () => number = () => 0, private readonly sampler: GpuSampler | null = null) {
+  constructor(
+    private readonly store: ParamStore,
+    readonly element: HTMLDetailsElement,
+    private readonly timeNow: () => number = () => 0,
+    private readonly sampler: GpuSampler | null = null,
+  ) {
     this.spectrum = this.element.querySelector('.spectrum')!;
     this.hist = this.element.querySelector('.histogram')!;
     this.text = this.element.querySelector('.slope')!;
@@ -52,7 +57,11 @@ export class AnalysisPanel {
     this.spectrumParts = [this.spectrum, this.text, this.hist, this.stats];
     if (sampler) this.addViews();
 
-    const inputs = [...NOISE_PATHS, 'view.mode', ...SCHEMA.filter((s) => s.path.startsWith('explorer.')).map((s) => s.path)];
+    const inputs = [
+      ...NOISE_PATHS,
+      'view.mode',
+      ...SCHEMA.filter((s) => s.path.startsWith('explorer.')).map((s) => s.path),
+    ];
     this.stopListening = all(inputs.map((path) => store.on(path, () => this.request(true))));
     // Closed, it costs nothing (a phone starts so): it analyses again when opened.
     this.element.addEventListener('toggle', () => this.element.open && this.stale && this.request(true));
@@ -75,12 +84,15 @@ export class AnalysisPanel {
     views.append(button('Spectrum', false), button('Report', true));
     this.summary.after(views);
     // Collapsed, the report waits too: it measures what changed when the panel opens again.
-    this.element.addEventListener('toggle', () => this.report?.show(this.element.open && this.element.classList.contains('reporting')));
+    this.element.addEventListener('toggle', () =>
+      this.report?.show(this.element.open && this.element.classList.contains('reporting')),
+    );
   }
 
   /** The Report view, or the spectrum again. */
   async showReport(on: boolean): Promise<void> {
-    for (const b of this.element.querySelectorAll<HTMLButtonElement>('.views button')) b.setAttribute('aria-pressed', String(b.classList.contains('view-report') === on));
+    for (const b of this.element.querySelectorAll<HTMLButtonElement>('.views button'))
+      b.setAttribute('aria-pressed', String(b.classList.contains('view-report') === on));
     for (const el of this.spectrumParts) el.hidden = on;
     this.element.classList.toggle('reporting', on);
     this.showTitle();
@@ -124,7 +136,14 @@ export class AnalysisPanel {
     const source = p.explorer.source as Source;
     const noise = objectNoise(p, source, this.timeNow());
     const e = p.explorer;
-    return { spec: noise.settings, extent: e.width as number, origin: [e.x as number, e.y as number, e.z as number], offsets: noise.offsets, title: `Noise view (${source})`, noise };
+    return {
+      spec: noise.settings,
+      extent: e.width as number,
+      origin: [e.x as number, e.y as number, e.z as number],
+      offsets: noise.offsets,
+      title: `Noise view (${source})`,
+      noise,
+    };
   }
 
   /** Send the latest parameters; while a job runs, remember that newer ones wait. */
@@ -142,7 +161,14 @@ export class AnalysisPanel {
     this.busy = true;
     const spec = slice.spec;
     // Value noise (cubic above all) and Worley (27 cells) cost more per sample: a coarser slice keeps them quick.
-    const n = spec.basis === 'value' || spec.basis === 'worley' || spec.basis === 'gabor' || spec.basis === 'custom' || (spec.warp ?? 0) > 0 ? 128 : 256;
+    const n =
+      spec.basis === 'value' ||
+      spec.basis === 'worley' ||
+      spec.basis === 'gabor' ||
+      spec.basis === 'custom' ||
+      (spec.warp ?? 0) > 0
+        ? 128
+        : 256;
     const message: AnalysisRequest = { id: ++this.sent, n, ...slice };
     // No twin for the user's code: the GPU samples the slice here, the worker analyses it.
     if (noise.code !== null) {

@@ -1,7 +1,14 @@
 // The analysis's small plots on a 2D canvas, shared by the Spectrum view (./panel.ts) and the
 // report card's pictures (./report-pictures.ts).
 
-export const COLOURS = { curve: '#9fc2ff', theory: '#ffcc66', fitted: '#ff7a7a', band: 'rgba(120, 160, 255, 0.12)', label: 'rgba(223, 230, 243, 0.6)', wall: 'rgba(255, 255, 255, 0.45)' };
+export const COLOURS = {
+  curve: '#9fc2ff',
+  theory: '#ffcc66',
+  fitted: '#ff7a7a',
+  band: 'rgba(120, 160, 255, 0.12)',
+  label: 'rgba(223, 230, 243, 0.6)',
+  wall: 'rgba(255, 255, 255, 0.45)',
+};
 
 export interface SpectrumLines {
   /** Radial frequencies and the mean power at each, the octaves' band in the same units. */
@@ -16,13 +23,21 @@ export interface SpectrumLines {
  * The radial power spectrum, log–log, with the octaves' band shaded and the fitted and the
  * theory's slopes through the curve's mean over the band. Returns its x mapping (log10 k to px).
  */
-export function plotSpectrum(ctx: CanvasRenderingContext2D, w: number, h: number, a: SpectrumLines, labels = true): (logK: number) => number {
+export function plotSpectrum(
+  ctx: CanvasRenderingContext2D,
+  w: number,
+  h: number,
+  a: SpectrumLines,
+  labels = true,
+): (logK: number) => number {
   ctx.clearRect(0, 0, w, h);
   const lx = Array.from(a.k, Math.log10);
   const ly = Array.from(a.power, (p) => Math.log10(Math.max(p, 1e-30)));
-  const xMin = lx[0]!, xMax = lx[lx.length - 1]!;
+  const xMin = lx[0]!,
+    xMax = lx[lx.length - 1]!;
   const finite = ly.filter(Number.isFinite);
-  const yMax = Math.max(...finite), yMin = Math.max(Math.min(...finite), yMax - 12);
+  const yMax = Math.max(...finite),
+    yMin = Math.max(Math.min(...finite), yMax - 12);
   const pad = labels ? 6 : 3;
   const X = (x: number): number => pad + ((x - xMin) / (xMax - xMin || 1)) * (w - 2 * pad);
   const Y = (y: number): number => pad + ((yMax - y) / (yMax - yMin || 1)) * (h - 2 * pad);
@@ -61,7 +76,15 @@ export function polyline(ctx: CanvasRenderingContext2D, xs: readonly number[], y
 }
 
 /** Bars for `counts` across [x, x + w], the tallest `h` high, standing on y. */
-export function bars(ctx: CanvasRenderingContext2D, counts: readonly number[], x: number, y: number, w: number, h: number, peak = Math.max(...counts)): void {
+export function bars(
+  ctx: CanvasRenderingContext2D,
+  counts: readonly number[],
+  x: number,
+  y: number,
+  w: number,
+  h: number,
+  peak = Math.max(...counts),
+): void {
   const bw = w / counts.length;
   counts.forEach((c, i) => {
     const bh = (c / (peak || 1)) * h;

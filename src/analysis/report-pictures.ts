@@ -32,8 +32,17 @@ export function picture(measure: string, r: Report): HTMLCanvasElement | null {
 type Draw = (ctx: CanvasRenderingContext2D, w: number, h: number, r: Report) => string | null;
 
 /** Maps [lo, hi] onto [a, b]. */
-const scale = (lo: number, hi: number, a: number, b: number) => (v: number): number => a + ((v - lo) / (hi - lo || 1)) * (b - a);
-const label = (ctx: CanvasRenderingContext2D, text: string, x: number, y: number, colour: string = COLOURS.label): void => {
+const scale =
+  (lo: number, hi: number, a: number, b: number) =>
+  (v: number): number =>
+    a + ((v - lo) / (hi - lo || 1)) * (b - a);
+const label = (
+  ctx: CanvasRenderingContext2D,
+  text: string,
+  x: number,
+  y: number,
+  colour: string = COLOURS.label,
+): void => {
   ctx.fillStyle = colour;
   ctx.fillText(text, x, y);
 };
@@ -96,7 +105,8 @@ const DRAW: Record<string, Draw> = {
     const side = h;
     const image = ctx.createImageData(n, n);
     const logs = power.map((v) => Math.log10(Math.max(v, 1e-12)));
-    const top = Math.max(...logs), bottom = top - 4;
+    const top = Math.max(...logs),
+      bottom = top - 4;
     logs.forEach((v, i) => {
       const g = Math.round(255 * Math.min(1, Math.max(0, (v - bottom) / (top - bottom))));
       image.data.set([g * 0.62, g * 0.76, g, 255], 4 * i);

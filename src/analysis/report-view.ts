@@ -135,7 +135,11 @@ export class ReportView {
     const pictures = Object.fromEntries([...this.pictures].map(([m, c]) => [m, c.toDataURL('image/png')]));
     const text = markdown(this.shown, `${location.origin}${location.pathname}`, pictures);
     this.element.dataset.markdown = text;
-    navigator.clipboard?.writeText(text).catch(() => console.warn('[noise-lab] could not reach the clipboard; noiseLab.report(source) returns the same report'));
+    navigator.clipboard
+      ?.writeText(text)
+      .catch(() =>
+        console.warn('[noise-lab] could not reach the clipboard; noiseLab.report(source) returns the same report'),
+      );
   }
 
   dispose(): void {

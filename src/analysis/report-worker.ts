@@ -22,7 +22,18 @@ let last: { key: string; measures: Measures } | null = null;
 self.onmessage = (e: MessageEvent<ReportRequest>) => {
   const { id, settings, tile, offsets, values } = e.data;
   try {
-    const key = JSON.stringify([settings.octaves, settings.persistence, settings.lacunarity, settings.frequency, settings.fractal, settings.warp, settings.seed, settings.period, tile, offsets]);
+    const key = JSON.stringify([
+      settings.octaves,
+      settings.persistence,
+      settings.lacunarity,
+      settings.frequency,
+      settings.fractal,
+      settings.warp,
+      settings.seed,
+      settings.period,
+      tile,
+      offsets,
+    ]);
     if (last?.key !== key) {
       const perlin: Settings = { ...settings, basis: 'perlin' };
       const p = plan(perlin, tile);

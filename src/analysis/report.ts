@@ -6,7 +6,16 @@
 import type { GpuSampler } from '../gpu/sampler';
 import { objectNoise, type ObjectNoise, type Source } from '../scene/object-noise';
 import type { Params } from '../panel/params';
-import { BASIS_PARTS, NOISE_PARTS, basisSettings, plan, type Measures, type Part, type Plan, type Settings } from './measures';
+import {
+  BASIS_PARTS,
+  NOISE_PARTS,
+  basisSettings,
+  plan,
+  type Measures,
+  type Part,
+  type Plan,
+  type Settings,
+} from './measures';
 import type { ReportRequest, ReportResult } from './report-worker';
 
 export interface Cost {
@@ -98,13 +107,20 @@ function nextPiece(n: number, ms: number): number {
 type Piece = <T>(work: () => T) => Promise<[T, number]>;
 
 /** The parts' points, a piece at a time once the GPU has drained (between()), their values split again. */
-async function sampleParts<P extends Part>(sampler: GpuSampler, piece: Piece, noise: ObjectNoise, p: Plan, parts: readonly P[]): Promise<{ values: Record<P, Float32Array>; msPerPoint: number }> {
+async function sampleParts<P extends Part>(
+  sampler: GpuSampler,
+  piece: Piece,
+  noise: ObjectNoise,
+  p: Plan,
+  parts: readonly P[],
+): Promise<{ values: Record<P, Float32Array>; msPerPoint: number }> {
   const total = parts.reduce((n, part) => n + p[part].length, 0);
   const points = new Float32Array(total);
   for (let o = 0, k = 0; k < parts.length; o += p[parts[k]!].length, k++) points.set(p[parts[k]!], o);
   const all = new Float32Array(total / 3);
   // The largest piece's rate (its fixed costs the least): what sizes the cost's runs.
-  let msPerPoint = 0, largest = 0;
+  let msPerPoint = 0,
+    largest = 0;
   for (let i = 0, chunk = FIRST_PIECE; i < all.length; ) {
     const n = Math.min(chunk, all.length - i);
     const [values, ms] = await piece(() => sampler.sampleNoise(noise, points.subarray(3 * i, 3 * (i + n))));
@@ -129,10 +145,18 @@ async function sampleParts<P extends Part>(sampler: GpuSampler, piece: Piece, no
  * at 1 and 2, 3 or 4 evaluations a point, so that Gabor holds the page as little as it can. A
  * round's count at a time, each once the GPU has drained (between()), so the page runs between
  * them and no frame is in a run. Improved Noise itself is timed once: its ratio is 1. */
-async function nsPerSample(sampler: GpuSampler, piece: Piece, noises: readonly ObjectNoise[], msPerPoint: number): Promise<Cost> {
+async function nsPerSample(
+  sampler: GpuSampler,
+  piece: Piece,
+  noises: readonly ObjectNoise[],
+  msPerPoint: number,
+): Promise<Cost> {
   const [lo, most] = COST_REPEATS;
   const [fewest, points] = COST_POINTS;
-  const count = Math.min(points, Math.max(fewest, 2 ** Math.round(Math.log2(RUN_MS / (most * Math.max(msPerPoint, 1e-6))))));
+  const count = Math.min(
+    points,
+    Math.max(fewest, 2 ** Math.round(Math.log2(RUN_MS / (most * Math.max(msPerPoint, 1e-6))))),
+  );
   const runs = [
     { count, repeats: [lo, Math.min(most, Math.max(lo + 1, Math.floor(RUN_MS / (count * msPerPoint))))] as const },
     // Improved Noise: the most points, at the bench's counts.
@@ -152,18 +176,24 @@ async function nsPerSample(sampler: GpuSampler, piece: Piece, noises: readonly O
       });
     }
   }
-  const [ns, reference = ns] = fastest.map(([a, b], i) => ((b! - a!) / ((runs[i]!.repeats[1] - lo) * runs[i]!.count)) * 1e6) as [number, number?];
+  const [ns, reference = ns] = fastest.map(
+    ([a, b], i) => ((b! - a!) / ((runs[i]!.repeats[1] - lo) * runs[i]!.count)) * 1e6,
+  ) as [number, number?];
   return { nsPerSample: ns, reference, ratio: ns / reference, points: runs[0]!.count, repeats: runs[0]!.repeats };
 }
 
 /** The basis and fractal in words (the period where the noise tiles: the cloud's lattice always wraps). */
 export function describe(s: Settings, code: string | null, tile: boolean): string {
   const basis =
-    s.basis === 'value' ? `value (${s.interpolation ?? 'quintic'})`
-    : s.basis === 'worley' ? `worley ${s.worleyReturn ?? 'f1'} ${s.distance ?? 'euclidean'}, jitter ${s.jitter ?? 1}`
-    : s.basis === 'gabor' ? `gabor ${s.isotropic ? 'isotropic' : `anisotropic ${(((s.orientation ?? 0) * 180) / Math.PI).toFixed(0)}°`}, F0 ${s.gaborFrequency ?? 2}`
-    : s.basis === 'custom' ? `custom (${code === null ? 'no code' : `${code.split('\n').length} lines`})`
-    : s.basis ?? 'perlin';
+    s.basis === 'value'
+      ? `value (${s.interpolation ?? 'quintic'})`
+      : s.basis === 'worley'
+        ? `worley ${s.worleyReturn ?? 'f1'} ${s.distance ?? 'euclidean'}, jitter ${s.jitter ?? 1}`
+        : s.basis === 'gabor'
+          ? `gabor ${s.isotropic ? 'isotropic' : `anisotropic ${(((s.orientation ?? 0) * 180) / Math.PI).toFixed(0)}°`}, F0 ${s.gaborFrequency ?? 2}`
+          : s.basis === 'custom'
+            ? `custom (${code === null ? 'no code' : `${code.split('\n').length} lines`})`
+            : (s.basis ?? 'perlin');
   const fractal = `${s.fractal ?? 'fbm'}, ${s.octaves} octave${s.octaves === 1 ? '' : 's'}${s.warp ? `, warp ${s.warp}` : ''}${tile && s.period ? `, period ${s.period}` : ''}`;
   return `${basis}; ${fractal}`;
 }
@@ -180,7 +210,9 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   const basis: ObjectNoise = { ...noise, settings: basisSettings(settings), offsets: [] };
   // Improved Noise under the same fractal, timed beside the noise: unless the noise is it.
   const improved = (settings.basis ?? 'perlin') === 'perlin' && noise.code === null;
-  const noises = improved ? [noise] : [noise, { ...noise, settings: { ...settings, basis: 'perlin' as const }, code: null }];
+  const noises = improved
+    ? [noise]
+    : [noise, { ...noise, settings: { ...settings, basis: 'perlin' as const }, code: null }];
   // The programs first, compiled while the page runs; then the GPU's part, a piece at a time
   // once it has drained (between()): no frame waits in a readback or a timing, and the page runs
   // between the pieces.
@@ -205,15 +237,37 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   const request: ReportRequest = { id, settings, tile: noise.tile, offsets: noise.offsets, values };
   const result = await new Promise<ReportResult>((resolve, reject) => {
     waiting.set(id, { resolve, reject });
-    w.postMessage(request, Object.values(values).map((v) => v.buffer));
+    w.postMessage(
+      request,
+      Object.values(values).map((v) => v.buffer),
+    );
   });
-  const partial = { ...result.measures, source, noise: describe(settings, noise.code, noise.tile), settings, cost, reference: result.reference };
+  const partial = {
+    ...result.measures,
+    source,
+    noise: describe(settings, noise.code, noise.tile),
+    settings,
+    cost,
+    reference: result.reference,
+  };
   const end = performance.now();
-  return { ...partial, rows: rows(partial), ms: end - start, phases: { compile: compiled - start, sample: sampled - compiled, cost: timed - sampled, measure: end - timed, longest } };
+  return {
+    ...partial,
+    rows: rows(partial),
+    ms: end - start,
+    phases: {
+      compile: compiled - start,
+      sample: sampled - compiled,
+      cost: timed - sampled,
+      measure: end - timed,
+      longest,
+    },
+  };
 }
 
 /** A figure as the table writes it, with a true minus sign. */
-export const fmt = (v: number, digits = 2): string => (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');
+export const fmt = (v: number, digits = 2): string =>
+  (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');
 const pct = (v: number): string => `${(100 * v).toFixed(v < 0.01 ? 2 : 1)}%`;
 const ORDER = ['C-1', 'C0', 'C1', 'C2'];
 const order = (o: string): string => (o === 'C-1' ? 'discontinuous' : o);
@@ -221,7 +275,11 @@ const order = (o: string): string => (o === 'C-1' ? 'discontinuous' : o);
 /** The table: one row a measure, each against Improved Noise's own verdict. */
 export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
   const ref = r.reference;
-  const c = r.continuity, i = r.isotropy, b = r.band, l = r.lattice, g = r.range;
+  const c = r.continuity,
+    i = r.isotropy,
+    b = r.band,
+    l = r.lattice,
+    g = r.range;
   const out: Row[] = [
     {
       measure: 'Range',
@@ -272,7 +330,9 @@ export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
   const t = r.tiling;
   out.push({
     measure: 'Tiling',
-    figure: t ? `largest difference ${t.largest.toExponential(1)} across the period (${fmt(t.period)} units)` : 'no Period set',
+    figure: t
+      ? `largest difference ${t.largest.toExponential(1)} across the period (${fmt(t.period)} units)`
+      : 'no Period set',
     verdict: t ? t.verdict : '—',
     reference: ref.tiling ? ref.tiling.verdict : '—',
     meets: t ? t.verdict === 'tiles' : null,
@@ -284,7 +344,9 @@ export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
   const timed = r.cost.nsPerSample > 0 && r.cost.reference > 0;
   out.push({
     measure: 'Cost',
-    figure: timed ? `${r.cost.nsPerSample.toFixed(0)} ns a sample on this GPU` : `not measured: ${r.cost.repeats[1]} evaluations a point ran no slower than ${r.cost.repeats[0]}`,
+    figure: timed
+      ? `${r.cost.nsPerSample.toFixed(0)} ns a sample on this GPU`
+      : `not measured: ${r.cost.repeats[1]} evaluations a point ran no slower than ${r.cost.repeats[0]}`,
     verdict: timed ? `${fmt(r.cost.ratio)} × Improved Noise` : 'not measured',
     reference: r.cost.reference > 0 ? `${r.cost.reference.toFixed(0)} ns` : 'not measured',
     meets: timed ? r.cost.ratio <= 1.5 : null,
@@ -300,7 +362,11 @@ export const mark = (r: Row): string => (r.meets === null ? '' : r.meets ? '✓ 
 
 /** The table as Markdown, with the lecture's steps as links relative to the app's address, and
  * each row's picture where `pictures` has one (an image URL by measure: the view's data URIs). */
-export function markdown(r: Pick<Report, 'rows' | 'noise' | 'source'>, base = '', pictures: Readonly<Record<string, string>> = {}): string {
+export function markdown(
+  r: Pick<Report, 'rows' | 'noise' | 'source'>,
+  base = '',
+  pictures: Readonly<Record<string, string>> = {},
+): string {
   const link = (step: string | null): string => (step ? `[${step}](${base}?step=${encodeURIComponent(step)})` : '—');
   const art = (measure: string): string => (pictures[measure] ? `![${measure}](${pictures[measure]})` : '—');
   return [
@@ -308,6 +374,9 @@ export function markdown(r: Pick<Report, 'rows' | 'noise' | 'source'>, base = ''
     '',
     '| Measure | Figure | Verdict | Improved Noise | Why it matters | Step | Picture |',
     '| --- | --- | --- | --- | --- | --- | --- |',
-    ...r.rows.map((x) => `| ${x.measure} | ${cell(x.figure)} | ${mark(x)}${cell(x.verdict)} | ${cell(x.reference)} | ${cell(x.why)} | ${link(x.step)} | ${art(x.measure)} |`),
+    ...r.rows.map(
+      (x) =>
+        `| ${x.measure} | ${cell(x.figure)} | ${mark(x)}${cell(x.verdict)} | ${cell(x.reference)} | ${cell(x.why)} | ${link(x.step)} | ${art(x.measure)} |`,
+    ),
   ].join('\n');
 }

@@ -15,7 +15,13 @@ export interface Analysis {
 }
 
 /** fbm on the plane z = origin z over origin + [-extent/2, extent/2]^2, n x n samples. */
-export function sampleSlice(s: Fbm, n: number, extent: number, origin: readonly [number, number, number] = [0, 0, 0], offsets: Offsets = []): Float64Array {
+export function sampleSlice(
+  s: Fbm,
+  n: number,
+  extent: number,
+  origin: readonly [number, number, number] = [0, 0, 0],
+  offsets: Offsets = [],
+): Float64Array {
   const out = new Float64Array(n * n);
   for (let j = 0; j < n; j++) {
     const y = origin[1] + (j / n - 0.5) * extent;
@@ -72,7 +78,8 @@ export function forEachBin(n: number, fn: (kx: number, ky: number, r: number, in
 /** Mean power over rings of integer radius 1 .. n/2 (not the sum: a 2D density). */
 export function radialAverage(power: Float64Array, n: number): { k: Float64Array; power: Float64Array } {
   const half = n / 2;
-  const sum = new Float64Array(half + 1), count = new Float64Array(half + 1);
+  const sum = new Float64Array(half + 1),
+    count = new Float64Array(half + 1);
   forEachBin(n, (_kx, _ky, radius, index) => {
     const r = Math.round(radius);
     if (r >= 1 && r <= half) {
@@ -80,7 +87,8 @@ export function radialAverage(power: Float64Array, n: number): { k: Float64Array
       count[r]!++;
     }
   });
-  const k = new Float64Array(half), p = new Float64Array(half);
+  const k = new Float64Array(half),
+    p = new Float64Array(half);
   for (let r = 1; r <= half; r++) {
     k[r - 1] = r;
     p[r - 1] = sum[r]! / Math.max(1, count[r]!);
@@ -90,11 +98,20 @@ export function radialAverage(power: Float64Array, n: number): { k: Float64Array
 
 /** Least-squares slope of log P against log k over kMin <= k <= kMax. */
 export function fitSlope(k: Float64Array, power: Float64Array, kMin: number, kMax: number): number {
-  let n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  let n = 0,
+    sx = 0,
+    sy = 0,
+    sxx = 0,
+    sxy = 0;
   for (let i = 0; i < k.length; i++) {
     if (k[i]! < kMin || k[i]! > kMax || !(power[i]! > 0)) continue;
-    const x = Math.log(k[i]!), y = Math.log(power[i]!);
-    n++; sx += x; sy += y; sxx += x * x; sxy += x * y;
+    const x = Math.log(k[i]!),
+      y = Math.log(power[i]!);
+    n++;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
   }
   return n < 2 ? NaN : (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
@@ -117,12 +134,15 @@ export function octaveBand(s: Fbm, extent: number, n: number): [number, number] 
 export function binCounts(data: ArrayLike<number>, lo: number, hi: number, bins: number): number[] {
   const counts = new Array<number>(bins).fill(0);
   const width = hi - lo || 1;
-  for (let i = 0; i < data.length; i++) counts[Math.min(bins - 1, Math.max(0, Math.floor(((data[i]! - lo) / width) * bins)))]!++;
+  for (let i = 0; i < data.length; i++)
+    counts[Math.min(bins - 1, Math.max(0, Math.floor(((data[i]! - lo) / width) * bins)))]!++;
   return counts;
 }
 
 export function histogram(data: Float64Array, bins: number): Analysis['histogram'] {
-  let min = Infinity, max = -Infinity, mean = 0;
+  let min = Infinity,
+    max = -Infinity,
+    mean = 0;
   for (const v of data) {
     if (v < min) min = v;
     if (v > max) max = v;
@@ -133,9 +153,23 @@ export function histogram(data: Float64Array, bins: number): Analysis['histogram
 }
 
 /** The slice's spectrum and histogram; `samples` are its values where they come from elsewhere (the GPU). */
-export function analyse(s: Fbm, n: number, extent: number, origin?: readonly [number, number, number], offsets?: Offsets, samples?: Float64Array): Analysis {
+export function analyse(
+  s: Fbm,
+  n: number,
+  extent: number,
+  origin?: readonly [number, number, number],
+  offsets?: Offsets,
+  samples?: Float64Array,
+): Analysis {
   const slice = samples ?? sampleSlice(s, n, extent, origin, offsets);
   const { k, power } = radialAverage(powerSpectrum2D(slice, n), n);
   const band = octaveBand(s, extent, n);
-  return { k, power, band, slope: fitSlope(k, power, band[0], band[1]), theory: theorySlope(s.persistence, s.lacunarity), histogram: histogram(slice, 32) };
+  return {
+    k,
+    power,
+    band,
+    slope: fitSlope(k, power, band[0], band[1]),
+    theory: theorySlope(s.persistence, s.lacunarity),
+    histogram: histogram(slice, 32),
+  };
 }

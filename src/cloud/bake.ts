@@ -58,10 +58,24 @@ export class NoiseBake {
   private dirty = true;
   private readonly camera = new THREE.Camera();
 
-  constructor(private lattice: { period: number; size: number }, uniforms: Record<string, THREE.IUniform>, defines: Record<string, unknown>) {
+  constructor(
+    private lattice: { period: number; size: number },
+    uniforms: Record<string, THREE.IUniform>,
+    defines: Record<string, unknown>,
+  ) {
     const slice = { uSlice: { value: 0 } };
-    this.basisPass = fullscreen('cloud-bake', shaders.cloud.bake, { ...uniforms, ...slice, uTexelsPerCell: { value: 1 } }, { ...defines });
-    this.erosionPass = fullscreen('cloud-bake-erosion', shaders.cloud.bake, { ...uniforms, ...slice, uTexelsPerCell: { value: EROSION_SIZE / EROSION_PERIOD } }, { ...defines, BAKE_EROSION: '' });
+    this.basisPass = fullscreen(
+      'cloud-bake',
+      shaders.cloud.bake,
+      { ...uniforms, ...slice, uTexelsPerCell: { value: 1 } },
+      { ...defines },
+    );
+    this.erosionPass = fullscreen(
+      'cloud-bake-erosion',
+      shaders.cloud.bake,
+      { ...uniforms, ...slice, uTexelsPerCell: { value: EROSION_SIZE / EROSION_PERIOD } },
+      { ...defines, BAKE_EROSION: '' },
+    );
     this.passes = [this.basisPass, this.erosionPass];
     this.setLattice(lattice);
   }
@@ -114,7 +128,13 @@ export class NoiseBake {
     return true;
   }
 
-  private drawSlices(renderer: THREE.WebGLRenderer, pass: Pass, target: THREE.WebGL3DRenderTarget, from: number, to: number): void {
+  private drawSlices(
+    renderer: THREE.WebGLRenderer,
+    pass: Pass,
+    target: THREE.WebGL3DRenderTarget,
+    from: number,
+    to: number,
+  ): void {
     const slice = pass.material.uniforms.uSlice!;
     for (let z = from; z < to; z++) {
       slice.value = z;

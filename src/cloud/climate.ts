@@ -21,11 +21,14 @@ export function climateProfile(latitude: number): number {
 }
 
 /** The profile every CLIMATE_STEP degrees from 0 to 90: density.glsl interpolates between them. */
-export const CLIMATE_TABLE: readonly number[] = Array.from({ length: 90 / CLIMATE_STEP + 1 }, (_, i) => climateProfile(i * CLIMATE_STEP));
+export const CLIMATE_TABLE: readonly number[] = Array.from({ length: 90 / CLIMATE_STEP + 1 }, (_, i) =>
+  climateProfile(i * CLIMATE_STEP),
+);
 
 /** The layer's coverage at a latitude, as the march takes it: the control's, banded by `bands` (0–1). */
 export function bandedCoverage(coverage: number, bands: number, latitude: number): number {
-  const x = Math.min(Math.abs(latitude), 90) / CLIMATE_STEP, i = Math.min(Math.floor(x), CLIMATE_TABLE.length - 2);
+  const x = Math.min(Math.abs(latitude), 90) / CLIMATE_STEP,
+    i = Math.min(Math.floor(x), CLIMATE_TABLE.length - 2);
   const profile = CLIMATE_TABLE[i]! + (CLIMATE_TABLE[i + 1]! - CLIMATE_TABLE[i]!) * (x - i);
   return Math.min(coverage * (1 + (profile - 1) * bands), 1);
 }

@@ -25,7 +25,17 @@ export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from './lattice';
 export { CYCLES, strideOf, type Cycle } from './temporal';
 
 /** The cloud parameters its baked noise depends on; the fractal's are applied when it is read. */
-const BAKE_INPUTS = ['basis', 'interpolation', 'seed', 'period', 'worleyReturn', 'distance', 'jitter', 'code', ...GABOR_CONTROLS].map((k) => `cloud.${k}`);
+const BAKE_INPUTS = [
+  'basis',
+  'interpolation',
+  'seed',
+  'period',
+  'worleyReturn',
+  'distance',
+  'jitter',
+  'code',
+  ...GABOR_CONTROLS,
+].map((k) => `cloud.${k}`);
 const MAX_OCTAVES = 10;
 /** The cloud's fractal is mapped to [0, 1] as 0.5 ± this many standard deviations of its own. */
 const NOISE_SIGMAS = 2.2;
@@ -46,7 +56,8 @@ export function layerShell(p: Params): { base: number; top: number } {
 export const VOLUME_INPUTS: readonly string[] = ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.enabled'];
 
 /** Where the cloud is: its box beside the planet, or the layer's shell about the planet's centre. */
-export type CloudVolume = { shape: 'box'; center: THREE.Vector3; halfSize: THREE.Vector3 } | { shape: 'layer'; base: number; top: number };
+export type CloudVolume =
+  { shape: 'box'; center: THREE.Vector3; halfSize: THREE.Vector3 } | { shape: 'layer'; base: number; top: number };
 
 export interface CloudInputs {
   uSunDirection: { value: THREE.Vector3 };
@@ -98,7 +109,12 @@ export class Cloud {
   private changed = true;
   private previousTime = NaN;
 
-  constructor(private readonly store: ParamStore, inputs: CloudInputs, private readonly box: { center: THREE.Vector3; halfSize: THREE.Vector3 }, floatTargets: boolean) {
+  constructor(
+    private readonly store: ParamStore,
+    inputs: CloudInputs,
+    private readonly box: { center: THREE.Vector3; halfSize: THREE.Vector3 },
+    floatTargets: boolean,
+  ) {
     const { center, halfSize } = box;
     this.canReuse = floatTargets;
     this.controls = store.params.cloud;
@@ -109,7 +125,18 @@ export class Cloud {
     const gabor = gaborUniforms(store, 'cloud');
     const controls: Record<string, THREE.IUniform> = { ...store.uniforms('cloud'), ...gabor.uniforms };
     const defines = { ...store.defines('cloud'), EROSION_PERIOD };
-    this.bake = new NoiseBake(lattice, { ...this.perm.uniforms, ...gabor.uniforms, uSeed: controls.uSeed!, uJitter: controls.uJitter!, uGaborFrequency: controls.uGaborFrequency!, uGaborBandwidth: controls.uGaborBandwidth! }, defines);
+    this.bake = new NoiseBake(
+      lattice,
+      {
+        ...this.perm.uniforms,
+        ...gabor.uniforms,
+        uSeed: controls.uSeed!,
+        uJitter: controls.uJitter!,
+        uGaborFrequency: controls.uGaborFrequency!,
+        uGaborBandwidth: controls.uGaborBandwidth!,
+      },
+      defines,
+    );
     const noise = {
       ...controls,
       ...this.perm.uniforms,
@@ -127,9 +154,21 @@ export class Cloud {
     };
 
     const type = floatTargets ? THREE.HalfFloatType : THREE.UnsignedByteType;
-    const options = { type, depthBuffer: false, generateMipmaps: false, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter };
+    const options = {
+      type,
+      depthBuffer: false,
+      generateMipmaps: false,
+      minFilter: THREE.LinearFilter,
+      magFilter: THREE.LinearFilter,
+    };
     this.marchTarget = new THREE.WebGLRenderTarget(1, 1, { ...options, count: 2 });
-    this.resolve = new TemporalResolve(this.marchTarget, resolution, inputs.uInverseViewProjection, options, floatTargets);
+    this.resolve = new TemporalResolve(
+      this.marchTarget,
+      resolution,
+      inputs.uInverseViewProjection,
+      options,
+      floatTargets,
+    );
 
     this.uniforms = {
       ...noise,
@@ -155,9 +194,11 @@ export class Cloud {
 
     for (const m of this.materials(true)) listening.push(store.bindDefines('cloud', m), followCode(store, 'cloud', m));
     for (const path of BAKE_INPUTS) listening.push(store.on(path, () => this.bake.invalidate()));
-    for (const key of NOISE_INPUTS) listening.push(store.on(`cloud.${key}`, () => (this.standardise(), this.measureOctaves())));
+    for (const key of NOISE_INPUTS)
+      listening.push(store.on(`cloud.${key}`, () => (this.standardise(), this.measureOctaves())));
     this.standardise();
-    for (const path of ['cloud.noiseSource', 'cloud.basis', 'cloud.period']) listening.push(store.on(path, () => this.chooseNoise()));
+    for (const path of ['cloud.noiseSource', 'cloud.basis', 'cloud.period'])
+      listening.push(store.on(path, () => this.chooseNoise()));
 
     this.mesh.visible = this.controls.enabled as boolean;
     this.chooseNoise();
@@ -226,10 +267,16 @@ export class Cloud {
     const still = !this.changed && this.previousTime === this.time && this.previousTurn === turn;
     // The layer turns with the planet and its flow: its history is where that turn since the last
     // frame put it.
-    if (this.controls.shape === 'layer' && Number.isFinite(this.previousTurn)) this.rotation.makeRotationY(this.previousTurn - turn);
+    if (this.controls.shape === 'layer' && Number.isFinite(this.previousTurn))
+      this.rotation.makeRotationY(this.previousTurn - turn);
     else this.rotation.identity();
     this.resolve.rotation.value.setFromMatrix4(this.rotation);
-    this.output.value = this.resolve.resolve(renderer, camera, still, (this.time - this.previousTime) / CLOUD_TIME_SCALE);
+    this.output.value = this.resolve.resolve(
+      renderer,
+      camera,
+      still,
+      (this.time - this.previousTime) / CLOUD_TIME_SCALE,
+    );
     this.previousTime = this.time;
     this.previousTurn = turn;
     this.changed = false;
@@ -249,7 +296,8 @@ export class Cloud {
     } else {
       const half = new Uint16Array(width * height * 4);
       renderer.readRenderTargetPixels(this.marchTarget, 0, 0, width, height, half);
-      for (let i = 0; i < half.length; i++) data[i] = Math.round(Math.min(1, Math.max(0, THREE.DataUtils.fromHalfFloat(half[i]!))) * 255);
+      for (let i = 0; i < half.length; i++)
+        data[i] = Math.round(Math.min(1, Math.max(0, THREE.DataUtils.fromHalfFloat(half[i]!))) * 255);
     }
     return { width, height, data };
   }
@@ -267,7 +315,9 @@ export class Cloud {
     if (this.controls.basis === 'gabor') return true;
     // The user's noise is baked only where they say it repeats.
     if (this.controls.basis === 'custom' && tilePeriod(this.controls) === 0) return false;
-    return this.controls.noiseSource === 'baked' && !this.computed && PERIODIC_BASES.includes(this.controls.basis as string);
+    return (
+      this.controls.noiseSource === 'baked' && !this.computed && PERIODIC_BASES.includes(this.controls.basis as string)
+    );
   }
 
   /** The noise's time (in noise units) and its loop (0: none): each octave's offset follows. */
@@ -340,7 +390,10 @@ export class Cloud {
   private standardise(): void {
     const settings = fbmOf(this.controls);
     const noise = objectNoise(this.store.params, 'cloud');
-    const { mean, std } = noise.code !== null ? fbmStats(gpuNoise({ ...noise, offsets: [] }), 512, settings.frequency) : fbmStats(settings, settings.basis === 'gabor' ? 128 : 512);
+    const { mean, std } =
+      noise.code !== null
+        ? fbmStats(gpuNoise({ ...noise, offsets: [] }), 512, settings.frequency)
+        : fbmStats(settings, settings.basis === 'gabor' ? 128 : 512);
     this.uniforms.uNoiseMean.value = mean;
     this.uniforms.uNoiseSpread.value = Math.max(1e-3, NOISE_SIGMAS * std);
   }

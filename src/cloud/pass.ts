@@ -4,7 +4,12 @@ import { shaders } from '../shaders';
 export type Pass = THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
 
 /** A pass: one fullscreen triangle pair with its material. */
-export function fullscreen(name: string, fragmentShader: string, uniforms: Record<string, THREE.IUniform>, defines: Record<string, unknown> = {}): Pass {
+export function fullscreen(
+  name: string,
+  fragmentShader: string,
+  uniforms: Record<string, THREE.IUniform>,
+  defines: Record<string, unknown> = {},
+): Pass {
   const mesh = new THREE.Mesh(
     new THREE.PlaneGeometry(2, 2),
     new THREE.ShaderMaterial({

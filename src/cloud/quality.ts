@@ -74,7 +74,8 @@ export const LADDER: readonly Step[] = [
  */
 export function ladderFor(quality: Quality, cycle: CycleChoice): readonly Step[] | null {
   if (quality === 'auto' && cycle === 'auto') return LADDER;
-  if (quality === 'auto') return [...new Set(LADDER.map((s) => s.level))].map((level) => ({ level, cycle: Number(cycle) as Cycle }));
+  if (quality === 'auto')
+    return [...new Set(LADDER.map((s) => s.level))].map((level) => ({ level, cycle: Number(cycle) as Cycle }));
   if (cycle === 'auto' && !LEVELS[quality].plain) return CYCLES.map((c) => ({ level: quality, cycle: c }));
   return null;
 }
@@ -105,7 +106,8 @@ export interface FrameSample {
 }
 
 const median = (xs: readonly number[]): number => [...xs].sort((a, b) => a - b)[xs.length >> 1]!;
-const gpuTimes = (window: readonly FrameSample[]): number[] => window.map((f) => f.gpuMs).filter((ms): ms is number => typeof ms === 'number' && Number.isFinite(ms));
+const gpuTimes = (window: readonly FrameSample[]): number[] =>
+  window.map((f) => f.gpuMs).filter((ms): ms is number => typeof ms === 'number' && Number.isFinite(ms));
 
 /**
  * Judges each frame by the work it costs, not by how often the display asks for one: a 30 Hz
@@ -130,7 +132,12 @@ export class AutoQuality {
    * `software`: a software renderer, which is never given Ultra. `ladder`: the steps it moves
    * between (LADDER; a level chosen with the cycle on Auto: that level's steps).
    */
-  constructor(start: Step = { level: 'high', cycle: 16 }, readonly budgetMs = BUDGET_MS, private readonly software = false, readonly ladder: readonly Step[] = LADDER) {
+  constructor(
+    start: Step = { level: 'high', cycle: 16 },
+    readonly budgetMs = BUDGET_MS,
+    private readonly software = false,
+    readonly ladder: readonly Step[] = LADDER,
+  ) {
     this.step = 0;
     this.hold(start);
   }
@@ -175,7 +182,12 @@ export class AutoQuality {
       return this.change(i - 1, now);
     }
     this.probing = false;
-    if (verdict === 'headroom' && i < this.ladder.length - 1 && now - this.lastChange > this.cooldownMs && this.mayClimb(this.ladder[i]!, this.ladder[i + 1]!, window)) {
+    if (
+      verdict === 'headroom' &&
+      i < this.ladder.length - 1 &&
+      now - this.lastChange > this.cooldownMs &&
+      this.mayClimb(this.ladder[i]!, this.ladder[i + 1]!, window)
+    ) {
       this.probing = true;
       return this.change(i + 1, now);
     }

@@ -12,7 +12,8 @@ const SHADOW_STEPS = 24;
 const LAYER_SHADOW_SIZE = 64;
 const LAYER_SHADOW_STEPS = 12;
 
-const X_AXIS = new THREE.Vector3(1, 0, 0), Y_AXIS = new THREE.Vector3(0, 1, 0);
+const X_AXIS = new THREE.Vector3(1, 0, 0),
+  Y_AXIS = new THREE.Vector3(0, 1, 0);
 
 export class ShadowMap {
   /** What the planet's material reads. */
@@ -22,10 +23,27 @@ export class ShadowMap {
   private readonly camera = new THREE.Camera();
 
   /** `noise`: the density's uniforms; no target without float colour targets (then no shadow). */
-  constructor(noise: Record<string, THREE.IUniform>, private readonly sun: { value: THREE.Vector3 }, center: THREE.Vector3, halfSize: THREE.Vector3, defines: Record<string, unknown>, options: THREE.RenderTargetOptions | null) {
+  constructor(
+    noise: Record<string, THREE.IUniform>,
+    private readonly sun: { value: THREE.Vector3 },
+    center: THREE.Vector3,
+    halfSize: THREE.Vector3,
+    defines: Record<string, unknown>,
+    options: THREE.RenderTargetOptions | null,
+  ) {
     this.target = options ? new THREE.WebGLRenderTarget(SHADOW_SIZE, SHADOW_SIZE, options) : null;
-    const axes = { uShadowRight: { value: new THREE.Vector3() }, uShadowUp: { value: new THREE.Vector3() }, uShadowToSun: { value: new THREE.Vector3() }, uShadowRadius: { value: halfSize.length() } };
-    this.pass = fullscreen('cloud-shadow', shaders.cloud.shadow, { ...noise, ...axes, uShadowSteps: { value: SHADOW_STEPS }, uShadowOctaves: { value: 4 } }, { ...defines });
+    const axes = {
+      uShadowRight: { value: new THREE.Vector3() },
+      uShadowUp: { value: new THREE.Vector3() },
+      uShadowToSun: { value: new THREE.Vector3() },
+      uShadowRadius: { value: halfSize.length() },
+    };
+    this.pass = fullscreen(
+      'cloud-shadow',
+      shaders.cloud.shadow,
+      { ...noise, ...axes, uShadowSteps: { value: SHADOW_STEPS }, uShadowOctaves: { value: 4 } },
+      { ...defines },
+    );
     this.uniforms = {
       ...axes,
       uCloudShadow: { value: this.target?.texture ?? null },

@@ -10,7 +10,8 @@ export { CYCLES, type Cycle };
 export const strideOf = (cycle: Cycle): number => Math.round(Math.sqrt(cycle));
 
 /** Frame intervals, in scene seconds, between which the history goes from fresh to stale (freshness). */
-const FAST_FRAME_S = 1 / 60, STEADY_FRAME_S = 1 / 30;
+const FAST_FRAME_S = 1 / 60,
+  STEADY_FRAME_S = 1 / 30;
 
 /**
  * How fresh the history is at a frame interval of `stepS` scene seconds (NaN: unknown): 1 at
@@ -57,7 +58,13 @@ export class TemporalResolve {
   private step = 0;
   private valid = false;
 
-  constructor(march: THREE.WebGLRenderTarget, resolution: { value: THREE.Vector2 }, inverseViewProjection: { value: THREE.Matrix4 }, options: THREE.RenderTargetOptions, private readonly canReuse: boolean) {
+  constructor(
+    march: THREE.WebGLRenderTarget,
+    resolution: { value: THREE.Vector2 },
+    inverseViewProjection: { value: THREE.Matrix4 },
+    options: THREE.RenderTargetOptions,
+    private readonly canReuse: boolean,
+  ) {
     this.history = [new THREE.WebGLRenderTarget(1, 1, options), new THREE.WebGLRenderTarget(1, 1, options)];
     // The change and the samples squared, read through the resolve's spline (bilinear fetches).
     this.correctionTarget = new THREE.WebGLRenderTarget(1, 1, { ...options, count: 2 });
@@ -116,7 +123,8 @@ export class TemporalResolve {
     this.stride.value = stride;
     this.cycle.value = stride > 1 ? this.step++ % (stride * stride) : 0;
     this.blocks.set(Math.ceil(resolution.x / stride), Math.ceil(resolution.y / stride));
-    if (this.correctionTarget.width !== this.blocks.x || this.correctionTarget.height !== this.blocks.y) this.correctionTarget.setSize(this.blocks.x, this.blocks.y);
+    if (this.correctionTarget.width !== this.blocks.x || this.correctionTarget.height !== this.blocks.y)
+      this.correctionTarget.setSize(this.blocks.x, this.blocks.y);
   }
 
   /**

@@ -21,7 +21,11 @@ export function encodeCode(code: string): string {
 export function decodeCode(text: string): Decoded {
   if (!/^[A-Za-z0-9_-]*$/.test(text)) return { ok: false, why: 'is not URL-safe base64' };
   // Deflate shrinks code about 3 times; a parameter far past the limit is refused before it is read.
-  if (text.length > MAX_CODE_BYTES * 2) return { ok: false, why: `is ${text.length} characters long, more than a ${MAX_CODE_BYTES / 1024} KB code could take` };
+  if (text.length > MAX_CODE_BYTES * 2)
+    return {
+      ok: false,
+      why: `is ${text.length} characters long, more than a ${MAX_CODE_BYTES / 1024} KB code could take`,
+    };
   let bytes: Uint8Array;
   try {
     const binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
@@ -36,7 +40,8 @@ export function decodeCode(text: string): Decoded {
   } catch (err) {
     return { ok: false, why: `does not inflate (${err instanceof Error ? err.message : String(err)})` };
   }
-  if (code.length > MAX_CODE_BYTES) return { ok: false, why: `holds more than the ${MAX_CODE_BYTES / 1024} KB a code may have` };
+  if (code.length > MAX_CODE_BYTES)
+    return { ok: false, why: `holds more than the ${MAX_CODE_BYTES / 1024} KB a code may have` };
   try {
     return { ok: true, code: new TextDecoder('utf-8', { fatal: true }).decode(code) };
   } catch {

@@ -21,7 +21,14 @@ import {
   type DecorationSet,
   type ViewUpdate,
 } from '@codemirror/view';
-import { HighlightStyle, StreamLanguage, bracketMatching, indentOnInput, syntaxHighlighting, syntaxTree } from '@codemirror/language';
+import {
+  HighlightStyle,
+  StreamLanguage,
+  bracketMatching,
+  indentOnInput,
+  syntaxHighlighting,
+  syntaxTree,
+} from '@codemirror/language';
 import { defaultKeymap, history, historyKeymap, indentWithTab, isolateHistory } from '@codemirror/commands';
 import { lintGutter, setDiagnostics as lintDiagnostics, type Diagnostic as LintDiagnostic } from '@codemirror/lint';
 import { shader } from '@codemirror/legacy-modes/mode/clike';
@@ -316,7 +323,11 @@ function uniqueId(id: string): string {
   return candidate;
 }
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string | null, text?: string): HTMLElementTagNameMap[K] {
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  className: string | null,
+  text?: string,
+): HTMLElementTagNameMap[K] {
   const node = document.createElement(tag);
   if (className) node.className = className;
   if (text !== undefined) node.textContent = text;
@@ -331,7 +342,8 @@ function option(value: string, label: string): HTMLOptionElement {
 }
 
 // GLSL ES 3.00 words the legacy shader mode (GLSL 1.x) does not know, highlighted like its own.
-const ES3_TYPES = 'uint uvec2 uvec3 uvec4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4 sampler2DArray isampler2D usampler2D';
+const ES3_TYPES =
+  'uint uvec2 uvec3 uvec4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4 sampler2DArray isampler2D usampler2D';
 const ES3_KEYWORDS = 'precision highp mediump lowp switch case default flat smooth centroid invariant layout';
 const ES3_BUILTINS =
   'trunc round roundEven sinh cosh tanh asinh acosh atanh isnan isinf modf ' +
@@ -419,9 +431,10 @@ const darkTheme = EditorView.theme(
     '.cm-scroller': { fontFamily: mono, lineHeight: '1.45' },
     '.cm-content': { caretColor: '#ffcc66', padding: '4px 0' },
     '.cm-cursor, .cm-dropCursor': { borderLeftColor: '#ffcc66' },
-    '&.cm-focused > .cm-scroller > .cm-selectionLayer .cm-selectionBackground, .cm-selectionBackground, .cm-content ::selection': {
-      backgroundColor: '#2b3f66',
-    },
+    '&.cm-focused > .cm-scroller > .cm-selectionLayer .cm-selectionBackground, .cm-selectionBackground, .cm-content ::selection':
+      {
+        backgroundColor: '#2b3f66',
+      },
     '.cm-activeLine': { backgroundColor: 'rgba(255, 255, 255, 0.035)' },
     '.cm-gutters': { backgroundColor: '#111729', color: color.dim, borderRight: '1px solid #1e2740' },
     '.cm-activeLineGutter': { backgroundColor: 'rgba(255, 255, 255, 0.06)', color: '#c3cde0' },
@@ -432,7 +445,12 @@ const darkTheme = EditorView.theme(
     '.cm-glsl-keyword': { color: color.keyword },
     '.cm-glsl-builtin': { color: color.builtin },
     '.cm-app-function': { color: color.appFunction },
-    '.cm-tooltip': { backgroundColor: '#151b2c', color: color.text, border: '1px solid #2c3650', fontFamily: 'system-ui, sans-serif' },
+    '.cm-tooltip': {
+      backgroundColor: '#151b2c',
+      color: color.text,
+      border: '1px solid #2c3650',
+      fontFamily: 'system-ui, sans-serif',
+    },
     '.cm-diagnostic': { whiteSpace: 'pre-wrap' },
     '.cm-diagnostic-error': { borderLeftColor: '#ff5370' },
     '.cm-panels': { backgroundColor: '#111729', color: color.text },

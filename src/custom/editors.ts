@@ -14,18 +14,32 @@ type EditorChunk = typeof import('./editor') & typeof import('./templates') & ty
 /** The editor's chunk (the editor and its templates), fetched once; a failed fetch is forgotten, so the next open tries again. */
 let editorModule: Promise<EditorChunk> | null = null;
 function loadEditor(): Promise<EditorChunk> {
-  editorModule ??= Promise.all([import('./editor'), import('./templates'), import('./readout')]).then(([editor, templates, readout]) => ({ ...editor, ...templates, ...readout })).catch((err: unknown) => {
-    editorModule = null;
-    throw new Error(`the code editor could not load (${err instanceof Error ? err.message : String(err)}); check the connection and try again`);
-  });
+  editorModule ??= Promise.all([import('./editor'), import('./templates'), import('./readout')])
+    .then(([editor, templates, readout]) => ({ ...editor, ...templates, ...readout }))
+    .catch((err: unknown) => {
+      editorModule = null;
+      throw new Error(
+        `the code editor could not load (${err instanceof Error ? err.message : String(err)}); check the connection and try again`,
+      );
+    });
   return editorModule;
 }
 
 const TITLES: Record<Source, string> = { planet: 'Planet noise', cloud: 'Cloud noise' };
 /** What moves the readout: the object's noise, its comparison, and the view it is taken over. */
-const READOUT_INPUTS = ['code', 'basis', 'compare', 'seed', 'interpolation', 'worleyReturn', 'distance', 'jitter', 'frequency', 'period'];
+const READOUT_INPUTS = [
+  'code',
+  'basis',
+  'compare',
+  'seed',
+  'interpolation',
+  'worleyReturn',
+  'distance',
+  'jitter',
+  'frequency',
+  'period',
+];
 const VIEW_INPUTS = ['explorer.x', 'explorer.y', 'explorer.z', 'explorer.width'];
-
 
 export class CodeEditors {
   private readonly editors: Partial<Record<Source, CodeEditor>> = {};
@@ -49,7 +63,9 @@ export class CodeEditors {
         }),
         store.on(`${source}.basis`, (basis) => void (basis === 'custom' && this.openOrSay(source))),
         store.on(`${source}.compare`, (c) => this.editors[source]?.setCompare(c as string)),
-        ...[...READOUT_INPUTS.map((k) => `${source}.${k}`), ...VIEW_INPUTS].map((path) => store.on(path, () => this.measureSoon(source))),
+        ...[...READOUT_INPUTS.map((k) => `${source}.${k}`), ...VIEW_INPUTS].map((path) =>
+          store.on(path, () => this.measureSoon(source)),
+        ),
       );
     }
     this.stop = all(listening);
@@ -131,7 +147,9 @@ export class CodeEditors {
     const compare = this.app.store.params[source].compare as string;
     try {
       const d = chunk.difference(this.app, source);
-      e.setCompareReadout(`Against ${compare} over the noise view (${d.points} points): largest difference ${chunk.format(d.largest)}, mean ${chunk.format(d.mean)}.`);
+      e.setCompareReadout(
+        `Against ${compare} over the noise view (${d.points} points): largest difference ${chunk.format(d.largest)}, mean ${chunk.format(d.mean)}.`,
+      );
       e.element.dataset.largest = String(d.largest);
       e.element.dataset.mean = String(d.mean);
     } catch (err) {

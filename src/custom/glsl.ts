@@ -26,9 +26,13 @@ interface CodeMaterial {
 
 /** Give a material the user's code, or take it away (null). three keys programs by their text, so a code seen before compiles once. */
 export function setUserCode(material: CodeMaterial, code: string | null): void {
-  const base = (material.userData.ownShaders ??= { vertex: material.vertexShader, fragment: material.fragmentShader }) as { vertex: string; fragment: string };
+  const base = (material.userData.ownShaders ??= {
+    vertex: material.vertexShader,
+    fragment: material.fragmentShader,
+  }) as { vertex: string; fragment: string };
   const block = code === null ? '' : userBlock(code);
-  const vertex = base.vertex + block, fragment = base.fragment + block;
+  const vertex = base.vertex + block,
+    fragment = base.fragment + block;
   if (material.vertexShader === vertex && material.fragmentShader === fragment) return;
   material.vertexShader = vertex;
   material.fragmentShader = fragment;
@@ -53,7 +57,8 @@ export interface CodeError {
   message: string;
 }
 
-const PRECISION = 'precision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp sampler3D;\nprecision highp usampler2D;\n';
+const PRECISION =
+  'precision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp sampler3D;\nprecision highp usampler2D;\n';
 const LIBRARY = '#define NOISE_BASIS 5\n#include <noise_controls>\n';
 const PROBE_VERTEX = `${LIBRARY}void main() {\n  gl_Position = vec4(fbmD(vec3(0.5), controlledFbm(uOctaves)).x, userNoise(vec3(0.25)), 0.0, 1.0);\n}\n`;
 const PROBE_FRAGMENT = `${LIBRARY}out vec4 nlProbe;\nvoid main() {\n  nlProbe = vec4(fbm(vec3(gl_FragCoord.xy, 0.0), controlledFbm(uOctaves)), userNoise(vec3(0.25)), 0.0, 1.0);\n}\n`;
@@ -80,23 +85,32 @@ const DECLARES_USER_NOISE = /\bfloat\s+userNoise\s*\(\s*(?:(?:in|const|highp|med
  */
 export function checkCode(gl: WebGL2RenderingContext, code: string): CodeError[] {
   if (!DECLARES_USER_NOISE.test(code)) return [{ line: null, message: 'the code must define float userNoise(vec3 p)' }];
-  if (gl.isContextLost()) return [{ line: null, message: 'the WebGL context is lost; the code is checked when it is back' }];
+  if (gl.isContextLost())
+    return [{ line: null, message: 'the WebGL context is lost; the code is checked when it is back' }];
   const block = userBlock(code);
   const shaders: WebGLShader[] = [];
   const errors: CodeError[] = [];
   const program = gl.createProgram();
   try {
-    for (const [type, body] of [[gl.VERTEX_SHADER, PROBE_VERTEX], [gl.FRAGMENT_SHADER, PROBE_FRAGMENT]] as const) {
+    for (const [type, body] of [
+      [gl.VERTEX_SHADER, PROBE_VERTEX],
+      [gl.FRAGMENT_SHADER, PROBE_FRAGMENT],
+    ] as const) {
       const shader = gl.createShader(type)!;
       shaders.push(shader);
-      gl.shaderSource(shader, `#version 300 es\n${PRECISION}${expandIncludes(body, (name) => (ShaderChunk as Record<string, string>)[name])}${block}`);
+      gl.shaderSource(
+        shader,
+        `#version 300 es\n${PRECISION}${expandIncludes(body, (name) => (ShaderChunk as Record<string, string>)[name])}${block}`,
+      );
       gl.compileShader(shader);
-      if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) errors.push(...parseLog(gl.getShaderInfoLog(shader) ?? 'the shader did not compile'));
+      if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS))
+        errors.push(...parseLog(gl.getShaderInfoLog(shader) ?? 'the shader did not compile'));
       gl.attachShader(program, shader);
     }
     if (errors.length === 0) {
       gl.linkProgram(program);
-      if (!gl.getProgramParameter(program, gl.LINK_STATUS)) errors.push(...parseLog(gl.getProgramInfoLog(program) ?? 'the program did not link'));
+      if (!gl.getProgramParameter(program, gl.LINK_STATUS))
+        errors.push(...parseLog(gl.getProgramInfoLog(program) ?? 'the program did not link'));
     }
   } finally {
     shaders.forEach((s) => gl.deleteShader(s));

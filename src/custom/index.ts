@@ -45,16 +45,21 @@ export class CustomBasis {
   /** The code the guard last checked. */
   private checked: string | null = null;
 
-  constructor(private readonly store: ParamStore, private readonly renderer: THREE.WebGLRenderer) {
+  constructor(
+    private readonly store: ParamStore,
+    private readonly renderer: THREE.WebGLRenderer,
+  ) {
     const listening: Unsubscribe[] = [];
     for (const source of SOURCES) {
       listening.push(store.guard(`${source}.code`, (code) => this.check(source, code as string)));
       this.running[source] = store.params[source].code as string;
-      listening.push(store.on(`${source}.code`, (code) => {
-        this.previous[source] = this.running[source];
-        this.running[source] = code as string;
-        this.report({ source, code: code as string, ok: true, errors: [], message: RUNNING });
-      }));
+      listening.push(
+        store.on(`${source}.code`, (code) => {
+          this.previous[source] = this.running[source];
+          this.running[source] = code as string;
+          this.report({ source, code: code as string, ok: true, errors: [], message: RUNNING });
+        }),
+      );
     }
     // Asked for now: a lost context offers no extensions.
     this.loseContext = renderer.getContext().getExtension('WEBGL_lose_context');
@@ -76,7 +81,14 @@ export class CustomBasis {
     this.checked = null;
     const r = this.store.set(`${source}.code`, code);
     // Refused before the guard (too long): say so. Unchanged (back to the running code): it runs.
-    if (!r.ok && this.checked !== code) this.report({ source, code, ok: false, errors: [{ line: null, message: r.warning ?? 'refused' }], message: `${r.warning ?? 'refused'}.` });
+    if (!r.ok && this.checked !== code)
+      this.report({
+        source,
+        code,
+        ok: false,
+        errors: [{ line: null, message: r.warning ?? 'refused' }],
+        message: `${r.warning ?? 'refused'}.`,
+      });
     if (r.ok && !r.changed) this.report({ source, code, ok: true, errors: [], message: RUNNING });
     if (r.ok && run) {
       forgetGaveUp(source, code);
@@ -92,11 +104,16 @@ export class CustomBasis {
    */
   shaderFailed(gl: WebGLRenderingContext, vertex: WebGLShader, fragment: WebGLShader): boolean {
     const text = `${gl.getShaderSource(vertex) ?? ''}${gl.getShaderSource(fragment) ?? ''}`;
-    const source = SOURCES.find((s) => this.store.params[s].basis === 'custom' && text.includes(userBlock(this.running[s])));
+    const source = SOURCES.find(
+      (s) => this.store.params[s].basis === 'custom' && text.includes(userBlock(this.running[s])),
+    );
     if (!source) return false;
     const failed = this.running[source];
-    const log = [vertex, fragment].filter((sh) => !gl.getShaderParameter(sh, gl.COMPILE_STATUS)).map((sh) => gl.getShaderInfoLog(sh) ?? '').join('\n');
-    const errors = parseLog(log || 'the program did not link with the app\'s shader');
+    const log = [vertex, fragment]
+      .filter((sh) => !gl.getShaderParameter(sh, gl.COMPILE_STATUS))
+      .map((sh) => gl.getShaderInfoLog(sh) ?? '')
+      .join('\n');
+    const errors = parseLog(log || "the program did not link with the app's shader");
     const back = this.previous[source] !== failed ? this.previous[source] : DEFAULT_CODE;
     this.reverting = true;
     try {
@@ -104,7 +121,13 @@ export class CustomBasis {
     } finally {
       this.reverting = false;
     }
-    this.report({ source, code: failed, ok: false, errors, message: `${located(errors[0]!)} (in the app's ${source} shader: a name there may clash with yours); the code before runs.` });
+    this.report({
+      source,
+      code: failed,
+      ok: false,
+      errors,
+      message: `${located(errors[0]!)} (in the app's ${source} shader: a name there may clash with yours); the code before runs.`,
+    });
     return true;
   }
 
@@ -121,7 +144,11 @@ export class CustomBasis {
     const gaveUp = readGaveUp()[source] === code;
     if (gaveUp) this.store.set(`${source}.basis`, FALLBACK_BASIS);
     this.submit(source, code);
-    if (gaveUp) this.warn(source, 'This code made the GPU give up earlier in this tab, so it is not running: press Run to try it again.');
+    if (gaveUp)
+      this.warn(
+        source,
+        'This code made the GPU give up earlier in this tab, so it is not running: press Run to try it again.',
+      );
   }
 
   private check(source: Source, code: string): string | null {
@@ -130,7 +157,13 @@ export class CustomBasis {
     const errors = checkCode(gl, code);
     if (errors.length === 0) return null;
     const message = located(errors[0]!);
-    this.report({ source, code, ok: false, errors, message: `${message}${errors.length > 1 ? ` (and ${errors.length - 1} more)` : ''}; the last working code runs.` });
+    this.report({
+      source,
+      code,
+      ok: false,
+      errors,
+      message: `${message}${errors.length > 1 ? ` (and ${errors.length - 1} more)` : ''}; the last working code runs.`,
+    });
     return `the code does not compile: ${message}`;
   }
 
@@ -147,7 +180,14 @@ export class CustomBasis {
       if (values.basis !== 'custom') continue;
       given[source] = values.code as string;
       this.store.set(`${source}.basis`, FALLBACK_BASIS);
-      this.report({ source, code: values.code as string, ok: false, errors: [], lost: true, message: `The GPU gave up on this code (the WebGL context was lost), so the ${source} went back to ${FALLBACK_BASIS}. Your code is kept: press Run to try it again.` });
+      this.report({
+        source,
+        code: values.code as string,
+        ok: false,
+        errors: [],
+        lost: true,
+        message: `The GPU gave up on this code (the WebGL context was lost), so the ${source} went back to ${FALLBACK_BASIS}. Your code is kept: press Run to try it again.`,
+      });
     }
     try {
       sessionStorage.setItem(GAVE_UP_KEY, JSON.stringify(given));

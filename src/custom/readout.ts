@@ -21,18 +21,25 @@ export function difference(app: NoiseLab, source: Source): Difference {
   const p = app.store.params;
   const noise = objectNoise(p, source);
   const canvas = app.renderer.domElement;
-  const w = Math.max(1, canvas.clientWidth), h = Math.max(1, canvas.clientHeight);
+  const w = Math.max(1, canvas.clientWidth),
+    h = Math.max(1, canvas.clientHeight);
   // Over the flat slice the view shows (or would show, when it unrolls a sphere).
   const [x0, y0] = app.explorer.viewAt(0, h, w);
   const [x1, y1] = app.explorer.viewAt(w, 0, w);
   const z = p.explorer.z as number;
-  const n = READOUT_GRID, f = noise.settings.frequency;
+  const n = READOUT_GRID,
+    f = noise.settings.frequency;
   const points = new Float32Array(3 * n * n);
-  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
-    points.set([(x0 + ((i + 0.5) / n) * (x1 - x0)) * f, (y0 + ((j + 0.5) / n) * (y1 - y0)) * f, z * f], 3 * (j * n + i));
-  }
+  for (let j = 0; j < n; j++)
+    for (let i = 0; i < n; i++) {
+      points.set(
+        [(x0 + ((i + 0.5) / n) * (x1 - x0)) * f, (y0 + ((j + 0.5) / n) * (y1 - y0)) * f, z * f],
+        3 * (j * n + i),
+      );
+    }
   const d = app.sampler.sampleDifference(noise, p[source].compare as (typeof COMPARES)[number], points);
-  let largest = 0, sum = 0;
+  let largest = 0,
+    sum = 0;
   for (const v of d) {
     const a = Math.abs(v);
     if (!(a <= largest)) largest = a;
@@ -42,4 +49,5 @@ export function difference(app: NoiseLab, source: Source): Difference {
 }
 
 /** A difference as the readout writes it. */
-export const format = (v: number): string => (v === 0 ? '0' : Number.isNaN(v) ? 'NaN' : v >= 0.01 ? v.toFixed(3) : v.toExponential(1));
+export const format = (v: number): string =>
+  v === 0 ? '0' : Number.isNaN(v) ? 'NaN' : v >= 0.01 ? v.toFixed(3) : v.toExponential(1);

@@ -59,15 +59,15 @@ export const TEMPLATES: readonly Template[] = [
 /** The app's functions the user's code may call (src/shaders/noise), for the editor's help. */
 export const REFERENCE: readonly string[] = [
   'float userNoise(vec3 p): yours to write, about -1 to 1; p is in lattice cells',
-  'uint integerHashBits(uint x): the lecture\'s integer hash, 31 bits',
+  "uint integerHashBits(uint x): the lecture's integer hash, 31 bits",
   'float integerHash(int x): the same, scaled to (-1, 1]',
   'float sineHash(vec2 p): fract(sin(dot(p, (12.9898, 78.233))) · 43758.5453), in [0, 1)',
-  'float improvedNoise3(vec3 p): Perlin\'s Improved Noise (the object\'s seed)',
-  'int perlinPermutation(int i): Perlin\'s table p[i & 255] (the object\'s seed); faster than a const array of your own',
-  'float valueNoise3(vec3 p, int seed): value noise, the object\'s Interpolation',
+  "float improvedNoise3(vec3 p): Perlin's Improved Noise (the object's seed)",
+  "int perlinPermutation(int i): Perlin's table p[i & 255] (the object's seed); faster than a const array of your own",
+  "float valueNoise3(vec3 p, int seed): value noise, the object's Interpolation",
   'float valueNoise2(vec2 p, int seed): 2D value noise',
   'float simplexNoise3(vec3 p): simplex noise',
   'float worleyNoise3(vec3 p, int seed): Worley as the fractals use it, 2r − 1',
-  'float worleyDistance3(vec3 p, int seed): Worley\'s raw distance (f1 by default)',
-  'NOISE_PERIOD: defined (in cells) when the object\'s Period is set; wrap your lattice with it to tile',
+  "float worleyDistance3(vec3 p, int seed): Worley's raw distance (f1 by default)",
+  "NOISE_PERIOD: defined (in cells) when the object's Period is set; wrap your lattice with it to tile",
 ];

@@ -20,7 +20,8 @@ export interface EncodeResult {
 self.onmessage = (e: MessageEvent<EncodeRequest>) => {
   try {
     const { values, size, bits, text } = e.data;
-    let min = Infinity, max = -Infinity;
+    let min = Infinity,
+      max = -Infinity;
     for (const v of values) {
       if (v < min) min = v;
       if (v > max) max = v;
@@ -36,7 +37,14 @@ self.onmessage = (e: MessageEvent<EncodeRequest>) => {
         data[j * size + i] = Number.isNaN(v) ? 0 : Math.round((v - min) * scale);
       }
     }
-    const png = encode({ width: size, height: size, data, depth: bits, channels: 1, text: { ...text, 'noise-lab:range': `${min} ${max}` } });
+    const png = encode({
+      width: size,
+      height: size,
+      data,
+      depth: bits,
+      channels: 1,
+      text: { ...text, 'noise-lab:range': `${min} ${max}` },
+    });
     (self as unknown as Worker).postMessage({ png, min, max } satisfies EncodeResult, [png.buffer]);
   } catch (err) {
     self.postMessage({ error: err instanceof Error ? err.message : String(err) } satisfies EncodeResult);

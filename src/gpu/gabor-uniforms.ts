@@ -8,11 +8,30 @@ const INPUTS = ['gaborFrequency', 'orientation', 'bandwidth', 'impulses'] as con
  * The Gabor uniforms a slider does not feed in one hop, computed from the group's controls:
  * the Poisson threshold e^-λ, the normalising scale and ω (the orientation is in degrees).
  */
-export function gaborUniforms(store: ParamStore, group: 'planet' | 'cloud'): { uniforms: { uGaborThreshold: { value: number }; uGaborScale: { value: number }; uGaborDirection: { value: THREE.Vector3 } }; stop: Unsubscribe } {
-  const uniforms = { uGaborThreshold: { value: 0 }, uGaborScale: { value: 1 }, uGaborDirection: { value: new THREE.Vector3(1, 0, 0) } };
+export function gaborUniforms(
+  store: ParamStore,
+  group: 'planet' | 'cloud',
+): {
+  uniforms: {
+    uGaborThreshold: { value: number };
+    uGaborScale: { value: number };
+    uGaborDirection: { value: THREE.Vector3 };
+  };
+  stop: Unsubscribe;
+} {
+  const uniforms = {
+    uGaborThreshold: { value: 0 },
+    uGaborScale: { value: 1 },
+    uGaborDirection: { value: new THREE.Vector3(1, 0, 0) },
+  };
   const update = (): void => {
     const p = store.params[group];
-    const v = gaborShaderValues({ frequency: p.gaborFrequency as number, bandwidth: p.bandwidth as number, impulses: p.impulses as number, orientation: ((p.orientation as number) * Math.PI) / 180 });
+    const v = gaborShaderValues({
+      frequency: p.gaborFrequency as number,
+      bandwidth: p.bandwidth as number,
+      impulses: p.impulses as number,
+      orientation: ((p.orientation as number) * Math.PI) / 180,
+    });
     uniforms.uGaborThreshold.value = v.threshold;
     uniforms.uGaborScale.value = v.scale;
     uniforms.uGaborDirection.value.fromArray(v.direction);

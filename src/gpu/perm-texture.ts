@@ -35,11 +35,14 @@ export class PermTextures {
 
   /** Lay the tables out for another period (0 for none). */
   setPeriod(period: number): void {
-    if (period !== 0 && !(Number.isInteger(period) && period >= 1 && period <= 256)) throw new RangeError(`PermTextures: the period must be a whole number of cells from 1 to 256, not ${period}`);
+    if (period !== 0 && !(Number.isInteger(period) && period >= 1 && period <= 256))
+      throw new RangeError(`PermTextures: the period must be a whole number of cells from 1 to 256, not ${period}`);
     if (period === this.periodCells) return;
     this.pairTexture?.dispose();
     this.periodCells = period;
-    this.pairTexture = period ? texture(new Uint8Array(256 * period * 2), 256, period, THREE.RGFormat) : texture(new Uint8Array(512 * 2), 512, 1, THREE.RGFormat);
+    this.pairTexture = period
+      ? texture(new Uint8Array(256 * period * 2), 256, period, THREE.RGFormat)
+      : texture(new Uint8Array(512 * 2), 512, 1, THREE.RGFormat);
     this.uniforms.uPermPair.value = this.pairTexture;
     this.reseed(this.seed);
   }
@@ -51,8 +54,12 @@ export class PermTextures {
     const cell = this.cell.image.data as Uint8Array;
     for (let Y = 0; Y < 256; Y++) {
       for (let X = 0; X < 256; X++) {
-        const x = X % P, y = Y % P, y1 = (y + 1) % P;
-        const a = p[x]!, b = p[(x + 1) % P]!, o = (Y * 256 + X) * 4;
+        const x = X % P,
+          y = Y % P,
+          y1 = (y + 1) % P;
+        const a = p[x]!,
+          b = p[(x + 1) % P]!,
+          o = (Y * 256 + X) * 4;
         // Unwrapped (P = 256) these are p[A], p[A + 1], p[B], p[B + 1] as Perlin indexes them.
         cell[o] = p[a + y]!;
         cell[o + 1] = p[a + y1]!;

@@ -10,7 +10,18 @@ import { shaders } from '../shaders';
 import { setUserCode } from '../custom/glsl';
 import type { COMPARES } from '../panel/params';
 
-export const SAMPLE_FUNCTIONS = ['perlin', 'value', 'value2', 'fbm', 'sineHash', 'integerHash', 'simplex', 'worley', 'gabor', 'climate'] as const;
+export const SAMPLE_FUNCTIONS = [
+  'perlin',
+  'value',
+  'value2',
+  'fbm',
+  'sineHash',
+  'integerHash',
+  'simplex',
+  'worley',
+  'gabor',
+  'climate',
+] as const;
 export type SampleFunction = (typeof SAMPLE_FUNCTIONS)[number];
 
 export interface SampleOptions {
@@ -45,7 +56,12 @@ export interface SampleOptions {
 }
 
 /** The sample function of each built-in a basis can be compared with (params.ts COMPARES). */
-const COMPARE_FUNCTIONS: Readonly<Record<Compare, SampleFunction>> = { perlin: 'perlin', value: 'value', simplex: 'simplex', worley: 'worley' };
+const COMPARE_FUNCTIONS: Readonly<Record<Compare, SampleFunction>> = {
+  perlin: 'perlin',
+  value: 'value',
+  simplex: 'simplex',
+  worley: 'worley',
+};
 type Compare = (typeof COMPARES)[number];
 
 const WIDTH = 256;
@@ -66,7 +82,10 @@ function soon(fn: () => void): void {
 /** The bench's timing points: the same pseudo-random ones every time, out to ±32. */
 function timingPoints(count: number): Float32Array {
   let s = 7;
-  return Float32Array.from({ length: count * 3 }, () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296) * 64 - 32);
+  return Float32Array.from(
+    { length: count * 3 },
+    () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296) * 64 - 32,
+  );
 }
 const MAX_POINTS = 1 << 20;
 
@@ -86,7 +105,8 @@ const FAIR_MS = 100;
 
 function indexOf<T extends string>(list: readonly T[], value: T | undefined, fallback: T, what: string): number {
   const i = list.indexOf(value ?? fallback);
-  if (i < 0) throw new RangeError(`sample: unknown ${what} ${JSON.stringify(value)}; expected one of ${list.join(', ')}`);
+  if (i < 0)
+    throw new RangeError(`sample: unknown ${what} ${JSON.stringify(value)}; expected one of ${list.join(', ')}`);
   return i;
 }
 
@@ -271,9 +291,18 @@ export class GpuSampler {
   /** `fn` at each point; 'worley' is the raw distance, 'fbm' sums the bases the fractals use. */
   sample(fn: SampleFunction, points: Float32Array, options: SampleOptions = {}, repeat = 1): Float32Array {
     const period = options.period ?? 0;
-    if (typeof period !== 'number' || !Number.isInteger(period) || period < 0 || period > 256) throw new RangeError(`sample: period must be a whole number of lattice cells from 0 (none) to 256, not ${String(period)}`);
-    if ((options.basis as string) === 'custom') throw new RangeError("sample: the custom basis is an object's own code: sample 'planet' or 'cloud' with their basis custom");
-    if (period && (fn === 'simplex' || options.basis === 'simplex')) throw new RangeError('sample: simplex noise does not tile (its skewed lattice does not repeat along the axes), so it takes no period');
+    if (typeof period !== 'number' || !Number.isInteger(period) || period < 0 || period > 256)
+      throw new RangeError(
+        `sample: period must be a whole number of lattice cells from 0 (none) to 256, not ${String(period)}`,
+      );
+    if ((options.basis as string) === 'custom')
+      throw new RangeError(
+        "sample: the custom basis is an object's own code: sample 'planet' or 'cloud' with their basis custom",
+      );
+    if (period && (fn === 'simplex' || options.basis === 'simplex'))
+      throw new RangeError(
+        'sample: simplex noise does not tile (its skewed lattice does not repeat along the axes), so it takes no period',
+      );
     this.code = null;
     return this.run(fn, points, options, { lattice: period, tile: period > 0, offsets: [], repeat });
   }
@@ -309,8 +338,19 @@ export class GpuSampler {
     const s = noise.settings;
     const how = { lattice: noise.lattice, tile: false, offsets: [] };
     this.code = noise.code;
-    const basis = this.run('fbm', points, { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0, return: s.worleyReturn }, how);
-    const options: SampleOptions = { interpolation: s.interpolation, seed: s.seed, return: s.worleyReturn, distance: s.distance, jitter: s.jitter };
+    const basis = this.run(
+      'fbm',
+      points,
+      { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0, return: s.worleyReturn },
+      how,
+    );
+    const options: SampleOptions = {
+      interpolation: s.interpolation,
+      seed: s.seed,
+      return: s.worleyReturn,
+      distance: s.distance,
+      jitter: s.jitter,
+    };
     this.code = null;
     const built = this.run(COMPARE_FUNCTIONS[compare], points, options, how);
     return basis.map((v, i) => v - built[i]!);
@@ -339,8 +379,12 @@ export class GpuSampler {
 
   /** The number of points, once the function and the points are what run() takes. */
   private check(fn: SampleFunction, points: Float32Array): number {
-    if (!SAMPLE_FUNCTIONS.includes(fn)) throw new RangeError(`sample: unknown function ${JSON.stringify(fn)}; expected one of ${SAMPLE_FUNCTIONS.join(', ')}`);
-    if (!(points instanceof Float32Array) || points.length % 3 !== 0) throw new TypeError('sample: points must be a Float32Array of x, y, z triples');
+    if (!SAMPLE_FUNCTIONS.includes(fn))
+      throw new RangeError(
+        `sample: unknown function ${JSON.stringify(fn)}; expected one of ${SAMPLE_FUNCTIONS.join(', ')}`,
+      );
+    if (!(points instanceof Float32Array) || points.length % 3 !== 0)
+      throw new TypeError('sample: points must be a Float32Array of x, y, z triples');
     const count = points.length / 3;
     if (count > MAX_POINTS) throw new RangeError(`sample: at most ${MAX_POINTS} points at a time`);
     return count;
@@ -371,7 +415,8 @@ export class GpuSampler {
       GABOR_DIRECTIONS: (options.isotropic ?? GABOR_DEFAULTS.isotropic) ? 0 : 1,
     };
     // F0 is `frequency` for the Gabor function itself, `gaborFrequency` under a fractal (whose own frequency that is).
-    if (fn === 'gabor' || options.basis === 'gabor') this.setGabor(u, { ...options, frequency: fn === 'gabor' ? options.frequency : options.gaborFrequency });
+    if (fn === 'gabor' || options.basis === 'gabor')
+      this.setGabor(u, { ...options, frequency: fn === 'gabor' ? options.frequency : options.gaborFrequency });
     for (const [name, value] of Object.entries(variant)) {
       if (material.defines[name] !== value) {
         if (value === undefined) delete material.defines[name];
@@ -382,7 +427,8 @@ export class GpuSampler {
     u.uWarp!.value = options.warp ?? 0;
     (u.uOctaveOffset!.value as THREE.Vector3[]).forEach((o, i) => o.fromArray(how.offsets[i] ?? [0, 0, 0]));
     const jitter = options.jitter ?? 1;
-    if (typeof jitter !== 'number' || !(jitter >= 0 && jitter <= 1)) throw new RangeError(`sample: jitter must be a number from 0 to 1, not ${String(jitter)}`);
+    if (typeof jitter !== 'number' || !(jitter >= 0 && jitter <= 1))
+      throw new RangeError(`sample: jitter must be a number from 0 to 1, not ${String(jitter)}`);
     u.uJitter!.value = jitter;
     const seed = Math.trunc(options.seed ?? 0);
     u.uSeed!.value = seed;
@@ -398,7 +444,10 @@ export class GpuSampler {
 
   /** The points drawn through `material` into a target of their own (one value a texel), which
    * the caller reads and then disposes. */
-  private drawPoints(material: THREE.ShaderMaterial, points: Float32Array): { target: THREE.WebGLRenderTarget; dispose: () => void } {
+  private drawPoints(
+    material: THREE.ShaderMaterial,
+    points: Float32Array,
+  ): { target: THREE.WebGLRenderTarget; dispose: () => void } {
     const { input, target } = this.upload(points);
     this.draw(material, input, target);
     // GL keeps what a queued draw reads until the draw is done: the input can go now.
@@ -418,7 +467,10 @@ export class GpuSampler {
     }
     const input = new THREE.DataTexture(texels, WIDTH, height, THREE.RGBAFormat, THREE.FloatType);
     input.needsUpdate = true;
-    return { input, target: new THREE.WebGLRenderTarget(WIDTH, height, { depthBuffer: false, type: THREE.UnsignedByteType }) };
+    return {
+      input,
+      target: new THREE.WebGLRenderTarget(WIDTH, height, { depthBuffer: false, type: THREE.UnsignedByteType }),
+    };
   }
 
   private draw(material: THREE.ShaderMaterial, input: THREE.DataTexture, target: THREE.WebGLRenderTarget): void {
@@ -437,11 +489,14 @@ export class GpuSampler {
   private setGabor(u: Record<string, THREE.IUniform>, options: SampleOptions): void {
     const g = { ...GABOR_DEFAULTS, ...Object.fromEntries(Object.entries(options).filter(([, v]) => v !== undefined)) };
     const check = (name: string, v: unknown, lo: number, hi: number): number => {
-      if (typeof v !== 'number' || !(v >= lo && v <= hi)) throw new RangeError(`sample: gabor ${name} must be a number from ${lo} to ${hi}, not ${String(v)}`);
+      if (typeof v !== 'number' || !(v >= lo && v <= hi))
+        throw new RangeError(`sample: gabor ${name} must be a number from ${lo} to ${hi}, not ${String(v)}`);
       return v;
     };
-    const frequency = check('frequency', g.frequency, 0, 16), bandwidth = check('bandwidth', g.bandwidth, 1.5, 4);
-    const impulses = check('impulses', g.impulses, 1, MAX_IMPULSES), orientation = check('orientation', g.orientation, -1e3, 1e3);
+    const frequency = check('frequency', g.frequency, 0, 16),
+      bandwidth = check('bandwidth', g.bandwidth, 1.5, 4);
+    const impulses = check('impulses', g.impulses, 1, MAX_IMPULSES),
+      orientation = check('orientation', g.orientation, -1e3, 1e3);
     u.uGaborFrequency!.value = frequency;
     u.uGaborBandwidth!.value = bandwidth;
     const { threshold, scale, direction } = gaborShaderValues({ frequency, bandwidth, impulses, orientation });

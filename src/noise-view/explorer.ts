@@ -56,8 +56,22 @@ export class Explorer {
    * scene's framing, clear of the panel and the overlays.
    */
   /** `cloud`: the cloud's own uniforms the view shares: its octaves' offsets, and for the layer's bands its noise's standardisation and climate table. */
-  constructor(private readonly store: ParamStore, cloud: CloudShared, readonly canStore: boolean, private readonly centre: () => { x: number; y: number }) {
-    this.shared = { ...store.uniforms('explorer'), uResolution: { value: new THREE.Vector2(1, 1) }, uCentre: { value: new THREE.Vector2() }, uStored: { value: null }, uStoredCells: { value: 1 }, uRegionOrigin: { value: new THREE.Vector2() }, uRegionStep: { value: 1 }, uSurfaceRadius: { value: 1 } };
+  constructor(
+    private readonly store: ParamStore,
+    cloud: CloudShared,
+    readonly canStore: boolean,
+    private readonly centre: () => { x: number; y: number },
+  ) {
+    this.shared = {
+      ...store.uniforms('explorer'),
+      uResolution: { value: new THREE.Vector2(1, 1) },
+      uCentre: { value: new THREE.Vector2() },
+      uStored: { value: null },
+      uStoredCells: { value: 1 },
+      uRegionOrigin: { value: new THREE.Vector2() },
+      uRegionStep: { value: 1 },
+      uSurfaceRadius: { value: 1 },
+    };
     this.listening.push(store.bindUniforms('explorer', this.shared));
     const palette = store.uniforms('planet');
     this.listening.push(store.bindUniforms('planet', palette));
@@ -68,7 +82,12 @@ export class Explorer {
       const levels = paletteLevels(store, source);
       this.prepareLevels[source] = levels.prepare;
       const own = { ...store.uniforms(source), ...gabor.uniforms, ...perm.uniforms, ...levels.uniforms };
-      this.listening.push(store.bindUniforms(source, own), gabor.stop, levels.stop, store.on(`${source}.seed`, (seed) => perm.reseed(seed as number)));
+      this.listening.push(
+        store.bindUniforms(source, own),
+        gabor.stop,
+        levels.stop,
+        store.on(`${source}.seed`, (seed) => perm.reseed(seed as number)),
+      );
       const material = new THREE.ShaderMaterial({
         name: `explorer-${source}`,
         glslVersion: THREE.GLSL3,
@@ -79,7 +98,9 @@ export class Explorer {
           uPalette: palette.uPalette!,
           uSeaLevel: palette.uSeaLevel!,
           ...own,
-          ...(source === 'cloud' ? cloud : { uOctaveOffset: { value: Array.from({ length: 10 }, () => new THREE.Vector3()) } }),
+          ...(source === 'cloud'
+            ? cloud
+            : { uOctaveOffset: { value: Array.from({ length: 10 }, () => new THREE.Vector3()) } }),
         },
         defines: store.defines(source),
         depthTest: false,
@@ -97,7 +118,11 @@ export class Explorer {
     const compare = (): void => {
       const on = store.params.explorer.layer === 'difference';
       for (const source of SOURCES) {
-        setDefine(this.materials[source], 'COMPARE_BASIS', on ? COMPARES.indexOf(store.params[source].compare as (typeof COMPARES)[number]) : undefined);
+        setDefine(
+          this.materials[source],
+          'COMPARE_BASIS',
+          on ? COMPARES.indexOf(store.params[source].compare as (typeof COMPARES)[number]) : undefined,
+        );
       }
     };
     compare();
@@ -105,13 +130,28 @@ export class Explorer {
     // The layer's sphere shows its climate bands, as the deck has them, while they are on.
     const bands = (): void => {
       const p = store.params;
-      setDefine(this.materials.cloud, 'CLIMATE_BANDS', p.cloud.shape === 'layer' && p.explorer.surface === 'sphere' && (p.cloud.bands as number) > 0 ? '' : undefined);
+      setDefine(
+        this.materials.cloud,
+        'CLIMATE_BANDS',
+        p.cloud.shape === 'layer' && p.explorer.surface === 'sphere' && (p.cloud.bands as number) > 0 ? '' : undefined,
+      );
     };
     bands();
     this.listening.push(...['cloud.shape', 'cloud.bands', 'explorer.surface'].map((path) => store.on(path, bands)));
     const restore = (): void => void (this.storeDirty = true);
-    for (const source of SOURCES) for (const k of NOISE_INPUTS) this.listening.push(store.on(`${source}.${k}`, restore));
-    for (const path of ['explorer.source', 'explorer.z', 'explorer.texels', 'explorer.storage', 'explorer.layer', 'planet.compare', 'cloud.compare', 'animation.loop']) this.listening.push(store.on(path, restore));
+    for (const source of SOURCES)
+      for (const k of NOISE_INPUTS) this.listening.push(store.on(`${source}.${k}`, restore));
+    for (const path of [
+      'explorer.source',
+      'explorer.z',
+      'explorer.texels',
+      'explorer.storage',
+      'explorer.layer',
+      'planet.compare',
+      'cloud.compare',
+      'animation.loop',
+    ])
+      this.listening.push(store.on(path, restore));
   }
 
   get source(): Source {
@@ -165,11 +205,13 @@ export class Explorer {
     (this.shared.uResolution!.value as THREE.Vector2).set(width, height);
     this.shared.uSurfaceRadius!.value = this.surfaceRadius;
     // CSS pixels from the top left to drawing-buffer pixels from the bottom left.
-    const c = this.centre(), k = width / Math.max(1, renderer.domElement.clientWidth);
+    const c = this.centre(),
+      k = width / Math.max(1, renderer.domElement.clientWidth);
     (this.shared.uCentre!.value as THREE.Vector2).set(c.x * k, height - c.y * k);
     const storing = this.storing;
     // The cloud's noise drifts: while it moves the store follows, measured again once it stops.
-    if (storing && (this.storeDirty || (moving && this.source === 'cloud'))) this.storeSlice(renderer, material, !moving);
+    if (storing && (this.storeDirty || (moving && this.source === 'cloud')))
+      this.storeSlice(renderer, material, !moving);
     if (!storing) this.stored = null;
     this.setVariant(material, storing ? 'STORED' : null);
     this.mesh.material = material;
@@ -185,8 +227,14 @@ export class Explorer {
     if (!this.storedTarget || this.storedTarget.width !== size) {
       this.storedTarget?.dispose();
       this.storedTarget = new THREE.WebGLRenderTarget(size, size, {
-        type: THREE.FloatType, format: THREE.RedFormat, depthBuffer: false, generateMipmaps: false,
-        minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, wrapS: THREE.RepeatWrapping, wrapT: THREE.RepeatWrapping,
+        type: THREE.FloatType,
+        format: THREE.RedFormat,
+        depthBuffer: false,
+        generateMipmaps: false,
+        minFilter: THREE.LinearFilter,
+        magFilter: THREE.LinearFilter,
+        wrapS: THREE.RepeatWrapping,
+        wrapT: THREE.RepeatWrapping,
       });
       this.storedTarget.texture.name = 'explorer-stored';
     }
@@ -211,7 +259,11 @@ export class Explorer {
     // The error at 3 points a texel along each axis (so between texels too), over one period.
     const perCellError = Math.min(perCell * 3, Math.floor(1024 / period));
     const errorSize = Math.max(1, period * perCellError);
-    const errors = new THREE.WebGLRenderTarget(errorSize, errorSize, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false });
+    const errors = new THREE.WebGLRenderTarget(errorSize, errorSize, {
+      type: THREE.FloatType,
+      format: THREE.RGBAFormat,
+      depthBuffer: false,
+    });
     u.uRegionStep!.value = 1 / (perCellError * frequency);
     this.setVariant(material, 'STORE_ERROR');
     renderer.setRenderTarget(errors);
@@ -241,7 +293,14 @@ export class Explorer {
    * sphere), as floats, NaN where there is no point (beyond the sphere's poles): one strip of an
    * image export.
    */
-  renderRegion(renderer: THREE.WebGLRenderer, source: Source, origin: readonly [number, number], step: number, width: number, rows: number): Float32Array {
+  renderRegion(
+    renderer: THREE.WebGLRenderer,
+    source: Source,
+    origin: readonly [number, number],
+    step: number,
+    width: number,
+    rows: number,
+  ): Float32Array {
     const material = this.materials[source];
     const u = this.shared;
     (u.uRegionOrigin!.value as THREE.Vector2).set(origin[0], origin[1]);
@@ -249,7 +308,11 @@ export class Explorer {
     u.uSurfaceRadius!.value = this.surfaceRadiusOf(source);
     this.setVariant(material, 'STORE_SLICE');
     this.mesh.material = material;
-    const target = new THREE.WebGLRenderTarget(width, rows, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false });
+    const target = new THREE.WebGLRenderTarget(width, rows, {
+      type: THREE.FloatType,
+      format: THREE.RGBAFormat,
+      depthBuffer: false,
+    });
     const previous = renderer.getRenderTarget();
     try {
       renderer.setRenderTarget(target);
@@ -285,7 +348,8 @@ export class Explorer {
  * explorer.frag's.
  */
 export function unrollSphere(u: number, v: number, r: number): [number, number, number] | null {
-  const lon = u / r, lat = v / r;
+  const lon = u / r,
+    lat = v / r;
   if (Math.abs(lat) > Math.PI / 2) return null;
   return [r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon)];
 }

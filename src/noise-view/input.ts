@@ -14,7 +14,8 @@ const ZOOM_PER_WHEEL_PIXEL = 1.0015;
 export function storageText(storage: string, period: number, canStore: boolean, info: StoredInfo | null): string {
   if (storage !== 'baked') return '';
   if (!canStore) return 'Storage: this browser cannot filter float textures, so the noise is computed.';
-  if (period === 0) return 'Storage: baked needs a Period. Set the source’s Period above 0 (its basis must tile); until then the noise is computed.';
+  if (period === 0)
+    return 'Storage: baked needs a Period. Set the source’s Period above 0 (its basis must tile); until then the noise is computed.';
   if (!info) return 'Storage: baking…';
   const kib = info.bytes / 1024;
   const size = kib >= 1024 ? `${(kib / 1024).toFixed(1)} MiB` : `${kib.toFixed(0)} KiB`;
@@ -22,7 +23,12 @@ export function storageText(storage: string, period: number, canStore: boolean, 
 }
 
 /** Pointer and wheel input for the noise view; only while it is shown. */
-export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, app: NoiseLab, info: ExplorerInfo): void {
+export function bindExplorerInput(
+  canvas: HTMLCanvasElement,
+  store: ParamStore,
+  app: NoiseLab,
+  info: ExplorerInfo,
+): void {
   const active = (): boolean => store.params.view.mode === 'noise';
   const pointers = new Map<number, { x: number; y: number }>();
   let pinch = 0;
@@ -55,11 +61,22 @@ export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, 
     const noise = objectNoise(store.params, source, app.time);
     const s = noise.settings;
     const layer = store.params.explorer.layer;
-    const value = layer === 'hash'
-      ? latticeValue(Math.floor(p[0] * s.frequency), Math.floor(p[1] * s.frequency), Math.floor(p[2] * s.frequency), s.seed ?? 0, noise.lattice)
-      : layer === 'difference'
-        ? app.sampler.sampleDifference(noise, store.params[source].compare as 'perlin', new Float32Array(p.map((c) => c * s.frequency)))[0]!
-        : app.sampler.sampleNoise(noise, new Float32Array(p))[0]!;
+    const value =
+      layer === 'hash'
+        ? latticeValue(
+            Math.floor(p[0] * s.frequency),
+            Math.floor(p[1] * s.frequency),
+            Math.floor(p[2] * s.frequency),
+            s.seed ?? 0,
+            noise.lattice,
+          )
+        : layer === 'difference'
+          ? app.sampler.sampleDifference(
+              noise,
+              store.params[source].compare as 'perlin',
+              new Float32Array(p.map((c) => c * s.frequency)),
+            )[0]!
+          : app.sampler.sampleNoise(noise, new Float32Array(p))[0]!;
     info.showCursor(`x ${p[0].toFixed(3)}, y ${p[1].toFixed(3)}, z ${p[2].toFixed(3)}: ${value.toFixed(4)}`);
     canvas.dataset.readout = String(value);
   };
@@ -104,12 +121,16 @@ export function bindExplorerInput(canvas: HTMLCanvasElement, store: ParamStore, 
   };
   canvas.addEventListener('pointerup', release);
   canvas.addEventListener('pointercancel', release);
-  canvas.addEventListener('wheel', (e) => {
-    if (!active()) return;
-    e.preventDefault();
-    const rect = canvas.getBoundingClientRect();
-    zoomAbout(ZOOM_PER_WHEEL_PIXEL ** e.deltaY, e.clientX - rect.left, e.clientY - rect.top);
-  }, { passive: false });
+  canvas.addEventListener(
+    'wheel',
+    (e) => {
+      if (!active()) return;
+      e.preventDefault();
+      const rect = canvas.getBoundingClientRect();
+      zoomAbout(ZOOM_PER_WHEEL_PIXEL ** e.deltaY, e.clientX - rect.left, e.clientY - rect.top);
+    },
+    { passive: false },
+  );
 
   const showInfo = (): void => {
     info.element.hidden = !active();

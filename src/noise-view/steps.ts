@@ -16,12 +16,21 @@ const ONE_OCTAVE = { 'planet.octaves': 1, 'explorer.lattice': true, 'explorer.wi
 
 /** fBm with `octaves` octaves, about its spectrum. */
 function fbmStep(octaves: number, text: string): Step {
-  return { name: `fBm, ${octaves} octaves`, values: { 'planet.octaves': octaves, 'explorer.width': 6 }, text, spectrum: true };
+  return {
+    name: `fBm, ${octaves} octaves`,
+    values: { 'planet.octaves': octaves, 'explorer.width': 6 },
+    text,
+    spectrum: true,
+  };
 }
 
 /** One octave of value noise with the lattice drawn, by its interpolation. */
 function valueStep(interpolation: string, text: string): Step {
-  return { name: `Value noise, ${interpolation}`, values: { ...ONE_OCTAVE, 'planet.basis': 'value', 'planet.interpolation': interpolation }, text };
+  return {
+    name: `Value noise, ${interpolation}`,
+    values: { ...ONE_OCTAVE, 'planet.basis': 'value', 'planet.interpolation': interpolation },
+    text,
+  };
 }
 
 export const STEPS: readonly Step[] = [
@@ -31,20 +40,47 @@ export const STEPS: readonly Step[] = [
     text: 'The integer hash gives each lattice cell one random value, unrelated to its neighbours: white noise. Its spectrum is flat, every frequency as strong as any other, so it has no features at any scale. Everything that follows smooths this.',
     spectrum: true,
   },
-  valueStep('linear', 'Value noise keeps the hash on the lattice points and interpolates in between. Linear interpolation is continuous, but its slope jumps at every cell line (orange): the creases draw the grid.'),
-  valueStep('cosine', 'A cosine weight has zero slope at each lattice point, so the creases go. But the slope is zero there in every direction: the noise flattens at the lattice points, and the grid still shows as plateaus.'),
-  valueStep('cubic', 'The cubic reads four lattice values along each axis, so the slope at a lattice point follows its neighbours instead of vanishing. It is smoother, at 64 hashes a point instead of 8, and it overshoots the lattice values.'),
-  valueStep('quintic', 'The quintic fade 6t⁵ − 15t⁴ + 10t³ has zero first and second derivatives at the cell lines: no creases, and no kinks in shading or normals. Value noise still looks blocky, because every extreme sits on a lattice point.'),
+  valueStep(
+    'linear',
+    'Value noise keeps the hash on the lattice points and interpolates in between. Linear interpolation is continuous, but its slope jumps at every cell line (orange): the creases draw the grid.',
+  ),
+  valueStep(
+    'cosine',
+    'A cosine weight has zero slope at each lattice point, so the creases go. But the slope is zero there in every direction: the noise flattens at the lattice points, and the grid still shows as plateaus.',
+  ),
+  valueStep(
+    'cubic',
+    'The cubic reads four lattice values along each axis, so the slope at a lattice point follows its neighbours instead of vanishing. It is smoother, at 64 hashes a point instead of 8, and it overshoots the lattice values.',
+  ),
+  valueStep(
+    'quintic',
+    'The quintic fade 6t⁵ − 15t⁴ + 10t³ has zero first and second derivatives at the cell lines: no creases, and no kinks in shading or normals. Value noise still looks blocky, because every extreme sits on a lattice point.',
+  ),
   {
     name: 'Perlin noise',
     values: { ...ONE_OCTAVE, 'planet.basis': 'perlin' },
     text: 'Gradient noise hashes a direction, not a value, at each lattice point, and is zero there. Its hills and valleys fall between the lattice points, so the grid is much harder to see. This is Perlin\u2019s Improved Noise (2002), with his permutation table.',
   },
-  fbmStep(2, 'Fractal Brownian motion adds octaves: copies of the noise at twice the frequency (the lacunarity) and half the amplitude (the persistence). The second octave adds detail inside each first-octave feature.'),
-  fbmStep(3, 'A third octave, at four times the first frequency and a quarter of its amplitude. Each octave fills the next band of the spectrum: watch the shaded band grow to the right.'),
-  fbmStep(4, 'Four octaves. With each band filled the spectrum turns into a straight line on log–log axes: a power law, so the noise looks the same at every zoom within the band.'),
-  fbmStep(5, 'Five octaves. The finest now has 1/16 of the first one’s amplitude: it changes the texture more than the shapes, and zooming in shows it.'),
-  fbmStep(6, 'Six octaves, the planet’s default: detail down to a few pixels. The fitted slope follows the theory, −(2H + 2) with H = −log(persistence) / log(lacunarity): 1/f⁴ in power at persistence ½ and lacunarity 2, as the lecture derives.'),
+  fbmStep(
+    2,
+    'Fractal Brownian motion adds octaves: copies of the noise at twice the frequency (the lacunarity) and half the amplitude (the persistence). The second octave adds detail inside each first-octave feature.',
+  ),
+  fbmStep(
+    3,
+    'A third octave, at four times the first frequency and a quarter of its amplitude. Each octave fills the next band of the spectrum: watch the shaded band grow to the right.',
+  ),
+  fbmStep(
+    4,
+    'Four octaves. With each band filled the spectrum turns into a straight line on log–log axes: a power law, so the noise looks the same at every zoom within the band.',
+  ),
+  fbmStep(
+    5,
+    'Five octaves. The finest now has 1/16 of the first one’s amplitude: it changes the texture more than the shapes, and zooming in shows it.',
+  ),
+  fbmStep(
+    6,
+    'Six octaves, the planet’s default: detail down to a few pixels. The fitted slope follows the theory, −(2H + 2) with H = −log(persistence) / log(lacunarity): 1/f⁴ in power at persistence ½ and lacunarity 2, as the lecture derives.',
+  ),
   {
     name: 'Persistence',
     values: { 'planet.persistence': 0.75, 'explorer.width': 6 },
@@ -84,7 +120,12 @@ export const STEPS: readonly Step[] = [
   },
   {
     name: 'Gabor',
-    values: { ...ONE_OCTAVE, 'planet.basis': 'gabor', 'planet.gaborDirections': 'anisotropic', 'planet.orientation': 30 },
+    values: {
+      ...ONE_OCTAVE,
+      'planet.basis': 'gabor',
+      'planet.gaborDirections': 'anisotropic',
+      'planet.orientation': 30,
+    },
     text: 'Gabor noise is sparse convolution: random impulses, each a Gaussian times a cosine. You set its spectrum: a band around F0 in the direction you choose, which the spectrum panel shows as a peak instead of a power law.',
     spectrum: true,
   },

@@ -18,4 +18,3 @@ export const CODE_PATHS = {
   gaborDirections: { define: 'GABOR_DIRECTIONS', options: GABOR_DIRECTIONS },
   fractal: { define: 'NOISE_FRACTAL', options: FRACTALS },
 } as const;
-

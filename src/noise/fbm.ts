@@ -68,7 +68,8 @@ export function octaveOffset(i: number, time: number, loop = 0): [number, number
   const e = normalize([u[1]!, -u[0]!, 0]);
   const phase = (2 * Math.PI * (time - loop * Math.floor(time / loop))) / loop;
   const r = (speed * loop) / (2 * Math.PI);
-  const a = r * Math.sin(phase), b = r * (1 - Math.cos(phase));
+  const a = r * Math.sin(phase),
+    b = r * (1 - Math.cos(phase));
   return [a * u[0]! + b * e[0], a * u[1]! + b * e[1], a * u[2]! + b * e[2]];
 }
 
@@ -81,7 +82,8 @@ export const LAYER_EVOLUTION = 0.25;
 
 /** A looped angle: the nearest whole number of turns a loop (at least one), as the planet's spin
  * makes. The loop's phase, 0 to 2π. */
-const loopPhase = (time: number, loop: number): number => (2 * Math.PI * (time - loop * Math.floor(time / loop))) / loop;
+const loopPhase = (time: number, loop: number): number =>
+  (2 * Math.PI * (time - loop * Math.floor(time / loop))) / loop;
 
 /**
  * The cloud layer's flow at `time`: its angle about the planet's axis against the ground. With a
@@ -120,8 +122,22 @@ export function octaveFrequency(s: Pick<Fbm, 'frequency' | 'lacunarity' | 'perio
   return s.frequency * ((s.tile ?? !!s.period) ? Math.max(1, Math.floor(multiple + 0.5)) : multiple);
 }
 
-const gaborOf = (s: Fbm) => ({ frequency: s.gaborFrequency, orientation: s.orientation, bandwidth: s.bandwidth, impulses: s.impulses, isotropic: s.isotropic, seed: s.seed, period: s.period });
-const worleyOf = (s: Fbm) => ({ return: s.worleyReturn, distance: s.distance, jitter: s.jitter, seed: s.seed, period: s.period });
+const gaborOf = (s: Fbm) => ({
+  frequency: s.gaborFrequency,
+  orientation: s.orientation,
+  bandwidth: s.bandwidth,
+  impulses: s.impulses,
+  isotropic: s.isotropic,
+  seed: s.seed,
+  period: s.period,
+});
+const worleyOf = (s: Fbm) => ({
+  return: s.worleyReturn,
+  distance: s.distance,
+  jitter: s.jitter,
+  seed: s.seed,
+  period: s.period,
+});
 
 function noTwin(s: Fbm): never {
   throw new RangeError(`the ${String(s.basis)} basis has no float64 twin: it runs on the GPU only (noiseLab.sample)`);
@@ -167,7 +183,9 @@ export function shapeOctaveD(n: Jet, fractal: Fractal = 'fbm'): Jet {
 export type Offsets = readonly (readonly [number, number, number])[];
 
 export function fbmSum(x: number, y: number, z: number, s: Fbm, offsets: Offsets = []): number {
-  let sum = 0, norm = 0, amp = 1;
+  let sum = 0,
+    norm = 0,
+    amp = 1;
   for (let i = 0; i < s.octaves; i++) {
     const freq = octaveFrequency(s, i);
     const [dx, dy, dz] = offsets[i] ?? [0, 0, 0];
@@ -180,7 +198,8 @@ export function fbmSum(x: number, y: number, z: number, s: Fbm, offsets: Offsets
 
 export function fbmSumD(x: number, y: number, z: number, s: Fbm): Jet {
   const sum: Jet = [0, 0, 0, 0];
-  let norm = 0, amp = 1;
+  let norm = 0,
+    amp = 1;
   for (let i = 0; i < s.octaves; i++) {
     const freq = octaveFrequency(s, i);
     const n = shapeOctaveD(basisNoise3d(x * freq, y * freq, z * freq, s), s.fractal);
@@ -197,7 +216,9 @@ export function fbm(x: number, y: number, z: number, s: Fbm, offsets: Offsets = 
   const k = s.warp ?? 0;
   if (k !== 0) {
     const w = k * fbmSum(x, y, z, s, offsets);
-    x += w; y += w; z += w;
+    x += w;
+    y += w;
+    z += w;
   }
   return fbmSum(x, y, z, s, offsets);
 }

@@ -34,8 +34,15 @@ export const GABOR_DEFAULTS = { frequency: 2, orientation: 0, bandwidth: 2, impu
 
 /** The options with every absent (or undefined) one at its default. */
 function settings(o: GaborOptions): Required<Omit<GaborOptions, 'seed' | 'period'>> {
-  const pick = <K extends keyof typeof GABOR_DEFAULTS>(k: K) => (o[k] ?? GABOR_DEFAULTS[k]) as (typeof GABOR_DEFAULTS)[K] extends boolean ? boolean : number;
-  return { frequency: pick('frequency'), orientation: pick('orientation'), bandwidth: pick('bandwidth'), impulses: pick('impulses'), isotropic: pick('isotropic') };
+  const pick = <K extends keyof typeof GABOR_DEFAULTS>(k: K) =>
+    (o[k] ?? GABOR_DEFAULTS[k]) as (typeof GABOR_DEFAULTS)[K] extends boolean ? boolean : number;
+  return {
+    frequency: pick('frequency'),
+    orientation: pick('orientation'),
+    bandwidth: pick('bandwidth'),
+    impulses: pick('impulses'),
+    isotropic: pick('isotropic'),
+  };
 }
 
 /** cos(2π c), exactly as the GLSL computes it from cos(π t) on [0, 1]. */
@@ -58,20 +65,33 @@ export function gaborScale(o: GaborOptions = {}): number {
 export const poissonThreshold = (impulses: number): number => Math.fround(Math.exp(-impulses));
 
 /** What gabor.glsl takes besides F0 and a, computed once here: e^-λ, the scale, and ω. */
-export function gaborShaderValues(o: GaborOptions = {}): { threshold: number; scale: number; direction: [number, number, number] } {
+export function gaborShaderValues(o: GaborOptions = {}): {
+  threshold: number;
+  scale: number;
+  direction: [number, number, number];
+} {
   const { frequency, bandwidth, impulses, orientation } = settings(o);
-  return { threshold: poissonThreshold(impulses), scale: gaborScale({ frequency, bandwidth, impulses }), direction: [Math.cos(orientation), Math.sin(orientation), 0] };
+  return {
+    threshold: poissonThreshold(impulses),
+    scale: gaborScale({ frequency, bandwidth, impulses }),
+    direction: [Math.cos(orientation), Math.sin(orientation), 0],
+  };
 }
 
 /** Gabor noise and its analytic gradient: [n, dn/dx, dn/dy, dn/dz], n about ±1. */
 export function gaborNoise3d(x: number, y: number, z: number, o: GaborOptions = {}): Jet {
   const { frequency, orientation, bandwidth, impulses, isotropic } = settings(o);
-  const seed = o.seed ?? 0, period = o.period ?? 0;
+  const seed = o.seed ?? 0,
+    period = o.period ?? 0;
   const threshold = poissonThreshold(impulses);
   const a2 = Math.PI * bandwidth * bandwidth;
   const fixed = [Math.fround(Math.cos(orientation)), Math.fround(Math.sin(orientation)), 0];
-  const cx = Math.floor(x), cy = Math.floor(y), cz = Math.floor(z);
-  const fx = x - cx, fy = y - cy, fz = z - cz;
+  const cx = Math.floor(x),
+    cy = Math.floor(y),
+    cz = Math.floor(z);
+  const fx = x - cx,
+    fy = y - cy,
+    fz = z - cz;
   const out: Jet = [0, 0, 0, 0];
   for (let k = -1; k <= 1; k++) {
     for (let j = -1; j <= 1; j++) {
@@ -84,18 +104,26 @@ export function gaborNoise3d(x: number, y: number, z: number, o: GaborOptions = 
         // Knuth: multiply uniforms until the product falls under e^-λ; the count is a Poisson draw.
         let product = Math.fround(next());
         for (let n = 0; n < MAX_IMPULSES && product > threshold; n++) {
-          const dx = fx - (i + Math.fround(next())), dy = fy - (j + Math.fround(next())), dz = fz - (k + Math.fround(next()));
+          const dx = fx - (i + Math.fround(next())),
+            dy = fy - (j + Math.fround(next())),
+            dz = fz - (k + Math.fround(next()));
           const w = 2 * Math.fround(next()) - 1;
-          let wx = fixed[0]!, wy = fixed[1]!, wz = fixed[2]!;
+          let wx = fixed[0]!,
+            wy = fixed[1]!,
+            wz = fixed[2]!;
           if (isotropic) {
             // A direction uniform on the sphere: its z uniform in [-1, 1], its azimuth in [0, 2π).
-            const c = 2 * Math.fround(next()) - 1, phi = Math.fround(next());
+            const c = 2 * Math.fround(next()) - 1,
+              phi = Math.fround(next());
             const r = Math.sqrt(Math.max(0, 1 - c * c));
-            wx = r * cos2pi(phi); wy = r * cos2pi(phi - 0.25); wz = c;
+            wx = r * cos2pi(phi);
+            wy = r * cos2pi(phi - 0.25);
+            wz = c;
           }
           const gauss = Math.exp(-a2 * (dx * dx + dy * dy + dz * dz));
           const phase = frequency * (wx * dx + wy * dy + wz * dz);
-          const cs = cos2pi(phase), sn = cos2pi(phase - 0.25);
+          const cs = cos2pi(phase),
+            sn = cos2pi(phase - 0.25);
           const g = w * gauss;
           out[0] += g * cs;
           // d/dp of e^(-π a² d²) cos(2π F0 ω·d) = e^(..) (-2π a² d cos(..) - 2π F0 ω sin(..))

@@ -42,8 +42,16 @@ export const MAX_OCTAVES = 10;
 
 /** The noise chunks by their include names. The cloud's baked texture is never part of an export. */
 const CHUNKS: Readonly<Record<string, string>> = {
-  noise_hash: hash, noise_perlin: perlin, noise_perm: permArray, noise_value: value, noise_simplex: simplex,
-  noise_worley: worley, noise_gabor: gabor, noise_fbm: fbm, noise_controls: controls, noise_baked: '',
+  noise_hash: hash,
+  noise_perlin: perlin,
+  noise_perm: permArray,
+  noise_value: value,
+  noise_simplex: simplex,
+  noise_worley: worley,
+  noise_gabor: gabor,
+  noise_fbm: fbm,
+  noise_controls: controls,
+  noise_baked: '',
 };
 
 /** A float32 as a GLSL literal that reads back as the same float32. */
@@ -73,13 +81,17 @@ const BASIS_RANGES: Record<string, string> = {
 };
 
 /** Where the user's own code starts in an export of the custom basis (it keeps its comments). */
-export const USER_CODE_MARK = '// userNoise: your code, as written in Noise Lab\'s editor.';
+export const USER_CODE_MARK = "// userNoise: your code, as written in Noise Lab's editor.";
 
 /** What noiseLab() returns: one octave's range, which the normalised sum keeps; and the basis's, where that differs. */
 export function glslRange(s: Omit<Fbm, 'perm'>): string[] {
   const basis = s.basis ?? 'perlin';
-  const n = basis === 'worley' ? `2r - 1, r the ${s.worleyReturn ?? 'f1'} distance in lattice cells (${s.distance ?? 'euclidean'}): -1 at r = 0, 1 at r = 1` : BASIS_RANGES[basis]!;
-  if (s.fractal === 'ridged') return ['0 to about 1: each octave is (1 - |n|)^2, 1 where the basis n crosses 0', `n: ${n}`];
+  const n =
+    basis === 'worley'
+      ? `2r - 1, r the ${s.worleyReturn ?? 'f1'} distance in lattice cells (${s.distance ?? 'euclidean'}): -1 at r = 0, 1 at r = 1`
+      : BASIS_RANGES[basis]!;
+  if (s.fractal === 'ridged')
+    return ['0 to about 1: each octave is (1 - |n|)^2, 1 where the basis n crosses 0', `n: ${n}`];
   if (s.fractal === 'turbulence') return ['0 to about 1: each octave is |n|, n the basis', `n: ${n}`];
   return [n];
 }
@@ -88,10 +100,17 @@ export function glslRange(s: Omit<Fbm, 'perm'>): string[] {
 function defines(n: GlslNoise): string[] {
   const s = n.settings;
   const chosen: Record<keyof typeof CODE_PATHS, string> = {
-    basis: s.basis ?? 'perlin', interpolation: s.interpolation ?? 'quintic', worleyReturn: s.worleyReturn ?? 'f1',
-    distance: s.distance ?? 'euclidean', gaborDirections: s.isotropic === false ? 'anisotropic' : 'isotropic', fractal: s.fractal ?? 'fbm',
+    basis: s.basis ?? 'perlin',
+    interpolation: s.interpolation ?? 'quintic',
+    worleyReturn: s.worleyReturn ?? 'f1',
+    distance: s.distance ?? 'euclidean',
+    gaborDirections: s.isotropic === false ? 'anisotropic' : 'isotropic',
+    fractal: s.fractal ?? 'fbm',
   };
-  const out = Object.entries(CODE_PATHS).map(([key, { define, options }]) => `#define ${define} ${(options as readonly string[]).indexOf(chosen[key as keyof typeof CODE_PATHS])}`);
+  const out = Object.entries(CODE_PATHS).map(
+    ([key, { define, options }]) =>
+      `#define ${define} ${(options as readonly string[]).indexOf(chosen[key as keyof typeof CODE_PATHS])}`,
+  );
   if (n.lattice) out.push(`#define NOISE_PERIOD ${n.lattice}`);
   if (n.tile) out.push('#define TILE_OCTAVES');
   return out;
@@ -103,13 +122,28 @@ export type GlslValue = number | readonly number[] | readonly (readonly number[]
 /** The noise's uniforms and their values for `n`: what Copy GLSL writes as constants, and the three.js helper sets. */
 export function glslValues(n: GlslNoise): Record<string, GlslValue> {
   const s = n.settings;
-  const g = gaborShaderValues({ frequency: s.gaborFrequency, bandwidth: s.bandwidth, impulses: s.impulses, orientation: s.orientation });
+  const g = gaborShaderValues({
+    frequency: s.gaborFrequency,
+    bandwidth: s.bandwidth,
+    impulses: s.impulses,
+    orientation: s.orientation,
+  });
   const offsets = Array.from({ length: MAX_OCTAVES }, (_, i) => n.offsets[i] ?? [0, 0, 0]);
   return {
-    uOctaves: s.octaves, uPersistence: s.persistence, uFrequency: s.frequency, uLacunarity: s.lacunarity,
-    uWarp: s.warp ?? 0, uSeed: s.seed ?? 0, uJitter: s.jitter ?? 1,
-    uGaborFrequency: s.gaborFrequency ?? 2, uGaborBandwidth: s.bandwidth ?? 2, uGaborThreshold: g.threshold, uGaborScale: g.scale, uGaborDirection: g.direction,
-    uTapsExtra: 0, uOctaveOffset: offsets,
+    uOctaves: s.octaves,
+    uPersistence: s.persistence,
+    uFrequency: s.frequency,
+    uLacunarity: s.lacunarity,
+    uWarp: s.warp ?? 0,
+    uSeed: s.seed ?? 0,
+    uJitter: s.jitter ?? 1,
+    uGaborFrequency: s.gaborFrequency ?? 2,
+    uGaborBandwidth: s.bandwidth ?? 2,
+    uGaborThreshold: g.threshold,
+    uGaborScale: g.scale,
+    uGaborDirection: g.direction,
+    uTapsExtra: 0,
+    uOctaveOffset: offsets,
     // The cloud layer's octave turns (OCTAVE_SPIN, which an export leaves undefined).
     uOctaveSpin: offsets.map(() => 0),
   };
@@ -118,8 +152,10 @@ export function glslValues(n: GlslNoise): Record<string, GlslValue> {
 /** A uniform's declaration as a constant of its value. */
 function constant(declaration: string, name: string, v: GlslValue): string {
   const type = /uniform\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)/.exec(declaration)![1]!;
-  const one = (x: number | readonly number[]): string => (typeof x !== 'number' ? vec3(x) : type === 'int' ? String(Math.round(x)) : float(x));
-  if (!Array.isArray(v) || type === 'vec3' && typeof v[0] === 'number') return `const ${type} ${name} = ${one(v as number | readonly number[])};`;
+  const one = (x: number | readonly number[]): string =>
+    typeof x !== 'number' ? vec3(x) : type === 'int' ? String(Math.round(x)) : float(x);
+  if (!Array.isArray(v) || (type === 'vec3' && typeof v[0] === 'number'))
+    return `const ${type} ${name} = ${one(v as number | readonly number[])};`;
   return `const ${type} ${name}[MAX_OCTAVES] = ${type}[MAX_OCTAVES](${(v as readonly (number | readonly number[])[]).map(one).join(', ')});`;
 }
 
@@ -133,11 +169,14 @@ function constant(declaration: string, name: string, v: GlslValue): string {
 export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false } = {}): string {
   const s = n.settings;
   const values = glslValues(n);
-  const body = stripComments(inlined()).replace(/^[ \t]*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)[^;]*;[^\n]*$/gm, (line, name: string) => {
-    const v = values[name];
-    if (v === undefined) throw new Error(`noiseGlsl: the uniform ${name} has no value (${line.trim()})`);
-    return uniforms ? line.trim() : constant(line, name, v);
-  });
+  const body = stripComments(inlined()).replace(
+    /^[ \t]*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)[^;]*;[^\n]*$/gm,
+    (line, name: string) => {
+      const v = values[name];
+      if (v === undefined) throw new Error(`noiseGlsl: the uniform ${name} has no value (${line.trim()})`);
+      return uniforms ? line.trim() : constant(line, name, v);
+    },
+  );
   const perm = Array.from(permutationTable(s.seed ?? 0)).join(', ');
   return `// noiseLab: procedural noise exported from Noise Lab ${header.version}, ${header.title}.
 //
@@ -151,8 +190,12 @@ export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false }
 // Exported with:
 ${header.settings.map((l) => `//   ${l}`).join('\n')}
 //
-// GLSL ES 3.00 (WebGL2), highp, self-contained: ${uniforms ? `no textures or includes; its uniforms
-// (${Object.keys(values).join(', ')}) hold the settings.` : 'no uniforms, textures or includes; the settings\n// are constants.'} Put it before your main():
+// GLSL ES 3.00 (WebGL2), highp, self-contained: ${
+    uniforms
+      ? `no textures or includes; its uniforms
+// (${Object.keys(values).join(', ')}) hold the settings.`
+      : 'no uniforms, textures or includes; the settings\n// are constants.'
+  } Put it before your main():
 //   three.js: new THREE.ShaderMaterial({ glslVersion: THREE.GLSL3, fragmentShader: this text +
 //             'out vec4 color; in vec3 vPosition; void main() { float n = noiseLab(vPosition); color = vec4(vec3(0.5 + 0.5 * n), 1.0); }', ... })
 //   Shadertoy: paste it above mainImage, then

@@ -23,7 +23,9 @@ export const wrap = (c: number, period: number): number => (period ? c - period 
 
 /** A lattice point's 31 hash bits: the integer hash nested per axis, the point wrapped first where a period is set. */
 export function latticeBits(x: number, y: number, z: number, seed = 0, period = 0): number {
-  x = wrap(x, period); y = wrap(y, period); z = wrap(z, period);
+  x = wrap(x, period);
+  y = wrap(y, period);
+  z = wrap(z, period);
   let h = integerHashBits((z + seed) | 0);
   h = integerHashBits((y + h) | 0);
   return integerHashBits((x + h) | 0);

@@ -8,12 +8,28 @@ import { simplexNoise3 } from './simplex';
 import { valueNoise3, type Interpolation } from './value';
 import { worleyNoise3, type WorleyOptions } from './worley';
 
-export { BASES, FRACTALS, documentedRange, octaveFrequency, type Basis, type Fbm, type Fractal, type Offsets } from './fbm';
+export {
+  BASES,
+  FRACTALS,
+  documentedRange,
+  octaveFrequency,
+  type Basis,
+  type Fbm,
+  type Fractal,
+  type Offsets,
+} from './fbm';
 export { GABOR_DEFAULTS, MAX_IMPULSES, type GaborOptions } from './gabor';
 export { PERMUTATION, fade, improvedNoise3, permutationTable } from './perlin';
 export { simplexNoise3 } from './simplex';
 export { INTERPOLATIONS, valueNoise3, type Interpolation } from './value';
-export { WORLEY_DISTANCES, WORLEY_RETURNS, worleyNoise3, type WorleyDistance, type WorleyOptions, type WorleyReturn } from './worley';
+export {
+  WORLEY_DISTANCES,
+  WORLEY_RETURNS,
+  worleyNoise3,
+  type WorleyDistance,
+  type WorleyOptions,
+  type WorleyReturn,
+} from './worley';
 
 /** Perlin's tables by seed: a shuffle costs 256 random numbers, a sample a few dozen operations. */
 const tables = new Map<number, Uint8Array>();
@@ -24,19 +40,30 @@ function table(seed: number): Uint8Array {
 }
 
 /** Improved Noise (Perlin 2002), about −1 to 1; seed 0 is Perlin's own table; `period` cells, 0 for none. */
-export const perlin = (x: number, y: number, z: number, seed = 0, period = 0): number => improvedNoise3(x, y, z, table(seed), period);
+export const perlin = (x: number, y: number, z: number, seed = 0, period = 0): number =>
+  improvedNoise3(x, y, z, table(seed), period);
 
 /** Value noise, −1 to 1: random values at the lattice points, blended by `interpolation`. */
-export const value = (x: number, y: number, z: number, interpolation: Interpolation = 'quintic', seed = 0, period = 0): number => valueNoise3(x, y, z, interpolation, seed, period);
+export const value = (
+  x: number,
+  y: number,
+  z: number,
+  interpolation: Interpolation = 'quintic',
+  seed = 0,
+  period = 0,
+): number => valueNoise3(x, y, z, interpolation, seed, period);
 
 /** Simplex noise, about −1 to 1 (its hashes wrap at `period`, but it does not tile). */
-export const simplex = (x: number, y: number, z: number, seed = 0, period = 0): number => simplexNoise3(x, y, z, table(seed), period);
+export const simplex = (x: number, y: number, z: number, seed = 0, period = 0): number =>
+  simplexNoise3(x, y, z, table(seed), period);
 
 /** Worley's cellular noise as 2r − 1, r the chosen distance (f1, f2 or f2 − f1) in lattice cells. */
-export const worley = (x: number, y: number, z: number, options: WorleyOptions = {}): number => worleyNoise3(x, y, z, options);
+export const worley = (x: number, y: number, z: number, options: WorleyOptions = {}): number =>
+  worleyNoise3(x, y, z, options);
 
 /** Gabor noise (Lagae et al. 2009), about −1 to 1: sparse convolution of Gabor kernels. */
-export const gabor = (x: number, y: number, z: number, options: GaborOptions = {}): number => gaborNoise3(x, y, z, options);
+export const gabor = (x: number, y: number, z: number, options: GaborOptions = {}): number =>
+  gaborNoise3(x, y, z, options);
 
 /** The settings of `fractal`: a basis (Perlin by default) and its octaves, without Perlin's table, which the seed makes. */
 export type FractalSettings = Omit<Fbm, 'perm'>;

@@ -4,17 +4,16 @@ import { wrap } from './hash';
 
 /** Perlin's reference permutation of 0..255. */
 export const PERMUTATION: readonly number[] = [
-  151, 160, 137, 91, 90, 15, 131, 13, 201, 95, 96, 53, 194, 233, 7, 225, 140, 36, 103, 30, 69, 142, 8, 99, 37, 240,
-  21, 10, 23, 190, 6, 148, 247, 120, 234, 75, 0, 26, 197, 62, 94, 252, 219, 203, 117, 35, 11, 32, 57, 177, 33, 88,
-  237, 149, 56, 87, 174, 20, 125, 136, 171, 168, 68, 175, 74, 165, 71, 134, 139, 48, 27, 166, 77, 146, 158, 231, 83,
-  111, 229, 122, 60, 211, 133, 230, 220, 105, 92, 41, 55, 46, 245, 40, 244, 102, 143, 54, 65, 25, 63, 161, 1, 216,
-  80, 73, 209, 76, 132, 187, 208, 89, 18, 169, 200, 196, 135, 130, 116, 188, 159, 86, 164, 100, 109, 198, 173, 186,
-  3, 64, 52, 217, 226, 250, 124, 123, 5, 202, 38, 147, 118, 126, 255, 82, 85, 212, 207, 206, 59, 227, 47, 16, 58, 17,
-  182, 189, 28, 42, 223, 183, 170, 213, 119, 248, 152, 2, 44, 154, 163, 70, 221, 153, 101, 155, 167, 43, 172, 9, 129,
-  22, 39, 253, 19, 98, 108, 110, 79, 113, 224, 232, 178, 185, 112, 104, 218, 246, 97, 228, 251, 34, 242, 193, 238,
-  210, 144, 12, 191, 179, 162, 241, 81, 51, 145, 235, 249, 14, 239, 107, 49, 192, 214, 31, 181, 199, 106, 157, 184,
-  84, 204, 176, 115, 121, 50, 45, 127, 4, 150, 254, 138, 236, 205, 93, 222, 114, 67, 29, 24, 72, 243, 141, 128, 195,
-  78, 66, 215, 61, 156, 180,
+  151, 160, 137, 91, 90, 15, 131, 13, 201, 95, 96, 53, 194, 233, 7, 225, 140, 36, 103, 30, 69, 142, 8, 99, 37, 240, 21,
+  10, 23, 190, 6, 148, 247, 120, 234, 75, 0, 26, 197, 62, 94, 252, 219, 203, 117, 35, 11, 32, 57, 177, 33, 88, 237, 149,
+  56, 87, 174, 20, 125, 136, 171, 168, 68, 175, 74, 165, 71, 134, 139, 48, 27, 166, 77, 146, 158, 231, 83, 111, 229,
+  122, 60, 211, 133, 230, 220, 105, 92, 41, 55, 46, 245, 40, 244, 102, 143, 54, 65, 25, 63, 161, 1, 216, 80, 73, 209,
+  76, 132, 187, 208, 89, 18, 169, 200, 196, 135, 130, 116, 188, 159, 86, 164, 100, 109, 198, 173, 186, 3, 64, 52, 217,
+  226, 250, 124, 123, 5, 202, 38, 147, 118, 126, 255, 82, 85, 212, 207, 206, 59, 227, 47, 16, 58, 17, 182, 189, 28, 42,
+  223, 183, 170, 213, 119, 248, 152, 2, 44, 154, 163, 70, 221, 153, 101, 155, 167, 43, 172, 9, 129, 22, 39, 253, 19, 98,
+  108, 110, 79, 113, 224, 232, 178, 185, 112, 104, 218, 246, 97, 228, 251, 34, 242, 193, 238, 210, 144, 12, 191, 179,
+  162, 241, 81, 51, 145, 235, 249, 14, 239, 107, 49, 192, 214, 31, 181, 199, 106, 157, 184, 84, 204, 176, 115, 121, 50,
+  45, 127, 4, 150, 254, 138, 236, 205, 93, 222, 114, 67, 29, 24, 72, 243, 141, 128, 195, 78, 66, 215, 61, 156, 180,
 ];
 
 /**
@@ -74,55 +73,116 @@ export function grad(hash: number, x: number, y: number, z: number): number {
  */
 export function cornerHashes(X: number, Y: number, Z: number, p: Uint8Array, period = 0): number[] {
   if (period) {
-    const x = [wrap(X, period), wrap(X + 1, period)], y = [wrap(Y, period), wrap(Y + 1, period)], z = [wrap(Z, period), wrap(Z + 1, period)];
+    const x = [wrap(X, period), wrap(X + 1, period)],
+      y = [wrap(Y, period), wrap(Y + 1, period)],
+      z = [wrap(Z, period), wrap(Z + 1, period)];
     const h = (i: number, j: number, k: number): number => p[p[p[x[i]!]! + y[j]!]! + z[k]!]!;
     return [h(0, 0, 0), h(1, 0, 0), h(0, 1, 0), h(1, 1, 0), h(0, 0, 1), h(1, 0, 1), h(0, 1, 1), h(1, 1, 1)];
   }
-  const A = p[X]! + Y, AA = p[A]! + Z, AB = p[A + 1]! + Z;
-  const B = p[X + 1]! + Y, BA = p[B]! + Z, BB = p[B + 1]! + Z;
+  const A = p[X]! + Y,
+    AA = p[A]! + Z,
+    AB = p[A + 1]! + Z;
+  const B = p[X + 1]! + Y,
+    BA = p[B]! + Z,
+    BB = p[B + 1]! + Z;
   return [p[AA]!, p[BA]!, p[AB]!, p[BB]!, p[AA + 1]!, p[BA + 1]!, p[AB + 1]!, p[BB + 1]!];
 }
 
 /** Improved Noise at (x, y, z); range about [-1, 1], 0 on every lattice point. With a period
  * (lattice cells, up to 256; 0 for none) it repeats every `period` along each axis. */
 export function improvedNoise3(x: number, y: number, z: number, p: Uint8Array = REFERENCE, period = 0): number {
-  const fx = Math.floor(x), fy = Math.floor(y), fz = Math.floor(z);
+  const fx = Math.floor(x),
+    fy = Math.floor(y),
+    fz = Math.floor(z);
   const h = period ? cornerHashes(fx, fy, fz, p, period) : cornerHashes(fx & 255, fy & 255, fz & 255, p);
-  x -= fx; y -= fy; z -= fz;
-  const u = fade(x), v = fade(y), w = fade(z);
-  return lerp(w,
-    lerp(v, lerp(u, grad(h[0]!, x, y, z), grad(h[1]!, x - 1, y, z)),
-            lerp(u, grad(h[2]!, x, y - 1, z), grad(h[3]!, x - 1, y - 1, z))),
-    lerp(v, lerp(u, grad(h[4]!, x, y, z - 1), grad(h[5]!, x - 1, y, z - 1)),
-            lerp(u, grad(h[6]!, x, y - 1, z - 1), grad(h[7]!, x - 1, y - 1, z - 1))));
+  x -= fx;
+  y -= fy;
+  z -= fz;
+  const u = fade(x),
+    v = fade(y),
+    w = fade(z);
+  return lerp(
+    w,
+    lerp(
+      v,
+      lerp(u, grad(h[0]!, x, y, z), grad(h[1]!, x - 1, y, z)),
+      lerp(u, grad(h[2]!, x, y - 1, z), grad(h[3]!, x - 1, y - 1, z)),
+    ),
+    lerp(
+      v,
+      lerp(u, grad(h[4]!, x, y, z - 1), grad(h[5]!, x - 1, y, z - 1)),
+      lerp(u, grad(h[6]!, x, y - 1, z - 1), grad(h[7]!, x - 1, y - 1, z - 1)),
+    ),
+  );
 }
 
 /** Improved Noise and its analytic gradient: [n, dn/dx, dn/dy, dn/dz]. */
-export function improvedNoise3d(x: number, y: number, z: number, p: Uint8Array = REFERENCE, period = 0): [number, number, number, number] {
-  const fx = Math.floor(x), fy = Math.floor(y), fz = Math.floor(z);
-  x -= fx; y -= fy; z -= fz;
-  const u = fade(x), v = fade(y), w = fade(z);
+export function improvedNoise3d(
+  x: number,
+  y: number,
+  z: number,
+  p: Uint8Array = REFERENCE,
+  period = 0,
+): [number, number, number, number] {
+  const fx = Math.floor(x),
+    fy = Math.floor(y),
+    fz = Math.floor(z);
+  x -= fx;
+  y -= fy;
+  z -= fz;
+  const u = fade(x),
+    v = fade(y),
+    w = fade(z);
   const h = period ? cornerHashes(fx, fy, fz, p, period) : cornerHashes(fx & 255, fy & 255, fz & 255, p);
   const g = h.map(gradVec);
   const d: [number, number, number][] = [
-    [x, y, z], [x - 1, y, z], [x, y - 1, z], [x - 1, y - 1, z],
-    [x, y, z - 1], [x - 1, y, z - 1], [x, y - 1, z - 1], [x - 1, y - 1, z - 1],
+    [x, y, z],
+    [x - 1, y, z],
+    [x, y - 1, z],
+    [x - 1, y - 1, z],
+    [x, y, z - 1],
+    [x - 1, y, z - 1],
+    [x, y - 1, z - 1],
+    [x - 1, y - 1, z - 1],
   ];
   const n = g.map((gi, i) => gi[0] * d[i]![0] + gi[1] * d[i]![1] + gi[2] * d[i]![2]);
-  const [n000, n100, n010, n110, n001, n101, n011, n111] = n as [number, number, number, number, number, number, number, number];
+  const [n000, n100, n010, n110, n001, n101, n011, n111] = n as [
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+  ];
 
-  const value = lerp(w, lerp(v, lerp(u, n000, n100), lerp(u, n010, n110)), lerp(v, lerp(u, n001, n101), lerp(u, n011, n111)));
+  const value = lerp(
+    w,
+    lerp(v, lerp(u, n000, n100), lerp(u, n010, n110)),
+    lerp(v, lerp(u, n001, n101), lerp(u, n011, n111)),
+  );
 
   // n = k0 + k1 u + k2 v + k3 w + k4 uv + k5 vw + k6 wu + k7 uvw, differentiated through the fade.
-  const k1 = n100 - n000, k2 = n010 - n000, k3 = n001 - n000;
-  const k4 = n000 - n100 - n010 + n110, k5 = n000 - n010 - n001 + n011, k6 = n000 - n100 - n001 + n101;
+  const k1 = n100 - n000,
+    k2 = n010 - n000,
+    k3 = n001 - n000;
+  const k4 = n000 - n100 - n010 + n110,
+    k5 = n000 - n010 - n001 + n011,
+    k6 = n000 - n100 - n001 + n101;
   const k7 = -n000 + n100 + n010 - n110 + n001 - n101 - n011 + n111;
-  const du = fadeDerivative(x), dv = fadeDerivative(y), dw = fadeDerivative(z);
+  const du = fadeDerivative(x),
+    dv = fadeDerivative(y),
+    dw = fadeDerivative(z);
   const out: [number, number, number, number] = [value, 0, 0, 0];
   for (let a = 0; a < 3; a++) {
     // The corners' gradients, blended with the same weights as the values.
     const ga = (i: number): number => g[i]![a]!;
-    out[a + 1] = lerp(w, lerp(v, lerp(u, ga(0), ga(1)), lerp(u, ga(2), ga(3))), lerp(v, lerp(u, ga(4), ga(5)), lerp(u, ga(6), ga(7))));
+    out[a + 1] = lerp(
+      w,
+      lerp(v, lerp(u, ga(0), ga(1)), lerp(u, ga(2), ga(3))),
+      lerp(v, lerp(u, ga(4), ga(5)), lerp(u, ga(6), ga(7))),
+    );
   }
   out[1] += du * (k1 + k4 * v + k6 * w + k7 * v * w);
   out[2] += dv * (k2 + k4 * u + k5 * w + k7 * u * w);

@@ -26,15 +26,41 @@ type Jet = [number, number, number, number];
  * The simplex containing the skewed point, as the second and third corners' offsets from the
  * first: the axes in decreasing order of x0, y0, z0.
  */
-export function simplexCorners(x0: number, y0: number, z0: number): [[number, number, number], [number, number, number]] {
+export function simplexCorners(
+  x0: number,
+  y0: number,
+  z0: number,
+): [[number, number, number], [number, number, number]] {
   if (x0 >= y0) {
-    if (y0 >= z0) return [[1, 0, 0], [1, 1, 0]];
-    if (x0 >= z0) return [[1, 0, 0], [1, 0, 1]];
-    return [[0, 0, 1], [1, 0, 1]];
+    if (y0 >= z0)
+      return [
+        [1, 0, 0],
+        [1, 1, 0],
+      ];
+    if (x0 >= z0)
+      return [
+        [1, 0, 0],
+        [1, 0, 1],
+      ];
+    return [
+      [0, 0, 1],
+      [1, 0, 1],
+    ];
   }
-  if (y0 < z0) return [[0, 0, 1], [0, 1, 1]];
-  if (x0 < z0) return [[0, 1, 0], [0, 1, 1]];
-  return [[0, 1, 0], [1, 1, 0]];
+  if (y0 < z0)
+    return [
+      [0, 0, 1],
+      [0, 1, 1],
+    ];
+  if (x0 < z0)
+    return [
+      [0, 1, 0],
+      [0, 1, 1],
+    ];
+  return [
+    [0, 1, 0],
+    [1, 1, 0],
+  ];
 }
 
 /** Simplex noise and its analytic gradient: [n, dn/dx, dn/dy, dn/dz]. With a period the corner
@@ -42,27 +68,41 @@ export function simplexCorners(x0: number, y0: number, z0: number): [[number, nu
 export function simplexNoise3d(x: number, y: number, z: number, p: Uint8Array = REFERENCE, period = 0): Jet {
   // Skewed in parts, p = P + f with P on the cube lattice: P's skew is m whole cells and r thirds,
   // so only small numbers meet f, and float32 (in the GLSL) keeps the offsets exact far out.
-  const X = Math.floor(x), Y = Math.floor(y), Z = Math.floor(z);
-  const fx = x - X, fy = y - Y, fz = z - Z;
+  const X = Math.floor(x),
+    Y = Math.floor(y),
+    Z = Math.floor(z);
+  const fx = x - X,
+    fy = y - Y,
+    fz = z - Z;
   const sum = X + Y + Z;
-  const r = (sum + SKEW_OFFSET) % 3, m = (sum - r) / 3;
+  const r = (sum + SKEW_OFFSET) % 3,
+    m = (sum - r) / 3;
   const fs = fx + fy + fz;
-  const cx = Math.floor(fx + (r + fs) * SIMPLEX_F3), cy = Math.floor(fy + (r + fs) * SIMPLEX_F3), cz = Math.floor(fz + (r + fs) * SIMPLEX_F3);
+  const cx = Math.floor(fx + (r + fs) * SIMPLEX_F3),
+    cy = Math.floor(fy + (r + fs) * SIMPLEX_F3),
+    cz = Math.floor(fz + (r + fs) * SIMPLEX_F3);
   const t = (r + cx + cy + cz) * SIMPLEX_G3;
-  const x0 = fx - cx + t, y0 = fy - cy + t, z0 = fz - cz + t;
-  const i = X + m + cx, j = Y + m + cy, k = Z + m + cz;
+  const x0 = fx - cx + t,
+    y0 = fy - cy + t,
+    z0 = fz - cz + t;
+  const i = X + m + cx,
+    j = Y + m + cy,
+    k = Z + m + cz;
   const [o1, o2] = simplexCorners(x0, y0, z0);
   // The cube's 8 corner hashes, 000, 100, 010, 110, 001, 101, 011, 111: a simplex uses 4.
   const h = period ? cornerHashes(i, j, k, p, period) : cornerHashes(i & 255, j & 255, k & 255, p);
   const out: Jet = [0, 0, 0, 0];
   const offsets: [number, number, number][] = [[0, 0, 0], o1, o2, [1, 1, 1]];
   offsets.forEach((o, n) => {
-    const dx = x0 - o[0] + n * SIMPLEX_G3, dy = y0 - o[1] + n * SIMPLEX_G3, dz = z0 - o[2] + n * SIMPLEX_G3;
+    const dx = x0 - o[0] + n * SIMPLEX_G3,
+      dy = y0 - o[1] + n * SIMPLEX_G3,
+      dz = z0 - o[2] + n * SIMPLEX_G3;
     const r = SIMPLEX_R2 - (dx * dx + dy * dy + dz * dz);
     if (r <= 0) return;
     const g = gradVec(h[o[0] + 2 * o[1] + 4 * o[2]]!);
     const gd = g[0] * dx + g[1] * dy + g[2] * dz;
-    const r2 = r * r, r4 = r2 * r2;
+    const r2 = r * r,
+      r4 = r2 * r2;
     // d/dp of r⁴ (g · d) = r⁴ g - 8 r³ (g · d) d
     out[0] += r4 * gd;
     out[1] += r4 * g[0] - 8 * r2 * r * gd * dx;

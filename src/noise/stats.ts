@@ -14,7 +14,8 @@ export function fbmStats(s: Fbm | NoiseAt, n = 1024, frequency = (s as Fbm).freq
   const span = 32 / frequency;
   const points = new Float64Array(3 * n);
   for (let k = 1; k <= n; k++) for (let c = 0; c < 3; c++) points[3 * (k - 1) + c] = ((a[c]! * k) % 1) * span;
-  let sum = 0, squares = 0;
+  let sum = 0,
+    squares = 0;
   for (const v of evaluate(s, points)) {
     sum += v;
     squares += v * v;
@@ -38,7 +39,8 @@ export function fibonacciSphere(n: number): Float64Array {
   const points = new Float64Array(3 * n);
   const turn = Math.PI * (3 - Math.sqrt(5));
   for (let k = 0; k < n; k++) {
-    const y = 1 - (2 * k + 1) / n, r = Math.sqrt(1 - y * y);
+    const y = 1 - (2 * k + 1) / n,
+      r = Math.sqrt(1 - y * y);
     points.set([r * Math.cos(turn * k), y, r * Math.sin(turn * k)], 3 * k);
   }
   return points;
@@ -69,24 +71,39 @@ export interface SurfaceHeights {
  * sphere to the peak or pit they stand on; without one (the GPU's values) they climb by the
  * caller's `search` (src/custom/gpu.ts: a compass search, a batch of points a step).
  */
-export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS, steps = CLIMB_STEPS, search }: { climbers?: number; steps?: number; search?: Search } = {}): SurfaceHeights {
+export function surfaceHeights(
+  s: Fbm | NoiseAt,
+  n = 1024,
+  { climbers = CLIMBERS, steps = CLIMB_STEPS, search }: { climbers?: number; steps?: number; search?: Search } = {},
+): SurfaceHeights {
   const points = fibonacciSphere(n);
   const values = evaluate(s, points);
   const order = Array.from(values.keys()).sort((a, b) => values[a]! - values[b]!);
-  const levels = Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => values[order[Math.min(n - 1, Math.round((i * (n - 1)) / LEVEL_SHARES))]!]!);
-  let lowest = levels[0]!, highest = levels[LEVEL_SHARES]!;
+  const levels = Array.from(
+    { length: LEVEL_SHARES + 1 },
+    (_, i) => values[order[Math.min(n - 1, Math.round((i * (n - 1)) / LEVEL_SHARES))]!]!,
+  );
+  let lowest = levels[0]!,
+    highest = levels[LEVEL_SHARES]!;
   const at = (k: number): [number, number, number] => [points[3 * k]!, points[3 * k + 1]!, points[3 * k + 2]!];
   const count = Math.min(climbers, n);
   if (typeof s !== 'function') {
     for (let i = 0; i < count; i++) {
       lowest = Math.min(lowest, -climb((p) => negate(fbmD(p[0], p[1], p[2], s)), at(order[i]!), steps));
-      highest = Math.max(highest, climb((p) => fbmD(p[0], p[1], p[2], s), at(order[n - 1 - i]!), steps));
+      highest = Math.max(
+        highest,
+        climb((p) => fbmD(p[0], p[1], p[2], s), at(order[n - 1 - i]!), steps),
+      );
     }
   } else if (search && count > 0) {
     // No gradient (the user's GLSL, on the GPU): the caller's search. The lowest climb as -f.
     const chosen = [...order.slice(0, count), ...order.slice(n - count)];
     const signs = chosen.map((_, i) => (i < count ? -1 : 1));
-    const best = search(chosen.map(at), chosen.map((k, i) => signs[i]! * values[k]!), signs);
+    const best = search(
+      chosen.map(at),
+      chosen.map((k, i) => signs[i]! * values[k]!),
+      signs,
+    );
     for (let i = 0; i < best.length; i++) {
       if (signs[i]! < 0) lowest = Math.min(lowest, -best[i]!);
       else highest = Math.max(highest, best[i]!);
@@ -95,7 +112,6 @@ export function surfaceHeights(s: Fbm | NoiseAt, n = 1024, { climbers = CLIMBERS
   return { levels, lowest, highest };
 }
 
-
 /** A search for extremes without a gradient: the highest sign × f each start (where sign × f is `value`) reaches. */
 export type Search = (starts: [number, number, number][], value: number[], signs: number[]) => number[];
 
@@ -103,7 +119,8 @@ export type Search = (starts: [number, number, number][], value: number[], signs
 export const surfaceLevels = (s: Fbm | NoiseAt, n = 1024): number[] => surfaceHeights(s, n).levels;
 
 /** How many of the highest (and of the lowest) points climb to their peak, and in how many steps at most, by default. */
-const CLIMBERS = 16, CLIMB_STEPS = 24;
+const CLIMBERS = 16,
+  CLIMB_STEPS = 24;
 type Jet = [number, number, number, number];
 const negate = (j: Jet): Jet => [-j[0], -j[1], -j[2], -j[3]];
 
@@ -113,7 +130,8 @@ const negate = (j: Jet): Jet => [-j[0], -j[1], -j[2], -j[3]];
  * is shorter than 1e-4 radians or `steps` steps were tried.
  */
 function climb(f: (p: [number, number, number]) => Jet, p: [number, number, number], steps: number): number {
-  let here = f(p), step = 0.05;
+  let here = f(p),
+    step = 0.05;
   for (let i = 0; i < steps && step > 1e-4; i++) {
     const along = here[1] * p[0] + here[2] * p[1] + here[3] * p[2];
     const t = [here[1] - along * p[0], here[2] - along * p[1], here[3] - along * p[2]];

@@ -23,16 +23,21 @@ export interface WorleyOptions {
 
 /** The cell's feature point offset, each coordinate in [0, 1): its lattice bits, hashed on twice. */
 export function featurePoint(x: number, y: number, z: number, seed = 0, period = 0): [number, number, number] {
-  const hx = latticeBits(x, y, z, seed, period), hy = integerHashBits(hx), hz = integerHashBits(hy);
+  const hx = latticeBits(x, y, z, seed, period),
+    hy = integerHashBits(hx),
+    hz = integerHashBits(hy);
   // float32 holds 24 bits: round as the GPU's float(uint) does, then divide exactly.
   return [Math.fround(hx) / 2147483648, Math.fround(hy) / 2147483648, Math.fround(hz) / 2147483648];
 }
 
 /** The distance |d| in the metric, and its gradient with respect to p (d = p - q). */
 export function metric(dx: number, dy: number, dz: number, distance: WorleyDistance): Jet {
-  if (distance === 'manhattan') return [Math.abs(dx) + Math.abs(dy) + Math.abs(dz), Math.sign(dx), Math.sign(dy), Math.sign(dz)];
+  if (distance === 'manhattan')
+    return [Math.abs(dx) + Math.abs(dy) + Math.abs(dz), Math.sign(dx), Math.sign(dy), Math.sign(dz)];
   if (distance === 'chebyshev') {
-    const ax = Math.abs(dx), ay = Math.abs(dy), az = Math.abs(dz);
+    const ax = Math.abs(dx),
+      ay = Math.abs(dy),
+      az = Math.abs(dz);
     if (ax >= ay && ax >= az) return [ax, Math.sign(dx), 0, 0];
     if (ay >= az) return [ay, 0, Math.sign(dy), 0];
     return [az, 0, 0, Math.sign(dz)];
@@ -43,15 +48,24 @@ export function metric(dx: number, dy: number, dz: number, distance: WorleyDista
 
 /** f1 and f2 with their gradients: the two nearest feature points among the 27 cells around p. */
 export function worleyDistances(x: number, y: number, z: number, o: WorleyOptions = {}): { f1: Jet; f2: Jet } {
-  const jitter = o.jitter ?? 1, seed = o.seed ?? 0, distance = o.distance ?? 'euclidean';
-  const cx = Math.floor(x), cy = Math.floor(y), cz = Math.floor(z);
-  const fx = x - cx, fy = y - cy, fz = z - cz;
-  let f1: Jet = [1e9, 0, 0, 0], f2: Jet = [1e9, 0, 0, 0];
+  const jitter = o.jitter ?? 1,
+    seed = o.seed ?? 0,
+    distance = o.distance ?? 'euclidean';
+  const cx = Math.floor(x),
+    cy = Math.floor(y),
+    cz = Math.floor(z);
+  const fx = x - cx,
+    fy = y - cy,
+    fz = z - cz;
+  let f1: Jet = [1e9, 0, 0, 0],
+    f2: Jet = [1e9, 0, 0, 0];
   for (let k = -1; k <= 1; k++) {
     for (let j = -1; j <= 1; j++) {
       for (let i = -1; i <= 1; i++) {
         const h = featurePoint(cx + i, cy + j, cz + k, seed, o.period ?? 0);
-        const qx = i + 0.5 + jitter * (h[0] - 0.5), qy = j + 0.5 + jitter * (h[1] - 0.5), qz = k + 0.5 + jitter * (h[2] - 0.5);
+        const qx = i + 0.5 + jitter * (h[0] - 0.5),
+          qy = j + 0.5 + jitter * (h[1] - 0.5),
+          qz = k + 0.5 + jitter * (h[2] - 0.5);
         const d = metric(fx - qx, fy - qy, fz - qz, distance);
         if (d[0] < f1[0]) {
           f2 = f1;

@@ -48,9 +48,17 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
       if (!p[group].enabled) return false;
       if (group === 'planet') return key !== 'seaLevel' || p.planet.palette === 'terrain';
       // The user's noise is baked only where they say it repeats (Cloud.baked).
-      if (key === 'noiseSource') return can.floatTargets && mayBake(p.cloud.quality as Quality) && PERIODIC_BASES.includes(p.cloud.basis as string) && p.cloud.basis !== 'gabor' && (p.cloud.basis !== 'custom' || tilePeriod(p.cloud) > 0);
+      if (key === 'noiseSource')
+        return (
+          can.floatTargets &&
+          mayBake(p.cloud.quality as Quality) &&
+          PERIODIC_BASES.includes(p.cloud.basis as string) &&
+          p.cloud.basis !== 'gabor' &&
+          (p.cloud.basis !== 'custom' || tilePeriod(p.cloud) > 0)
+        );
       if (key === 'temporal') return can.floatTargets && !marchesPlain(p.cloud.quality as Quality);
-      if (key === 'cycle') return can.floatTargets && !marchesPlain(p.cloud.quality as Quality) && (p.cloud.temporal as boolean);
+      if (key === 'cycle')
+        return can.floatTargets && !marchesPlain(p.cloud.quality as Quality) && (p.cloud.temporal as boolean);
       if (key === 'erosionFrequency') return (p.cloud.erosion as number) > 0;
       if (key === 'layerBase' || key === 'layerTop' || key === 'bands') return p.cloud.shape === 'layer';
       return true;
@@ -77,7 +85,9 @@ export function applies(path: string, p: Params, can: Capabilities): boolean {
     }
     case 'export':
       // A tile is one period of the slice: it needs a period and the plane.
-      return key !== 'tile' || (p.explorer.surface === 'plane' && tilePeriod(p[p.explorer.source as 'planet' | 'cloud']) > 0);
+      return (
+        key !== 'tile' || (p.explorer.surface === 'plane' && tilePeriod(p[p.explorer.source as 'planet' | 'cloud']) > 0)
+      );
   }
 }
 

@@ -6,7 +6,15 @@ import { PRESETS } from './presets';
 import { STEPS } from '../noise-view/steps';
 import type { ParamStore } from './store';
 
-const FOLDERS: Record<Group, string> = { planet: 'Planet', cloud: 'Cloud', light: 'Light', animation: 'Animation', view: 'View', explorer: 'Noise view', export: 'Export' };
+const FOLDERS: Record<Group, string> = {
+  planet: 'Planet',
+  cloud: 'Cloud',
+  light: 'Light',
+  animation: 'Animation',
+  view: 'View',
+  explorer: 'Noise view',
+  export: 'Export',
+};
 // Geometry rebuilds are slow: apply them when the drag ends, not on every step.
 const ON_FINISH = new Set(['planet.detail']);
 const STORAGE_KEY = 'noise-lab:presets';
@@ -45,19 +53,48 @@ export function createGui(store: ParamStore, actions: GuiActions, can: Capabilit
   // Its stylesheet is linked (main.ts imports it), not injected: the page's CSP allows no inline style.
   const gui = new GUI({ title: 'Noise Lab', injectStyles: false });
   const choice = { preset };
-  explain(gui.add(choice, 'preset', PRESETS.map((p) => p.name)).name('Preset').onChange((name: string) => actions.applyPreset(name)),
-    'A built-in look: it sets the controls it names and returns the rest to their defaults.');
+  explain(
+    gui
+      .add(
+        choice,
+        'preset',
+        PRESETS.map((p) => p.name),
+      )
+      .name('Preset')
+      .onChange((name: string) => actions.applyPreset(name)),
+    'A built-in look: it sets the controls it names and returns the rest to their defaults.',
+  );
 
   const folders = new Map<Group, GUI>();
-  for (const [group, title] of Object.entries(FOLDERS) as [Group, string][]) folders.set(group, gui.addFolder(title).open(narrowScreen() || OPEN_FOLDERS.has(group)));
+  for (const [group, title] of Object.entries(FOLDERS) as [Group, string][])
+    folders.set(group, gui.addFolder(title).open(narrowScreen() || OPEN_FOLDERS.has(group)));
   // The lecture's steps head the noise view's folder (src/noise-view/steps.ts).
   const step = { step: '' };
-  explain(folders.get('explorer')!.add(step, 'step', STEPS.map((s) => s.name)).name('Step').onChange((name: string) => actions.applyStep(name)),
-    "One step of the lecture: it sets the planet's noise, opens the noise view and says what to look for.");
+  explain(
+    folders
+      .get('explorer')!
+      .add(
+        step,
+        'step',
+        STEPS.map((s) => s.name),
+      )
+      .name('Step')
+      .onChange((name: string) => actions.applyStep(name)),
+    "One step of the lecture: it sets the planet's noise, opens the noise view and says what to look for.",
+  );
   for (const spec of SCHEMA) explain(addController(folders.get(groupOf(spec))!, store, spec, actions), spec.help);
-  explain(folders.get('view')!.add(actions, 'reset').name('Reset'), 'Every control back to its default, and the camera to its start.');
-  explain(folders.get('export')!.add(actions, 'exportPng').name('Save noise PNG'), "Saves the noise view's source as a greyscale PNG, with the size, bits and tiling above.");
-  explain(folders.get('export')!.add(actions, 'copyGlsl').name('Copy GLSL'), "Copies the source's noise as one self-contained GLSL function.");
+  explain(
+    folders.get('view')!.add(actions, 'reset').name('Reset'),
+    'Every control back to its default, and the camera to its start.',
+  );
+  explain(
+    folders.get('export')!.add(actions, 'exportPng').name('Save noise PNG'),
+    "Saves the noise view's source as a greyscale PNG, with the size, bits and tiling above.",
+  );
+  explain(
+    folders.get('export')!.add(actions, 'copyGlsl').name('Copy GLSL'),
+    "Copies the source's noise as one self-contained GLSL function.",
+  );
 
   addShareFolder(gui, store, actions);
   // Show only what can change the picture now, and say why where it cannot (src/panel/applies.ts).
@@ -110,7 +147,9 @@ function addController(folder: GUI, store: ParamStore, spec: ParamSpec, actions:
   const key = keyOf(spec);
   // The code is edited in its own editor beside the scene; the panel has the button that opens it.
   if (spec.kind === 'code') {
-    const c = folder.add({ edit: () => actions.editCode(groupOf(spec) as 'planet' | 'cloud') }, 'edit').name('Edit code…');
+    const c = folder
+      .add({ edit: () => actions.editCode(groupOf(spec) as 'planet' | 'cloud') }, 'edit')
+      .name('Edit code…');
     c.domElement.dataset.path = spec.path;
     return c;
   }
@@ -151,42 +190,63 @@ function addShareFolder(gui: GUI, store: ParamStore, actions: GuiActions): void 
   const state = { name: 'My look', saved: '' };
   let saved = readSaved();
   const savedNames = (): string[] => Object.keys(saved);
-  let picker = explain(folder.add(state, 'saved', savedNames()).name('Saved looks'), 'The looks saved in this browser; Load look applies the one chosen.');
+  let picker = explain(
+    folder.add(state, 'saved', savedNames()).name('Saved looks'),
+    'The looks saved in this browser; Load look applies the one chosen.',
+  );
 
   const refresh = (): void => {
     const names = savedNames();
     state.saved = names.includes(state.saved) ? state.saved : (names[0] ?? '');
-    picker = explain(picker.options(names).name('Saved looks'), 'The looks saved in this browser; Load look applies the one chosen.');
+    picker = explain(
+      picker.options(names).name('Saved looks'),
+      'The looks saved in this browser; Load look applies the one chosen.',
+    );
     picker.domElement.dataset.path = 'saved';
   };
   explain(folder.add(state, 'name').name('Look name'), 'The name Save look keeps the current look under.');
-  folder.add({
-    save: () => {
-      const name = state.name.trim().slice(0, 64);
-      if (!name) return;
-      saved = { ...readSaved(), [name]: snapshot(gui, store) };
-      writeSaved(saved);
-      state.saved = name;
-      refresh();
-    },
-  }, 'save').name('Save look');
+  folder
+    .add(
+      {
+        save: () => {
+          const name = state.name.trim().slice(0, 64);
+          if (!name) return;
+          saved = { ...readSaved(), [name]: snapshot(gui, store) };
+          writeSaved(saved);
+          state.saved = name;
+          refresh();
+        },
+      },
+      'save',
+    )
+    .name('Save look');
   explain(folder.controllers.at(-1)!, 'Keeps every control as it is now, under the name above, in this browser.');
-  folder.add({
-    load: () => {
-      const look = saved[state.saved];
-      if (look) applyLook(store, look);
-    },
-  }, 'load').name('Load look');
+  folder
+    .add(
+      {
+        load: () => {
+          const look = saved[state.saved];
+          if (look) applyLook(store, look);
+        },
+      },
+      'load',
+    )
+    .name('Load look');
   explain(folder.controllers.at(-1)!, 'Sets every control as the chosen look had it.');
-  folder.add({
-    remove: () => {
-      if (!state.saved) return;
-      saved = readSaved();
-      delete saved[state.saved];
-      writeSaved(saved);
-      refresh();
-    },
-  }, 'remove').name('Delete look');
+  folder
+    .add(
+      {
+        remove: () => {
+          if (!state.saved) return;
+          saved = readSaved();
+          delete saved[state.saved];
+          writeSaved(saved);
+          refresh();
+        },
+      },
+      'remove',
+    )
+    .name('Delete look');
   explain(folder.controllers.at(-1)!, 'Forgets the chosen look.');
   refresh();
   folder.close();
@@ -206,7 +266,8 @@ function snapshot(gui: GUI, store: ParamStore): Saved {
   const s = gui.save() as Saved;
   delete s.controllers.Preset;
   delete s.folders[SHARE_FOLDER];
-  for (const spec of SCHEMA) if (spec.kind === 'code') s.folders[FOLDERS[groupOf(spec)]]!.controllers[spec.name] = store.get(spec.path);
+  for (const spec of SCHEMA)
+    if (spec.kind === 'code') s.folders[FOLDERS[groupOf(spec)]]!.controllers[spec.name] = store.get(spec.path);
   return s;
 }
 
@@ -243,7 +304,8 @@ function readSaved(): Record<string, Saved> {
 function isSaved(v: unknown): v is Saved {
   if (typeof v !== 'object' || v === null) return false;
   const { controllers, folders } = v as Partial<Saved>;
-  if (typeof controllers !== 'object' || controllers === null || typeof folders !== 'object' || folders === null) return false;
+  if (typeof controllers !== 'object' || controllers === null || typeof folders !== 'object' || folders === null)
+    return false;
   return Object.values(folders).every(isSaved);
 }
 

@@ -31,7 +31,10 @@ export class Sheet {
    * when it is not. `onLayout` runs after each later move (a turn of the phone, a resize), so the
    * framing can avoid the right boxes.
    */
-  constructor(private readonly parts: readonly HTMLElement[], private readonly onLayout: () => void) {
+  constructor(
+    private readonly parts: readonly HTMLElement[],
+    private readonly onLayout: () => void,
+  ) {
     this.element.id = 'sheet';
     this.element.setAttribute('aria-label', 'Noise Lab controls');
     this.handle.className = 'sheet-handle';
@@ -107,7 +110,8 @@ export class Sheet {
   private drag(down: PointerEvent): void {
     this.dragged = false;
     const side = this.sideways.matches;
-    const size = (): number => (side ? this.element.getBoundingClientRect().width : this.element.getBoundingClientRect().height);
+    const size = (): number =>
+      side ? this.element.getBoundingClientRect().width : this.element.getBoundingClientRect().height;
     const start = size();
     let moved = false;
     this.handle.setPointerCapture(down.pointerId);
@@ -126,9 +130,12 @@ export class Sheet {
       this.element.classList.remove('dragging');
       if (!moved) return;
       this.dragged = true;
-      const h = size(), across = this.across();
+      const h = size(),
+        across = this.across();
       const states: SheetState[] = ['closed', 'half', 'full'];
-      this.set(states.reduce((a, b) => (Math.abs(heightOf(b, across) - h) < Math.abs(heightOf(a, across) - h) ? b : a)));
+      this.set(
+        states.reduce((a, b) => (Math.abs(heightOf(b, across) - h) < Math.abs(heightOf(a, across) - h) ? b : a)),
+      );
     };
     this.handle.addEventListener('pointermove', move);
     this.handle.addEventListener('pointerup', up);

@@ -1,4 +1,16 @@
-import { SCHEMA, SPEC_BY_PATH, coerce, defaults, groupOf, keyOf, uniformValue, type Group, type ParamSpec, type Params, type Value } from './params';
+import {
+  SCHEMA,
+  SPEC_BY_PATH,
+  coerce,
+  defaults,
+  groupOf,
+  keyOf,
+  uniformValue,
+  type Group,
+  type ParamSpec,
+  type Params,
+  type Value,
+} from './params';
 
 type Listener = (value: Value, spec: ParamSpec) => void;
 type Guard = (value: Value) => string | null;
@@ -24,7 +36,8 @@ export class ParamStore {
    */
   set(path: string, raw: unknown): { ok: boolean; changed: boolean; warning?: string } {
     const spec = typeof path === 'string' ? SPEC_BY_PATH.get(path) : undefined;
-    if (!spec) return { ok: false, changed: false, warning: `unknown parameter ${JSON.stringify(String(path).slice(0, 64))}` };
+    if (!spec)
+      return { ok: false, changed: false, warning: `unknown parameter ${JSON.stringify(String(path).slice(0, 64))}` };
     const c = coerce(spec, raw);
     if (!c.ok) return { ok: false, changed: false, warning: c.warning };
     const values = this.params[groupOf(spec)];
@@ -102,17 +115,23 @@ export class ParamStore {
 
   /** Keep those uniforms in step: a slider reaches its uniform in this one hop. */
   bindUniforms(group: Group, uniforms: Uniforms): Unsubscribe {
-    return all(named(group, 'uniform').map(([spec, name]) => this.on(spec.path, (v) => (uniforms[name]!.value = uniformValue(spec, v)))));
+    return all(
+      named(group, 'uniform').map(([spec, name]) =>
+        this.on(spec.path, (v) => (uniforms[name]!.value = uniformValue(spec, v))),
+      ),
+    );
   }
 
   /** Keep a material's defines in step; three compiles each variant once and caches it. */
   bindDefines(group: Group, material: { defines: Record<string, unknown>; needsUpdate: boolean }): Unsubscribe {
-    return all(named(group, 'define').map(([spec, name]) =>
-      this.on(spec.path, (v) => {
-        material.defines[name] = uniformValue(spec, v);
-        material.needsUpdate = true;
-      }),
-    ));
+    return all(
+      named(group, 'define').map(([spec, name]) =>
+        this.on(spec.path, (v) => {
+          material.defines[name] = uniformValue(spec, v);
+          material.needsUpdate = true;
+        }),
+      ),
+    );
   }
 
   private value(spec: ParamSpec): number | boolean {

@@ -58,22 +58,32 @@ export function parseQuery(search: string, hash = ''): UrlState {
     if (key === 'cam') {
       const v = raw.length <= 96 ? raw.split(',').map((x) => (x.trim() === '' ? NaN : Number(x))) : [];
       if (v.length === 3 && v.every(Number.isFinite) && Math.hypot(...v) > 0) camera = v as [number, number, number];
-      else warnings.push(`cam: ${JSON.stringify(raw.slice(0, 64))} is not three numbers x,y,z; keeping the default view`);
+      else
+        warnings.push(`cam: ${JSON.stringify(raw.slice(0, 64))} is not three numbers x,y,z; keeping the default view`);
       continue;
     }
     if (key === 'v') {
       version = Number(raw.slice(0, 8));
-      if (version !== LINK_VERSION) warnings.push(`v: ${JSON.stringify(raw.slice(0, 32))} is not a link version (${LINK_VERSION}): read as ${LINK_VERSION}`);
+      if (version !== LINK_VERSION)
+        warnings.push(
+          `v: ${JSON.stringify(raw.slice(0, 32))} is not a link version (${LINK_VERSION}): read as ${LINK_VERSION}`,
+        );
       continue;
     }
     if (key === 'preset') {
       preset = findPreset(raw.slice(0, 64)) ?? null;
-      if (!preset) warnings.push(`preset: ${JSON.stringify(raw.slice(0, 64))} is not one of ${PRESETS.map((p) => p.name).join(', ')}; ignored`);
+      if (!preset)
+        warnings.push(
+          `preset: ${JSON.stringify(raw.slice(0, 64))} is not one of ${PRESETS.map((p) => p.name).join(', ')}; ignored`,
+        );
       continue;
     }
     if (key === 'step') {
       step = findStep(raw.slice(0, 64)) ?? null;
-      if (!step) warnings.push(`step: ${JSON.stringify(raw.slice(0, 64))} is not one of ${STEPS.map((s) => s.name).join(', ')}; ignored`);
+      if (!step)
+        warnings.push(
+          `step: ${JSON.stringify(raw.slice(0, 64))} is not one of ${STEPS.map((s) => s.name).join(', ')}; ignored`,
+        );
       continue;
     }
     const path = ALIASES[key] ?? key;
@@ -98,7 +108,8 @@ export function parseQuery(search: string, hash = ''): UrlState {
 
 /** Whether a control moves the planet's surface: its noise or its Amplitude. The code travels
  * in the hash and alone does not (planet.basis=custom does). */
-const shapesThePlanet = (path: string): boolean => path === 'planet.amplitude' || (path !== 'planet.code' && PLANET_HEIGHT_INPUTS.includes(path));
+const shapesThePlanet = (path: string): boolean =>
+  path === 'planet.amplitude' || (path !== 'planet.code' && PLANET_HEIGHT_INPUTS.includes(path));
 
 /**
  * A link made before Amplitude was normalised drew r = 1 + Amplitude × h, h as the noise came:
@@ -106,7 +117,8 @@ const shapesThePlanet = (path: string): boolean => path === 'planet.amplitude' |
  */
 function asItCame(values: Map<string, Value>, preset: Preset | null): void {
   if (!values.has('planet.heights')) values.set('planet.heights', 'as it comes');
-  if (!values.has('planet.amplitude')) values.set('planet.amplitude', preset?.amplitudeAsItCame ?? AMPLITUDE_AS_IT_CAME);
+  if (!values.has('planet.amplitude'))
+    values.set('planet.amplitude', preset?.amplitudeAsItCame ?? AMPLITUDE_AS_IT_CAME);
 }
 
 /**

@@ -5,7 +5,16 @@ import { Cloud, VOLUME_INPUTS, type Cycle } from '../cloud';
 import { GpuTimer } from '../gpu/timer';
 import { sunDirection } from './light';
 import { Planet } from './planet';
-import { AutoQuality, BUDGET_MS, LEVELS, SOFTWARE_BUDGET_MS, ladderFor, type CycleChoice, type Level, type Quality } from '../cloud/quality';
+import {
+  AutoQuality,
+  BUDGET_MS,
+  LEVELS,
+  SOFTWARE_BUDGET_MS,
+  ladderFor,
+  type CycleChoice,
+  type Level,
+  type Quality,
+} from '../cloud/quality';
 import { GpuSampler } from '../gpu/sampler';
 import { CustomBasis } from '../custom';
 import { provideGpuNoise } from '../custom/gpu';
@@ -80,7 +89,13 @@ export class NoiseLab {
   };
 
   /** One strip of an image export: the source's noise at a grid of the view's points (src/noise-view/explorer.ts). */
-  renderRegion(source: Source, origin: readonly [number, number], step: number, width: number, rows: number): Float32Array {
+  renderRegion(
+    source: Source,
+    origin: readonly [number, number],
+    step: number,
+    width: number,
+    rows: number,
+  ): Float32Array {
     this.syncCloudTime();
     return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);
   }
@@ -95,14 +110,19 @@ export class NoiseLab {
   /** Called with a readable message when a shader fails to compile. */
   onShaderError: (message: string) => void = () => {};
 
-  constructor(readonly canvas: HTMLCanvasElement, readonly store: ParamStore, frozenTime: number | null) {
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    readonly store: ParamStore,
+    frozenTime: number | null,
+  ) {
     this.frozenTime = frozenTime;
     this.firstFrame = new Promise((resolve) => (this.firstDrawn = resolve));
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, powerPreference: 'high-performance' });
     this.custom = new CustomBasis(store, this.renderer);
     provideGpuNoise((noise, points) => this.sampler.sampleNoise(noise, points));
     this.renderer.debug.onShaderError = (gl, program, vertex, fragment) => {
-      if (!this.custom.shaderFailed(gl, vertex, fragment)) this.onShaderError(describeShaderError(gl, program, vertex, fragment));
+      if (!this.custom.shaderFailed(gl, vertex, fragment))
+        this.onShaderError(describeShaderError(gl, program, vertex, fragment));
     };
     this.renderer.autoClear = false;
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
@@ -110,20 +130,32 @@ export class NoiseLab {
     this.target = new THREE.WebGLRenderTarget(1, 1, { depthTexture: new THREE.DepthTexture(1, 1), depthBuffer: true });
 
     const sun = { value: new THREE.Vector3() };
-    const aimSun = (): void => void sun.value.fromArray(sunDirection(store.params.light.azimuth as number, store.params.light.elevation as number));
+    const aimSun = (): void =>
+      void sun.value.fromArray(
+        sunDirection(store.params.light.azimuth as number, store.params.light.elevation as number),
+      );
     aimSun();
     // Baking the planet's height field, the cloud's history and its shadow map need float
     // render targets (EXT_color_buffer_float).
     const floatTargets = this.renderer.extensions.has('EXT_color_buffer_float');
     this.cloud = new Cloud(
       store,
-      { uSunDirection: sun, uSceneDepth: { value: this.target.depthTexture }, uInverseViewProjection: { value: new THREE.Matrix4() } },
+      {
+        uSunDirection: sun,
+        uSceneDepth: { value: this.target.depthTexture },
+        uInverseViewProjection: { value: new THREE.Matrix4() },
+      },
       CLOUD_BOX,
       floatTargets,
     );
     this.planet = new Planet(store, { uSunDirection: sun, ...this.cloud.shadowUniforms }, floatTargets);
     const { uOctaveOffset, uNoiseMean, uNoiseSpread, uClimate } = this.cloud.uniforms;
-    this.explorer = new Explorer(store, { uOctaveOffset, uNoiseMean, uNoiseSpread, uClimate }, floatTargets && this.renderer.extensions.has('OES_texture_float_linear'), () => this.view.framing);
+    this.explorer = new Explorer(
+      store,
+      { uOctaveOffset, uNoiseMean, uNoiseSpread, uClimate },
+      floatTargets && this.renderer.extensions.has('OES_texture_float_linear'),
+      () => this.view.framing,
+    );
     this.opaque.add(this.planet.mesh);
 
     this.composite = new THREE.Mesh(
@@ -225,7 +257,8 @@ export class NoiseLab {
    * whatever came before); resolves once the GPU has finished it.
    */
   async renderAt(t: number): Promise<void> {
-    if (typeof t !== 'number' || !Number.isFinite(t)) throw new TypeError(`renderAt: t must be a finite number, not ${String(t)}`);
+    if (typeof t !== 'number' || !Number.isFinite(t))
+      throw new TypeError(`renderAt: t must be a finite number, not ${String(t)}`);
     this.frozenTime = t;
     this.timedDraw(false);
     this.hold();
@@ -247,10 +280,18 @@ export class NoiseLab {
    */
   async renderSequence(t0: number, dt: number, n: number, options: { orbit?: number } | null = {}): Promise<number[]> {
     const orbit = options?.orbit ?? 0;
-    for (const [name, v] of [['t0', t0], ['dt', dt], ['orbit', orbit]] as const) {
-      if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`renderSequence: ${name} must be a finite number, not ${String(v)}`);
+    for (const [name, v] of [
+      ['t0', t0],
+      ['dt', dt],
+      ['orbit', orbit],
+    ] as const) {
+      if (typeof v !== 'number' || !Number.isFinite(v))
+        throw new TypeError(`renderSequence: ${name} must be a finite number, not ${String(v)}`);
     }
-    if (!Number.isInteger(n) || n < 1 || n > MAX_SEQUENCE) throw new RangeError(`renderSequence: n must be a whole number of frames from 1 to ${MAX_SEQUENCE}, not ${String(n)}`);
+    if (!Number.isInteger(n) || n < 1 || n > MAX_SEQUENCE)
+      throw new RangeError(
+        `renderSequence: n must be a whole number of frames from 1 to ${MAX_SEQUENCE}, not ${String(n)}`,
+      );
     const wallMs: number[] = [];
     // The same sequence whatever the loop drew before it: its pixels in the cycle's order from the first.
     this.cloud.restartCycle();
@@ -283,7 +324,9 @@ export class NoiseLab {
    * drawing buffer still holds it. */
   savePng(): Promise<Blob> {
     this.draw(false);
-    return new Promise((resolve, reject) => this.canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the canvas gave no PNG'))), 'image/png'));
+    return new Promise((resolve, reject) =>
+      this.canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the canvas gave no PNG'))), 'image/png'),
+    );
   }
 
   /** The cloud march's own target as RGBA bytes, bottom row first; tests read the march from it. */
@@ -309,7 +352,12 @@ export class NoiseLab {
     const { quality, cycle } = this.store.params.cloud;
     const ladder = ladderFor(quality as Quality, cycle as CycleChoice);
     if (!ladder) return null;
-    return new AutoQuality(ladder.find((s) => s.level === 'high') ?? ladder[0]!, this.software ? SOFTWARE_BUDGET_MS : BUDGET_MS, this.software, ladder);
+    return new AutoQuality(
+      ladder.find((s) => s.level === 'high') ?? ladder[0]!,
+      this.software ? SOFTWARE_BUDGET_MS : BUDGET_MS,
+      this.software,
+      ladder,
+    );
   }
 
   private applyQuality(): void {
@@ -332,12 +380,15 @@ export class NoiseLab {
   /** The frame-rate meter (view.stats), fetched the first time it is turned on. */
   private showStats(on: boolean): void {
     if (on && !this.stats) {
-      void import('three/addons/libs/stats.module.js').then(({ default: Meter }) => {
-        if (!this.store.params.view.stats || this.stats) return;
-        this.stats = new Meter();
-        this.stats.dom.id = 'stats';
-        document.body.append(this.stats.dom);
-      }, (err: unknown) => console.warn(`[noise-lab] the frame-rate meter could not load: ${String(err)}`));
+      void import('three/addons/libs/stats.module.js').then(
+        ({ default: Meter }) => {
+          if (!this.store.params.view.stats || this.stats) return;
+          this.stats = new Meter();
+          this.stats.dom.id = 'stats';
+          document.body.append(this.stats.dom);
+        },
+        (err: unknown) => console.warn(`[noise-lab] the frame-rate meter could not load: ${String(err)}`),
+      );
     } else if (!on && this.stats) {
       this.stats.dom.remove();
       this.stats = null;
@@ -381,7 +432,10 @@ export class NoiseLab {
     // frame by its GPU time where the browser measures it (the latest for the current level).
     if (auto) {
       for (const r of this.frameTimer.poll()) if (r.tag === this.level) this.lastGpuMs = r.ms;
-      if (this.lastFrameAt !== null && this.auto!.observe({ intervalMs: timestamp - this.lastFrameAt, gpuMs: this.lastGpuMs }, timestamp)) {
+      if (
+        this.lastFrameAt !== null &&
+        this.auto!.observe({ intervalMs: timestamp - this.lastFrameAt, gpuMs: this.lastGpuMs }, timestamp)
+      ) {
         this.lastGpuMs = null;
         this.applyQuality();
       }
@@ -418,7 +472,10 @@ export class NoiseLab {
     this.cloud.setSpin(this.planet.mesh.rotation.y);
     this.syncCloudTime();
     this.camera.updateMatrixWorld();
-    this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(this.camera.matrixWorld, this.camera.projectionMatrixInverse);
+    this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(
+      this.camera.matrixWorld,
+      this.camera.projectionMatrixInverse,
+    );
 
     const r = this.renderer;
     if (this.store.params.view.mode === 'noise') {
@@ -492,7 +549,11 @@ export class NoiseLab {
 }
 
 /** The compiler's complaint, with the offending line of source, for the page to show. */
-export function describeShaderError(gl: WebGLRenderingContext, program: WebGLProgram, ...shaders: WebGLShader[]): string {
+export function describeShaderError(
+  gl: WebGLRenderingContext,
+  program: WebGLProgram,
+  ...shaders: WebGLShader[]
+): string {
   const parts: string[] = [];
   for (const shader of shaders) {
     if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) continue;
@@ -501,7 +562,9 @@ export function describeShaderError(gl: WebGLRenderingContext, program: WebGLPro
     const lines = (gl.getShaderSource(shader) ?? '').split('\n');
     const at = /ERROR:\s*\d+:(\d+)/.exec(log);
     const n = at ? Number(at[1]) : 0;
-    parts.push(`${kind} shader: ${log}${n > 0 && lines[n - 1] !== undefined ? `\n  line ${n}: ${lines[n - 1]!.trim()}` : ''}`);
+    parts.push(
+      `${kind} shader: ${log}${n > 0 && lines[n - 1] !== undefined ? `\n  line ${n}: ${lines[n - 1]!.trim()}` : ''}`,
+    );
   }
   if (parts.length === 0) parts.push(`link: ${(gl.getProgramInfoLog(program) ?? '').trim()}`);
   return `A shader failed to compile.\n${parts.join('\n')}`;

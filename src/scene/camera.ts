@@ -25,7 +25,11 @@ export class ViewCamera {
   private observer: ResizeObserver | null = null;
   private size = { w: 1, h: 1 };
 
-  constructor(private readonly canvas: HTMLCanvasElement, cloud: CloudVolume, private readonly onChange: () => void) {
+  constructor(
+    private readonly canvas: HTMLCanvasElement,
+    cloud: CloudVolume,
+    private readonly onChange: () => void,
+  ) {
     this.extent = sceneExtent(cloud);
     this.camera.position.copy(CAMERA_START);
     this.controls = new OrbitControls(this.camera, canvas);
@@ -61,13 +65,24 @@ export class ViewCamera {
     const origin = this.canvas.getBoundingClientRect();
     const rects: Rect[] = this.obstacles.map((el) => {
       const r = el.getBoundingClientRect();
-      return { left: r.left - origin.left, top: r.top - origin.top, right: r.right - origin.left, bottom: r.bottom - origin.top };
+      return {
+        left: r.left - origin.left,
+        top: r.top - origin.top,
+        right: r.right - origin.left,
+        bottom: r.bottom - origin.top,
+      };
     });
     const f = frameScene(w, h, this.extent, rects);
     // A panel that changed size without moving the scene (a ResizeObserver's first call, a longer
     // summary) leaves the picture as it is: no redraw over a frame a caller drew (renderSequence).
     const view = this.camera.view;
-    const same = view !== null && view.fullWidth === w && view.fullHeight === h && f.x === this.framing.x && f.y === this.framing.y && f.scale === this.framing.scale;
+    const same =
+      view !== null &&
+      view.fullWidth === w &&
+      view.fullHeight === h &&
+      f.x === this.framing.x &&
+      f.y === this.framing.y &&
+      f.scale === this.framing.scale;
     if (same) return;
     this.framing = f;
     // The full view is the plain w×h one; the window onto it is moved and scaled so that its
@@ -126,11 +141,18 @@ function sceneExtent(cloud: CloudVolume): Extent {
   const v = toCamera.clone().cross(u);
   for (let i = 0; i < 32; i++) {
     const a = (i / 32) * Math.PI * 2;
-    points.push(u.clone().multiplyScalar(Math.cos(a) * r).addScaledVector(v, Math.sin(a) * r));
+    points.push(
+      u
+        .clone()
+        .multiplyScalar(Math.cos(a) * r)
+        .addScaledVector(v, Math.sin(a) * r),
+    );
   }
   // The cloud's body: an ellipsoid in its box, cut off where the density fades at the walls.
   for (let i = 0; cloud.shape === 'box' && i < 64; i++) {
-    const y = 1 - (2 * (i + 0.5)) / 64, ring = Math.sqrt(1 - y * y), a = i * 2.39996;
+    const y = 1 - (2 * (i + 0.5)) / 64,
+      ring = Math.sqrt(1 - y * y),
+      a = i * 2.39996;
     const q = new THREE.Vector3(Math.cos(a) * ring, y, Math.sin(a) * ring);
     q.multiplyScalar(Math.min(1, CLOUD_WALLS / Math.max(Math.abs(q.x), Math.abs(q.y), Math.abs(q.z))));
     points.push(q.multiply(cloud.halfSize).add(cloud.center));

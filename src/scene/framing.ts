@@ -29,11 +29,17 @@ const MIN_SCALE = 0.45;
 
 const width = (r: Rect): number => r.right - r.left;
 const height = (r: Rect): number => r.bottom - r.top;
-const overlaps = (a: Rect, b: Rect): boolean => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+const overlaps = (a: Rect, b: Rect): boolean =>
+  a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
 
 /** The scene fitted and centred in `room`: its scale and the orbit centre's position. */
 function fit(room: Rect, scene: Extent, h: number): Framing {
-  const inner = { left: room.left + MARGIN, top: room.top + MARGIN, right: room.right - MARGIN, bottom: room.bottom - MARGIN };
+  const inner = {
+    left: room.left + MARGIN,
+    top: room.top + MARGIN,
+    right: room.right - MARGIN,
+    bottom: room.bottom - MARGIN,
+  };
   const px = h / 2;
   const scale = Math.max(0, Math.min(1, width(inner) / (width(scene) * px), height(inner) / (height(scene) * px)));
   // Centre the scene's box, not the orbit centre, in the room.
@@ -60,16 +66,28 @@ export function frameScene(w: number, h: number, scene: Extent, obstacles: reado
 function clearOf(w: number, h: number, scene: Extent, obstacles: readonly Rect[], least: number): Framing | null {
   const canvas = { left: 0, top: 0, right: w, bottom: h };
   const solid = obstacles.filter((o) => width(o) > 0 && height(o) > 0 && overlaps(o, canvas));
-  const xs = [...new Set([0, w, ...solid.flatMap((o) => [o.left, o.right])])].filter((x) => x >= 0 && x <= w).sort((a, b) => a - b);
-  const ys = [...new Set([0, h, ...solid.flatMap((o) => [o.top, o.bottom])])].filter((y) => y >= 0 && y <= h).sort((a, b) => a - b);
+  const xs = [...new Set([0, w, ...solid.flatMap((o) => [o.left, o.right])])]
+    .filter((x) => x >= 0 && x <= w)
+    .sort((a, b) => a - b);
+  const ys = [...new Set([0, h, ...solid.flatMap((o) => [o.top, o.bottom])])]
+    .filter((y) => y >= 0 && y <= h)
+    .sort((a, b) => a - b);
   let best: { framing: Framing; area: number } | null = null;
-  for (const left of xs) for (const right of xs) for (const top of ys) for (const bottom of ys) {
-    if (right <= left || bottom <= top) continue;
-    const room = { left, top, right, bottom };
-    if (solid.some((o) => overlaps(o, room))) continue;
-    const framing = fit(room, scene, h);
-    const area = width(room) * height(room);
-    if (!best || framing.scale > best.framing.scale + 1e-9 || (Math.abs(framing.scale - best.framing.scale) <= 1e-9 && area > best.area)) best = { framing, area };
-  }
+  for (const left of xs)
+    for (const right of xs)
+      for (const top of ys)
+        for (const bottom of ys) {
+          if (right <= left || bottom <= top) continue;
+          const room = { left, top, right, bottom };
+          if (solid.some((o) => overlaps(o, room))) continue;
+          const framing = fit(room, scene, h);
+          const area = width(room) * height(room);
+          if (
+            !best ||
+            framing.scale > best.framing.scale + 1e-9 ||
+            (Math.abs(framing.scale - best.framing.scale) <= 1e-9 && area > best.area)
+          )
+            best = { framing, area };
+        }
   return best && best.framing.scale >= least ? best.framing : null;
 }

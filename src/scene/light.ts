@@ -6,7 +6,8 @@
  * elevation is degrees above the horizontal plane.
  */
 export function sunDirection(azimuthDeg: number, elevationDeg: number): [number, number, number] {
-  const az = (azimuthDeg * Math.PI) / 180, el = (elevationDeg * Math.PI) / 180;
+  const az = (azimuthDeg * Math.PI) / 180,
+    el = (elevationDeg * Math.PI) / 180;
   return [Math.cos(el) * Math.cos(az), Math.sin(el), Math.cos(el) * Math.sin(az)];
 }
 

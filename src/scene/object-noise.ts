@@ -29,9 +29,18 @@ export function objectNoise(params: Params, source: Source, time = 0): ObjectNoi
   const values = params[source];
   const settings = fbmOf(values);
   const code = codeOf(values);
-  if (source === 'planet') return { settings: { ...settings, tile: settings.period! > 0 }, lattice: settings.period!, tile: settings.period! > 0, offsets: [], code };
+  if (source === 'planet')
+    return {
+      settings: { ...settings, tile: settings.period! > 0 },
+      lattice: settings.period!,
+      tile: settings.period! > 0,
+      offsets: [],
+      code,
+    };
   const loop = (params.animation.loop as number) * CLOUD_TIME_SCALE;
-  const offsets = Array.from({ length: values.octaves as number }, (_, i) => octaveOffset(i, time * CLOUD_TIME_SCALE, loop));
+  const offsets = Array.from({ length: values.octaves as number }, (_, i) =>
+    octaveOffset(i, time * CLOUD_TIME_SCALE, loop),
+  );
   const { period } = cloudLattice(values);
   const tile = tilePeriod(values) > 0;
   return { settings: { ...settings, period, tile }, lattice: period, tile, offsets, code };
@@ -42,7 +51,12 @@ export function objectNoise(params: Params, source: Source, time = 0): ObjectNoi
  * Basis change (simplex does not tile; the cloud's lattice always wraps). The cloud's own passes
  * do this in Cloud.chooseNoise, with their bake.
  */
-export function followPeriod(store: ParamStore, source: Source, perm: PermTextures, material: { defines: Record<string, unknown>; needsUpdate: boolean }): Unsubscribe {
+export function followPeriod(
+  store: ParamStore,
+  source: Source,
+  perm: PermTextures,
+  material: { defines: Record<string, unknown>; needsUpdate: boolean },
+): Unsubscribe {
   const follow = (): void => {
     const { lattice, tile } = objectNoise(store.params, source);
     perm.setPeriod(lattice);

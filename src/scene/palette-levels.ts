@@ -14,7 +14,11 @@ export { LEVEL_SHARES };
 export function twinHeights(settings: Omit<Fbm, 'perm'> & { seed?: number }): SurfaceHeights {
   // Gabor's kernels cost twenty times a lattice noise's: fewer points, and shorter climbs, keep a change within about 80 ms.
   const gabor = settings.basis === 'gabor';
-  return surfaceHeights({ ...settings, perm: permutationTable(settings.seed ?? 0) }, gabor ? 128 : 512, gabor ? { climbers: 8, steps: 8 } : {});
+  return surfaceHeights(
+    { ...settings, perm: permutationTable(settings.seed ?? 0) },
+    gabor ? 128 : 512,
+    gabor ? { climbers: 8, steps: 8 } : {},
+  );
 }
 
 /**
@@ -23,14 +27,26 @@ export function twinHeights(settings: Omit<Fbm, 'perm'> & { seed?: number }): Su
  * after a noise control changed, so a preset that sets ten controls measures once. The same
  * measure gives the planet's `uHeightFrame` (planet.vert): Amplitude against the noise's reach.
  */
-export function paletteLevels(store: ParamStore, source: 'planet' | 'cloud'): { uniforms: { uHeightLevels: { readonly value: number[] }; uHeightFrame: { readonly value: number[] } }; prepare: () => void; stop: Unsubscribe } {
+export function paletteLevels(
+  store: ParamStore,
+  source: 'planet' | 'cloud',
+): {
+  uniforms: { uHeightLevels: { readonly value: number[] }; uHeightFrame: { readonly value: number[] } };
+  prepare: () => void;
+  stop: Unsubscribe;
+} {
   let levels: SurfaceHeights | null = null;
   /** The last levels measured: what a custom basis shows until prepare() measures it. */
-  let last: SurfaceHeights = { levels: Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => (2 * i) / LEVEL_SHARES - 1), lowest: -1, highest: 1 };
+  let last: SurfaceHeights = {
+    levels: Array.from({ length: LEVEL_SHARES + 1 }, (_, i) => (2 * i) / LEVEL_SHARES - 1),
+    lowest: -1,
+    highest: 1,
+  };
   const custom = (): boolean => store.params[source].basis === 'custom';
   let measured = false;
   // The first measurement is timed: it is part of the first frame.
-  const measure = (): SurfaceHeights => timedIf(!measured, `palette-levels-${source}`, () => ((measured = true), measureNow()));
+  const measure = (): SurfaceHeights =>
+    timedIf(!measured, `palette-levels-${source}`, () => ((measured = true), measureNow()));
   const measureNow = (): SurfaceHeights => {
     const noise = objectNoise(store.params, source);
     const { settings } = noise;
@@ -55,7 +71,11 @@ export function paletteLevels(store: ParamStore, source: 'planet' | 'cloud'): { 
     uHeightFrame: {
       get value(): number[] {
         const p = store.params[source];
-        const { centre, scale } = heightFrame(current(), heightKind(p as { basis?: string; fractal?: string }), (p.heights ?? 'normalised') as HeightRule);
+        const { centre, scale } = heightFrame(
+          current(),
+          heightKind(p as { basis?: string; fractal?: string }),
+          (p.heights ?? 'normalised') as HeightRule,
+        );
         frame[0] = centre;
         frame[1] = scale;
         return frame;

@@ -31,7 +31,11 @@ export function heightKind(noise: { basis?: string; fractal?: string }): HeightK
  * r = 1 + Amplitude × (h − centre) × scale. As it comes (links made before the rule): (0, 1).
  * A flat noise (no reach) gets scale 0: a sphere rather than a division by zero.
  */
-export function heightFrame(heights: SurfaceHeights, kind: HeightKind, rule: HeightRule = 'normalised'): { centre: number; scale: number } {
+export function heightFrame(
+  heights: SurfaceHeights,
+  kind: HeightKind,
+  rule: HeightRule = 'normalised',
+): { centre: number; scale: number } {
   if (rule === 'as it comes') return { centre: 0, scale: 1 };
   const centre = kind === 'centred' ? heights.levels[heights.levels.length >> 1]! : 0;
   const reach = kind === 'one-signed' ? heights.highest : Math.max(heights.highest - centre, centre - heights.lowest);

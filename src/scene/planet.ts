@@ -36,7 +36,11 @@ export class Planet {
   private readonly listening: Unsubscribe[] = [];
   private readonly prepareLevels: () => void;
 
-  constructor(store: ParamStore, shared: { uSunDirection: { value: THREE.Vector3 } } & Record<string, THREE.IUniform>, canBake: boolean) {
+  constructor(
+    store: ParamStore,
+    shared: { uSunDirection: { value: THREE.Vector3 } } & Record<string, THREE.IUniform>,
+    canBake: boolean,
+  ) {
     this.baked = canBake;
     this.perm = new PermTextures(store.params.planet.seed as number, tilePeriod(store.params.planet));
     const gabor = gaborUniforms(store, 'planet');
@@ -45,14 +49,21 @@ export class Planet {
     const levels = paletteLevels(store, 'planet');
     this.prepareLevels = levels.prepare;
     this.listening.push(levels.stop);
-    const bakeUniforms = { uBaked: { value: null as THREE.Texture | null }, uBakeWidth: { value: BAKE_WIDTH }, uBakeSize: { value: new THREE.Vector2(BAKE_WIDTH, 1) } };
+    const bakeUniforms = {
+      uBaked: { value: null as THREE.Texture | null },
+      uBakeWidth: { value: BAKE_WIDTH },
+      uBakeSize: { value: new THREE.Vector2(BAKE_WIDTH, 1) },
+    };
     const material = new THREE.ShaderMaterial({
       name: 'planet',
       glslVersion: THREE.GLSL3,
       vertexShader: shaders.planet.vertex,
       fragmentShader: shaders.planet.fragment,
       uniforms: { ...noise, ...levels.uniforms, ...shared, ...bakeUniforms },
-      defines: { CORE_RADIUS: CORE_RADIUS.toFixed(3), ...(this.baked ? { BAKED_HEIGHT: '' } : store.defines('planet')) },
+      defines: {
+        CORE_RADIUS: CORE_RADIUS.toFixed(3),
+        ...(this.baked ? { BAKED_HEIGHT: '' } : store.defines('planet')),
+      },
       wireframe: store.params.view.wireframe as boolean,
     });
     this.detail = store.params.planet.detail as number;
@@ -77,12 +88,16 @@ export class Planet {
       this.bakePoints = new THREE.Points(pointsOf(this.mesh.geometry), bake);
       this.bakePoints.frustumCulled = false;
       this.bakeScene.add(this.bakePoints);
-      for (const path of [...PLANET_HEIGHT_INPUTS, 'planet.detail']) this.listening.push(store.on(path, () => (this.bakeDirty = true)));
+      for (const path of [...PLANET_HEIGHT_INPUTS, 'planet.detail'])
+        this.listening.push(store.on(path, () => (this.bakeDirty = true)));
     } else {
       this.listening.push(store.bindDefines('planet', material));
       this.noiseMaterial = material;
     }
-    this.listening.push(followPeriod(store, 'planet', this.perm, this.noiseMaterial), followCode(store, 'planet', this.noiseMaterial));
+    this.listening.push(
+      followPeriod(store, 'planet', this.perm, this.noiseMaterial),
+      followCode(store, 'planet', this.noiseMaterial),
+    );
 
     this.listening.push(
       store.on('planet.seed', (seed) => this.perm.reseed(seed as number)),
@@ -158,8 +173,48 @@ export class Planet {
 
 /** The icosahedron's 12 corners and 20 faces, in three's order (IcosahedronGeometry). */
 const T = (1 + Math.sqrt(5)) / 2;
-const ICOSAHEDRON = [-1, T, 0, 1, T, 0, -1, -T, 0, 1, -T, 0, 0, -1, T, 0, 1, T, 0, -1, -T, 0, 1, -T, T, 0, -1, T, 0, 1, -T, 0, -1, -T, 0, 1];
-const FACES = [0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1];
+const ICOSAHEDRON = [
+  -1,
+  T,
+  0,
+  1,
+  T,
+  0,
+  -1,
+  -T,
+  0,
+  1,
+  -T,
+  0,
+  0,
+  -1,
+  T,
+  0,
+  1,
+  T,
+  0,
+  -1,
+  -T,
+  0,
+  1,
+  -T,
+  T,
+  0,
+  -1,
+  T,
+  0,
+  1,
+  -T,
+  0,
+  -1,
+  -T,
+  0,
+  1,
+];
+const FACES = [
+  0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3,
+  2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1,
+];
 
 /**
  * The unit icosphere, indexed, with positions only (normals come from the shader, and UVs would
@@ -173,7 +228,8 @@ export function icosphere(detail: number): THREE.BufferGeometry {
   const index = new Uint32Array(60 * cols * cols);
   // A point's identity: a corner, a step along an edge (counted from its lower corner), or a face's own.
   const made = new Map<number, number>();
-  let vertices = 0, triangles = 0;
+  let vertices = 0,
+    triangles = 0;
   const vertex = (key: number, x: number, y: number, z: number): number => {
     let n = made.get(key);
     if (n === undefined) {
@@ -183,7 +239,8 @@ export function icosphere(detail: number): THREE.BufferGeometry {
     }
     return n;
   };
-  const edgeKey = (u: number, v: number, k: number): number => (u < v ? (u * 12 + v) * (cols + 1) + k : (v * 12 + u) * (cols + 1) + cols - k);
+  const edgeKey = (u: number, v: number, k: number): number =>
+    u < v ? (u * 12 + v) * (cols + 1) + k : (v * 12 + u) * (cols + 1) + cols - k;
   const lerp = (from: number, to: number, t: number): number => from + (to - from) * t;
   for (let f = 0; f < 20; f++) {
     const [a, b, c] = [FACES[3 * f]!, FACES[3 * f + 1]!, FACES[3 * f + 2]!];
@@ -209,7 +266,10 @@ export function icosphere(detail: number): THREE.BufferGeometry {
     for (let i = 0; i < cols; i++) {
       for (let j = 0; j < 2 * (cols - i) - 1; j++) {
         const k = Math.floor(j / 2);
-        const tri = j % 2 === 0 ? [grid[i]![k + 1]!, grid[i + 1]![k]!, grid[i]![k]!] : [grid[i]![k + 1]!, grid[i + 1]![k + 1]!, grid[i + 1]![k]!];
+        const tri =
+          j % 2 === 0
+            ? [grid[i]![k + 1]!, grid[i + 1]![k]!, grid[i]![k]!]
+            : [grid[i]![k + 1]!, grid[i + 1]![k + 1]!, grid[i + 1]![k]!];
         index.set(tri, 3 * triangles++);
       }
     }

@@ -1,3 +1,12 @@
-declare module '*.glsl?raw' { const src: string; export default src; }
-declare module '*.vert?raw' { const src: string; export default src; }
-declare module '*.frag?raw' { const src: string; export default src; }
+declare module '*.glsl?raw' {
+  const src: string;
+  export default src;
+}
+declare module '*.vert?raw' {
+  const src: string;
+  export default src;
+}
+declare module '*.frag?raw' {
+  const src: string;
+  export default src;
+}

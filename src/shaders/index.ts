@@ -63,4 +63,3 @@ export const shaders = {
   sample: { vertex: screenVert, fragment: sampleFrag },
   explorer: { vertex: screenVert, fragment: explorerFrag },
 } as const;
-

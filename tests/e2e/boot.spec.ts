@@ -2,10 +2,12 @@ import { expect, test, type Page } from '@playwright/test';
 import { hideOverlays, meanLuma, openApp, shoot, watch } from './helpers';
 import { PRESETS } from '../../src/panel/presets';
 
-test('boots with no console error, on WebGL2, with every request on the page\'s origin', async ({ page }) => {
+test("boots with no console error, on WebGL2, with every request on the page's origin", async ({ page }) => {
   const w = watch(page);
   await openApp(page, '?t=1');
-  expect(await page.evaluate(() => window.noiseLab!.app.renderer.getContext() instanceof WebGL2RenderingContext)).toBe(true);
+  expect(await page.evaluate(() => window.noiseLab!.app.renderer.getContext() instanceof WebGL2RenderingContext)).toBe(
+    true,
+  );
   const favicon = await page.evaluate(async () => {
     const href = document.querySelector<HTMLLinkElement>('link[rel="icon"]')!.href;
     const r = await fetch(href);
@@ -32,8 +34,20 @@ async function canvasShot(page: Page): Promise<Buffer> {
 // then look at each picture in tests/e2e/__screenshots__ before committing it.
 const BASELINES: readonly (readonly [string, string])[] = [
   ['default-t2.png', '?t=2&cloud.quality=high'],
-  ...['terrain', 'cosine', 'gas giant', 'lunar'].map((p) => [`palette-${p.replace(' ', '-')}.png`, `?t=2&cloud.enabled=false&planet.palette=${encodeURIComponent(p)}`] as const),
-  ...PRESETS.map((p) => [`preset-${p.name.toLowerCase().replace(' ', '-')}.png`, `?t=2&cloud.quality=high&preset=${encodeURIComponent(p.name)}`] as const),
+  ...['terrain', 'cosine', 'gas giant', 'lunar'].map(
+    (p) =>
+      [
+        `palette-${p.replace(' ', '-')}.png`,
+        `?t=2&cloud.enabled=false&planet.palette=${encodeURIComponent(p)}`,
+      ] as const,
+  ),
+  ...PRESETS.map(
+    (p) =>
+      [
+        `preset-${p.name.toLowerCase().replace(' ', '-')}.png`,
+        `?t=2&cloud.quality=high&preset=${encodeURIComponent(p.name)}`,
+      ] as const,
+  ),
 ];
 
 test('frozen frames match their baselines: the default at High, each palette and each preset', async ({ page }) => {
@@ -50,7 +64,11 @@ test('the baseline comparison fails on changes a user would notice', async ({ pa
     ['one planet octave less', 'default-t2.png', '?t=2&cloud.quality=high&planet.octaves=5'],
     ['one cloud octave less', 'default-t2.png', '?t=2&cloud.quality=high&cloud.octaves=4'],
     ['another palette', 'palette-cosine.png', '?t=2&cloud.enabled=false&planet.palette=lunar'],
-    ['one octave less, cosine palette', 'palette-cosine.png', '?t=2&cloud.enabled=false&planet.palette=cosine&planet.octaves=5'],
+    [
+      'one octave less, cosine palette',
+      'palette-cosine.png',
+      '?t=2&cloud.enabled=false&planet.palette=cosine&planet.octaves=5',
+    ],
   ];
   for (const [change, baseline, query] of noticed) {
     await openApp(page, query);
@@ -63,7 +81,10 @@ test('bad URL parameters warn, and the page still renders', async ({ page }) => 
   const warnings: string[] = [];
   page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
   const huge = '9'.repeat(5000);
-  await openApp(page, `?t=1&planet.octaves=NaN&planet.persistence=7&cloud.frequency=${huge}&cloud.density=-1e999&planet.palette=<script>&nope=1&view.wireframe=maybe`);
+  await openApp(
+    page,
+    `?t=1&planet.octaves=NaN&planet.persistence=7&cloud.frequency=${huge}&cloud.density=-1e999&planet.palette=<script>&nope=1&view.wireframe=maybe`,
+  );
   const p = await page.evaluate(() => window.noiseLab!.params);
   expect(p.planet.octaves).toBe(6); // ignored
   expect(p.planet.persistence).toBe(1); // clamped

@@ -2,7 +2,19 @@
 // At 640×360, the size the targets are set at; still frames (renderAt), planet off.
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { clippedShare, count, edgeWidth, flipRows, lightRatios, luma, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import {
+  clippedShare,
+  count,
+  edgeWidth,
+  flipRows,
+  lightRatios,
+  luma,
+  meanAbsDifference,
+  opacityMask,
+  rightOverLeft,
+  rimOverCore,
+  silhouetteChange,
+} from '../../scripts/cloud-metrics.mjs';
 import { diffFraction, openApp, shoot } from './helpers';
 import { PRESETS } from '../../src/panel/presets';
 
@@ -11,7 +23,10 @@ test.use({ viewport: { width: 640, height: 360 } });
 type Value = number | string | boolean;
 
 /** The still frame at t = 2 with `values` set (and left set), the frame without the cloud, and the opacity mask. */
-async function look(page: Page, values: Record<string, Value> = {}): Promise<{ frame: PNG; without: PNG; mask: Uint8Array }> {
+async function look(
+  page: Page,
+  values: Record<string, Value> = {},
+): Promise<{ frame: PNG; without: PNG; mask: Uint8Array }> {
   await page.evaluate(async (v) => {
     for (const [k, x] of Object.entries(v)) window.noiseLab!.set(k, x);
     await window.noiseLab!.renderAt(2);
@@ -25,13 +40,16 @@ async function look(page: Page, values: Record<string, Value> = {}): Promise<{ f
 
 /** The cloud's own march target (premultiplied), top row first, drawn at t = 2 with the sun set. */
 async function march(page: Page, azimuth: number, elevation: number): Promise<ReturnType<typeof flipRows>> {
-  const target = await page.evaluate(async ([az, el]) => {
-    window.noiseLab!.set('light.azimuth', az);
-    window.noiseLab!.set('light.elevation', el);
-    await window.noiseLab!.renderAt(2);
-    const t = window.noiseLab!.app.readCloudTarget();
-    return { width: t.width, height: t.height, data: Array.from(t.data) };
-  }, [azimuth, elevation] as const);
+  const target = await page.evaluate(
+    async ([az, el]) => {
+      window.noiseLab!.set('light.azimuth', az);
+      window.noiseLab!.set('light.elevation', el);
+      await window.noiseLab!.renderAt(2);
+      const t = window.noiseLab!.app.readCloudTarget();
+      return { width: t.width, height: t.height, data: Array.from(t.data) };
+    },
+    [azimuth, elevation] as const,
+  );
   return flipRows(target);
 }
 
@@ -40,14 +58,20 @@ const DEFAULTS = '?t=2&planet.enabled=false&cloud.quality=high';
 /** Over the march target's opaque pixels, the median luma of the right third of their columns against the left third's. */
 function sideOverSide(cloud: ReturnType<typeof flipRows>, opaque = 0.9): number {
   const pixels: { x: number; l: number }[] = [];
-  for (let i = 0; i < cloud.width * cloud.height; i++) if (cloud.data[i * 4 + 3]! >= opaque * 255) pixels.push({ x: i % cloud.width, l: luma(cloud, i) });
+  for (let i = 0; i < cloud.width * cloud.height; i++)
+    if (cloud.data[i * 4 + 3]! >= opaque * 255) pixels.push({ x: i % cloud.width, l: luma(cloud, i) });
   const xs = pixels.map((p) => p.x).sort((a, b) => a - b);
-  const low = xs[Math.floor(xs.length / 3)]!, high = xs[Math.floor((2 * xs.length) / 3)]!;
+  const low = xs[Math.floor(xs.length / 3)]!,
+    high = xs[Math.floor((2 * xs.length) / 3)]!;
   const median = (v: number[]): number => v.sort((a, b) => a - b)[Math.floor(v.length / 2)]!;
-  return median(pixels.filter((p) => p.x > high).map((p) => p.l)) / median(pixels.filter((p) => p.x < low).map((p) => p.l));
+  return (
+    median(pixels.filter((p) => p.x > high).map((p) => p.l)) / median(pixels.filter((p) => p.x < low).map((p) => p.l))
+  );
 }
 
-test('the noise carves the silhouette: another seed alters over 35% of it, Worley for Perlin over 35%, octaves 2 for 6 over 10%', async ({ page }) => {
+test('the noise carves the silhouette: another seed alters over 35% of it, Worley for Perlin over 35%, octaves 2 for 6 over 10%', async ({
+  page,
+}) => {
   await openApp(page, DEFAULTS);
   const base = (await look(page)).mask;
   const seed = (await look(page, { 'cloud.seed': 7 })).mask;
@@ -68,10 +92,13 @@ test('the noise carves the silhouette: another seed alters over 35% of it, Worle
   expect(silhouetteChange(six, (await look(page)).mask)).toBe(0);
 });
 
-test('Profile runs from a low flat sheet to a tall cumulus; Erosion and its frequency change the cloud', async ({ page }) => {
+test('Profile runs from a low flat sheet to a tall cumulus; Erosion and its frequency change the cloud', async ({
+  page,
+}) => {
   await openApp(page, DEFAULTS);
   const rows = (mask: Uint8Array): number => {
-    let top = Infinity, bottom = -Infinity;
+    let top = Infinity,
+      bottom = -Infinity;
     mask.forEach((m, i) => {
       if (!m) return;
       top = Math.min(top, Math.floor(i / 640));
@@ -80,7 +107,8 @@ test('Profile runs from a low flat sheet to a tall cumulus; Erosion and its freq
     return bottom - top + 1;
   };
   const columns = (mask: Uint8Array): number => {
-    let left = Infinity, right = -Infinity;
+    let left = Infinity,
+      right = -Infinity;
     mask.forEach((m, i) => {
       if (!m) return;
       left = Math.min(left, i % 640);
@@ -113,10 +141,11 @@ test('the erosion is baked for High and computed for Reference, and the two draw
   // Reference computes the erosion at every sample: a smaller canvas keeps its frames to seconds.
   await page.setViewportSize({ width: 320, height: 180 });
   await openApp(page, DEFAULTS);
-  const defines = () => page.evaluate(() => {
-    const d = window.noiseLab!.app.cloud.mesh.material.defines;
-    return { noise: 'BAKED_NOISE' in d, erosion: 'BAKED_EROSION' in d };
-  });
+  const defines = () =>
+    page.evaluate(() => {
+      const d = window.noiseLab!.app.cloud.mesh.material.defines;
+      return { noise: 'BAKED_NOISE' in d, erosion: 'BAKED_EROSION' in d };
+    });
   const high = await look(page);
   expect(await defines()).toEqual({ noise: true, erosion: true });
   const reference = await look(page, { 'cloud.quality': 'reference' });
@@ -137,14 +166,19 @@ test('the erosion is baked for High and computed for Reference, and the two draw
       (window as unknown as { erosion: unknown }).erosion = erosion;
     });
     const after = await shoot(page);
-    await page.evaluate(() => (window.noiseLab!.app.cloud.uniforms.uBakedErosion.value = (window as unknown as { erosion: never }).erosion));
+    await page.evaluate(
+      () =>
+        (window.noiseLab!.app.cloud.uniforms.uBakedErosion.value = (window as unknown as { erosion: never }).erosion),
+    );
     return diffFraction(before, after, 0);
   };
   expect(await swapped('reference')).toBe(0);
   expect(await swapped('high')).toBeGreaterThan(0.01);
 });
 
-test('the light models it: a side sun lights one side twice as bright as the other, a high sun the tops, and a sun behind it lines the rim', async ({ page }) => {
+test('the light models it: a side sun lights one side twice as bright as the other, a high sun the tops, and a sun behind it lines the rim', async ({
+  page,
+}) => {
   await openApp(page, DEFAULTS);
   // The sun low, to the right of the view.
   const right = await march(page, 0, 5);
@@ -159,8 +193,11 @@ test('the light models it: a side sun lights one side twice as bright as the oth
   // with the sun on either side, and on the two together (their geometric mean) 2.5×: measured
   // 2.19 and 3.40, 2.73 together; a light march bent a third of the way up draws 2.02 and 2.74,
   // 2.35 together, passing the brightest third against the darkest (2.06).
-  const lit = sideOverSide(right), litLeft = 1 / sideOverSide(left);
-  console.log(`light: the sun's third of the cloud ${lit.toFixed(2)}× the far third, ${litLeft.toFixed(2)}× with the sun on the left`);
+  const lit = sideOverSide(right),
+    litLeft = 1 / sideOverSide(left);
+  console.log(
+    `light: the sun's third of the cloud ${lit.toFixed(2)}× the far third, ${litLeft.toFixed(2)}× with the sun on the left`,
+  );
   expect(lit).toBeGreaterThan(2);
   expect(litLeft).toBeGreaterThan(2);
   expect(Math.sqrt(lit * litLeft)).toBeGreaterThan(2.5);

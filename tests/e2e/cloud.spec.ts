@@ -9,22 +9,43 @@ const EROSION_BYTES = 64 ** 3 * 2;
 
 /** Bytes a texel, per channel count of a three.js format and per component type. */
 const CHANNELS: Record<number, number> = { [THREE.RedFormat]: 1, [THREE.RGFormat]: 2, [THREE.RGBAFormat]: 4 };
-const COMPONENT_BYTES: Record<number, number> = { [THREE.UnsignedByteType]: 1, [THREE.HalfFloatType]: 2, [THREE.FloatType]: 4 };
+const COMPONENT_BYTES: Record<number, number> = {
+  [THREE.UnsignedByteType]: 1,
+  [THREE.HalfFloatType]: 2,
+  [THREE.FloatType]: 4,
+};
 
 /**
  * The GPU memory the cloud's textures hold, from the objects it holds: each texture's width ×
  * height × depth × its format's channels × its type's bytes.
  */
-async function gpuMemory(page: Page): Promise<{ baked: number; bakedCount: number; basis: number; targets: number; canvas: string }> {
+async function gpuMemory(
+  page: Page,
+): Promise<{ baked: number; bakedCount: number; basis: number; targets: number; canvas: string }> {
   const found = await page.evaluate(() => {
-    type Target = { width: number; height: number; depth: number; textures: { format: number; type: number }[]; depthBuffer: boolean } | null;
+    type Target = {
+      width: number;
+      height: number;
+      depth: number;
+      textures: { format: number; type: number }[];
+      depthBuffer: boolean;
+    } | null;
     const cloud = window.noiseLab!.app.cloud as unknown as {
       bake: { targets: Target[]; erosion: Target };
       marchTarget: Target;
       resolve: { history: Target[]; correctionTarget: Target };
       shadow: { target: Target };
     };
-    const list = (ts: Target[]) => ts.filter((t) => t !== null).map((t) => ({ width: t!.width, height: t!.height, depth: t!.depth, depthBuffer: t!.depthBuffer, textures: t!.textures.map((x) => ({ format: x.format, type: x.type })) }));
+    const list = (ts: Target[]) =>
+      ts
+        .filter((t) => t !== null)
+        .map((t) => ({
+          width: t!.width,
+          height: t!.height,
+          depth: t!.depth,
+          depthBuffer: t!.depthBuffer,
+          textures: t!.textures.map((x) => ({ format: x.format, type: x.type })),
+        }));
     const c = window.noiseLab!.app.canvas;
     return {
       baked: list([...cloud.bake.targets, cloud.bake.erosion]),
@@ -44,7 +65,13 @@ async function gpuMemory(page: Page): Promise<{ baked: number; bakedCount: numbe
     return n + (t.depthBuffer ? t.width * t.height * 4 : 0);
   };
   const sum = (ts: Found) => ts.reduce((s, t) => s + bytes(t), 0);
-  return { baked: sum(found.baked), bakedCount: found.baked.length, basis: bytes(found.baked[0]!), targets: sum(found.targets), canvas: found.canvas };
+  return {
+    baked: sum(found.baked),
+    bakedCount: found.baked.length,
+    basis: bytes(found.baked[0]!),
+    targets: sum(found.targets),
+    canvas: found.canvas,
+  };
 }
 
 /** Largest channel difference at each pixel, over the pixels in `mask` (all if none). */
@@ -54,7 +81,10 @@ function errors(a: PNG, b: PNG, mask?: Uint8Array): { mean: number; over: (level
     if (mask && !mask[i]) continue;
     d.push(Math.max(...[0, 1, 2].map((c) => Math.abs(a.data[i * 4 + c]! - b.data[i * 4 + c]!))));
   }
-  return { mean: d.reduce((s, x) => s + x, 0) / d.length, over: (level) => d.filter((x) => x > level).length / d.length };
+  return {
+    mean: d.reduce((s, x) => s + x, 0) / d.length,
+    over: (level) => d.filter((x) => x > level).length / d.length,
+  };
 }
 
 /**
@@ -72,7 +102,10 @@ async function openFramed(page: Page, width: number, height: number): Promise<vo
 }
 
 /** The march's own output, with MARCH_STATS: how many pixels it marched, and where. */
-async function marchedPixels(page: Page, draw: 'still' | 'temporal'): Promise<{ rays: number; width: number; height: number; maxX: number; maxY: number }> {
+async function marchedPixels(
+  page: Page,
+  draw: 'still' | 'temporal',
+): Promise<{ rays: number; width: number; height: number; maxX: number; maxY: number }> {
   return page.evaluate(async (draw) => {
     const { app } = window.noiseLab!;
     const material = app.cloud.mesh.material;
@@ -81,7 +114,9 @@ async function marchedPixels(page: Page, draw: 'still' | 'temporal'): Promise<{ 
     if (draw === 'still') await window.noiseLab!.renderAt(2);
     else await window.noiseLab!.renderSequence(2, 0.1, 1);
     const { data, width, height } = app.readCloudTarget();
-    let rays = 0, maxX = -1, maxY = -1;
+    let rays = 0,
+      maxX = -1,
+      maxY = -1;
     for (let i = 0; i < width * height; i++) {
       if (data[i * 4]! === 0) continue;
       rays++;
@@ -96,8 +131,14 @@ async function marchedPixels(page: Page, draw: 'still' | 'temporal'): Promise<{ 
 
 test.describe('temporal reuse', () => {
   // Each cycle: one pixel of each 4×4 block a frame, of each 2×2, or every pixel.
-  for (const [cycle, side] of [[16, 4], [4, 2], [1, 1]] as const) {
-    test(`with a cycle of ${cycle}, a frame while time runs marches one pixel in ${cycle}; a still frame marches them all`, async ({ page }) => {
+  for (const [cycle, side] of [
+    [16, 4],
+    [4, 2],
+    [1, 1],
+  ] as const) {
+    test(`with a cycle of ${cycle}, a frame while time runs marches one pixel in ${cycle}; a still frame marches them all`, async ({
+      page,
+    }) => {
       await openApp(page, `?t=2&planet.enabled=false&cloud.quality=high&cloud.cycle=${cycle}`);
       const still = await marchedPixels(page, 'still');
       // Time ran in the loop before the frame: the march's target must still hold that frame's alone.
@@ -117,8 +158,14 @@ test.describe('temporal reuse', () => {
 
   // The box, and the layer (whose history is turned back with the planet between t = 7 and t = 2);
   // and a cycle of 4, whose 4 frames cover every pixel.
-  for (const [look, cycle] of [['', 16], ['Weather', 16], ['', 4]] as const) {
-    test(`with time standing still, ${cycle} frames cover every pixel: the ${cycle}th matches the full march exactly, the one before does not${look ? ` (${look}'s layer)` : ''}`, async ({ page }) => {
+  for (const [look, cycle] of [
+    ['', 16],
+    ['Weather', 16],
+    ['', 4],
+  ] as const) {
+    test(`with time standing still, ${cycle} frames cover every pixel: the ${cycle}th matches the full march exactly, the one before does not${look ? ` (${look}'s layer)` : ''}`, async ({
+      page,
+    }) => {
       await openApp(page, `?t=2&cloud.quality=high&cloud.cycle=${cycle}${look ? `&preset=${look}` : ''}`);
       await page.evaluate(() => window.noiseLab!.renderAt(2));
       const converged = await shoot(page);
@@ -135,26 +182,43 @@ test.describe('temporal reuse', () => {
     });
   }
 
-  test('with time paused, a moving camera reuses the march as animation does, and 16 frames after it stops the picture is the full march', async ({ page }) => {
+  test('with time paused, a moving camera reuses the march as animation does, and 16 frames after it stops the picture is the full march', async ({
+    page,
+  }) => {
     // The live loop: no ?t=, time paused.
-    await openApp(page, '?animation.paused=true&view.autoRotate=false&planet.enabled=false&cloud.quality=high&cloud.cycle=16');
-    const settled = () => page.waitForFunction(async () => {
-      const frame = () => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame);
-      const before = frame();
-      await new Promise((r) => setTimeout(r, 600));
-      return frame() === before;
-    }, null, { timeout: 60_000 });
+    await openApp(
+      page,
+      '?animation.paused=true&view.autoRotate=false&planet.enabled=false&cloud.quality=high&cloud.cycle=16',
+    );
+    const settled = () =>
+      page.waitForFunction(
+        async () => {
+          const frame = () => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame);
+          const before = frame();
+          await new Promise((r) => setTimeout(r, 600));
+          return frame() === before;
+        },
+        null,
+        { timeout: 60_000 },
+      );
     await settled();
     // Every draw of the cloud from here on: its stride, whether the resolve took the history as
     // it is (nothing changed), and whether a turn of the camera came just before it.
     await page.evaluate(() => {
-      const cloud = window.noiseLab!.app.cloud as unknown as { render: (...a: unknown[]) => void; resolve: { stride: { value: number }; material: { uniforms: { uStill: { value: boolean } } } } };
+      const cloud = window.noiseLab!.app.cloud as unknown as {
+        render: (...a: unknown[]) => void;
+        resolve: { stride: { value: number }; material: { uniforms: { uStill: { value: boolean } } } };
+      };
       const log: { stride: number; still: boolean; turned: boolean }[] = [];
       (window as unknown as { draws: typeof log }).draws = log;
       const render = cloud.render.bind(cloud);
       cloud.render = (...args) => {
         render(...args);
-        log.push({ stride: cloud.resolve.stride.value, still: cloud.resolve.material.uniforms.uStill.value, turned: (window as unknown as { turned: boolean }).turned });
+        log.push({
+          stride: cloud.resolve.stride.value,
+          still: cloud.resolve.material.uniforms.uStill.value,
+          turned: (window as unknown as { turned: boolean }).turned,
+        });
         (window as unknown as { turned: boolean }).turned = false;
       };
     });
@@ -170,7 +234,9 @@ test.describe('temporal reuse', () => {
       }
     });
     await settled();
-    const draws = await page.evaluate(() => (window as unknown as { draws: { stride: number; still: boolean; turned: boolean }[] }).draws);
+    const draws = await page.evaluate(
+      () => (window as unknown as { draws: { stride: number; still: boolean; turned: boolean }[] }).draws,
+    );
     const moving = draws.filter((d) => d.turned);
     // Each frame after a turn marched one pixel of each 4×4 block, with the camera's motion.
     expect(moving.length).toBe(6);
@@ -185,7 +251,9 @@ test.describe('temporal reuse', () => {
     expect(diffFraction(live, full, 0)).toBe(0);
   });
 
-  test('renderAt gives the converged picture whatever came before: after a moving sequence, the same pixels', async ({ page }) => {
+  test('renderAt gives the converged picture whatever came before: after a moving sequence, the same pixels', async ({
+    page,
+  }) => {
     await openApp(page, '?t=2&cloud.quality=high&view.autoRotate=false');
     const start = await page.evaluate(async () => {
       await window.noiseLab!.renderAt(2);
@@ -201,12 +269,16 @@ test.describe('temporal reuse', () => {
     expect(diffFraction(first, await shoot(page), 0)).toBe(0);
   });
 
-  test('orbiting and billowing leave no ghosts: 24 frames in, the picture stays close to the full march at that time and camera', async ({ page }) => {
+  test('orbiting and billowing leave no ghosts: 24 frames in, the picture stays close to the full march at that time and camera', async ({
+    page,
+  }) => {
     await openApp(page, '?t=2&cloud.quality=high&cloud.cycle=16&view.autoRotate=false');
     const run = async (dt: number, orbit: number, unclamped = false) => {
       await page.evaluate((unclamped) => {
         const { app } = window.noiseLab!;
-        const resolve = (app.cloud as unknown as { resolve: { material: { defines: Record<string, unknown>; needsUpdate: boolean } } }).resolve.material;
+        const resolve = (
+          app.cloud as unknown as { resolve: { material: { defines: Record<string, unknown>; needsUpdate: boolean } } }
+        ).resolve.material;
         if (unclamped) resolve.defines.HISTORY_UNCLAMPED = '';
         else delete resolve.defines.HISTORY_UNCLAMPED;
         resolve.needsUpdate = true;
@@ -216,10 +288,13 @@ test.describe('temporal reuse', () => {
       // From the converged picture, with the loop drawing (converging it, paused), then the
       // sequence: the picture read must be the sequence's last, not one the loop drew after it.
       await runPaused(page);
-      const t = await page.evaluate(async ([dt, orbit]) => {
-        await window.noiseLab!.app.renderSequence(2, dt, 24, { orbit });
-        return 2 + 23 * dt;
-      }, [dt, orbit] as const);
+      const t = await page.evaluate(
+        async ([dt, orbit]) => {
+          await window.noiseLab!.app.renderSequence(2, dt, 24, { orbit });
+          return 2 + 23 * dt;
+        },
+        [dt, orbit] as const,
+      );
       const last = await shoot(page);
       await page.evaluate((t) => window.noiseLab!.renderAt(t), t);
       const still = await shoot(page);
@@ -254,16 +329,22 @@ test.describe('temporal reuse', () => {
     expect(unclamped.over(48)).toBeGreaterThan(fast.over(48) * 1.2);
   });
 
-  test('at 60 frames a second the moving cloud keeps its detail: the last of 1.2 s of frames against its own still', async ({ page }) => {
+  test('at 60 frames a second the moving cloud keeps its detail: the last of 1.2 s of frames against its own still', async ({
+    page,
+  }) => {
     // 320×180, planet off, orbiting 5° a second; the still is drawn at the last frame's time and camera.
     await openFramed(page, 320, 180);
-    const dt = 1 / 60, frames = 73;
-    await page.evaluate(async ([dt, frames]) => {
-      const { app } = window.noiseLab!;
-      app.view.reset();
-      await window.noiseLab!.renderAt(2);
-      await app.renderSequence(2, dt!, frames!, { orbit: 5 * dt! });
-    }, [dt, frames]);
+    const dt = 1 / 60,
+      frames = 73;
+    await page.evaluate(
+      async ([dt, frames]) => {
+        const { app } = window.noiseLab!;
+        app.view.reset();
+        await window.noiseLab!.renderAt(2);
+        await app.renderSequence(2, dt!, frames!, { orbit: 5 * dt! });
+      },
+      [dt, frames],
+    );
     const last = await shoot(page);
     const end = 2 + (frames - 1) * dt;
     await page.evaluate((t) => window.noiseLab!.renderAt(t), end);
@@ -278,7 +359,9 @@ test.describe('temporal reuse', () => {
     expect(maskedSsim(last, still, cloud)).toBeGreaterThan(0.93);
   });
 
-  test('a sequence starts the cycle over: the same sequence twice, from the same picture, draws the same pixels', async ({ page }) => {
+  test('a sequence starts the cycle over: the same sequence twice, from the same picture, draws the same pixels', async ({
+    page,
+  }) => {
     await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=16');
     const sequence = async () => {
       const step = await page.evaluate(async () => {
@@ -298,10 +381,14 @@ test.describe('temporal reuse', () => {
     expect(diffFraction(first.picture, again.picture, 0)).toBe(0);
   });
 
-  test('the moving cloud shows no grid: at 0.1 s a frame its luma steps do not repeat with the 4×4 block, where the clamp of before (one range a block) made them', async ({ page }) => {
+  test('the moving cloud shows no grid: at 0.1 s a frame its luma steps do not repeat with the 4×4 block, where the clamp of before (one range a block) made them', async ({
+    page,
+  }) => {
     // 640×360, planet off, as the bench's motion runs: High's cloud target is 320×180, its blocks 8 canvas pixels apart.
     await openFramed(page, 640, 360);
-    const dt = 0.1, end = 3.2, degrees = 0.5;
+    const dt = 0.1,
+      end = 3.2,
+      degrees = 0.5;
     await page.evaluate((t) => window.noiseLab!.renderAt(t), end);
     const own = await shoot(page);
     await page.evaluate(async (t) => {
@@ -314,18 +401,21 @@ test.describe('temporal reuse', () => {
     const worst = async (blockClamp: boolean) => {
       const figures: number[] = [];
       for (const frames of [13, 16]) {
-        await page.evaluate(async ({ frames, dt, end, degrees, blockClamp }) => {
-          const { app } = window.noiseLab!;
-          const m = app.cloud.resolve.material;
-          if (blockClamp) m.defines.BLOCK_CLAMP = '';
-          else delete m.defines.BLOCK_CLAMP;
-          m.needsUpdate = true;
-          app.view.reset();
-          app.view.orbit(-(frames - 1) * degrees);
-          const t0 = end - (frames - 1) * dt;
-          await window.noiseLab!.renderAt(t0);
-          await app.renderSequence(t0, dt, frames, { orbit: degrees });
-        }, { frames, dt, end, degrees, blockClamp });
+        await page.evaluate(
+          async ({ frames, dt, end, degrees, blockClamp }) => {
+            const { app } = window.noiseLab!;
+            const m = app.cloud.resolve.material;
+            if (blockClamp) m.defines.BLOCK_CLAMP = '';
+            else delete m.defines.BLOCK_CLAMP;
+            m.needsUpdate = true;
+            app.view.reset();
+            app.view.orbit(-(frames - 1) * degrees);
+            const t0 = end - (frames - 1) * dt;
+            await window.noiseLab!.renderAt(t0);
+            await app.renderSequence(t0, dt, frames, { orbit: degrees });
+          },
+          { frames, dt, end, degrees, blockClamp },
+        );
         const g = gridFigure(await shoot(page), cloud, 8);
         figures.push(g.x!, g.y!);
       }
@@ -338,7 +428,9 @@ test.describe('temporal reuse', () => {
     expect(await worst(true)).toBeGreaterThan(1.6);
   });
 
-  test('Reference and temporal reuse off draw every frame in full: a sequence ends on the still picture', async ({ page }) => {
+  test('Reference and temporal reuse off draw every frame in full: a sequence ends on the still picture', async ({
+    page,
+  }) => {
     for (const query of ['cloud.quality=high&cloud.temporal=false', 'cloud.quality=reference']) {
       await openApp(page, `?t=1&${query}&view.autoRotate=false`);
       const frame = await page.evaluate(async (fast) => {
@@ -353,23 +445,33 @@ test.describe('temporal reuse', () => {
 });
 
 test.describe('baked noise', () => {
-  test('Reference marches procedural noise though Noise source says baked; High reads the texture', async ({ page }) => {
+  test('Reference marches procedural noise though Noise source says baked; High reads the texture', async ({
+    page,
+  }) => {
     await openApp(page, '?t=1&cloud.quality=reference');
-    const state = () => page.evaluate(() => {
-      const { app } = window.noiseLab!;
-      return { source: window.noiseLab!.params.cloud.noiseSource, baked: app.cloud.baked, define: 'BAKED_NOISE' in app.cloud.mesh.material.defines };
-    });
+    const state = () =>
+      page.evaluate(() => {
+        const { app } = window.noiseLab!;
+        return {
+          source: window.noiseLab!.params.cloud.noiseSource,
+          baked: app.cloud.baked,
+          define: 'BAKED_NOISE' in app.cloud.mesh.material.defines,
+        };
+      });
     expect(await state()).toEqual({ source: 'baked', baked: false, define: false });
     await page.evaluate(() => (window.noiseLab!.set('cloud.quality', 'high'), window.noiseLab!.renderAt(1)));
     expect(await state()).toEqual({ source: 'baked', baked: true, define: true });
   });
 
-  test('draws the same cloud as the procedural noise, re-bakes only when the basis or the seed changes, and its baked noise stays within 32 MB', async ({ page }) => {
+  test('draws the same cloud as the procedural noise, re-bakes only when the basis or the seed changes, and its baked noise stays within 32 MB', async ({
+    page,
+  }) => {
     await openApp(page, '?t=2&planet.enabled=false&cloud.quality=high');
-    const state = () => page.evaluate(() => {
-      const { cloud } = window.noiseLab!.app;
-      return { baked: cloud.baked, bake: cloud.lastBake };
-    });
+    const state = () =>
+      page.evaluate(() => {
+        const { cloud } = window.noiseLab!.app;
+        return { baked: cloud.baked, bake: cloud.lastBake };
+      });
     const first = await state();
     expect(first.baked).toBe(true);
     const baked = await shoot(page);
@@ -391,7 +493,9 @@ test.describe('baked noise', () => {
     // 32 MB is for; and the render targets (march, history, correction, shadow map), which grow with the
     // canvas and are logged beside it.
     const held = await gpuMemory(page);
-    console.log(`cloud GPU memory: baked ${(held.baked / 2 ** 20).toFixed(2)} MiB, render targets ${(held.targets / 2 ** 20).toFixed(2)} MiB at ${held.canvas}`);
+    console.log(
+      `cloud GPU memory: baked ${(held.baked / 2 ** 20).toFixed(2)} MiB, render targets ${(held.targets / 2 ** 20).toFixed(2)} MiB at ${held.canvas}`,
+    );
     expect(held.bakedCount).toBe(3);
     expect(reseeded.bake!.bytes).toBe(held.baked);
     expect(held.baked).toBeLessThanOrEqual(32 * 2 ** 20);
@@ -400,14 +504,26 @@ test.describe('baked noise', () => {
     // Octaves are applied when the texture is read: no bake.
     const before = await page.evaluate(() => window.noiseLab!.app.cloud.lastBake);
     await page.evaluate(() => (window.noiseLab!.set('cloud.octaves', 3), window.noiseLab!.renderAt(2)));
-    expect(await page.evaluate((b) => window.noiseLab!.app.cloud.lastBake === b || JSON.stringify(window.noiseLab!.app.cloud.lastBake) === JSON.stringify(b), before)).toBe(true);
+    expect(
+      await page.evaluate(
+        (b) =>
+          window.noiseLab!.app.cloud.lastBake === b ||
+          JSON.stringify(window.noiseLab!.app.cloud.lastBake) === JSON.stringify(b),
+        before,
+      ),
+    ).toBe(true);
   });
 
-  test('while time runs a re-bake is spread over frames, the old texture read until the new one is done', async ({ page }) => {
+  test('while time runs a re-bake is spread over frames, the old texture read until the new one is done', async ({
+    page,
+  }) => {
     await openApp(page, '?t=2&cloud.quality=low');
     const progress = await page.evaluate(async () => {
       const { app } = window.noiseLab!;
-      const cloud = app.cloud as unknown as { bake: { slice: number | null }; uniforms: { uBakedNoise: { value: unknown } } };
+      const cloud = app.cloud as unknown as {
+        bake: { slice: number | null };
+        uniforms: { uBakedNoise: { value: unknown } };
+      };
       const read = cloud.uniforms.uBakedNoise.value;
       window.noiseLab!.set('cloud.seed', 3);
       const seen: [number | null, boolean][] = [];
@@ -427,10 +543,11 @@ test.describe('baked noise', () => {
     await openApp(page, '?t=2&planet.enabled=false&cloud.quality=low');
     const perlin = await shoot(page);
     await page.evaluate(() => (window.noiseLab!.set('cloud.basis', 'gabor'), window.noiseLab!.renderAt(2)));
-    const state = () => page.evaluate(() => {
-      const { cloud } = window.noiseLab!.app;
-      return { baked: cloud.baked, define: cloud.mesh.material.defines.BAKED_NOISE, bytes: cloud.lastBake?.bytes };
-    });
+    const state = () =>
+      page.evaluate(() => {
+        const { cloud } = window.noiseLab!.app;
+        return { baked: cloud.baked, define: cloud.mesh.material.defines.BAKED_NOISE, bytes: cloud.lastBake?.bytes };
+      });
     // 8 cells at 8 texels a cell: 64³ half floats, and the erosion's.
     expect(await state()).toEqual({ baked: true, define: 8, bytes: 64 ** 3 * 2 + EROSION_BYTES });
     const gabor = await shoot(page);
@@ -443,11 +560,17 @@ test.describe('baked noise', () => {
 
   test("the cloud's Period sets the lattice it bakes and computes over", async ({ page }) => {
     await openApp(page, '?t=2&planet.enabled=false&cloud.quality=low&cloud.period=4');
-    const state = () => page.evaluate(() => {
-      const { cloud } = window.noiseLab!.app;
-      const d = cloud.mesh.material.defines;
-      return { period: d.NOISE_PERIOD, tile: 'TILE_OCTAVES' in d, baked: d.BAKED_NOISE, bytes: cloud.lastBake?.bytes };
-    });
+    const state = () =>
+      page.evaluate(() => {
+        const { cloud } = window.noiseLab!.app;
+        const d = cloud.mesh.material.defines;
+        return {
+          period: d.NOISE_PERIOD,
+          tile: 'TILE_OCTAVES' in d,
+          baked: d.BAKED_NOISE,
+          bytes: cloud.lastBake?.bytes,
+        };
+      });
     // 4 cells at 6 texels a cell.
     expect(await state()).toEqual({ period: 4, tile: true, baked: 4, bytes: 24 ** 3 * 2 + EROSION_BYTES });
     const four = await shoot(page);
@@ -455,12 +578,20 @@ test.describe('baked noise', () => {
     expect(await state()).toEqual({ period: 32, tile: false, baked: 32, bytes: 192 ** 3 * 2 + EROSION_BYTES });
     expect(diffFraction(four, await shoot(page), 24)).toBeGreaterThan(0.01);
     // Simplex does not tile: its Period is ignored (and greyed out in the panel).
-    await page.evaluate(() => (window.noiseLab!.set('cloud.basis', 'simplex'), window.noiseLab!.set('cloud.period', 4), window.noiseLab!.renderAt(2)));
+    await page.evaluate(
+      () => (
+        window.noiseLab!.set('cloud.basis', 'simplex'),
+        window.noiseLab!.set('cloud.period', 4),
+        window.noiseLab!.renderAt(2)
+      ),
+    );
     expect(await page.evaluate(() => 'TILE_OCTAVES' in window.noiseLab!.app.cloud.mesh.material.defines)).toBe(false);
   });
 });
 
-test('Ultra\'s still is the full march at the canvas\'s resolution: within SSIM 0.97 of Reference, where High is not', async ({ page }) => {
+test("Ultra's still is the full march at the canvas's resolution: within SSIM 0.97 of Reference, where High is not", async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 320, height: 180 });
   const picture = async (quality: string): Promise<PNG> => {
     await openApp(page, `?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=${quality}`);
@@ -474,7 +605,10 @@ test('Ultra\'s still is the full march at the canvas\'s resolution: within SSIM 
   });
   const cloud = differenceMask(reference, await shoot(page), 2);
   const ultra = await picture('ultra');
-  expect(await page.evaluate(() => [window.noiseLab!.app.level, window.noiseLab!.app.cloud.baked])).toEqual(['ultra', false]);
+  expect(await page.evaluate(() => [window.noiseLab!.app.level, window.noiseLab!.app.cloud.baked])).toEqual([
+    'ultra',
+    false,
+  ]);
   // Measured: Ultra 0.995, High 0.86.
   expect(maskedSsim(ultra, reference, cloud)).toBeGreaterThan(0.97);
   expect(maskedSsim(await picture('high'), reference, cloud)).toBeLessThan(0.95);

@@ -16,10 +16,12 @@ import { openApp } from './helpers';
  */
 function conformancePoints(): Float32Array {
   let s = 12345;
-  const rnd = (): number => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+  const rnd = (): number => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
   const pts: number[] = [];
-  for (const scale of [4, 64, 1000]) for (let i = 0; i < 1024; i++) pts.push((rnd() * 2 - 1) * scale, (rnd() * 2 - 1) * scale, (rnd() * 2 - 1) * scale);
-  for (let i = 0; i < 768; i++) pts.push(Math.round((rnd() * 2 - 1) * 300), Math.round((rnd() * 2 - 1) * 300), Math.round((rnd() * 2 - 1) * 300));
+  for (const scale of [4, 64, 1000])
+    for (let i = 0; i < 1024; i++) pts.push((rnd() * 2 - 1) * scale, (rnd() * 2 - 1) * scale, (rnd() * 2 - 1) * scale);
+  for (let i = 0; i < 768; i++)
+    pts.push(Math.round((rnd() * 2 - 1) * 300), Math.round((rnd() * 2 - 1) * 300), Math.round((rnd() * 2 - 1) * 300));
   for (let i = 0; i < 768; i++) {
     const c = Math.round((rnd() * 2 - 1) * 50);
     const e = (rnd() < 0.5 ? -1 : 1) * 1e-3 * rnd();
@@ -28,17 +30,33 @@ function conformancePoints(): Float32Array {
   return new Float32Array(pts);
 }
 
-async function gpu(page: Page, fn: SampleFunction, points: Float32Array, options?: SampleOptions): Promise<Float64Array> {
-  const values = await page.evaluate(async ([f, p, o]) => Array.from(await window.noiseLab!.sample(f, new Float32Array(p), o)), [fn, Array.from(points), options] as const);
+async function gpu(
+  page: Page,
+  fn: SampleFunction,
+  points: Float32Array,
+  options?: SampleOptions,
+): Promise<Float64Array> {
+  const values = await page.evaluate(
+    async ([f, p, o]) => Array.from(await window.noiseLab!.sample(f, new Float32Array(p), o)),
+    [fn, Array.from(points), options] as const,
+  );
   return Float64Array.from(values);
 }
 
-function maxError(points: Float32Array, got: Float64Array, reference: (x: number, y: number, z: number) => number): { max: number; at: number[] } {
-  let max = 0, at: number[] = [];
+function maxError(
+  points: Float32Array,
+  got: Float64Array,
+  reference: (x: number, y: number, z: number) => number,
+): { max: number; at: number[] } {
+  let max = 0,
+    at: number[] = [];
   for (let i = 0; i < got.length; i++) {
     const [x, y, z] = [points[i * 3]!, points[i * 3 + 1]!, points[i * 3 + 2]!];
     const e = Math.abs(got[i]! - reference(x, y, z));
-    if (!(e <= max)) { max = e; at = [x, y, z]; }
+    if (!(e <= max)) {
+      max = e;
+      at = [x, y, z];
+    }
   }
   return { max, at };
 }
@@ -53,7 +71,9 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     const r0 = maxError(points, await gpu(page, 'perlin', points), (x, y, z) => improvedNoise3(x, y, z));
     expect(r0.max, `worst at ${r0.at}`).toBeLessThanOrEqual(1e-4);
     const perm = permutationTable(42);
-    const r42 = maxError(points, await gpu(page, 'fbm', points, { octaves: 1, seed: 42 }), (x, y, z) => improvedNoise3(x, y, z, perm));
+    const r42 = maxError(points, await gpu(page, 'fbm', points, { octaves: 1, seed: 42 }), (x, y, z) =>
+      improvedNoise3(x, y, z, perm),
+    );
     expect(r42.max, `worst at ${r42.at}`).toBeLessThanOrEqual(1e-4);
   });
 
@@ -61,7 +81,11 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     const r0 = maxError(points, await gpu(page, 'simplex', points), (x, y, z) => simplexNoise3(x, y, z));
     expect(r0.max, `worst at ${r0.at}`).toBeLessThanOrEqual(1e-4);
     const perm = permutationTable(42);
-    const r42 = maxError(points, await gpu(page, 'fbm', points, { octaves: 1, seed: 42, basis: 'simplex' }), (x, y, z) => simplexNoise3(x, y, z, perm));
+    const r42 = maxError(
+      points,
+      await gpu(page, 'fbm', points, { octaves: 1, seed: 42, basis: 'simplex' }),
+      (x, y, z) => simplexNoise3(x, y, z, perm),
+    );
     expect(r42.max, `worst at ${r42.at}`).toBeLessThanOrEqual(1e-4);
   });
 
@@ -104,7 +128,11 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
       ['fbm', { octaves: 1, period: 24, seed: 9 }, (x, y, z) => improvedNoise3(x, y, z, permutationTable(9), 24)],
       ['value', { period: 16, interpolation: 'cubic', seed: 4 }, (x, y, z) => valueNoise3(x, y, z, 'cubic', 4, 16)],
       ['value', { period: 5, interpolation: 'linear' }, (x, y, z) => valueNoise3(x, y, z, 'linear', 0, 5)],
-      ['worley', { period: 8, return: 'f2-f1', jitter: 0.9, seed: 2 }, (x, y, z) => worleyDistance3(x, y, z, { return: 'f2-f1', jitter: 0.9, seed: 2, period: 8 })],
+      [
+        'worley',
+        { period: 8, return: 'f2-f1', jitter: 0.9, seed: 2 },
+        (x, y, z) => worleyDistance3(x, y, z, { return: 'f2-f1', jitter: 0.9, seed: 2, period: 8 }),
+      ],
     ];
     // Near the origin (|x| ≤ 4), where float32 rounds p + period by under 5e-7: the noise's
     // slope (up to 2, for Worley's f2 - f1) keeps that under 1e-5.
@@ -122,35 +150,64 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     }
     // Without the period the same shift is another noise.
     const moved = near.map((v, i) => (i % 3 === 0 ? v + 32 : v));
-    const a = await gpu(page, 'perlin', near), b = await gpu(page, 'perlin', moved);
+    const a = await gpu(page, 'perlin', near),
+      b = await gpu(page, 'perlin', moved);
     expect(Math.max(...Array.from(a, (v, i) => Math.abs(v - b[i]!)))).toBeGreaterThan(0.3);
   });
 
-  test('a tileable fractal (a period set) matches its twin and repeats after period / frequency, not after the period: every basis that tiles, under fBm, ridged, turbulence and warp', async ({ page }) => {
+  test('a tileable fractal (a period set) matches its twin and repeats after period / frequency, not after the period: every basis that tiles, under fBm, ridged, turbulence and warp', async ({
+    page,
+  }) => {
     // Frequency 1.5, so period / frequency (16/3) is not the period (8), and a shift of the period
     // moves the first octave 12 cells, half its own period off. Lacunarity 2.3 rounds to octaves at
     // 1, 2, 5 and 12 times the first: whole multiples, so each octave repeats inside the first's
     // period. |x| ≤ 4, where float32 holds p · 18 (the finest octave) to 4e-6.
-    const period = 8, frequency = 1.5, repeat = period / frequency;
+    const period = 8,
+      frequency = 1.5,
+      repeat = period / frequency;
     const near = points.filter((_, i) => i < 1024 * 3);
     // Towards the origin, so float32's rounding of the shifted points (and of p · 18) stays small.
-    const shifted = (axis: number, by: number): Float32Array => near.map((v, i) => (i % 3 === axis ? (v < 0 ? v + by : v - by) : v));
-    const own: Record<string, Partial<Fbm>> = { perlin: {}, value: { interpolation: 'cubic' }, worley: { worleyReturn: 'f2-f1' }, gabor: { gaborFrequency: 1.5, impulses: 4 } };
+    const shifted = (axis: number, by: number): Float32Array =>
+      near.map((v, i) => (i % 3 === axis ? (v < 0 ? v + by : v - by) : v));
+    const own: Record<string, Partial<Fbm>> = {
+      perlin: {},
+      value: { interpolation: 'cubic' },
+      worley: { worleyReturn: 'f2-f1' },
+      gabor: { gaborFrequency: 1.5, impulses: 4 },
+    };
     // The README's list: fBm, ridged, turbulence, and warp (over fBm).
-    const forms: Partial<Fbm>[] = [{ fractal: 'fbm' }, { fractal: 'ridged' }, { fractal: 'turbulence' }, { fractal: 'fbm', warp: 0.3 }];
+    const forms: Partial<Fbm>[] = [
+      { fractal: 'fbm' },
+      { fractal: 'ridged' },
+      { fractal: 'turbulence' },
+      { fractal: 'fbm', warp: 0.3 },
+    ];
     // The custom basis has no twin to match: custom.spec.ts and export.spec.ts test its tiling.
     const twinned = PERIODIC_BASES.filter((b) => TWIN_BASES.includes(b));
     expect(twinned).toEqual(Object.keys(own));
     for (const basis of twinned as Basis[]) {
       for (const form of forms) {
-        const s: Fbm = { octaves: 4, persistence: 0.6, lacunarity: 2.3, frequency, seed: 3, perm: permutationTable(3), period, basis, ...own[basis], ...form };
+        const s: Fbm = {
+          octaves: 4,
+          persistence: 0.6,
+          lacunarity: 2.3,
+          frequency,
+          seed: 3,
+          perm: permutationTable(3),
+          period,
+          basis,
+          ...own[basis],
+          ...form,
+        };
         const name = JSON.stringify({ basis, ...form });
         const options = { ...s, return: s.worleyReturn };
         const at = await gpu(page, 'fbm', near, options);
         const r = maxError(near, at, (x, y, z) => fbm(x, y, z, s));
         expect(r.max, `${name}, worst at ${r.at}`).toBeLessThanOrEqual(1e-4);
-        let differHalf = 0, differPeriod = 0;
-        const differ = (other: Float64Array): number => Array.from(at, (v, i) => Math.abs(v - other[i]!)).filter((d) => d > 1e-3).length;
+        let differHalf = 0,
+          differPeriod = 0;
+        const differ = (other: Float64Array): number =>
+          Array.from(at, (v, i) => Math.abs(v - other[i]!)).filter((d) => d > 1e-3).length;
         for (let axis = 0; axis < 3; axis++) {
           const there = await gpu(page, 'fbm', shifted(axis, repeat), options);
           const worst = Math.max(...Array.from(at, (v, i) => Math.abs(v - there[i]!)));
@@ -167,9 +224,13 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
 
   test('value noise with each interpolation, in 3D and 2D', async ({ page }) => {
     for (const interpolation of INTERPOLATIONS) {
-      const r3 = maxError(points, await gpu(page, 'value', points, { interpolation, seed: 3 }), (x, y, z) => valueNoise3(x, y, z, interpolation, 3));
+      const r3 = maxError(points, await gpu(page, 'value', points, { interpolation, seed: 3 }), (x, y, z) =>
+        valueNoise3(x, y, z, interpolation, 3),
+      );
       expect(r3.max, `${interpolation} 3D, worst at ${r3.at}`).toBeLessThanOrEqual(1e-4);
-      const r2 = maxError(points, await gpu(page, 'value2', points, { interpolation }), (x, y) => valueNoise2(x, y, interpolation));
+      const r2 = maxError(points, await gpu(page, 'value2', points, { interpolation }), (x, y) =>
+        valueNoise2(x, y, interpolation),
+      );
       expect(r2.max, `${interpolation} 2D, worst at ${r2.at}`).toBeLessThanOrEqual(1e-4);
     }
   });
@@ -191,9 +252,19 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
   for (const extra of FORMS) {
     test(`8-octave fBm on every point: ${JSON.stringify(extra)}`, async ({ page }) => {
       // Seed 5: Perlin through its shuffled table, value noise through its hash.
-      const s: Fbm = { octaves: 8, persistence: 0.5, lacunarity: 2, frequency: 1, seed: 5, perm: permutationTable(5), ...extra };
+      const s: Fbm = {
+        octaves: 8,
+        persistence: 0.5,
+        lacunarity: 2,
+        frequency: 1,
+        seed: 5,
+        perm: permutationTable(5),
+        ...extra,
+      };
       // The sampler names Worley's return `return`, as noiseLab.sample does.
-      const r = maxError(points, await gpu(page, 'fbm', points, { ...s, return: s.worleyReturn }), (x, y, z) => fbm(x, y, z, s));
+      const r = maxError(points, await gpu(page, 'fbm', points, { ...s, return: s.worleyReturn }), (x, y, z) =>
+        fbm(x, y, z, s),
+      );
       expect(r.max, `worst at ${r.at}`).toBeLessThanOrEqual(1e-4);
     });
   }
@@ -210,14 +281,20 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     }
   });
 
-  test('the integer hash is exact, with 32-bit wrap-around: bit for bit the float32 of the reference\'s integer', async ({ page }) => {
+  test("the integer hash is exact, with 32-bit wrap-around: bit for bit the float32 of the reference's integer", async ({
+    page,
+  }) => {
     const ints = new Float32Array(4096 * 3);
     for (let i = 0; i < 4096; i++) ints[i * 3] = (i - 2048) * 997;
     // The 31 bits are integer arithmetic; 1 - bits / 2^30 then rounds to float32 twice, as on the GPU.
-    const r = maxError(ints, await gpu(page, 'integerHash', ints), (x) => Math.fround(1 - Math.fround(integerHashBits(x)) / 1073741824));
+    const r = maxError(ints, await gpu(page, 'integerHash', ints), (x) =>
+      Math.fround(1 - Math.fround(integerHashBits(x)) / 1073741824),
+    );
     expect(r.max, `worst at ${r.at}`).toBe(0);
     // And within float32's rounding of the float64 formula.
-    expect(maxError(ints, await gpu(page, 'integerHash', ints), (x) => integerHash(x)).max).toBeLessThanOrEqual(2 ** -23);
+    expect(maxError(ints, await gpu(page, 'integerHash', ints), (x) => integerHash(x)).max).toBeLessThanOrEqual(
+      2 ** -23,
+    );
   });
 
   test('the sine hash: sound at highp, collapses at mediump (binary16)', async ({ page }) => {
@@ -228,9 +305,12 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
     const distinct = (v: Float64Array): number => new Set(Array.from(v, (x) => x.toFixed(6))).size;
     // highp (float32): sin(d) * 43758.5 reaches 43758, where float32 numbers are 1/256 apart, so
     // only about 8 bits survive fract(): coarse but spread evenly. float64 keeps all 4096 distinct.
-    const dHigh = distinct(high), dMedium = distinct(medium);
+    const dHigh = distinct(high),
+      dMedium = distinct(medium);
     const d64 = distinct(Float64Array.from({ length: 4096 }, (_, i) => sineHash(lattice[i * 3]!, lattice[i * 3 + 1]!)));
-    console.log(`sine hash over 4096 lattice points: ${dHigh} distinct values at highp, ${dMedium} at mediump, ${d64} in float64`);
+    console.log(
+      `sine hash over 4096 lattice points: ${dHigh} distinct values at highp, ${dMedium} at mediump, ${d64} in float64`,
+    );
     expect(dHigh).toBeGreaterThan(500);
     expect(dHigh).toBeLessThan(d64 / 2);
     const bins = new Array<number>(10).fill(0);
@@ -243,15 +323,22 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
 
   // The layer's coverage by latitude: climate.glsl's lookup, as the march reads it, against the
   // table's interpolation in climate.ts (bandedCoverage, at a coverage of 0.5 so nothing caps it).
-  test('the climate bands: climate.glsl interpolates the table as bandedCoverage does, at 2000 latitudes', async ({ page }) => {
+  test('the climate bands: climate.glsl interpolates the table as bandedCoverage does, at 2000 latitudes', async ({
+    page,
+  }) => {
     const latitudes = Array.from({ length: 2000 }, (_, i) => -90 + (180 * (i + 0.5)) / 2000);
     // Points at each latitude, at radii and longitudes that vary: only the latitude may count.
-    const p = new Float32Array(latitudes.flatMap((lat, i) => {
-      const phi = (lat * Math.PI) / 180, lon = i * 2.39996, r = 1 + 0.1 * (i % 7);
-      return [r * Math.cos(phi) * Math.cos(lon), r * Math.sin(phi), r * Math.cos(phi) * Math.sin(lon)];
-    }));
+    const p = new Float32Array(
+      latitudes.flatMap((lat, i) => {
+        const phi = (lat * Math.PI) / 180,
+          lon = i * 2.39996,
+          r = 1 + 0.1 * (i % 7);
+        return [r * Math.cos(phi) * Math.cos(lon), r * Math.sin(phi), r * Math.cos(phi) * Math.sin(lon)];
+      }),
+    );
     const got = await gpu(page, 'climate', p);
-    let worst = 0, at = 0;
+    let worst = 0,
+      at = 0;
     got.forEach((v, i) => {
       const [x, y, z] = [p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!];
       // The latitude the GPU sees: its float32 point's.
@@ -266,7 +353,15 @@ test.describe('GPU noise matches the float64 TypeScript reference', () => {
   test('bad requests are refused with a clear error', async ({ page }) => {
     const messages = await page.evaluate(async () => {
       const out: string[] = [];
-      const calls: [string, Record<string, unknown>][] = [['curl', {}], ['worley', { jitter: 2 }], ['worley', { distance: 'taxicab' }], ['worley', { return: 'f3' }], ['simplex', { period: 8 }], ['perlin', { period: 300 }], ['gabor', { bandwidth: 0.5 }]];
+      const calls: [string, Record<string, unknown>][] = [
+        ['curl', {}],
+        ['worley', { jitter: 2 }],
+        ['worley', { distance: 'taxicab' }],
+        ['worley', { return: 'f3' }],
+        ['simplex', { period: 8 }],
+        ['perlin', { period: 300 }],
+        ['gabor', { bandwidth: 0.5 }],
+      ];
       for (const [fn, options] of calls) {
         try {
           await window.noiseLab!.sample(fn as never, new Float32Array(3), options);

@@ -12,7 +12,13 @@ const WHITE = TEMPLATES.find((t) => t.name === 'White noise')!.code;
 /** The editor's parts, inside its shadow root. */
 const editor = (page: Page, source = 'planet') => {
   const host = page.locator(`#editor-${source}`);
-  return { host, content: host.locator('.cm-content'), status: host.locator('.status'), readout: host.locator('.readout'), run: host.locator('button.run') };
+  return {
+    host,
+    content: host.locator('.cm-content'),
+    status: host.locator('.status'),
+    readout: host.locator('.readout'),
+    run: host.locator('button.run'),
+  };
 };
 
 /** Submit code as the editor does after a pause in typing; resolves to whether it runs. */
@@ -24,17 +30,25 @@ const render = (page: Page, t = 1): Promise<void> => page.evaluate((time) => win
 /** A grid of points in [-2, 2]³. */
 function grid(n = 12): Float32Array {
   const out: number[] = [];
-  for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) for (let k = 0; k < 3; k++) out.push(-2 + (4 * (i + 0.31)) / n, -2 + (4 * (j + 0.17)) / n, -2 + (4 * (k * 4 + i % 4 + 0.5)) / 12);
+  for (let i = 0; i < n; i++)
+    for (let j = 0; j < n; j++)
+      for (let k = 0; k < 3; k++)
+        out.push(-2 + (4 * (i + 0.31)) / n, -2 + (4 * (j + 0.17)) / n, -2 + (4 * (k * 4 + (i % 4) + 0.5)) / 12);
   return new Float32Array(out);
 }
 
 const sample = async (page: Page, source: 'planet' | 'cloud', points: Float32Array): Promise<number[]> =>
-  page.evaluate(async ([s, p]) => Array.from(await window.noiseLab!.sample(s as 'planet', new Float32Array(p))), [source, Array.from(points)] as const);
+  page.evaluate(async ([s, p]) => Array.from(await window.noiseLab!.sample(s as 'planet', new Float32Array(p))), [
+    source,
+    Array.from(points),
+  ] as const);
 
 const largest = (a: number[], b: number[]): number => a.reduce((m, v, i) => Math.max(m, Math.abs(v - b[i]!)), 0);
 
 test.describe('custom basis', () => {
-  test('a compile error shows at its line in the user\'s text, with the driver\'s message, while the last working code stays on screen; typing fires no shortcut', async ({ page }) => {
+  test("a compile error shows at its line in the user's text, with the driver's message, while the last working code stays on screen; typing fires no shortcut", async ({
+    page,
+  }) => {
     const w = watch(page);
     const downloads: string[] = [];
     page.on('download', (d) => downloads.push(d.suggestedFilename()));
@@ -60,7 +74,9 @@ test.describe('custom basis', () => {
     await expect(host.locator('.cm-lintRange-error')).toHaveText(typed);
     // Space, H and S typed in the editor are text, not the page's shortcuts.
     await page.keyboard.type(' hs');
-    expect(await page.evaluate(() => [window.noiseLab!.params.animation.paused, window.noiseLab!.gui._hidden])).toEqual([false, false]);
+    expect(await page.evaluate(() => [window.noiseLab!.params.animation.paused, window.noiseLab!.gui._hidden])).toEqual(
+      [false, false],
+    );
     // The store kept the working code, so the planet is as it was.
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
     await render(page);
@@ -84,7 +100,9 @@ test.describe('custom basis', () => {
     expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
   });
 
-  test('an error past the first lines, a missing userNoise, and a clash with a name of the app are all reported, and nothing throws', async ({ page }) => {
+  test('an error past the first lines, a missing userNoise, and a clash with a name of the app are all reported, and nothing throws', async ({
+    page,
+  }) => {
     const w = watch(page);
     await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
     const lines = DEFAULT_CODE.split('\n');
@@ -95,7 +113,12 @@ test.describe('custom basis', () => {
     expect(await submit(page, 'float myNoise(vec3 p) { return 0.0; }')).toBe(false);
     await expect(editor(page).status).toContainText('userNoise');
     // improvedNoise3 is the app's own, with this very signature: a redefinition.
-    expect(await submit(page, 'float improvedNoise3(vec3 p) { return 0.0; }\nfloat userNoise(vec3 p) { return improvedNoise3(p); }')).toBe(false);
+    expect(
+      await submit(
+        page,
+        'float improvedNoise3(vec3 p) { return 0.0; }\nfloat userNoise(vec3 p) { return improvedNoise3(p); }',
+      ),
+    ).toBe(false);
     expect(await page.evaluate(() => window.noiseLab!.app.custom.reports.planet!.errors[0]!.line)).toBe(1);
     // An endless loop compiles; it is the GPU that must give up on it (the context-loss test).
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
@@ -103,7 +126,9 @@ test.describe('custom basis', () => {
     expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
   });
 
-  test('a code that compiles alone but clashes with a name in the planet\'s own shader: the code before runs again, the error is at its line, and nothing throws', async ({ page }) => {
+  test("a code that compiles alone but clashes with a name in the planet's own shader: the code before runs again, the error is at its line, and nothing throws", async ({
+    page,
+  }) => {
     const w = watch(page);
     await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
     await render(page);
@@ -124,7 +149,9 @@ test.describe('custom basis', () => {
     expect(w.errors.filter((e) => !/GL_INVALID|WebGL/.test(e))).toEqual([]);
   });
 
-  test('the default template drives the planet, the cloud and the noise view: each is the built-in value noise with cosine interpolation it writes out, and not Perlin', async ({ page }) => {
+  test('the default template drives the planet, the cloud and the noise view: each is the built-in value noise with cosine interpolation it writes out, and not Perlin', async ({
+    page,
+  }) => {
     test.setTimeout(180_000);
     await openApp(page, '?t=1&cloud.noiseSource=procedural&cloud.quality=low');
     await page.evaluate(() => window.noiseLab!.editors.open('planet'));
@@ -147,7 +174,9 @@ test.describe('custom basis', () => {
         await render(page);
         shots[`${basis} ${name}`] = await shoot(page);
       }
-      shots[`${basis} samples`] = { data: [...(await sample(page, 'planet', points)), ...(await sample(page, 'cloud', points))] } as never;
+      shots[`${basis} samples`] = {
+        data: [...(await sample(page, 'planet', points)), ...(await sample(page, 'cloud', points))],
+      } as never;
     }
     const values = (b: string) => (shots[`${b} samples`] as unknown as { data: number[] }).data;
     // The numbers: the template is the built-in, to float rounding; Perlin is another noise.
@@ -161,7 +190,9 @@ test.describe('custom basis', () => {
     }
   });
 
-  test('in the noise view the custom basis has the lattice, the colour maps and the readout under the cursor, as any basis', async ({ page }) => {
+  test('in the noise view the custom basis has the lattice, the colour maps and the readout under the cursor, as any basis', async ({
+    page,
+  }) => {
     await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false&view.mode=noise');
     await render(page);
     const grey = await shoot(page);
@@ -175,17 +206,33 @@ test.describe('custom basis', () => {
     // The readout is the custom noise at the point under the pointer (above the editor's sheet),
     // the value the grey picture draws there as 0.5 + 0.5 v: the mean of the four pixels about the
     // pointer, which sits on their corner. (A flipped axis reads another point.)
-    await page.evaluate(() => (window.noiseLab!.set('explorer.colormap', 'grey'), window.noiseLab!.set('explorer.lattice', false)));
+    await page.evaluate(
+      () => (window.noiseLab!.set('explorer.colormap', 'grey'), window.noiseLab!.set('explorer.lattice', false)),
+    );
     await render(page);
     const shot = await shoot(page);
     expect(diffFraction(grey, shot, 0)).toBe(0);
     const box = (await page.locator('#scene').boundingBox())!;
     const readout = () => page.evaluate(() => Number(document.querySelector<HTMLElement>('#scene')!.dataset.readout));
-    for (const [x, y] of [[60, 40], [250, 30], [160, 45]] as const) {
-      const p = await page.evaluate(([px, py]) => window.noiseLab!.app.explorer.pointAt(px, py, window.noiseLab!.app.canvas.getBoundingClientRect().width)!, [x, y] as const);
+    for (const [x, y] of [
+      [60, 40],
+      [250, 30],
+      [160, 45],
+    ] as const) {
+      const p = await page.evaluate(
+        ([px, py]) =>
+          window.noiseLab!.app.explorer.pointAt(px, py, window.noiseLab!.app.canvas.getBoundingClientRect().width)!,
+        [x, y] as const,
+      );
       const expected = (await sample(page, 'planet', new Float32Array(p)))[0]!;
       let drawn = 0;
-      for (const [dx, dy] of [[-1, -1], [0, -1], [-1, 0], [0, 0]]) drawn += ((shot.data[((y + dy!) * shot.width + x + dx!) * 4]! / 255) * 2 - 1) / 4;
+      for (const [dx, dy] of [
+        [-1, -1],
+        [0, -1],
+        [-1, 0],
+        [0, 0],
+      ])
+        drawn += ((shot.data[((y + dy!) * shot.width + x + dx!) * 4]! / 255) * 2 - 1) / 4;
       await page.mouse.move(box.x + x, box.y + y);
       await expect.poll(readout).toBeCloseTo(expected, 4);
       console.log(`readout at ${x}, ${y}: ${expected.toFixed(4)}, drawn ${drawn.toFixed(4)}`);
@@ -194,9 +241,14 @@ test.describe('custom basis', () => {
     }
   });
 
-  test('a copy of Improved Noise, named fade, lerp and grad as Perlin named them, compared with the built-in Perlin: 0 difference; without the fade, the difference layer shows where', async ({ page }) => {
+  test('a copy of Improved Noise, named fade, lerp and grad as Perlin named them, compared with the built-in Perlin: 0 difference; without the fade, the difference layer shows where', async ({
+    page,
+  }) => {
     test.setTimeout(120_000);
-    await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false&view.mode=noise&explorer.layer=difference&explorer.width=3');
+    await openApp(
+      page,
+      '?t=1&planet.basis=custom&cloud.enabled=false&view.mode=noise&explorer.layer=difference&explorer.width=3',
+    );
     const { readout } = editor(page);
     expect(await submit(page, IMPROVED)).toBe(true);
     await expect(readout).toContainText('largest difference 0,');
@@ -206,10 +258,16 @@ test.describe('custom basis', () => {
     await render(page);
     const same = await shoot(page);
     // Black where they agree: everywhere.
-    const lit = (png: typeof same, level = 12): number => { let n = 0; for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > level) n++; return n / (png.width * png.height); };
+    const lit = (png: typeof same, level = 12): number => {
+      let n = 0;
+      for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > level) n++;
+      return n / (png.width * png.height);
+    };
     expect(lit(same)).toBe(0);
     // Forget the fade: the readout says how much, the layer where (all but the lattice's planes).
-    expect(await submit(page, IMPROVED.replace('return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);', 'return t;'))).toBe(true);
+    expect(await submit(page, IMPROVED.replace('return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);', 'return t;'))).toBe(
+      true,
+    );
     await expect(readout).not.toContainText('largest difference 0,');
     expect(Number(await host.getAttribute('data-largest'))).toBeGreaterThan(0.05);
     await render(page);
@@ -230,23 +288,42 @@ test.describe('custom basis', () => {
     expect(lit(await shoot(page), 60)).toBe(0);
   });
 
-  test('white noise: the spectrum of the white-noise template is flat, its fitted slope within ±0.3 of 0', async ({ page }) => {
+  test('white noise: the spectrum of the white-noise template is flat, its fitted slope within ±0.3 of 0', async ({
+    page,
+  }) => {
     await openApp(page, '?t=1&planet.basis=custom&cloud.enabled=false');
     await page.evaluate(() => void (document.querySelector<HTMLDetailsElement>('#analysis')!.open = true));
     const slope = async (): Promise<number> => {
       const shown = await page.locator('#analysis').getAttribute('data-shown');
-      await page.waitForFunction((s) => document.querySelector<HTMLElement>('#analysis')!.dataset.shown !== s || document.querySelector<HTMLElement>('#analysis')!.dataset.requested === s, shown);
-      await page.waitForFunction(() => document.querySelector<HTMLElement>('#analysis')!.dataset.shown === document.querySelector<HTMLElement>('#analysis')!.dataset.requested);
+      await page.waitForFunction(
+        (s) =>
+          document.querySelector<HTMLElement>('#analysis')!.dataset.shown !== s ||
+          document.querySelector<HTMLElement>('#analysis')!.dataset.requested === s,
+        shown,
+      );
+      await page.waitForFunction(
+        () =>
+          document.querySelector<HTMLElement>('#analysis')!.dataset.shown ===
+          document.querySelector<HTMLElement>('#analysis')!.dataset.requested,
+      );
       return Number(await page.locator('#analysis').getAttribute('data-slope'));
     };
     // The value template first: a steep spectrum, so the measure can tell.
     expect(await slope()).toBeLessThan(-2.5);
     expect(await submit(page, WHITE)).toBe(true);
-    await page.waitForFunction(() => document.querySelector<HTMLElement>('#analysis')!.dataset.shown === document.querySelector<HTMLElement>('#analysis')!.dataset.requested && Math.abs(Number(document.querySelector<HTMLElement>('#analysis')!.dataset.slope)) < 1);
+    await page.waitForFunction(
+      () =>
+        document.querySelector<HTMLElement>('#analysis')!.dataset.shown ===
+          document.querySelector<HTMLElement>('#analysis')!.dataset.requested &&
+        Math.abs(Number(document.querySelector<HTMLElement>('#analysis')!.dataset.slope)) < 1,
+    );
     expect(Math.abs(await slope())).toBeLessThanOrEqual(0.3);
   });
 
-  test('a link carries the code exactly, and opens with it in the editor and running; saved looks keep it', async ({ page, context }) => {
+  test('a link carries the code exactly, and opens with it in the editor and running; saved looks keep it', async ({
+    page,
+    context,
+  }) => {
     await openApp(page, '?t=1&cloud.enabled=false');
     await page.evaluate(() => window.noiseLab!.set('planet.basis', 'custom'));
     expect(await submit(page, IMPROVED)).toBe(true);
@@ -259,32 +336,54 @@ test.describe('custom basis', () => {
     expect(await other.evaluate(() => window.noiseLab!.params.planet.code)).toBe(IMPROVED);
     expect(await other.evaluate(() => window.noiseLab!.params.planet.basis)).toBe('custom');
     await expect(other.locator('#editor-planet .cm-content')).toContainText('Ken Perlin');
-    expect(await other.locator('#editor-planet').evaluate((el) => el.shadowRoot!.querySelector('.cm-content')!.textContent)).toBe(IMPROVED.replace(/\n/g, ''));
+    expect(
+      await other.locator('#editor-planet').evaluate((el) => el.shadowRoot!.querySelector('.cm-content')!.textContent),
+    ).toBe(IMPROVED.replace(/\n/g, ''));
     await other.close();
     // A saved look, then Reset, then Load: the code comes back.
     await page.evaluate(() => {
       const share = window.noiseLab!.gui.folders.find((f) => f._title === 'Share & save')!;
-      share.controllers.find((c) => c.property === 'save')!.domElement.querySelector('button')!.click();
-      window.noiseLab!.gui.folders.find((f) => f._title === 'View')!.controllers.find((c) => c.property === 'reset')!.domElement.querySelector('button')!.click();
+      share.controllers
+        .find((c) => c.property === 'save')!
+        .domElement.querySelector('button')!
+        .click();
+      window
+        .noiseLab!.gui.folders.find((f) => f._title === 'View')!
+        .controllers.find((c) => c.property === 'reset')!
+        .domElement.querySelector('button')!
+        .click();
     });
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(DEFAULT_CODE);
     // The editor shows what runs: a code from elsewhere (Reset, a saved look) replaces its text.
     const shown = (): Promise<string> => page.evaluate(() => window.noiseLab!.editors.get('planet')!.code);
     expect(await shown()).toBe(DEFAULT_CODE);
-    await page.evaluate(() => window.noiseLab!.gui.folders.find((f) => f._title === 'Share & save')!.controllers.find((c) => c.property === 'load')!.domElement.querySelector('button')!.click());
+    await page.evaluate(() =>
+      window
+        .noiseLab!.gui.folders.find((f) => f._title === 'Share & save')!
+        .controllers.find((c) => c.property === 'load')!
+        .domElement.querySelector('button')!
+        .click(),
+    );
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(IMPROVED);
     expect(await shown()).toBe(IMPROVED);
   });
 
-  test('the code\'s length limit: over 16 KB, or a parameter that does not decode, is refused with a warning and a status line, and the rest of the link applies', async ({ page }) => {
+  test("the code's length limit: over 16 KB, or a parameter that does not decode, is refused with a warning and a status line, and the rest of the link applies", async ({
+    page,
+  }) => {
     const warnings: string[] = [];
     page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
     // 16 KB and one byte, compressed to a short parameter.
     const long = `${DEFAULT_CODE}\n//${'x'.repeat(16 * 1024 - DEFAULT_CODE.length - 2)}`;
     expect(new TextEncoder().encode(long).length).toBe(16 * 1024 + 1);
     const fits = long.slice(0, -1);
-    await openApp(page, `?t=1&planet.basis=custom&planet.octaves=3&cloud.enabled=false#planet.code=${encodeCode(long)}&cloud.code=@@not-base64`);
-    expect(await page.evaluate(() => [window.noiseLab!.params.planet.octaves, window.noiseLab!.params.planet.code])).toEqual([3, DEFAULT_CODE]);
+    await openApp(
+      page,
+      `?t=1&planet.basis=custom&planet.octaves=3&cloud.enabled=false#planet.code=${encodeCode(long)}&cloud.code=@@not-base64`,
+    );
+    expect(
+      await page.evaluate(() => [window.noiseLab!.params.planet.octaves, window.noiseLab!.params.planet.code]),
+    ).toEqual([3, DEFAULT_CODE]);
     expect(warnings.some((w) => /planet\.code: the link's code holds more than the 16 KB/.test(w))).toBe(true);
     expect(warnings.some((w) => /cloud\.code: the link's code is not URL-safe base64/.test(w))).toBe(true);
     await expect(editor(page).status).toContainText('16 KB');
@@ -293,17 +392,26 @@ test.describe('custom basis', () => {
     expect(await page.evaluate((c) => window.noiseLab!.set('planet.code', c), fits)).toBe(true);
   });
 
-  test('the GPU gives up (the WebGL context is lost) while the custom basis runs: the app restores it, goes back to the built-in basis, keeps the code and says so; the code runs again only on Run', async ({ page }) => {
+  test('the GPU gives up (the WebGL context is lost) while the custom basis runs: the app restores it, goes back to the built-in basis, keeps the code and says so; the code runs again only on Run', async ({
+    page,
+  }) => {
     // Room for the editor's buttons beside the panel.
     await page.setViewportSize({ width: 960, height: 600 });
     await openApp(page, '?t=1&planet.basis=custom&cloud.basis=custom&cloud.quality=low');
     expect(await submit(page, IMPROVED)).toBe(true);
     const { status, run, content } = editor(page);
-    await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose = window.noiseLab!.app.renderer.getContext().getExtension('WEBGL_lose_context')!);
+    await page.evaluate(
+      () =>
+        ((window as unknown as { lose: WEBGL_lose_context }).lose = window
+          .noiseLab!.app.renderer.getContext()
+          .getExtension('WEBGL_lose_context')!),
+    );
     await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.loseContext());
     // Restored by the app, and drawing again.
     await page.waitForFunction(() => !window.noiseLab!.app.renderer.getContext().isContextLost());
-    expect(await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.cloud.basis])).toEqual(['perlin', 'perlin']);
+    expect(
+      await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.cloud.basis]),
+    ).toEqual(['perlin', 'perlin']);
     expect(await page.evaluate(() => window.noiseLab!.params.planet.code)).toBe(IMPROVED);
     await expect(content).toContainText('Ken Perlin');
     await expect(status).toContainText('gave up');
@@ -312,7 +420,8 @@ test.describe('custom basis', () => {
     await render(page);
     const shot = await shoot(page);
     let bright = 0;
-    for (let i = 0; i < shot.data.length; i += 4) if (shot.data[i]! + shot.data[i + 1]! + shot.data[i + 2]! > 150) bright++;
+    for (let i = 0; i < shot.data.length; i += 4)
+      if (shot.data[i]! + shot.data[i + 1]! + shot.data[i + 2]! > 150) bright++;
     expect(bright / (shot.width * shot.height)).toBeGreaterThan(0.01);
     expect(await page.evaluate(() => window.noiseLab!.params.planet.basis)).toBe('perlin');
     // A reload of the same link in this tab does not run it either.
@@ -320,7 +429,9 @@ test.describe('custom basis', () => {
     expect(link).toContain('planet.basis=custom');
     await page.goto(link.replace(/^https?:\/\/[^/]+/, ''));
     await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
-    expect(await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.planet.code])).toEqual(['perlin', IMPROVED]);
+    expect(
+      await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.planet.code]),
+    ).toEqual(['perlin', IMPROVED]);
     await page.evaluate(() => window.noiseLab!.editors.open('planet'));
     await expect(status).toContainText('give up earlier');
     await expect(status).toHaveAttribute('data-kind', 'warning');
@@ -332,10 +443,14 @@ test.describe('custom basis', () => {
     // URL with a hash would not load the page again.)
     await page.reload();
     await page.waitForFunction(() => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > 0);
-    expect(await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.planet.code])).toEqual(['custom', IMPROVED]);
+    expect(
+      await page.evaluate(() => [window.noiseLab!.params.planet.basis, window.noiseLab!.params.planet.code]),
+    ).toEqual(['custom', IMPROVED]);
   });
 
-  test('the cloud computes the custom basis in the march, and bakes it where its Period says it repeats; Copy GLSL carries the code', async ({ page }) => {
+  test('the cloud computes the custom basis in the march, and bakes it where its Period says it repeats; Copy GLSL carries the code', async ({
+    page,
+  }) => {
     const w = watch(page);
     await openApp(page, '?t=1&cloud.basis=custom&planet.basis=custom&explorer.z=0.4');
     expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(false);
@@ -354,7 +469,9 @@ test.describe('custom basis', () => {
       await window.noiseLab!.renderAt(1);
     });
     const swapped = await shoot(page);
-    await page.evaluate(() => (window.noiseLab!.app.cloud.uniforms.uBakedNoise.value = (window as unknown as { bake: never }).bake));
+    await page.evaluate(
+      () => (window.noiseLab!.app.cloud.uniforms.uBakedNoise.value = (window as unknown as { bake: never }).bake),
+    );
     const moved = diffFraction(baked, swapped, 8);
     console.log(`custom cloud, Period 4: ${moved.toFixed(3)} of the frame changed with the bake swapped`);
     // Measured 17% of the frame.

@@ -11,13 +11,16 @@ test.beforeEach(async ({ page }) => {
     document.addEventListener('securitypolicyviolation', (e) => seen.push(`${e.violatedDirective} ${e.blockedURI}`));
   });
 });
-const violations = (page: import('@playwright/test').Page) => page.evaluate(() => (window as unknown as { cspViolations?: string[] }).cspViolations ?? []);
+const violations = (page: import('@playwright/test').Page) =>
+  page.evaluate(() => (window as unknown as { cspViolations?: string[] }).cspViolations ?? []);
 // Whatever a test exercised, it must not have broken the policy.
 test.afterEach(async ({ page }) => {
   if (page.url().startsWith('http')) expect(await violations(page)).toEqual([]);
 });
 
-test('the built page carries a strict CSP and runs under it, from a sub-path, with every request answered', async ({ page }) => {
+test('the built page carries a strict CSP and runs under it, from a sub-path, with every request answered', async ({
+  page,
+}) => {
   const failed: string[] = [];
   page.on('response', (r) => r.status() >= 400 && failed.push(`${r.status()} ${r.url()}`));
   const w = watch(page);
@@ -70,7 +73,10 @@ test('Copy link puts the whole look in the URL, and the link opens the same look
   await other.close();
 });
 
-test('a preset, then Copy link: the link opens the same frame, pixel for pixel (the spin does not snap)', async ({ page, browser }) => {
+test('a preset, then Copy link: the link opens the same frame, pixel for pixel (the spin does not snap)', async ({
+  page,
+  browser,
+}) => {
   await openApp(page, '?t=1&cloud.quality=low', { panel: true });
   const angle = () => page.evaluate(() => window.noiseLab!.app.planet.mesh.rotation.y);
   const before = await angle();
@@ -101,7 +107,9 @@ test('built-in presets: the dropdown and ?preset=, each a different look', async
     await page.evaluate(() => window.noiseLab!.renderAt(1));
     shots.push(await shoot(page));
   }
-  for (let i = 0; i < shots.length; i++) for (let j = i + 1; j < shots.length; j++) expect(diffFraction(shots[i]!, shots[j]!), `${names[i]} vs ${names[j]}`).toBeGreaterThan(0.05);
+  for (let i = 0; i < shots.length; i++)
+    for (let j = i + 1; j < shots.length; j++)
+      expect(diffFraction(shots[i]!, shots[j]!), `${names[i]} vs ${names[j]}`).toBeGreaterThan(0.05);
 
   // Nothing of one preset survives into the next.
   await page.evaluate(() => (window.noiseLab!.preset('storm cloud'), window.noiseLab!.preset('Blue marble')));
@@ -123,7 +131,11 @@ test('named looks are saved in localStorage, load back, and a corrupt store is i
   await page.evaluate(() => window.noiseLab!.set('planet.frequency', 0.5));
   await controller(page, 'Share & save', 'Load look').locator('button').click();
   expect(await page.evaluate(() => window.noiseLab!.params.planet.frequency)).toBe(3.3);
-  expect(await page.evaluate(() => JSON.parse(localStorage.getItem('noise-lab:presets')!).tall.folders.Planet.controllers.Frequency)).toBe(3.3);
+  expect(
+    await page.evaluate(
+      () => JSON.parse(localStorage.getItem('noise-lab:presets')!).tall.folders.Planet.controllers.Frequency,
+    ),
+  ).toBe(3.3);
 
   // A look saved before Sunlight existed: loading it puts Sunlight back to its default, not where it was.
   await page.evaluate(() => {
@@ -133,13 +145,21 @@ test('named looks are saved in localStorage, load back, and a corrupt store is i
   });
   await openApp(page, '?t=1', { panel: true });
   await folder(page, 'Share & save').locator('.lil-title').first().click();
-  await page.evaluate(() => (window.noiseLab!.set('cloud.sunlight', 1.7), window.noiseLab!.set('planet.frequency', 0.5)));
+  await page.evaluate(
+    () => (window.noiseLab!.set('cloud.sunlight', 1.7), window.noiseLab!.set('planet.frequency', 0.5)),
+  );
   await controller(page, 'Share & save', 'Load look').locator('button').click();
-  expect(await page.evaluate(() => [window.noiseLab!.params.cloud.sunlight, window.noiseLab!.params.planet.frequency])).toEqual([1, 3.3]);
+  expect(
+    await page.evaluate(() => [window.noiseLab!.params.cloud.sunlight, window.noiseLab!.params.planet.frequency]),
+  ).toEqual([1, 3.3]);
 
   // A look saved before Amplitude was normalised (no Heights): it keeps the rule it was saved with,
   // and a look saved since keeps its own.
-  expect(await page.evaluate(() => JSON.parse(localStorage.getItem('noise-lab:presets')!).tall.folders.Planet.controllers.Heights)).toBe('normalised');
+  expect(
+    await page.evaluate(
+      () => JSON.parse(localStorage.getItem('noise-lab:presets')!).tall.folders.Planet.controllers.Heights,
+    ),
+  ).toBe('normalised');
   await page.evaluate(() => {
     const looks = JSON.parse(localStorage.getItem('noise-lab:presets')!);
     looks.old = JSON.parse(JSON.stringify(looks.tall));
@@ -159,7 +179,12 @@ test('named looks are saved in localStorage, load back, and a corrupt store is i
   const warnings: string[] = [];
   page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
   const w = watch(page);
-  await page.evaluate(() => localStorage.setItem('noise-lab:presets', JSON.stringify({ broken: 42, tall: JSON.parse(localStorage.getItem('noise-lab:presets')!).tall })));
+  await page.evaluate(() =>
+    localStorage.setItem(
+      'noise-lab:presets',
+      JSON.stringify({ broken: 42, tall: JSON.parse(localStorage.getItem('noise-lab:presets')!).tall }),
+    ),
+  );
   await openApp(page, '?t=1', { panel: true });
   await expect(controller(page, 'Share & save', 'Saved looks').locator('option')).toHaveText(['tall']);
   await page.evaluate(() => localStorage.setItem('noise-lab:presets', '{{{ not json'));
@@ -180,7 +205,10 @@ test('S and the Save PNG button download the frame at the canvas size', async ({
 
   await openPanel(page);
   await folder(page, 'Share & save').locator('.lil-title').first().click();
-  const [again] = await Promise.all([page.waitForEvent('download'), controller(page, 'Share & save', 'Save PNG (S)').locator('button').click()]);
+  const [again] = await Promise.all([
+    page.waitForEvent('download'),
+    controller(page, 'Share & save', 'Save PNG (S)').locator('button').click(),
+  ]);
   expect(again.suggestedFilename()).toBe('noise-lab.png');
 });
 
@@ -235,7 +263,9 @@ test.describe('on a phone', () => {
     expect(box.x + box.width).toBeLessThanOrEqual(390);
     await expect(page.locator('#analysis')).not.toHaveAttribute('open', '');
     // Inside the phone's scrolling panel every folder starts open, as before (a wide screen opens Planet only).
-    expect(await page.evaluate(() => window.noiseLab!.gui.folders.filter((f) => f._closed).map((f) => f._title))).toEqual(['Share & save']);
+    expect(
+      await page.evaluate(() => window.noiseLab!.gui.folders.filter((f) => f._closed).map((f) => f._title)),
+    ).toEqual(['Share & save']);
     const octaves = controller(page, 'Planet', 'Octaves').locator('input');
     await octaves.scrollIntoViewIfNeeded();
     await octaves.tap();
@@ -264,7 +294,9 @@ test('a shader that fails to compile is shown with its message and line', async 
 test.describe('no leaks', () => {
   test.use({ viewport: { width: 160, height: 100 } });
 
-  test('200 Detail changes and 50 preset switches leave geometries and textures where they started', async ({ page }) => {
+  test('200 Detail changes and 50 preset switches leave geometries and textures where they started', async ({
+    page,
+  }) => {
     test.setTimeout(180_000);
     await openApp(page, '?t=1&cloud.quality=low');
     const memory = () => page.evaluate(() => ({ ...window.noiseLab!.app.renderer.info.memory }));
@@ -297,7 +329,11 @@ test.describe('no leaks', () => {
     const w = watch(page);
     await openApp(page, '?cloud.quality=low');
     const start = Number(await page.locator('#scene').getAttribute('data-frame'));
-    await page.waitForFunction((s) => Number(document.querySelector<HTMLElement>('#scene')!.dataset.frame) >= s + 600, start, { timeout: 170_000 });
+    await page.waitForFunction(
+      (s) => Number(document.querySelector<HTMLElement>('#scene')!.dataset.frame) >= s + 600,
+      start,
+      { timeout: 170_000 },
+    );
     expect(w.errors).toEqual([]);
   });
 });

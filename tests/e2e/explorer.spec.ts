@@ -13,14 +13,20 @@ async function pointsAt(page: Page, pixels: [number, number][]): Promise<number[
 
 test.describe('the noise view', () => {
   test("draws exactly the source's noise: each pixel's grey is noiseLab.sample at its point", async ({ page }) => {
-    for (const query of ['explorer.source=planet&planet.basis=worley&planet.fractal=ridged', 'explorer.source=cloud&cloud.warp=0.4']) {
+    for (const query of [
+      'explorer.source=planet&planet.basis=worley&planet.fractal=ridged',
+      'explorer.source=cloud&cloud.warp=0.4',
+    ]) {
       await openApp(page, `?t=2&view.mode=noise&${query}`);
       const shot = await shoot(page);
       const pixels: [number, number][] = [];
       for (let j = 5; j < shot.height; j += 23) for (let i = 3; i < shot.width; i += 19) pixels.push([i, j]);
       const pts = await pointsAt(page, pixels);
       const source = query.includes('cloud') ? 'cloud' : 'planet';
-      const values = await page.evaluate(async ([s, p]) => Array.from(await window.noiseLab!.sample(s as 'planet', new Float32Array(p))), [source, pts] as const);
+      const values = await page.evaluate(
+        async ([s, p]) => Array.from(await window.noiseLab!.sample(s as 'planet', new Float32Array(p))),
+        [source, pts] as const,
+      );
       let worst = 0;
       pixels.forEach(([i, j], k) => {
         const expected = Math.min(255, Math.max(0, (0.5 + 0.5 * values[k]!) * 255));
@@ -32,11 +38,17 @@ test.describe('the noise view', () => {
     }
   });
 
-  test('unrolls a sphere: each pixel is the noise at its point on the layer\'s sphere; no seam where longitude wraps; beyond the poles, nothing', async ({ page }) => {
+  test("unrolls a sphere: each pixel is the noise at its point on the layer's sphere; no seam where longitude wraps; beyond the poles, nothing", async ({
+    page,
+  }) => {
     // The Weather deck's middle radius, 1.035: a turn is 2π · 1.035 units, drawn 160 pixels wide.
-    const r = 1.035, turn = 160;
+    const r = 1.035,
+      turn = 160;
     const width = (320 * 2 * Math.PI * r) / turn;
-    await openApp(page, `?t=2&preset=Weather&cloud.bands=0&view.mode=noise&explorer.source=cloud&explorer.surface=sphere&explorer.width=${width}`);
+    await openApp(
+      page,
+      `?t=2&preset=Weather&cloud.bands=0&view.mode=noise&explorer.source=cloud&explorer.surface=sphere&explorer.width=${width}`,
+    );
     expect(await page.evaluate(() => window.noiseLab!.app.explorer.surfaceRadius)).toBeCloseTo(r, 12);
     const shot = await shoot(page);
     const pixels: [number, number][] = [];
@@ -44,7 +56,10 @@ test.describe('the noise view', () => {
     const points = await page.evaluate((px) => {
       const { explorer } = window.noiseLab!.app;
       const c = document.querySelector<HTMLCanvasElement>('#scene')!;
-      return px.map(([i, j]) => ({ p: explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth), uv: explorer.viewAt(i + 0.5, j + 0.5, c.clientWidth) }));
+      return px.map(([i, j]) => ({
+        p: explorer.pointAt(i + 0.5, j + 0.5, c.clientWidth),
+        uv: explorer.viewAt(i + 0.5, j + 0.5, c.clientWidth),
+      }));
     }, pixels);
     const on = points.map(({ p }, k) => [p, pixels[k]!] as const).filter(([p]) => p !== null);
     const off = pixels.filter((_, k) => points[k]!.p === null);
@@ -53,13 +68,22 @@ test.describe('the noise view', () => {
     expect(off.length).toBeGreaterThan(20);
     // Longitude across (u / r from +z toward +x) and latitude up (v / r): the noise compared below
     // is read at these points, so a map with the two swapped in both places would pass it.
-    for (const { p, uv: [u, v] } of points) {
+    for (const {
+      p,
+      uv: [u, v],
+    } of points) {
       expect(p === null).toBe(Math.abs(v / r) > Math.PI / 2);
       if (!p) continue;
-      const lon = u / r, lat = v / r;
-      [r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon)].forEach((x, k) => expect(p[k]).toBeCloseTo(x, 9));
+      const lon = u / r,
+        lat = v / r;
+      [r * Math.cos(lat) * Math.sin(lon), r * Math.sin(lat), r * Math.cos(lat) * Math.cos(lon)].forEach((x, k) =>
+        expect(p[k]).toBeCloseTo(x, 9),
+      );
     }
-    const values = await page.evaluate(async (p) => Array.from(await window.noiseLab!.sample('cloud', new Float32Array(p))), on.flatMap(([p]) => p!));
+    const values = await page.evaluate(
+      async (p) => Array.from(await window.noiseLab!.sample('cloud', new Float32Array(p))),
+      on.flatMap(([p]) => p!),
+    );
     let worst = 0;
     on.forEach(([, [i, j]], k) => {
       const expected = Math.min(255, Math.max(0, (0.5 + 0.5 * values[k]!) * 255));
@@ -68,19 +92,28 @@ test.describe('the noise view', () => {
     expect(worst).toBeLessThanOrEqual(1);
     expect(Math.max(...values) - Math.min(...values)).toBeGreaterThan(0.3);
     // Beyond the poles the background, one dark grey.
-    for (const [i, j] of off) expect(Array.from(shot.data.subarray((j * shot.width + i) * 4, (j * shot.width + i) * 4 + 3))).toEqual([10, 10, 15]);
+    for (const [i, j] of off)
+      expect(Array.from(shot.data.subarray((j * shot.width + i) * 4, (j * shot.width + i) * 4 + 3))).toEqual([
+        10, 10, 15,
+      ]);
     // No seam where longitude wraps (u = πr, where a flat map's edges would meet): the step
     // between the two columns either side of it is like the steps between neighbours anywhere.
     const wrap = await page.evaluate((edge) => {
       const { explorer } = window.noiseLab!.app;
       const c = document.querySelector<HTMLCanvasElement>('#scene')!;
-      for (let i = 0; i < c.clientWidth - 1; i++) if (explorer.viewAt(i + 0.5, 0, c.clientWidth)[0] < edge && explorer.viewAt(i + 1.5, 0, c.clientWidth)[0] >= edge) return i;
+      for (let i = 0; i < c.clientWidth - 1; i++)
+        if (
+          explorer.viewAt(i + 0.5, 0, c.clientWidth)[0] < edge &&
+          explorer.viewAt(i + 1.5, 0, c.clientWidth)[0] >= edge
+        )
+          return i;
       return -1;
     }, Math.PI * r);
     expect(wrap).toBeGreaterThan(0);
     const step = (i: number) => {
       let sum = 0;
-      for (let j = 70; j < 130; j++) sum += Math.abs(shot.data[(j * shot.width + i) * 4]! - shot.data[(j * shot.width + i + 1) * 4]!);
+      for (let j = 70; j < 130; j++)
+        sum += Math.abs(shot.data[(j * shot.width + i) * 4]! - shot.data[(j * shot.width + i + 1) * 4]!);
       return sum / 60;
     };
     const steps = Array.from({ length: shot.width - 1 }, (_, i) => step(i)).sort((a, b) => a - b);
@@ -92,9 +125,16 @@ test.describe('the noise view', () => {
     const banded = await shoot(page);
     const { mean, spread, coverage } = await page.evaluate(() => {
       const u = window.noiseLab!.app.cloud.uniforms;
-      return { mean: u.uNoiseMean.value, spread: u.uNoiseSpread.value, coverage: window.noiseLab!.params.cloud.coverage as number };
+      return {
+        mean: u.uNoiseMean.value,
+        spread: u.uNoiseSpread.value,
+        coverage: window.noiseLab!.params.cloud.coverage as number,
+      };
     });
-    let clouds = 0, clear = 0, wrong = 0, judged = 0;
+    let clouds = 0,
+      clear = 0,
+      wrong = 0,
+      judged = 0;
     on.forEach(([p, [i, j]], k) => {
       const lat = (Math.asin(p![1]! / r) * 180) / Math.PI;
       const above = 0.5 + (0.5 * (values[k]! - mean)) / spread - (1 - bandedCoverage(coverage, 1, lat));
@@ -114,21 +154,53 @@ test.describe('the noise view', () => {
   test('changes when each control of its source changes, and the cloud’s with time', async ({ page }) => {
     await openApp(page, '?t=2&view.mode=noise&planet.period=4');
     const changes: [string, unknown][] = [
-      ['planet.octaves', 3], ['planet.persistence', 0.8], ['planet.frequency', 2.2], ['planet.lacunarity', 2.6], ['planet.warp', 0.3],
-      ['planet.seed', 4], ['planet.fractal', 'turbulence'], ['planet.period', 3], ['planet.basis', 'value'], ['planet.interpolation', 'linear'],
-      ['planet.basis', 'worley'], ['planet.worleyReturn', 'f2'], ['planet.distance', 'chebyshev'], ['planet.jitter', 0.5],
-      ['planet.basis', 'gabor'], ['planet.gaborFrequency', 3], ['planet.gaborDirections', 'anisotropic'], ['planet.orientation', 60], ['planet.bandwidth', 3], ['planet.impulses', 3],
-      ['planet.basis', 'simplex'], ['explorer.z', 0.7], ['explorer.width', 9], ['explorer.x', 1.5], ['explorer.colormap', 'viridis'], ['explorer.colormap', 'palette'], ['explorer.lattice', true], ['explorer.layer', 'hash'],
+      ['planet.octaves', 3],
+      ['planet.persistence', 0.8],
+      ['planet.frequency', 2.2],
+      ['planet.lacunarity', 2.6],
+      ['planet.warp', 0.3],
+      ['planet.seed', 4],
+      ['planet.fractal', 'turbulence'],
+      ['planet.period', 3],
+      ['planet.basis', 'value'],
+      ['planet.interpolation', 'linear'],
+      ['planet.basis', 'worley'],
+      ['planet.worleyReturn', 'f2'],
+      ['planet.distance', 'chebyshev'],
+      ['planet.jitter', 0.5],
+      ['planet.basis', 'gabor'],
+      ['planet.gaborFrequency', 3],
+      ['planet.gaborDirections', 'anisotropic'],
+      ['planet.orientation', 60],
+      ['planet.bandwidth', 3],
+      ['planet.impulses', 3],
+      ['planet.basis', 'simplex'],
+      ['explorer.z', 0.7],
+      ['explorer.width', 9],
+      ['explorer.x', 1.5],
+      ['explorer.colormap', 'viridis'],
+      ['explorer.colormap', 'palette'],
+      ['explorer.lattice', true],
+      ['explorer.layer', 'hash'],
     ];
     let previous = await shoot(page);
     for (const [path, value] of changes) {
-      await page.evaluate(([p, v]) => (window.noiseLab!.set(p as string, v), window.noiseLab!.renderAt(2)), [path, value] as const);
+      await page.evaluate(([p, v]) => (window.noiseLab!.set(p as string, v), window.noiseLab!.renderAt(2)), [
+        path,
+        value,
+      ] as const);
       const now = await shoot(page);
       expect(diffFraction(previous, now), `${path} = ${String(value)}`).toBeGreaterThan(0.01);
       previous = now;
     }
     // The cloud's noise drifts with time, as in the cloud; the planet's does not.
-    await page.evaluate(() => (window.noiseLab!.set('explorer.layer', 'noise'), window.noiseLab!.set('explorer.source', 'cloud'), window.noiseLab!.renderAt(2)));
+    await page.evaluate(
+      () => (
+        window.noiseLab!.set('explorer.layer', 'noise'),
+        window.noiseLab!.set('explorer.source', 'cloud'),
+        window.noiseLab!.renderAt(2)
+      ),
+    );
     const cloud = await shoot(page);
     await page.evaluate(() => window.noiseLab!.renderAt(6));
     expect(diffFraction(cloud, await shoot(page))).toBeGreaterThan(0.01);
@@ -139,16 +211,26 @@ test.describe('the noise view', () => {
   });
 
   test('lattice lines fall where p × frequency is whole', async ({ page }) => {
-    await openApp(page, '?t=0&view.mode=noise&explorer.lattice=true&planet.frequency=1&explorer.width=6.4&explorer.x=0.05&explorer.y=0.05');
+    await openApp(
+      page,
+      '?t=0&view.mode=noise&explorer.lattice=true&planet.frequency=1&explorer.width=6.4&explorer.x=0.05&explorer.y=0.05',
+    );
     const shot = await shoot(page);
     // 320 px over 6.4 units: 50 px a cell.
     const orange = (i: number, j: number): boolean => {
       const o = (j * shot.width + i) * 4;
       return shot.data[o]! > 200 && shot.data[o + 1]! < 160 && shot.data[o + 2]! < 90;
     };
-    const column = (i: number): number => Array.from({ length: shot.height }, (_, j) => orange(i, j)).filter(Boolean).length / shot.height;
-    const xs = (await pointsAt(page, Array.from({ length: shot.width }, (_, i) => [i, 100] as [number, number]))).filter((_, k) => k % 3 === 0);
-    let lines = 0, mids = 0;
+    const column = (i: number): number =>
+      Array.from({ length: shot.height }, (_, j) => orange(i, j)).filter(Boolean).length / shot.height;
+    const xs = (
+      await pointsAt(
+        page,
+        Array.from({ length: shot.width }, (_, i) => [i, 100] as [number, number]),
+      )
+    ).filter((_, k) => k % 3 === 0);
+    let lines = 0,
+      mids = 0;
     for (let i = 1; i < shot.width - 1; i++) {
       // A whole x between this column's centre and the next: a line there, in one or the other.
       if (Math.floor(xs[i]!) !== Math.floor(xs[i + 1]!)) {
@@ -156,7 +238,7 @@ test.describe('the noise view', () => {
         lines++;
       }
       // Half a cell from any line: none.
-      if (Math.abs((xs[i]! - Math.floor(xs[i]!)) - 0.5) < 0.01) {
+      if (Math.abs(xs[i]! - Math.floor(xs[i]!) - 0.5) < 0.01) {
         expect(column(i), `mid-cell column ${i}`).toBeLessThan(0.1);
         mids++;
       }
@@ -165,7 +247,9 @@ test.describe('the noise view', () => {
     expect(mids).toBeGreaterThanOrEqual(5);
   });
 
-  test('drag pans, the wheel zooms about the pointer, and the readout gives the value under the cursor', async ({ page }) => {
+  test('drag pans, the wheel zooms about the pointer, and the readout gives the value under the cursor', async ({
+    page,
+  }) => {
     await openApp(page, '?t=0&view.mode=noise');
     const box = (await page.locator('#scene').boundingBox())!;
     await page.mouse.move(box.x + 100, box.y + 100);
@@ -186,19 +270,33 @@ test.describe('the noise view', () => {
     expect(after[1]).toBeCloseTo(before[1]!, 2);
     // pointsAt takes pixel corners and adds ½; the mouse is at (200, 120) itself.
     const p = await pointsAt(page, [[199.5, 119.5]]);
-    const expected = await page.evaluate(async (q) => (await window.noiseLab!.sample('planet', new Float32Array(q)))[0]!, p);
+    const expected = await page.evaluate(
+      async (q) => (await window.noiseLab!.sample('planet', new Float32Array(q)))[0]!,
+      p,
+    );
     await page.mouse.move(box.x + 200, box.y + 120);
     // The readout follows the pointer on the next frame (earlier moves left theirs).
-    await expect.poll(() => page.evaluate(() => Number(document.querySelector<HTMLElement>('#scene')!.dataset.readout))).toBeCloseTo(expected, 4);
+    await expect
+      .poll(() => page.evaluate(() => Number(document.querySelector<HTMLElement>('#scene')!.dataset.readout)))
+      .toBeCloseTo(expected, 4);
     await expect(page.locator('#explorer-info .cursor')).toContainText(`${expected.toFixed(4)}`);
     await expect(page.locator('#explorer-info .cursor')).toContainText(`x ${p[0]!.toFixed(3)}, y ${p[1]!.toFixed(3)}`);
   });
 
-  test('stored noise: its memory and largest error, less error with more texels; without a period it says what is needed', async ({ page }) => {
+  test('stored noise: its memory and largest error, less error with more texels; without a period it says what is needed', async ({
+    page,
+  }) => {
     await openApp(page, '?t=0&view.mode=noise&explorer.storage=baked');
     await expect(page.locator('#explorer-info .storage')).toContainText('needs a Period');
     const stored = async (texels: number) => {
-      await page.evaluate((t) => (window.noiseLab!.set('planet.period', 4), window.noiseLab!.set('explorer.texels', t), window.noiseLab!.renderAt(0)), texels);
+      await page.evaluate(
+        (t) => (
+          window.noiseLab!.set('planet.period', 4),
+          window.noiseLab!.set('explorer.texels', t),
+          window.noiseLab!.renderAt(0)
+        ),
+        texels,
+      );
       return page.evaluate(() => window.noiseLab!.app.explorer.stored);
     };
     const coarse = await stored(4);
@@ -209,8 +307,12 @@ test.describe('the noise view', () => {
     expect(fine!.maxError).toBeLessThan(coarse!.maxError / 4);
     await expect(page.locator('#explorer-info .storage')).toContainText('128×128');
     // The README quotes this box, and the error at 4 texels a cell.
-    await expect(page.locator('#explorer-info .storage')).toContainText(`largest error against computed ${fine!.maxError.toPrecision(2)}`);
-    console.log(`stored noise, period 4: largest error ${coarse!.maxError.toPrecision(2)} at 4 texels a cell; "${await page.locator('#explorer-info .storage').textContent()}" at 32`);
+    await expect(page.locator('#explorer-info .storage')).toContainText(
+      `largest error against computed ${fine!.maxError.toPrecision(2)}`,
+    );
+    console.log(
+      `stored noise, period 4: largest error ${coarse!.maxError.toPrecision(2)} at 4 texels a cell; "${await page.locator('#explorer-info .storage').textContent()}" at 32`,
+    );
     // What is drawn is the stored noise: close to the computed, and not the same.
     const baked = await shoot(page);
     await page.evaluate(() => (window.noiseLab!.set('explorer.storage', 'procedural'), window.noiseLab!.renderAt(0)));
@@ -234,9 +336,16 @@ test.describe('the noise view', () => {
 test.describe('the lecture, step by step', () => {
   test('?step= opens a step by its name, any case: it sets the controls and says what changed', async ({ page }) => {
     await openApp(page, '?t=0&step=VALUE%20NOISE,%20CUBIC');
-    const p = await page.evaluate(() => ({ mode: window.noiseLab!.params.view.mode, basis: window.noiseLab!.params.planet.basis, interpolation: window.noiseLab!.params.planet.interpolation, octaves: window.noiseLab!.params.planet.octaves }));
+    const p = await page.evaluate(() => ({
+      mode: window.noiseLab!.params.view.mode,
+      basis: window.noiseLab!.params.planet.basis,
+      interpolation: window.noiseLab!.params.planet.interpolation,
+      octaves: window.noiseLab!.params.planet.octaves,
+    }));
     expect(p).toEqual({ mode: 'noise', basis: 'value', interpolation: 'cubic', octaves: 1 });
-    await expect(page.locator('#explorer-info .step')).toContainText('Value noise, cubic. The cubic reads four lattice values');
+    await expect(page.locator('#explorer-info .step')).toContainText(
+      'Value noise, cubic. The cubic reads four lattice values',
+    );
   });
 
   test('the Step dropdown walks every step in order, each a different picture', async ({ page }) => {
@@ -246,7 +355,17 @@ test.describe('the lecture, step by step', () => {
     expect(names).toContain('Gabor');
     let previous = await shoot(page);
     for (const name of names) {
-      await page.evaluate((n) => (window.noiseLab!.app.store.set('view.mode', 'noise'), (window.noiseLab!.gui.controllersRecursive().find((c) => c.property === 'step')!.setValue(n)), window.noiseLab!.renderAt(0)), name);
+      await page.evaluate(
+        (n) => (
+          window.noiseLab!.app.store.set('view.mode', 'noise'),
+          window
+            .noiseLab!.gui.controllersRecursive()
+            .find((c) => c.property === 'step')!
+            .setValue(n),
+          window.noiseLab!.renderAt(0)
+        ),
+        name,
+      );
       const now = await shoot(page);
       // Any change counts: a sixth octave is a level or two of grey at this size.
       expect(diffFraction(previous, now, 0), name).toBeGreaterThan(0.01);
@@ -266,7 +385,16 @@ test('a pinch zooms the noise view about the fingers’ midpoint', async ({ page
     const r = c.getBoundingClientRect();
     const under = () => app.explorer.viewAt(x, y, r.width);
     const before = under();
-    const fire = (type: string, id: number, px: number): void => void c.dispatchEvent(new PointerEvent(type, { pointerId: id, clientX: r.left + px, clientY: r.top + y, bubbles: true, pointerType: 'touch' }));
+    const fire = (type: string, id: number, px: number): void =>
+      void c.dispatchEvent(
+        new PointerEvent(type, {
+          pointerId: id,
+          clientX: r.left + px,
+          clientY: r.top + y,
+          bubbles: true,
+          pointerType: 'touch',
+        }),
+      );
     fire('pointerdown', 1, x - 20);
     fire('pointerdown', 2, x + 20);
     // The fingers spread from 40 px apart to 160: four times closer in. One finger moves per
@@ -277,7 +405,12 @@ test('a pinch zooms the noise view about the fingers’ midpoint', async ({ page
     }
     fire('pointerup', 1, x - 80);
     fire('pointerup', 2, x + 80);
-    return { width: params.explorer.width as number, before, after: under(), perPixel: (params.explorer.width as number) / r.width };
+    return {
+      width: params.explorer.width as number,
+      before,
+      after: under(),
+      perPixel: (params.explorer.width as number) / r.width,
+    };
   }, mid);
   expect(result.width).toBeCloseTo(1, 1);
   // The noise under the midpoint stays there, within a pixel of the zoomed view: the store snaps

@@ -7,14 +7,43 @@ const OWN: Record<string, string[]> = {
   worley: ['Cells: f1 near, f2 next', 'Cells: distance', 'Cells: jitter'],
   gabor: ['Gabor: directions', 'Gabor: F0 (cycles a cell)', 'Gabor: bandwidth', 'Gabor: impulses a cell'],
 };
-const noise = (basis = 'perlin'): string[] => ['Basis', ...(OWN[basis] ?? []), 'Fractal', 'Octaves', 'Persistence', 'Frequency', 'Lacunarity', 'Warp', 'Seed', ...(basis === 'simplex' ? [] : ['Period (cells, 0 off)'])];
-const shown = (page: Page, title: string): Promise<string[]> => folder(page, title).locator('.lil-controller:visible .lil-name').allTextContents();
+const noise = (basis = 'perlin'): string[] => [
+  'Basis',
+  ...(OWN[basis] ?? []),
+  'Fractal',
+  'Octaves',
+  'Persistence',
+  'Frequency',
+  'Lacunarity',
+  'Warp',
+  'Seed',
+  ...(basis === 'simplex' ? [] : ['Period (cells, 0 off)']),
+];
+const shown = (page: Page, title: string): Promise<string[]> =>
+  folder(page, title).locator('.lil-controller:visible .lil-name').allTextContents();
 
-test('the panel shows the controls that apply: a basis\'s own options only while it is chosen', async ({ page }) => {
+test("the panel shows the controls that apply: a basis's own options only while it is chosen", async ({ page }) => {
   await openApp(page, '?t=1', { panel: true });
   const expected: Record<string, string[]> = {
     Planet: ['Show planet', 'Detail', ...noise(), 'Amplitude', 'Heights', 'Sea level', 'Palette'],
-    Cloud: ['Show cloud', 'Shape', 'Quality', 'Temporal reuse', 'Reuse cycle', 'Noise source', ...noise(), 'Density', 'Coverage', 'Profile (stratus–cumulus)', 'Erosion', 'Erosion frequency', 'Forward scatter', 'Sunlight', 'Scattering octaves', 'Powder'],
+    Cloud: [
+      'Show cloud',
+      'Shape',
+      'Quality',
+      'Temporal reuse',
+      'Reuse cycle',
+      'Noise source',
+      ...noise(),
+      'Density',
+      'Coverage',
+      'Profile (stratus–cumulus)',
+      'Erosion',
+      'Erosion frequency',
+      'Forward scatter',
+      'Sunlight',
+      'Scattering octaves',
+      'Powder',
+    ],
     Light: ['Azimuth', 'Elevation'],
     Animation: ['Speed', 'Loop (s, 0 off)', 'Pause'],
     View: ['Show', 'Wireframe', 'Auto-rotate', 'Frame time', 'Reset'],
@@ -26,11 +55,36 @@ test('the panel shows the controls that apply: a basis\'s own options only while
 
   for (const basis of ['value', 'worley', 'gabor', 'simplex', 'perlin']) {
     await page.evaluate((b) => window.noiseLab!.set('planet.basis', b), basis);
-    expect(await shown(page, 'Planet'), basis).toEqual(['Show planet', 'Detail', ...noise(basis), 'Amplitude', 'Heights', 'Sea level', 'Palette']);
+    expect(await shown(page, 'Planet'), basis).toEqual([
+      'Show planet',
+      'Detail',
+      ...noise(basis),
+      'Amplitude',
+      'Heights',
+      'Sea level',
+      'Palette',
+    ]);
   }
   // Gabor's orientation is for kernels that share one; the sea is the terrain palette's.
-  await page.evaluate(() => ['planet.basis=gabor', 'planet.gaborDirections=anisotropic', 'planet.palette=lunar'].forEach((kv) => window.noiseLab!.set(kv.split('=')[0]!, kv.split('=')[1]!)));
-  expect(await shown(page, 'Planet')).toEqual(['Show planet', 'Detail', 'Basis', 'Gabor: directions', 'Gabor: F0 (cycles a cell)', 'Gabor: orientation (°)', 'Gabor: bandwidth', 'Gabor: impulses a cell', ...noise().slice(1), 'Amplitude', 'Heights', 'Palette']);
+  await page.evaluate(() =>
+    ['planet.basis=gabor', 'planet.gaborDirections=anisotropic', 'planet.palette=lunar'].forEach((kv) =>
+      window.noiseLab!.set(kv.split('=')[0]!, kv.split('=')[1]!),
+    ),
+  );
+  expect(await shown(page, 'Planet')).toEqual([
+    'Show planet',
+    'Detail',
+    'Basis',
+    'Gabor: directions',
+    'Gabor: F0 (cycles a cell)',
+    'Gabor: orientation (°)',
+    'Gabor: bandwidth',
+    'Gabor: impulses a cell',
+    ...noise().slice(1),
+    'Amplitude',
+    'Heights',
+    'Palette',
+  ]);
   // Simplex does not tile, so the cloud cannot bake it: Noise source goes, and the cloud computes it.
   await page.evaluate(() => window.noiseLab!.set('cloud.basis', 'simplex'));
   await expect(controller(page, 'Cloud', 'Noise source')).toBeHidden();
@@ -40,21 +94,56 @@ test('the panel shows the controls that apply: a basis\'s own options only while
   expect(await page.evaluate(() => window.noiseLab!.app.cloud.baked)).toBe(true);
   // The layer brings its radii and its climate bands, just after Shape.
   await page.evaluate(() => window.noiseLab!.set('cloud.shape', 'layer'));
-  expect((await shown(page, 'Cloud')).slice(0, 6)).toEqual(['Show cloud', 'Shape', 'Layer base (radii)', 'Layer top (radii)', 'Climate bands', 'Quality']);
+  expect((await shown(page, 'Cloud')).slice(0, 6)).toEqual([
+    'Show cloud',
+    'Shape',
+    'Layer base (radii)',
+    'Layer top (radii)',
+    'Climate bands',
+    'Quality',
+  ]);
   // An object turned off keeps only its switch; the noise view shows its source's noise controls.
   await page.evaluate(() => window.noiseLab!.set('cloud.enabled', false));
   expect(await shown(page, 'Cloud')).toEqual(['Show cloud']);
-  await page.evaluate(() => ['view.mode=noise', 'explorer.source=cloud'].forEach((kv) => window.noiseLab!.set(kv.split('=')[0]!, kv.split('=')[1]!)));
+  await page.evaluate(() =>
+    ['view.mode=noise', 'explorer.source=cloud'].forEach((kv) =>
+      window.noiseLab!.set(kv.split('=')[0]!, kv.split('=')[1]!),
+    ),
+  );
   expect(await shown(page, 'Cloud')).toEqual(noise());
   expect(await shown(page, 'Planet')).toEqual([]);
   await expect(folder(page, 'Light')).toBeHidden();
-  expect(await shown(page, 'Noise view')).toEqual(['Step', 'Noise of', 'Layer', 'Surface', 'Centre x', 'Centre y', 'Slice z', 'Width (units)', 'Lattice lines', 'Colours']);
+  expect(await shown(page, 'Noise view')).toEqual([
+    'Step',
+    'Noise of',
+    'Layer',
+    'Surface',
+    'Centre x',
+    'Centre y',
+    'Slice z',
+    'Width (units)',
+    'Lattice lines',
+    'Colours',
+  ]);
   // Storing the slice needs its source's period; storing it brings the texels' count.
-  await page.evaluate(() => ['cloud.period=4', 'explorer.storage=baked'].forEach((kv) => window.noiseLab!.set(kv.split('=')[0]!, kv.split('=')[1]!)));
+  await page.evaluate(() =>
+    ['cloud.period=4', 'explorer.storage=baked'].forEach((kv) =>
+      window.noiseLab!.set(kv.split('=')[0]!, kv.split('=')[1]!),
+    ),
+  );
   expect((await shown(page, 'Noise view')).slice(-2)).toEqual(['Storage', 'Texels a cell']);
   // A sphere's surface has no depth, no lattice lines and nothing stored.
   await page.evaluate(() => window.noiseLab!.set('explorer.surface', 'sphere'));
-  expect(await shown(page, 'Noise view')).toEqual(['Step', 'Noise of', 'Layer', 'Surface', 'Centre x', 'Centre y', 'Width (units)', 'Colours']);
+  expect(await shown(page, 'Noise view')).toEqual([
+    'Step',
+    'Noise of',
+    'Layer',
+    'Surface',
+    'Centre x',
+    'Centre y',
+    'Width (units)',
+    'Colours',
+  ]);
   await page.evaluate(() => window.noiseLab!.set('explorer.surface', 'plane'));
 
   // A step's text describes the noise view: back in the scene, the step and its text go.
@@ -62,7 +151,12 @@ test('the panel shows the controls that apply: a basis\'s own options only while
   await expect(page.locator('#explorer-info .step')).toContainText('Perlin noise.');
   await page.evaluate(() => window.noiseLab!.set('view.mode', 'scene'));
   await expect(controller(page, 'Noise view', 'Step').locator('select')).toHaveValue('');
-  expect(await page.evaluate(() => [document.querySelector<HTMLElement>('#explorer-info .step')!.textContent, document.body.dataset.step ?? null])).toEqual(['', null]);
+  expect(
+    await page.evaluate(() => [
+      document.querySelector<HTMLElement>('#explorer-info .step')!.textContent,
+      document.body.dataset.step ?? null,
+    ]),
+  ).toEqual(['', null]);
 
   // lil-gui's save/load round-trips, which needs unique names.
   const [kept, restored] = await page.evaluate(() => {
@@ -89,7 +183,11 @@ async function setThroughGui(page: Page, folderTitle: string, name: string, valu
 }
 
 /** Set each control in turn through the GUI; each must change the frozen picture. */
-async function expectEachChangeShows(page: Page, folderTitle: string, changes: readonly (readonly [string, string])[]): Promise<void> {
+async function expectEachChangeShows(
+  page: Page,
+  folderTitle: string,
+  changes: readonly (readonly [string, string])[],
+): Promise<void> {
   let previous = await shoot(page);
   for (const [name, value] of changes) {
     await setThroughGui(page, folderTitle, name, value);
@@ -99,10 +197,17 @@ async function expectEachChangeShows(page: Page, folderTitle: string, changes: r
   }
 }
 
-for (const [folderTitle, isolate] of [['Planet', 'cloud.enabled=false'], ['Cloud', 'planet.enabled=false']] as const) {
+for (const [folderTitle, isolate] of [
+  ['Planet', 'cloud.enabled=false'],
+  ['Cloud', 'planet.enabled=false'],
+] as const) {
   test(`${folderTitle}: Octaves, Persistence and Frequency each change the frozen picture`, async ({ page }) => {
     await openApp(page, `?t=1&${isolate}`, { panel: true });
-    const changes: [string, string][] = [['Octaves', '2'], ['Persistence', '0.85'], ['Frequency', '3.1']];
+    const changes: [string, string][] = [
+      ['Octaves', '2'],
+      ['Persistence', '0.85'],
+      ['Frequency', '3.1'],
+    ];
     const programs = await page.evaluate(() => window.noiseLab!.app.renderer.info.programs!.length);
     await expectEachChangeShows(page, folderTitle, changes);
     // Every change was a uniform: no program was compiled for it.

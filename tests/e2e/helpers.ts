@@ -7,7 +7,10 @@ import { PNG } from 'pngjs';
  */
 export async function hideOverlays(page: Page, hidden = true): Promise<void> {
   await page.evaluate((h) => {
-    for (const el of document.querySelectorAll<HTMLElement>('.lil-gui.lil-root, #analysis, #sheet, #stats, #explorer-info, .noise-editor')) el.style.visibility = h ? 'hidden' : '';
+    for (const el of document.querySelectorAll<HTMLElement>(
+      '.lil-gui.lil-root, #analysis, #sheet, #stats, #explorer-info, .noise-editor',
+    ))
+      el.style.visibility = h ? 'hidden' : '';
   }, hidden);
 }
 
@@ -26,7 +29,8 @@ export function watch(page: Page): Watch {
   page.on('request', (r) => {
     const url = new URL(r.url());
     if (url.protocol === 'data:' || url.protocol === 'blob:') return;
-    if (url.origin !== new URL(page.url() === 'about:blank' ? r.url() : page.url()).origin) w.foreignRequests.push(r.url());
+    if (url.origin !== new URL(page.url() === 'about:blank' ? r.url() : page.url()).origin)
+      w.foreignRequests.push(r.url());
   });
   return w;
 }
@@ -62,9 +66,11 @@ export async function openPanel(page: Page): Promise<void> {
   const root = page.locator('.lil-gui.lil-root');
   // A phone's panel is in the sheet (src/panel/sheet.ts): a tap on its handle goes one state on, to full.
   const sheet = page.locator('#sheet');
-  for (let n = 0; n < 2 && (await sheet.count()) > 0 && (await sheet.getAttribute('data-state')) !== 'full'; n++) await sheet.locator('.sheet-handle').click();
+  for (let n = 0; n < 2 && (await sheet.count()) > 0 && (await sheet.getAttribute('data-state')) !== 'full'; n++)
+    await sheet.locator('.sheet-handle').click();
   if ((await sheet.count()) > 0) await expect(sheet).toHaveAttribute('data-state', 'full');
-  if (await root.evaluate((el) => el.classList.contains('lil-closed'))) await root.locator(':scope > .lil-title').click();
+  if (await root.evaluate((el) => el.classList.contains('lil-closed')))
+    await root.locator(':scope > .lil-title').click();
   await expect(root).not.toHaveClass(/lil-closed/);
   await page.evaluate(() => window.noiseLab!.gui.folders.forEach((f) => f._title !== 'Share & save' && f.open()));
   await expect(root.locator('.lil-controller').first()).toBeVisible();
@@ -92,7 +98,10 @@ export const runPaused = (page: Page, frames = 2): Promise<void> => runLoop(page
 
 /** Wait for the loop to draw a frame after `before`. */
 export async function nextFrame(page: Page, before: number): Promise<void> {
-  await page.waitForFunction((b) => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > b, before);
+  await page.waitForFunction(
+    (b) => Number(document.querySelector<HTMLCanvasElement>('#scene')?.dataset.frame) > b,
+    before,
+  );
 }
 
 export async function shoot(page: Page): Promise<PNG> {
@@ -108,7 +117,8 @@ export async function shoot(page: Page): Promise<PNG> {
 export function differenceMask(a: PNG, b: PNG, tolerance = 2): Uint8Array {
   expect([a.width, a.height]).toEqual([b.width, b.height]);
   const mask = new Uint8Array(a.width * a.height);
-  for (let i = 0; i < mask.length; i++) mask[i] = [0, 1, 2].some((c) => Math.abs(a.data[i * 4 + c]! - b.data[i * 4 + c]!) > tolerance) ? 1 : 0;
+  for (let i = 0; i < mask.length; i++)
+    mask[i] = [0, 1, 2].some((c) => Math.abs(a.data[i * 4 + c]! - b.data[i * 4 + c]!) > tolerance) ? 1 : 0;
   return mask;
 }
 
@@ -121,24 +131,32 @@ export function diffFraction(a: PNG, b: PNG, tolerance = 2): number {
  * Where world points land on the canvas, in CSS px, through the app's camera (view offset
  * included). With `far`, each is a direction, taken 50 units out from the camera (inside the far plane).
  */
-export function toScreen(page: Page, points: readonly (readonly number[])[], { far = false } = {}): Promise<{ x: number; y: number; inFront: boolean }[]> {
-  return page.evaluate(([list, asDirection]) => {
-    const { app } = window.noiseLab!;
-    app.camera.updateMatrixWorld();
-    const r = app.canvas.getBoundingClientRect();
-    return list.map((p) => {
-      const w = app.camera.position.clone().set(p[0]!, p[1]!, p[2]!);
-      if (asDirection) w.multiplyScalar(50).add(app.camera.position);
-      const n = w.project(app.camera);
-      return { x: ((n.x + 1) / 2) * r.width, y: ((1 - n.y) / 2) * r.height, inFront: n.z > -1 && n.z < 1 };
-    });
-  }, [points, far] as const);
+export function toScreen(
+  page: Page,
+  points: readonly (readonly number[])[],
+  { far = false } = {},
+): Promise<{ x: number; y: number; inFront: boolean }[]> {
+  return page.evaluate(
+    ([list, asDirection]) => {
+      const { app } = window.noiseLab!;
+      app.camera.updateMatrixWorld();
+      const r = app.canvas.getBoundingClientRect();
+      return list.map((p) => {
+        const w = app.camera.position.clone().set(p[0]!, p[1]!, p[2]!);
+        if (asDirection) w.multiplyScalar(50).add(app.camera.position);
+        const n = w.project(app.camera);
+        return { x: ((n.x + 1) / 2) * r.width, y: ((1 - n.y) / 2) * r.height, inFront: n.z > -1 && n.z < 1 };
+      });
+    },
+    [points, far] as const,
+  );
 }
 
 /** Mean brightness 0–255, to tell a drawn frame from a blank one. */
 export function meanLuma(png: PNG): number {
   let sum = 0;
-  for (let i = 0; i < png.data.length; i += 4) sum += 0.2126 * png.data[i]! + 0.7152 * png.data[i + 1]! + 0.0722 * png.data[i + 2]!;
+  for (let i = 0; i < png.data.length; i += 4)
+    sum += 0.2126 * png.data[i]! + 0.7152 * png.data[i + 1]! + 0.0722 * png.data[i + 2]!;
   return sum / (png.width * png.height);
 }
 
@@ -152,7 +170,9 @@ export function folder(page: Page, title: string): Locator {
 
 /** A controller by folder title and its visible name. */
 export function controller(page: Page, folderTitle: string, name: string): Locator {
-  return folder(page, folderTitle).locator('.lil-controller').filter({ has: page.locator('.lil-name', { hasText: exactly(name) }) });
+  return folder(page, folderTitle)
+    .locator('.lil-controller')
+    .filter({ has: page.locator('.lil-name', { hasText: exactly(name) }) });
 }
 
 /** The cloud's opacity (0–255) over each screen pixel, from its full march; the cloud target is half the canvas. */
@@ -164,11 +184,13 @@ export async function cloudCover(page: Page, width: number, height: number): Pro
     for (let x = 0; x < width; x++) {
       // Any cloud in the texels the composite blends for this pixel.
       let a = 0;
-      const cx = (x + 0.5) * (t.width / width) - 0.5, cy = (height - 1 - y + 0.5) * (t.height / height) - 0.5;
-      for (const ty of [Math.floor(cy), Math.ceil(cy)]) for (const tx of [Math.floor(cx), Math.ceil(cx)]) {
-        const i = Math.min(t.height - 1, Math.max(0, ty)) * t.width + Math.min(t.width - 1, Math.max(0, tx));
-        a = Math.max(a, data[i * 4 + 3]!);
-      }
+      const cx = (x + 0.5) * (t.width / width) - 0.5,
+        cy = (height - 1 - y + 0.5) * (t.height / height) - 0.5;
+      for (const ty of [Math.floor(cy), Math.ceil(cy)])
+        for (const tx of [Math.floor(cx), Math.ceil(cx)]) {
+          const i = Math.min(t.height - 1, Math.max(0, ty)) * t.width + Math.min(t.width - 1, Math.max(0, tx));
+          a = Math.max(a, data[i * 4 + 3]!);
+        }
       cover[y * width + x] = a;
     }
   }

@@ -44,7 +44,9 @@ test('Light: the planet is lit from the azimuth and elevation set, and the cloud
 test('Light: the sky shows the sun where the light comes from', async ({ page }) => {
   // A sun low to the right of the view, clear of the planet and the cloud.
   await openApp(page, '?t=0&cloud.enabled=false&light.azimuth=305&light.elevation=12');
-  const dir = await page.evaluate(() => window.noiseLab!.app.planet.mesh.material.uniforms.uSunDirection!.value.toArray());
+  const dir = await page.evaluate(() =>
+    window.noiseLab!.app.planet.mesh.material.uniforms.uSunDirection!.value.toArray(),
+  );
   const sun = await onScreen(page, dir, true);
   const size = page.viewportSize()!;
   expect(sun.inFront).toBe(true);
@@ -58,7 +60,6 @@ test('Light: the sky shows the sun where the light comes from', async ({ page })
   expect(luma(await shoot(page), sun.x, sun.y)).toBeLessThan(40);
 });
 
-
 /** cloud.frag's tone-curve exposure. */
 const EXPOSURE = 0.35;
 
@@ -69,17 +70,21 @@ const EXPOSURE = 0.35;
 async function marchLight(page: Page): Promise<{ width: number; light: Float64Array; alpha: Float64Array }> {
   const t = await page.evaluate(() => window.noiseLab!.app.readCloudTarget());
   const data = Object.values(t.data) as number[];
-  const light = new Float64Array(t.width * t.height * 3), alpha = new Float64Array(t.width * t.height);
+  const light = new Float64Array(t.width * t.height * 3),
+    alpha = new Float64Array(t.width * t.height);
   for (let i = 0; i < alpha.length; i++) {
     const a = data[i * 4 + 3]! / 255;
     alpha[i] = a;
     if (a === 0) continue;
-    for (let c = 0; c < 3; c++) light[i * 3 + c] = -Math.log(1 - Math.min(0.999, (data[i * 4 + c]! / 255 / a) ** 2.2)) / EXPOSURE;
+    for (let c = 0; c < 3; c++)
+      light[i * 3 + c] = -Math.log(1 - Math.min(0.999, (data[i * 4 + c]! / 255 / a) ** 2.2)) / EXPOSURE;
   }
   return { width: t.width, light, alpha };
 }
 
-test('the cloud casts its shadow on the planet: pixels it does not cover, but which lie under it toward the sun, are darker with it on', async ({ page }) => {
+test('the cloud casts its shadow on the planet: pixels it does not cover, but which lie under it toward the sun, are darker with it on', async ({
+  page,
+}) => {
   await openApp(page, '?t=2&view.autoRotate=false&cloud.quality=high');
   const shadowed = async () => {
     await page.evaluate(() => (window.noiseLab!.set('cloud.enabled', true), window.noiseLab!.renderAt(2)));
@@ -92,7 +97,8 @@ test('the cloud casts its shadow on the planet: pixels it does not cover, but wh
     await page.evaluate(() => window.noiseLab!.set('planet.enabled', true));
     const planet = differenceMask(off, space, 4);
     const darker: number[] = [];
-    let brighter = 0, clear = 0;
+    let brighter = 0,
+      clear = 0;
     for (let i = 0; i < planet.length; i++) {
       if (!planet[i] || cover[i]! > 0) continue;
       clear++;
@@ -122,7 +128,9 @@ test('the cloud casts its shadow on the planet: pixels it does not cover, but wh
   expect(meanRow(b.darker)).toBeLessThan(meanRow(a.darker) - 10);
 });
 
-test('multiple scattering lights the cloud\'s shadowed side, and powder darkens its thin edges more than its core', async ({ page }) => {
+test("multiple scattering lights the cloud's shadowed side, and powder darkens its thin edges more than its core", async ({
+  page,
+}) => {
   await openApp(page, '?t=2&planet.enabled=false&cloud.quality=high&cloud.multiScatter=1&cloud.powder=0');
   const single = await shoot(page);
   const cover = await cloudCover(page, single.width, single.height);
@@ -147,21 +155,34 @@ test('multiple scattering lights the cloud\'s shadowed side, and powder darkens 
   expect(1 - kept(thin)).toBeGreaterThan(1.5 * (1 - kept(inCloud)));
 });
 
-test('ambient light comes from the sky above and the lit planet below: without the sun the cloud still shows, brighter on top, and it follows the sun; with it, the shadowed underside gets sunlight tinted by the ground', async ({ page }) => {
+test('ambient light comes from the sky above and the lit planet below: without the sun the cloud still shows, brighter on top, and it follows the sun; with it, the shadowed underside gets sunlight tinted by the ground', async ({
+  page,
+}) => {
   await openApp(page, '?t=2&planet.enabled=false&cloud.quality=high&cloud.sunlight=0&view.autoRotate=false');
   const shot = await shoot(page);
   const cover = await cloudCover(page, shot.width, shot.height);
   const rows = [...cover.keys()].filter((i) => cover[i]! > 200).map((i) => Math.floor(i / shot.width));
-  const top = Math.min(...rows), bottom = Math.max(...rows), third = (bottom - top) / 3;
+  const top = Math.min(...rows),
+    bottom = Math.max(...rows),
+    third = (bottom - top) / 3;
   const band = (png: PNG, lo: number, hi: number) => {
-    const px = [...cover.keys()].filter((i) => cover[i]! > 200 && Math.floor(i / png.width) >= lo && Math.floor(i / png.width) <= hi);
+    const px = [...cover.keys()].filter(
+      (i) => cover[i]! > 200 && Math.floor(i / png.width) >= lo && Math.floor(i / png.width) <= hi,
+    );
     return px.reduce((s, i) => s + lumaAt(png, i), 0) / px.length;
   };
-  const upper = band(shot, top, top + third), lower = band(shot, bottom - third, bottom);
+  const upper = band(shot, top, top + third),
+    lower = band(shot, bottom - third, bottom);
   expect(lower).toBeGreaterThan(5);
   expect(upper).toBeGreaterThan(lower * 1.1);
   // With the sun on the far side of the planet the sky is its night side: dimmer.
-  await page.evaluate(() => (window.noiseLab!.set('light.azimuth', 188.5), window.noiseLab!.set('light.elevation', -19.1), window.noiseLab!.renderAt(2)));
+  await page.evaluate(
+    () => (
+      window.noiseLab!.set('light.azimuth', 188.5),
+      window.noiseLab!.set('light.elevation', -19.1),
+      window.noiseLab!.renderAt(2)
+    ),
+  );
   const night = await shoot(page);
   expect(band(night, top, bottom)).toBeLessThan(band(shot, top, bottom) * 0.85);
 
@@ -171,19 +192,31 @@ test('ambient light comes from the sky above and the lit planet below: without t
   // left half of the cloud's base, so there what the sun adds is mostly bounce: green/red 1.07
   // measured, 0.95 without the bounce.
   await page.evaluate(() => {
-    for (const [k, v] of [['light.azimuth', 0], ['light.elevation', 0], ['cloud.multiScatter', 1], ['cloud.powder', 1]] as const) window.noiseLab!.set(k, v);
+    for (const [k, v] of [
+      ['light.azimuth', 0],
+      ['light.elevation', 0],
+      ['cloud.multiScatter', 1],
+      ['cloud.powder', 1],
+    ] as const)
+      window.noiseLab!.set(k, v);
     return window.noiseLab!.renderAt(2);
   });
   const sky = await marchLight(page);
   await page.evaluate(() => (window.noiseLab!.set('cloud.sunlight', 1), window.noiseLab!.renderAt(2)));
   const sunlit = await marchLight(page);
   const thick = [...sky.alpha.keys()].filter((i) => sky.alpha[i]! > 200 / 255);
-  const ys = thick.map((i) => Math.floor(i / sky.width)), xs = thick.map((i) => i % sky.width);
-  const base = Math.min(...ys) + (Math.max(...ys) - Math.min(...ys)) / 3, middle = (Math.min(...xs) + Math.max(...xs)) / 2;
+  const ys = thick.map((i) => Math.floor(i / sky.width)),
+    xs = thick.map((i) => i % sky.width);
+  const base = Math.min(...ys) + (Math.max(...ys) - Math.min(...ys)) / 3,
+    middle = (Math.min(...xs) + Math.max(...xs)) / 2;
   const shaded = thick.filter((i) => Math.floor(i / sky.width) <= base && i % sky.width < middle);
   expect(shaded.length).toBeGreaterThan(40);
-  const added = [0, 1].map((c) => shaded.reduce((s, i) => s + (sunlit.light[i * 3 + c]! - sky.light[i * 3 + c]!) * sky.alpha[i]!, 0));
-  console.log(`sunlight added at the shaded base: green/red ${(added[1]! / added[0]!).toFixed(3)} over ${shaded.length} texels`);
+  const added = [0, 1].map((c) =>
+    shaded.reduce((s, i) => s + (sunlit.light[i * 3 + c]! - sky.light[i * 3 + c]!) * sky.alpha[i]!, 0),
+  );
+  console.log(
+    `sunlight added at the shaded base: green/red ${(added[1]! / added[0]!).toFixed(3)} over ${shaded.length} texels`,
+  );
   expect(added[0]).toBeGreaterThan(0);
   expect(added[1]! / added[0]!).toBeGreaterThan(1.0);
 });

@@ -22,9 +22,12 @@ async function settled(page: Page, paths: string[]): Promise<void> {
 
 const BUMPS = 'float userNoise(vec3 p) {\n  return sin(3.0 * p.x) * cos(3.0 * p.y);\n}\n';
 const RIDGES = 'float userNoise(vec3 p) {\n  return abs(sin(5.0 * p.z)) - 0.5;\n}\n';
-const link = (code: string | null): string => `?t=1&cloud.enabled=false${code === null ? '' : `&planet.basis=custom#planet.code=${encodeCode(code)}`}`;
+const link = (code: string | null): string =>
+  `?t=1&cloud.enabled=false${code === null ? '' : `&planet.basis=custom#planet.code=${encodeCode(code)}`}`;
 
-test('a plain load fetches none of the editor; choosing the custom basis fetches it once and opens the editor', async ({ page }) => {
+test('a plain load fetches none of the editor; choosing the custom basis fetches it once and opens the editor', async ({
+  page,
+}) => {
   const w = watch(page);
   const paths = requests(page);
   await openApp(page, '?t=1', { panel: true });
@@ -42,7 +45,10 @@ test('a plain load fetches none of the editor; choosing the custom basis fetches
   expect(w.errors).toEqual([]);
 });
 
-test('a link carrying code draws its custom basis while the editor\'s chunk has not loaded, and the editor opens with that code when it has', async ({ page, browser }) => {
+test("a link carrying code draws its custom basis while the editor's chunk has not loaded, and the editor opens with that code when it has", async ({
+  page,
+  browser,
+}) => {
   // Hold the editor's chunks: asked for, never answered until the checks are done.
   let release: () => void = () => {};
   const held = new Promise<void>((r) => (release = r));
@@ -53,7 +59,9 @@ test('a link carrying code draws its custom basis while the editor\'s chunk has 
     await route.continue();
   });
   await openApp(page, link(BUMPS));
-  expect(asked.length, 'a link with a custom basis shows its editor, so it asks for the chunk').toBeGreaterThanOrEqual(1);
+  expect(asked.length, 'a link with a custom basis shows its editor, so it asks for the chunk').toBeGreaterThanOrEqual(
+    1,
+  );
   await expect(page.locator('#editor-planet')).toHaveCount(0);
   expect(await page.evaluate(() => window.noiseLab!.app.custom.reports.planet?.ok)).toBe(true);
   const bumps = await shoot(page);
@@ -74,7 +82,9 @@ test('a link carrying code draws its custom basis while the editor\'s chunk has 
   expect(await page.evaluate(() => window.noiseLab!.editors.get('planet')!.code)).toBe(BUMPS);
 });
 
-test('an editor whose chunk cannot be fetched says so, the scene draws on, and the next try opens it', async ({ page }) => {
+test('an editor whose chunk cannot be fetched says so, the scene draws on, and the next try opens it', async ({
+  page,
+}) => {
   const w = watch(page);
   await page.route(EDITOR_CHUNK, (route) => route.abort());
   await openApp(page, '?t=1&cloud.enabled=false');

@@ -16,15 +16,18 @@ const ROOT = new URL('../../', import.meta.url).pathname;
 const PACKAGE = join(ROOT, 'packages/noise');
 /** The environment a user's shell has: the test runner's FORCE_COLOR would colour Node's numbers. */
 const { FORCE_COLOR: _, ...env } = process.env;
-const npm = (args: string[], cwd: string): string => execFileSync('npm', args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+const npm = (args: string[], cwd: string): string =>
+  execFileSync('npm', args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 /** Node, run in `cwd` as a user runs it there. */
-const node = (args: string[], cwd: string): string => execFileSync(process.execPath, args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+const node = (args: string[], cwd: string): string =>
+  execFileSync(process.execPath, args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 
 /** The README's package examples, by file name: each code block after a `<!-- package example: NAME -->` line. */
 function examples(): Record<string, string> {
   const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
   const out: Record<string, string> = {};
-  for (const m of readme.matchAll(/<!-- package example: ([\w.]+) -->\n```\w*\n([\s\S]*?)\n```/g)) out[m[1]!] = `${m[2]!}\n`;
+  for (const m of readme.matchAll(/<!-- package example: ([\w.]+) -->\n```\w*\n([\s\S]*?)\n```/g))
+    out[m[1]!] = `${m[2]!}\n`;
   return out;
 }
 
@@ -96,10 +99,29 @@ test.beforeAll(async ({}, info) => {
   npm(['install', join(dir, tarball), join(ROOT, 'node_modules/three'), '--offline', '--no-audit', '--no-fund'], dir);
   for (const [name, code] of Object.entries(examples())) writeFileSync(join(dir, name), code);
   writeFileSync(join(dir, 'compare.js'), COMPARE);
-  writeFileSync(join(dir, 'index.html'), '<!doctype html><link rel="icon" href="data:,"><body style="margin:0"><script type="module" src="./scene.js"></script></body>');
-  writeFileSync(join(dir, 'compare.html'), '<!doctype html><link rel="icon" href="data:,"><body><script type="module" src="./compare.js"></script></body>');
-  await build({ root: dir, configFile: false, logLevel: 'warn', build: { outDir: 'dist', rollupOptions: { input: { index: join(dir, 'index.html'), compare: join(dir, 'compare.html') } } } });
-  server = await preview({ root: dir, configFile: false, logLevel: 'warn', preview: { port: 4391, host: '127.0.0.1' } });
+  writeFileSync(
+    join(dir, 'index.html'),
+    '<!doctype html><link rel="icon" href="data:,"><body style="margin:0"><script type="module" src="./scene.js"></script></body>',
+  );
+  writeFileSync(
+    join(dir, 'compare.html'),
+    '<!doctype html><link rel="icon" href="data:,"><body><script type="module" src="./compare.js"></script></body>',
+  );
+  await build({
+    root: dir,
+    configFile: false,
+    logLevel: 'warn',
+    build: {
+      outDir: 'dist',
+      rollupOptions: { input: { index: join(dir, 'index.html'), compare: join(dir, 'compare.html') } },
+    },
+  });
+  server = await preview({
+    root: dir,
+    configFile: false,
+    logLevel: 'warn',
+    preview: { port: 4391, host: '127.0.0.1' },
+  });
   base = server.resolvedUrls!.local[0]!;
 });
 
@@ -108,50 +130,109 @@ test.afterAll(async () => {
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
 
-test('installed from its tarball, the README\'s CPU and GLSL examples run in Node as written, and give the twins\' values', () => {
+test("installed from its tarball, the README's CPU and GLSL examples run in Node as written, and give the twins' values", () => {
   expect(dir.startsWith(ROOT)).toBe(false);
   const ex = examples();
   expect(Object.keys(ex).sort()).toEqual(['cpu.mjs', 'glsl.mjs', 'scene.js']);
   const [first, second] = node(['cpu.mjs'], dir).trim().split('\n');
   expect(first).toBe('0.13691995878400012');
-  const height = sourceFractal(0.3, 0.7, 1.1, { basis: 'perlin', octaves: 6, persistence: 0.5, lacunarity: 2, frequency: 1.4 });
+  const height = sourceFractal(0.3, 0.7, 1.1, {
+    basis: 'perlin',
+    octaves: 6,
+    persistence: 0.5,
+    lacunarity: 2,
+    frequency: 1.4,
+  });
   expect(second!.split(' ').map(Number)[0]).toBe(height);
-  expect(node(['glsl.mjs'], dir).trim()).toMatch(/^\/\/ noiseLab: procedural noise exported from Noise Lab \d+\.\d+\.\d+, @noise-lab\/noise's simplex ridged\.$/);
+  expect(node(['glsl.mjs'], dir).trim()).toMatch(
+    /^\/\/ noiseLab: procedural noise exported from Noise Lab \d+\.\d+\.\d+, @noise-lab\/noise's simplex ridged\.$/,
+  );
   // Typed: a user's TypeScript finds the declarations through the exports map.
-  writeFileSync(join(dir, 'typed.ts'), "import { fractal, perlin, type FractalSettings } from '@noise-lab/noise';\nimport { glsl, PERLIN } from '@noise-lab/noise/glsl';\nconst s: FractalSettings = { octaves: 4, persistence: 0.5, lacunarity: 2, frequency: 1, basis: 'simplex' };\nconst n: number = perlin(1, 2, 3) + fractal(0, 0, 0, s);\nconst t: string = glsl(s) + PERLIN;\nexport { n, t };\n");
+  writeFileSync(
+    join(dir, 'typed.ts'),
+    "import { fractal, perlin, type FractalSettings } from '@noise-lab/noise';\nimport { glsl, PERLIN } from '@noise-lab/noise/glsl';\nconst s: FractalSettings = { octaves: 4, persistence: 0.5, lacunarity: 2, frequency: 1, basis: 'simplex' };\nconst n: number = perlin(1, 2, 3) + fractal(0, 0, 0, s);\nconst t: string = glsl(s) + PERLIN;\nexport { n, t };\n",
+  );
   /** tsc's complaints about `file`, as a user's strict project with Node's resolution has them ('' for none). */
   const tsc = (file: string): string => {
     try {
-      node([join(ROOT, 'node_modules/typescript/bin/tsc'), '--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--skipLibCheck', file], dir);
+      node(
+        [
+          join(ROOT, 'node_modules/typescript/bin/tsc'),
+          '--noEmit',
+          '--strict',
+          '--module',
+          'nodenext',
+          '--moduleResolution',
+          'nodenext',
+          '--target',
+          'es2022',
+          '--skipLibCheck',
+          file,
+        ],
+        dir,
+      );
       return '';
     } catch (err) {
       return String((err as { stdout?: string }).stdout);
     }
   };
   expect(tsc('typed.ts')).toBe('');
-  writeFileSync(join(dir, 'wrong.ts'), "import { perlin } from '@noise-lab/noise';\nconst s: string = perlin(1, 2, 3);\nexport { s };\n");
+  writeFileSync(
+    join(dir, 'wrong.ts'),
+    "import { perlin } from '@noise-lab/noise';\nconst s: string = perlin(1, 2, 3);\nexport { s };\n",
+  );
   expect(tsc('wrong.ts')).toMatch(/wrong\.ts\(2,7\): error TS2322: Type 'number' is not assignable to type 'string'/);
   // The entry points are the exports map's: a path inside the package is not one.
-  expect(() => node(['--input-type=module', '-e', "await import('@noise-lab/noise/dist/index.js')"], dir)).toThrow(/ERR_PACKAGE_PATH_NOT_EXPORTED/);
+  expect(() => node(['--input-type=module', '-e', "await import('@noise-lab/noise/dist/index.js')"], dir)).toThrow(
+    /ERR_PACKAGE_PATH_NOT_EXPORTED/,
+  );
 });
 
-test('the installed twins match the app\'s noiseLab.sample at 3,000 points, to 1e-4', async ({ page }) => {
+test("the installed twins match the app's noiseLab.sample at 3,000 points, to 1e-4", async ({ page }) => {
   test.setTimeout(120_000);
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=8');
   const cases: { fn: string; options: Record<string, unknown>; n: number; twin: string }[] = [
     { fn: 'perlin', options: {}, n: 1000, twin: 'perlin(x, y, z)' },
     { fn: 'value', options: { interpolation: 'cubic' }, n: 500, twin: "value(x, y, z, 'cubic')" },
     { fn: 'simplex', options: {}, n: 500, twin: 'simplex(x, y, z)' },
-    { fn: 'fbm', options: { basis: 'perlin', fractal: 'ridged', octaves: 5, persistence: 0.5, lacunarity: 2, frequency: 1.3, warp: 0.3, seed: 7 }, n: 500, twin: "fractal(x, y, z, { basis: 'perlin', fractal: 'ridged', octaves: 5, persistence: 0.5, lacunarity: 2, frequency: 1.3, warp: 0.3, seed: 7 })" },
-    { fn: 'fbm', options: { basis: 'worley', octaves: 3, persistence: 0.5, lacunarity: 2, frequency: 1.1, period: 4 }, n: 300, twin: "fractal(x, y, z, { basis: 'worley', octaves: 3, persistence: 0.5, lacunarity: 2, frequency: 1.1, period: 4 })" },
-    { fn: 'gabor', options: { frequency: 2, impulses: 8 }, n: 200, twin: 'gabor(x, y, z, { frequency: 2, impulses: 8 })' },
+    {
+      fn: 'fbm',
+      options: {
+        basis: 'perlin',
+        fractal: 'ridged',
+        octaves: 5,
+        persistence: 0.5,
+        lacunarity: 2,
+        frequency: 1.3,
+        warp: 0.3,
+        seed: 7,
+      },
+      n: 500,
+      twin: "fractal(x, y, z, { basis: 'perlin', fractal: 'ridged', octaves: 5, persistence: 0.5, lacunarity: 2, frequency: 1.3, warp: 0.3, seed: 7 })",
+    },
+    {
+      fn: 'fbm',
+      options: { basis: 'worley', octaves: 3, persistence: 0.5, lacunarity: 2, frequency: 1.1, period: 4 },
+      n: 300,
+      twin: "fractal(x, y, z, { basis: 'worley', octaves: 3, persistence: 0.5, lacunarity: 2, frequency: 1.1, period: 4 })",
+    },
+    {
+      fn: 'gabor',
+      options: { frequency: 2, impulses: 8 },
+      n: 200,
+      twin: 'gabor(x, y, z, { frequency: 2, impulses: 8 })',
+    },
   ];
   let s = 38;
-  const rnd = (): number => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+  const rnd = (): number => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
   let total = 0;
   for (const c of cases) {
     const points = Array.from({ length: 3 * c.n }, () => Math.fround((rnd() * 2 - 1) * 6));
-    const gpu = await page.evaluate(async ([fn, pts, o]) => Array.from(await window.noiseLab!.sample(fn as 'perlin', new Float32Array(pts as number[]), o as object)), [c.fn, points, c.options] as const);
+    const gpu = await page.evaluate(
+      async ([fn, pts, o]) =>
+        Array.from(await window.noiseLab!.sample(fn as 'perlin', new Float32Array(pts as number[]), o as object)),
+      [c.fn, points, c.options] as const,
+    );
     writeFileSync(join(dir, 'points.json'), JSON.stringify(points));
     const script = `import { readFileSync } from 'node:fs';
 import { perlin, value, simplex, fractal, gabor } from '@noise-lab/noise';
@@ -170,7 +251,9 @@ console.log(JSON.stringify(out));`;
   expect(total).toBe(3000);
 });
 
-test('a three.js page built with Vite from the install: the helper\'s GPU values match the installed twins to 1e-4, and the README\'s scene draws', async ({ page }) => {
+test("a three.js page built with Vite from the install: the helper's GPU values match the installed twins to 1e-4, and the README's scene draws", async ({
+  page,
+}) => {
   const w = watch(page);
   await page.goto(`${base}compare.html`);
   await page.waitForFunction(() => document.body.dataset.ready === '1');
@@ -182,15 +265,38 @@ test('a three.js page built with Vite from the install: the helper\'s GPU values
     { basis: 'perlin', period: 4, seed: 3, warp: 0.25 },
     { basis: 'gabor', octaves: 1, gaborFrequency: 2, impulses: 6 },
   ];
-  const texts = [['PERLIN', 'perlin'], ['VALUE', 'value'], ['SIMPLEX', 'simplex'], ['WORLEY', 'worley'], ['GABOR', 'gabor']] as const;
+  const texts = [
+    ['PERLIN', 'perlin'],
+    ['VALUE', 'value'],
+    ['SIMPLEX', 'simplex'],
+    ['WORLEY', 'worley'],
+    ['GABOR', 'gabor'],
+  ] as const;
   // Added to three's MeshBasicMaterial in onBeforeCompile, then its uniforms changed before the draw.
-  const hooks = [[{ basis: 'simplex', octaves: 6 }, { octaves: 2, persistence: 0.7, frequency: 1.9, warp: 0.2 }], [{ basis: 'gabor', octaves: 1 }, { gaborFrequency: 3, bandwidth: 2.5 }]] as const;
+  const hooks = [
+    [
+      { basis: 'simplex', octaves: 6 },
+      { octaves: 2, persistence: 0.7, frequency: 1.9, warp: 0.2 },
+    ],
+    [
+      { basis: 'gabor', octaves: 1 },
+      { gaborFrequency: 3, bandwidth: 2.5 },
+    ],
+  ] as const;
   for (const [s, text, changes] of [
     ...settings.map((x) => [x, null, null] as const),
     ...texts.map(([t, basis]) => [{ basis }, t, null] as const),
     ...hooks.map(([x, c]) => [x, null, c] as const),
   ]) {
-    const r = await page.evaluate(([x, t, c]) => (window as unknown as { compare(s: object, t: string | null, c: object | null): { largest: number; spread: number; points: number } }).compare(x, t, c), [s, text, changes] as const);
+    const r = await page.evaluate(
+      ([x, t, c]) =>
+        (
+          window as unknown as {
+            compare(s: object, t: string | null, c: object | null): { largest: number; spread: number; points: number };
+          }
+        ).compare(x, t, c),
+      [s, text, changes] as const,
+    );
     const name = `${text ?? (changes ? `addNoise, then set(${JSON.stringify(changes)})` : 'noiseMaterial')} ${JSON.stringify(s)}`;
     console.log(`${name}: ${r.points} pixels, largest difference ${r.largest.toExponential(2)}`);
     expect(r.largest, name).toBeLessThanOrEqual(1e-4);
@@ -205,7 +311,8 @@ test('a three.js page built with Vite from the install: the helper\'s GPU values
   const png = PNG.sync.read(shot);
   let lit = 0;
   const greys = new Set<number>();
-  for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 30) (lit++, greys.add(png.data[i]!));
+  for (let i = 0; i < png.data.length; i += 4)
+    if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 30) lit++, greys.add(png.data[i]!);
   expect(lit / (png.width * png.height)).toBeGreaterThan(0.1);
   expect(greys.size).toBeGreaterThan(40);
   expect(w.errors).toEqual([]);
@@ -214,24 +321,51 @@ test('a three.js page built with Vite from the install: the helper\'s GPU values
 test('importing only perlin costs under 5 KB gzipped, bundled from the install', async () => {
   const entry = join(dir, 'only-perlin.js');
   writeFileSync(entry, "import { perlin } from '@noise-lab/noise';\nconsole.log(perlin(3.14, 42, 7));\n");
-  const result = await build({ root: dir, configFile: false, logLevel: 'warn', build: { write: false, minify: true, lib: { entry, formats: ['es'], fileName: 'only-perlin' } } });
-  const chunks = (Array.isArray(result) ? result : [result]).flatMap((o) => (o as Rollup.RollupOutput).output).filter((c): c is Rollup.OutputChunk => c.type === 'chunk');
+  const result = await build({
+    root: dir,
+    configFile: false,
+    logLevel: 'warn',
+    build: { write: false, minify: true, lib: { entry, formats: ['es'], fileName: 'only-perlin' } },
+  });
+  const chunks = (Array.isArray(result) ? result : [result])
+    .flatMap((o) => (o as Rollup.RollupOutput).output)
+    .filter((c): c is Rollup.OutputChunk => c.type === 'chunk');
   const bytes = chunks.reduce((n, c) => n + gzipSync(c.code, { level: 9 }).length, 0);
   console.log(`import { perlin }: ${bytes} bytes gzipped`);
   expect(bytes).toBeLessThan(5 * 1024);
   // And the whole entry is more: the bundle kept only Perlin.
   writeFileSync(entry, "import * as all from '@noise-lab/noise';\nconsole.log(Object.values(all).length);\n");
-  const whole = await build({ root: dir, configFile: false, logLevel: 'warn', build: { write: false, minify: true, lib: { entry, formats: ['es'], fileName: 'all' } } });
-  const wholeBytes = (Array.isArray(whole) ? whole : [whole]).flatMap((o) => (o as Rollup.RollupOutput).output).filter((c): c is Rollup.OutputChunk => c.type === 'chunk').reduce((n, c) => n + gzipSync(c.code, { level: 9 }).length, 0);
+  const whole = await build({
+    root: dir,
+    configFile: false,
+    logLevel: 'warn',
+    build: { write: false, minify: true, lib: { entry, formats: ['es'], fileName: 'all' } },
+  });
+  const wholeBytes = (Array.isArray(whole) ? whole : [whole])
+    .flatMap((o) => (o as Rollup.RollupOutput).output)
+    .filter((c): c is Rollup.OutputChunk => c.type === 'chunk')
+    .reduce((n, c) => n + gzipSync(c.code, { level: 9 }).length, 0);
   expect(wholeBytes).toBeGreaterThan(2 * bytes);
 });
 
 test('npm publish --dry-run lists the built modules, their declarations, the README and package.json: no tests, no app, no pictures', () => {
-  const out = JSON.parse(npm(['publish', '--dry-run', '--json'], PACKAGE)) as Record<string, { name: string; version: string; files: { path: string }[] }>;
+  const out = JSON.parse(npm(['publish', '--dry-run', '--json'], PACKAGE)) as Record<
+    string,
+    { name: string; version: string; files: { path: string }[] }
+  >;
   const pkg = out['@noise-lab/noise']!;
   expect(pkg.version).toBe(JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8')).version);
   const files = pkg.files.map((f) => f.path);
-  expect(files).toEqual(expect.arrayContaining(['package.json', 'README.md', 'dist/index.js', 'dist/glsl.js', 'dist/three.js', 'dist/types/packages/noise/src/index.d.ts']));
+  expect(files).toEqual(
+    expect.arrayContaining([
+      'package.json',
+      'README.md',
+      'dist/index.js',
+      'dist/glsl.js',
+      'dist/three.js',
+      'dist/types/packages/noise/src/index.d.ts',
+    ]),
+  );
   for (const f of files) {
     expect(f, f).toMatch(/^(package\.json|README\.md|dist\/.+\.(js|d\.ts))$/);
     expect(f, f).not.toMatch(/test|spec|\.png$|\/app\.|main\.|bench|sampler|gui/);

@@ -18,12 +18,26 @@ interface Shares {
  */
 function shares(planet: PNG, background: PNG): Shares {
   const mask = differenceMask(planet, background, 8);
-  const w = planet.width, h = planet.height, rim = 4;
+  const w = planet.width,
+    h = planet.height,
+    rim = 4;
   const inside = (x: number, y: number): boolean => x >= 0 && y >= 0 && x < w && y < h && mask[y * w + x] === 1;
-  let pixels = 0, sea = 0, snow = 0;
+  let pixels = 0,
+    sea = 0,
+    snow = 0;
   for (let i = 0; i < mask.length; i++) {
-    const x = i % w, y = Math.floor(i / w);
-    if (![[0, 0], [rim, 0], [-rim, 0], [0, rim], [0, -rim]].every(([dx, dy]) => inside(x + dx!, y + dy!))) continue;
+    const x = i % w,
+      y = Math.floor(i / w);
+    if (
+      ![
+        [0, 0],
+        [rim, 0],
+        [-rim, 0],
+        [0, rim],
+        [0, -rim],
+      ].every(([dx, dy]) => inside(x + dx!, y + dy!))
+    )
+      continue;
     const [r, g, b] = [0, 1, 2].map((c) => planet.data[i * 4 + c]!) as [number, number, number];
     pixels++;
     if (b > 2 * r && b > 1.4 * g) sea++;
@@ -46,42 +60,58 @@ const NOISES: Record<string, string | number>[] = [
 ];
 const FRACTALS = ['fbm', 'ridged', 'turbulence'];
 
-test('the terrain follows each noise\'s own range: sea level 0 is about half sea, and the snow only the peaks, for every basis, return and fractal', async ({ page }) => {
+test("the terrain follows each noise's own range: sea level 0 is about half sea, and the snow only the peaks, for every basis, return and fractal", async ({
+  page,
+}) => {
   test.setTimeout(180_000);
   await openApp(page, `${FRONT_LIT}&planet.enabled=false`);
   const background = await frame(page, {});
   const report: string[] = [];
   try {
-  // One control at a time (the noises back and forth, the fractal at each end), so each of a
-  // basis, a Worley return and a fractal must measure the levels again on its own.
-  for (const [f, fractal] of FRACTALS.entries()) {
-    for (const noise of f % 2 ? [...NOISES].reverse() : NOISES) {
-      const name = `${Object.values(noise).join(' ')} ${fractal}`;
-      const s = shares(await frame(page, { 'planet.enabled': 'true', ...noise, 'planet.fractal': fractal }), background);
-      report.push(`${name}: sea ${(100 * s.sea).toFixed(1)}%, snow ${(100 * s.snow).toFixed(1)}%`);
-      expect(s.pixels, name).toBeGreaterThan(4000);
-      expect(s.sea, name).toBeGreaterThan(0.15);
-      expect(s.sea, name).toBeLessThan(0.85);
-      // The snow is the top tenth of the land (palette.glsl), about 5% of the disc: measured 1.7%
-      // (Worley f2 ridged) to 11.3% (value turbulence) as the disc shows it; the top fifth doubles it.
-      expect(s.snow, name).toBeLessThan(0.14);
-      expect(s.snow, name).toBeGreaterThan(0.01);
+    // One control at a time (the noises back and forth, the fractal at each end), so each of a
+    // basis, a Worley return and a fractal must measure the levels again on its own.
+    for (const [f, fractal] of FRACTALS.entries()) {
+      for (const noise of f % 2 ? [...NOISES].reverse() : NOISES) {
+        const name = `${Object.values(noise).join(' ')} ${fractal}`;
+        const s = shares(
+          await frame(page, { 'planet.enabled': 'true', ...noise, 'planet.fractal': fractal }),
+          background,
+        );
+        report.push(`${name}: sea ${(100 * s.sea).toFixed(1)}%, snow ${(100 * s.snow).toFixed(1)}%`);
+        expect(s.pixels, name).toBeGreaterThan(4000);
+        expect(s.sea, name).toBeGreaterThan(0.15);
+        expect(s.sea, name).toBeLessThan(0.85);
+        // The snow is the top tenth of the land (palette.glsl), about 5% of the disc: measured 1.7%
+        // (Worley f2 ridged) to 11.3% (value turbulence) as the disc shows it; the top fifth doubles it.
+        expect(s.snow, name).toBeLessThan(0.14);
+        expect(s.snow, name).toBeGreaterThan(0.01);
+      }
     }
-  }
   } finally {
     console.log(report.join('\n'));
   }
 });
 
-test('sea level is the share of the surface under the sea, whatever the noise: none at −1, more at each step up, all at 1', async ({ page }) => {
+test('sea level is the share of the surface under the sea, whatever the noise: none at −1, more at each step up, all at 1', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   await openApp(page, `${FRONT_LIT}&planet.enabled=false`);
   const background = await frame(page, {});
-  for (const noise of [{ 'planet.fractal': 'fbm' }, { 'planet.fractal': 'ridged' }, { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' }] as Record<string, string>[]) {
+  for (const noise of [
+    { 'planet.fractal': 'fbm' },
+    { 'planet.fractal': 'ridged' },
+    { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1' },
+  ] as Record<string, string>[]) {
     const name = Object.values(noise).join(' ');
     const sea = [];
-    for (const level of [-1, -0.5, 0, 0.5, 1]) sea.push(shares(await frame(page, { 'planet.enabled': 'true', ...noise, 'planet.seaLevel': level }), background).sea);
-    console.log(`${name}: sea ${sea.map((x) => `${(100 * x).toFixed(0)}%`).join(' ')} at sea level −1, −0.5, 0, 0.5, 1`);
+    for (const level of [-1, -0.5, 0, 0.5, 1])
+      sea.push(
+        shares(await frame(page, { 'planet.enabled': 'true', ...noise, 'planet.seaLevel': level }), background).sea,
+      );
+    console.log(
+      `${name}: sea ${sea.map((x) => `${(100 * x).toFixed(0)}%`).join(' ')} at sea level −1, −0.5, 0, 0.5, 1`,
+    );
     expect(sea[0], name).toBeLessThan(0.02);
     // Each half step floods about a quarter of the surface more (the disc shows one side of it).
     for (let i = 1; i < sea.length; i++) expect(sea[i]! - sea[i - 1]!, `${name}, step ${i}`).toBeGreaterThan(0.1);
@@ -101,7 +131,9 @@ function spread(png: PNG): number {
   return best;
 }
 
-test('the other palettes spread over each noise\'s own range: the same spread of colours for every fractal and basis', async ({ page }) => {
+test("the other palettes spread over each noise's own range: the same spread of colours for every fractal and basis", async ({
+  page,
+}) => {
   // The noise view's palette colours: the palettes unlit, over a slice of the planet's noise.
   // Worley's return set first, where Perlin ignores it: from here each step changes one control
   // (the palettes back and forth), so a basis or a fractal must measure the levels again alone.

@@ -3,13 +3,18 @@ import type { PNG } from 'pngjs';
 import { SCHEMA } from '../../src/panel/params';
 import { differenceMask, openApp, shoot } from './helpers';
 
-for (const [width, height] of [[1280, 720], [1920, 1080]] as const) {
+for (const [width, height] of [
+  [1280, 720],
+  [1920, 1080],
+] as const) {
   test(`on first load at ${width}×${height} the open panel fits the window: nothing to scroll`, async ({ page }) => {
     await page.setViewportSize({ width, height });
     await openApp(page, '?t=2');
     const fit = await page.evaluate(() => {
       const root = document.querySelector<HTMLElement>('.lil-gui.lil-root')!;
-      const scrollers = [root, ...root.querySelectorAll<HTMLElement>('.lil-children')].filter((el) => getComputedStyle(el).overflowY !== 'visible');
+      const scrollers = [root, ...root.querySelectorAll<HTMLElement>('.lil-children')].filter(
+        (el) => getComputedStyle(el).overflowY !== 'visible',
+      );
       return {
         closed: root.classList.contains('lil-closed'),
         bottom: root.getBoundingClientRect().bottom,
@@ -24,11 +29,17 @@ for (const [width, height] of [[1280, 720], [1920, 1080]] as const) {
   });
 }
 
-test('every control explains itself: its help is its name\'s title, and a tap on the name shows it without changing the control', async ({ browser }) => {
+test("every control explains itself: its help is its name's title, and a tap on the name shows it without changing the control", async ({
+  browser,
+}) => {
   const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
   const page = await context.newPage();
   await openApp(page, '?t=2', { panel: true });
-  const titles = await page.evaluate(() => window.noiseLab!.gui.controllersRecursive().map((c) => ({ path: c.domElement.dataset.path ?? c.property, title: c.$name.title })));
+  const titles = await page.evaluate(() =>
+    window
+      .noiseLab!.gui.controllersRecursive()
+      .map((c) => ({ path: c.domElement.dataset.path ?? c.property, title: c.$name.title })),
+  );
   const help = new Map<string, string>(SCHEMA.map((s) => [s.path, s.help]));
   for (const { path, title } of titles) {
     expect(title.length, path).toBeGreaterThan(15);
@@ -65,18 +76,29 @@ interface Control {
 
 /** The controls shown now, save the buttons and Share & save (actions and text: demo.spec.ts tries them). */
 function shownControls(page: Page): Promise<Control[]> {
-  return page.evaluate(() => window.noiseLab!.gui.controllersRecursive().filter((c) => {
-    if (c._hidden || c.parent._hidden || c.parent._title === 'Share & save') return false;
-    return typeof (c.object as Record<string, unknown>)[c.property] !== 'function';
-  }).map((c) => {
-    const any = c as unknown as { _min?: number; _max?: number; $select?: HTMLSelectElement; $input?: HTMLInputElement };
-    const id = c.domElement.dataset.path ?? c.property;
-    const value = c.getValue();
-    if (any.$select) return { id, kind: 'option' as const, value, options: [...any.$select.options].map((o) => o.textContent) };
-    if (any._min !== undefined) return { id, kind: 'number' as const, value, min: any._min, max: any._max };
-    if (any.$input?.type === 'checkbox') return { id, kind: 'bool' as const, value };
-    return { id, kind: 'text' as const, value };
-  }));
+  return page.evaluate(() =>
+    window
+      .noiseLab!.gui.controllersRecursive()
+      .filter((c) => {
+        if (c._hidden || c.parent._hidden || c.parent._title === 'Share & save') return false;
+        return typeof (c.object as Record<string, unknown>)[c.property] !== 'function';
+      })
+      .map((c) => {
+        const any = c as unknown as {
+          _min?: number;
+          _max?: number;
+          $select?: HTMLSelectElement;
+          $input?: HTMLInputElement;
+        };
+        const id = c.domElement.dataset.path ?? c.property;
+        const value = c.getValue();
+        if (any.$select)
+          return { id, kind: 'option' as const, value, options: [...any.$select.options].map((o) => o.textContent) };
+        if (any._min !== undefined) return { id, kind: 'number' as const, value, min: any._min, max: any._max };
+        if (any.$input?.type === 'checkbox') return { id, kind: 'bool' as const, value };
+        return { id, kind: 'text' as const, value };
+      }),
+  );
 }
 
 /** Where the walk moves a control: a number to its lower end (its upper, if it is there), a switch over, a choice to each other option. */
@@ -89,35 +111,56 @@ function targets(c: Control): unknown[] {
 
 /** Set a control as the panel does (its slow ones apply on release), and draw the frozen frame. */
 async function move(page: Page, id: string, value: unknown): Promise<void> {
-  await page.evaluate(async ([target, v]) => {
-    const c = window.noiseLab!.gui.controllersRecursive().find((x) => (x.domElement.dataset.path ?? x.property) === target)!;
-    c.setValue(v);
-    (c as unknown as { _callOnFinishChange(): void })._callOnFinishChange();
-    await window.noiseLab!.renderAt(2);
-  }, [id, value] as const);
+  await page.evaluate(
+    async ([target, v]) => {
+      const c = window
+        .noiseLab!.gui.controllersRecursive()
+        .find((x) => (x.domElement.dataset.path ?? x.property) === target)!;
+      c.setValue(v);
+      (c as unknown as { _callOnFinishChange(): void })._callOnFinishChange();
+      await window.noiseLab!.renderAt(2);
+    },
+    [id, value] as const,
+  );
 }
 
 /** Every parameter, and the Preset and Step pickers' choices. */
 function snapshot(page: Page): Promise<string> {
-  return page.evaluate(() => JSON.stringify({ params: window.noiseLab!.params, pickers: window.noiseLab!.gui.controllers.concat(window.noiseLab!.gui.folders.flatMap((f) => f.controllers)).filter((c) => c.property === 'preset' || c.property === 'step').map((c) => c.getValue()) }));
+  return page.evaluate(() =>
+    JSON.stringify({
+      params: window.noiseLab!.params,
+      pickers: window
+        .noiseLab!.gui.controllers.concat(window.noiseLab!.gui.folders.flatMap((f) => f.controllers))
+        .filter((c) => c.property === 'preset' || c.property === 'step')
+        .map((c) => c.getValue()),
+    }),
+  );
 }
 
 /** Back to the saved state; the next move draws it (SwiftShader draws a state the same way every time). */
 async function restore(page: Page, saved: string): Promise<void> {
   await page.evaluate((json) => {
-    const { params, pickers } = JSON.parse(json) as { params: Record<string, Record<string, unknown>>; pickers: unknown[] };
-    for (const [group, values] of Object.entries(params)) for (const [key, v] of Object.entries(values)) window.noiseLab!.set(`${group}.${key}`, v);
+    const { params, pickers } = JSON.parse(json) as {
+      params: Record<string, Record<string, unknown>>;
+      pickers: unknown[];
+    };
+    for (const [group, values] of Object.entries(params))
+      for (const [key, v] of Object.entries(values)) window.noiseLab!.set(`${group}.${key}`, v);
     const gui = window.noiseLab!.gui;
-    gui.controllers.concat(gui.folders.flatMap((f) => f.controllers)).filter((c) => c.property === 'preset' || c.property === 'step').forEach((c, i) => {
-      (c.object as Record<string, unknown>)[c.property] = pickers[i];
-      c.updateDisplay();
-    });
+    gui.controllers
+      .concat(gui.folders.flatMap((f) => f.controllers))
+      .filter((c) => c.property === 'preset' || c.property === 'step')
+      .forEach((c, i) => {
+        (c.object as Record<string, unknown>)[c.property] = pickers[i];
+        c.updateDisplay();
+      });
   }, saved);
 }
 
 /** What a control can change: the canvas, the frame-time overlay, or (the Export folder's) the exported PNG. */
 type Effect = 'canvas' | 'stats' | 'export';
-const effectOf = (id: string): Effect => (id.startsWith('export.') ? 'export' : id === 'view.stats' ? 'stats' : 'canvas');
+const effectOf = (id: string): Effect =>
+  id.startsWith('export.') ? 'export' : id === 'view.stats' ? 'stats' : 'canvas';
 
 /** The effect now; the canvas as last drawn. */
 async function effect(page: Page, kind: Effect): Promise<PNG | string> {
@@ -131,14 +174,24 @@ async function effect(page: Page, kind: Effect): Promise<PNG | string> {
   }
   if (kind === 'stats') {
     // The meter is fetched the first time it is turned on: wait (a few seconds at most) until it shows what the control says.
-    await page.waitForFunction(() => (document.querySelector<HTMLElement>('#stats')?.checkVisibility() ?? false) === window.noiseLab!.params.view.stats, null, { timeout: 5000 }).catch(() => {});
+    await page
+      .waitForFunction(
+        () =>
+          (document.querySelector<HTMLElement>('#stats')?.checkVisibility() ?? false) ===
+          window.noiseLab!.params.view.stats,
+        null,
+        { timeout: 5000 },
+      )
+      .catch(() => {});
     return page.evaluate(() => String(document.querySelector<HTMLElement>('#stats')?.checkVisibility() ?? false));
   }
   return shoot(page);
 }
 
 const changed = (a: PNG | string, b: PNG | string): number =>
-  typeof a === 'string' || typeof b === 'string' ? Number(a !== b) * 1e9 : differenceMask(a, b).reduce((n, m) => n + m, 0);
+  typeof a === 'string' || typeof b === 'string'
+    ? Number(a !== b) * 1e9
+    : differenceMask(a, b).reduce((n, m) => n + m, 0);
 
 const SWITCHES_VIEW = new Set(['view.mode', 'step']);
 
@@ -147,7 +200,12 @@ const SWITCHES_VIEW = new Set(['view.mode', 'step']);
  * changes, or that the control says why it cannot (its `data-inert`, also in its title). Controls
  * that a move brings into view (a basis's own options) are walked there, before the move is undone.
  */
-async function walk(page: Page, done: Set<string>, log: string[], before: ReadonlySet<string> = new Set()): Promise<void> {
+async function walk(
+  page: Page,
+  done: Set<string>,
+  log: string[],
+  before: ReadonlySet<string> = new Set(),
+): Promise<void> {
   const shown = await shownControls(page);
   const ids = new Set(shown.map((c) => c.id));
   // This state's picture, drawn last; every move below comes back to this state.
@@ -161,7 +219,10 @@ async function walk(page: Page, done: Set<string>, log: string[], before: Readon
     done.add(c.id);
     const kind = effectOf(c.id);
     const unmoved = await unmovedOf(kind);
-    const inert = await page.evaluate((path) => document.querySelector<HTMLElement>(`.lil-controller[data-path="${path}"]`)?.dataset.inert ?? '', c.id);
+    const inert = await page.evaluate(
+      (path) => document.querySelector<HTMLElement>(`.lil-controller[data-path="${path}"]`)?.dataset.inert ?? '',
+      c.id,
+    );
     for (const target of targets(c)) {
       const started = Date.now();
       const saved = await snapshot(page);
@@ -174,9 +235,15 @@ async function walk(page: Page, done: Set<string>, log: string[], before: Readon
         await move(page, c.id, moved);
         n = changed(unmoved, await effect(page, kind));
       }
-      log.push(`${c.id} → ${String(moved)}: ${n >= 1e9 ? 'changed' : `${n} px`}${inert ? ' (inert)' : ''} ${Date.now() - started} ms`);
+      log.push(
+        `${c.id} → ${String(moved)}: ${n >= 1e9 ? 'changed' : `${n} px`}${inert ? ' (inert)' : ''} ${Date.now() - started} ms`,
+      );
       if (inert) expect(n, `${c.id} says it changes nothing now, yet moving it changed the picture`).toBe(0);
-      else expect(n, `${c.id} → ${String(moved)} changed nothing, and the control does not say why`).toBeGreaterThanOrEqual(20);
+      else
+        expect(
+          n,
+          `${c.id} → ${String(moved)} changed nothing, and the control does not say why`,
+        ).toBeGreaterThanOrEqual(20);
       // What a switch of view brings (the slice's controls) the noise-view walk covers.
       if (!SWITCHES_VIEW.has(c.id)) await walk(page, done, log, ids);
       await restore(page, saved);
@@ -189,7 +256,9 @@ async function walk(page: Page, done: Set<string>, log: string[], before: Readon
 // A 256-pixel export keeps the Export folder's checks quick; Size is walked down to 64.
 const WALK = '?t=2&cloud.quality=low&cloud.noiseSource=procedural&export.size=256';
 
-test('no dead controls: in the scene and in the noise view, every shown control, moved to its other end or to each option, changes the picture or says why not', async ({ page }) => {
+test('no dead controls: in the scene and in the noise view, every shown control, moved to its other end or to each option, changes the picture or says why not', async ({
+  page,
+}) => {
   test.setTimeout(600_000);
   const ids = async (): Promise<string[]> => (await shownControls(page)).map((c) => c.id).sort();
   // The defaults show the same controls as the walk's cheaper start.
@@ -202,7 +271,15 @@ test('no dead controls: in the scene and in the noise view, every shown control,
   await page.evaluate(() => window.noiseLab!.renderAt(2));
   await walk(page, scene, log).finally(() => console.log(log.join('\n')));
   // Time's controls say why they rest, and only they (the reuse cycle at each of its options).
-  expect(log.filter((l) => l.includes('(inert)')).map((l) => l.split(' ')[0])).toEqual(['cloud.temporal', 'cloud.cycle', 'cloud.cycle', 'cloud.cycle', 'animation.speed', 'animation.paused', 'view.autoRotate']);
+  expect(log.filter((l) => l.includes('(inert)')).map((l) => l.split(' ')[0])).toEqual([
+    'cloud.temporal',
+    'cloud.cycle',
+    'cloud.cycle',
+    'cloud.cycle',
+    'animation.speed',
+    'animation.paused',
+    'view.autoRotate',
+  ]);
 
   const sliceLog: string[] = [];
   // Presets are looks for the scene (walked there); some leave the slice's noise as it is.
@@ -219,13 +296,19 @@ test('no dead controls: in the scene and in the noise view, every shown control,
   const shownThere = await ids();
   expect(shownThere).toContain('cloud.compare');
   const cloudCompare = new Set(shownThere.filter((id) => id !== 'cloud.compare'));
-  await walk(page, cloudCompare, sliceLog).finally(() => console.log(sliceLog.filter((l) => l.startsWith('cloud.compare')).join('\n')));
+  await walk(page, cloudCompare, sliceLog).finally(() =>
+    console.log(sliceLog.filter((l) => l.startsWith('cloud.compare')).join('\n')),
+  );
   if (cloudCompare.has('cloud.compare')) slice.add('cloud.compare');
 
   // Together they moved every control of the schema, the Step, the Preset, and each option of each choice.
   // (A code is not a panel row: its button opens the editor, and custom.spec.ts checks that the code draws.)
-  for (const spec of SCHEMA.filter((s) => s.kind !== 'code')) expect(scene.has(spec.path) || slice.has(spec.path), spec.path).toBe(true);
+  for (const spec of SCHEMA.filter((s) => s.kind !== 'code'))
+    expect(scene.has(spec.path) || slice.has(spec.path), spec.path).toBe(true);
   for (const id of ['preset', 'step']) expect(scene.has(id) || slice.has(id), id).toBe(true);
   const moves = (id: string): number => [...log, ...sliceLog].filter((l) => l.startsWith(`${id} → `)).length;
-  for (const spec of SCHEMA.filter((s) => s.kind === 'enum')) expect(moves(spec.path), spec.path).toBeGreaterThanOrEqual((spec as { options: readonly string[] }).options.length - 1);
+  for (const spec of SCHEMA.filter((s) => s.kind === 'enum'))
+    expect(moves(spec.path), spec.path).toBeGreaterThanOrEqual(
+      (spec as { options: readonly string[] }).options.length - 1,
+    );
 });

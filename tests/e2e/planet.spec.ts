@@ -12,7 +12,12 @@ test('at Detail 128 every vertex gets the full fBm and its analytic gradient', a
     const count = position.count;
     const picks = Array.from({ length: 64 }, (_, k) => Math.floor((k * count) / 64) + (k % 7));
     const baked = app.planet.readHeights(app.renderer, picks);
-    return { count, triangles: geometry.index!.count / 3, baked, positions: picks.map((i) => [position.getX(i), position.getY(i), position.getZ(i)]) };
+    return {
+      count,
+      triangles: geometry.index!.count / 3,
+      baked,
+      positions: picks.map((i) => [position.getX(i), position.getY(i), position.getZ(i)]),
+    };
   });
   expect(got.triangles).toBe(20 * 129 * 129);
   expect(got.baked).not.toBeNull();
@@ -32,14 +37,17 @@ test('the planet hides the cloud behind it, and the cloud veils the planet in fr
     await openApp(page, `?t=2&cloud.quality=high&${query}`);
     return shoot(page);
   };
-  const differs = (a: PNG, b: PNG, i: number, tol: number) => [0, 1, 2].some((c) => Math.abs(a.data[i * 4 + c]! - b.data[i * 4 + c]!) > tol);
+  const differs = (a: PNG, b: PNG, i: number, tol: number) =>
+    [0, 1, 2].some((c) => Math.abs(a.data[i * 4 + c]! - b.data[i * 4 + c]!) > tol);
   /** Where cloud and planet share pixels: how many, and how many show only the planet or the planet through the cloud. */
   const overlaps = async (cam: string) => {
     const both = await frame(cam);
     const planet = await frame(`${cam}&cloud.enabled=false`);
     const cloud = await frame(`${cam}&planet.enabled=false`);
     const empty = await frame(`${cam}&cloud.enabled=false&planet.enabled=false`);
-    let overlap = 0, hidden = 0, veiled = 0;
+    let overlap = 0,
+      hidden = 0,
+      veiled = 0;
     for (let i = 0; i < both.width * both.height; i++) {
       if (!differs(cloud, empty, i, 8) || !differs(planet, empty, i, 8)) continue;
       overlap++;
@@ -60,7 +68,9 @@ test('the planet hides the cloud behind it, and the cloud veils the planet in fr
   expect(behind.veiled).toBeLessThan(0.3);
 });
 
-test('without EXT_color_buffer_float the vertex shader computes the heights each frame, and the picture is the same', async ({ page }) => {
+test('without EXT_color_buffer_float the vertex shader computes the heights each frame, and the picture is the same', async ({
+  page,
+}) => {
   const baked = async () => {
     await openApp(page, '?t=2&cloud.enabled=false&planet.octaves=8');
     return { baked: await page.evaluate(() => window.noiseLab!.app.planet.baked), shot: await shoot(page) };
@@ -69,7 +79,8 @@ test('without EXT_color_buffer_float the vertex shader computes the heights each
   await page.addInitScript(() => {
     // Hide the extension as a GPU without float render targets would.
     const proto = WebGL2RenderingContext.prototype;
-    const get = proto.getExtension, list = proto.getSupportedExtensions;
+    const get = proto.getExtension,
+      list = proto.getSupportedExtensions;
     proto.getExtension = function (this: WebGL2RenderingContext, name: string) {
       return name === 'EXT_color_buffer_float' ? null : (get as (n: string) => unknown).call(this, name);
     } as unknown as typeof get;
@@ -85,7 +96,10 @@ test('without EXT_color_buffer_float the vertex shader computes the heights each
 });
 
 /** Where the planet drew, as a mask: a frame with it against the same frame without it. */
-async function planetMask(page: Page, query: string): Promise<{ mask: Uint8Array; width: number; centre: number[]; radius: (r: number) => number; core: number }> {
+async function planetMask(
+  page: Page,
+  query: string,
+): Promise<{ mask: Uint8Array; width: number; centre: number[]; radius: (r: number) => number; core: number }> {
   await openApp(page, `?t=0&cloud.enabled=false&view.autoRotate=false&${query}`);
   // Light the face the camera sees, so the night side does not pass for empty space.
   const { camera, core } = await page.evaluate(async () => {
@@ -97,7 +111,10 @@ async function planetMask(page: Page, query: string): Promise<{ mask: Uint8Array
   // A point on the silhouette of a sphere of radius 1 seen from the camera (up × camera, scaled).
   const d = Math.hypot(...camera);
   const k = d / Math.sqrt(d * d - 1) / Math.hypot(camera[2]!, camera[0]!);
-  const [centre, edge] = await toScreen(page, [[0, 0, 0], [camera[2]! * k, 0, -camera[0]! * k]]);
+  const [centre, edge] = await toScreen(page, [
+    [0, 0, 0],
+    [camera[2]! * k, 0, -camera[0]! * k],
+  ]);
   const unit = Math.hypot(edge!.x - centre!.x, edge!.y - centre!.y);
   const on = await shoot(page);
   await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(0)));
@@ -107,7 +124,9 @@ async function planetMask(page: Page, query: string): Promise<{ mask: Uint8Array
   return { mask, width: on.width, centre: [centre!.x, centre!.y], radius, core };
 }
 
-test('at the schema\'s extreme corners the planet stays a body: solid to the core, no spike past its amplitude', async ({ page }) => {
+test("at the schema's extreme corners the planet stays a body: solid to the core, no spike past its amplitude", async ({
+  page,
+}) => {
   const corners = [
     'planet.persistence=1&planet.octaves=10&planet.lacunarity=1.5&planet.frequency=2',
     'planet.persistence=1&planet.octaves=10&planet.lacunarity=4&planet.frequency=8&planet.warp=2',
@@ -115,12 +134,21 @@ test('at the schema\'s extreme corners the planet stays a body: solid to the cor
     'planet.persistence=0&planet.octaves=1&planet.frequency=8&planet.fractal=turbulence',
   ];
   for (const corner of corners) {
-    const { mask, width, centre, radius, core: coreRadius } = await planetMask(page, `planet.amplitude=0.5&planet.detail=64&${corner}`);
+    const {
+      mask,
+      width,
+      centre,
+      radius,
+      core: coreRadius,
+    } = await planetMask(page, `planet.amplitude=0.5&planet.detail=64&${corner}`);
     const [cx, cy] = centre as [number, number];
     // Amplitude is the largest displacement (within the 10% its measure allows): the surface within 1 ± 0.5 · 1.1.
     expect(coreRadius).toBeGreaterThan(0.2);
-    const outer = radius(1 + 0.5 * 1.1) + 2, core = radius(coreRadius) * 0.9;
-    let outside = 0, holes = 0, drawn = 0;
+    const outer = radius(1 + 0.5 * 1.1) + 2,
+      core = radius(coreRadius) * 0.9;
+    let outside = 0,
+      holes = 0,
+      drawn = 0;
     mask.forEach((m, i) => {
       const r = Math.hypot((i % width) + 0.5 - cx, Math.floor(i / width) + 0.5 - cy);
       if (m) drawn++;
@@ -132,11 +160,19 @@ test('at the schema\'s extreme corners the planet stays a body: solid to the cor
     expect(holes, `${corner}: holes in the core`).toBe(0);
   }
   // Value noise's cubic overshoots its lattice values, the widest range of any basis: a body still.
-  const cubic = await planetMask(page, 'planet.amplitude=0.5&planet.detail=64&planet.basis=value&planet.interpolation=cubic&planet.persistence=1&planet.octaves=10&planet.lacunarity=1');
+  const cubic = await planetMask(
+    page,
+    'planet.amplitude=0.5&planet.detail=64&planet.basis=value&planet.interpolation=cubic&planet.persistence=1&planet.octaves=10&planet.lacunarity=1',
+  );
   const core = cubic.radius(cubic.core) * 0.9;
   let holes = 0;
   cubic.mask.forEach((m, i) => {
-    if (!m && Math.hypot((i % cubic.width) + 0.5 - cubic.centre[0]!, Math.floor(i / cubic.width) + 0.5 - cubic.centre[1]!) < core) holes++;
+    if (
+      !m &&
+      Math.hypot((i % cubic.width) + 0.5 - cubic.centre[0]!, Math.floor(i / cubic.width) + 0.5 - cubic.centre[1]!) <
+        core
+    )
+      holes++;
   });
   expect(holes).toBe(0);
 });
@@ -150,7 +186,9 @@ const SIZE_SPREAD = 0.05;
 // against points displaced by that rule from the planet's own noise (sample('planet')) and its
 // frame (uHeightFrame), for each basis and the Worley returns whose h reaches furthest (1.92) and
 // least far (0.14) on the sphere; then the last of them as it comes (r = 1 + Amplitude × h).
-test('the displaced radius follows Amplitude\'s rule: each basis\'s silhouette lies where its displaced points project, and every basis makes a planet of one size', async ({ page }) => {
+test("the displaced radius follows Amplitude's rule: each basis's silhouette lies where its displaced points project, and every basis makes a planet of one size", async ({
+  page,
+}) => {
   await openApp(page, '?t=1&view.autoRotate=false&cloud.enabled=false&planet.palette=cosine&planet.detail=96');
   await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(1)));
   const empty = await shoot(page);
@@ -159,17 +197,38 @@ test('the displaced radius follows Amplitude\'s rule: each basis\'s silhouette l
   const mean: Record<string, number> = {};
   // Gabor's planet takes a minute to bake here: amplitude.test.ts has its range on the float64 twin.
   const cases = [
-    ['perlin', {}], ['simplex', { 'planet.basis': 'simplex' }], ['value', { 'planet.basis': 'value' }],
+    ['perlin', {}],
+    ['simplex', { 'planet.basis': 'simplex' }],
+    ['value', { 'planet.basis': 'value' }],
     ['worley f2 manhattan', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan' }],
     ['worley f2-f1', { 'planet.basis': 'worley', 'planet.worleyReturn': 'f2-f1', 'planet.distance': 'euclidean' }],
-    ['worley f2 manhattan, as it comes', { 'planet.worleyReturn': 'f2', 'planet.distance': 'manhattan', 'planet.heights': 'as it comes', 'planet.amplitude': 0.24 }],
-    ['worley f2-f1, as it comes', { 'planet.worleyReturn': 'f2-f1', 'planet.distance': 'euclidean', 'planet.heights': 'as it comes', 'planet.amplitude': 0.24 }],
+    [
+      'worley f2 manhattan, as it comes',
+      {
+        'planet.worleyReturn': 'f2',
+        'planet.distance': 'manhattan',
+        'planet.heights': 'as it comes',
+        'planet.amplitude': 0.24,
+      },
+    ],
+    [
+      'worley f2-f1, as it comes',
+      {
+        'planet.worleyReturn': 'f2-f1',
+        'planet.distance': 'euclidean',
+        'planet.heights': 'as it comes',
+        'planet.amplitude': 0.24,
+      },
+    ],
   ] as const;
   for (const [name, values] of cases) {
-    await page.evaluate(async (v) => {
-      for (const [k, x] of Object.entries(v)) window.noiseLab!.set(k, x);
-      await window.noiseLab!.renderAt(1);
-    }, values as Record<string, string | number>);
+    await page.evaluate(
+      async (v) => {
+        for (const [k, x] of Object.entries(v)) window.noiseLab!.set(k, x);
+        await window.noiseLab!.renderAt(1);
+      },
+      values as Record<string, string | number>,
+    );
     const planet = differenceMask(await shoot(page), empty, 3);
     // Directions near the limb at 480 angles round it, about the tangent,
     // displaced by the rule and projected: in each of 48 sectors the furthest out is where the
@@ -185,42 +244,68 @@ test('the displaced radius follows Amplitude\'s rule: each basis\'s silhouette l
       const up = toCamera.clone().cross(right).normalize();
       // A sphere of radius r is tangent to the view asin(r / distance) toward the camera from the
       // plane through its centre: 16° at r = 1, 23° at 1.46 here; 4° to 30° cover every basis.
-      const angles = 480, tilts = 27, dirs: number[] = [];
-      for (let a = 0; a < angles; a++) for (let b = 0; b < tilts; b++) {
-        const theta = (2 * Math.PI * a) / angles, beta = ((4 + b) * Math.PI) / 180;
-        const n = right.clone().multiplyScalar(Math.cos(theta)).addScaledVector(up, Math.sin(theta)).multiplyScalar(Math.cos(beta)).addScaledVector(toCamera, Math.sin(beta)).transformDirection(toPlanet);
-        dirs.push(n.x, n.y, n.z);
-      }
+      const angles = 480,
+        tilts = 27,
+        dirs: number[] = [];
+      for (let a = 0; a < angles; a++)
+        for (let b = 0; b < tilts; b++) {
+          const theta = (2 * Math.PI * a) / angles,
+            beta = ((4 + b) * Math.PI) / 180;
+          const n = right
+            .clone()
+            .multiplyScalar(Math.cos(theta))
+            .addScaledVector(up, Math.sin(theta))
+            .multiplyScalar(Math.cos(beta))
+            .addScaledVector(toCamera, Math.sin(beta))
+            .transformDirection(toPlanet);
+          dirs.push(n.x, n.y, n.z);
+        }
       const h = await window.noiseLab!.sample('planet', new Float32Array(dirs));
       const amplitude = window.noiseLab!.params.planet.amplitude as number;
       const [c, scale] = mesh.material.uniforms.uHeightFrame!.value as number[];
       const rect = app.canvas.getBoundingClientRect();
-      return dirs.map((_, k) => k).filter((k) => k % 3 === 0).map((k3) => {
-        const k = k3 / 3;
-        const s = app.camera.position.clone().set(dirs[k3]!, dirs[k3 + 1]!, dirs[k3 + 2]!).multiplyScalar(1 + amplitude * (h[k]! - c!) * scale!).applyMatrix4(mesh.matrixWorld).project(app.camera);
-        return [((s.x + 1) / 2) * rect.width, ((1 - s.y) / 2) * rect.height] as [number, number];
-      });
+      return dirs
+        .map((_, k) => k)
+        .filter((k) => k % 3 === 0)
+        .map((k3) => {
+          const k = k3 / 3;
+          const s = app.camera.position
+            .clone()
+            .set(dirs[k3]!, dirs[k3 + 1]!, dirs[k3 + 2]!)
+            .multiplyScalar(1 + amplitude * (h[k]! - c!) * scale!)
+            .applyMatrix4(mesh.matrixWorld)
+            .project(app.camera);
+          return [((s.x + 1) / 2) * rect.width, ((1 - s.y) / 2) * rect.height] as [number, number];
+        });
     });
-    const sectors = 48, sector = (x: number, y: number) => Math.floor(((Math.atan2(y - centre!.y, x - centre!.x) + Math.PI) / (2 * Math.PI)) * sectors) % sectors;
-    const want = new Array<number>(sectors).fill(0), got = new Array<number>(sectors).fill(0);
-    for (const [x, y] of limb) want[sector(x, y)] = Math.max(want[sector(x, y)]!, Math.hypot(x - centre!.x, y - centre!.y));
+    const sectors = 48,
+      sector = (x: number, y: number) =>
+        Math.floor(((Math.atan2(y - centre!.y, x - centre!.x) + Math.PI) / (2 * Math.PI)) * sectors) % sectors;
+    const want = new Array<number>(sectors).fill(0),
+      got = new Array<number>(sectors).fill(0);
+    for (const [x, y] of limb)
+      want[sector(x, y)] = Math.max(want[sector(x, y)]!, Math.hypot(x - centre!.x, y - centre!.y));
     // The silhouette: the furthest planet pixel's centre from the planet's, in each sector.
     for (let i = 0; i < planet.length; i++) {
       if (!planet[i]) continue;
-      const x = (i % empty.width) + 0.5, y = Math.floor(i / empty.width) + 0.5;
+      const x = (i % empty.width) + 0.5,
+        y = Math.floor(i / empty.width) + 0.5;
       got[sector(x, y)] = Math.max(got[sector(x, y)]!, Math.hypot(x - centre!.x, y - centre!.y));
     }
     const errors = want.map((w, k) => Math.abs(got[k]! - w));
     const sum = got.reduce((a, b) => a + b, 0);
     errors.sort((a, b) => a - b);
     mean[name] = sum / sectors;
-    console.log(`${name}: silhouette ${mean[name]!.toFixed(1)} px out on average, ${errors[errors.length >> 1]!.toFixed(2)} px from the rule's (median), ${errors[Math.floor(0.9 * errors.length)]!.toFixed(2)} px (90th percentile)`);
+    console.log(
+      `${name}: silhouette ${mean[name]!.toFixed(1)} px out on average, ${errors[errors.length >> 1]!.toFixed(2)} px from the rule's (median), ${errors[Math.floor(0.9 * errors.length)]!.toFixed(2)} px (90th percentile)`,
+    );
     expect(errors[errors.length >> 1], name).toBeLessThan(1);
     expect(errors[Math.floor(0.9 * errors.length)], name).toBeLessThan(2);
   }
   // Normalised, every basis's outline lies within SIZE_SPREAD of Perlin's; as it comes, Worley f2
   // (manhattan) swells the planet and f2 − f1 sinks it, as the README's table says.
-  for (const name of ['simplex', 'value', 'worley f2 manhattan', 'worley f2-f1']) expect(Math.abs(mean[name]! / mean.perlin! - 1), name).toBeLessThan(SIZE_SPREAD);
+  for (const name of ['simplex', 'value', 'worley f2 manhattan', 'worley f2-f1'])
+    expect(Math.abs(mean[name]! / mean.perlin! - 1), name).toBeLessThan(SIZE_SPREAD);
   expect(mean['worley f2 manhattan, as it comes']! / mean.perlin!).toBeGreaterThan(1.2);
   expect(mean['worley f2-f1, as it comes']! / mean.perlin!).toBeLessThan(0.98);
 });
@@ -230,7 +315,8 @@ function outline(mask: Uint8Array, width: number, centre: { x: number; y: number
   const out = new Array<number>(sectors).fill(0);
   for (let i = 0; i < mask.length; i++) {
     if (!mask[i]) continue;
-    const x = (i % width) + 0.5 - centre.x, y = Math.floor(i / width) + 0.5 - centre.y;
+    const x = (i % width) + 0.5 - centre.x,
+      y = Math.floor(i / width) + 0.5 - centre.y;
     const k = Math.floor(((Math.atan2(y, x) + Math.PI) / (2 * Math.PI)) * sectors) % sectors;
     out[k] = Math.max(out[k]!, Math.hypot(x, y));
   }
@@ -242,7 +328,9 @@ test.describe('at 1280×720', () => {
 
   // Normalising Amplitude keeps the default picture: Perlin fBm at the default 0.123 lies where
   // r = 1 + 0.24 × h put it. A link made before (no v, setting the planet) opens as it was made.
-  test('the default planet keeps its outline within a pixel, and a link made before keeps its own', async ({ page }) => {
+  test('the default planet keeps its outline within a pixel, and a link made before keeps its own', async ({
+    page,
+  }) => {
     const still = '?t=1&view.autoRotate=false&cloud.enabled=false&planet.palette=cosine';
     const planetOf = async (query: string) => {
       await page.goto(query);
@@ -252,14 +340,23 @@ test.describe('at 1280×720', () => {
       await page.evaluate(() => (window.noiseLab!.set('planet.enabled', false), window.noiseLab!.renderAt(1)));
       const mask = differenceMask(on, await shoot(page), 3);
       const [centre] = await toScreen(page, [[0, 0, 0]]);
-      return { on, mask, width: on.width, centre: centre!, params: await page.evaluate(() => ({ ...window.noiseLab!.params.planet })) };
+      return {
+        on,
+        mask,
+        width: on.width,
+        centre: centre!,
+        params: await page.evaluate(() => ({ ...window.noiseLab!.params.planet })),
+      };
     };
     const now = await planetOf(still);
     const before = await planetOf(`${still}&v=2&planet.heights=as%20it%20comes&planet.amplitude=0.24`);
     expect(now.params.heights).toBe('normalised');
-    const a = outline(now.mask, now.width, now.centre), b = outline(before.mask, before.width, before.centre);
+    const a = outline(now.mask, now.width, now.centre),
+      b = outline(before.mask, before.width, before.centre);
     const mean = a.reduce((s, r) => s + r, 0) / a.length;
-    console.log(`default planet: ${mean.toFixed(1)} px in radius; outline ${Math.max(...a.map((r, k) => Math.abs(r - b[k]!))).toFixed(2)} px from 0.24 × h at most`);
+    console.log(
+      `default planet: ${mean.toFixed(1)} px in radius; outline ${Math.max(...a.map((r, k) => Math.abs(r - b[k]!))).toFixed(2)} px from 0.24 × h at most`,
+    );
     expect(mean).toBeGreaterThan(200);
     for (let k = 0; k < a.length; k++) expect(Math.abs(a[k]! - b[k]!), `sector ${k}`).toBeLessThanOrEqual(1);
     // And the lit surface with it: the normals follow the same displacement.
@@ -270,7 +367,9 @@ test.describe('at 1280×720', () => {
     // A Worley link made before normalising: as it was drawn then, the planet swollen past 1.2 ×.
     const old = await planetOf(`${still}&planet.basis=worley&planet.worleyReturn=f2&planet.distance=manhattan`);
     expect([old.params.heights, old.params.amplitude]).toEqual(['as it comes', 0.24]);
-    const explicit = await planetOf(`${still}&v=2&planet.basis=worley&planet.worleyReturn=f2&planet.distance=manhattan&planet.heights=as%20it%20comes&planet.amplitude=0.24`);
+    const explicit = await planetOf(
+      `${still}&v=2&planet.basis=worley&planet.worleyReturn=f2&planet.distance=manhattan&planet.heights=as%20it%20comes&planet.amplitude=0.24`,
+    );
     expect(diffFraction(old.on, explicit.on, 0)).toBe(0);
     const swollen = outline(old.mask, old.width, old.centre);
     expect(swollen.reduce((s, r) => s + r, 0) / swollen.length / mean).toBeGreaterThan(1.2);

@@ -37,7 +37,9 @@ async function marchStats(page: Page, quality: string): Promise<MarchStats> {
   });
 }
 
-test('Reference marches every step of every ray, from the same half-step start, evaluating the noise at each', async ({ page }) => {
+test('Reference marches every step of every ray, from the same half-step start, evaluating the noise at each', async ({
+  page,
+}) => {
   const reference = await marchStats(page, 'reference');
   expect(reference.steps).toBe(128);
   expect(reference.rays).toBeGreaterThan(5000);
@@ -49,7 +51,9 @@ test('Reference marches every step of every ray, from the same half-step start, 
   expect(high.jittered / high.rays, 'jitter').toBeGreaterThan(0.5);
 });
 
-test('while time runs on Auto, the loop hands Auto each frame\'s interval and the GPU time of its level', async ({ page }) => {
+test("while time runs on Auto, the loop hands Auto each frame's interval and the GPU time of its level", async ({
+  page,
+}) => {
   await openApp(page, '?cloud.quality=auto&view.autoRotate=false');
   const samples = await page.evaluate(async () => {
     const { app } = window.noiseLab!;

@@ -11,16 +11,25 @@ test.use({ viewport: { width: 1280, height: 720 } });
 
 const IMPROVED = readFileSync(new URL('./fixtures/improved-noise.glsl', import.meta.url), 'utf8');
 /** The fixture with the 3t² − 2t³ fade, and with every gradient (±1, ±1, 0). */
-const SMOOTHSTEP = IMPROVED.replace('return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);', 'return t * t * (3.0 - 2.0 * t);');
-const FLAT = IMPROVED.replace(/float grad\(int hash, float x, float y, float z\) \{[\s\S]*?\n\}/, 'float grad(int hash, float x, float y, float z) {\n  return ((hash & 1) == 0 ? x : -x) + ((hash & 2) == 0 ? y : -y);\n}');
+const SMOOTHSTEP = IMPROVED.replace(
+  'return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);',
+  'return t * t * (3.0 - 2.0 * t);',
+);
+const FLAT = IMPROVED.replace(
+  /float grad\(int hash, float x, float y, float z\) \{[\s\S]*?\n\}/,
+  'float grad(int hash, float x, float y, float z) {\n  return ((hash & 1) == 0 ? x : -x) + ((hash & 2) == 0 ? y : -y);\n}',
+);
 const WHITE = TEMPLATES.find((t) => t.name === 'White noise')!.code;
 
 const report = (page: Page) => page.locator('#analysis .report');
-const verdicts = async (page: Page): Promise<Record<string, string>> => JSON.parse((await report(page).getAttribute('data-verdicts')) ?? '{}') as Record<string, string>;
+const verdicts = async (page: Page): Promise<Record<string, string>> =>
+  JSON.parse((await report(page).getAttribute('data-verdicts')) ?? '{}') as Record<string, string>;
 
 /** A row's picture as a PNG data URI. */
 const pictureOf = (page: Page, measure: string): Promise<string> =>
-  report(page).locator(`tr[data-measure="${measure}"] + tr canvas.picture`).evaluate((c) => (c as HTMLCanvasElement).toDataURL('image/png'));
+  report(page)
+    .locator(`tr[data-measure="${measure}"] + tr canvas.picture`)
+    .evaluate((c) => (c as HTMLCanvasElement).toDataURL('image/png'));
 
 /** Wait for the table to show the noise described by `noise` (the report's own words). */
 async function shows(page: Page, noise: RegExp): Promise<Record<string, string>> {
@@ -29,7 +38,9 @@ async function shows(page: Page, noise: RegExp): Promise<Record<string, string>>
   return verdicts(page);
 }
 
-test('the Report view measures the planet\'s noise, follows its basis, and copies the table as Markdown', async ({ page }) => {
+test("the Report view measures the planet's noise, follows its basis, and copies the table as Markdown", async ({
+  page,
+}) => {
   expect(SMOOTHSTEP).not.toBe(IMPROVED);
   const w = watch(page);
   const asked: string[] = [];
@@ -42,39 +53,65 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   await page.locator('#analysis .view-report').click();
   await expect.poll(reportChunk).toBe(true);
   const perlin = await shows(page, /perlin; fbm, 6 octaves/);
-  expect(perlin).toMatchObject({ Continuity: 'C2', Isotropy: 'isotropic', Band: 'band-limited', Lattice: 'zero at the lattice', Range: 'inside', Tiling: '—' });
+  expect(perlin).toMatchObject({
+    Continuity: 'C2',
+    Isotropy: 'isotropic',
+    Band: 'band-limited',
+    Lattice: 'zero at the lattice',
+    Range: 'inside',
+    Tiling: '—',
+  });
   await expect(page.locator('#analysis canvas.spectrum')).toBeHidden();
   await expect(report(page).locator('tbody tr[data-measure]')).toHaveCount(7);
   // Each row's step opens that step of the lecture.
-  await expect(report(page).locator('tr[data-measure="Continuity"] a')).toHaveAttribute('href', /\?step=Value%20noise%2C%20quintic$/);
+  await expect(report(page).locator('tr[data-measure="Continuity"] a')).toHaveAttribute(
+    'href',
+    /\?step=Value%20noise%2C%20quintic$/,
+  );
   // A picture under each row that has one (no Period: no Tiling's; Cost has none), each drawn.
-  const drawn = await report(page).locator('canvas.picture').evaluateAll((cs) => cs.map((c) => {
-    const d = (c as HTMLCanvasElement).getContext('2d')!.getImageData(0, 0, (c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height).data;
-    let lit = 0;
-    for (let i = 3; i < d.length; i += 4) lit += d[i]! > 0 ? 1 : 0;
-    return [c.closest('tr')!.previousElementSibling!.getAttribute('data-measure'), lit / (d.length / 4)] as const;
-  }));
+  const drawn = await report(page)
+    .locator('canvas.picture')
+    .evaluateAll((cs) =>
+      cs.map((c) => {
+        const d = (c as HTMLCanvasElement)
+          .getContext('2d')!
+          .getImageData(0, 0, (c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height).data;
+        let lit = 0;
+        for (let i = 3; i < d.length; i += 4) lit += d[i]! > 0 ? 1 : 0;
+        return [c.closest('tr')!.previousElementSibling!.getAttribute('data-measure'), lit / (d.length / 4)] as const;
+      }),
+    );
   expect(drawn.map(([m]) => m)).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice']);
   for (const [m, lit] of drawn) expect(lit, `${m}'s picture drawn`).toBeGreaterThan(0.02);
   const perlinContinuity = await pictureOf(page, 'Continuity');
 
-  await page.evaluate(() => (window.noiseLab!.set('planet.basis', 'value'), window.noiseLab!.set('planet.interpolation', 'linear')));
+  await page.evaluate(
+    () => (window.noiseLab!.set('planet.basis', 'value'), window.noiseLab!.set('planet.interpolation', 'linear')),
+  );
   const linear = await shows(page, /value \(linear\)/);
   expect(linear).toMatchObject({ Continuity: 'C0', Lattice: 'peaks at the lattice' });
   // The pictures are the noise's own, not Improved Noise's beside it: Continuity's changes with
   // the basis, and the Lattice's two histograms differ (bar by bar, right of their labels).
   expect(await pictureOf(page, 'Continuity')).not.toBe(perlinContinuity);
-  const halves = await report(page).locator('tr[data-measure="Lattice"] + tr canvas.picture').evaluate((c) => {
-    const canvas = c as HTMLCanvasElement;
-    const d = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
-    const lit = (x: number, y0: number, y1: number): number => {
-      let n = 0;
-      for (let y = y0; y < y1; y++) n += d[4 * (y * canvas.width + x) + 3]! > 0 ? 1 : 0;
-      return n;
-    };
-    const columns = Array.from({ length: Math.floor(canvas.width * 0.4) }, (_, i) => Math.floor(canvas.width * 0.58) + i);
-    return [columns.map((x) => lit(x, 0, canvas.height / 2)), columns.map((x) => lit(x, canvas.height / 2, canvas.height))];
-  });
+  const halves = await report(page)
+    .locator('tr[data-measure="Lattice"] + tr canvas.picture')
+    .evaluate((c) => {
+      const canvas = c as HTMLCanvasElement;
+      const d = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+      const lit = (x: number, y0: number, y1: number): number => {
+        let n = 0;
+        for (let y = y0; y < y1; y++) n += d[4 * (y * canvas.width + x) + 3]! > 0 ? 1 : 0;
+        return n;
+      };
+      const columns = Array.from(
+        { length: Math.floor(canvas.width * 0.4) },
+        (_, i) => Math.floor(canvas.width * 0.58) + i,
+      );
+      return [
+        columns.map((x) => lit(x, 0, canvas.height / 2)),
+        columns.map((x) => lit(x, canvas.height / 2, canvas.height)),
+      ];
+    });
   expect(halves[0]).not.toEqual(halves[1]);
   await page.evaluate(() => window.noiseLab!.set('planet.interpolation', 'cosine'));
   expect((await shows(page, /value \(cosine\)/)).Continuity).toBe('C1');
@@ -86,10 +123,16 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   expect(md).toMatch(/\| Continuity \| .* \| ✗ C1 \| C2 \|/);
   expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(9);
   // The pictures go with it, as data-URI PNGs in their rows' last column.
-  const art = md.split('\n').filter((l) => l.startsWith('| ')).slice(2).map((l) => /\| !\[(\w+)\]\(data:image\/png;base64,[A-Za-z0-9+/=]{400,}\) \|$/.exec(l)?.[1] ?? null);
+  const art = md
+    .split('\n')
+    .filter((l) => l.startsWith('| '))
+    .slice(2)
+    .map((l) => /\| !\[(\w+)\]\(data:image\/png;base64,[A-Za-z0-9+/=]{400,}\) \|$/.exec(l)?.[1] ?? null);
   expect(art).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', null, null]);
   // Each row carries its own picture, as the view draws it.
-  const uris = [...md.matchAll(/!\[(\w+)\]\((data:image\/png;base64,[A-Za-z0-9+/=]+)\)/g)].map((m) => [m[1]!, m[2]!] as const);
+  const uris = [...md.matchAll(/!\[(\w+)\]\((data:image\/png;base64,[A-Za-z0-9+/=]+)\)/g)].map(
+    (m) => [m[1]!, m[2]!] as const,
+  );
   expect(new Set(uris.map(([, u]) => u)).size).toBe(5);
   for (const [m, uri] of uris) expect(uri, m).toBe(await pictureOf(page, m));
 
@@ -117,7 +160,9 @@ test('the Report view measures the planet\'s noise, follows its basis, and copie
   expect(w.errors).toEqual([]);
 });
 
-test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradients (±1, ±1, 0) lean on the axes; the console API returns the JSON', async ({ page }) => {
+test("the table follows the user's code: the 3t² − 2t³ fade is C1 and gradients (±1, ±1, 0) lean on the axes; the console API returns the JSON", async ({
+  page,
+}) => {
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16&planet.basis=custom');
   const submit = (code: string) => page.evaluate((c) => window.noiseLab!.app.custom.submit('planet', c), code);
   expect(await submit(IMPROVED)).toBe(true);
@@ -128,7 +173,9 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   expect(await submit(SMOOTHSTEP)).toBe(true);
   await expect.poll(async () => (await verdicts(page)).Continuity, { timeout: 30_000 }).toBe('C1');
   expect(await submit(FLAT)).toBe(true);
-  await expect.poll(async () => (await verdicts(page)).Isotropy, { timeout: 30_000 }).toMatch(/^axis-aligned: z lacks power/);
+  await expect
+    .poll(async () => (await verdicts(page)).Isotropy, { timeout: 30_000 })
+    .toMatch(/^axis-aligned: z lacks power/);
   expect((await verdicts(page)).Continuity).toBe('C2');
 
   // The JSON: white noise fails the band and is not even continuous.
@@ -145,18 +192,35 @@ test('the table follows the user\'s code: the 3t² − 2t³ fade is C1 and gradi
   await expect(page.evaluate(() => window.noiseLab!.report('sky' as 'planet'))).rejects.toThrow(/'planet' or 'cloud'/);
 });
 
-test('each picture shows its measure, from the GPU\'s samples: linear value noise\'s f′ steps at the wall it marks, Improved Noise\'s has no step; the spectrum\'s power on the axes is the row\'s figure', async ({ page }) => {
+test("each picture shows its measure, from the GPU's samples: linear value noise's f′ steps at the wall it marks, Improved Noise's has no step; the spectrum's power on the axes is the row's figure", async ({
+  page,
+}) => {
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16&planet.octaves=1');
   // The plots come back from the page; what they show is counted here, apart from the drawing code.
   const pictured = async (basis: string, interpolation: string) => {
-    const r = await page.evaluate(async ([b, i]) => {
-      window.noiseLab!.set('planet.basis', b!);
-      window.noiseLab!.set('planet.interpolation', i!);
-      const report = await window.noiseLab!.report('planet');
-      return { continuity: report.continuity.plot, isotropy: report.isotropy.plot, figure: report.isotropy.axes, row: report.rows.find((x) => x.measure === 'Isotropy')!.figure };
-    }, [basis, interpolation]);
+    const r = await page.evaluate(
+      async ([b, i]) => {
+        window.noiseLab!.set('planet.basis', b!);
+        window.noiseLab!.set('planet.interpolation', i!);
+        const report = await window.noiseLab!.report('planet');
+        return {
+          continuity: report.continuity.plot,
+          isotropy: report.isotropy.plot,
+          figure: report.isotropy.axes,
+          row: report.rows.find((x) => x.measure === 'Isotropy')!.figure,
+        };
+      },
+      [basis, interpolation],
+    );
     const p = r.continuity;
-    return { largest: largestChange(p.x1, p.f1), step1: p.step1, step2: p.step2, axes: axesShare(r.isotropy), figure: r.figure, row: r.row };
+    return {
+      largest: largestChange(p.x1, p.f1),
+      step1: p.step1,
+      step2: p.step2,
+      axes: axesShare(r.isotropy),
+      figure: r.figure,
+      row: r.row,
+    };
   };
   const linear = await pictured('value', 'linear');
   expect(linear.step1).toBe(0);
@@ -182,10 +246,16 @@ test('a Period: the report finds the noise tiles, on the GPU to float32', async 
     const r = await window.noiseLab!.report('cloud');
     return { noise: r.noise, tiling: r.tiling, source: r.source };
   });
-  expect(cloud).toEqual({ noise: expect.not.stringMatching(/period/) as unknown as string, tiling: null, source: 'cloud' });
+  expect(cloud).toEqual({
+    noise: expect.not.stringMatching(/period/) as unknown as string,
+    tiling: null,
+    source: 'cloud',
+  });
 });
 
-test('in the scene as it opens, moving, a report takes under 0.5 s, the page runs meanwhile, and reports back to back let a frame through each', async ({ page }) => {
+test('in the scene as it opens, moving, a report takes under 0.5 s, the page runs meanwhile, and reports back to back let a frame through each', async ({
+  page,
+}) => {
   // Low: the level Auto settles on here, held, so that no change of level (a shader compiled on
   // the page, 150 ms) falls among the measures.
   await openApp(page, '?cloud.quality=low');
@@ -195,7 +265,13 @@ test('in the scene as it opens, moving, a report takes under 0.5 s, the page run
     const frame = (): number => Number(document.querySelector<HTMLCanvasElement>('#scene')!.dataset.frame);
     // The longest the page's event loop waits, from a timer ticking meanwhile; and, reports back
     // to back, the frames drawn and the longest wait between two.
-    let last = performance.now(), longest = 0, on = true, seen = frame(), seenAt = last, frameGap = 0, counting = false;
+    let last = performance.now(),
+      longest = 0,
+      on = true,
+      seen = frame(),
+      seenAt = last,
+      frameGap = 0,
+      counting = false;
     const tick = (): void => {
       const now = performance.now();
       longest = Math.max(longest, now - last);
@@ -208,7 +284,8 @@ test('in the scene as it opens, moving, a report takes under 0.5 s, the page run
       if (on) setTimeout(tick, 0);
     };
     setTimeout(tick, 0);
-    const apart: number[] = [], pieces: number[] = [];
+    const apart: number[] = [],
+      pieces: number[] = [];
     for (let i = 0; i < 5; i++) {
       await new Promise((done) => setTimeout(done, 400));
       const report = await window.noiseLab!.report('planet');
@@ -237,13 +314,20 @@ test('in the scene as it opens, moving, a report takes under 0.5 s, the page run
   expect(r.frameGap).toBeLessThan(500);
 });
 
-test('the cost: Improved Noise typed in as code about 1 × the built-in, Worley several times it, Gabor tens of times', async ({ page }) => {
+test('the cost: Improved Noise typed in as code about 1 × the built-in, Worley several times it, Gabor tens of times', async ({
+  page,
+}) => {
   await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16');
   const cost = (basis: string): Promise<{ ratio: number; ns: number; reference: number; row: string }> =>
     page.evaluate(async (b) => {
       window.noiseLab!.set('planet.basis', b);
       const r = await window.noiseLab!.report('planet');
-      return { ratio: r.cost.ratio, ns: r.cost.nsPerSample, reference: r.cost.reference, row: r.rows.find((x) => x.measure === 'Cost')!.verdict };
+      return {
+        ratio: r.cost.ratio,
+        ns: r.cost.nsPerSample,
+        reference: r.cost.reference,
+        row: r.rows.find((x) => x.measure === 'Cost')!.verdict,
+      };
     }, basis);
   // The built-in is Improved Noise: timed once, 1 × by definition.
   const perlin = await cost('perlin');

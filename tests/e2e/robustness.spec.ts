@@ -44,7 +44,12 @@ test('the pixel ratio is clamped to 2', async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 160, height: 100 }, deviceScaleFactor: 3 });
   const page = await context.newPage();
   await openApp(page, '?t=1&cloud.enabled=false');
-  expect(await page.evaluate(() => [window.noiseLab!.app.renderer.getPixelRatio(), document.querySelector<HTMLCanvasElement>('#scene')!.width])).toEqual([2, 320]);
+  expect(
+    await page.evaluate(() => [
+      window.noiseLab!.app.renderer.getPixelRatio(),
+      document.querySelector<HTMLCanvasElement>('#scene')!.width,
+    ]),
+  ).toEqual([2, 320]);
   await context.close();
 });
 
@@ -54,8 +59,14 @@ test('dispose() lets go of everything it listened to: the store, the window and 
     const live = new Map<string, Set<unknown>>();
     (window as unknown as { liveListeners: Map<string, Set<unknown>> }).liveListeners = live;
     const key = (t: EventTarget, type: string) => `${t === window ? 'window' : 'document'}:${type}`;
-    const add = EventTarget.prototype.addEventListener, remove = EventTarget.prototype.removeEventListener;
-    EventTarget.prototype.addEventListener = function (this: EventTarget, type: string, fn: unknown, ...rest: unknown[]) {
+    const add = EventTarget.prototype.addEventListener,
+      remove = EventTarget.prototype.removeEventListener;
+    EventTarget.prototype.addEventListener = function (
+      this: EventTarget,
+      type: string,
+      fn: unknown,
+      ...rest: unknown[]
+    ) {
       if (this === window || this === document) {
         const k = key(this, type);
         if (!live.has(k)) live.set(k, new Set());
@@ -63,7 +74,12 @@ test('dispose() lets go of everything it listened to: the store, the window and 
       }
       return (add as (...a: unknown[]) => void).call(this, type, fn, ...rest);
     } as typeof add;
-    EventTarget.prototype.removeEventListener = function (this: EventTarget, type: string, fn: unknown, ...rest: unknown[]) {
+    EventTarget.prototype.removeEventListener = function (
+      this: EventTarget,
+      type: string,
+      fn: unknown,
+      ...rest: unknown[]
+    ) {
       if (this === window || this === document) live.get(key(this, type))?.delete(fn);
       return (remove as (...a: unknown[]) => void).call(this, type, fn, ...rest);
     } as typeof remove;
@@ -72,7 +88,13 @@ test('dispose() lets go of everything it listened to: the store, the window and 
   const result = await page.evaluate(async () => {
     const { app } = window.noiseLab!;
     const live = (window as unknown as { liveListeners: Map<string, Set<unknown>> }).liveListeners;
-    const snapshot = () => JSON.stringify([...live].map(([k, fns]) => [k, fns.size]).filter(([, n]) => n !== 0).sort());
+    const snapshot = () =>
+      JSON.stringify(
+        [...live]
+          .map(([k, fns]) => [k, fns.size])
+          .filter(([, n]) => n !== 0)
+          .sort(),
+      );
     const before = { store: app.store.listenerCount, events: snapshot() };
     // A second app on its own canvas, sharing the page's store, drawn once and then disposed.
     const canvas = document.createElement('canvas');

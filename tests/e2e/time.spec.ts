@@ -38,17 +38,27 @@ test('the picture moves when time is not frozen', async ({ page }) => {
   expect(diffFraction(c, await shoot(page), 0)).toBe(0);
 });
 
-test('renderSequence draws n frames as the loop would, orbiting between them, and leaves the last one frozen', async ({ page }) => {
+test('renderSequence draws n frames as the loop would, orbiting between them, and leaves the last one frozen', async ({
+  page,
+}) => {
   // Time running in the loop first: it was converging its own picture, and must not draw over the sequence's.
   await openApp(page, '?cloud.quality=low');
   await runLive(page);
   const result = await page.evaluate(async () => {
     const { app } = window.noiseLab!;
     const angle = () => Math.atan2(app.camera.position.x, app.camera.position.z);
-    const a0 = angle(), y0 = app.camera.position.y;
+    const a0 = angle(),
+      y0 = app.camera.position.y;
     const before = app.frame;
     const ms = await window.noiseLab!.renderSequence(1, 0.25, 4, { orbit: 5 });
-    return { ms, frozen: app.frozenTime, turned: ((angle() - a0) * 180) / Math.PI, dy: app.camera.position.y - y0, drawn: app.frame - before, frame: app.frame };
+    return {
+      ms,
+      frozen: app.frozenTime,
+      turned: ((angle() - a0) * 180) / Math.PI,
+      dy: app.camera.position.y - y0,
+      drawn: app.frame - before,
+      frame: app.frame,
+    };
   });
   // Its four frames, and none of the loop's after them.
   expect(result.drawn).toBe(4);
@@ -68,7 +78,13 @@ test('renderSequence draws n frames as the loop would, orbiting between them, an
 test('renderSequence refuses bad arguments with a clear error', async ({ page }) => {
   await openApp(page, '?t=0&cloud.quality=low');
   const errors = await page.evaluate(async () => {
-    const calls: [number, number, number, unknown][] = [[0, 0.1, 0, {}], [0, 0.1, 2.5, {}], [NaN, 0.1, 2, {}], [0, Infinity, 2, {}], [0, 0.1, 2, { orbit: 'left' }]];
+    const calls: [number, number, number, unknown][] = [
+      [0, 0.1, 0, {}],
+      [0, 0.1, 2.5, {}],
+      [NaN, 0.1, 2, {}],
+      [0, Infinity, 2, {}],
+      [0, 0.1, 2, { orbit: 'left' }],
+    ];
     const out: string[] = [];
     for (const [t0, dt, n, o] of calls) {
       try {
@@ -88,7 +104,9 @@ test('renderSequence refuses bad arguments with a clear error', async ({ page })
 });
 
 test.describe('time that loops', () => {
-  test('with a loop, the frame at t and at t + loop are the same, the spinning planet too; half a loop on differs', async ({ page }) => {
+  test('with a loop, the frame at t and at t + loop are the same, the spinning planet too; half a loop on differs', async ({
+    page,
+  }) => {
     await openApp(page, '?t=1.3&animation.loop=4&cloud.quality=low');
     const a = await shoot(page);
     await page.evaluate(() => window.noiseLab!.renderAt(5.3));
@@ -104,7 +122,9 @@ test.describe('time that loops', () => {
     expect(diffFraction(b, await shoot(page))).toBeGreaterThan(0.01);
   });
 
-  test('no frame jumps: across the loop’s end the cloud changes no more than between any two frames', async ({ page }) => {
+  test('no frame jumps: across the loop’s end the cloud changes no more than between any two frames', async ({
+    page,
+  }) => {
     await openApp(page, '?t=0&animation.loop=3&planet.enabled=false&cloud.quality=low');
     const frames: Awaited<ReturnType<typeof shoot>>[] = [];
     for (const t of [2.2, 2.4, 2.6, 2.8, 3.0, 3.2, 3.4]) {

@@ -10,9 +10,12 @@ export function largestChange(x: readonly number[], f: readonly number[]): numbe
 
 /** The Isotropy picture's share of power on the axes' sectors (22.5° about 0° and 90°), in the ring 3 ≤ r ≤ n/2. */
 export function axesShare({ n, power }: { n: number; power: readonly number[] }): number {
-  let axes = 0, total = 0;
+  let axes = 0,
+    total = 0;
   power.forEach((p, i) => {
-    const kx = (i % n) - n / 2 + 1, ky = Math.floor(i / n) - n / 2 + 1, r = Math.hypot(kx, ky);
+    const kx = (i % n) - n / 2 + 1,
+      ky = Math.floor(i / n) - n / 2 + 1,
+      r = Math.hypot(kx, ky);
     if (r < 3 || r > n / 2) return;
     total += p;
     const a = ((Math.atan2(ky, kx) * 180) / Math.PI + 360) % 180;

@@ -39,7 +39,11 @@ function dense(values: Params['planet'], n: number): Float64Array {
 
 /** The displacement r − 1 the planet gives a height h, as planet.vert computes it. */
 function displacement(values: Params['planet'], rule: HeightRule = 'normalised'): (h: number) => number {
-  const { centre, scale } = heightFrame(twinHeights(fbmOf(values)), heightKind(values as { basis?: string; fractal?: string }), rule);
+  const { centre, scale } = heightFrame(
+    twinHeights(fbmOf(values)),
+    heightKind(values as { basis?: string; fractal?: string }),
+    rule,
+  );
   return (h) => (values.amplitude as number) * (h - centre) * scale;
 }
 
@@ -52,7 +56,8 @@ describe('Amplitude is the largest displacement, whatever the noise', () => {
       const amplitude = values.amplitude as number;
       const h = dense(values, points(controls));
       const d = displacement(values);
-      const lowest = d(h[0]!), highest = d(h[h.length - 1]!);
+      const lowest = d(h[0]!),
+        highest = d(h[h.length - 1]!);
       expect(Math.max(highest, -lowest) / amplitude, 'the largest displacement over Amplitude').toBeGreaterThan(0.9);
       expect(Math.max(highest, -lowest) / amplitude).toBeLessThan(1.1);
       const kind = heightKind(values as { basis?: string; fractal?: string });
@@ -84,7 +89,7 @@ describe('Amplitude is the largest displacement, whatever the noise', () => {
     expect(worst * 220).toBeLessThan(1);
   });
 
-  it('as it comes, a vertex moves by Amplitude × h: each basis\'s own range shows', () => {
+  it("as it comes, a vertex moves by Amplitude × h: each basis's own range shows", () => {
     for (const [, controls] of CASES) {
       const values = planet({ ...controls, amplitude: 0.24 });
       const d = displacement(values, 'as it comes');
@@ -95,16 +100,21 @@ describe('Amplitude is the largest displacement, whatever the noise', () => {
 
   it('a flat noise makes the unit sphere, not a division by zero, whatever its kind', () => {
     const flat = (c: number) => ({ levels: new Array(17).fill(c), lowest: c, highest: c });
-    for (const kind of ['signed', 'one-signed', 'centred'] as const) expect(heightFrame(flat(0), kind)).toEqual({ centre: 0, scale: 0 });
+    for (const kind of ['signed', 'one-signed', 'centred'] as const)
+      expect(heightFrame(flat(0), kind)).toEqual({ centre: 0, scale: 0 });
     // Centred, a constant is centred on itself: no vertex moves.
     expect(heightFrame(flat(0.7), 'centred')).toEqual({ centre: 0.7, scale: 0 });
   });
 
   it('sorts each noise by how its heights sit: zero-mean bases and your own GLSL signed, ridged and turbulence one-signed, Worley centred', () => {
-    const kinds = ['perlin', 'value', 'simplex', 'gabor', 'worley', 'custom'].map((basis) => heightKind({ basis, fractal: 'fbm' }));
+    const kinds = ['perlin', 'value', 'simplex', 'gabor', 'worley', 'custom'].map((basis) =>
+      heightKind({ basis, fractal: 'fbm' }),
+    );
     // Your own GLSL keeps its zero on the sphere: written out as a built-in, it draws that planet.
     expect(kinds).toEqual(['signed', 'signed', 'signed', 'signed', 'centred', 'signed']);
-    for (const basis of ['perlin', 'worley', 'custom']) for (const fractal of ['ridged', 'turbulence']) expect(heightKind({ basis, fractal }), `${basis} ${fractal}`).toBe('one-signed');
+    for (const basis of ['perlin', 'worley', 'custom'])
+      for (const fractal of ['ridged', 'turbulence'])
+        expect(heightKind({ basis, fractal }), `${basis} ${fractal}`).toBe('one-signed');
     // Distances all above zero: half their surface above the sphere, the farther side at Amplitude.
     const levels = Array.from({ length: 17 }, (_, i) => 0.2 + 0.6 * (i / 16) ** 2);
     const { centre, scale } = heightFrame({ levels, lowest: 0.2, highest: 0.8 }, 'centred');
@@ -114,10 +124,17 @@ describe('Amplitude is the largest displacement, whatever the noise', () => {
 
   it('each preset draws its planet as it did before Amplitude was normalised: Amplitude × scale is its Amplitude of then, within 0.5%', () => {
     for (const preset of PRESETS) {
-      const controls = Object.fromEntries(Object.entries(preset.values).filter(([k]) => k.startsWith('planet.')).map(([k, v]) => [k.slice(7), v as string | number]));
+      const controls = Object.fromEntries(
+        Object.entries(preset.values)
+          .filter(([k]) => k.startsWith('planet.'))
+          .map(([k, v]) => [k.slice(7), v as string | number]),
+      );
       const values = planet(controls);
       const then = preset.amplitudeAsItCame ?? AMPLITUDE_AS_IT_CAME;
-      const { centre, scale } = heightFrame(twinHeights(fbmOf(values)), heightKind(values as { basis?: string; fractal?: string }));
+      const { centre, scale } = heightFrame(
+        twinHeights(fbmOf(values)),
+        heightKind(values as { basis?: string; fractal?: string }),
+      );
       // The presets' noises keep zero on the sphere (Perlin fBm, ridged, turbulence): the rule is a scale.
       expect(centre, preset.name).toBe(0);
       const drawn = (values.amplitude as number) * scale;
@@ -127,7 +144,7 @@ describe('Amplitude is the largest displacement, whatever the noise', () => {
   });
 });
 
-describe('the README\'s table of heights', () => {
+describe("the README's table of heights", () => {
   const readme = readFileSync('README.md', 'utf8');
   const table = readme.slice(readme.indexOf('<!-- amplitude-ranges -->'), readme.indexOf('<!-- /amplitude-ranges -->'));
   for (const [name, controls] of CASES) {
@@ -135,27 +152,44 @@ describe('the README\'s table of heights', () => {
       const values = planet(controls);
       const h = dense(values, points(controls));
       const d = displacement(values);
-      const lo = h[0]!, hi = h[h.length - 1]!;
+      const lo = h[0]!,
+        hi = h[h.length - 1]!;
       const kind = heightKind(values as { basis?: string; fractal?: string });
       const row = [name, kind, lo, hi, 1 + 0.24 * lo, 1 + 0.24 * hi, 1 + d(lo), 1 + d(hi)];
-      if (process.env.AMPLITUDE_TABLE) console.log(`| ${row.map((v) => (typeof v === 'number' ? v.toFixed(2).replace('-', '−') : v)).join(' | ')} |`);
+      if (process.env.AMPLITUDE_TABLE)
+        console.log(`| ${row.map((v) => (typeof v === 'number' ? v.toFixed(2).replace('-', '−') : v)).join(' | ')} |`);
       const line = table.split('\n').find((l) => l.startsWith(`| ${name} |`));
       expect(line, `a row for ${name}`).toBeDefined();
-      const cells = line!.split('|').slice(1, -1).map((c) => c.trim());
+      const cells = line!
+        .split('|')
+        .slice(1, -1)
+        .map((c) => c.trim());
       expect(cells[1]).toBe(kind);
-      cells.slice(2).forEach((c, i) => expect(Math.abs(Number(c.replace('−', '-')) - (row[i + 2] as number)), `${name}, column ${i + 3}`).toBeLessThanOrEqual(0.006));
+      cells
+        .slice(2)
+        .forEach((c, i) =>
+          expect(
+            Math.abs(Number(c.replace('−', '-')) - (row[i + 2] as number)),
+            `${name}, column ${i + 3}`,
+          ).toBeLessThanOrEqual(0.006),
+        );
     });
   }
 });
 
 describe('the reach of a noise with no twin (your own GLSL, sampled on the GPU)', () => {
   // The GPU's values stand in as a function of points, with no gradient: the compass search.
-  for (const [name, controls] of [['Simplex', { basis: 'simplex' }], ['Worley f2', { basis: 'worley', worleyReturn: 'f2' }]] as const) {
+  for (const [name, controls] of [
+    ['Simplex', { basis: 'simplex' }],
+    ['Worley f2', { basis: 'worley', worleyReturn: 'f2' }],
+  ] as const) {
     it(`${name} through a function of points: its climbed extremes lie within 5% of a far denser measure's`, () => {
       const values = planet(controls);
       const s = { ...fbmOf(values), perm: permutationTable(values.seed as number) };
       let calls = 0;
-      const at = (p: Float64Array) => (calls++, Float64Array.from({ length: p.length / 3 }, (_, k) => fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, s)));
+      const at = (p: Float64Array) => (
+        calls++, Float64Array.from({ length: p.length / 3 }, (_, k) => fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, s))
+      );
       const measured = surfaceHeights(at, 512, { search: compass(at) });
       const h = dense(values, 20000);
       const spread = h[h.length - 1]! - h[0]!;

@@ -14,26 +14,63 @@ const withValues = (values: Record<string, string | number | boolean>): Params =
 };
 
 describe('which controls apply', () => {
-  it('at the defaults: the scene\'s controls, none of another basis\'s, none of the noise view\'s slice', () => {
+  it("at the defaults: the scene's controls, none of another basis's, none of the noise view's slice", () => {
     const paths = shown(defaults());
-    for (const hidden of ['planet.interpolation', 'planet.worleyReturn', 'planet.jitter', 'planet.gaborFrequency', 'planet.orientation', 'cloud.distance', 'cloud.impulses', 'explorer.x', 'explorer.texels', 'export.tile']) expect(paths, hidden).not.toContain(hidden);
-    for (const visible of ['planet.octaves', 'planet.period', 'planet.seaLevel', 'cloud.noiseSource', 'cloud.temporal', 'light.azimuth', 'animation.speed', 'view.wireframe', 'export.size']) expect(paths, visible).toContain(visible);
+    for (const hidden of [
+      'planet.interpolation',
+      'planet.worleyReturn',
+      'planet.jitter',
+      'planet.gaborFrequency',
+      'planet.orientation',
+      'cloud.distance',
+      'cloud.impulses',
+      'explorer.x',
+      'explorer.texels',
+      'export.tile',
+    ])
+      expect(paths, hidden).not.toContain(hidden);
+    for (const visible of [
+      'planet.octaves',
+      'planet.period',
+      'planet.seaLevel',
+      'cloud.noiseSource',
+      'cloud.temporal',
+      'light.azimuth',
+      'animation.speed',
+      'view.wireframe',
+      'export.size',
+    ])
+      expect(paths, visible).toContain(visible);
   });
 
   it('a basis brings its own options, and only they come and go with it', () => {
     const base = new Set(shown(defaults()));
-    const diff = (values: Record<string, string>): string[] => shown(withValues(values)).filter((p) => !base.has(p)).concat([...base].filter((p) => !shown(withValues(values)).includes(p)).map((p) => `-${p}`));
+    const diff = (values: Record<string, string>): string[] =>
+      shown(withValues(values))
+        .filter((p) => !base.has(p))
+        .concat([...base].filter((p) => !shown(withValues(values)).includes(p)).map((p) => `-${p}`));
     expect(diff({ 'planet.basis': 'value' })).toEqual(['planet.interpolation']);
     expect(diff({ 'planet.basis': 'worley' })).toEqual(['planet.worleyReturn', 'planet.distance', 'planet.jitter']);
-    expect(diff({ 'planet.basis': 'gabor' })).toEqual(['planet.gaborDirections', 'planet.gaborFrequency', 'planet.bandwidth', 'planet.impulses']);
+    expect(diff({ 'planet.basis': 'gabor' })).toEqual([
+      'planet.gaborDirections',
+      'planet.gaborFrequency',
+      'planet.bandwidth',
+      'planet.impulses',
+    ]);
     expect(diff({ 'planet.basis': 'gabor', 'planet.gaborDirections': 'anisotropic' })).toContain('planet.orientation');
     // Simplex cannot tile; the cloud cannot bake it (nor Gabor, which it always bakes).
     expect(diff({ 'planet.basis': 'simplex' })).toEqual(['-planet.period']);
     expect(diff({ 'cloud.basis': 'simplex' })).toEqual(['-cloud.noiseSource', '-cloud.period']);
-    expect(diff({ 'cloud.basis': 'gabor' })).toEqual(['cloud.gaborDirections', 'cloud.gaborFrequency', 'cloud.bandwidth', 'cloud.impulses', '-cloud.noiseSource']);
+    expect(diff({ 'cloud.basis': 'gabor' })).toEqual([
+      'cloud.gaborDirections',
+      'cloud.gaborFrequency',
+      'cloud.bandwidth',
+      'cloud.impulses',
+      '-cloud.noiseSource',
+    ]);
   });
 
-  it('Compare with shows only for the difference layer of its own object\'s noise view, and brings the options of what it compares with', () => {
+  it("Compare with shows only for the difference layer of its own object's noise view, and brings the options of what it compares with", () => {
     const difference = { 'view.mode': 'noise', 'explorer.layer': 'difference' };
     expect(shown(withValues(difference))).toContain('planet.compare');
     expect(shown(withValues(difference))).not.toContain('cloud.compare');
@@ -46,26 +83,36 @@ describe('which controls apply', () => {
     // Compared with value noise its Interpolation applies, with Worley its cells' controls; not otherwise.
     const custom = { ...difference, 'planet.basis': 'custom' };
     expect(shown(withValues({ ...custom, 'planet.compare': 'value' }))).toContain('planet.interpolation');
-    expect(shown(withValues({ ...custom, 'planet.compare': 'worley' }))).toEqual(expect.arrayContaining(['planet.worleyReturn', 'planet.distance', 'planet.jitter']));
+    expect(shown(withValues({ ...custom, 'planet.compare': 'worley' }))).toEqual(
+      expect.arrayContaining(['planet.worleyReturn', 'planet.distance', 'planet.jitter']),
+    );
     expect(shown(withValues({ ...custom, 'planet.compare': 'perlin' }))).not.toContain('planet.interpolation');
     expect(shown(withValues({ ...custom, 'planet.compare': 'perlin' }))).not.toContain('planet.worleyReturn');
-    expect(shown(withValues({ ...custom, 'planet.compare': 'value', 'explorer.layer': 'noise' }))).not.toContain('planet.interpolation');
+    expect(shown(withValues({ ...custom, 'planet.compare': 'value', 'explorer.layer': 'noise' }))).not.toContain(
+      'planet.interpolation',
+    );
   });
 
-  it('the custom basis\'s noise is baked only where its Period says it repeats: Noise source shows with a Period, not without', () => {
+  it("the custom basis's noise is baked only where its Period says it repeats: Noise source shows with a Period, not without", () => {
     expect(shown(withValues({ 'cloud.basis': 'custom', 'cloud.period': 0 }))).not.toContain('cloud.noiseSource');
     expect(shown(withValues({ 'cloud.basis': 'custom', 'cloud.period': 4 }))).toContain('cloud.noiseSource');
     // A built-in lattice basis is baked with or without one.
     expect(shown(withValues({ 'cloud.basis': 'perlin', 'cloud.period': 0 }))).toContain('cloud.noiseSource');
-    expect(shown(withValues({ 'cloud.basis': 'custom', 'cloud.period': 4 }), { ...can, floatTargets: false })).not.toContain('cloud.noiseSource');
+    expect(
+      shown(withValues({ 'cloud.basis': 'custom', 'cloud.period': 4 }), { ...can, floatTargets: false }),
+    ).not.toContain('cloud.noiseSource');
   });
 
-  it('the layer\'s radii and climate bands come with the layer: a box has none', () => {
+  it("the layer's radii and climate bands come with the layer: a box has none", () => {
     expect(shown(defaults())).not.toContain('cloud.layerBase');
     expect(shown(defaults())).not.toContain('cloud.layerTop');
     expect(shown(defaults())).not.toContain('cloud.bands');
     const layer = shown(withValues({ 'cloud.shape': 'layer' }));
-    expect(layer.filter((p) => !shown(defaults()).includes(p))).toEqual(['cloud.layerBase', 'cloud.layerTop', 'cloud.bands']);
+    expect(layer.filter((p) => !shown(defaults()).includes(p))).toEqual([
+      'cloud.layerBase',
+      'cloud.layerTop',
+      'cloud.bands',
+    ]);
     expect(shown(withValues({ 'cloud.shape': 'layer', 'cloud.enabled': false }))).not.toContain('cloud.layerBase');
   });
 
@@ -80,7 +127,9 @@ describe('which controls apply', () => {
   it('the reuse cycle comes with temporal reuse, and rests while the link holds time as the reuse does', () => {
     expect(shown(defaults())).toContain('cloud.cycle');
     expect(shown(withValues({ 'cloud.temporal': false }))).not.toContain('cloud.cycle');
-    expect(shown(defaults(), { floatTargets: false, storeSlice: false, frozenTime: false })).not.toContain('cloud.cycle');
+    expect(shown(defaults(), { floatTargets: false, storeSlice: false, frozenTime: false })).not.toContain(
+      'cloud.cycle',
+    );
     expect(inertReason('cloud.cycle', { floatTargets: true, storeSlice: true, frozenTime: true })).toMatch(/\?t=/);
   });
 
@@ -98,7 +147,9 @@ describe('which controls apply', () => {
     expect(planet).toContain('explorer.storage');
     expect(planet).not.toContain('explorer.texels');
     expect(planet).not.toContain('planet.amplitude');
-    expect(shown(withValues({ 'view.mode': 'noise', 'explorer.colormap': 'palette' }))).not.toContain('planet.amplitude');
+    expect(shown(withValues({ 'view.mode': 'noise', 'explorer.colormap': 'palette' }))).not.toContain(
+      'planet.amplitude',
+    );
   });
 
   it('the machine decides the bake, the history and the stored slice', () => {
@@ -112,7 +163,7 @@ describe('which controls apply', () => {
     expect(shown(withValues({ 'view.mode': 'noise', 'explorer.storage': 'baked' }))).not.toContain('explorer.storage');
   });
 
-  it('an object turned off keeps its switch; the noise view keeps its source\'s noise and the palette it asks for', () => {
+  it("an object turned off keeps its switch; the noise view keeps its source's noise and the palette it asks for", () => {
     const off = shown(withValues({ 'cloud.enabled': false }));
     expect(off.filter((p) => p.startsWith('cloud.'))).toEqual(['cloud.enabled']);
     const slice = shown(withValues({ 'view.mode': 'noise', 'explorer.source': 'cloud' }));
@@ -134,13 +185,14 @@ describe('which controls apply', () => {
     expect(shown(withValues({ 'cloud.erosion': 0 }))).not.toContain('cloud.erosionFrequency');
   });
 
-  it('says why time\'s controls do nothing while the link holds time, and only then', () => {
+  it("says why time's controls do nothing while the link holds time, and only then", () => {
     const frozen = { ...can, frozenTime: true };
     expect(inertReason('animation.speed', frozen)).toMatch(/\?t=/);
     expect(inertReason('cloud.temporal', frozen)).toMatch(/\?t=/);
     expect(inertReason('view.autoRotate', frozen)).toMatch(/\?t=/);
     expect(inertReason('animation.speed', can)).toBe('');
     expect(inertReason('animation.paused', frozen)).toMatch(/\?t=/);
-    for (const live of ['planet.octaves', 'light.azimuth', 'animation.loop', 'view.mode']) expect(inertReason(live, frozen), live).toBe('');
+    for (const live of ['planet.octaves', 'light.azimuth', 'animation.loop', 'view.mode'])
+      expect(inertReason(live, frozen), live).toBe('');
   });
 });

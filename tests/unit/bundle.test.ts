@@ -44,7 +44,8 @@ function firstLoad(chunks: Rollup.OutputChunk[]): Rollup.OutputChunk[] {
   return [...seen];
 }
 
-const holds = (chunks: Rollup.OutputChunk[], pattern: RegExp): boolean => chunks.some((c) => c.moduleIds.some((id) => pattern.test(id)));
+const holds = (chunks: Rollup.OutputChunk[], pattern: RegExp): boolean =>
+  chunks.some((c) => c.moduleIds.some((id) => pattern.test(id)));
 
 describe('the first load', () => {
   it('is one entry chunk within its budget, gzipped; the editor, its templates, the export and the report card are later chunks', async () => {
@@ -53,10 +54,20 @@ describe('the first load', () => {
     const entry = chunks.filter((c) => c.isEntry);
     expect(entry).toHaveLength(1);
     const bytes = first.reduce((n, c) => n + gzipSync(c.code, { level: 9 }).length, 0);
-    if (process.env.BUNDLE_SIZE) console.log(`the first load: ${bytes} bytes gzipped, ${MAIN_BUDGET - bytes} under the budget`);
+    if (process.env.BUNDLE_SIZE)
+      console.log(`the first load: ${bytes} bytes gzipped, ${MAIN_BUDGET - bytes} under the budget`);
     expect(bytes, `the first load is ${(bytes / 1024).toFixed(1)} KiB gzipped`).toBeLessThanOrEqual(MAIN_BUDGET);
     // What only an open editor, an export, the analysis or its report needs is not in it, but is built.
-    for (const later of [/@codemirror\/view/, /\/src\/custom\/editor\.ts$/, /\/src\/custom\/templates\.ts$/, /\/src\/exports\/image\.ts$/, /\/src\/analysis\/panel\.ts$/, /\/src\/analysis\/report\.ts$/, /\/src\/analysis\/report-view\.ts$/, /\/src\/analysis\/measures\.ts$/]) {
+    for (const later of [
+      /@codemirror\/view/,
+      /\/src\/custom\/editor\.ts$/,
+      /\/src\/custom\/templates\.ts$/,
+      /\/src\/exports\/image\.ts$/,
+      /\/src\/analysis\/panel\.ts$/,
+      /\/src\/analysis\/report\.ts$/,
+      /\/src\/analysis\/report-view\.ts$/,
+      /\/src\/analysis\/measures\.ts$/,
+    ]) {
       expect(holds(first, later), `${later} is in the first load`).toBe(false);
       expect(holds(chunks, later), `${later} is built`).toBe(true);
     }
@@ -64,13 +75,16 @@ describe('the first load', () => {
     expect(holds(first, /\/src\/custom\/index\.ts$/)).toBe(true);
   }, 60_000);
 
-  it('leaves lil-gui\'s inline stylesheet out (the CSP loads its file instead), and the build warns of nothing', async () => {
+  it("leaves lil-gui's inline stylesheet out (the CSP loads its file instead), and the build warns of nothing", async () => {
     const chunks = await bundle();
     // The stylesheet's first rule, as lil-gui's own module has it.
     const esm = readFileSync('node_modules/lil-gui/dist/lil-gui.esm.js', 'utf8');
     const rule = /\bvar stylesheet = `([^`]{40})/.exec(esm)?.[1];
     expect(rule, 'lil-gui still inlines a stylesheet').toBeDefined();
-    expect(chunks.some((c) => c.code.includes(rule!)), 'lil-gui\'s stylesheet is in the bundle').toBe(false);
+    expect(
+      chunks.some((c) => c.code.includes(rule!)),
+      "lil-gui's stylesheet is in the bundle",
+    ).toBe(false);
     // vite.config.ts's plugins warn where they no longer find what they strip.
     expect(warnings).toEqual([]);
   }, 60_000);

@@ -1,7 +1,19 @@
 import { describe, expect, test } from 'vitest';
-import { blockEnergyShare, clippedShare, gridFigure, edgeWidth, lightRatios, meanAbsDifference, opacityMask, rightOverLeft, rimOverCore, silhouetteChange } from '../../scripts/cloud-metrics.mjs';
+import {
+  blockEnergyShare,
+  clippedShare,
+  gridFigure,
+  edgeWidth,
+  lightRatios,
+  meanAbsDifference,
+  opacityMask,
+  rightOverLeft,
+  rimOverCore,
+  silhouetteChange,
+} from '../../scripts/cloud-metrics.mjs';
 
-const W = 64, H = 48;
+const W = 64,
+  H = 48;
 /** A grey picture from a function of the pixel: (x, y) → [luma 0–255, alpha 0–1]. */
 function picture(f: (x: number, y: number) => [number, number]): { width: number; height: number; data: Uint8Array } {
   const data = new Uint8Array(W * H * 4);
@@ -14,18 +26,24 @@ function picture(f: (x: number, y: number) => [number, number]): { width: number
   return { width: W, height: H, data };
 }
 const black = picture(() => [0, 1]);
-const disc = (r: number, cx = 32) => (x: number, y: number) => Math.hypot(x - cx, y - 24) - r;
+const disc =
+  (r: number, cx = 32) =>
+  (x: number, y: number) =>
+    Math.hypot(x - cx, y - 24) - r;
 
 describe('cloud metrics', () => {
   test('silhouette change is 1 − IoU: 0 for the same mask, 1 for disjoint ones, 1/2 for a mask against its half', () => {
-    const a = Uint8Array.from([1, 1, 0, 0]), b = Uint8Array.from([0, 0, 1, 1]), half = Uint8Array.from([1, 0, 0, 0]);
+    const a = Uint8Array.from([1, 1, 0, 0]),
+      b = Uint8Array.from([0, 0, 1, 1]),
+      half = Uint8Array.from([1, 0, 0, 0]);
     expect(silhouetteChange(a, a)).toBe(0);
     expect(silhouetteChange(a, b)).toBe(1);
     expect(silhouetteChange(a, half)).toBe(0.5);
   });
 
   test('the opacity mask counts a pixel past the level only', () => {
-    const faint = picture(() => [25, 1]), seen = picture(() => [26, 1]);
+    const faint = picture(() => [25, 1]),
+      seen = picture(() => [26, 1]);
     expect(opacityMask(faint, black, 25).every((m) => m === 0)).toBe(true);
     expect(opacityMask(seen, black, 25).every((m) => m === 1)).toBe(true);
   });
@@ -71,14 +89,20 @@ describe('cloud metrics', () => {
     const p = picture((x) => [x < 16 ? 255 : 200, 1]);
     const all = new Uint8Array(W * H).fill(1);
     expect(clippedShare(p, all)).toBeCloseTo(0.25, 5);
-    expect(clippedShare(picture(() => [253, 1]), all)).toBe(0);
+    expect(
+      clippedShare(
+        picture(() => [253, 1]),
+        all,
+      ),
+    ).toBe(0);
     // Only inside the mask: its left half, of which half is clipped.
     const left = new Uint8Array(W * H).map((_, i) => (i % W < 32 ? 1 : 0));
     expect(clippedShare(p, left)).toBeCloseTo(0.5, 5);
   });
 
-  test('mean absolute difference averages the channels\' differences over the mask alone', () => {
-    const a = picture((x) => [x < 32 ? 100 : 0, 1]), b = picture(() => [90, 1]);
+  test("mean absolute difference averages the channels' differences over the mask alone", () => {
+    const a = picture((x) => [x < 32 ? 100 : 0, 1]),
+      b = picture(() => [90, 1]);
     const left = new Uint8Array(W * H).map((_, i) => (i % W < 32 ? 1 : 0));
     expect(meanAbsDifference(a, b, left)).toBeCloseTo(10, 5);
     expect(meanAbsDifference(a, a, left)).toBe(0);
@@ -89,16 +113,17 @@ describe('the mosaic figure', () => {
   const size = 96;
   const pic = (f: (x: number, y: number) => number) => {
     const data = new Uint8Array(size * size * 4);
-    for (let y = 0; y < size; y++) for (let x = 0; x < size; x++) data.set([f(x, y), f(x, y), f(x, y), 255], (y * size + x) * 4);
+    for (let y = 0; y < size; y++)
+      for (let x = 0; x < size; x++) data.set([f(x, y), f(x, y), f(x, y), 255], (y * size + x) * 4);
     return { width: size, height: size, data };
   };
   const all = new Uint8Array(size * size).fill(1);
   // A deterministic hash, so the noise is the same every run.
-  const hash = (x: number, y: number) => ((Math.imul(x * 73856093 ^ y * 19349663, 83492791) >>> 0) % 1000) / 1000;
+  const hash = (x: number, y: number) => ((Math.imul((x * 73856093) ^ (y * 19349663), 83492791) >>> 0) % 1000) / 1000;
   const base = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13));
 
   test('a difference that is a grid of 8-pixel blocks has most of its energy at their harmonics', () => {
-    const blocks = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + ((x % 8 === 3 && y % 8 === 5) ? 30 : 0));
+    const blocks = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + (x % 8 === 3 && y % 8 === 5 ? 30 : 0));
     expect(blockEnergyShare(blocks, base, all, 8)).toBeGreaterThan(0.5);
   });
 
@@ -112,21 +137,25 @@ describe('the mosaic figure', () => {
 
   test('only the masked pixels count, and no mask gives no figure', () => {
     const half = Uint8Array.from(all, (_, i) => Number(i % size < size / 2));
-    const rightBlocks = pic((x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + (x >= size / 2 && x % 8 === 0 && y % 8 === 0 ? 30 : 0));
+    const rightBlocks = pic(
+      (x, y) => 100 + 40 * Math.sin(x / 9) * Math.cos(y / 13) + (x >= size / 2 && x % 8 === 0 && y % 8 === 0 ? 30 : 0),
+    );
     expect(blockEnergyShare(rightBlocks, base, half, 8)).toBe(0);
     expect(blockEnergyShare(base, base, new Uint8Array(size * size), 8)).toBeNull();
   });
 });
 
 describe('the grid figure', () => {
-  const W = 160, H = 120;
+  const W = 160,
+    H = 120;
   const pic = (f: (x: number, y: number) => number) => {
     const data = new Uint8Array(W * H * 4);
     for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) data.set([f(x, y), f(x, y), f(x, y), 255], (y * W + x) * 4);
     return { width: W, height: H, data };
   };
   const all = new Uint8Array(W * H).fill(1);
-  const field = (x: number, y: number) => 120 + 50 * Math.sin(x / 7 + 1) * Math.cos(y / 11) + 20 * Math.sin((x + y) / 5);
+  const field = (x: number, y: number) =>
+    120 + 50 * Math.sin(x / 7 + 1) * Math.cos(y / 11) + 20 * Math.sin((x + y) / 5);
 
   test('a smooth picture reads about 1 on both axes', () => {
     const g = gridFigure(pic(field), all, 8);
@@ -141,17 +170,29 @@ describe('the grid figure', () => {
     expect(g.x).toBeGreaterThan(3);
     expect(g.y).toBeGreaterThan(3);
     // Blocks along x only: the rows step nowhere in particular.
-    const columns = gridFigure(pic((x, y) => field(x - (x % 8), y)), all, 8);
+    const columns = gridFigure(
+      pic((x, y) => field(x - (x % 8), y)),
+      all,
+      8,
+    );
     expect(columns.x).toBeGreaterThan(3);
     expect(columns.y).toBeLessThan(1.1);
   });
 
   test('a dot grid of fresh samples 8 px apart shows; the same dots at no period do not', () => {
-    const dots = gridFigure(pic((x, y) => field(x, y) + (x % 8 === 3 && y % 8 === 5 ? 12 : 0)), all, 8);
+    const dots = gridFigure(
+      pic((x, y) => field(x, y) + (x % 8 === 3 && y % 8 === 5 ? 12 : 0)),
+      all,
+      8,
+    );
     expect(dots.x).toBeGreaterThan(1.25);
     // One dot each 8×8 block, at a place of its own in each.
-    const hash = (a: number, b: number) => (Math.imul(a * 73856093 ^ b * 19349663, 83492791) >>> 0) % 64;
-    const scattered = gridFigure(pic((x, y) => field(x, y) + (hash(x >> 3, y >> 3) === (x % 8) + 8 * (y % 8) ? 12 : 0)), all, 8);
+    const hash = (a: number, b: number) => (Math.imul((a * 73856093) ^ (b * 19349663), 83492791) >>> 0) % 64;
+    const scattered = gridFigure(
+      pic((x, y) => field(x, y) + (hash(x >> 3, y >> 3) === (x % 8) + 8 * (y % 8) ? 12 : 0)),
+      all,
+      8,
+    );
     expect(scattered.x).toBeLessThan(1.15);
     expect(scattered.y).toBeLessThan(1.15);
   });

@@ -5,9 +5,12 @@ import { DEFAULT_CODE, TEMPLATES } from '../../src/custom/templates';
 import { SPEC_BY_PATH, coerce, defaults } from '../../src/panel/params';
 import { parseQuery, toHash, toQuery } from '../../src/panel/url';
 
-describe('the custom basis\'s code in links', () => {
+describe("the custom basis's code in links", () => {
   it('round-trips every template, and text beyond ASCII, exactly, in URL-safe characters', () => {
-    for (const code of [...TEMPLATES.map((t) => t.code), '// π ≈ 3.14159 — “quoted”\nfloat userNoise(vec3 p) { return 0.0; }\r\n\t']) {
+    for (const code of [
+      ...TEMPLATES.map((t) => t.code),
+      '// π ≈ 3.14159 — “quoted”\nfloat userNoise(vec3 p) { return 0.0; }\r\n\t',
+    ]) {
       const text = encodeCode(code);
       expect(text).toMatch(/^[A-Za-z0-9_-]+$/);
       expect(decodeCode(text)).toEqual({ ok: true, code });
@@ -15,7 +18,8 @@ describe('the custom basis\'s code in links', () => {
   });
 
   it('takes 16 KB of code and refuses one byte more, however well it compresses', () => {
-    const at = 'x'.repeat(MAX_CODE_BYTES), over = `${at}y`;
+    const at = 'x'.repeat(MAX_CODE_BYTES),
+      over = `${at}y`;
     expect(encodeCode(over).length).toBeLessThan(200);
     expect(decodeCode(encodeCode(at))).toEqual({ ok: true, code: at });
     const refused = decodeCode(encodeCode(over));
@@ -40,7 +44,8 @@ describe('the custom basis\'s code in links', () => {
     expect(toHash(p)).toBe('');
     p.planet.code = TEMPLATES[2]!.code;
     p.planet.basis = 'custom';
-    const query = toQuery(p), hash = toHash(p);
+    const query = toQuery(p),
+      hash = toHash(p);
     expect(query).not.toContain('code');
     expect(hash).toMatch(/^#planet\.code=[A-Za-z0-9_-]+$/);
     const parsed = parseQuery(query, hash);
@@ -54,8 +59,8 @@ describe('the custom basis\'s code in links', () => {
   });
 });
 
-describe('the user\'s lines', () => {
-  it('compile as source string 1 from line 1, after the app\'s code', () => {
+describe("the user's lines", () => {
+  it("compile as source string 1 from line 1, after the app's code", () => {
     const block = userBlock(DEFAULT_CODE);
     const lines = block.split('\n');
     const at = lines.indexOf('#line 1 1');
@@ -63,8 +68,9 @@ describe('the user\'s lines', () => {
     expect(lines.slice(at + 1, at + 1 + DEFAULT_CODE.split('\n').length).join('\n')).toBe(DEFAULT_CODE);
   });
 
-  it('map the driver\'s messages to them: string 1 is the user\'s, string 0 the app\'s (no line), warnings left out', () => {
-    const log = "WARNING: 0:12: 'x' : unused\nERROR: 1:3: 'foo' : undeclared identifier\nERROR: 0:900: '' : syntax error\nERROR: 2 compilation errors.  No code generated.\n";
+  it("map the driver's messages to them: string 1 is the user's, string 0 the app's (no line), warnings left out", () => {
+    const log =
+      "WARNING: 0:12: 'x' : unused\nERROR: 1:3: 'foo' : undeclared identifier\nERROR: 0:900: '' : syntax error\nERROR: 2 compilation errors.  No code generated.\n";
     expect(parseLog(log)).toEqual([
       { line: 3, message: "'foo' : undeclared identifier" },
       { line: null, message: "'' : syntax error" },

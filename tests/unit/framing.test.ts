@@ -8,9 +8,16 @@ const SCENE: Extent = { left: -0.85, right: 1.45, top: -0.85, bottom: 0.8 };
 function box(w: number, h: number, obstacles: Rect[]): Rect & { scale: number } {
   const f = frameScene(w, h, SCENE, obstacles);
   const px = (h / 2) * f.scale;
-  return { left: f.x + SCENE.left * px, right: f.x + SCENE.right * px, top: f.y + SCENE.top * px, bottom: f.y + SCENE.bottom * px, scale: f.scale };
+  return {
+    left: f.x + SCENE.left * px,
+    right: f.x + SCENE.right * px,
+    top: f.y + SCENE.top * px,
+    bottom: f.y + SCENE.bottom * px,
+    scale: f.scale,
+  };
 }
-const clear = (a: Rect, b: Rect): boolean => a.right <= b.left || b.right <= a.left || a.bottom <= b.top || b.bottom <= a.top;
+const clear = (a: Rect, b: Rect): boolean =>
+  a.right <= b.left || b.right <= a.left || a.bottom <= b.top || b.bottom <= a.top;
 const panel = (w: number, h: number): Rect => ({ left: w - 260, right: w - 15, top: 0, bottom: h });
 const analysis = (h: number): Rect => ({ left: 8, right: 272, top: h - 258, bottom: h - 8 });
 
@@ -22,7 +29,11 @@ describe('framing the scene', () => {
     expect((b.top + b.bottom) / 2).toBeCloseTo(540, 6);
   });
 
-  for (const [w, h] of [[1280, 720], [1600, 900], [1920, 1080]] as const) {
+  for (const [w, h] of [
+    [1280, 720],
+    [1600, 900],
+    [1920, 1080],
+  ] as const) {
     it(`at ${w}×${h} keeps the scene clear of the panel and the analysis overlay, within the canvas`, () => {
       const b = box(w, h, [panel(w, h), analysis(h)]);
       expect(clear(b, panel(w, h))).toBe(true);

@@ -26,13 +26,17 @@ function triangles(g: THREE.BufferGeometry): string[] {
 }
 
 describe('icosphere', () => {
-  it.each([1, 7, 40])('is three\'s icosahedron at detail %i: the same vertices, the same triangles wound the same way', (detail) => {
-    const ours = icosphere(detail), theirs = threes(detail);
-    const cols = detail + 1;
-    expect(ours.getAttribute('position').count).toBe(10 * cols * cols + 2);
-    expect(ours.getAttribute('position').count).toBe(theirs.getAttribute('position').count);
-    expect(triangles(ours)).toEqual(triangles(theirs));
-  });
+  it.each([1, 7, 40])(
+    "is three's icosahedron at detail %i: the same vertices, the same triangles wound the same way",
+    (detail) => {
+      const ours = icosphere(detail),
+        theirs = threes(detail);
+      const cols = detail + 1;
+      expect(ours.getAttribute('position').count).toBe(10 * cols * cols + 2);
+      expect(ours.getAttribute('position').count).toBe(theirs.getAttribute('position').count);
+      expect(triangles(ours)).toEqual(triangles(theirs));
+    },
+  );
 
   it('puts every vertex on the unit sphere and uses each of them', () => {
     const g = icosphere(12);

@@ -1,5 +1,14 @@
 import { describe, expect, it } from 'vitest';
-import { fbm, octaveDrift, octaveOffset, LAYER_EVOLUTION, LAYER_FLOW, layerFlow, octaveSpin, type Fbm } from '../../src/noise/fbm';
+import {
+  fbm,
+  octaveDrift,
+  octaveOffset,
+  LAYER_EVOLUTION,
+  LAYER_FLOW,
+  layerFlow,
+  octaveSpin,
+  type Fbm,
+} from '../../src/noise/fbm';
 
 const s: Fbm = { octaves: 5, persistence: 0.5, lacunarity: 2.1, frequency: 1.6 };
 const offsets = (time: number, loop = 0) => Array.from({ length: s.octaves }, (_, i) => octaveOffset(i, time, loop));
@@ -18,7 +27,9 @@ describe('octave motion', () => {
     const loop = 1.5;
     for (const t of [0, 0.3, 1.49, 2.2, 17.9]) {
       for (let i = 0; i < 6; i++) {
-        const a = octaveOffset(i, t, loop), b = octaveOffset(i, t + loop, loop), c = octaveOffset(i, t + 3 * loop, loop);
+        const a = octaveOffset(i, t, loop),
+          b = octaveOffset(i, t + loop, loop),
+          c = octaveOffset(i, t + 3 * loop, loop);
         for (let k = 0; k < 3; k++) {
           expect(b[k]).toBeCloseTo(a[k]!, 12);
           expect(c[k]).toBeCloseTo(a[k]!, 12);
@@ -42,7 +53,8 @@ describe('octave motion', () => {
       for (let i = 0; i < 6; i++) {
         const speed = Math.hypot(...octaveDrift(i));
         let worst = 0;
-        for (const t of times) worst = Math.max(worst, dist(octaveOffset(i, t + dt, loop), octaveOffset(i, t, loop)) / dt);
+        for (const t of times)
+          worst = Math.max(worst, dist(octaveOffset(i, t + dt, loop), octaveOffset(i, t, loop)) / dt);
         // A circle at constant speed: every step is the speed times dt (a jump would be far more).
         expect(worst).toBeCloseTo(speed, 3);
         // It leaves along the drift, as the line does.
@@ -54,14 +66,20 @@ describe('octave motion', () => {
 
   it('makes the noise itself periodic in time', () => {
     const loop = 3;
-    for (const [x, y, z] of [[0.1, 0.2, 0.3], [-0.7, 0.4, 0.9], [0.5, -0.5, 0.05]] as const) {
+    for (const [x, y, z] of [
+      [0.1, 0.2, 0.3],
+      [-0.7, 0.4, 0.9],
+      [0.5, -0.5, 0.05],
+    ] as const) {
       expect(fbm(x, y, z, s, offsets(0.8 + loop, loop))).toBeCloseTo(fbm(x, y, z, s, offsets(0.8, loop)), 10);
-      expect(Math.abs(fbm(x, y, z, s, offsets(0.8 + loop / 2, loop)) - fbm(x, y, z, s, offsets(0.8, loop)))).toBeGreaterThan(1e-3);
+      expect(
+        Math.abs(fbm(x, y, z, s, offsets(0.8 + loop / 2, loop)) - fbm(x, y, z, s, offsets(0.8, loop))),
+      ).toBeGreaterThan(1e-3);
     }
   });
 });
 
-describe('the cloud layer turns about the planet\'s axis', () => {
+describe("the cloud layer turns about the planet's axis", () => {
   const cells = (i: number) => 1.35 * 2.8 * 2.1 ** i;
   it('without a loop: the flow at its rate, and each octave along its latitude at a share of its drift speed in its own cells, east and west in turn', () => {
     expect(layerFlow(2.5)).toBeCloseTo(LAYER_FLOW * 2.5, 12);
@@ -78,11 +96,15 @@ describe('the cloud layer turns about the planet\'s axis', () => {
       for (const t of [0, 0.4, 1.49, 7.3, loop - 1e-9]) {
         // The same rotation a loop on (modulo a turn), and no jump anywhere, the wrap included.
         expect(Math.cos(layerFlow(t + loop, loop) - layerFlow(t, loop))).toBeCloseTo(1, 9);
-        expect(Math.abs(Math.sin(layerFlow(t + 1e-5, loop) - layerFlow(t, loop)))).toBeLessThan(1.01e-5 * ((2 * Math.PI * turns) / loop));
+        expect(Math.abs(Math.sin(layerFlow(t + 1e-5, loop) - layerFlow(t, loop)))).toBeLessThan(
+          1.01e-5 * ((2 * Math.PI * turns) / loop),
+        );
         for (let i = 0; i < 6; i++) {
           const a = octaveSpin(i, t, loop, cells(i));
           expect(octaveSpin(i, t + loop, loop, cells(i))).toBeCloseTo(a, 9);
-          expect(Math.abs(octaveSpin(i, t + 1e-5, loop, cells(i)) - a)).toBeLessThan(1.01e-5 * ((LAYER_EVOLUTION * Math.hypot(...octaveDrift(i))) / cells(i)));
+          expect(Math.abs(octaveSpin(i, t + 1e-5, loop, cells(i)) - a)).toBeLessThan(
+            1.01e-5 * ((LAYER_EVOLUTION * Math.hypot(...octaveDrift(i))) / cells(i)),
+          );
         }
       }
       // Half a loop on, the flow has made half its turns: it moves.

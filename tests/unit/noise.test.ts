@@ -2,9 +2,18 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { BASES, FRACTALS, fbm, fbmD, type Fbm } from '../../src/noise/fbm';
 import { integerHash, integerHashBits, latticeValue, sineHash } from '../../src/noise/hash';
-import { INTERPOLATIONS, cosineInterpolate, cubicInterpolate, linearInterpolate, valueNoise2, valueNoise3, valueNoise3d } from '../../src/noise/value';
+import {
+  INTERPOLATIONS,
+  cosineInterpolate,
+  cubicInterpolate,
+  linearInterpolate,
+  valueNoise2,
+  valueNoise3,
+  valueNoise3d,
+} from '../../src/noise/value';
 
-const glsl = (name: string): string => readFileSync(new URL(`../../src/shaders/noise/${name}.glsl`, import.meta.url), 'utf8');
+const glsl = (name: string): string =>
+  readFileSync(new URL(`../../src/shaders/noise/${name}.glsl`, import.meta.url), 'utf8');
 
 describe('integer hash', () => {
   it('is the lecture formula with 32-bit wrap-around (checked with BigInt)', () => {
@@ -30,7 +39,8 @@ describe('integer hash', () => {
   });
 
   it('sine hash is in [0, 1)', () => {
-    for (let i = 0; i < 100; i++) expect(sineHash(i, -i * 3)).toBeGreaterThanOrEqual(0), expect(sineHash(i, 2 * i)).toBeLessThan(1);
+    for (let i = 0; i < 100; i++)
+      expect(sineHash(i, -i * 3)).toBeGreaterThanOrEqual(0), expect(sineHash(i, 2 * i)).toBeLessThan(1);
   });
 });
 
@@ -64,7 +74,9 @@ describe('value noise', () => {
 
   it('is continuous across cell faces', () => {
     for (const interp of INTERPOLATIONS) {
-      expect(Math.abs(valueNoise3(2 - 1e-9, 0.3, 0.6, interp) - valueNoise3(2 + 1e-9, 0.3, 0.6, interp))).toBeLessThan(1e-6);
+      expect(Math.abs(valueNoise3(2 - 1e-9, 0.3, 0.6, interp) - valueNoise3(2 + 1e-9, 0.3, 0.6, interp))).toBeLessThan(
+        1e-6,
+      );
     }
   });
 
@@ -73,9 +85,18 @@ describe('value noise', () => {
     for (const interp of INTERPOLATIONS) {
       const [x, y, z] = [0.37, 4.71, -2.2];
       const d = valueNoise3d(x, y, z, interp);
-      expect(d[1], interp).toBeCloseTo((valueNoise3(x + h, y, z, interp) - valueNoise3(x - h, y, z, interp)) / (2 * h), 4);
-      expect(d[2], interp).toBeCloseTo((valueNoise3(x, y + h, z, interp) - valueNoise3(x, y - h, z, interp)) / (2 * h), 4);
-      expect(d[3], interp).toBeCloseTo((valueNoise3(x, y, z + h, interp) - valueNoise3(x, y, z - h, interp)) / (2 * h), 4);
+      expect(d[1], interp).toBeCloseTo(
+        (valueNoise3(x + h, y, z, interp) - valueNoise3(x - h, y, z, interp)) / (2 * h),
+        4,
+      );
+      expect(d[2], interp).toBeCloseTo(
+        (valueNoise3(x, y + h, z, interp) - valueNoise3(x, y - h, z, interp)) / (2 * h),
+        4,
+      );
+      expect(d[3], interp).toBeCloseTo(
+        (valueNoise3(x, y, z + h, interp) - valueNoise3(x, y, z - h, interp)) / (2 * h),
+        4,
+      );
     }
   });
 });
@@ -84,7 +105,13 @@ describe('fractal sums', () => {
   const base: Fbm = { octaves: 5, persistence: 0.55, lacunarity: 2.1, frequency: 1.2 };
   it('ridged and turbulence are shaped octaves, and every form has a matching gradient', () => {
     const h = 1e-6;
-    for (const extra of [{}, { fractal: 'ridged' }, { fractal: 'turbulence' }, { warp: 0.7 }, { basis: 'value', interpolation: 'cosine' }] as const) {
+    for (const extra of [
+      {},
+      { fractal: 'ridged' },
+      { fractal: 'turbulence' },
+      { warp: 0.7 },
+      { basis: 'value', interpolation: 'cosine' },
+    ] as const) {
       const s: Fbm = { ...base, ...extra };
       const [x, y, z] = [0.41, -0.33, 0.52];
       const d = fbmD(x, y, z, s);
@@ -98,7 +125,8 @@ describe('fractal sums', () => {
 
 describe('GLSL and TypeScript agree on the option order', () => {
   it('uses the enum indices the shaders define', () => {
-    const value = glsl('value'), fbmSrc = glsl('fbm');
+    const value = glsl('value'),
+      fbmSrc = glsl('fbm');
     INTERPOLATIONS.forEach((name, i) => expect(value).toContain(`#define INTERP_${name.toUpperCase()} ${i}\n`));
     BASES.forEach((name, i) => expect(fbmSrc).toContain(`#define BASIS_${name.toUpperCase()} ${i}\n`));
     FRACTALS.forEach((name, i) => expect(fbmSrc).toContain(`#define FRACTAL_${name.toUpperCase()} ${i}\n`));

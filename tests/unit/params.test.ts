@@ -1,5 +1,15 @@
 import { describe, expect, it } from 'vitest';
-import { SCHEMA, SPEC_BY_PATH, coerce, defaults, fbmOf, groupOf, keyOf, tilePeriod, type NumberSpec } from '../../src/panel/params';
+import {
+  SCHEMA,
+  SPEC_BY_PATH,
+  coerce,
+  defaults,
+  fbmOf,
+  groupOf,
+  keyOf,
+  tilePeriod,
+  type NumberSpec,
+} from '../../src/panel/params';
 import { ParamStore } from '../../src/panel/store';
 import { MULTI_SCATTER, sunDirection } from '../../src/scene/light';
 
@@ -30,7 +40,17 @@ describe('parameter schema', () => {
       expect([p.min, p.max]).toEqual([0, 1]);
       for (const k of ['frequency', 'lacunarity']) expect(spec(`${g}.${k}`).uniform).toBeDefined();
     }
-    for (const p of ['planet.amplitude', 'planet.detail', 'planet.palette', 'cloud.density', 'cloud.coverage', 'animation.speed', 'animation.paused', 'view.wireframe', 'view.autoRotate']) {
+    for (const p of [
+      'planet.amplitude',
+      'planet.detail',
+      'planet.palette',
+      'cloud.density',
+      'cloud.coverage',
+      'animation.speed',
+      'animation.paused',
+      'view.wireframe',
+      'view.autoRotate',
+    ]) {
       expect(SPEC_BY_PATH.has(p), p).toBe(true);
     }
   });
@@ -43,8 +63,12 @@ describe('parameter schema', () => {
       expect(s.help.toLowerCase(), s.path).not.toBe(s.name.toLowerCase());
     }
     // The shared noise controls are explained alike for planet and cloud; otherwise no two share a text.
-    const texts = new Set(SCHEMA.filter((s) => groupOf(s) !== 'cloud' || !SPEC_BY_PATH.has(`planet.${keyOf(s)}`)).map((s) => s.help));
-    expect(texts.size).toBe(SCHEMA.filter((s) => groupOf(s) !== 'cloud' || !SPEC_BY_PATH.has(`planet.${keyOf(s)}`)).length);
+    const texts = new Set(
+      SCHEMA.filter((s) => groupOf(s) !== 'cloud' || !SPEC_BY_PATH.has(`planet.${keyOf(s)}`)).map((s) => s.help),
+    );
+    expect(texts.size).toBe(
+      SCHEMA.filter((s) => groupOf(s) !== 'cloud' || !SPEC_BY_PATH.has(`planet.${keyOf(s)}`)).length,
+    );
     expect(spec('planet.seaLevel').help).toMatch(/half/);
   });
 
@@ -75,7 +99,22 @@ describe('coerce', () => {
   });
 
   it('refuses NaN, infinities, junk and huge strings', () => {
-    for (const bad of ['NaN', 'Infinity', '-Infinity', 'abc', '6abc', '', '0x10', NaN, Infinity, null, undefined, {}, [], '9'.repeat(500)]) {
+    for (const bad of [
+      'NaN',
+      'Infinity',
+      '-Infinity',
+      'abc',
+      '6abc',
+      '',
+      '0x10',
+      NaN,
+      Infinity,
+      null,
+      undefined,
+      {},
+      [],
+      '9'.repeat(500),
+    ]) {
       const c = coerce(octaves, bad);
       expect(c.ok, String(bad)).toBe(false);
       expect(c.warning).toMatch(/planet\.octaves/);
@@ -136,7 +175,12 @@ describe('ParamStore', () => {
     const before = store.listenerCount;
     const uniforms = store.uniforms('cloud');
     const material = { defines: store.defines('cloud') as Record<string, unknown>, needsUpdate: false };
-    const offs = [store.bindUniforms('cloud', uniforms), store.bindDefines('cloud', material), store.on('cloud.seed', () => {}), store.onAny(() => {})];
+    const offs = [
+      store.bindUniforms('cloud', uniforms),
+      store.bindDefines('cloud', material),
+      store.on('cloud.seed', () => {}),
+      store.onAny(() => {}),
+    ];
     expect(store.listenerCount).toBeGreaterThan(before + 4);
     offs.forEach((off) => off());
     expect(store.listenerCount).toBe(before);
@@ -157,7 +201,9 @@ describe('the sun', () => {
     const west = sunDirection(180, 0);
     expect(west[0]).toBeCloseTo(-1, 12);
     expect(sunDirection(90, 0)[2]).toBeCloseTo(1, 12);
-    expect([SPEC_BY_PATH.get('light.azimuth')!.default, SPEC_BY_PATH.get('light.elevation')!.default]).toEqual([8.5, 19.1]);
+    expect([SPEC_BY_PATH.get('light.azimuth')!.default, SPEC_BY_PATH.get('light.elevation')!.default]).toEqual([
+      8.5, 19.1,
+    ]);
   });
 });
 
@@ -168,7 +214,9 @@ describe('ParamStore.assign', () => {
     store.set('cloud.density', 3);
     const heard: string[] = [];
     store.onAny((v, spec) => heard.push(`${spec.path}=${String(v)}`));
-    const warnings = store.assign({ 'planet.detail': 96, 'planet.octaves': 'lots', 'planet.palette': 'lunar' }, (s) => s.path.startsWith('planet.'));
+    const warnings = store.assign({ 'planet.detail': 96, 'planet.octaves': 'lots', 'planet.palette': 'lunar' }, (s) =>
+      s.path.startsWith('planet.'),
+    );
     // Detail stays at 96 with no detour through 40; octaves falls back to its default.
     expect(heard).toEqual(['planet.palette=lunar']);
     expect(warnings).toHaveLength(1);
@@ -177,17 +225,19 @@ describe('ParamStore.assign', () => {
   });
 });
 
-describe('the cloud\'s light', () => {
-  it('multiple scattering\'s factors are fractions, and contribution ≤ attenuation (Wrenninge\'s energy condition)', () => {
+describe("the cloud's light", () => {
+  it("multiple scattering's factors are fractions, and contribution ≤ attenuation (Wrenninge's energy condition)", () => {
     const { attenuation, contribution, eccentricity } = MULTI_SCATTER;
     for (const f of [attenuation, contribution, eccentricity]) expect(f > 0 && f < 1).toBe(true);
     expect(contribution).toBeLessThanOrEqual(attenuation);
     // So each octave's share of the light it sees, contribution^k / attenuation^k, never grows.
-    for (let k = 1; k < 8; k++) expect((contribution / attenuation) ** k).toBeLessThanOrEqual((contribution / attenuation) ** (k - 1));
+    for (let k = 1; k < 8; k++)
+      expect((contribution / attenuation) ** k).toBeLessThanOrEqual((contribution / attenuation) ** (k - 1));
   });
 
   it('scattering octaves run from 1 (single scattering) to 8, powder from 0 to 1, and temporal reuse is on by default', () => {
-    const ms = SPEC_BY_PATH.get('cloud.multiScatter')!, powder = SPEC_BY_PATH.get('cloud.powder')!;
+    const ms = SPEC_BY_PATH.get('cloud.multiScatter')!,
+      powder = SPEC_BY_PATH.get('cloud.powder')!;
     expect(ms.kind === 'number' && [ms.min, ms.max, ms.step, ms.uniform]).toEqual([1, 8, 1, 'uMultiScatter']);
     expect(powder.kind === 'number' && [powder.min, powder.max, powder.uniform]).toEqual([0, 1, 'uPowder']);
     expect(SPEC_BY_PATH.get('cloud.temporal')!.default).toBe(true);

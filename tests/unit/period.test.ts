@@ -5,7 +5,7 @@ import { valueNoise3 } from '../../src/noise/value';
 import { worleyNoise3 } from '../../src/noise/worley';
 
 let s = 5;
-const rnd = (): number => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+const rnd = (): number => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
 
 describe('periodic noise', () => {
   const perm = permutationTable(3);
@@ -57,7 +57,20 @@ describe('periodic noise', () => {
   // The custom basis has no twin: its period is its author's word, baked as they say (e2e custom.spec.ts).
   for (const basis of PERIODIC_BASES.filter((b) => TWIN_BASES.includes(b)) as Basis[]) {
     it(`a ${basis} fractal with a period repeats after period / frequency, whatever the lacunarity, warp and fractal`, () => {
-      const f: Fbm = { octaves: 4, persistence: 0.6, lacunarity: 2.3, frequency: 1.3, period: 6, basis, perm, warp: 0.3, fractal: 'ridged', worleyReturn: 'f2-f1', gaborFrequency: 1.5, impulses: 4 };
+      const f: Fbm = {
+        octaves: 4,
+        persistence: 0.6,
+        lacunarity: 2.3,
+        frequency: 1.3,
+        period: 6,
+        basis,
+        perm,
+        warp: 0.3,
+        fractal: 'ridged',
+        worleyReturn: 'f2-f1',
+        gaborFrequency: 1.5,
+        impulses: 4,
+      };
       const T = 6 / 1.3;
       let differ = 0;
       for (let n = 0; n < 40; n++) {

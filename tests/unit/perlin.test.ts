@@ -3,7 +3,7 @@ import { PERMUTATION, improvedNoise3, improvedNoise3d, permutationTable } from '
 import { fbm, fbmD } from '../../src/noise/fbm';
 
 describe('Improved Noise reference', () => {
-  it('matches Ken Perlin\'s Java reference', () => {
+  it("matches Ken Perlin's Java reference", () => {
     expect(improvedNoise3(3.14, 42, 7)).toBe(0.13691995878400012);
   });
 
@@ -15,13 +15,20 @@ describe('Improved Noise reference', () => {
   });
 
   it('is zero on lattice points, including negative ones', () => {
-    for (const [x, y, z] of [[0, 0, 0], [1, 2, 3], [-5, 7, -300], [1000, -1000, 255]] as const) {
+    for (const [x, y, z] of [
+      [0, 0, 0],
+      [1, 2, 3],
+      [-5, 7, -300],
+      [1000, -1000, 255],
+    ] as const) {
       expect(improvedNoise3(x, y, z)).toBe(0);
     }
   });
 
   it('shuffles the table for a non-zero seed, deterministically', () => {
-    const a = permutationTable(7), b = permutationTable(7), c = permutationTable(8);
+    const a = permutationTable(7),
+      b = permutationTable(7),
+      c = permutationTable(8);
     expect(Array.from(a)).toEqual(Array.from(b));
     expect(Array.from(a)).not.toEqual(Array.from(c));
     expect([...a.subarray(0, 256)].sort((x, y) => x - y)).toEqual([...Array(256).keys()]);
@@ -29,7 +36,11 @@ describe('Improved Noise reference', () => {
 
   it('has an analytic gradient that agrees with finite differences', () => {
     const h = 1e-6;
-    for (const [x, y, z] of [[0.3, 1.7, -2.2], [10.5, -3.25, 7.75], [-0.9, -0.1, 0.6]] as const) {
+    for (const [x, y, z] of [
+      [0.3, 1.7, -2.2],
+      [10.5, -3.25, 7.75],
+      [-0.9, -0.1, 0.6],
+    ] as const) {
       const [, gx, gy, gz] = improvedNoise3d(x, y, z);
       expect(gx).toBeCloseTo((improvedNoise3(x + h, y, z) - improvedNoise3(x - h, y, z)) / (2 * h), 5);
       expect(gy).toBeCloseTo((improvedNoise3(x, y + h, z) - improvedNoise3(x, y - h, z)) / (2 * h), 5);
@@ -48,14 +59,20 @@ describe('fBm reference', () => {
     expect(two * 1.5).toBeCloseTo(one + 0.5 * improvedNoise3(0.37 * 2.6, 0.51 * 2.6, -0.2 * 2.6), 12);
   });
 
-  it('keeps the basis\'s range at any octaves and persistence, so Amplitude is a fraction of the radius', () => {
+  it("keeps the basis's range at any octaves and persistence, so Amplitude is a fraction of the radius", () => {
     // Persistence 1 and 10 octaves summed to about ±3.4 before the division.
     let worst = 0;
     for (const persistence of [0, 0.5, 1]) {
       for (const octaves of [1, 10]) {
         for (let i = 0; i < 4000; i++) {
-          const t = i * 0.7548776662, u = i * 0.5698402910;
-          const v = fbm(3 * Math.sin(t), 3 * Math.cos(u), 3 * Math.sin(t + u), { octaves, persistence, lacunarity: 2, frequency: 1.7 });
+          const t = i * 0.7548776662,
+            u = i * 0.569840291;
+          const v = fbm(3 * Math.sin(t), 3 * Math.cos(u), 3 * Math.sin(t + u), {
+            octaves,
+            persistence,
+            lacunarity: 2,
+            frequency: 1.7,
+          });
           worst = Math.max(worst, Math.abs(v));
         }
       }

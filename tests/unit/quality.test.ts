@@ -1,13 +1,33 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { AutoQuality, BUDGET_MS, CYCLE_CHOICES, CYCLES, LADDER, LEVELS, QUALITIES, SOFTWARE_BUDGET_MS, ladderFor, marchesPlain, mayBake, type Level, type Step } from '../../src/cloud/quality';
+import {
+  AutoQuality,
+  BUDGET_MS,
+  CYCLE_CHOICES,
+  CYCLES,
+  LADDER,
+  LEVELS,
+  QUALITIES,
+  SOFTWARE_BUDGET_MS,
+  ladderFor,
+  marchesPlain,
+  mayBake,
+  type Level,
+  type Step,
+} from '../../src/cloud/quality';
 import { SPEC_BY_PATH } from '../../src/panel/params';
 
 /**
  * Feed `n` frames that each cost `ms` on a display refreshing every `displayMs`: a frame takes
  * the next refresh after its work is done. With `gpu`, the GPU time is reported too.
  */
-function run(auto: AutoQuality, ms: number, n: number, t0: { now: number }, { displayMs = 1000 / 60, gpu = false } = {}): string[] {
+function run(
+  auto: AutoQuality,
+  ms: number,
+  n: number,
+  t0: { now: number },
+  { displayMs = 1000 / 60, gpu = false } = {},
+): string[] {
   const seen: string[] = [];
   for (let i = 0; i < n; i++) {
     const intervalMs = Math.max(1, Math.ceil(ms / displayMs - 1e-9)) * displayMs;
@@ -19,7 +39,8 @@ function run(auto: AutoQuality, ms: number, n: number, t0: { now: number }, { di
 
 /** The levels at a cycle of 16: what Auto moved between before the cycle was its to pick, and what these tests were written for. */
 const SIXTEEN = ladderFor('auto', '16')!;
-const auto16 = (level: Level, budgetMs = BUDGET_MS, software = false): AutoQuality => new AutoQuality({ level, cycle: 16 }, budgetMs, software, SIXTEEN);
+const auto16 = (level: Level, budgetMs = BUDGET_MS, software = false): AutoQuality =>
+  new AutoQuality({ level, cycle: 16 }, budgetMs, software, SIXTEEN);
 
 describe('quality levels', () => {
   it('are a schema parameter with Auto as the default', () => {
@@ -29,13 +50,29 @@ describe('quality levels', () => {
   });
 
   it('Reference is the plain march the issue fixes, and the one level that draws it', () => {
-    expect(LEVELS.reference).toEqual({ scale: 1, steps: 128, lightSteps: 8, lightOctaveDrop: 0, adaptive: false, computed: true, plain: true });
+    expect(LEVELS.reference).toEqual({
+      scale: 1,
+      steps: 128,
+      lightSteps: 8,
+      lightOctaveDrop: 0,
+      adaptive: false,
+      computed: true,
+      plain: true,
+    });
     expect(QUALITIES.filter(marchesPlain)).toEqual(['reference']);
   });
 
-  it('Ultra draws the cloud at the canvas\'s resolution with its noise computed; Noise source applies to the half-resolution levels and Auto', () => {
+  it("Ultra draws the cloud at the canvas's resolution with its noise computed; Noise source applies to the half-resolution levels and Auto", () => {
     // Every field: its light rays keep every octave (High and below drop 2), and its march adapts its steps.
-    expect(LEVELS.ultra).toEqual({ scale: 1, steps: 96, lightSteps: 8, lightOctaveDrop: 0, adaptive: true, computed: true, plain: false });
+    expect(LEVELS.ultra).toEqual({
+      scale: 1,
+      steps: 96,
+      lightSteps: 8,
+      lightOctaveDrop: 0,
+      adaptive: true,
+      computed: true,
+      plain: false,
+    });
     for (const l of ['low', 'medium', 'high'] as const) expect(LEVELS[l].scale).toBe(0.5);
     expect(QUALITIES.filter(mayBake)).toEqual(['auto', 'low', 'medium', 'high']);
   });
@@ -50,7 +87,7 @@ describe('quality levels', () => {
 });
 
 describe('AutoQuality', () => {
-  it('on a software renderer\'s 100 ms budget holds a level whose frames take 85 ms, and leaves one that takes 120', () => {
+  it("on a software renderer's 100 ms budget holds a level whose frames take 85 ms, and leaves one that takes 120", () => {
     expect(SOFTWARE_BUDGET_MS).toBe(100);
     const t = { now: 0 };
     const holds = auto16('high', SOFTWARE_BUDGET_MS);
@@ -151,10 +188,11 @@ describe('AutoQuality', () => {
     /** `windows` windows of 12 frames at 60 Hz, the first `timed` of each with a GPU time of 1 ms. */
     const feed = (auto: AutoQuality, timed: number, windows: number): string[] => {
       const seen: string[] = [];
-      for (let w = 0, now = 0; w < windows; w++) for (let i = 0; i < 12; i++) {
-        now += 1000 / 60;
-        if (auto.observe({ intervalMs: 1000 / 60, gpuMs: i < timed ? 1 : null }, now)) seen.push(auto.level);
-      }
+      for (let w = 0, now = 0; w < windows; w++)
+        for (let i = 0; i < 12; i++) {
+          now += 1000 / 60;
+          if (auto.observe({ intervalMs: 1000 / 60, gpuMs: i < timed ? 1 : null }, now)) seen.push(auto.level);
+        }
       return seen;
     };
     for (const timed of [3, 6]) {
@@ -170,7 +208,13 @@ describe('AutoQuality', () => {
 type Recorded = { intervalMs: number; gpuMs: number | null };
 
 /** Feed Auto `n` frames, each from the recording of the level it is at (in turn), as the loop would. */
-function replay(auto: AutoQuality, frames: Partial<Record<Level, Recorded[]>>, n: number, clock = { now: 0 }, log: Level[] = []): Level[] {
+function replay(
+  auto: AutoQuality,
+  frames: Partial<Record<Level, Recorded[]>>,
+  n: number,
+  clock = { now: 0 },
+  log: Level[] = [],
+): Level[] {
   const next: Partial<Record<Level, number>> = {};
   for (let i = 0; i < n; i++) {
     const pool = frames[auto.level];
@@ -187,14 +231,22 @@ function replay(auto: AutoQuality, frames: Partial<Record<Level, Recorded[]>>, n
  * --gpu records them): a 60 Hz display, GPU times a little noisy around each level's cost.
  */
 function gpuFrames(ultraMs: number): Record<Level, Recorded[]> {
-  const at = (ms: number): Recorded[] => Array.from({ length: 24 }, (_, i) => ({ intervalMs: 1000 / 60, gpuMs: ms * (1 + 0.15 * Math.sin(i * 2.4)) }));
+  const at = (ms: number): Recorded[] =>
+    Array.from({ length: 24 }, (_, i) => ({ intervalMs: 1000 / 60, gpuMs: ms * (1 + 0.15 * Math.sin(i * 2.4)) }));
   return { low: at(1.2), medium: at(1.6), high: at(2.4), ultra: at(ultraMs), reference: at(40) };
 }
 
 describe('AutoQuality and Ultra, from frame times', () => {
-  const recorded = JSON.parse(readFileSync(new URL('./fixtures/auto-frames-swiftshader.json', import.meta.url), 'utf8')) as { renderer: string; frames: Record<string, Recorded[]> };
+  const recorded = JSON.parse(
+    readFileSync(new URL('./fixtures/auto-frames-swiftshader.json', import.meta.url), 'utf8'),
+  ) as { renderer: string; frames: Record<string, Recorded[]> };
   // The levels at a cycle of 16, as these tests were written for.
-  const swiftshader = { renderer: recorded.renderer, frames: Object.fromEntries((['low', 'medium', 'high', 'ultra'] as const).map((l) => [l, recorded.frames[`${l}/16`]!])) as Record<Level, Recorded[]> };
+  const swiftshader = {
+    renderer: recorded.renderer,
+    frames: Object.fromEntries(
+      (['low', 'medium', 'high', 'ultra'] as const).map((l) => [l, recorded.frames[`${l}/16`]!]),
+    ) as Record<Level, Recorded[]>,
+  };
 
   it('a GPU with room climbs from High to Ultra and stays there', () => {
     const auto = auto16('high', BUDGET_MS);
@@ -228,13 +280,17 @@ describe('AutoQuality and Ultra, from frame times', () => {
     expect(tries.length).toBeLessThan(6);
   });
 
-  it('SwiftShader\'s recorded frames keep Auto at High or below, with the software flag or without it', () => {
+  it("SwiftShader's recorded frames keep Auto at High or below, with the software flag or without it", () => {
     expect(swiftshader.renderer).toMatch(/swiftshader/i);
-    for (const level of ['low', 'medium', 'high', 'ultra'] as const) expect(swiftshader.frames[level].length, level).toBeGreaterThan(8);
+    for (const level of ['low', 'medium', 'high', 'ultra'] as const)
+      expect(swiftshader.frames[level].length, level).toBeGreaterThan(8);
     for (const software of [true, false]) {
       const auto = auto16('high', SOFTWARE_BUDGET_MS, software);
       const log = replay(auto, swiftshader.frames, 1200);
-      expect(log.filter((l) => l === 'ultra' || l === 'reference'), `software ${software}`).toEqual([]);
+      expect(
+        log.filter((l) => l === 'ultra' || l === 'reference'),
+        `software ${software}`,
+      ).toEqual([]);
     }
   });
 
@@ -262,13 +318,15 @@ function replaySteps(auto: AutoQuality, frames: Record<string, Recorded[]>, n: n
 const key = (s: Step): string => `${s.level}/${s.cycle}`;
 
 describe('AutoQuality and the reuse cycle', () => {
-  const recorded = JSON.parse(readFileSync(new URL('./fixtures/auto-frames-swiftshader.json', import.meta.url), 'utf8')) as { frames: Record<string, Recorded[]> };
+  const recorded = JSON.parse(
+    readFileSync(new URL('./fixtures/auto-frames-swiftshader.json', import.meta.url), 'utf8'),
+  ) as { frames: Record<string, Recorded[]> };
   const medianGpu = (k: string): number => {
     const ms = recorded.frames[k]!.map((f) => f.gpuMs!).sort((a, b) => a - b);
     return ms[ms.length >> 1]!;
   };
 
-  it('moves over the whole ladder when both settings are Auto, over one level\'s cycles or one cycle\'s levels when the other is chosen', () => {
+  it("moves over the whole ladder when both settings are Auto, over one level's cycles or one cycle's levels when the other is chosen", () => {
     expect(CYCLE_CHOICES).toEqual(['auto', '16', '4', '1']);
     expect(CYCLE_CHOICES.slice(1)).toEqual(CYCLES.map(String));
     expect(ladderFor('auto', 'auto')).toBe(LADDER);
@@ -281,7 +339,7 @@ describe('AutoQuality and the reuse cycle', () => {
     expect(() => new AutoQuality({ level: 'low', cycle: 4 })).toThrow(RangeError);
   });
 
-  it('SwiftShader\'s recorded frames (640×360, planet on): from High with a cycle of 16 it settles on the dearest step that fits 100 ms, High with a cycle of 4', () => {
+  it("SwiftShader's recorded frames (640×360, planet on): from High with a cycle of 16 it settles on the dearest step that fits 100 ms, High with a cycle of 4", () => {
     // What fits, from the recording itself: every step up to High/4, and Ultra not.
     const fits = LADDER.filter((s) => recorded.frames[key(s)] && medianGpu(key(s)) < SOFTWARE_BUDGET_MS).map(key);
     expect(fits).toEqual(['low/16', 'medium/16', 'high/16', 'high/4']);
@@ -294,26 +352,38 @@ describe('AutoQuality and the reuse cycle', () => {
     }
   });
 
-  it('the same frames with the cycle chosen as 16 keep it there, and with High chosen it picks High\'s cycle of 4', () => {
+  it("the same frames with the cycle chosen as 16 keep it there, and with High chosen it picks High's cycle of 4", () => {
     const sixteen = new AutoQuality({ level: 'high', cycle: 16 }, SOFTWARE_BUDGET_MS, true, ladderFor('auto', '16')!);
     replaySteps(sixteen, recorded.frames, 1200);
     expect(sixteen.cycle).toBe(16);
     const high = new AutoQuality({ level: 'high', cycle: 16 }, SOFTWARE_BUDGET_MS, true, ladderFor('high', 'auto')!);
     // High with every pixel marched is not recorded: its frames are High/4's four times over.
-    const frames = { ...recorded.frames, 'high/1': recorded.frames['high/4']!.map((f) => ({ intervalMs: f.intervalMs * 4, gpuMs: f.gpuMs! * 4 })) };
+    const frames = {
+      ...recorded.frames,
+      'high/1': recorded.frames['high/4']!.map((f) => ({ intervalMs: f.intervalMs * 4, gpuMs: f.gpuMs! * 4 })),
+    };
     replaySteps(high, frames, 1200);
     expect(key(high)).toBe('high/4');
   });
 
   /** A GPU's frames, modelled (no GPU has recorded them yet): each step's GPU time its marched pixels' share of a frame, a little noisy. */
   const gpuSteps = (highMs: number): Record<string, Recorded[]> => {
-    const at = (ms: number): Recorded[] => Array.from({ length: 24 }, (_, i) => ({ intervalMs: 1000 / 60, gpuMs: ms * (1 + 0.15 * Math.sin(i * 2.4)) }));
+    const at = (ms: number): Recorded[] =>
+      Array.from({ length: 24 }, (_, i) => ({ intervalMs: 1000 / 60, gpuMs: ms * (1 + 0.15 * Math.sin(i * 2.4)) }));
     // A fixed part (planet, shadow map, resolve) and the march, which scales with the pixels marched.
     const cost = (marched: number) => highMs * (0.4 + 0.6 * marched);
-    return { 'low/16': at(cost(0.6)), 'medium/16': at(cost(0.8)), 'high/16': at(cost(1)), 'high/4': at(cost(4)), 'ultra/16': at(cost(6)), 'ultra/4': at(cost(24)), 'ultra/1': at(cost(96)) };
+    return {
+      'low/16': at(cost(0.6)),
+      'medium/16': at(cost(0.8)),
+      'high/16': at(cost(1)),
+      'high/4': at(cost(4)),
+      'ultra/16': at(cost(6)),
+      'ultra/4': at(cost(24)),
+      'ultra/1': at(cost(96)),
+    };
   };
 
-  it('on a GPU\'s frame times it picks a shorter cycle: 4 where High takes 1 ms, every pixel where it takes 0.2', () => {
+  it("on a GPU's frame times it picks a shorter cycle: 4 where High takes 1 ms, every pixel where it takes 0.2", () => {
     const fast = new AutoQuality({ level: 'high', cycle: 16 }, BUDGET_MS);
     replaySteps(fast, gpuSteps(1), 3000);
     expect(key(fast)).toBe('ultra/4');
@@ -346,7 +416,7 @@ describe('AutoQuality and the reuse cycle', () => {
     expect(key(g)).toBe('high/4');
   });
 
-  it('Ultra chosen with the cycle on Auto moves over Ultra\'s cycles', () => {
+  it("Ultra chosen with the cycle on Auto moves over Ultra's cycles", () => {
     expect(ladderFor('ultra', 'auto')!.map(key)).toEqual(['ultra/16', 'ultra/4', 'ultra/1']);
   });
 

@@ -5,7 +5,31 @@ import { describe, expect, it } from 'vitest';
 import { fbm, type Fbm } from '../../src/noise/fbm';
 import { integerHashBits } from '../../src/noise/hash';
 import { fade, lerp, permutationTable } from '../../src/noise/perlin';
-import { BASIS_PARTS, EDGE_POINTS, HALF, LATTICE_POINTS, LINE, LINES, NOISE_PARTS, RANGE_POINTS, SLICE, STEP, basisSettings, band, continuity, isotropy, lattice, measure, plan, range, tiling, twinValues, type Measures, type Part, type Settings } from '../../src/analysis/measures';
+import {
+  BASIS_PARTS,
+  EDGE_POINTS,
+  HALF,
+  LATTICE_POINTS,
+  LINE,
+  LINES,
+  NOISE_PARTS,
+  RANGE_POINTS,
+  SLICE,
+  STEP,
+  basisSettings,
+  band,
+  continuity,
+  isotropy,
+  lattice,
+  measure,
+  plan,
+  range,
+  tiling,
+  twinValues,
+  type Measures,
+  type Part,
+  type Settings,
+} from '../../src/analysis/measures';
 import { fitSlope, powerSpectrum2D } from '../../src/analysis/spectrum';
 import { markdown, rows, type Cost, type Row } from '../../src/analysis/report';
 import { findStep } from '../../src/noise-view/steps';
@@ -20,27 +44,55 @@ const twin = (s: Partial<Fbm>): F => {
 };
 const f32 = Math.fround;
 /** f at float32 points, its value rounded to float32: what the sampler returns. */
-const at = (points: Float64Array, f: F): Float64Array => Float64Array.from({ length: points.length / 3 }, (_, i) => f32(f(f32(points[3 * i]!), f32(points[3 * i + 1]!), f32(points[3 * i + 2]!))));
+const at = (points: Float64Array, f: F): Float64Array =>
+  Float64Array.from({ length: points.length / 3 }, (_, i) =>
+    f32(f(f32(points[3 * i]!), f32(points[3 * i + 1]!), f32(points[3 * i + 2]!))),
+  );
 
 /** Improved Noise as the e2e fixture writes it (tests/e2e/fixtures/improved-noise.glsl), with
  * its fade and its gradients swappable: the two custom bases the issue names. */
-function improvedLike(fadeCurve: (t: number) => number, gradient: (h: number, x: number, y: number, z: number) => number): F {
+function improvedLike(
+  fadeCurve: (t: number) => number,
+  gradient: (h: number, x: number, y: number, z: number) => number,
+): F {
   const p = permutationTable(0);
   return (x, y, z) => {
-    const X = Math.floor(x) & 255, Y = Math.floor(y) & 255, Z = Math.floor(z) & 255;
-    x -= Math.floor(x); y -= Math.floor(y); z -= Math.floor(z);
-    const u = fadeCurve(x), v = fadeCurve(y), w = fadeCurve(z);
-    const A = p[X]! + Y, AA = p[A]! + Z, AB = p[A + 1]! + Z, B = p[X + 1]! + Y, BA = p[B]! + Z, BB = p[B + 1]! + Z;
-    return lerp(w,
-      lerp(v, lerp(u, gradient(p[AA]!, x, y, z), gradient(p[BA]!, x - 1, y, z)), lerp(u, gradient(p[AB]!, x, y - 1, z), gradient(p[BB]!, x - 1, y - 1, z))),
-      lerp(v, lerp(u, gradient(p[AA + 1]!, x, y, z - 1), gradient(p[BA + 1]!, x - 1, y, z - 1)), lerp(u, gradient(p[AB + 1]!, x, y - 1, z - 1), gradient(p[BB + 1]!, x - 1, y - 1, z - 1))));
+    const X = Math.floor(x) & 255,
+      Y = Math.floor(y) & 255,
+      Z = Math.floor(z) & 255;
+    x -= Math.floor(x);
+    y -= Math.floor(y);
+    z -= Math.floor(z);
+    const u = fadeCurve(x),
+      v = fadeCurve(y),
+      w = fadeCurve(z);
+    const A = p[X]! + Y,
+      AA = p[A]! + Z,
+      AB = p[A + 1]! + Z,
+      B = p[X + 1]! + Y,
+      BA = p[B]! + Z,
+      BB = p[B + 1]! + Z;
+    return lerp(
+      w,
+      lerp(
+        v,
+        lerp(u, gradient(p[AA]!, x, y, z), gradient(p[BA]!, x - 1, y, z)),
+        lerp(u, gradient(p[AB]!, x, y - 1, z), gradient(p[BB]!, x - 1, y - 1, z)),
+      ),
+      lerp(
+        v,
+        lerp(u, gradient(p[AA + 1]!, x, y, z - 1), gradient(p[BA + 1]!, x - 1, y, z - 1)),
+        lerp(u, gradient(p[AB + 1]!, x, y - 1, z - 1), gradient(p[BB + 1]!, x - 1, y - 1, z - 1)),
+      ),
+    );
   };
 }
 const smoothstep = (t: number): number => t * t * (3 - 2 * t);
 /** Perlin's 12 edge gradients, by his low four bits. */
 const twelve = (h: number, x: number, y: number, z: number): number => {
   h &= 15;
-  const u = h < 8 ? x : y, v = h < 4 ? y : h === 12 || h === 14 ? x : z;
+  const u = h < 8 ? x : y,
+    v = h < 4 ? y : h === 12 || h === 14 ? x : z;
   return ((h & 1) === 0 ? u : -u) + ((h & 2) === 0 ? v : -v);
 };
 /** Every gradient (±1, ±1, 0). */
@@ -48,10 +100,14 @@ const flat = (h: number, x: number, y: number): number => ((h & 1) === 0 ? x : -
 /** The white-noise template's hash of the position's float32 bits (src/custom/templates.ts). */
 const bits = new DataView(new ArrayBuffer(4));
 const u32 = (v: number): number => (bits.setFloat32(0, v), bits.getUint32(0));
-const white: F = (x, y, z) => 1 - integerHashBits(u32(x) ^ integerHashBits(u32(y) ^ integerHashBits(u32(z)))) / 1073741824;
+const white: F = (x, y, z) =>
+  1 - integerHashBits(u32(x) ^ integerHashBits(u32(y) ^ integerHashBits(u32(z)))) / 1073741824;
 
 const P = plan(six, false);
-const spectra = (f: F, p = P): Float64Array[] => [0, 1, 2].map((k) => powerSpectrum2D(at(p.slices.subarray(3 * k * SLICE * SLICE, 3 * (k + 1) * SLICE * SLICE), f), SLICE));
+const spectra = (f: F, p = P): Float64Array[] =>
+  [0, 1, 2].map((k) =>
+    powerSpectrum2D(at(p.slices.subarray(3 * k * SLICE * SLICE, 3 * (k + 1) * SLICE * SLICE), f), SLICE),
+  );
 
 describe('continuity at the cell walls', () => {
   const order = (f: F): string => continuity(at(P.lines, f)).verdict;
@@ -94,7 +150,7 @@ describe('continuity at the cell walls', () => {
     expect(order(white)).toBe('C-1');
   });
 
-  it('sizes a jump against the derivative inside: √3 for linear value noise\'s f′, √2 for cosine\'s f″', () => {
+  it("sizes a jump against the derivative inside: √3 for linear value noise's f′, √2 for cosine's f″", () => {
     // Slopes v₊ − v₀ of independent values: the jump v₊ − 2v₀ + v₋ has 3 times their variance.
     expect(linear.jump1).toBeCloseTo(Math.sqrt(3), 1);
     // f″ = (π²/2)(v₊ − v₀) cos πt: the jump (π²/2)(v₊ − v₋) has twice f″'s mean square (cos² averages ½).
@@ -102,8 +158,12 @@ describe('continuity at the cell walls', () => {
   });
 
   it('counts a jump in f′ from 2% of the slope inside: a kink of 2.9% is C0, one of 1.5% is C2', () => {
-    const kink = (e: number): F => (x) => Math.sin(2 * Math.PI * (x - 0.1)) + e * Math.abs(Math.sin(Math.PI * x));
-    const big = continuity(at(P.lines, kink(0.02))), small = continuity(at(P.lines, kink(0.01)));
+    const kink =
+      (e: number): F =>
+      (x) =>
+        Math.sin(2 * Math.PI * (x - 0.1)) + e * Math.abs(Math.sin(Math.PI * x));
+    const big = continuity(at(P.lines, kink(0.02))),
+      small = continuity(at(P.lines, kink(0.01)));
     // e|sin πx| turns by 2πe at a wall, against sin 2π(x − 0.1)'s rms slope of √2π: a jump of √2e.
     expect(big.jump1).toBeCloseTo(Math.SQRT2 * 0.02, 2);
     expect(big.verdict).toBe('C0');
@@ -111,18 +171,22 @@ describe('continuity at the cell walls', () => {
     expect(small.verdict).toBe('C2');
   });
 
-  it('judges f′ by the slower to shrink of the walls\' jump and the creases\' inside: wiggled creases are C0', () => {
+  it("judges f′ by the slower to shrink of the walls' jump and the creases' inside: wiggled creases are C0", () => {
     // The wiggle's f‴ makes the smooth walls' stencils "jump" (3.6% of the slope), shrinking as h²;
     // inside, the creases' jump with the wiggle's shrinks as h^0.6, slower than h: a crease.
-    const wiggled = continuity(at(P.lines, (x) => Math.abs(Math.sin(2 * Math.PI * (x - 0.25))) + 0.3 * Math.sin(12 * Math.PI * x + 0.3)));
+    const wiggled = continuity(
+      at(P.lines, (x) => Math.abs(Math.sin(2 * Math.PI * (x - 0.25))) + 0.3 * Math.sin(12 * Math.PI * x + 0.3)),
+    );
     expect(wiggled.verdict).toBe('C0');
   });
 
   it('finds a jump in f″ alone C1 while it shrinks more slowly than h^0.5: s|s| at the walls, s = sin 2πx', () => {
-    const c = continuity(at(P.lines, (x) => {
-      const s = Math.sin(2 * Math.PI * x);
-      return Math.sin(2 * Math.PI * (x - 0.1)) + 0.095 * s * Math.abs(s);
-    }));
+    const c = continuity(
+      at(P.lines, (x) => {
+        const s = Math.sin(2 * Math.PI * x);
+        return Math.sin(2 * Math.PI * (x - 0.1)) + 0.095 * s * Math.abs(s);
+      }),
+    );
     // s|s|'s f″ jumps by 16π² × 0.095 at a wall; the one-sided stencils' own error (of order h f‴)
     // offsets part of it, so that it seems to shrink as h^0.37, between ¼ and ½.
     expect(c.order2).toBeGreaterThan(0.25);
@@ -148,7 +212,7 @@ describe('isotropy', () => {
     expect(isotropy(spectra(twin({ basis: 'simplex' }))).verdict).toBe('isotropic');
   });
 
-  it('puts a wave along each axis in that axis\'s share, and on the axes\' sectors of the two slices that hold it', () => {
+  it("puts a wave along each axis in that axis's share, and on the axes' sectors of the two slices that hold it", () => {
     for (const a of [0, 1, 2]) {
       const wave = isotropy(spectra((x, y, z) => Math.sin(Math.PI * [x, y, z][a]! + 0.2)));
       expect(wave.along[a], 'xyz'[a]).toBeGreaterThan(0.95);
@@ -166,7 +230,7 @@ describe('isotropy', () => {
     for (const k of [0, 1]) expect(stretched.anisotropy[k]).toBeCloseTo(0.45, 1);
   });
 
-  it('finds white noise\'s power a quarter on the axes, as a disc of directions has it', () => {
+  it("finds white noise's power a quarter on the axes, as a disc of directions has it", () => {
     // Two of eight 22.5° sectors; the square's corners, all diagonal, would take it to 0.06.
     expect(Math.abs(isotropy(spectra(white)).axes - 0.25)).toBeLessThan(0.04);
   });
@@ -184,7 +248,7 @@ describe('isotropy', () => {
     expect(isotropy(spectra(twin({ ...gabor, isotropic: true }), gp)).verdict).toBe('isotropic');
   }, 30_000);
 
-  it('takes a Gabor lean within 11.25° of an axis for the axis\'s, and one beyond it, diagonal too, for a direction', () => {
+  it("takes a Gabor lean within 11.25° of an axis for the axis's, and one beyond it, diagonal too, for a direction", () => {
     // 0.15 rad is 8.6°: on the x axis.
     expect(gaborAt(0.15).verdict).toBe('axis-aligned');
     const off = gaborAt(0.3);
@@ -214,15 +278,19 @@ describe('band', () => {
   });
 
   it('draws the line at 5% above twice the lattice frequency: an octave two up at 0.27 passes, at 0.35 fails', () => {
-    const mix = (a: number): F => (x, y, z) => perlinF(x, y, z) + a * perlinF(4 * x + 0.5, 4 * y + 0.5, 4 * z + 0.5);
-    const under = band(at(P.band, mix(0.27)), slope, six), over = band(at(P.band, mix(0.35)), slope, six);
+    const mix =
+      (a: number): F =>
+      (x, y, z) =>
+        perlinF(x, y, z) + a * perlinF(4 * x + 0.5, 4 * y + 0.5, 4 * z + 0.5);
+    const under = band(at(P.band, mix(0.27)), slope, six),
+      over = band(at(P.band, mix(0.35)), slope, six);
     expect(under.high).toBeCloseTo(0.039, 3);
     expect(under.verdict).toBe('band-limited');
     expect(over.high).toBeCloseTo(0.063, 3);
     expect(over.verdict).toBe('broadband');
   });
 
-  it('fits the noise\'s slope as the panel does: −4 for persistence ½, lacunarity 2', () => {
+  it("fits the noise's slope as the panel does: −4 for persistence ½, lacunarity 2", () => {
     const b = band(at(P.band, twin({ basis: 'perlin' })), slope, six);
     expect(b.theory).toBeCloseTo(-4, 12);
     expect(Math.abs(b.slope + 4)).toBeLessThan(0.3);
@@ -243,8 +311,9 @@ describe('lattice artefacts', () => {
     expect(l(twin({ basis: 'simplex' })).verdict).toBe('no lattice signature');
   });
 
-  it('draws the lines at spreads of ¼ and 1.25 × elsewhere\'s: zero below, peaks above, neither between', () => {
-    const perlin = twin({ basis: 'perlin' }), value = twin({ basis: 'value', interpolation: 'quintic' });
+  it("draws the lines at spreads of ¼ and 1.25 × elsewhere's: zero below, peaks above, neither between", () => {
+    const perlin = twin({ basis: 'perlin' }),
+      value = twin({ basis: 'value', interpolation: 'quintic' });
     const zero = l((x, y, z) => perlin(x, y, z) + 0.08 * value(x, y, z));
     expect(zero.ratio).toBeCloseTo(0.18, 2);
     expect(zero.verdict).toBe('zero at the lattice');
@@ -267,7 +336,10 @@ describe('range', () => {
     expect(inside.max).toBeLessThan(1);
     expect(Math.abs(inside.mean)).toBeLessThan(0.02);
     const f = twin({ ...six });
-    const loud = range(at(points, (x, y, z) => 3 * f(x, y, z)), six);
+    const loud = range(
+      at(points, (x, y, z) => 3 * f(x, y, z)),
+      six,
+    );
     expect(loud.inside).toBe(false);
     expect(loud.outside).toBeGreaterThan(0.001);
     expect(loud.std).toBeCloseTo(3 * inside.std, 5);
@@ -276,7 +348,7 @@ describe('range', () => {
     expect(range(at(points, f), { ...six, fractal: 'turbulence' }).outside).toBeGreaterThan(0.3);
   });
 
-  it('gives the loud noise\'s share outside, extremes and spread exactly as the samples have them', () => {
+  it("gives the loud noise's share outside, extremes and spread exactly as the samples have them", () => {
     const f = twin({ ...six });
     const v = at(P.range, (x, y, z) => 3 * f(x, y, z));
     const loud = range(v, six);
@@ -310,11 +382,33 @@ describe('tiling', () => {
     const p = plan(s, true);
     const tf = twin(s);
     // A seam along each axis alone: y, then z (the last of the three shifts), then x.
-    expect(tiling(at(p.tiles, (x, y, z) => tf(x, y + 0.05 * Math.sin(y), z)), 0, p.shift).verdict).toBe('seams');
-    expect(tiling(at(p.tiles, (x, y, z) => tf(x, y, z + 0.05 * Math.sin(z))), 0, p.shift).verdict).toBe('seams');
-    expect(tiling(at(p.tiles, (x, y, z) => tf(x + 0.05 * Math.sin(x), y, z)), 0, p.shift).verdict).toBe('seams');
+    expect(
+      tiling(
+        at(p.tiles, (x, y, z) => tf(x, y + 0.05 * Math.sin(y), z)),
+        0,
+        p.shift,
+      ).verdict,
+    ).toBe('seams');
+    expect(
+      tiling(
+        at(p.tiles, (x, y, z) => tf(x, y, z + 0.05 * Math.sin(z))),
+        0,
+        p.shift,
+      ).verdict,
+    ).toBe('seams');
+    expect(
+      tiling(
+        at(p.tiles, (x, y, z) => tf(x + 0.05 * Math.sin(x), y, z)),
+        0,
+        p.shift,
+      ).verdict,
+    ).toBe('seams');
     // 0.0003 × the shift of 16/3 units.
-    const slight = tiling(at(p.tiles, (x, y, z) => tf(x, y, z) + 0.0003 * x), 0, p.shift);
+    const slight = tiling(
+      at(p.tiles, (x, y, z) => tf(x, y, z) + 0.0003 * x),
+      0,
+      p.shift,
+    );
     expect(slight.largest).toBeCloseTo(0.0016, 4);
     expect(slight.verdict).toBe('seams');
   });
@@ -325,7 +419,7 @@ describe('tiling', () => {
 describe('the pictures', () => {
   const plotOf = (f: F) => continuity(at(P.lines, f)).plot;
 
-  it('Continuity: linear value noise\'s f′ steps at the wall it marks, cosine\'s and the 3t² − 2t³ fade\'s f″ do, and Improved Noise has no step', () => {
+  it("Continuity: linear value noise's f′ steps at the wall it marks, cosine's and the 3t² − 2t³ fade's f″ do, and Improved Noise has no step", () => {
     const linear = plotOf(twin({ basis: 'value', interpolation: 'linear' }));
     expect(linear.f1).toHaveLength(64);
     expect(linear.f2).toHaveLength(63);
@@ -346,12 +440,14 @@ describe('the pictures', () => {
     const o = linear.line * LINE;
     linear.f1.forEach((d, j) => expect(d).toBe((v[o + j + 1]! - v[o + j]!) / STEP));
     linear.f2.forEach((d, j) => expect(d).toBe((v[o + j + 2]! - 2 * v[o + j + 1]! + v[o + j]!) / (STEP * STEP)));
-    const wallChange = (l: number): number => Math.abs(v[l * LINE + HALF + 1]! - 2 * v[l * LINE + HALF]! + v[l * LINE + HALF - 1]!);
-    for (let l = 0; l < LINES; l++) expect(wallChange(l), `line ${l}`).toBeLessThanOrEqual(wallChange(linear.line) * (1 + 1e-9));
+    const wallChange = (l: number): number =>
+      Math.abs(v[l * LINE + HALF + 1]! - 2 * v[l * LINE + HALF]! + v[l * LINE + HALF - 1]!);
+    for (let l = 0; l < LINES; l++)
+      expect(wallChange(l), `line ${l}`).toBeLessThanOrEqual(wallChange(linear.line) * (1 + 1e-9));
     expect(linear.line).not.toBe(0);
   });
 
-  it('Isotropy: the picture\'s power on the axes\' sectors is the row\'s figure, round or not', () => {
+  it("Isotropy: the picture's power on the axes' sectors is the row's figure, round or not", () => {
     const round = isotropy(spectra(twin({ basis: 'perlin' })));
     const flatZ = isotropy(spectra(improvedLike(fade, flat)));
     const value = isotropy(spectra(twin({ basis: 'value', interpolation: 'linear' })));
@@ -362,11 +458,12 @@ describe('the pictures', () => {
     // Not one share for every noise: 0.27, 0.22 and 0.20 here.
     expect(axesShare(round.plot) - axesShare(value.plot)).toBeGreaterThan(0.05);
     // Frequency 0 in the middle: the slices' mean is near zero, so the middle is dark beside its ring.
-    const n = SLICE, mid = (n / 2 - 1) * n + n / 2 - 1;
+    const n = SLICE,
+      mid = (n / 2 - 1) * n + n / 2 - 1;
     expect(round.plot.power[mid]!).toBeLessThan(Math.max(...round.plot.power) / 10);
   });
 
-  it('Band: the picture\'s spectrum fits the row\'s slope over the band it shades', () => {
+  it("Band: the picture's spectrum fits the row's slope over the band it shades", () => {
     const b = measure(six, P, twinValues(six, P)).band;
     expect(b.plot.band).toEqual(expect.any(Array));
     const [lo, hi] = b.plot.band;
@@ -385,11 +482,14 @@ describe('the pictures', () => {
     expect(sum(r.plot.counts[0]!)).toBe(RANGE_POINTS);
     expect(r.plot.lo).toBeLessThanOrEqual(r.documented[0]);
     expect(r.plot.hi).toBeGreaterThanOrEqual(r.documented[1]);
-    const loud = range(Float64Array.from(v.range, (x) => 3 * x), six);
+    const loud = range(
+      Float64Array.from(v.range, (x) => 3 * x),
+      six,
+    );
     expect(loud.plot.hi).toBe(loud.max);
   });
 
-  it('Tiling: a tile\'s two faces match where a Period tiles, and differ where the noise does not tile', () => {
+  it("Tiling: a tile's two faces match where a Period tiles, and differ where the noise does not tile", () => {
     const s: Settings = { ...six, frequency: 1.5, period: 8, tile: true };
     const p = plan(s, true);
     expect(p.edges).toHaveLength(6 * EDGE_POINTS);
@@ -410,7 +510,14 @@ describe('the report', () => {
   const m = measure(six, P, values);
   const cost: Cost = { nsPerSample: 300, reference: 200, ratio: 1.5, points: 4096, repeats: [1, 5] };
   /** A report card on `subject`'s measures, against Improved Noise's. */
-  const card = (subject: Measures, c = cost) => ({ ...subject, source: 'planet' as const, noise: 'perlin; fbm, 6 octaves', settings: six, cost: c, reference: m });
+  const card = (subject: Measures, c = cost) => ({
+    ...subject,
+    source: 'planet' as const,
+    noise: 'perlin; fbm, 6 octaves',
+    settings: six,
+    cost: c,
+    reference: m,
+  });
   const row = (table: Row[], measure: string): Row => table.find((r) => r.measure === measure)!;
   const judged = (r: Row): [string, string, boolean | null] => [r.verdict, r.reference, r.meets];
   const linearSettings: Settings = { ...six, basis: 'value', interpolation: 'linear' };
@@ -418,10 +525,25 @@ describe('the report', () => {
 
   it('measures Improved Noise with its own verdicts, rows a measure with a step of the lecture each but tiling', () => {
     expect(Object.keys(values).sort()).toEqual([...BASIS_PARTS, ...NOISE_PARTS].sort());
-    expect([m.continuity.verdict, m.isotropy.verdict, m.band.verdict, m.lattice.verdict, m.range.inside, m.tiling]).toEqual(['C2', 'isotropic', 'band-limited', 'zero at the lattice', true, null]);
+    expect([
+      m.continuity.verdict,
+      m.isotropy.verdict,
+      m.band.verdict,
+      m.lattice.verdict,
+      m.range.inside,
+      m.tiling,
+    ]).toEqual(['C2', 'isotropic', 'band-limited', 'zero at the lattice', true, null]);
     const report = card(m);
     const table = rows(report);
-    expect(table.map((r) => r.measure)).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', 'Tiling', 'Cost']);
+    expect(table.map((r) => r.measure)).toEqual([
+      'Range',
+      'Continuity',
+      'Isotropy',
+      'Band',
+      'Lattice',
+      'Tiling',
+      'Cost',
+    ]);
     // Against itself it meets every verdict; with no Period set there is no tiling to judge.
     expect(table.map((r) => r.meets)).toEqual([true, true, true, true, true, null, true]);
     for (const r of table) if (r.step !== null) expect(findStep(r.step), r.step).toBeDefined();
@@ -433,7 +555,12 @@ describe('the report', () => {
   });
 
   it('measures the basis alone at one octave and frequency 1, whatever the fractal', () => {
-    expect(basisSettings({ ...six, fractal: 'ridged', warp: 0.5, frequency: 3 })).toMatchObject({ octaves: 1, frequency: 1, fractal: 'fbm', warp: 0 });
+    expect(basisSettings({ ...six, fractal: 'ridged', warp: 0.5, frequency: 3 })).toMatchObject({
+      octaves: 1,
+      frequency: 1,
+      fractal: 'fbm',
+      warp: 0,
+    });
     // The plan's points do not depend on the basis: subject and reference are sampled alike.
     expect(plan({ ...six, basis: 'value' }, false).lines).toEqual(P.lines);
     const parts: Part[] = [...BASIS_PARTS, ...NOISE_PARTS];
@@ -444,20 +571,24 @@ describe('the report', () => {
     expect(extent(plan(six, false))).toBeLessThanOrEqual(8);
   });
 
-  it('judges linear value noise against Improved Noise\'s verdicts, not its own: C0 short of C2, peaks short of zero, both inside', () => {
+  it("judges linear value noise against Improved Noise's verdicts, not its own: C0 short of C2, peaks short of zero, both inside", () => {
     expect(judged(row(linear, 'Continuity'))).toEqual(['C0', 'C2', false]);
     expect(judged(row(linear, 'Lattice'))).toEqual(['peaks at the lattice', 'zero at the lattice', false]);
     expect(judged(row(linear, 'Range'))).toEqual(['inside', 'inside', true]);
   });
 
-  it('reads a loud noise\'s Range as its share outside, failing against Improved Noise inside', () => {
+  it("reads a loud noise's Range as its share outside, failing against Improved Noise inside", () => {
     const f = twin({ ...six });
-    const loud = range(at(P.range, (x, y, z) => 3 * f(x, y, z)), six);
+    const loud = range(
+      at(P.range, (x, y, z) => 3 * f(x, y, z)),
+      six,
+    );
     expect(judged(row(rows(card({ ...m, range: loud })), 'Range'))).toEqual(['2.9% outside', 'inside', false]);
   });
 
-  it('meets the cost up to 1.5 × Improved Noise\'s, and gives both in ns a sample', () => {
-    const even = row(rows(card(m)), 'Cost'), over = row(rows(card(m, { ...cost, ratio: 1.51 })), 'Cost');
+  it("meets the cost up to 1.5 × Improved Noise's, and gives both in ns a sample", () => {
+    const even = row(rows(card(m)), 'Cost'),
+      over = row(rows(card(m, { ...cost, ratio: 1.51 })), 'Cost');
     expect(even.meets).toBe(true);
     expect(over.meets).toBe(false);
     expect(over.verdict).toBe('1.51 × Improved Noise');
@@ -467,12 +598,14 @@ describe('the report', () => {
   it('words the verdicts: C-1 as discontinuous, an axis-aligned noise with the axis that lacks power, a Period that tiles as met', () => {
     const s: Settings = { ...six, frequency: 1.5, period: 8, tile: true };
     const p = plan(s, true);
-    const table = rows(card({
-      ...m,
-      continuity: continuity(at(P.lines, white)),
-      isotropy: isotropy(spectra(improvedLike(fade, flat))),
-      tiling: tiling(at(p.tiles, twin(s)), 0, p.shift),
-    }));
+    const table = rows(
+      card({
+        ...m,
+        continuity: continuity(at(P.lines, white)),
+        isotropy: isotropy(spectra(improvedLike(fade, flat))),
+        tiling: tiling(at(p.tiles, twin(s)), 0, p.shift),
+      }),
+    );
     expect(row(table, 'Continuity').verdict).toBe('discontinuous');
     const iso = row(table, 'Isotropy');
     expect(iso.verdict).toMatch(/^axis-aligned: z lacks power/);
@@ -481,14 +614,16 @@ describe('the report', () => {
     expect([tiles.verdict, tiles.meets]).toEqual(['tiles', true]);
   });
 
-  it('writes the verdict in Markdown marked ✓ or ✗ beside Improved Noise\'s, and escapes a | in a cell', () => {
+  it("writes the verdict in Markdown marked ✓ or ✗ beside Improved Noise's, and escapes a | in a cell", () => {
     const md = markdown({ ...card(m), rows: linear });
     expect(md).toMatch(/\| Continuity \| [^|]+ \| ✗ C0 \| C2 \|/);
     expect(md).toMatch(/\| Range \| [^|]+ \| ✓ inside \| inside \|/);
-    expect(markdown({ source: 'planet', noise: 'perlin', rows: [{ ...linear[0]!, figure: 'a | b' }] })).toContain('| a \\| b |');
+    expect(markdown({ source: 'planet', noise: 'perlin', rows: [{ ...linear[0]!, figure: 'a | b' }] })).toContain(
+      '| a \\| b |',
+    );
   });
 
-  it('judges a broadband noise\'s Band and a seaming Period\'s Tiling against Improved Noise\'s, not their own', () => {
+  it("judges a broadband noise's Band and a seaming Period's Tiling against Improved Noise's, not their own", () => {
     const s: Settings = { ...six, frequency: 1.5, period: 8, tile: true };
     const p = plan(s, true);
     const tiled = tiling(at(p.tiles, twin(s)), 0, p.shift);
@@ -511,6 +646,10 @@ describe('the report', () => {
     const zero = row(rows(card(m, { ...cost, nsPerSample: 0, ratio: 0 })), 'Cost');
     expect(zero.meets).toBeNull();
     const noReference = row(rows(card(m, { ...cost, reference: -3, ratio: -100 })), 'Cost');
-    expect([noReference.verdict, noReference.reference, noReference.meets]).toEqual(['not measured', 'not measured', null]);
+    expect([noReference.verdict, noReference.reference, noReference.meets]).toEqual([
+      'not measured',
+      'not measured',
+      null,
+    ]);
   });
 });

@@ -5,14 +5,19 @@ import type * as THREE from 'three';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { GpuSampler } from '../../src/gpu/sampler';
 
-const TIMEOUT_EXPIRED = 0x911b, CONDITION_SATISFIED = 0x911c, WAIT_FAILED = 0x911d;
+const TIMEOUT_EXPIRED = 0x911b,
+  CONDITION_SATISFIED = 0x911c,
+  WAIT_FAILED = 0x911d;
 
 /** A GPU that is busy until drain() is called; each fence made before then passes at drain(). */
 function standInGpu() {
   let busy = true;
   const log: string[] = [];
   const gl = {
-    TIMEOUT_EXPIRED, CONDITION_SATISFIED, WAIT_FAILED, SYNC_GPU_COMMANDS_COMPLETE: 0x9117,
+    TIMEOUT_EXPIRED,
+    CONDITION_SATISFIED,
+    WAIT_FAILED,
+    SYNC_GPU_COMMANDS_COMPLETE: 0x9117,
     isContextLost: () => false,
     fenceSync: () => (log.push('fence'), {}),
     flush: () => void log.push('flush'),
@@ -91,7 +96,7 @@ describe('GpuSampler.between()', () => {
     expect(gpu.log.filter((e) => e === 'fence').length).toBe(fences);
   });
 
-  it('lets a frame through between reports given back to back: the second waits for the display\'s next frame', async () => {
+  it("lets a frame through between reports given back to back: the second waits for the display's next frame", async () => {
     const gpu = standInGpu();
     gpu.drain();
     const sampler = new GpuSampler(gpu.renderer);
@@ -127,13 +132,15 @@ describe('GpuSampler.between()', () => {
     expect(waited).toBeLessThan(1000);
   });
 
-  it('runs the work after a second at most where the GPU never signals its fence, and rejects with the work\'s error', async () => {
+  it("runs the work after a second at most where the GPU never signals its fence, and rejects with the work's error", async () => {
     const gpu = standInGpu();
     const sampler = new GpuSampler(gpu.renderer);
     const t0 = performance.now();
-    await expect(sampler.between(() => {
-      throw new Error('lost');
-    })).rejects.toThrow('lost');
+    await expect(
+      sampler.between(() => {
+        throw new Error('lost');
+      }),
+    ).rejects.toThrow('lost');
     const waited = performance.now() - t0;
     expect(waited).toBeGreaterThanOrEqual(990);
     expect(waited).toBeLessThan(2500);

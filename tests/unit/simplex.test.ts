@@ -3,7 +3,7 @@ import { permutationTable } from '../../src/noise/perlin';
 import { SIMPLEX_G3, simplexNoise3, simplexNoise3d } from '../../src/noise/simplex';
 
 let s = 99;
-const rnd = (): number => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+const rnd = (): number => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
 
 /** A point of space from skewed-lattice cell (i, j, k) and offset (x0, y0, z0) inside it. */
 function unskew(i: number, j: number, k: number, x0: number, y0: number, z0: number): [number, number, number] {
@@ -13,11 +13,15 @@ function unskew(i: number, j: number, k: number, x0: number, y0: number, z0: num
 
 describe('simplex noise', () => {
   it('spans about ±1 and averages 0', () => {
-    let lo = Infinity, hi = -Infinity, sum = 0;
+    let lo = Infinity,
+      hi = -Infinity,
+      sum = 0;
     const n = 200_000;
     for (let i = 0; i < n; i++) {
       const v = simplexNoise3(rnd() * 512 - 256, rnd() * 512 - 256, rnd() * 512 - 256);
-      lo = Math.min(lo, v); hi = Math.max(hi, v); sum += v;
+      lo = Math.min(lo, v);
+      hi = Math.max(hi, v);
+      sum += v;
     }
     expect(hi).toBeLessThanOrEqual(1.0005);
     expect(lo).toBeGreaterThanOrEqual(-1.0005);
@@ -44,7 +48,9 @@ describe('simplex noise', () => {
     let faces = 0;
     for (let n = 0; n < 3000; n++) {
       const [i, j, k] = [Math.floor(rnd() * 64 - 32), Math.floor(rnd() * 64 - 32), Math.floor(rnd() * 64 - 32)];
-      const a = rnd(), b = rnd(), c = rnd();
+      const a = rnd(),
+        b = rnd(),
+        c = rnd();
       // A face inside the cube (x0 = y0, y0 = z0 or x0 = z0), crossed along its normal; or the
       // cube's own face x0 = 0, crossed along x.
       const kind = n % 4;
@@ -60,7 +66,7 @@ describe('simplex noise', () => {
     expect(faces).toBe(3000);
   });
 
-  it('is seeded through Perlin\'s table: another seed is another noise', () => {
+  it("is seeded through Perlin's table: another seed is another noise", () => {
     const perm = permutationTable(7);
     let differ = 0;
     for (let n = 0; n < 200; n++) {

@@ -1,5 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { analyse, fitSlope, histogram, octaveBand, powerSpectrum2D, radialAverage, theorySlope } from '../../src/analysis/spectrum';
+import {
+  analyse,
+  fitSlope,
+  histogram,
+  octaveBand,
+  powerSpectrum2D,
+  radialAverage,
+  theorySlope,
+} from '../../src/analysis/spectrum';
 
 describe('power spectrum of fBm', () => {
   // Lacunarity 2 and 7 octaves: the band runs from bin 3 to bin 192 of a 512-sample slice.
@@ -15,7 +23,10 @@ describe('power spectrum of fBm', () => {
     for (const p of [0.7, 1.0]) {
       const r = results.get(p)!;
       expect(r.theory).toBeCloseTo(theorySlope(p, 2)!, 12);
-      expect(Math.abs(r.slope - r.theory!), `persistence ${p}: measured ${r.slope}, theory ${r.theory}`).toBeLessThanOrEqual(0.4);
+      expect(
+        Math.abs(r.slope - r.theory!),
+        `persistence ${p}: measured ${r.slope}, theory ${r.theory}`,
+      ).toBeLessThanOrEqual(0.4);
     }
     expect(theorySlope(1, 2)).toBe(-2);
     expect(theorySlope(0.5, 2)).toBeCloseTo(-4, 12);

@@ -20,7 +20,8 @@ describe('fbmStats', () => {
   });
 
   test("Worley's returns and metrics sit where their distances put them", () => {
-    const worley = (worleyReturn: Fbm['worleyReturn'], distance: Fbm['distance']) => fbmStats({ ...base, basis: 'worley', worleyReturn, distance, jitter: 1 }).mean;
+    const worley = (worleyReturn: Fbm['worleyReturn'], distance: Fbm['distance']) =>
+      fbmStats({ ...base, basis: 'worley', worleyReturn, distance, jitter: 1 }).mean;
     expect(worley('f2', 'manhattan')).toBeGreaterThan(0.9);
     expect(worley('f2-f1', 'euclidean')).toBeLessThan(-0.4);
     expect(Math.abs(worley('f1', 'euclidean'))).toBeLessThan(0.15);
@@ -38,7 +39,7 @@ describe('surfaceLevels', () => {
     for (let i = 1; i < levels.length; i++) expect(levels[i]!).toBeGreaterThanOrEqual(levels[i - 1]!);
   });
 
-  test('split the sphere into sixteenths: an independent sample of uniform points lies i/16 below level i, for every basis, return and fractal, at the app\'s counts', () => {
+  test("split the sphere into sixteenths: an independent sample of uniform points lies i/16 below level i, for every basis, return and fractal, at the app's counts", () => {
     // Uniform points on the sphere from normalised Gaussian triples (Box–Muller on a seeded LCG), not the spiral.
     let state = 12345;
     const uniform = (): number => ((state = (Math.imul(state, 1664525) + 1013904223) >>> 0) + 0.5) / 2 ** 32;
@@ -49,20 +50,48 @@ describe('surfaceLevels', () => {
       return v.map((x) => x / r) as [number, number, number];
     });
     const cases: Fbm[] = [
-      ...(['fbm', 'ridged', 'turbulence'] as const).map((fractal) => ({ ...base, octaves: 6, frequency: 1.4, fractal })),
-      ...(['f1', 'f2', 'f2-f1'] as const).map((worleyReturn) => ({ ...base, octaves: 4, frequency: 1.4, basis: 'worley' as const, worleyReturn, distance: 'euclidean' as const, jitter: 1 })),
+      ...(['fbm', 'ridged', 'turbulence'] as const).map((fractal) => ({
+        ...base,
+        octaves: 6,
+        frequency: 1.4,
+        fractal,
+      })),
+      ...(['f1', 'f2', 'f2-f1'] as const).map((worleyReturn) => ({
+        ...base,
+        octaves: 4,
+        frequency: 1.4,
+        basis: 'worley' as const,
+        worleyReturn,
+        distance: 'euclidean' as const,
+        jitter: 1,
+      })),
       { ...base, octaves: 4, frequency: 1.4, basis: 'value', interpolation: 'quintic' },
       { ...base, octaves: 6, frequency: 1.4, basis: 'simplex', warp: 0.6 },
-      { ...base, octaves: 3, frequency: 1.4, basis: 'gabor', gaborFrequency: 1, bandwidth: 1.5, impulses: 8, isotropic: true },
+      {
+        ...base,
+        octaves: 3,
+        frequency: 1.4,
+        basis: 'gabor',
+        gaborFrequency: 1,
+        bandwidth: 1.5,
+        impulses: 8,
+        isotropic: true,
+      },
     ];
     // The custom basis is measured through a NoiseAt (the GPU's float32 values): here a stand-in of
     // the default template's value noise with cosine interpolation.
     const custom = { ...base, octaves: 5, frequency: 1.4, basis: 'value', interpolation: 'cosine' } satisfies Fbm;
-    const customAt: NoiseAt = (p) => Float32Array.from({ length: p.length / 3 }, (_, k) => fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, custom));
+    const customAt: NoiseAt = (p) =>
+      Float32Array.from({ length: p.length / 3 }, (_, k) => fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, custom));
     const all: { name: string; noise: Fbm | NoiseAt; at: (x: number, y: number, z: number) => number; n: number }[] = [
       // The app's counts (palette-levels.ts): 512 points, Gabor 128 (its kernels cost twenty times
       // more), where a sixteenth's level moves further.
-      ...cases.map((s) => ({ name: `${s.basis ?? 'perlin'} ${s.fractal ?? 'fbm'} ${s.worleyReturn ?? ''}`, noise: s, at: (x: number, y: number, z: number) => fbm(x, y, z, s), n: s.basis === 'gabor' ? 128 : 512 })),
+      ...cases.map((s) => ({
+        name: `${s.basis ?? 'perlin'} ${s.fractal ?? 'fbm'} ${s.worleyReturn ?? ''}`,
+        noise: s,
+        at: (x: number, y: number, z: number) => fbm(x, y, z, s),
+        n: s.basis === 'gabor' ? 128 : 512,
+      })),
       { name: 'custom', noise: customAt, at: (x, y, z) => Math.fround(fbm(x, y, z, custom)), n: 512 },
     ];
     for (const { name, noise, at, n } of all) {
@@ -76,7 +105,7 @@ describe('surfaceLevels', () => {
     }
   });
 
-  test('follow each fractal\'s own range: ridged sits in [0, 1], above fBm\'s middle', () => {
+  test("follow each fractal's own range: ridged sits in [0, 1], above fBm's middle", () => {
     const fbmLevels = surfaceLevels(base);
     const ridged = surfaceLevels({ ...base, fractal: 'ridged' });
     expect(ridged[0]!).toBeGreaterThanOrEqual(0);

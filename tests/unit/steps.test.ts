@@ -6,7 +6,27 @@ describe('the lecture steps', () => {
   it('walk the lecture in order, each name unique', () => {
     const names = STEPS.map((s) => s.name);
     expect(new Set(names).size).toBe(names.length);
-    const order = ['White noise', 'Value noise, linear', 'Value noise, cosine', 'Value noise, cubic', 'Value noise, quintic', 'Perlin noise', 'fBm, 2 octaves', 'fBm, 3 octaves', 'fBm, 4 octaves', 'fBm, 5 octaves', 'fBm, 6 octaves', 'Persistence', 'Lacunarity', 'Ridged', 'Turbulence', 'Domain warp', 'Simplex', 'Cellular', 'Gabor'];
+    const order = [
+      'White noise',
+      'Value noise, linear',
+      'Value noise, cosine',
+      'Value noise, cubic',
+      'Value noise, quintic',
+      'Perlin noise',
+      'fBm, 2 octaves',
+      'fBm, 3 octaves',
+      'fBm, 4 octaves',
+      'fBm, 5 octaves',
+      'fBm, 6 octaves',
+      'Persistence',
+      'Lacunarity',
+      'Ridged',
+      'Turbulence',
+      'Domain warp',
+      'Simplex',
+      'Cellular',
+      'Gabor',
+    ];
     expect(names).toEqual(order);
   });
 
@@ -16,7 +36,9 @@ describe('the lecture steps', () => {
         const spec = SPEC_BY_PATH.get(path);
         expect(spec, `${step.name}: ${path}`).toBeDefined();
         const c = coerce(spec!, value);
-        expect(c.ok && c.warning === undefined && c.value === value, `${step.name}: ${path} = ${String(value)}`).toBe(true);
+        expect(c.ok && c.warning === undefined && c.value === value, `${step.name}: ${path} = ${String(value)}`).toBe(
+          true,
+        );
       }
       const sentences = step.text.split(/(?<=[.!?])\s+/).length;
       expect(sentences, step.name).toBeGreaterThanOrEqual(2);

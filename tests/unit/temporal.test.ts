@@ -1,6 +1,14 @@
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import { CYCLES, TemporalResolve, clipExpansion, correctionShare, freshness, strideOf, type Cycle } from '../../src/cloud/temporal';
+import {
+  CYCLES,
+  TemporalResolve,
+  clipExpansion,
+  correctionShare,
+  freshness,
+  strideOf,
+  type Cycle,
+} from '../../src/cloud/temporal';
 
 describe('the history clamp by frame interval', () => {
   it('is widened by half at 60 frames a second and faster (and with time standing still), not at all from 30', () => {
@@ -19,18 +27,18 @@ describe('the history clamp by frame interval', () => {
   });
 });
 
-describe('the samples\' change, by frame interval', () => {
+describe("the samples' change, by frame interval", () => {
   it('moves a stale history (1/30 s and slower, or an unknown interval) all the way, a fresh one half way', () => {
     for (const s of [1 / 30, 0.1, 0.3, -0.1, Number.NaN]) expect(correctionShare(s)).toBe(1);
     for (const s of [0, 1 / 120, 1 / 60]) expect(correctionShare(s)).toBeCloseTo(0.5, 12);
   });
 
-  it('takes over as the clamp narrows: both follow the history\'s freshness', () => {
+  it("takes over as the clamp narrows: both follow the history's freshness", () => {
     for (const s of [1 / 60, 1 / 50, 1 / 40, 0.025, 1 / 30]) {
       expect(correctionShare(s)).toBeCloseTo(1 - 0.5 * freshness(s), 12);
       expect(clipExpansion(s)).toBeCloseTo(0.5 * freshness(s), 12);
     }
-    expect(correctionShare(0.025)).toBeCloseTo(0.5 + 0.5 * (0.025 - 1 / 60) / (1 / 30 - 1 / 60), 12);
+    expect(correctionShare(0.025)).toBeCloseTo(0.5 + (0.5 * (0.025 - 1 / 60)) / (1 / 30 - 1 / 60), 12);
     // Linear, off the midpoint too.
     expect(freshness(1 / 50)).toBeCloseTo(0.8, 12);
   });
@@ -42,16 +50,34 @@ describe('the reuse cycles', () => {
     expect(CYCLES.map(strideOf)).toEqual([4, 2, 1]);
   });
 
-  it('a frame\'s plan steps through its cycle\'s length and starts it over when asked', () => {
+  it("a frame's plan steps through its cycle's length and starts it over when asked", () => {
     // plan() through a stand-in: it touches only the block, the step and the correction's size.
     const fake = {
-      stride: { value: 1 }, cycle: { value: 0 }, blocks: new THREE.Vector2(), step: 0,
-      correctionTarget: { width: 0, height: 0, setSize(w: number, h: number) { this.width = w; this.height = h; } },
+      stride: { value: 1 },
+      cycle: { value: 0 },
+      blocks: new THREE.Vector2(),
+      step: 0,
+      correctionTarget: {
+        width: 0,
+        height: 0,
+        setSize(w: number, h: number) {
+          this.width = w;
+          this.height = h;
+        },
+      },
     };
     const resolve = fake as unknown as TemporalResolve;
-    const plan = (c: Cycle, partial = true): number => (TemporalResolve.prototype.plan.call(resolve, new THREE.Vector2(640, 360), c, partial), fake.cycle.value);
+    const plan = (c: Cycle, partial = true): number => (
+      TemporalResolve.prototype.plan.call(resolve, new THREE.Vector2(640, 360), c, partial), fake.cycle.value
+    );
     expect(Array.from({ length: 8 }, () => plan(4))).toEqual([0, 1, 2, 3, 0, 1, 2, 3]);
-    expect([fake.stride.value, fake.blocks.x, fake.blocks.y, fake.correctionTarget.width, fake.correctionTarget.height]).toEqual([2, 320, 180, 320, 180]);
+    expect([
+      fake.stride.value,
+      fake.blocks.x,
+      fake.blocks.y,
+      fake.correctionTarget.width,
+      fake.correctionTarget.height,
+    ]).toEqual([2, 320, 180, 320, 180]);
     TemporalResolve.prototype.restartCycle.call(resolve);
     expect(Array.from({ length: 17 }, () => plan(16))).toEqual([...Array.from({ length: 16 }, (_, i) => i), 0]);
     expect([fake.stride.value, fake.blocks.x, fake.blocks.y]).toEqual([4, 160, 90]);

@@ -7,7 +7,12 @@ import { encodeCode } from '../../src/custom/codec';
 describe('parseQuery', () => {
   it('sets any schema parameter', () => {
     const s = parseQuery('?v=2&planet.octaves=6&cloud.persistence=0.6&view.wireframe=1&planet.palette=cosine');
-    expect(Object.fromEntries(s.values)).toEqual({ 'planet.octaves': 6, 'cloud.persistence': 0.6, 'view.wireframe': true, 'planet.palette': 'cosine' });
+    expect(Object.fromEntries(s.values)).toEqual({
+      'planet.octaves': 6,
+      'cloud.persistence': 0.6,
+      'view.wireframe': true,
+      'planet.palette': 'cosine',
+    });
     expect(s.warnings).toEqual([]);
     expect(s.frozenTime).toBeNull();
   });
@@ -30,7 +35,9 @@ describe('parseQuery', () => {
 
   it('ignores junk with one warning each, and never throws', () => {
     const huge = 'x'.repeat(100_000);
-    const s = parseQuery(`?planet.octaves=NaN&planet.frequency=${huge}&bogus=1&cloud.density=&planet.palette=%00&${huge}=3&%E0%A4%A=1`);
+    const s = parseQuery(
+      `?planet.octaves=NaN&planet.frequency=${huge}&bogus=1&cloud.density=&planet.palette=%00&${huge}=3&%E0%A4%A=1`,
+    );
     expect(s.values.size).toBe(0);
     expect(s.warnings).toHaveLength(7);
     for (const w of s.warnings) expect(w.length).toBeLessThan(200);
@@ -62,11 +69,18 @@ describe('parseQuery', () => {
     expect(old.warnings).toEqual([]);
   });
 
-  it('leaves a link alone that sets nothing of the planet\'s surface, or says its version', () => {
+  it("leaves a link alone that sets nothing of the planet's surface, or says its version", () => {
     // The code travels in the hash; alone it does not shape the planet (planet.basis=custom does).
     const code = `#planet.code=${encodeCode('float noise(vec3 p) { return 0.0; }')}`;
     expect(parseQuery('', code).values.has('planet.code')).toBe(true);
-    for (const q of ['?t=1', '?cloud.density=20', '?preset=Rocky%20moon', '?planet.detail=16&planet.enabled=0&planet.palette=lunar', '?v=2&planet.basis=worley', code]) {
+    for (const q of [
+      '?t=1',
+      '?cloud.density=20',
+      '?preset=Rocky%20moon',
+      '?planet.detail=16&planet.enabled=0&planet.palette=lunar',
+      '?v=2&planet.basis=worley',
+      code,
+    ]) {
       const s = parseQuery(q.startsWith('#') ? '' : q, q.startsWith('#') ? q : '');
       expect(s.values.has('planet.heights'), q).toBe(false);
       expect(s.values.has('planet.amplitude'), q).toBe(false);

@@ -17,7 +17,10 @@ describe('the Pages workflow', () => {
   const all = jobs(yaml);
 
   it('publishes only after the test job, which runs the same script as CI', () => {
-    const needs = (job: string): string[] => [...(all.get(job) ?? '').matchAll(/needs:[ \t]*\[?([\w ,-]+)\]?/g)].flatMap((m) => m[1]!.split(',').map((s) => s.trim()));
+    const needs = (job: string): string[] =>
+      [...(all.get(job) ?? '').matchAll(/needs:[ \t]*\[?([\w ,-]+)\]?/g)].flatMap((m) =>
+        m[1]!.split(',').map((s) => s.trim()),
+      );
     // Follow `needs` back from the job that deploys.
     const deploy = [...all].find(([, text]) => text.includes('actions/deploy-pages'))![0];
     const upstream = new Set<string>();

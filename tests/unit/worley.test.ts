@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { WORLEY_DISTANCES, metric, worleyDistance3, worleyDistances, worleyNoise3d } from '../../src/noise/worley';
 
 let s = 7;
-const rnd = (): number => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296);
+const rnd = (): number => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
 const point = (r: number): [number, number, number] => [rnd() * 2 * r - r, rnd() * 2 * r - r, rnd() * 2 * r - r];
 
 describe('Worley noise', () => {
@@ -44,7 +44,11 @@ describe('Worley noise', () => {
         if (f2[0] - f1[0] < 1e-3) continue;
         const [, gx, gy, gz] = worleyNoise3d(...p, o);
         const v = (x: number, y: number, z: number) => worleyNoise3d(x, y, z, o)[0];
-        const fd = [(v(p[0] + h, p[1], p[2]) - v(p[0] - h, p[1], p[2])) / (2 * h), (v(p[0], p[1] + h, p[2]) - v(p[0], p[1] - h, p[2])) / (2 * h), (v(p[0], p[1], p[2] + h) - v(p[0], p[1], p[2] - h)) / (2 * h)];
+        const fd = [
+          (v(p[0] + h, p[1], p[2]) - v(p[0] - h, p[1], p[2])) / (2 * h),
+          (v(p[0], p[1] + h, p[2]) - v(p[0], p[1] - h, p[2])) / (2 * h),
+          (v(p[0], p[1], p[2] + h) - v(p[0], p[1], p[2] - h)) / (2 * h),
+        ];
         expect(Math.hypot(gx - fd[0]!, gy - fd[1]!, gz - fd[2]!)).toBeLessThan(1e-4);
         checked++;
       }
