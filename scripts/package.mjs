@@ -1,6 +1,9 @@
 // Builds the noise package (packages/noise) from the app's sources: its version from the
-// project's, its ES modules with Vite, its declarations with tsc. `npm run package`; the package
-// test (tests/e2e/package.spec.ts) runs it, packs the result and installs it as a user would.
+// project's, its ES modules with Vite, its declarations with tsc. It is the package's `prepack`,
+// so `npm pack` and `npm publish` in packages/noise build first (the root's node_modules, from
+// `npm ci` there, must exist); `npm run package` at the root runs it alone. Its paths come from
+// this file's own place, so it runs from any directory. The package test
+// (tests/e2e/package.spec.ts) packs from nothing built and installs the tarball as a user would.
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -14,7 +17,8 @@ const manifest = JSON.parse(readFileSync(`${dir}package.json`, 'utf8'));
 if (manifest.version !== project.version) {
   manifest.version = project.version;
   writeFileSync(`${dir}package.json`, `${JSON.stringify(manifest, null, 2)}\n`);
-  console.log(`packages/noise: version ${project.version}, the project's`);
+  // On stderr: `npm pack --json` prints its report on stdout, which this script shares.
+  console.error(`packages/noise: version ${project.version}, the project's`);
 }
 await build({ configFile: `${dir}vite.config.ts`, logLevel: 'warn' });
 execFileSync(process.execPath, [`${root}node_modules/typescript/bin/tsc`, '-p', `${dir}tsconfig.json`], {
