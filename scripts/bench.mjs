@@ -18,8 +18,8 @@
 //                powder, and each preset's clipping;
 //   load.mjs     the first load: every chunk's size, and the first frame;
 //   config.mjs   the command line; page.mjs what every run does with the page; targets.mjs the
-//                target tables; readme.mjs README.md's tables; browser.mjs the browser's flags.
-// Prints tables, writes bench/results.json and each picture to bench/, and rewrites README.md's
+//                target tables; readme.mjs bench/README.md's tables; browser.mjs the browser's flags.
+// Prints tables, writes bench/results.json and each picture to bench/, and rewrites bench/README.md's
 // tables between its <!-- bench:NAME --> and <!-- /bench:NAME --> markers.
 //
 //   npm run bench                          SwiftShader (software WebGL2), 640x360 and 1280x720
@@ -30,8 +30,8 @@
 //   npm run bench -- --load-only           the first load alone: chunk sizes, the first frame
 //   npm run bench -- --motion-only         the moving cloud and the paused run alone
 //   npm run bench -- --against /tmp/main-dist   also High's frame costs against that build
-//   npm run bench -- --no-readme           leave README.md as it is
-//   node scripts/bench.mjs --readme-from bench/results.json   only rewrite README.md's tables
+//   npm run bench -- --no-readme           leave bench/README.md as it is
+//   node scripts/bench.mjs --readme-from bench/results.json   only rewrite bench/README.md's tables
 //   node scripts/bench.mjs --sizes 320x180 --frames 3 --runs high,low --no-bases --out /tmp/b.json --pictures /tmp/b --no-readme
 import { chromium } from '@playwright/test';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -65,7 +65,7 @@ import { loadTable, measureLoad, writeLoad } from './bench/load.mjs';
 import { lookRows, measureLook } from './bench/look.mjs';
 import { MOTION, gridPeriods, measureMotion, motionRows, motionTable, runKey, worstGrid } from './bench/motion.mjs';
 import { animate, cloudScale, open, referencePicture, save, shot, still, time, toSequenceEnd } from './bench/page.mjs';
-import { rewriteReadme } from './bench/readme.mjs';
+import { TABLES_PAGE, rewriteReadme } from './bench/readme.mjs';
 import { cap, fixed, goal, judge, sizeName, targetTable } from './bench/targets.mjs';
 import { differingPixels, maskedSsim } from './cloud-metrics.mjs';
 
@@ -367,7 +367,7 @@ async function measure() {
   return results;
 }
 
-// Tables: the README's, and the console's.
+// Tables: bench/README.md's, and the console's.
 const sizesOf = (results) => results.sizes ?? [...new Set(results.reference.map((r) => r.size))];
 
 function levelsTables(results) {
@@ -455,7 +455,7 @@ function movingRows(results) {
   ];
 }
 
-/** Each README block this run has data for, by marker name. */
+/** Each block of bench/README.md this run has data for, by marker name. */
 function blocks(results) {
   const sizes = sizesOf(results);
   return {
@@ -490,7 +490,7 @@ function checks(results) {
 if (LOAD_ONLY) {
   const load = await measureLoad();
   console.log(loadTable(load));
-  writeLoad(load, { out: arg('out', 'bench/results.json'), readme: NO_README ? null : 'README.md' });
+  writeLoad(load, { out: arg('out', 'bench/results.json'), readme: NO_README ? null : TABLES_PAGE });
   process.exit(0);
 }
 let results = README_FROM ? JSON.parse(readFileSync(README_FROM, 'utf8')) : await measure();
@@ -573,6 +573,6 @@ if (!README_FROM) {
   );
   console.log(`\nwrote ${written}; the run took ${(took.total / 60).toFixed(1)} min (${phase.join('; ')})`);
 }
-// A layer-only run that went beside the full run's file leaves the README to that file's figures.
+// A layer-only run that went beside the full run's file leaves bench/README.md to that file's figures.
 if (!NO_README && !((LAYER_ONLY || MOTION_ONLY || BASES_ONLY) && written !== arg('out', 'bench/results.json')))
   rewriteReadme(blocks(results));

@@ -1,5 +1,5 @@
 // Render small slices of each noise through the app's own GPU sampler (noiseLab.sample) and save
-// them as grey PNGs for the README: `npm run docs:noise` writes docs/noise/*.png.
+// them as grey PNGs for docs/noise.md: `npm run docs:noise` writes docs/noise/*.png.
 import { chromium } from '@playwright/test';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';

@@ -1,5 +1,6 @@
-// The README's report cards of the built-in bases side by side, from noiseLab.report() in the
-// built app (`npm run docs:report`): written between its <!-- report --> and <!-- /report --> lines.
+// The report cards of the built-in bases side by side, from noiseLab.report() in the built app
+// (`npm run docs:report`): written into docs/report-card.md between its <!-- report --> and
+// <!-- /report --> lines.
 import { chromium } from '@playwright/test';
 import { preview } from 'vite';
 import { executablePath, flags } from './bench/browser.mjs';
@@ -78,4 +79,4 @@ const table = [
   ...lines,
 ].join('\n');
 // Between its <!-- report --> and <!-- /report --> lines.
-rewriteReadme({ report: table }, 'README.md', '');
+rewriteReadme({ report: table }, 'docs/report-card.md', '');

@@ -24,6 +24,8 @@ export const LOAD_ONLY = process.argv.includes('--load-only');
 export const MOTION_ONLY = process.argv.includes('--motion-only');
 // `--against DIR`: High's frame costs against another build (scripts/bench/costs.mjs).
 export const AGAINST = arg('against', null);
+// `--no-readme`: leave bench/README.md's tables as they are. `--readme-from FILE`: measure nothing,
+// rewrite those tables from a results file.
 export const NO_README = process.argv.includes('--no-readme');
 export const README_FROM = arg('readme-from', null);
 export const PICTURES = arg('pictures', 'bench');

@@ -2,7 +2,7 @@
 // raw and gzipped (gzip -9), and whether the page loads it first; and the time from navigation to
 // the first drawn frame at 640x360, with the parts of the first frame the app measures itself
 // (User Timing, `noise-lab:*`: src/scene/boot-timing.ts). Each load is a fresh browser context, so
-// nothing is cached. Writes `load` into bench/results.json and the README's bench:load table.
+// nothing is cached. Writes `load` into bench/results.json and the bench:load table of bench/README.md.
 //
 //   npm run bench -- --load-only
 //   node scripts/bench/load.mjs --dist /tmp/old-dist --no-write     another build, printed only
@@ -10,6 +10,7 @@ import { chromium } from '@playwright/test';
 import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
+import { TABLES_PAGE } from './readme.mjs';
 import { preview } from 'vite';
 import { executablePath, flags } from './browser.mjs';
 import { median } from './config.mjs';
@@ -130,7 +131,7 @@ export async function measureLoad({ dist = 'dist' } = {}) {
 
 const kib = (bytes) => (bytes / 1024).toFixed(1);
 
-/** The README's table: each chunk, then the first frame and its parts. */
+/** bench/README.md's table: each chunk, then the first frame and its parts. */
 export function loadTable(load) {
   const rows = load.chunks.map(
     (c) =>
@@ -154,8 +155,8 @@ export function loadTable(load) {
   ].join('\n');
 }
 
-/** Put `load` into the results file (kept as it is otherwise) and its table into the README. */
-export function writeLoad(load, { out = 'bench/results.json', readme = 'README.md' } = {}) {
+/** Put `load` into the results file (kept as it is otherwise) and its table into bench/README.md. */
+export function writeLoad(load, { out = 'bench/results.json', readme = TABLES_PAGE } = {}) {
   const results = existsSync(out) ? JSON.parse(readFileSync(out, 'utf8')) : {};
   results.load = { date: new Date().toISOString(), ...load };
   writeFileSync(out, `${JSON.stringify(results, null, 2)}\n`);

@@ -1,11 +1,15 @@
-// README.md's tables: each between its <!-- bench:NAME --> and <!-- /bench:NAME --> lines (or another prefix's).
+// The bench's tables live in bench/README.md, each between its <!-- bench:NAME --> and
+// <!-- /bench:NAME --> lines. Other scripts pass their own page and prefix (scripts/report.mjs).
 import { readFileSync, writeFileSync } from 'node:fs';
 
+/** The page that holds the bench's tables. */
+export const TABLES_PAGE = 'bench/README.md';
+
 /**
- * Replace what lies between each <!-- PREFIXNAME --> and <!-- /PREFIXNAME --> in the README with
+ * Replace what lies between each <!-- PREFIXNAME --> and <!-- /PREFIXNAME --> in the page with
  * tables[NAME] (null: left as it is). The bench's blocks are `bench:NAME`; others pass their own prefix.
  */
-export function rewriteReadme(tables, path = 'README.md', prefix = 'bench:') {
+export function rewriteReadme(tables, path = TABLES_PAGE, prefix = 'bench:') {
   let text = readFileSync(path, 'utf8');
   const written = [];
   for (const [name, body] of Object.entries(tables)) {
