@@ -1,7 +1,7 @@
-// The noise package (issue 38) as a user gets it: built, packed with `npm pack`, installed into a
-// fresh directory outside the repository, then used from Node, from a three.js page that Vite
-// builds there, and from a bundler that keeps only what is imported. The README's examples are
-// the ones run here, taken from its text.
+// The noise package as a user gets it: packed with `npm pack` from a checkout where nothing is
+// built (its prepack builds it), installed into a fresh directory outside the repository, then
+// used from Node, from a three.js page that Vite builds there, and from a bundler that keeps only
+// what is imported. The package README's examples are the ones run here, taken from its text.
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -22,9 +22,9 @@ const npm = (args: string[], cwd: string): string =>
 const node = (args: string[], cwd: string): string =>
   execFileSync(process.execPath, args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 
-/** The README's package examples, by file name: each code block after a `<!-- package example: NAME -->` line. */
+/** The package README's examples, by file name: each code block after a `<!-- package example: NAME -->` line. */
 function examples(): Record<string, string> {
-  const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+  const readme = readFileSync(join(PACKAGE, 'README.md'), 'utf8');
   const out: Record<string, string> = {};
   for (const m of readme.matchAll(/<!-- package example: ([\w.]+) -->\n```\w*\n([\s\S]*?)\n```/g))
     out[m[1]!] = `${m[2]!}\n`;
@@ -85,15 +85,37 @@ document.body.dataset.ready = '1';
 `;
 
 let dir = '';
+/** What `npm pack` put in the tarball. */
+let packed: string[] = [];
 let server: PreviewServer | null = null;
 let base = '';
 
 test.beforeAll(async ({}, info) => {
   info.setTimeout(180_000);
-  npm(['run', 'package'], ROOT);
+  // As on a clean clone after `npm ci`: no dist. `npm pack` must build it (the package's prepack);
+  // without that it packs the README, the licence and package.json, and no code.
+  rmSync(join(PACKAGE, 'dist'), { recursive: true, force: true });
   dir = mkdtempSync(join(tmpdir(), 'noise-lab-package-'));
-  npm(['pack', '--pack-destination', dir, '--silent'], PACKAGE);
-  const tarball = readdirSync(dir).find((f) => f.endsWith('.tgz'))!;
+  const [report] = JSON.parse(npm(['pack', '--pack-destination', dir, '--json'], PACKAGE)) as {
+    filename: string;
+    files: { path: string }[];
+  }[];
+  packed = report!.files.map((f) => f.path);
+  expect(packed, 'npm pack with nothing built: the tarball holds the code, so its prepack built it').toEqual(
+    expect.arrayContaining([
+      'package.json',
+      'README.md',
+      'LICENSE',
+      'dist/index.js',
+      'dist/glsl.js',
+      'dist/three.js',
+      'dist/types/packages/noise/src/index.d.ts',
+      'dist/types/packages/noise/src/glsl.d.ts',
+      'dist/types/packages/noise/src/three.d.ts',
+    ]),
+  );
+  const tarball = report!.filename;
+  expect(readdirSync(dir)).toContain(tarball);
   writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'a-user', private: true, type: 'module' }));
   // As a user installs it: the tarball, and three beside it (from this machine, so offline).
   npm(['install', join(dir, tarball), join(ROOT, 'node_modules/three'), '--offline', '--no-audit', '--no-fund'], dir);
@@ -186,6 +208,15 @@ test("installed from its tarball, the README's CPU and GLSL examples run in Node
   expect(() => node(['--input-type=module', '-e', "await import('@noise-lab/noise/dist/index.js')"], dir)).toThrow(
     /ERR_PACKAGE_PATH_NOT_EXPORTED/,
   );
+});
+
+test("the package's README stands alone on npm: no link into the repository, and the examples' three files", () => {
+  const readme = readFileSync(join(PACKAGE, 'README.md'), 'utf8');
+  // npm's page has no repository beside it: a relative link (../../docs/x.md, LICENSE) goes nowhere.
+  const targets = [...readme.matchAll(/\]\(([^)\s]+)\)|(?:href|src)="([^"]+)"/g)].map((m) => (m[1] ?? m[2])!);
+  expect(targets.filter((t) => !/^(https:|#)/.test(t))).toEqual([]);
+  expect(readme).not.toMatch(/\.\.\//);
+  expect(Object.keys(examples()).sort()).toEqual(['cpu.mjs', 'glsl.mjs', 'scene.js']);
 });
 
 test("the installed twins match the app's noiseLab.sample at 3,000 points, to 1e-4", async ({ page }) => {
@@ -348,8 +379,9 @@ test('importing only perlin costs under 5 KB gzipped, bundled from the install',
   expect(wholeBytes).toBeGreaterThan(2 * bytes);
 });
 
-test('npm publish --dry-run lists the built modules, their declarations, the README and package.json: no tests, no app, no pictures', () => {
-  const out = JSON.parse(npm(['publish', '--dry-run', '--json'], PACKAGE)) as Record<
+test('npm publish --dry-run lists the built modules, their declarations, the README, the licence and package.json: no tests, no app, no pictures', () => {
+  // Its prepack already built dist, in the pack above: --ignore-scripts spares a second build.
+  const out = JSON.parse(npm(['publish', '--dry-run', '--json', '--ignore-scripts'], PACKAGE)) as Record<
     string,
     { name: string; version: string; files: { path: string }[] }
   >;
@@ -360,14 +392,17 @@ test('npm publish --dry-run lists the built modules, their declarations, the REA
     expect.arrayContaining([
       'package.json',
       'README.md',
+      'LICENSE',
       'dist/index.js',
       'dist/glsl.js',
       'dist/three.js',
       'dist/types/packages/noise/src/index.d.ts',
     ]),
   );
+  // What the pack that the install used held, no more and no less.
+  expect([...files].sort()).toEqual([...packed].sort());
   for (const f of files) {
-    expect(f, f).toMatch(/^(package\.json|README\.md|dist\/.+\.(js|d\.ts))$/);
+    expect(f, f).toMatch(/^(package\.json|README\.md|LICENSE|dist\/.+\.(js|d\.ts))$/);
     expect(f, f).not.toMatch(/test|spec|\.png$|\/app\.|main\.|bench|sampler|gui/);
   }
 });
