@@ -12,7 +12,7 @@ import { GPU, executablePath, flags } from './browser.mjs';
 import { arg } from './config.mjs';
 
 const seconds = Number(arg('seconds', 6));
-// Every step of Auto's ladder (src/cloud/quality.ts LADDER); on SwiftShader not Ultra's shorter cycles,
+// Every step of Auto's ladder (src/model/quality.ts LADDER); on SwiftShader not Ultra's shorter cycles,
 // which a software renderer never reaches (a frame of each takes seconds here).
 const STEPS = ['low/16', 'medium/16', 'high/16', 'high/4', 'ultra/16', ...(GPU ? ['ultra/4', 'ultra/1'] : [])];
 const name = arg('name', GPU ? 'gpu' : 'swiftshader');

@@ -1,7 +1,7 @@
 // The first load (`npm run bench -- --load-only`, and part of every full `npm run bench`): every chunk the build emits,
 // raw and gzipped (gzip -9), and whether the page loads it first; and the time from navigation to
 // the first drawn frame at 640x360, with the parts of the first frame the app measures itself
-// (User Timing, `noise-lab:*`: src/scene/boot-timing.ts). Each load is a fresh browser context, so
+// (User Timing, `noise-lab:*`: src/gpu/boot-timing.ts). Each load is a fresh browser context, so
 // nothing is cached. Writes `load` into bench/results.json and the bench:load table of bench/README.md.
 //
 //   npm run bench -- --load-only

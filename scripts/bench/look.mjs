@@ -30,7 +30,7 @@ const SUNS = [
   { key: 'high', azimuth: 0, elevation: 80 },
   { key: 'behind', azimuth: 285, elevation: -3, within: 15 },
 ];
-// src/scene/app.ts's CLOUD_BOX, where the page does not say.
+// src/app/app.ts's CLOUD_BOX, where the page does not say.
 const CLOUD_CENTRE = [0.85, -0.15, 0.55];
 
 /** The still at T with the cloud and without it, and the cloud's opacity mask. */
@@ -53,7 +53,7 @@ async function cloudTarget(page) {
   );
 }
 
-/** The unit vector toward the sun, as src/scene/light.ts sunDirection gives it. */
+/** The unit vector toward the sun, as src/model/light.ts sunDirection gives it. */
 function sunDirection(azimuthDeg, elevationDeg) {
   const az = (azimuthDeg * Math.PI) / 180,
     el = (elevationDeg * Math.PI) / 180;

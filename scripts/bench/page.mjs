@@ -34,7 +34,7 @@ async function clearOverlays(page) {
   });
 }
 
-/** The cloud target's size over the canvas's, as the page's level has it (src/cloud/quality.ts LEVELS). */
+/** The cloud target's size over the canvas's, as the page's level has it (src/model/quality.ts LEVELS). */
 export const cloudScale = (page) =>
   page.evaluate(() => window.noiseLab.app.cloud.uniforms.uResolution.value.x / window.noiseLab.app.canvas.width);
 

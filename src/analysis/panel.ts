@@ -1,11 +1,11 @@
 import type { Fbm } from '../noise/fbm';
-import { NOISE_PATHS, SCHEMA } from '../panel/params';
-import { objectNoise, type ObjectNoise, type Source } from '../scene/object-noise';
-import { gpuNoise } from '../custom/gpu';
+import { NOISE_PATHS, SCHEMA } from '../model/params';
+import { objectNoise, type ObjectNoise, type Source } from '../model/object-noise';
+import { gpuNoise } from '../gpu/gpu-noise';
 import { slicePoints } from './slice';
 import { HISTOGRAM_HEIGHT as HIST_H, SPECTRUM_SIZE } from './shell';
 import { COLOURS, bars, plotSpectrum } from './plots';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 import type { Analysis } from './spectrum';
 import type { AnalysisRequest } from './worker';
 import type { GpuSampler } from '../gpu/sampler';

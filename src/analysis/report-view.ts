@@ -2,9 +2,9 @@
 // measure, measured again when the noise or its code changes. Its own chunk, with ./report.ts.
 import './report.css';
 import type { GpuSampler } from '../gpu/sampler';
-import { NOISE_PATHS } from '../panel/params';
-import type { Source } from '../scene/object-noise';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import { NOISE_PATHS } from '../model/params';
+import type { Source } from '../model/object-noise';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 import { makeReport, mark, markdown, type Report } from './report';
 import { picture } from './report-pictures';
 

@@ -4,8 +4,8 @@
 // twin at the same points. Its own chunk: fetched when the Report view opens or noiseLab.report()
 // is called.
 import type { GpuSampler } from '../gpu/sampler';
-import { objectNoise, type ObjectNoise, type Source } from '../scene/object-noise';
-import type { Params } from '../panel/params';
+import { objectNoise, type ObjectNoise, type Source } from '../model/object-noise';
+import type { Params } from '../model/params';
 import {
   BASIS_PARTS,
   NOISE_PARTS,

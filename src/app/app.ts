@@ -3,27 +3,19 @@ import type Stats from 'three/addons/libs/stats.module.js';
 import { ViewCamera } from './camera';
 import { Cloud, VOLUME_INPUTS, type Cycle } from '../cloud';
 import { GpuTimer } from '../gpu/timer';
-import { sunDirection } from './light';
-import { Planet } from './planet';
-import {
-  AutoQuality,
-  BUDGET_MS,
-  LEVELS,
-  SOFTWARE_BUDGET_MS,
-  ladderFor,
-  type CycleChoice,
-  type Level,
-  type Quality,
-} from '../cloud/quality';
+import { sunDirection } from '../model/light';
+import { Planet } from '../planet/planet';
+import { AutoQuality, BUDGET_MS, SOFTWARE_BUDGET_MS } from './auto';
+import { LEVELS, ladderFor, type CycleChoice, type Level, type Quality } from '../model/quality';
 import { GpuSampler } from '../gpu/sampler';
-import { CustomBasis } from '../custom';
-import { provideGpuNoise } from '../custom/gpu';
+import { CustomBasis } from '../gpu/custom-basis';
+import { provideGpuNoise } from '../gpu/gpu-noise';
 import { shaders } from '../shaders';
-import { CLOUD_TIME_SCALE, spinRate } from './clock';
+import { CLOUD_TIME_SCALE, spinRate } from '../model/clock';
 import { Explorer } from '../noise-view/explorer';
-import { timedIf } from './boot-timing';
-import type { Source } from './object-noise';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import { timedIf } from '../gpu/boot-timing';
+import type { Source } from '../model/object-noise';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 
 const MAX_PIXEL_RATIO = 2;
 const MAX_SEQUENCE = 10_000;
@@ -485,7 +477,7 @@ export class NoiseLab {
       this.drawn();
       return;
     }
-    // The first frame's parts are timed (src/scene/boot-timing.ts): it also compiles and bakes.
+    // The first frame's parts are timed (src/gpu/boot-timing.ts): it also compiles and bakes.
     const first = this.frame === 0;
     timedIf(first, 'planet-bake', () => this.planet.update(r));
     timedIf(first, 'cloud-bake', () => this.cloud.prepare(r, !reuse));

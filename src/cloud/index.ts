@@ -1,27 +1,27 @@
 // The raymarched cloud: its march (cloud.frag) and how its passes fit together. The temporal
 // resolve, the shadow map and the baked noise are beside this file.
 import * as THREE from 'three';
-import { CLOUD_TIME_SCALE } from '../scene/clock';
-import { MULTI_SCATTER } from '../scene/light';
+import { CLOUD_TIME_SCALE } from '../model/clock';
+import { MULTI_SCATTER } from '../model/light';
 import { PERIODIC_BASES, layerFlow, octaveFrequency, octaveOffset, octaveSpin } from '../noise/fbm';
-import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../panel/params';
+import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../model/params';
 import { fbmStats } from '../noise/stats';
-import { objectNoise } from '../scene/object-noise';
-import { followCode } from '../custom/glsl';
-import { gpuNoise } from '../custom/gpu';
+import { objectNoise } from '../model/object-noise';
+import { followCode } from '../gpu/user-code';
+import { gpuNoise } from '../gpu/gpu-noise';
 import { gaborUniforms } from '../gpu/gabor-uniforms';
 import { PermTextures, setDefine, setPeriodDefines } from '../gpu/perm-texture';
 import { shaders } from '../shaders';
-import type { LevelSettings } from './quality';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import type { LevelSettings } from '../model/quality';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 import { EROSION_PERIOD, NoiseBake } from './bake';
-import { CLIMATE_TABLE } from './climate';
-import { cloudLattice } from './lattice';
+import { CLIMATE_TABLE } from '../model/climate';
+import { cloudLattice, layerShell } from '../model/cloud-shape';
 import { draw, fullscreen, disposePass, type Pass } from './pass';
 import { ShadowMap } from './shadow';
 import { TemporalResolve, type Cycle } from './temporal';
 
-export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from './lattice';
+export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from '../model/cloud-shape';
 export { CYCLES, strideOf, type Cycle } from './temporal';
 
 /** The cloud parameters its baked noise depends on; the fractal's are applied when it is read. */
@@ -37,21 +37,9 @@ const BAKE_INPUTS = [
   ...GABOR_CONTROLS,
 ].map((k) => `cloud.${k}`);
 const MAX_OCTAVES = 10;
+const PLANET_CENTRE = new THREE.Vector3(0, 0, 0);
 /** The cloud's fractal is mapped to [0, 1] as 0.5 ± this many standard deviations of its own. */
 const NOISE_SIGMAS = 2.2;
-/** The thinnest deck the layer keeps, whatever its top says. */
-const MIN_THICKNESS = 0.01;
-const PLANET_CENTRE = new THREE.Vector3(0, 0, 0);
-
-/**
- * The layer's deck as the march uses it, in planet radii: the controls' radii, the top at least
- * MIN_THICKNESS above the base. The terrain is not cleared: peaks above the base cut through the deck.
- */
-export function layerShell(p: Params): { base: number; top: number } {
-  const base = p.cloud.layerBase as number;
-  return { base, top: Math.max(p.cloud.layerTop as number, base + MIN_THICKNESS) };
-}
-
 /** The parameters the cloud's volume follows: its shape and radii, and whether the planet shades it. */
 export const VOLUME_INPUTS: readonly string[] = ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.enabled'];
 

@@ -1,7 +1,7 @@
 // Temporal reuse: which pixels a frame marches (the cycle, src/shaders/cloud/cycle.glsl), and the
 // passes that fill in the rest from the last frame's result (correct.frag, resolve.frag).
 import * as THREE from 'three';
-import { CYCLES, type Cycle } from './quality';
+import { CYCLES, type Cycle } from '../model/quality';
 import { shaders } from '../shaders';
 import { draw, fullscreen, disposePass, type Pass } from './pass';
 

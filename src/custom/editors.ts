@@ -1,14 +1,14 @@
 // The planet's and the cloud's code editors, made when first opened: what the user types goes to
-// the custom basis (src/custom/index.ts), and what it says of the code comes back to the status
+// the custom basis (src/gpu/custom-basis.ts), and what it says of the code comes back to the status
 // line and the error markers. The Compare with readout is measured here, on the GPU.
 // The editor itself (CodeMirror, ./editor.ts) is its own chunk, fetched the first time one opens:
-// most visitors never open it, and a link's code compiles without it (src/custom/index.ts).
-import type { NoiseLab } from '../scene/app';
-import { SOURCES, type Source } from '../scene/object-noise';
-import { COMPARES } from '../panel/params';
-import { all, type Unsubscribe } from '../panel/store';
+// most visitors never open it, and a link's code compiles without it (src/gpu/custom-basis.ts).
+import type { NoiseLab } from '../app/app';
+import { SOURCES, type Source } from '../model/object-noise';
+import { COMPARES } from '../model/params';
+import { all, type Unsubscribe } from '../model/store';
 import type { CodeEditor } from './editor';
-import type { CodeReport } from './index';
+import type { CodeReport } from '../gpu/custom-basis';
 
 type EditorChunk = typeof import('./editor') & typeof import('./templates') & typeof import('./readout');
 /** The editor's chunk (the editor and its templates), fetched once; a failed fetch is forgotten, so the next open tries again. */

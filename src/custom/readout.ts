@@ -1,8 +1,8 @@
 // The Compare with readout: the object's basis against a built-in one over the noise view's
 // slice, measured on the GPU. Part of the editor's chunk: only an open editor shows it.
-import type { NoiseLab } from '../scene/app';
-import { objectNoise, type Source } from '../scene/object-noise';
-import type { COMPARES } from '../panel/params';
+import type { NoiseLab } from '../app/app';
+import { objectNoise, type Source } from '../model/object-noise';
+import type { COMPARES } from '../model/params';
 
 /** The readout's grid over the noise view, a side. */
 const READOUT_GRID = 96;

@@ -1,7 +1,7 @@
 // The code editor's templates for the custom basis, and what the user's code may call: part of
 // the editor's chunk (the first, the default code, is in ./default-code.ts). Each template
 // defines `float userNoise(vec3 p)`, in lattice units (the fractal scales p by each octave's frequency).
-import { DEFAULT_CODE } from './default-code';
+import { DEFAULT_CODE } from '../model/default-code';
 
 export { DEFAULT_CODE };
 

@@ -3,8 +3,8 @@
 // The chunks' comments are about the app (its renderer, its controls) and are left out.
 import { version } from '../../package.json';
 import { noiseGlsl } from '../noise/glsl';
-import { objectNoise, type ObjectNoise, type Source } from '../scene/object-noise';
-import type { Params } from '../panel/params';
+import { objectNoise, type ObjectNoise, type Source } from '../model/object-noise';
+import type { Params } from '../model/params';
 
 export { USER_CODE_MARK } from '../noise/glsl';
 

@@ -2,8 +2,8 @@
 // shows (a square as wide as it, on the slice or the unrolled sphere) or, tiled, of exactly one
 // period of the slice, which then repeats seamlessly. Computed by the same GLSL in strips,
 // encoded in a worker (src/exports/png-worker.ts).
-import type { NoiseLab } from '../scene/app';
-import { SOURCES, objectNoise, type Source } from '../scene/object-noise';
+import type { NoiseLab } from '../app/app';
+import { SOURCES, objectNoise, type Source } from '../model/object-noise';
 import type { EncodeRequest, EncodeResult } from './png-worker';
 
 export interface ExportImageOptions {

@@ -2,14 +2,14 @@
 // through the store, and the store takes it only once it compiles (the guard below), so the last
 // working code stays on screen while the user types. A GPU that gives up on it falls back.
 import type * as THREE from 'three';
-import { SPEC_BY_PATH } from '../panel/params';
-import { SOURCES, type Source } from '../scene/object-noise';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
-import { checkCode, parseLog, userBlock, type CodeError } from './glsl';
-import { DEFAULT_CODE } from './default-code';
+import { SPEC_BY_PATH } from '../model/params';
+import { SOURCES, type Source } from '../model/object-noise';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
+import { checkCode, parseLog, userBlock, type CodeError } from './user-code';
+import { DEFAULT_CODE } from '../model/default-code';
 
-export { DEFAULT_CODE } from './default-code';
-export { decodeCode, encodeCode, MAX_CODE_BYTES } from './codec';
+export { DEFAULT_CODE } from '../model/default-code';
+export { decodeCode, encodeCode, MAX_CODE_BYTES } from '../model/codec';
 
 /** What became of the latest code given to an object. */
 export interface CodeReport {

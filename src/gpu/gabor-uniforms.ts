@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import { gaborShaderValues } from '../noise/gabor';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 
 const INPUTS = ['gaborFrequency', 'orientation', 'bandwidth', 'impulses'] as const;
 

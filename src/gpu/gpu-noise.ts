@@ -1,6 +1,6 @@
 // The custom basis has no float64 twin: what the app measures of it (the palettes' levels, the
 // cloud's spread, the spectrum) is sampled on the GPU, by the app's sampler, set here at start.
-import type { ObjectNoise } from '../scene/object-noise';
+import type { ObjectNoise } from '../model/object-noise';
 import { Vector3 } from 'three';
 import type { NoiseAt, Search } from '../noise/stats';
 

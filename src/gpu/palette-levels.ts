@@ -1,12 +1,12 @@
 import { permutationTable } from '../noise/perlin';
 import { LEVEL_SHARES, surfaceHeights, type SurfaceHeights } from '../noise/stats';
 import type { Fbm } from '../noise/fbm';
-import { heightFrame, heightKind, type HeightRule } from './planet-heights';
-import { objectNoise } from './object-noise';
-import { compass, gpuNoise } from '../custom/gpu';
-import { NOISE_INPUTS } from '../panel/params';
+import { heightFrame, heightKind, type HeightRule } from '../model/planet-heights';
+import { objectNoise } from '../model/object-noise';
+import { compass, gpuNoise } from './gpu-noise';
+import { NOISE_INPUTS } from '../model/params';
 import { timedIf } from './boot-timing';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 
 export { LEVEL_SHARES };
 

@@ -1,5 +1,7 @@
 import * as THREE from 'three';
 import { permutationTable } from '../noise/perlin';
+import { objectNoise, type Source } from '../model/object-noise';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 
 /**
  * Perlin's table p[] for perlin.glsl, laid out so a cell's 14 lookups take 5 texelFetches:
@@ -117,4 +119,24 @@ export function setDefine(material: DefinedMaterial, name: string, value: unknow
   if (value === undefined) delete d[name];
   else d[name] = value;
   material.needsUpdate = true;
+}
+
+/**
+ * Keep Perlin's tables and a material's period defines on the object's lattice as its Period and
+ * Basis change (simplex does not tile; the cloud's lattice always wraps). The cloud's own passes
+ * do this in Cloud.chooseNoise, with their bake.
+ */
+export function followPeriod(
+  store: ParamStore,
+  source: Source,
+  perm: PermTextures,
+  material: { defines: Record<string, unknown>; needsUpdate: boolean },
+): Unsubscribe {
+  const follow = (): void => {
+    const { lattice, tile } = objectNoise(store.params, source);
+    perm.setPeriod(lattice);
+    setPeriodDefines(material, lattice, tile);
+  };
+  follow();
+  return all([store.on(`${source}.period`, follow), store.on(`${source}.basis`, follow)]);
 }

@@ -1,14 +1,14 @@
 import * as THREE from 'three';
 import { BASES, FRACTALS, type Basis, type Fractal, type Offsets } from '../noise/fbm';
-import type { ObjectNoise } from '../scene/object-noise';
+import type { ObjectNoise } from '../model/object-noise';
 import { INTERPOLATIONS, type Interpolation } from '../noise/value';
 import { GABOR_DEFAULTS, MAX_IMPULSES, gaborShaderValues } from '../noise/gabor';
 import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from '../noise/worley';
 import { PermTextures } from './perm-texture';
-import { CLIMATE_TABLE } from '../cloud/climate';
+import { CLIMATE_TABLE } from '../model/climate';
 import { shaders } from '../shaders';
-import { setUserCode } from '../custom/glsl';
-import type { COMPARES } from '../panel/params';
+import { setUserCode } from './user-code';
+import type { COMPARES } from '../model/params';
 
 export const SAMPLE_FUNCTIONS = [
   'perlin',
@@ -323,7 +323,7 @@ export class GpuSampler {
     await this.renderer.compileAsync(this.quad, this.camera, this.scene);
   }
 
-  /** An object's noise (src/scene/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
+  /** An object's noise (src/model/object-noise.ts) at the points: the fBm its shaders compute, procedurally. */
   sampleNoise(noise: ObjectNoise, points: Float32Array): Float32Array {
     const s = noise.settings;
     this.code = noise.code;

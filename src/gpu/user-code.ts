@@ -1,7 +1,8 @@
 // The user's GLSL in the app's shaders: appended after a material's own code, where fbm.glsl's
 // prototype of userNoise finds it, and checked on its own before any material sees it.
-import type { ParamStore, Unsubscribe } from '../panel/store';
-import { all } from '../panel/store';
+import type { ParamStore, Unsubscribe } from '../model/store';
+import { all } from '../model/store';
+import { codeOf } from '../model/object-noise';
 import { ShaderChunk } from 'three';
 import '../shaders';
 import { expandIncludes } from '../shaders/includes';
@@ -37,11 +38,6 @@ export function setUserCode(material: CodeMaterial, code: string | null): void {
   material.vertexShader = vertex;
   material.fragmentShader = fragment;
   material.needsUpdate = true;
-}
-
-/** The object's code while its basis is custom, else none. */
-export function codeOf(values: Record<string, unknown>): string | null {
-  return values.basis === 'custom' ? (values.code as string) : null;
 }
 
 /** Keep a material on the object's code as its Basis and Code change. */

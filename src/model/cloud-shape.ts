@@ -1,6 +1,7 @@
-// The lattice the cloud's noise repeats after, computed or baked alike (./bake.ts bakes one period
-// of it). Apart from the bake, so what only needs the lattice (src/scene/object-noise.ts) needs no GPU code.
-import { tilePeriod, type Params } from '../panel/params';
+// The cloud's shape as data: the lattice its noise repeats after, computed or baked alike
+// (src/cloud/bake.ts bakes one period of it), and the layer's deck. Apart from the renderer, so
+// what only needs the shape (which noise each object uses, the noise view) needs no GPU code.
+import { tilePeriod, type Params } from './params';
 
 /**
  * The basis over one period of its lattice at BAKE_TEXELS_PER_CELL texels a cell, in one
@@ -25,4 +26,16 @@ export function cloudLattice(values: Params['cloud']): { period: number; size: n
   const gabor = values.basis === 'gabor';
   const period = tilePeriod(values) || (gabor ? GABOR_BAKE_PERIOD : BAKE_PERIOD);
   return { period, size: Math.min(BAKE_MAX_SIZE, period * (gabor ? GABOR_TEXELS_PER_CELL : BAKE_TEXELS_PER_CELL)) };
+}
+
+/** The thinnest deck the layer keeps, whatever its top says. */
+const MIN_THICKNESS = 0.01;
+
+/**
+ * The layer's deck as the march uses it, in planet radii: the controls' radii, the top at least
+ * MIN_THICKNESS above the base. The terrain is not cleared: peaks above the base cut through the deck.
+ */
+export function layerShell(p: Params): { base: number; top: number } {
+  const base = p.cloud.layerBase as number;
+  return { base, top: Math.max(p.cloud.layerTop as number, base + MIN_THICKNESS) };
 }

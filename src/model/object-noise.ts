@@ -1,12 +1,9 @@
 // What "the planet's noise" and "the cloud's noise" are, in one place: the sampler, the noise
 // view and the exports all ask here, so each shows exactly what the object's shaders compute.
-import { cloudLattice } from '../cloud/lattice';
+import { cloudLattice } from './cloud-shape';
 import { CLOUD_TIME_SCALE } from './clock';
 import { octaveOffset, type Fbm, type Offsets } from '../noise/fbm';
-import { fbmOf, tilePeriod, type Params } from '../panel/params';
-import { setPeriodDefines, type PermTextures } from '../gpu/perm-texture';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
-import { codeOf } from '../custom/glsl';
+import { fbmOf, tilePeriod, type Params } from './params';
 
 export const SOURCES = ['planet', 'cloud'] as const;
 export type Source = (typeof SOURCES)[number];
@@ -22,6 +19,11 @@ export interface ObjectNoise {
   offsets: Offsets;
   /** The user's GLSL while the basis is custom (src/custom), else null. */
   code: string | null;
+}
+
+/** The object's code while its basis is custom, else none. */
+export function codeOf(values: Record<string, unknown>): string | null {
+  return values.basis === 'custom' ? (values.code as string) : null;
 }
 
 /** The object's noise at scene time `time` (seconds). */
@@ -44,24 +46,4 @@ export function objectNoise(params: Params, source: Source, time = 0): ObjectNoi
   const { period } = cloudLattice(values);
   const tile = tilePeriod(values) > 0;
   return { settings: { ...settings, period, tile }, lattice: period, tile, offsets, code };
-}
-
-/**
- * Keep Perlin's tables and a material's period defines on the object's lattice as its Period and
- * Basis change (simplex does not tile; the cloud's lattice always wraps). The cloud's own passes
- * do this in Cloud.chooseNoise, with their bake.
- */
-export function followPeriod(
-  store: ParamStore,
-  source: Source,
-  perm: PermTextures,
-  material: { defines: Record<string, unknown>; needsUpdate: boolean },
-): Unsubscribe {
-  const follow = (): void => {
-    const { lattice, tile } = objectNoise(store.params, source);
-    perm.setPeriod(lattice);
-    setPeriodDefines(material, lattice, tile);
-  };
-  follow();
-  return all([store.on(`${source}.period`, follow), store.on(`${source}.basis`, follow)]);
 }

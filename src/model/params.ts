@@ -1,10 +1,10 @@
 // The one parameter schema. GUI ranges, shader uniforms and URL parsing all read it:
 // adding a control is one entry here.
 import { PERIODIC_BASES, type Fbm } from '../noise/fbm';
-import { CYCLE_CHOICES, QUALITIES } from '../cloud/quality';
-import { HEIGHT_RULES } from '../scene/planet-heights';
-import { DEFAULT_CODE } from '../custom/default-code';
-import { MAX_CODE_BYTES, codeBytes } from '../custom/codec';
+import { CYCLE_CHOICES, QUALITIES } from './quality';
+import { HEIGHT_RULES } from './planet-heights';
+import { DEFAULT_CODE } from './default-code';
+import { MAX_CODE_BYTES, codeBytes } from './codec';
 import { CODE_PATHS } from '../noise/code-paths';
 
 export type Group = 'planet' | 'cloud' | 'light' | 'animation' | 'view' | 'explorer' | 'export';
@@ -299,7 +299,7 @@ export const SCHEMA: readonly ParamSpec[] = [
     1,
   ),
   ...noiseControls('planet', { octaves: 6, persistence: 0.5, frequency: 1.4, lacunarity: 2, seed: 0 }),
-  // The largest displacement, whatever the noise (src/scene/planet-heights.ts): 0.123 draws Perlin's fBm as 0.24 × h did before.
+  // The largest displacement, whatever the noise (src/model/planet-heights.ts): 0.123 draws Perlin's fBm as 0.24 × h did before.
   num(
     'planet.amplitude',
     'Amplitude',
@@ -369,7 +369,7 @@ export const SCHEMA: readonly ParamSpec[] = [
     1.6,
     0.005,
   ),
-  // The layer's coverage by latitude (src/cloud/climate.ts): the ITCZ, the dry subtropics, the storm tracks.
+  // The layer's coverage by latitude (src/model/climate.ts): the ITCZ, the dry subtropics, the storm tracks.
   num(
     'cloud.bands',
     'Climate bands',
@@ -494,7 +494,7 @@ export const SCHEMA: readonly ParamSpec[] = [
     'uPowder',
   ),
 
-  // Where the sun is (src/scene/light.ts): the planet's shading, the cloud's light and the sky follow.
+  // Where the sun is (src/model/light.ts): the planet's shading, the cloud's light and the sky follow.
   num('light.azimuth', 'Azimuth', "The sun's direction around the vertical, in degrees.", 8.5, 0, 360, 0.1),
   num(
     'light.elevation',

@@ -1,4 +1,4 @@
-import type { Value } from '../panel/params';
+import type { Value } from './params';
 
 /**
  * The lecture, step by step, in the noise view: each step sets the planet's noise controls (from

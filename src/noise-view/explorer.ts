@@ -1,13 +1,13 @@
 import * as THREE from 'three';
 import { gaborUniforms } from '../gpu/gabor-uniforms';
-import { COMPARES, NOISE_INPUTS, tilePeriod } from '../panel/params';
-import { paletteLevels } from '../scene/palette-levels';
-import { PermTextures, setDefine } from '../gpu/perm-texture';
-import { SOURCES, followPeriod, type Source } from '../scene/object-noise';
-import { followCode } from '../custom/glsl';
-import { layerShell } from '../cloud';
+import { COMPARES, NOISE_INPUTS, tilePeriod } from '../model/params';
+import { paletteLevels } from '../gpu/palette-levels';
+import { PermTextures, followPeriod, setDefine } from '../gpu/perm-texture';
+import { SOURCES, type Source } from '../model/object-noise';
+import { followCode } from '../gpu/user-code';
+import { layerShell } from '../model/cloud-shape';
 import { shaders } from '../shaders';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 
 /** The largest stored slice a side, in texels (64 texels a cell × 32 cells would be 2048). */
 const MAX_STORED = 2048;

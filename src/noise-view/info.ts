@@ -1,6 +1,6 @@
 // The noise view's info box, made at boot so a step's text has a place before the view's input loads.
 
-/** The info box: the step's text (src/noise-view/steps.ts), the cursor's readout, the stored slice's cost. */
+/** The info box: the step's text (src/model/steps.ts), the cursor's readout, the stored slice's cost. */
 export class ExplorerInfo {
   readonly element = document.createElement('div');
   private readonly step = document.createElement('p');

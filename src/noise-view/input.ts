@@ -1,12 +1,12 @@
 // The noise view's hands and words: drag pans the slice, the wheel or a pinch zooms about the
 // pointer, and the info box (./info.ts) says what lies under the cursor and what storing
 // the slice costs. Loaded with the noise view's first showing (src/main.ts).
-import type { NoiseLab } from '../scene/app';
+import type { GpuSampler } from '../gpu/sampler';
 import { latticeValue } from '../noise/hash';
-import { objectNoise } from '../scene/object-noise';
-import type { StoredInfo } from './explorer';
+import { objectNoise } from '../model/object-noise';
+import type { Explorer, StoredInfo } from './explorer';
 import type { ExplorerInfo } from './info';
-import type { ParamStore } from '../panel/store';
+import type { ParamStore } from '../model/store';
 
 const ZOOM_PER_WHEEL_PIXEL = 1.0015;
 
@@ -22,11 +22,18 @@ export function storageText(storage: string, period: number, canStore: boolean, 
   return `Stored: ${info.texels}×${info.texels} float texels over one period, ${size}; largest error against computed ${info.maxError.toPrecision(2)}`;
 }
 
+/** What the input reads of the app: the view, the scene's time and the sampler for the readout. */
+export interface ExplorerHost {
+  readonly explorer: Explorer;
+  readonly time: number;
+  readonly sampler: GpuSampler;
+}
+
 /** Pointer and wheel input for the noise view; only while it is shown. */
 export function bindExplorerInput(
   canvas: HTMLCanvasElement,
   store: ParamStore,
-  app: NoiseLab,
+  app: ExplorerHost,
   info: ExplorerInfo,
 ): void {
   const active = (): boolean => store.params.view.mode === 'noise';

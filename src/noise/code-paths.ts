@@ -7,7 +7,7 @@ import { WORLEY_DISTANCES, WORLEY_RETURNS } from './worley';
 /**
  * The noise's code paths, each chosen by a define whose value is the choice's index in its list
  * (a software rasteriser runs every branch of a uniform switch). The panel's controls for them
- * (src/panel/params.ts) set the same defines on the app's materials, and an export writes them
+ * (src/model/params.ts) set the same defines on the app's materials, and an export writes them
  * out (./glsl.ts).
  */
 export const CODE_PATHS = {

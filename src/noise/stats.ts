@@ -65,11 +65,11 @@ export interface SurfaceHeights {
  * snow the highest few sixteenths, whatever the noise's range: ridged's [0, 1], Worley's
  * distances, Gabor's wide tails.
  *
- * The same points give the extremes that Amplitude is measured against (src/scene/planet-heights.ts):
+ * The same points give the extremes that Amplitude is measured against (src/model/planet-heights.ts):
  * n points miss the true peaks (Simplex's by 12% at 512 points, Gabor's by 28% at 128), so where
  * there is a twin the 16 highest and 16 lowest points each climb the fractal's gradient along the
  * sphere to the peak or pit they stand on; without one (the GPU's values) they climb by the
- * caller's `search` (src/custom/gpu.ts: a compass search, a batch of points a step).
+ * caller's `search` (src/gpu/gpu-noise.ts: a compass search, a batch of points a step).
  */
 export function surfaceHeights(
   s: Fbm | NoiseAt,

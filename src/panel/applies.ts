@@ -2,8 +2,8 @@
 // newcomer never meets a slider that does nothing: another basis's options, the cloud's light in
 // the noise view, the slice's controls in the scene.
 import { PERIODIC_BASES } from '../noise/fbm';
-import { GABOR_CONTROLS, NOISE_INPUTS, tilePeriod, type Params } from './params';
-import { marchesPlain, mayBake, type Quality } from '../cloud/quality';
+import { GABOR_CONTROLS, NOISE_INPUTS, tilePeriod, type Params } from '../model/params';
+import { marchesPlain, mayBake, type Quality } from '../model/quality';
 
 /** What the machine and the page allow, which the parameters alone do not say. */
 export interface Capabilities {

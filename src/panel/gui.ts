@@ -1,10 +1,10 @@
 import GUI, { type Controller } from 'lil-gui';
 import { applies, inertReason, type Capabilities } from './applies';
 import { narrowScreen } from './layout';
-import { SCHEMA, SPEC_BY_PATH, groupOf, keyOf, type Group, type ParamSpec } from './params';
+import { SCHEMA, SPEC_BY_PATH, groupOf, keyOf, type Group, type ParamSpec } from '../model/params';
 import { PRESETS } from './presets';
-import { STEPS } from '../noise-view/steps';
-import type { ParamStore } from './store';
+import { STEPS } from '../model/steps';
+import type { ParamStore } from '../model/store';
 
 const FOLDERS: Record<Group, string> = {
   planet: 'Planet',
@@ -68,7 +68,7 @@ export function createGui(store: ParamStore, actions: GuiActions, can: Capabilit
   const folders = new Map<Group, GUI>();
   for (const [group, title] of Object.entries(FOLDERS) as [Group, string][])
     folders.set(group, gui.addFolder(title).open(narrowScreen() || OPEN_FOLDERS.has(group)));
-  // The lecture's steps head the noise view's folder (src/noise-view/steps.ts).
+  // The lecture's steps head the noise view's folder (src/model/steps.ts).
   const step = { step: '' };
   explain(
     folders

@@ -1,4 +1,4 @@
-import type { Value } from './params';
+import type { Value } from '../model/params';
 
 /** Built-in looks. A preset starts from the defaults and sets only what differs. */
 export interface Preset {

@@ -1,6 +1,6 @@
 // On a phone the panel and the analysis view are one sheet: at the bottom of the screen held
 // upright, at its right held sideways. Closed (its handle), half or full; the scene is framed in
-// what it leaves (src/scene/camera.ts).
+// what it leaves (src/app/camera.ts).
 
 import { SHEET_QUERY, SIDE_SHEET_QUERY } from './layout';
 

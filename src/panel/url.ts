@@ -1,7 +1,16 @@
-import { PLANET_HEIGHT_INPUTS, SCHEMA, SPEC_BY_PATH, coerce, groupOf, keyOf, type Params, type Value } from './params';
+import {
+  PLANET_HEIGHT_INPUTS,
+  SCHEMA,
+  SPEC_BY_PATH,
+  coerce,
+  groupOf,
+  keyOf,
+  type Params,
+  type Value,
+} from '../model/params';
 import { AMPLITUDE_AS_IT_CAME, findPreset, PRESETS, type Preset } from './presets';
-import { findStep, STEPS, type Step } from '../noise-view/steps';
-import { decodeCode, encodeCode } from '../custom/codec';
+import { findStep, STEPS, type Step } from '../model/steps';
+import { decodeCode, encodeCode } from '../model/codec';
 
 export interface UrlState {
   /** Schema values the query sets, already validated. */
@@ -23,7 +32,7 @@ const MAX_ENTRIES = 256;
 const ALIASES: Readonly<Record<string, string>> = { stats: 'view.stats' };
 const MAX_TIME = 1e6;
 /**
- * The links' version: 2 since Amplitude was normalised (src/scene/planet-heights.ts). A link that sets
+ * The links' version: 2 since Amplitude was normalised (src/model/planet-heights.ts). A link that sets
  * the planet's noise or Amplitude and has no version was made before: it keeps the rule it was made with.
  */
 export const LINK_VERSION = 2;

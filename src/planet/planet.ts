@@ -1,12 +1,11 @@
 import * as THREE from 'three';
-import { PLANET_HEIGHT_INPUTS, tilePeriod } from '../panel/params';
+import { PLANET_HEIGHT_INPUTS, tilePeriod } from '../model/params';
 import { gaborUniforms } from '../gpu/gabor-uniforms';
-import { PermTextures } from '../gpu/perm-texture';
-import { followPeriod } from './object-noise';
-import { followCode } from '../custom/glsl';
-import { paletteLevels } from './palette-levels';
+import { PermTextures, followPeriod } from '../gpu/perm-texture';
+import { followCode } from '../gpu/user-code';
+import { paletteLevels } from '../gpu/palette-levels';
 import { shaders } from '../shaders';
-import { all, type ParamStore, type Unsubscribe } from '../panel/store';
+import { all, type ParamStore, type Unsubscribe } from '../model/store';
 
 const BAKE_WIDTH = 1024;
 /** No point of the surface comes nearer the centre than this, in radii (planet.vert). */

@@ -1,5 +1,5 @@
 // Shader includes, expanded as three does as it compiles (its resolver is private): for the custom
-// basis's probe (src/custom/glsl.ts) and for exports (src/noise/glsl.ts). Pure text, free of three.
+// basis's probe (src/gpu/user-code.ts) and for exports (src/noise/glsl.ts). Pure text, free of three.
 
 /**
  * `source` with each `#include <name>` line replaced by `chunk(name)`, itself expanded. `chunk`

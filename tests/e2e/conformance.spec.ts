@@ -7,7 +7,7 @@ import { simplexNoise3 } from '../../src/noise/simplex';
 import { WORLEY_DISTANCES, WORLEY_RETURNS, worleyDistance3 } from '../../src/noise/worley';
 import { INTERPOLATIONS, valueNoise2, valueNoise3 } from '../../src/noise/value';
 import type { SampleFunction, SampleOptions } from '../../src/gpu/sampler';
-import { bandedCoverage } from '../../src/cloud/climate';
+import { bandedCoverage } from '../../src/model/climate';
 import { openApp } from './helpers';
 
 /**

@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { DEFAULT_CODE, TEMPLATES } from '../../src/custom/templates';
-import { encodeCode } from '../../src/custom/codec';
+import { encodeCode } from '../../src/model/codec';
 import { diffFraction, openApp, shoot, watch } from './helpers';
 
 const IMPROVED = readFileSync(new URL('./fixtures/improved-noise.glsl', import.meta.url), 'utf8');

@@ -1,4 +1,4 @@
-import { bandedCoverage } from '../../src/cloud/climate';
+import { bandedCoverage } from '../../src/model/climate';
 import { expect, test, type Page } from '@playwright/test';
 import { diffFraction, openApp, shoot } from './helpers';
 

@@ -2,7 +2,7 @@ import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { differenceMask, openApp, shoot } from './helpers';
 
-// The sun behind the camera (CAMERA_START, src/scene/camera.ts: azimuth 90°, elevation 5.4°), so the
+// The sun behind the camera (CAMERA_START, src/app/camera.ts: azimuth 90°, elevation 5.4°), so the
 // whole disc is lit and a colour says which band a pixel is in.
 const FRONT_LIT = '?t=2&cloud.enabled=false&light.azimuth=90&light.elevation=5.4';
 

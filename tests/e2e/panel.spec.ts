@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { SCHEMA } from '../../src/panel/params';
+import { SCHEMA } from '../../src/model/params';
 import { differenceMask, openApp, shoot } from './helpers';
 
 for (const [width, height] of [

@@ -4,14 +4,14 @@
 // of each noise on the sphere, on the float64 twin; planet.spec.ts checks the GPU draws the rule.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { defaults, fbmOf, type Params } from '../../src/panel/params';
+import { defaults, fbmOf, type Params } from '../../src/model/params';
 import { fbm } from '../../src/noise/fbm';
 import { fibonacciSphere, surfaceHeights } from '../../src/noise/stats';
 import { permutationTable } from '../../src/noise/perlin';
-import { twinHeights } from '../../src/scene/palette-levels';
-import { heightFrame, heightKind, type HeightRule } from '../../src/scene/planet-heights';
+import { twinHeights } from '../../src/gpu/palette-levels';
+import { heightFrame, heightKind, type HeightRule } from '../../src/model/planet-heights';
 import { AMPLITUDE_AS_IT_CAME, PRESETS } from '../../src/panel/presets';
-import { compass } from '../../src/custom/gpu';
+import { compass } from '../../src/gpu/gpu-noise';
 
 /** The planet's noise at the defaults with these controls. */
 const planet = (values: Record<string, string | number>): Params['planet'] => ({ ...defaults().planet, ...values });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { applies, inertReason, type Capabilities } from '../../src/panel/applies';
-import { SCHEMA, defaults, type Params } from '../../src/panel/params';
+import { SCHEMA, defaults, type Params } from '../../src/model/params';
 
 const can: Capabilities = { floatTargets: true, storeSlice: true, frozenTime: false };
 const shown = (p: Params, c = can): string[] => SCHEMA.filter((s) => applies(s.path, p, c)).map((s) => s.path);

@@ -72,7 +72,7 @@ describe('the first load', () => {
       expect(holds(chunks, later), `${later} is built`).toBe(true);
     }
     // A link's code compiles at boot: the custom basis itself is in the first load.
-    expect(holds(first, /\/src\/custom\/index\.ts$/)).toBe(true);
+    expect(holds(first, /\/src\/gpu\/custom-basis\.ts$/)).toBe(true);
   }, 60_000);
 
   it("leaves lil-gui's inline stylesheet out (the CSP loads its file instead), and the build warns of nothing", async () => {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { CLIMATE_TABLE, bandedCoverage, climateProfile } from '../../src/cloud/climate';
+import { CLIMATE_TABLE, bandedCoverage, climateProfile } from '../../src/model/climate';
 import { findPreset } from '../../src/panel/presets';
-import { defaults, fbmOf, type Params } from '../../src/panel/params';
+import { defaults, fbmOf, type Params } from '../../src/model/params';
 import { fbm } from '../../src/noise/fbm';
 import { fbmStats } from '../../src/noise/stats';
 

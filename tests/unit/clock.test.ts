@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { SPIN_RATE, spinRate } from '../../src/scene/clock';
+import { SPIN_RATE, spinRate } from '../../src/model/clock';
 
 describe('the clock', () => {
   it('spins at its rate without a loop, and a whole number of turns a loop with one', () => {

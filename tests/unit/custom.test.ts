@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { MAX_CODE_BYTES, decodeCode, encodeCode } from '../../src/custom/codec';
-import { parseLog, userBlock } from '../../src/custom/glsl';
+import { MAX_CODE_BYTES, decodeCode, encodeCode } from '../../src/model/codec';
+import { parseLog, userBlock } from '../../src/gpu/user-code';
 import { DEFAULT_CODE, TEMPLATES } from '../../src/custom/templates';
-import { SPEC_BY_PATH, coerce, defaults } from '../../src/panel/params';
+import { SPEC_BY_PATH, coerce, defaults } from '../../src/model/params';
 import { parseQuery, toHash, toQuery } from '../../src/panel/url';
 
 describe("the custom basis's code in links", () => {

@@ -5,7 +5,7 @@ import { USER_CODE_MARK, exportGlsl } from '../../src/exports/glsl';
 import { stripComments } from '../../src/shaders/strip';
 import { DEFAULT_CODE } from '../../src/custom/templates';
 import { BASES } from '../../src/noise/fbm';
-import { defaults, type Params } from '../../src/panel/params';
+import { defaults, type Params } from '../../src/model/params';
 import '../../src/shaders';
 
 const { version } = JSON.parse(readFileSync(new URL('../../package.json', import.meta.url), 'utf8')) as {

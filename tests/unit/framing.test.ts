@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { MARGIN, frameScene, type Extent, type Rect } from '../../src/scene/framing';
+import { MARGIN, frameScene, type Extent, type Rect } from '../../src/app/framing';
 
 // About what camera.ts measures for the default view: the planet left of centre, the cloud right.
 const SCENE: Extent = { left: -0.85, right: 1.45, top: -0.85, bottom: 0.8 };

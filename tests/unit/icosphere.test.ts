@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 import { describe, expect, it } from 'vitest';
-import { icosphere } from '../../src/scene/planet';
+import { icosphere } from '../../src/planet/planet';
 
 /** Three's own icosphere, merged as the planet used to make it. */
 function threes(detail: number): THREE.BufferGeometry {

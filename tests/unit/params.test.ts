@@ -9,9 +9,9 @@ import {
   keyOf,
   tilePeriod,
   type NumberSpec,
-} from '../../src/panel/params';
-import { ParamStore } from '../../src/panel/store';
-import { MULTI_SCATTER, sunDirection } from '../../src/scene/light';
+} from '../../src/model/params';
+import { ParamStore } from '../../src/model/store';
+import { MULTI_SCATTER, sunDirection } from '../../src/model/light';
 
 const spec = (path: string) => SPEC_BY_PATH.get(path)!;
 

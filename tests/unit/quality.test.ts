@@ -1,21 +1,19 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { AutoQuality, BUDGET_MS, SOFTWARE_BUDGET_MS } from '../../src/app/auto';
 import {
-  AutoQuality,
-  BUDGET_MS,
   CYCLE_CHOICES,
   CYCLES,
   LADDER,
   LEVELS,
   QUALITIES,
-  SOFTWARE_BUDGET_MS,
   ladderFor,
   marchesPlain,
   mayBake,
   type Level,
   type Step,
-} from '../../src/cloud/quality';
-import { SPEC_BY_PATH } from '../../src/panel/params';
+} from '../../src/model/quality';
+import { SPEC_BY_PATH } from '../../src/model/params';
 
 /**
  * Feed `n` frames that each cost `ms` on a display refreshing every `displayMs`: a frame takes

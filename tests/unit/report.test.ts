@@ -32,7 +32,7 @@ import {
 } from '../../src/analysis/measures';
 import { fitSlope, powerSpectrum2D } from '../../src/analysis/spectrum';
 import { markdown, rows, type Cost, type Row } from '../../src/analysis/report';
-import { findStep } from '../../src/noise-view/steps';
+import { findStep } from '../../src/model/steps';
 import { axesShare, largestChange } from '../shared/pictures';
 
 type F = (x: number, y: number, z: number) => number;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { SPEC_BY_PATH, coerce } from '../../src/panel/params';
-import { STEPS, findStep } from '../../src/noise-view/steps';
+import { SPEC_BY_PATH, coerce } from '../../src/model/params';
+import { STEPS, findStep } from '../../src/model/steps';
 
 describe('the lecture steps', () => {
   it('walk the lecture in order, each name unique', () => {

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { LINK_VERSION, parseQuery, toQuery } from '../../src/panel/url';
-import { defaults } from '../../src/panel/params';
+import { defaults } from '../../src/model/params';
 import { AMPLITUDE_AS_IT_CAME } from '../../src/panel/presets';
-import { encodeCode } from '../../src/custom/codec';
+import { encodeCode } from '../../src/model/codec';
 
 describe('parseQuery', () => {
   it('sets any schema parameter', () => {

@@ -1,4 +1,4 @@
-// The layer's climate bands (src/cloud/climate.ts): the coverage multiplier by latitude, every 5°
+// The layer's climate bands (src/model/climate.ts): the coverage multiplier by latitude, every 5°
 // from the equator to the pole, linearly between. Latitude is the planet's (its axis is y),
 // whatever the layer's turn. Shared by the march (density.glsl) and the noise view.
 #ifndef CLOUD_CLIMATE

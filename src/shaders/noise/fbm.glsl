@@ -1,4 +1,4 @@
-// Fractal sums over either basis. Octave i has amplitude persistence^i at frequency
+// Fractal sums over any of the six bases (below). Octave i has amplitude persistence^i at frequency
 // frequency * lacunarity^i, and the sum is divided by the sum of those amplitudes, so its range
 // is the basis's whatever the octaves and persistence (as most noise tools do): the planet's
 // Amplitude stays a fraction of its radius. Octaves is a uniform loop bound, so a slider never
@@ -75,7 +75,7 @@ float octaveFrequency(Fbm s, float multiple) {
 }
 
 #if NOISE_BASIS == BASIS_CUSTOM
-// The user's function, appended after main by src/custom/code.ts.
+// The user's function, appended after main by src/gpu/user-code.ts (setUserCode).
 float userNoise(vec3 p);
 // Never set, so 0: the loop below runs 6 + 0 times, a count the compiler cannot see, so it keeps
 // the loop and compiles the user's function twice, not seven times (a software renderer compiles

@@ -1,4 +1,4 @@
-// Where a height lies in the planet's own distribution (src/scene/palette-levels.ts): the palettes and
+// Where a height lies in the planet's own distribution (src/gpu/palette-levels.ts): the palettes and
 // the sea use shares of the surface, not raw values, so every noise, whatever its range, gets
 // half sea at sea level 0 and the same bands.
 #ifndef PLANET_LEVELS

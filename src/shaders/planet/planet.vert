@@ -11,7 +11,7 @@ uniform int uBakeWidth;
 #include <planet_levels>
 
 uniform float uAmplitude;
-// The height's centre and scale (src/scene/planet-heights.ts): Amplitude is the largest displacement.
+// The height's centre and scale (src/model/planet-heights.ts): Amplitude is the largest displacement.
 uniform vec2 uHeightFrame;
 uniform int uPalette;
 
