@@ -16,7 +16,7 @@ import { compass } from '../../src/gpu/gpu-noise';
 /** The planet's noise at the defaults with these controls. */
 const planet = (values: Record<string, string | number>): Params['planet'] => ({ ...defaults().planet, ...values });
 
-/** The README's rows, in its order: the name, then the controls. */
+/** The rows of docs/planet-and-cloud.md's table of heights, in its order: the name, then the controls. */
 const CASES: [string, Record<string, string | number>][] = [
   ['Perlin fBm (the default)', {}],
   ['Perlin, ridged', { fractal: 'ridged' }],
@@ -144,8 +144,8 @@ describe('Amplitude is the largest displacement, whatever the noise', () => {
   });
 });
 
-describe("the README's table of heights", () => {
-  const readme = readFileSync('README.md', 'utf8');
+describe("docs/planet-and-cloud.md's table of heights", () => {
+  const readme = readFileSync('docs/planet-and-cloud.md', 'utf8');
   const table = readme.slice(readme.indexOf('<!-- amplitude-ranges -->'), readme.indexOf('<!-- /amplitude-ranges -->'));
   for (const [name, controls] of CASES) {
     it(`${name}: h's range on the sphere, and r's at the default Amplitude, are the measured ones`, () => {
