@@ -1,5 +1,5 @@
 // The report card (issue 28): an object's noise sampled on the GPU by the app's sampler, once
-// the GPU has finished the frame it has (GpuSampler.between), a piece at a time so the page runs
+// the GPU has finished the frame it has (src/gpu/drain.ts), a piece at a time so the page runs
 // between them, and measured in a worker (./report-worker.ts) against Improved Noise's float64
 // twin at the same points. Its own chunk: fetched when the Report view opens or noiseLab.report()
 // is called.
@@ -103,7 +103,7 @@ function nextPiece(n: number, ms: number): number {
   return Math.min(hi, Math.max(lo, 256 * Math.round((n * PIECE_MS) / Math.max(ms, 0.1) / 256)));
 }
 
-/** Work run once the GPU has drained (the sampler's between()), and its own ms. */
+/** Work run once the GPU has drained (the sampler's drain, src/gpu/drain.ts), and its own ms. */
 type Piece = <T>(work: () => T) => Promise<[T, number]>;
 
 /** The parts' points, a piece at a time once the GPU has drained (between()), their values split again. */
@@ -220,7 +220,7 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
   const compiled = performance.now();
   let longest = 0;
   const piece: Piece = (work) =>
-    sampler.between(() => {
+    sampler.drain.between(() => {
       const start = performance.now();
       const out = work();
       const ms = performance.now() - start;

@@ -396,9 +396,9 @@ export class NoiseLab {
       this.time += dt * (speed as number);
       this.dirty = true;
     }
-    // A report waits for the GPU to drain (src/gpu/sampler.ts between()): no frame joins the queue
+    // A report waits for the GPU to drain (src/gpu/drain.ts): no frame joins the queue
     // meanwhile (time goes on, as over any frame the GPU is slow to give). Auto skips the interval.
-    if (this.gpuSampler?.holding) {
+    if (this.gpuSampler?.drain.holding) {
       this.lastFrameAt = null;
       return;
     }
@@ -448,7 +448,7 @@ export class NoiseLab {
 
   /** The cloud's noise (and the noise view's, which reads its offsets) at the scene's time. */
   private syncCloudTime(): void {
-    this.cloud.setTime(this.time * CLOUD_TIME_SCALE, (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE);
+    this.cloud.motion.setTime(this.time * CLOUD_TIME_SCALE, (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE);
   }
 
   private spinAngle(autoRotate: boolean, rate = this.spin.rate): number {
@@ -461,7 +461,7 @@ export class NoiseLab {
     this.dirty = false;
 
     this.planet.mesh.rotation.y = this.spinAngle(this.store.params.view.autoRotate as boolean);
-    this.cloud.setSpin(this.planet.mesh.rotation.y);
+    this.cloud.motion.setSpin(this.planet.mesh.rotation.y);
     this.syncCloudTime();
     this.camera.updateMatrixWorld();
     this.cloud.uniforms.uInverseViewProjection.value.multiplyMatrices(

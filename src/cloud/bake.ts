@@ -30,6 +30,12 @@ function bakeTarget(size: number, name: string): THREE.WebGL3DRenderTarget {
   return target;
 }
 
+/** What a bake pass sets between its draws: the slice it writes, and its texels a lattice cell. */
+interface SliceUniforms {
+  uSlice: { value: number };
+  uTexelsPerCell: { value: number };
+}
+
 /**
  * Bakes the cloud's basis and its erosion noise on the GPU, by the same GLSL the procedural march
  * calls. The first bake is done at once; a later one of the basis goes into a second texture,
@@ -47,8 +53,8 @@ export class NoiseBake {
   /** The last finished bake of the basis: its drawing's wall time in ms (each frame's share ends
    * with a readback), and the GPU memory the baked textures hold. */
   lastBake: { ms: number; bytes: number } | null = null;
-  private readonly basisPass: Pass;
-  private readonly erosionPass: Pass;
+  private readonly basisPass: Pass<SliceUniforms>;
+  private readonly erosionPass: Pass<SliceUniforms>;
   /** The baked basis the march reads, and the one the next bake goes into (made when needed). */
   private targets: [THREE.WebGL3DRenderTarget | null, THREE.WebGL3DRenderTarget | null] = [null, null];
   private erosion: THREE.WebGL3DRenderTarget | null = null;
@@ -60,7 +66,7 @@ export class NoiseBake {
 
   constructor(
     private lattice: { period: number; size: number },
-    uniforms: Record<string, THREE.IUniform>,
+    uniforms: object,
     defines: Record<string, unknown>,
   ) {
     const slice = { uSlice: { value: 0 } };
@@ -94,7 +100,7 @@ export class NoiseBake {
       this.dirty = true;
     }
     this.lattice = lattice;
-    this.basisPass.material.uniforms.uTexelsPerCell!.value = lattice.size / lattice.period;
+    this.basisPass.material.uniforms.uTexelsPerCell.value = lattice.size / lattice.period;
   }
 
   /** Bake what is due: all of it when `finish` or when nothing is baked yet. True when a new bake was swapped in. */
@@ -130,12 +136,12 @@ export class NoiseBake {
 
   private drawSlices(
     renderer: THREE.WebGLRenderer,
-    pass: Pass,
+    pass: Pass<SliceUniforms>,
     target: THREE.WebGL3DRenderTarget,
     from: number,
     to: number,
   ): void {
-    const slice = pass.material.uniforms.uSlice!;
+    const slice = pass.material.uniforms.uSlice;
     for (let z = from; z < to; z++) {
       slice.value = z;
       renderer.setRenderTarget(target, z);

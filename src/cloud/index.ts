@@ -1,15 +1,11 @@
-// The raymarched cloud: its march (cloud.frag) and how its passes fit together. The temporal
-// resolve, the shadow map and the baked noise are beside this file.
+// The raymarched cloud: its march (cloud.frag) and how its five passes fit together. Beside
+// this file: the baked noise, the shadow map, the temporal resolve (with its correction), the
+// motion, the standardisation, the choice of baked or computed noise, and the readback.
 import * as THREE from 'three';
 import { CLOUD_TIME_SCALE } from '../model/clock';
 import { MULTI_SCATTER } from '../model/light';
-import { PERIODIC_BASES, layerFlow, octaveFrequency, octaveOffset, octaveSpin } from '../noise/fbm';
 import { GABOR_CONTROLS, NOISE_INPUTS, fbmOf, tilePeriod, type Params } from '../model/params';
-import { fbmStats } from '../noise/stats';
-import { objectNoise } from '../model/object-noise';
-import { followCode } from '../gpu/user-code';
-import { gpuNoise } from '../gpu/gpu-noise';
-import { gaborUniforms } from '../gpu/gabor-uniforms';
+import { followNoise, noiseUniforms } from '../gpu/material';
 import { PermTextures, setDefine, setPeriodDefines } from '../gpu/perm-texture';
 import { shaders } from '../shaders';
 import type { LevelSettings } from '../model/quality';
@@ -17,8 +13,12 @@ import { all, type ParamStore, type Unsubscribe } from '../model/store';
 import { EROSION_PERIOD, NoiseBake } from './bake';
 import { CLIMATE_TABLE } from '../model/climate';
 import { cloudLattice, layerShell } from '../model/cloud-shape';
-import { draw, fullscreen, disposePass, type Pass } from './pass';
+import { CloudMotion } from './motion';
+import { noiseDefines, readsBaked } from './noise-choice';
+import { draw, fullscreen, disposePass } from './pass';
+import { readBytes } from './readback';
 import { ShadowMap } from './shadow';
+import { standardise } from './standardise';
 import { TemporalResolve, type Cycle } from './temporal';
 
 export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from '../model/cloud-shape';
@@ -36,10 +36,7 @@ const BAKE_INPUTS = [
   'code',
   ...GABOR_CONTROLS,
 ].map((k) => `cloud.${k}`);
-const MAX_OCTAVES = 10;
 const PLANET_CENTRE = new THREE.Vector3(0, 0, 0);
-/** The cloud's fractal is mapped to [0, 1] as 0.5 ± this many standard deviations of its own. */
-const NOISE_SIGMAS = 2.2;
 /** The parameters the cloud's volume follows: its shape and radii, and whether the planet shades it. */
 export const VOLUME_INPUTS: readonly string[] = ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.enabled'];
 
@@ -54,8 +51,9 @@ export interface CloudInputs {
 }
 
 /**
- * The raymarched volume, in three passes: the sun's shadow map of it (which the planet reads),
- * the march, and the resolve, which combines the march with the last frame's result.
+ * The raymarched volume, in five passes: the bake of its noise (when its inputs change), the
+ * sun's shadow map of it (which the planet reads), the march, the correction (the change the new
+ * samples saw) and the resolve, which combines the march with the last frame's result.
  *
  * Under temporal reuse the march covers one pixel of each block (4×4 or 2×2), in a cycle that
  * visits every pixel in 16 or 4 frames; the resolve reprojects the rest from the history with
@@ -65,7 +63,7 @@ export interface CloudInputs {
  */
 export class Cloud {
   /** The march. */
-  readonly mesh: Pass;
+  readonly mesh;
   readonly uniforms;
   /** What the planet reads to darken what lies under the cloud toward the sun. */
   readonly shadowUniforms;
@@ -79,19 +77,15 @@ export class Cloud {
   private readonly bake: NoiseBake;
   private readonly marchTarget: THREE.WebGLRenderTarget;
   private readonly perm: PermTextures;
+  /** Each octave's drift with time, and the layer's turn with the planet's spin and its flow. */
+  readonly motion = new CloudMotion();
   private readonly stopListening: Unsubscribe;
-  /** Reference always marches procedural noise. */
   /** The level computes its noise (Ultra, Reference): no baked texture but Gabor's. */
   private computed = false;
   /** The cloud's live parameters (the store's own object), read where a choice depends on them. */
   private readonly controls: Params['cloud'];
-  private time = 0;
-  private loop = 0;
-  /** The planet's spin (radians), which the layer turns with; the layer's turn at the last frame. */
-  private spin = 0;
+  /** The layer's turn at the last frame. */
   private previousTurn = NaN;
-  /** Each octave's lattice cells along a radian of the layer (measureOctaves). */
-  private cellsPerRadian: number[] = [];
   private readonly rotation = new THREE.Matrix4();
   /** A setting changed since the last frame: the history is no longer exact. */
   private changed = true;
@@ -110,28 +104,13 @@ export class Cloud {
     const lattice = cloudLattice(this.controls);
     this.perm = new PermTextures(this.controls.seed as number, lattice.period);
     const resolution = { value: new THREE.Vector2(1, 1) };
-    const gabor = gaborUniforms(store, 'cloud');
-    const controls: Record<string, THREE.IUniform> = { ...store.uniforms('cloud'), ...gabor.uniforms };
+    const controls = noiseUniforms(store, 'cloud', this.perm);
     const defines = { ...store.defines('cloud'), EROSION_PERIOD };
-    this.bake = new NoiseBake(
-      lattice,
-      {
-        ...this.perm.uniforms,
-        ...gabor.uniforms,
-        uSeed: controls.uSeed!,
-        uJitter: controls.uJitter!,
-        uGaborFrequency: controls.uGaborFrequency!,
-        uGaborBandwidth: controls.uGaborBandwidth!,
-      },
-      defines,
-    );
+    this.bake = new NoiseBake(lattice, controls.uniforms, defines);
     const noise = {
-      ...controls,
-      ...this.perm.uniforms,
+      ...controls.uniforms,
       ...this.bake.uniforms,
-      uOctaveOffset: { value: Array.from({ length: MAX_OCTAVES }, () => new THREE.Vector3()) },
-      uOctaveSpin: { value: new Array<number>(MAX_OCTAVES).fill(0) },
-      uLayerTurn: { value: 0 },
+      ...this.motion.uniforms,
       uShell: { value: new THREE.Vector2(1.3, 1.45) },
       uClimate: { value: [...CLIMATE_TABLE] },
       uCenter: { value: center.clone() },
@@ -170,7 +149,7 @@ export class Cloud {
       uLimbChord: { value: 1 },
       uPlanetShadow: { value: true },
     };
-    const listening = [store.bindUniforms('cloud', this.uniforms), gabor.stop];
+    const listening = [controls.stop];
     const scatter = {
       MS_ATTENUATION: MULTI_SCATTER.attenuation.toFixed(4),
       MS_CONTRIBUTION: MULTI_SCATTER.contribution.toFixed(4),
@@ -180,7 +159,7 @@ export class Cloud {
     this.shadow = new ShadowMap(noise, inputs.uSunDirection, center, halfSize, defines, floatTargets ? options : null);
     this.shadowUniforms = this.shadow.uniforms;
 
-    for (const m of this.materials(true)) listening.push(store.bindDefines('cloud', m), followCode(store, 'cloud', m));
+    for (const m of this.materials(true)) listening.push(followNoise(store, 'cloud', m));
     for (const path of BAKE_INPUTS) listening.push(store.on(path, () => this.bake.invalidate()));
     for (const key of NOISE_INPUTS)
       listening.push(store.on(`cloud.${key}`, () => (this.standardise(), this.measureOctaves())));
@@ -193,7 +172,6 @@ export class Cloud {
     this.applyShape();
     for (const path of VOLUME_INPUTS) listening.push(store.on(path, () => this.applyShape()));
     listening.push(
-      store.on('cloud.seed', (seed) => this.perm.reseed(seed as number)),
       store.on('cloud.enabled', (on) => (this.mesh.visible = on as boolean)),
       store.onAny(() => (this.changed = true)),
     );
@@ -252,20 +230,16 @@ export class Cloud {
     }
 
     const turn = this.uniforms.uLayerTurn.value;
-    const still = !this.changed && this.previousTime === this.time && this.previousTurn === turn;
+    const time = this.motion.now;
+    const still = !this.changed && this.previousTime === time && this.previousTurn === turn;
     // The layer turns with the planet and its flow: its history is where that turn since the last
     // frame put it.
     if (this.controls.shape === 'layer' && Number.isFinite(this.previousTurn))
       this.rotation.makeRotationY(this.previousTurn - turn);
     else this.rotation.identity();
     this.resolve.rotation.value.setFromMatrix4(this.rotation);
-    this.output.value = this.resolve.resolve(
-      renderer,
-      camera,
-      still,
-      (this.time - this.previousTime) / CLOUD_TIME_SCALE,
-    );
-    this.previousTime = this.time;
+    this.output.value = this.resolve.resolve(renderer, camera, still, (time - this.previousTime) / CLOUD_TIME_SCALE);
+    this.previousTime = time;
     this.previousTurn = turn;
     this.changed = false;
   }
@@ -277,17 +251,7 @@ export class Cloud {
 
   /** The march's own target as RGBA bytes (0–255), bottom row first; tests read the march from it. */
   readMarch(renderer: THREE.WebGLRenderer): { width: number; height: number; data: Uint8Array } {
-    const { width, height } = this.marchTarget;
-    const data = new Uint8Array(width * height * 4);
-    if (this.marchTarget.texture.type === THREE.UnsignedByteType) {
-      renderer.readRenderTargetPixels(this.marchTarget, 0, 0, width, height, data);
-    } else {
-      const half = new Uint16Array(width * height * 4);
-      renderer.readRenderTargetPixels(this.marchTarget, 0, 0, width, height, half);
-      for (let i = 0; i < half.length; i++)
-        data[i] = Math.round(Math.min(1, Math.max(0, THREE.DataUtils.fromHalfFloat(half[i]!))) * 255);
-    }
-    return { width, height, data };
+    return readBytes(renderer, this.marchTarget);
   }
 
   /** After a context loss the baked noise and the history are gone. */
@@ -296,49 +260,15 @@ export class Cloud {
     this.resolve.invalidate();
   }
 
-  /** Whether the march reads baked noise now: asked for, possible (float targets, a basis that
-   * tiles), and at a level that does not compute it; Gabor wherever possible, even for Reference (its bake period). */
+  /** Whether the march reads baked noise now (src/cloud/noise-choice.ts). */
   get baked(): boolean {
-    if (!this.canReuse) return false;
-    if (this.controls.basis === 'gabor') return true;
-    // The user's noise is baked only where they say it repeats.
-    if (this.controls.basis === 'custom' && tilePeriod(this.controls) === 0) return false;
-    return (
-      this.controls.noiseSource === 'baked' && !this.computed && PERIODIC_BASES.includes(this.controls.basis as string)
-    );
+    return readsBaked(this.controls, this.canReuse, this.computed);
   }
 
-  /** The noise's time (in noise units) and its loop (0: none): each octave's offset follows. */
-  setTime(time: number, loop: number): void {
-    if (time === this.time && loop === this.loop) return;
-    this.time = time;
-    this.loop = loop;
-    const offsets = this.uniforms.uOctaveOffset.value;
-    offsets.forEach((o, i) => o.fromArray(octaveOffset(i, time, loop)));
-    this.turnOctaves();
-  }
-
-  /** The planet's spin about its axis (radians): the layer turns with it. */
-  setSpin(angle: number): void {
-    if (angle === this.spin) return;
-    this.spin = angle;
-    this.uniforms.uLayerTurn.value = this.spin + layerFlow(this.time, this.loop);
-  }
-
-  /** The layer: where the planet's spin and the flow turn it, and each octave's own drift in it. */
-  private turnOctaves(): void {
-    this.uniforms.uLayerTurn.value = this.spin + layerFlow(this.time, this.loop);
-    const angles = this.uniforms.uOctaveSpin.value;
-    for (let i = 0; i < angles.length; i++) angles[i] = octaveSpin(i, this.time, this.loop, this.cellsPerRadian[i]!);
-  }
-
-  /** Each octave's cells along a radian of the layer's middle: they change with its frequencies and its shell, not with time. */
+  /** Each octave's cells along a radian of the layer's middle: they change with its frequencies and its shell. */
   private measureOctaves(): void {
-    const settings = fbmOf(this.controls);
     const shell = this.uniforms.uShell.value;
-    const radius = 0.5 * (shell.x + shell.y);
-    this.cellsPerRadian = Array.from({ length: MAX_OCTAVES }, (_, i) => radius * octaveFrequency(settings, i));
-    this.turnOctaves();
+    this.motion.measure(fbmOf(this.controls), 0.5 * (shell.x + shell.y));
   }
 
   /**
@@ -374,16 +304,11 @@ export class Cloud {
     this.shadow.render(renderer, this.mesh.visible);
   }
 
-  /** Measure the cloud's fractal on its float64 twin (the custom basis: on the GPU), so density.glsl maps it to [0, 1] by its own spread. */
+  /** The fractal's mean and spread, which density.glsl maps to [0, 1] (src/cloud/standardise.ts). */
   private standardise(): void {
-    const settings = fbmOf(this.controls);
-    const noise = objectNoise(this.store.params, 'cloud');
-    const { mean, std } =
-      noise.code !== null
-        ? fbmStats(gpuNoise({ ...noise, offsets: [] }), 512, settings.frequency)
-        : fbmStats(settings, settings.basis === 'gabor' ? 128 : 512);
+    const { mean, spread } = standardise(this.store.params);
     this.uniforms.uNoiseMean.value = mean;
-    this.uniforms.uNoiseSpread.value = Math.max(1e-3, NOISE_SIGMAS * std);
+    this.uniforms.uNoiseSpread.value = spread;
   }
 
   /** The materials that read the cloud's noise: the march, the shadow map and (with `bakes`) the bakes. */
@@ -402,12 +327,9 @@ export class Cloud {
     const tile = tilePeriod(this.controls) > 0;
     const baked = this.baked;
     for (const m of this.materials(true)) setPeriodDefines(m, lattice.period, tile);
-    for (const m of this.materials(false)) {
-      // Gabor's erosion is computed where its basis is baked for a computing level too: it is the basis that is too slow.
-      const erosionBaked = baked && !this.computed;
-      setDefine(m, 'BAKED_NOISE', baked ? lattice.period : undefined);
-      setDefine(m, 'BAKED_EROSION', erosionBaked ? '' : undefined);
-    }
+    const chosen = noiseDefines(baked, this.computed, lattice.period);
+    for (const m of this.materials(false))
+      for (const [name, value] of Object.entries(chosen)) setDefine(m, name, value);
     this.changed = true;
   }
 

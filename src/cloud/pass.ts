@@ -1,18 +1,20 @@
 import * as THREE from 'three';
+import { shaderMaterial, type TypedShaderMaterial } from '../gpu/material';
 import { shaders } from '../shaders';
 
-export type Pass = THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
+/** A fullscreen pass whose material's uniforms are `U`. */
+export type Pass<U extends object = object> = THREE.Mesh<THREE.PlaneGeometry, TypedShaderMaterial<U>>;
 
 /** A pass: one fullscreen triangle pair with its material. */
-export function fullscreen(
+export function fullscreen<U extends object>(
   name: string,
   fragmentShader: string,
-  uniforms: Record<string, THREE.IUniform>,
+  uniforms: U,
   defines: Record<string, unknown> = {},
-): Pass {
+): Pass<U> {
   const mesh = new THREE.Mesh(
     new THREE.PlaneGeometry(2, 2),
-    new THREE.ShaderMaterial({
+    shaderMaterial({
       name,
       glslVersion: THREE.GLSL3,
       vertexShader: shaders.screen.vertex,

@@ -18,13 +18,13 @@ const X_AXIS = new THREE.Vector3(1, 0, 0),
 export class ShadowMap {
   /** What the planet's material reads. */
   readonly uniforms;
-  readonly pass: Pass;
+  readonly pass: Pass<{ uShadowSteps: { value: number }; uShadowOctaves: { value: number } }>;
   private readonly target: THREE.WebGLRenderTarget | null;
   private readonly camera = new THREE.Camera();
 
   /** `noise`: the density's uniforms; no target without float colour targets (then no shadow). */
   constructor(
-    noise: Record<string, THREE.IUniform>,
+    noise: object,
     private readonly sun: { value: THREE.Vector3 },
     center: THREE.Vector3,
     halfSize: THREE.Vector3,
@@ -56,13 +56,13 @@ export class ShadowMap {
   setVolume(center: THREE.Vector3, radius: number, layer: boolean): void {
     this.uniforms.uCloudCenter.value.copy(center);
     this.uniforms.uShadowRadius.value = radius;
-    this.pass.material.uniforms.uShadowSteps!.value = layer ? LAYER_SHADOW_STEPS : SHADOW_STEPS;
+    this.pass.material.uniforms.uShadowSteps.value = layer ? LAYER_SHADOW_STEPS : SHADOW_STEPS;
     const size = layer ? LAYER_SHADOW_SIZE : SHADOW_SIZE;
     this.target?.setSize(size, size);
   }
 
   set octaves(n: number) {
-    this.pass.material.uniforms.uShadowOctaves!.value = n;
+    this.pass.material.uniforms.uShadowOctaves.value = n;
   }
 
   /** Draw it for the cloud as it is now (`visible`), before the planet's pass. */

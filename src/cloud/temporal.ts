@@ -50,7 +50,7 @@ export class TemporalResolve {
   readonly blocks = new THREE.Vector2(1, 1);
   /** Takes a point where it is now to where it was at the last frame: the layer's turn with the planet. */
   readonly rotation = { value: new THREE.Matrix3() };
-  private readonly pass: Pass;
+  private readonly pass;
   private readonly correction: Pass;
   private readonly correctionTarget: THREE.WebGLRenderTarget;
   private readonly history: [THREE.WebGLRenderTarget, THREE.WebGLRenderTarget];
@@ -135,14 +135,14 @@ export class TemporalResolve {
     this.viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
     const u = this.pass.material.uniforms;
     const [read, write] = this.history;
-    const previous = u.uPreviousViewProjection!.value as THREE.Matrix4;
-    u.uHistory!.value = read.texture;
-    u.uHistoryValid!.value = this.valid;
-    u.uStill!.value = this.valid && still && previous.equals(this.viewProjection);
-    u.uClipExpand!.value = clipExpansion(stepS);
-    u.uCorrect!.value = correctionShare(stepS);
+    const previous = u.uPreviousViewProjection.value;
+    u.uHistory.value = read.texture;
+    u.uHistoryValid.value = this.valid;
+    u.uStill.value = this.valid && still && previous.equals(this.viewProjection);
+    u.uClipExpand.value = clipExpansion(stepS);
+    u.uCorrect.value = correctionShare(stepS);
     // Every pixel marched: nothing to correct, nor a range to clamp to.
-    if (this.stride.value > 1 && !u.uStill!.value) {
+    if (this.stride.value > 1 && !u.uStill.value) {
       renderer.setRenderTarget(this.correctionTarget);
       draw(renderer, this.correction, camera);
     }

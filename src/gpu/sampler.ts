@@ -1,59 +1,25 @@
+// noiseLab.sample behind the console API and the tests: the app's GLSL noise run on the GPU at
+// given points (one point a texel, read back as float bits), for conformance with src/noise.
+// Beside it: the program and its options (sample-material.ts), the timing (sample-timing.ts) and
+// the queue that waits for a drained GPU (drain.ts).
 import * as THREE from 'three';
-import { BASES, FRACTALS, type Basis, type Fractal, type Offsets } from '../noise/fbm';
 import type { ObjectNoise } from '../model/object-noise';
-import { INTERPOLATIONS, type Interpolation } from '../noise/value';
-import { GABOR_DEFAULTS, MAX_IMPULSES, gaborShaderValues } from '../noise/gabor';
-import { WORLEY_DISTANCES, WORLEY_RETURNS, type WorleyDistance, type WorleyReturn } from '../noise/worley';
-import { PermTextures } from './perm-texture';
-import { CLIMATE_TABLE } from '../model/climate';
-import { shaders } from '../shaders';
-import { setUserCode } from './user-code';
 import type { COMPARES } from '../model/params';
+import { GpuDrain } from './drain';
+import { PermTextures } from './perm-texture';
+import {
+  SAMPLE_FUNCTIONS,
+  applyOptions,
+  sampleMaterial,
+  type How,
+  type SampleFunction,
+  type SampleMaterial,
+  type SampleOptions,
+} from './sample-material';
+import { SampleTiming, timingPoints } from './sample-timing';
+import { setUserCode } from './user-code';
 
-export const SAMPLE_FUNCTIONS = [
-  'perlin',
-  'value',
-  'value2',
-  'fbm',
-  'sineHash',
-  'integerHash',
-  'simplex',
-  'worley',
-  'gabor',
-  'climate',
-] as const;
-export type SampleFunction = (typeof SAMPLE_FUNCTIONS)[number];
-
-export interface SampleOptions {
-  interpolation?: Interpolation;
-  octaves?: number;
-  persistence?: number;
-  lacunarity?: number;
-  frequency?: number;
-  basis?: Basis;
-  fractal?: Fractal;
-  warp?: number;
-  seed?: number;
-  /** Worley: f1, f2 or f2-f1; euclidean, manhattan or chebyshev; jitter 0–1 (default 1). The
-   * function 'worley' returns that distance itself (f1 the nearest feature point's, f2 the second
-   * nearest's, f2-f1 their difference); as the basis of 'fbm' it is 2r - 1, as the fractals sum it. */
-  return?: WorleyReturn;
-  distance?: WorleyDistance;
-  jitter?: number;
-  /** Gabor: `frequency` is F0, the kernel's cosine frequency in cycles per unit; the orientation
-   * in radians, the bandwidth a (1.5–4), impulses per cell (1–32), and isotropic or not. */
-  orientation?: number;
-  bandwidth?: number;
-  impulses?: number;
-  isotropic?: boolean;
-  /** Gabor's F0 when it is the basis of 'fbm' (whose `frequency` is the fractal's). */
-  gaborFrequency?: number;
-  /** Lattice cells after which the noise repeats along each axis (1–256; 0 or absent for none): a
-   * basis every `period`, a fractal every period / frequency (its octaves whole multiples). */
-  period?: number;
-  /** 'mediump' applies to the sine hash only: it is the function whose precision story matters. */
-  precision?: 'highp' | 'mediump';
-}
+export { SAMPLE_FUNCTIONS, type SampleFunction, type SampleOptions } from './sample-material';
 
 /** The sample function of each built-in a basis can be compared with (params.ts COMPARES). */
 const COMPARE_FUNCTIONS: Readonly<Record<Compare, SampleFunction>> = {
@@ -65,184 +31,40 @@ const COMPARE_FUNCTIONS: Readonly<Record<Compare, SampleFunction>> = {
 type Compare = (typeof COMPARES)[number];
 
 const WIDTH = 256;
-
-/** Run `fn` in a task of its own, soon: the page's input and frames may come first. (A chain of
- * zero timeouts waits 4 ms a link after the fifth; a message does not.) */
-const soonQueue: Array<() => void> = [];
-let soonChannel: MessageChannel | null = null;
-function soon(fn: () => void): void {
-  if (!soonChannel) {
-    soonChannel = new MessageChannel();
-    soonChannel.port1.onmessage = () => soonQueue.shift()?.();
-  }
-  soonQueue.push(fn);
-  soonChannel.port2.postMessage(null);
-}
-
-/** The bench's timing points: the same pseudo-random ones every time, out to ±32. */
-function timingPoints(count: number): Float32Array {
-  let s = 7;
-  return Float32Array.from(
-    { length: count * 3 },
-    () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296) * 64 - 32,
-  );
-}
 const MAX_POINTS = 1 << 20;
-
-/** How a run lays out its lattice, and its timing lane (timeNoise). */
-interface How {
-  lattice: number;
-  tile: boolean;
-  offsets: Offsets;
-  repeat?: number;
-  lane?: number;
-}
-/** between(): how often it asks whether the GPU has drained, and the most it waits for that (ms). */
-const DRAIN_POLL_MS = 2;
-const DRAIN_MS = 1000;
-/** Work that comes within this long of the loop's being let go waits for a frame first (ms). */
-const FAIR_MS = 100;
-
-function indexOf<T extends string>(list: readonly T[], value: T | undefined, fallback: T, what: string): number {
-  const i = list.indexOf(value ?? fallback);
-  if (i < 0)
-    throw new RangeError(`sample: unknown ${what} ${JSON.stringify(value)}; expected one of ${list.join(', ')}`);
-  return i;
-}
 
 /** Runs the app's GLSL noise on the GPU at given points, for conformance tests against src/noise. */
 export class GpuSampler {
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.Camera();
-  private readonly quad: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
-  private readonly materials: Record<'highp' | 'mediump', THREE.ShaderMaterial>;
+  private readonly quad: THREE.Mesh<THREE.PlaneGeometry, SampleMaterial>;
+  private readonly materials: Record<'highp' | 'mediump', SampleMaterial>;
   /** The timing runs' materials by lane, beyond lane 0 (the highp material itself): each keeps its
    * program, so that timing two noises in turn compiles nothing again (about a second a program on
    * SwiftShader). The repeat count is a uniform: one program times both counts. */
-  private readonly lanes = new Map<number, THREE.ShaderMaterial>();
-  private readonly make: () => THREE.ShaderMaterial;
+  private readonly lanes = new Map<number, SampleMaterial>();
   /** The user's code the next runs carry, or none. It stays on the materials after a call (the
    * built-in paths take it off), so a report's many calls on the same code compile it once. */
   private code: string | null = null;
   private readonly perm = new PermTextures(0);
   private permSeed = 0;
 
-  /** Work waiting for the GPU to drain (between()), in the order it came. */
-  private readonly waiting: Array<() => void> = [];
-  /** The app's loop draws nothing (between()): the GPU drains, or has drained for work that runs. */
-  private held = false;
-  /** When the loop was last let go (ms). */
-  private releasedAt = -Infinity;
-  /** timeNoise()'s points and targets, by count. */
-  private readonly timing = new Map<number, { input: THREE.DataTexture; target: THREE.WebGLRenderTarget }>();
+  /** The queue of work for a drained GPU, the app's loop held meanwhile: a report's sampling and timing run there. */
+  readonly drain: GpuDrain;
+  private readonly timing: SampleTiming;
   /** What prepare() has compiled: material, defines and code. */
   private readonly prepared = new Set<string>();
 
   constructor(private readonly renderer: THREE.WebGLRenderer) {
-    const make = (mediump: boolean): THREE.ShaderMaterial =>
-      new THREE.ShaderMaterial({
-        name: mediump ? 'sample-mediump' : 'sample',
-        glslVersion: THREE.GLSL3,
-        vertexShader: shaders.sample.vertex,
-        fragmentShader: shaders.sample.fragment,
-        defines: mediump ? { MEDIUMP_HASH: '' } : {},
-        uniforms: {
-          uPoints: { value: null },
-          ...this.perm.uniforms,
-          uOctaves: { value: 1 },
-          uRepeat: { value: 1 },
-          uPersistence: { value: 0.5 },
-          uLacunarity: { value: 2 },
-          uFrequency: { value: 1 },
-          uWarp: { value: 0 },
-          uSeed: { value: 0 },
-          uJitter: { value: 1 },
-          uGaborFrequency: { value: GABOR_DEFAULTS.frequency },
-          uGaborBandwidth: { value: GABOR_DEFAULTS.bandwidth },
-          uGaborThreshold: { value: 0 },
-          uGaborScale: { value: 1 },
-          uGaborDirection: { value: new THREE.Vector3(1, 0, 0) },
-          uOctaveOffset: { value: Array.from({ length: 10 }, () => new THREE.Vector3()) },
-          uClimate: { value: [...CLIMATE_TABLE] },
-        },
-        depthTest: false,
-        depthWrite: false,
-        blending: THREE.NoBlending,
-      });
-    this.materials = { highp: make(false), mediump: make(true) };
-    this.make = () => make(false);
+    this.materials = { highp: sampleMaterial(this.perm, false), mediump: sampleMaterial(this.perm, true) };
     this.quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), this.materials.highp);
     this.quad.frustumCulled = false;
     this.scene.add(this.quad);
-  }
-
-  /**
-   * Run `work` once the GPU has finished every frame queued before it, the app's loop drawing
-   * none meanwhile (`holding`). A readback waits for all the GPU was given before it, and on a
-   * software renderer that is one or two frames of the cloud: so a report's sampling and timing
-   * go here, a piece at a time, the page free while the GPU drains, and no frame in the timings.
-   */
-  between<T>(work: () => T): Promise<T> {
-    return new Promise<T>((resolve, reject) => {
-      this.waiting.push(() => {
-        try {
-          resolve(work());
-        } catch (err) {
-          reject(err instanceof Error ? err : new Error(String(err)));
-        }
-      });
-      if (this.waiting.length === 1) this.start();
-    });
-  }
-
-  /** Whether the app's loop is held: work waits for the GPU to drain, or has just run. */
-  get holding(): boolean {
-    return this.held;
-  }
-
-  /** Work that follows at once (a report's next piece) finds the GPU still drained and the loop
-   * held: it waits only for the page to run. Work that comes just after the loop was let go waits
-   * for a frame first, so that reports back to back (a slider dragged) let the scene move. */
-  private start(): void {
-    if (this.held) {
-      soon(() => this.runWaiting());
-    } else if (performance.now() - this.releasedAt < FAIR_MS) {
-      let started = false;
-      const go = (): void => {
-        if (!started) (started = true), this.drain();
-      };
-      // After the frame's callbacks (the app's loop among them); a hidden tab draws none.
-      requestAnimationFrame(() => setTimeout(go, 0));
-      setTimeout(go, FAIR_MS);
-    } else this.drain();
-  }
-
-  /** A fence after what the GPU has, polled without blocking; once it has passed, the work that waits. */
-  private drain(): void {
-    this.held = true;
-    const gl = this.renderer.getContext() as WebGL2RenderingContext;
-    const fence = gl.isContextLost() ? null : gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-    gl.flush();
-    const since = performance.now();
-    const poll = (): void => {
-      const status = fence === null ? gl.WAIT_FAILED : gl.clientWaitSync(fence, 0, 0);
-      if (status === gl.TIMEOUT_EXPIRED && performance.now() - since < DRAIN_MS) {
-        setTimeout(poll, DRAIN_POLL_MS);
-        return;
-      }
-      if (fence !== null) gl.deleteSync(fence);
-      this.runWaiting();
-    };
-    setTimeout(poll, 0);
-  }
-
-  private runWaiting(): void {
-    for (const run of this.waiting.splice(0)) run();
-    // Held until the page has run once: the work's continuation may queue the next piece.
-    soon(() => {
-      if (this.waiting.length > 0) return;
-      this.held = false;
-      this.releasedAt = performance.now();
+    this.drain = new GpuDrain(renderer);
+    this.timing = new SampleTiming({
+      renderer,
+      upload: (points) => this.upload(points),
+      draw: (material, input, target) => this.draw(material, input, target),
     });
   }
 
@@ -265,27 +87,9 @@ export class GpuSampler {
     return this.timed('fbm', { ...s, return: s.worleyReturn }, { ...noise, repeat, lane }, count);
   }
 
-  /** One run's wall ms on time()'s points and a target kept for them (made once a count): its
-   * draw and the wait for it, nothing else. */
+  /** One run's wall ms on the timing points (src/gpu/sample-timing.ts). */
   private timed(fn: SampleFunction, options: SampleOptions, how: How, count: number): number {
-    const material = this.configure(fn, options, how);
-    let kept = this.timing.get(count);
-    if (!kept) {
-      // A few counts at most (a report times each of its two noises at its own).
-      if (this.timing.size >= 4) this.disposeTiming();
-      this.timing.set(count, (kept = this.upload(timingPoints(count))));
-      // A first draw uploads the points: the timed one only draws.
-      this.draw(material, kept.input, kept.target);
-    }
-    const start = performance.now();
-    this.draw(material, kept.input, kept.target);
-    this.renderer.readRenderTargetPixels(kept.target, 0, 0, 1, 1, new Uint8Array(4));
-    return performance.now() - start;
-  }
-
-  private disposeTiming(): void {
-    for (const { input, target } of this.timing.values()) input.dispose(), target.dispose();
-    this.timing.clear();
+    return this.timing.run(this.configure(fn, options, how), count);
   }
 
   /** `fn` at each point; 'worley' is the raw distance, 'fbm' sums the bases the fractals use. */
@@ -356,11 +160,11 @@ export class GpuSampler {
     return basis.map((v, i) => v - built[i]!);
   }
 
-  private material(precision: SampleOptions['precision'], lane: number): THREE.ShaderMaterial {
+  private material(precision: SampleOptions['precision'], lane: number): SampleMaterial {
     if (precision === 'mediump') return this.materials.mediump;
     if (lane === 0) return this.materials.highp;
     let m = this.lanes.get(lane);
-    if (!m) this.lanes.set(lane, (m = this.make()));
+    if (!m) this.lanes.set(lane, (m = sampleMaterial(this.perm, false)));
     return m;
   }
 
@@ -391,61 +195,24 @@ export class GpuSampler {
   }
 
   /** The material for `fn` under these options, its defines and uniforms set, and the tables laid out. */
-  private configure(fn: SampleFunction, options: SampleOptions, how: How): THREE.ShaderMaterial {
-    const f = SAMPLE_FUNCTIONS.indexOf(fn);
-    const { lattice: period, tile, repeat = 1, lane = 0 } = how;
-    const material = this.material(options.precision, lane);
+  private configure(fn: SampleFunction, options: SampleOptions, how: How): SampleMaterial {
+    const material = this.material(options.precision, how.lane ?? 0);
     // Only the highp materials carry code: the sine hash's mediump one never has a custom basis.
     if (material !== this.materials.mediump) setUserCode(material, this.code);
-    const u = material.uniforms;
-    u.uOctaves!.value = options.octaves ?? 8;
-    u.uRepeat!.value = Math.max(1, Math.trunc(repeat));
-    u.uPersistence!.value = options.persistence ?? 0.5;
-    u.uLacunarity!.value = options.lacunarity ?? 2;
-    u.uFrequency!.value = options.frequency ?? 1;
-    const variant = {
-      SAMPLE_FUNCTION: f,
-      NOISE_BASIS: indexOf(BASES, options.basis, 'perlin', 'basis'),
-      NOISE_INTERPOLATION: indexOf(INTERPOLATIONS, options.interpolation, 'quintic', 'interpolation'),
-      NOISE_FRACTAL: indexOf(FRACTALS, options.fractal, 'fbm', 'fractal'),
-      WORLEY_RETURN: indexOf(WORLEY_RETURNS, options.return, 'f1', 'return'),
-      WORLEY_DISTANCE: indexOf(WORLEY_DISTANCES, options.distance, 'euclidean', 'distance'),
-      NOISE_PERIOD: period || undefined,
-      TILE_OCTAVES: tile ? '' : undefined,
-      GABOR_DIRECTIONS: (options.isotropic ?? GABOR_DEFAULTS.isotropic) ? 0 : 1,
-    };
-    // F0 is `frequency` for the Gabor function itself, `gaborFrequency` under a fractal (whose own frequency that is).
-    if (fn === 'gabor' || options.basis === 'gabor')
-      this.setGabor(u, { ...options, frequency: fn === 'gabor' ? options.frequency : options.gaborFrequency });
-    for (const [name, value] of Object.entries(variant)) {
-      if (material.defines[name] !== value) {
-        if (value === undefined) delete material.defines[name];
-        else material.defines[name] = value;
-        material.needsUpdate = true;
-      }
-    }
-    u.uWarp!.value = options.warp ?? 0;
-    (u.uOctaveOffset!.value as THREE.Vector3[]).forEach((o, i) => o.fromArray(how.offsets[i] ?? [0, 0, 0]));
-    const jitter = options.jitter ?? 1;
-    if (typeof jitter !== 'number' || !(jitter >= 0 && jitter <= 1))
-      throw new RangeError(`sample: jitter must be a number from 0 to 1, not ${String(jitter)}`);
-    u.uJitter!.value = jitter;
-    const seed = Math.trunc(options.seed ?? 0);
-    u.uSeed!.value = seed;
+    const seed = applyOptions(material, fn, options, how);
     // Perlin's tables are laid out for the period (src/gpu/perm-texture.ts).
-    this.perm.setPeriod(period);
+    this.perm.setPeriod(how.lattice);
     if (seed !== this.permSeed) {
       this.perm.reseed(seed);
       this.permSeed = seed;
     }
-
     return material;
   }
 
   /** The points drawn through `material` into a target of their own (one value a texel), which
    * the caller reads and then disposes. */
   private drawPoints(
-    material: THREE.ShaderMaterial,
+    material: SampleMaterial,
     points: Float32Array,
   ): { target: THREE.WebGLRenderTarget; dispose: () => void } {
     const { input, target } = this.upload(points);
@@ -473,8 +240,8 @@ export class GpuSampler {
     };
   }
 
-  private draw(material: THREE.ShaderMaterial, input: THREE.DataTexture, target: THREE.WebGLRenderTarget): void {
-    material.uniforms.uPoints!.value = input;
+  private draw(material: SampleMaterial, input: THREE.DataTexture, target: THREE.WebGLRenderTarget): void {
+    material.uniforms.uPoints.value = input;
     this.quad.material = material;
     const previous = this.renderer.getRenderTarget();
     try {
@@ -482,27 +249,8 @@ export class GpuSampler {
       this.renderer.render(this.scene, this.camera);
     } finally {
       this.renderer.setRenderTarget(previous);
-      material.uniforms.uPoints!.value = null;
+      material.uniforms.uPoints.value = null;
     }
-  }
-
-  private setGabor(u: Record<string, THREE.IUniform>, options: SampleOptions): void {
-    const g = { ...GABOR_DEFAULTS, ...Object.fromEntries(Object.entries(options).filter(([, v]) => v !== undefined)) };
-    const check = (name: string, v: unknown, lo: number, hi: number): number => {
-      if (typeof v !== 'number' || !(v >= lo && v <= hi))
-        throw new RangeError(`sample: gabor ${name} must be a number from ${lo} to ${hi}, not ${String(v)}`);
-      return v;
-    };
-    const frequency = check('frequency', g.frequency, 0, 16),
-      bandwidth = check('bandwidth', g.bandwidth, 1.5, 4);
-    const impulses = check('impulses', g.impulses, 1, MAX_IMPULSES),
-      orientation = check('orientation', g.orientation, -1e3, 1e3);
-    u.uGaborFrequency!.value = frequency;
-    u.uGaborBandwidth!.value = bandwidth;
-    const { threshold, scale, direction } = gaborShaderValues({ frequency, bandwidth, impulses, orientation });
-    u.uGaborThreshold!.value = threshold;
-    u.uGaborScale!.value = scale;
-    (u.uGaborDirection!.value as THREE.Vector3).fromArray(direction);
   }
 
   dispose(): void {
@@ -510,7 +258,7 @@ export class GpuSampler {
     this.materials.highp.dispose();
     this.materials.mediump.dispose();
     for (const m of this.lanes.values()) m.dispose();
-    this.disposeTiming();
+    this.timing.dispose();
     this.perm.dispose();
   }
 }

@@ -46,17 +46,26 @@ export interface CodeSpec extends Base<string, string> {
 export type ParamSpec = NumberSpec | BoolSpec | EnumSpec | CodeSpec;
 export type Value = number | boolean | string;
 
-const num = (
-  path: NumberSpec['path'],
+/** An entry that keeps its path and uniform's name as literal types, so the uniforms are typed by the schema. */
+type Named<S, P extends string, U extends string> = S & { readonly path: P; readonly uniform?: U };
+
+const num = <P extends NumberSpec['path'], U extends string = never>(
+  path: P,
   name: string,
   help: string,
   def: number,
   min: number,
   max: number,
   step: number,
-  uniform?: string,
-): NumberSpec => ({ kind: 'number', path, name, help, default: def, min, max, step, uniform });
-const bool = (path: BoolSpec['path'], name: string, help: string, def: boolean, uniform?: string): BoolSpec => ({
+  uniform?: U,
+): Named<NumberSpec, P, U> => ({ kind: 'number', path, name, help, default: def, min, max, step, uniform });
+const bool = <P extends BoolSpec['path'], U extends string = never>(
+  path: P,
+  name: string,
+  help: string,
+  def: boolean,
+  uniform?: U,
+): Named<BoolSpec, P, U> => ({
   kind: 'bool',
   path,
   name,
@@ -64,22 +73,22 @@ const bool = (path: BoolSpec['path'], name: string, help: string, def: boolean, 
   default: def,
   uniform,
 });
-const choice = (
-  path: EnumSpec['path'],
+const choice = <P extends EnumSpec['path'], U extends string = never>(
+  path: P,
   name: string,
   help: string,
   options: readonly string[],
   def: string,
-  uniform?: string,
-): EnumSpec => ({ kind: 'enum', path, name, help, options, default: def, uniform });
-const variant = (
-  path: EnumSpec['path'],
+  uniform?: U,
+): Named<EnumSpec, P, U> => ({ kind: 'enum', path, name, help, options, default: def, uniform });
+const variant = <P extends EnumSpec['path']>(
+  path: P,
   name: string,
   help: string,
   options: readonly string[],
   def: string,
   define: string,
-): EnumSpec => ({ kind: 'enum', path, name, help, options, default: def, define });
+): Named<EnumSpec, P, never> => ({ kind: 'enum', path, name, help, options, default: def, define });
 
 export const NOISE_SOURCES = ['procedural', 'baked'] as const;
 
@@ -96,10 +105,10 @@ export const STORAGES = ['procedural', 'baked'] as const;
 export const CLOUD_SHAPES = ['box', 'layer'] as const;
 
 /** The noise controls planet and cloud share, each with its own values. */
-function noiseControls(
-  g: 'planet' | 'cloud',
+function noiseControls<G extends 'planet' | 'cloud'>(
+  g: G,
   d: { octaves: number; persistence: number; frequency: number; lacunarity: number; seed: number },
-): ParamSpec[] {
+) {
   return [
     variant(
       `${g}.basis`,
@@ -115,7 +124,7 @@ function noiseControls(
       name: 'Code',
       help: 'Your own noise, a GLSL function float userNoise(vec3 p): the custom basis.',
       default: DEFAULT_CODE,
-    },
+    } satisfies CodeSpec,
     choice(
       `${g}.compare`,
       'Compare with',
@@ -287,7 +296,7 @@ function noiseControls(
   ];
 }
 
-export const SCHEMA: readonly ParamSpec[] = [
+const ENTRIES = [
   bool('planet.enabled', 'Show planet', 'Draws the planet; off, the cloud and the sky remain.', true),
   num(
     'planet.detail',
@@ -628,6 +637,20 @@ export const SCHEMA: readonly ParamSpec[] = [
     false,
   ),
 ];
+
+/** Every control, in the panel's order. */
+export const SCHEMA: readonly ParamSpec[] = ENTRIES;
+
+type GroupOfPath<P> = P extends `${infer G}.${string}` ? G : never;
+type UniformOf<S, G extends Group> = S extends { readonly path: infer P; readonly uniform?: infer U }
+  ? G extends GroupOfPath<P>
+    ? [U] extends [string]
+      ? U
+      : never
+    : never
+  : never;
+/** The uniforms the schema feeds in a group, by name: what `ParamStore.uniforms(group)` holds. */
+export type UniformName<G extends Group> = UniformOf<(typeof ENTRIES)[number], G>;
 
 /** The Gabor controls, by key (planet and cloud each have them). */
 export const GABOR_CONTROLS: readonly string[] = [

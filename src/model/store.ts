@@ -9,12 +9,16 @@ import {
   type Group,
   type ParamSpec,
   type Params,
+  type UniformName,
   type Value,
 } from './params';
 
 type Listener = (value: Value, spec: ParamSpec) => void;
 type Guard = (value: Value) => string | null;
-export type Uniforms = Record<string, { value: unknown }>;
+/** A group's uniforms, by the names the schema gives them. */
+export type GroupUniforms<G extends Group> = G extends Group
+  ? Record<UniformName<G>, { value: number | boolean }>
+  : never;
 /** Call it to stop listening. */
 export type Unsubscribe = () => void;
 
@@ -100,10 +104,10 @@ export class ParamStore {
   }
 
   /** Uniforms for every schema entry of the group that names one, at their current values. */
-  uniforms(group: Group): Uniforms {
-    const u: Uniforms = {};
+  uniforms<G extends Group>(group: G): GroupUniforms<G> {
+    const u: Record<string, { value: number | boolean }> = {};
     for (const [spec, name] of named(group, 'uniform')) u[name] = { value: this.value(spec) };
-    return u;
+    return u as GroupUniforms<G>;
   }
 
   /** Defines for the group's code-path choices, at their current values. */
@@ -114,11 +118,13 @@ export class ParamStore {
   }
 
   /** Keep those uniforms in step: a slider reaches its uniform in this one hop. */
-  bindUniforms(group: Group, uniforms: Uniforms): Unsubscribe {
+  bindUniforms<G extends Group>(group: G, uniforms: GroupUniforms<G>): Unsubscribe {
     return all(
-      named(group, 'uniform').map(([spec, name]) =>
-        this.on(spec.path, (v) => (uniforms[name]!.value = uniformValue(spec, v))),
-      ),
+      named(group, 'uniform').map(([spec, name]) => {
+        // GroupUniforms<G> has every name the schema gives the group.
+        const uniform = (uniforms as Record<string, { value: unknown }>)[name] as { value: unknown };
+        return this.on(spec.path, (v) => (uniform.value = uniformValue(spec, v)));
+      }),
     );
   }
 

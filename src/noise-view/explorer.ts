@@ -1,10 +1,10 @@
 import * as THREE from 'three';
-import { gaborUniforms } from '../gpu/gabor-uniforms';
 import { COMPARES, NOISE_INPUTS, tilePeriod } from '../model/params';
 import { paletteLevels } from '../gpu/palette-levels';
-import { PermTextures, followPeriod, setDefine } from '../gpu/perm-texture';
+import { PermTextures, setDefine } from '../gpu/perm-texture';
+import { followNoise, noiseUniforms } from '../gpu/material';
+import { MAX_OCTAVES } from '../noise/glsl';
 import { SOURCES, type Source } from '../model/object-noise';
-import { followCode } from '../gpu/user-code';
 import { layerShell } from '../model/cloud-shape';
 import { shaders } from '../shaders';
 import { all, type ParamStore, type Unsubscribe } from '../model/store';
@@ -18,6 +18,20 @@ export interface CloudShared {
   uNoiseMean: { value: number };
   uNoiseSpread: { value: number };
   uClimate: { value: number[] };
+}
+
+/** The view's own uniforms, which both sources' materials share. */
+function viewUniforms(store: ParamStore) {
+  return {
+    ...store.uniforms('explorer'),
+    uResolution: { value: new THREE.Vector2(1, 1) },
+    uCentre: { value: new THREE.Vector2() },
+    uStored: { value: null as THREE.Texture | null },
+    uStoredCells: { value: 1 },
+    uRegionOrigin: { value: new THREE.Vector2() },
+    uRegionStep: { value: 1 },
+    uSurfaceRadius: { value: 1 },
+  };
 }
 
 /** What storing the slice costs and loses, for the readout; null when nothing is stored. */
@@ -41,7 +55,7 @@ export class Explorer {
   private readonly mesh: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.Camera();
-  private readonly shared: Record<string, THREE.IUniform>;
+  private readonly shared: ReturnType<typeof viewUniforms>;
   private readonly listening: Unsubscribe[] = [];
   private storedTarget: THREE.WebGLRenderTarget | null = null;
   private storeDirty = true;
@@ -62,32 +76,19 @@ export class Explorer {
     readonly canStore: boolean,
     private readonly centre: () => { x: number; y: number },
   ) {
-    this.shared = {
-      ...store.uniforms('explorer'),
-      uResolution: { value: new THREE.Vector2(1, 1) },
-      uCentre: { value: new THREE.Vector2() },
-      uStored: { value: null },
-      uStoredCells: { value: 1 },
-      uRegionOrigin: { value: new THREE.Vector2() },
-      uRegionStep: { value: 1 },
-      uSurfaceRadius: { value: 1 },
-    };
+    this.shared = viewUniforms(store);
     this.listening.push(store.bindUniforms('explorer', this.shared));
+    // The palette is the planet's, whichever source is shown.
     const palette = store.uniforms('planet');
     this.listening.push(store.bindUniforms('planet', palette));
     const make = (source: Source): THREE.ShaderMaterial => {
       const perm = new PermTextures(store.params[source].seed as number);
       this.perms.push(perm);
-      const gabor = gaborUniforms(store, source);
+      const noise = noiseUniforms(store, source, perm);
       const levels = paletteLevels(store, source);
       this.prepareLevels[source] = levels.prepare;
-      const own = { ...store.uniforms(source), ...gabor.uniforms, ...perm.uniforms, ...levels.uniforms };
-      this.listening.push(
-        store.bindUniforms(source, own),
-        gabor.stop,
-        levels.stop,
-        store.on(`${source}.seed`, (seed) => perm.reseed(seed as number)),
-      );
+      const own = { ...noise.uniforms, ...levels.uniforms };
+      this.listening.push(noise.stop, levels.stop);
       const material = new THREE.ShaderMaterial({
         name: `explorer-${source}`,
         glslVersion: THREE.GLSL3,
@@ -95,19 +96,18 @@ export class Explorer {
         fragmentShader: shaders.explorer.fragment,
         uniforms: {
           ...this.shared,
-          uPalette: palette.uPalette!,
-          uSeaLevel: palette.uSeaLevel!,
+          uPalette: palette.uPalette,
+          uSeaLevel: palette.uSeaLevel,
           ...own,
           ...(source === 'cloud'
             ? cloud
-            : { uOctaveOffset: { value: Array.from({ length: 10 }, () => new THREE.Vector3()) } }),
+            : { uOctaveOffset: { value: Array.from({ length: MAX_OCTAVES }, () => new THREE.Vector3()) } }),
         },
         defines: store.defines(source),
         depthTest: false,
         depthWrite: false,
       });
-      this.listening.push(store.bindDefines(source, material));
-      this.listening.push(followPeriod(store, source, perm, material), followCode(store, source, material));
+      this.listening.push(followNoise(store, source, material, perm));
       return material;
     };
     this.materials = { planet: make('planet'), cloud: make('cloud') };
@@ -202,12 +202,12 @@ export class Explorer {
     this.lastTime = time;
     const material = this.materials[this.source];
     this.prepareLevels[this.source]();
-    (this.shared.uResolution!.value as THREE.Vector2).set(width, height);
-    this.shared.uSurfaceRadius!.value = this.surfaceRadius;
+    this.shared.uResolution.value.set(width, height);
+    this.shared.uSurfaceRadius.value = this.surfaceRadius;
     // CSS pixels from the top left to drawing-buffer pixels from the bottom left.
     const c = this.centre(),
       k = width / Math.max(1, renderer.domElement.clientWidth);
-    (this.shared.uCentre!.value as THREE.Vector2).set(c.x * k, height - c.y * k);
+    this.shared.uCentre.value.set(c.x * k, height - c.y * k);
     const storing = this.storing;
     // The cloud's noise drifts: while it moves the store follows, measured again once it stops.
     if (storing && (this.storeDirty || (moving && this.source === 'cloud')))
@@ -240,17 +240,17 @@ export class Explorer {
     }
     const u = this.shared;
     const frequency = this.store.params[this.source].frequency as number;
-    u.uStoredCells!.value = period;
+    u.uStoredCells.value = period;
     // Texel centres: (i + ½) / perCell cells, over one period from the origin.
-    (u.uRegionOrigin!.value as THREE.Vector2).set(0, 0);
-    u.uRegionStep!.value = 1 / (perCell * frequency);
+    u.uRegionOrigin.value.set(0, 0);
+    u.uRegionStep.value = 1 / (perCell * frequency);
     const previous = renderer.getRenderTarget();
-    u.uStored!.value = null;
+    u.uStored.value = null;
     this.setVariant(material, 'STORE_SLICE');
     this.mesh.material = material;
     renderer.setRenderTarget(this.storedTarget);
     renderer.render(this.scene, this.camera);
-    u.uStored!.value = this.storedTarget.texture;
+    u.uStored.value = this.storedTarget.texture;
     if (!measure) {
       renderer.setRenderTarget(previous);
       return;
@@ -264,7 +264,7 @@ export class Explorer {
       format: THREE.RGBAFormat,
       depthBuffer: false,
     });
-    u.uRegionStep!.value = 1 / (perCellError * frequency);
+    u.uRegionStep.value = 1 / (perCellError * frequency);
     this.setVariant(material, 'STORE_ERROR');
     renderer.setRenderTarget(errors);
     renderer.render(this.scene, this.camera);
@@ -303,9 +303,9 @@ export class Explorer {
   ): Float32Array {
     const material = this.materials[source];
     const u = this.shared;
-    (u.uRegionOrigin!.value as THREE.Vector2).set(origin[0], origin[1]);
-    u.uRegionStep!.value = step;
-    u.uSurfaceRadius!.value = this.surfaceRadiusOf(source);
+    u.uRegionOrigin.value.set(origin[0], origin[1]);
+    u.uRegionStep.value = step;
+    u.uSurfaceRadius.value = this.surfaceRadiusOf(source);
     this.setVariant(material, 'STORE_SLICE');
     this.mesh.material = material;
     const target = new THREE.WebGLRenderTarget(width, rows, {

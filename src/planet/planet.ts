@@ -1,8 +1,7 @@
 import * as THREE from 'three';
 import { PLANET_HEIGHT_INPUTS, tilePeriod } from '../model/params';
-import { gaborUniforms } from '../gpu/gabor-uniforms';
-import { PermTextures, followPeriod } from '../gpu/perm-texture';
-import { followCode } from '../gpu/user-code';
+import { followNoise, noiseUniforms, shaderMaterial, type TypedShaderMaterial } from '../gpu/material';
+import { PermTextures } from '../gpu/perm-texture';
 import { paletteLevels } from '../gpu/palette-levels';
 import { shaders } from '../shaders';
 import { all, type ParamStore, type Unsubscribe } from '../model/store';
@@ -19,8 +18,15 @@ export const CORE_RADIUS = 0.4;
  * bake.vert runs the fBm once per noise change, one point per vertex, into a float texture, and
  * planet.vert fetches its vertex's texel. Without them, planet.vert computes it every frame.
  */
+/** What the bake writes and the planet reads: the height texture, its row length and its size. */
+interface BakeUniforms {
+  uBaked: { value: THREE.Texture | null };
+  uBakeWidth: { value: number };
+  uBakeSize: { value: THREE.Vector2 };
+}
+
 export class Planet {
-  readonly mesh: THREE.Mesh<THREE.BufferGeometry, THREE.ShaderMaterial>;
+  readonly mesh: THREE.Mesh<THREE.BufferGeometry, TypedShaderMaterial<BakeUniforms>>;
   /** True when the height field is baked rather than computed per frame. */
   readonly baked: boolean;
   private detail: number;
@@ -29,7 +35,7 @@ export class Planet {
   private readonly noiseMaterial: THREE.ShaderMaterial;
   private readonly bakeScene = new THREE.Scene();
   private readonly bakeCamera = new THREE.Camera();
-  private readonly bakePoints: THREE.Points<THREE.BufferGeometry, THREE.ShaderMaterial> | null = null;
+  private readonly bakePoints: THREE.Points<THREE.BufferGeometry, TypedShaderMaterial<BakeUniforms>> | null = null;
   private bakeTarget: THREE.WebGLRenderTarget | null = null;
   private bakeDirty = true;
   private readonly listening: Unsubscribe[] = [];
@@ -42,18 +48,17 @@ export class Planet {
   ) {
     this.baked = canBake;
     this.perm = new PermTextures(store.params.planet.seed as number, tilePeriod(store.params.planet));
-    const gabor = gaborUniforms(store, 'planet');
-    const noise = { ...store.uniforms('planet'), ...this.perm.uniforms, ...gabor.uniforms };
-    this.listening.push(store.bindUniforms('planet', noise), gabor.stop);
+    const { uniforms: noise, stop } = noiseUniforms(store, 'planet', this.perm);
+    this.listening.push(stop);
     const levels = paletteLevels(store, 'planet');
     this.prepareLevels = levels.prepare;
     this.listening.push(levels.stop);
-    const bakeUniforms = {
-      uBaked: { value: null as THREE.Texture | null },
+    const bakeUniforms: BakeUniforms = {
+      uBaked: { value: null },
       uBakeWidth: { value: BAKE_WIDTH },
       uBakeSize: { value: new THREE.Vector2(BAKE_WIDTH, 1) },
     };
-    const material = new THREE.ShaderMaterial({
+    const material = shaderMaterial({
       name: 'planet',
       glslVersion: THREE.GLSL3,
       vertexShader: shaders.planet.vertex,
@@ -71,7 +76,7 @@ export class Planet {
     this.mesh.visible = store.params.planet.enabled as boolean;
 
     if (this.baked) {
-      const bake = new THREE.ShaderMaterial({
+      const bake = shaderMaterial({
         name: 'planet-bake',
         glslVersion: THREE.GLSL3,
         vertexShader: shaders.bake.vertex,
@@ -82,7 +87,6 @@ export class Planet {
         depthWrite: false,
         blending: THREE.NoBlending,
       });
-      this.listening.push(store.bindDefines('planet', bake));
       this.noiseMaterial = bake;
       this.bakePoints = new THREE.Points(pointsOf(this.mesh.geometry), bake);
       this.bakePoints.frustumCulled = false;
@@ -90,16 +94,11 @@ export class Planet {
       for (const path of [...PLANET_HEIGHT_INPUTS, 'planet.detail'])
         this.listening.push(store.on(path, () => (this.bakeDirty = true)));
     } else {
-      this.listening.push(store.bindDefines('planet', material));
       this.noiseMaterial = material;
     }
-    this.listening.push(
-      followPeriod(store, 'planet', this.perm, this.noiseMaterial),
-      followCode(store, 'planet', this.noiseMaterial),
-    );
+    this.listening.push(followNoise(store, 'planet', this.noiseMaterial, this.perm));
 
     this.listening.push(
-      store.on('planet.seed', (seed) => this.perm.reseed(seed as number)),
       store.on('planet.detail', (d) => this.setDetail(d as number)),
       store.on('planet.enabled', (on) => (this.mesh.visible = on as boolean)),
       store.on('view.wireframe', (on) => (material.wireframe = on as boolean)),
@@ -125,8 +124,8 @@ export class Planet {
       this.bakeTarget.texture.name = 'planet-height';
     }
     const u = this.bakePoints.material.uniforms;
-    u.uBakeSize!.value.set(BAKE_WIDTH, height);
-    this.mesh.material.uniforms.uBaked!.value = this.bakeTarget.texture;
+    u.uBakeSize.value.set(BAKE_WIDTH, height);
+    this.mesh.material.uniforms.uBaked.value = this.bakeTarget.texture;
     const previous = renderer.getRenderTarget();
     renderer.setRenderTarget(this.bakeTarget);
     renderer.render(this.bakeScene, this.bakeCamera);

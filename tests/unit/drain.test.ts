@@ -1,9 +1,9 @@
-// GpuSampler.between(): a report's work runs once the GPU has drained, the app's loop drawing
+// GpuDrain.between(): a report's work runs once the GPU has drained, the app's loop drawing
 // nothing meanwhile (holding), and a frame goes through between reports given back to back.
 // A stand-in WebGL2 context whose fence passes when the test says, and a stand-in display.
 import type * as THREE from 'three';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { GpuSampler } from '../../src/gpu/sampler';
+import { GpuDrain } from '../../src/gpu/drain';
 
 const TIMEOUT_EXPIRED = 0x911b,
   CONDITION_SATISFIED = 0x911c,
@@ -49,45 +49,45 @@ async function until(done: () => boolean, ms = 500): Promise<void> {
   while (!done() && performance.now() < end) await turn(1);
 }
 
-describe('GpuSampler.between()', () => {
+describe('GpuDrain.between()', () => {
   it('runs work only once the GPU has drained, holding the loop from the call until the page has run once after it', async () => {
     const gpu = standInGpu();
-    const sampler = new GpuSampler(gpu.renderer);
+    const drain = new GpuDrain(gpu.renderer);
     const order: string[] = [];
-    expect(sampler.holding).toBe(false);
-    const done = sampler.between(() => (order.push('work'), 42));
+    expect(drain.holding).toBe(false);
+    const done = drain.between(() => (order.push('work'), 42));
     // Held at once: the loop's next frame must not join the GPU's queue.
-    expect(sampler.holding).toBe(true);
+    expect(drain.holding).toBe(true);
     await turn(30);
     // The fence has not passed: the work waits, and the loop stays held.
     expect(order).toEqual([]);
-    expect(sampler.holding).toBe(true);
+    expect(drain.holding).toBe(true);
     expect(gpu.log.slice(0, 2)).toEqual(['fence', 'flush']);
     order.push('drained');
     gpu.drain();
     expect(await done).toBe(42);
     expect(order).toEqual(['drained', 'work']);
     // Still held right after the work: its continuation may queue the next piece.
-    expect(sampler.holding).toBe(true);
-    await until(() => !sampler.holding);
-    expect(sampler.holding).toBe(false);
+    expect(drain.holding).toBe(true);
+    await until(() => !drain.holding);
+    expect(drain.holding).toBe(false);
   });
 
   it('runs the next piece at once while still held: no frame, and no second wait for the GPU', async () => {
     const gpu = standInGpu();
     gpu.drain();
-    const sampler = new GpuSampler(gpu.renderer);
+    const drain = new GpuDrain(gpu.renderer);
     const pieces: number[] = [];
     let frames = 0;
-    // The app's loop: a frame is drawn only while the sampler does not hold it (app.ts tick()).
+    // The app's loop: a frame is drawn only while the drain does not hold it (app.ts tick()).
     const loop = (): void => {
-      if (!sampler.holding) frames++;
+      if (!drain.holding) frames++;
     };
-    await sampler.between(() => pieces.push(1));
+    await drain.between(() => pieces.push(1));
     const fences = gpu.log.filter((e) => e === 'fence').length;
     // A report's next piece, queued from the last's continuation: it runs in a task of its own,
     // so the page runs first, but with no wait for a frame or the GPU.
-    const next = sampler.between(() => pieces.push(2));
+    const next = drain.between(() => pieces.push(2));
     expect(pieces).toEqual([1]);
     await next;
     loop();
@@ -99,19 +99,19 @@ describe('GpuSampler.between()', () => {
   it("lets a frame through between reports given back to back: the second waits for the display's next frame", async () => {
     const gpu = standInGpu();
     gpu.drain();
-    const sampler = new GpuSampler(gpu.renderer);
+    const drain = new GpuDrain(gpu.renderer);
     const order: string[] = [];
-    await sampler.between(() => order.push('first'));
-    await until(() => !sampler.holding);
+    await drain.between(() => order.push('first'));
+    await until(() => !drain.holding);
     // Within 100 ms of the loop being let go, another report comes (a slider dragged).
-    const second = sampler.between(() => order.push('second'));
-    expect(sampler.holding).toBe(false);
+    const second = drain.between(() => order.push('second'));
+    expect(drain.holding).toBe(false);
     await turn(10);
     expect(order).toEqual(['first']);
-    // The display's frame: the loop's callback, even where it comes after the sampler's, finds
-    // the sampler not holding and draws (the sampler drains a task after the frame's callbacks).
+    // The display's frame: the loop's callback, even where it comes after the drain's, finds
+    // the drain not holding and draws (the drain drains a task after the frame's callbacks).
     let drew = false;
-    callbacks.push(() => (drew = !sampler.holding));
+    callbacks.push(() => (drew = !drain.holding));
     frame();
     await second;
     expect(drew).toBe(true);
@@ -121,11 +121,11 @@ describe('GpuSampler.between()', () => {
   it('does not wait on a display that draws no frames (a hidden tab): 100 ms at most', async () => {
     const gpu = standInGpu();
     gpu.drain();
-    const sampler = new GpuSampler(gpu.renderer);
-    await sampler.between(() => 0);
-    await until(() => !sampler.holding);
+    const drain = new GpuDrain(gpu.renderer);
+    await drain.between(() => 0);
+    await until(() => !drain.holding);
     const t0 = performance.now();
-    await sampler.between(() => 0);
+    await drain.between(() => 0);
     const waited = performance.now() - t0;
     expect(waited).toBeGreaterThanOrEqual(90);
     // Loose above: the timers of a busy 2-core machine run late.
@@ -134,17 +134,17 @@ describe('GpuSampler.between()', () => {
 
   it("runs the work after a second at most where the GPU never signals its fence, and rejects with the work's error", async () => {
     const gpu = standInGpu();
-    const sampler = new GpuSampler(gpu.renderer);
+    const drain = new GpuDrain(gpu.renderer);
     const t0 = performance.now();
     await expect(
-      sampler.between(() => {
+      drain.between(() => {
         throw new Error('lost');
       }),
     ).rejects.toThrow('lost');
     const waited = performance.now() - t0;
     expect(waited).toBeGreaterThanOrEqual(990);
     expect(waited).toBeLessThan(2500);
-    await until(() => !sampler.holding);
-    expect(sampler.holding).toBe(false);
+    await until(() => !drain.holding);
+    expect(drain.holding).toBe(false);
   });
 });
