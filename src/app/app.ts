@@ -1,40 +1,45 @@
+// The app: the renderer, the planet, the cloud and the noise view, and the loop that draws them
+// when something changed. Beside this file: the scene's passes, Auto's driving, the frame fence,
+// the spin, the sun, the frame-rate meter, and the frames drawn on request (recording.ts).
 import * as THREE from 'three';
-import type Stats from 'three/addons/libs/stats.module.js';
-import { ViewCamera } from './camera';
-import { Cloud, VOLUME_INPUTS, type Cycle } from '../cloud';
-import { GpuTimer } from '../gpu/timer';
-import { sunDirection } from '../model/light';
-import { Planet } from '../planet/planet';
-import { AutoQuality, BUDGET_MS, SOFTWARE_BUDGET_MS } from './auto';
-import { LEVELS, ladderFor, type CycleChoice, type Level, type Quality } from '../model/quality';
-import { GpuSampler } from '../gpu/sampler';
+import { Cloud, VOLUME_INPUTS } from '../cloud';
+import type { Cycle } from '../cloud/temporal';
+import { timed } from '../gpu/boot-timing';
 import { CustomBasis } from '../gpu/custom-basis';
 import { provideGpuNoise } from '../gpu/gpu-noise';
-import { shaders } from '../shaders';
-import { CLOUD_TIME_SCALE, spinRate } from '../model/clock';
-import { Explorer } from '../noise-view/explorer';
-import { timedIf } from '../gpu/boot-timing';
+import { GpuSampler } from '../gpu/sampler';
+import type { GpuTimer } from '../gpu/timer';
+import { CLOUD_TIME_SCALE } from '../model/clock';
 import type { Source } from '../model/object-noise';
+import { LEVELS, type Level } from '../model/quality';
 import { all, type ParamStore, type Unsubscribe } from '../model/store';
+import { Explorer } from '../noise-view/explorer';
+import { Planet } from '../planet/planet';
+import type { AutoQuality } from './auto';
+import { AutoDriver } from './auto-driver';
+import { ViewCamera } from './camera';
+import { FrameFence } from './fence';
+import { ScenePasses } from './passes';
+import type { Recorder } from './recording';
+import { describeShaderError } from './shader-error';
+import { PlanetSpin } from './spin';
+import { StatsMeter } from './stats';
+import { sunUniform } from './sun';
 
 const MAX_PIXEL_RATIO = 2;
-const MAX_SEQUENCE = 10_000;
 const CLOUD_BOX = { center: new THREE.Vector3(0.85, -0.15, 0.55), halfSize: new THREE.Vector3(1.0, 0.55, 0.95) };
 
-/**
- * Renderer, passes and clock. The cloud's shadow map first (src/cloud/), then the planet into
- * an offscreen target with a depth texture; the cloud at the quality level's resolution, marching
- * up to that depth (all of it, or with temporal reuse a part, the rest reprojected); then to the
- * screen the background, the planet and the cloud over them.
- */
-export class NoiseLab {
+export class NoiseLab implements Recorder {
   readonly renderer: THREE.WebGLRenderer;
+  readonly gl: WebGL2RenderingContext;
   readonly view: ViewCamera;
   readonly camera: THREE.PerspectiveCamera;
   readonly planet: Planet;
   readonly cloud: Cloud;
-  /** Picks the level and the cycle from the frame time, for the settings that are on Auto (null: none is). */
-  auto: AutoQuality | null;
+  /** The noise view (view.mode 'noise'). */
+  readonly explorer: Explorer;
+  /** The user's GLSL for the custom basis: its checks and its recovery. */
+  readonly custom: CustomBasis;
 
   /** Scene time in seconds; what every moving thing reads. */
   time = 0;
@@ -46,61 +51,35 @@ export class NoiseLab {
   /** The reuse cycle in use now (Auto's pick, or the one chosen): frames to march every pixel once. */
   cycle: Cycle = 16;
 
+  /** Resolves once the first frame is drawn: what can wait for it (the analysis) waits. */
+  readonly firstFrame: Promise<void>;
+  /** Called with a readable message when a shader fails to compile. */
+  onShaderError: (message: string) => void = () => {};
+
   private readonly timer = new THREE.Timer();
-  private readonly software: boolean;
-  private readonly opaque = new THREE.Scene();
-  private readonly screen = new THREE.Scene();
-  private readonly target: THREE.WebGLRenderTarget;
-  private readonly composite: THREE.Mesh<THREE.PlaneGeometry, THREE.ShaderMaterial>;
+  private readonly passes: ScenePasses;
+  private readonly driver: AutoDriver;
+  private readonly fence: FrameFence;
+  private readonly spin: PlanetSpin;
+  private readonly stats: StatsMeter;
   private readonly resolution = new THREE.Vector2(1, 1);
-  private readonly spin = { base: 0, since: 0, rate: 0 };
   private readonly bufferSize = new THREE.Vector2();
-  /** The noise view (view.mode 'noise'). */
-  readonly explorer: Explorer;
   private dirty = true;
   /** Frames still to draw after the last change, so a picture drawn with temporal reuse
    * converges to the full march (every pixel marched once) when things stop moving. */
   private settle = 0;
   private lastFrameAt: number | null = null;
-  /** The fence after the loop's last frame, until the GPU has passed it. */
-  private inFlight: WebGLSync | null = null;
-  /** Times the loop's frames on the GPU, tagged with the level they were drawn at, for Auto. */
-  private readonly frameTimer: GpuTimer<Level>;
-  private lastGpuMs: number | null = null;
-  private stats: Stats | null = null;
   private gpuSampler: GpuSampler | null = null;
+  private firstDrawn: () => void = () => {};
   private readonly listening: Unsubscribe[] = [];
   private readonly onResize = (): void => this.resize();
   private readonly onContextRestored = (): void => {
-    // The lost context's fence is gone with it.
-    this.inFlight = null;
+    this.fence.forget();
     this.planet.invalidate();
     this.cloud.invalidate();
     this.explorer.invalidate();
     this.invalidate();
   };
-
-  /** One strip of an image export: the source's noise at a grid of the view's points (src/noise-view/explorer.ts). */
-  renderRegion(
-    source: Source,
-    origin: readonly [number, number],
-    step: number,
-    width: number,
-    rows: number,
-  ): Float32Array {
-    this.syncCloudTime();
-    return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);
-  }
-
-  /** The user's GLSL for the custom basis: its checks and its recovery. */
-  readonly custom: CustomBasis;
-
-  /** Resolves once the first frame is drawn: what can wait for it (the analysis) waits. */
-  readonly firstFrame: Promise<void>;
-  private firstDrawn: () => void = () => {};
-
-  /** Called with a readable message when a shader fails to compile. */
-  onShaderError: (message: string) => void = () => {};
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -110,6 +89,7 @@ export class NoiseLab {
     this.frozenTime = frozenTime;
     this.firstFrame = new Promise((resolve) => (this.firstDrawn = resolve));
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, powerPreference: 'high-performance' });
+    this.gl = this.renderer.getContext() as WebGL2RenderingContext;
     this.custom = new CustomBasis(store, this.renderer);
     provideGpuNoise((noise, points) => this.sampler.sampleNoise(noise, points));
     this.renderer.debug.onShaderError = (gl, program, vertex, fragment) => {
@@ -119,14 +99,8 @@ export class NoiseLab {
     this.renderer.autoClear = false;
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
 
-    this.target = new THREE.WebGLRenderTarget(1, 1, { depthTexture: new THREE.DepthTexture(1, 1), depthBuffer: true });
-
-    const sun = { value: new THREE.Vector3() };
-    const aimSun = (): void =>
-      void sun.value.fromArray(
-        sunDirection(store.params.light.azimuth as number, store.params.light.elevation as number),
-      );
-    aimSun();
+    const target = new THREE.WebGLRenderTarget(1, 1, { depthTexture: new THREE.DepthTexture(1, 1), depthBuffer: true });
+    const { sun, stop: stopSun } = sunUniform(store);
     // Baking the planet's height field, the cloud's history and its shadow map need float
     // render targets (EXT_color_buffer_float).
     const floatTargets = this.renderer.extensions.has('EXT_color_buffer_float');
@@ -134,7 +108,7 @@ export class NoiseLab {
       store,
       {
         uSunDirection: sun,
-        uSceneDepth: { value: this.target.depthTexture },
+        uSceneDepth: { value: target.depthTexture },
         uInverseViewProjection: { value: new THREE.Matrix4() },
       },
       CLOUD_BOX,
@@ -148,28 +122,7 @@ export class NoiseLab {
       floatTargets && this.renderer.extensions.has('OES_texture_float_linear'),
       () => this.view.framing,
     );
-    this.opaque.add(this.planet.mesh);
-
-    this.composite = new THREE.Mesh(
-      new THREE.PlaneGeometry(2, 2),
-      new THREE.ShaderMaterial({
-        name: 'composite',
-        glslVersion: THREE.GLSL3,
-        vertexShader: shaders.composite.vertex,
-        fragmentShader: shaders.composite.fragment,
-        uniforms: {
-          uSceneColor: { value: this.target.texture },
-          uSceneDepth: { value: this.target.depthTexture },
-          uCloud: this.cloud.output,
-          uSunDirection: sun,
-          uInverseViewProjection: this.cloud.uniforms.uInverseViewProjection,
-        },
-        depthTest: false,
-        depthWrite: false,
-      }),
-    );
-    this.composite.frustumCulled = false;
-    this.screen.add(this.composite);
+    this.passes = new ScenePasses(this.planet, this.cloud, target, sun);
 
     this.view = new ViewCamera(canvas, this.cloud.volume, () => this.invalidate());
     // The Cloud has its shell from these first (it listened first): frame what it fills now.
@@ -179,42 +132,33 @@ export class NoiseLab {
     showMode();
     this.listening.push(store.on('view.mode', showMode));
     this.camera = this.view.camera;
-    this.frameTimer = new GpuTimer(this.renderer.getContext() as WebGL2RenderingContext);
+    this.fence = new FrameFence(this.gl);
 
-    // A software renderer cannot reach 30 frames a second at any level: there Auto aims for 10, and never climbs to Ultra.
     const software = /swiftshader|llvmpipe|software/i.test(this.rendererName());
-    this.software = software;
-    this.auto = this.makeAuto();
-    this.level = this.auto?.level ?? (store.params.cloud.quality as Level);
+    this.driver = new AutoDriver(store, software, this.gl);
+    this.level = this.driver.choice.level;
 
-    this.spin.rate = spinRate(store.params.animation.loop as number);
+    this.spin = new PlanetSpin(store.params.animation.loop as number);
+    this.stats = new StatsMeter(() => store.params.view.stats as boolean);
     this.listening.push(
       store.onAny(() => this.invalidate()),
       // The store reports only real changes, so this runs once per start or stop: the planet
       // stays where it is, and a preset that leaves the spin on does not snap it back.
-      store.on('view.autoRotate', (on) => {
-        this.spin.base = this.spinAngle(!on);
-        this.spin.since = this.time;
-      }),
-      // A new loop changes the spin's rate: it goes on from where the planet is.
-      store.on('animation.loop', () => {
-        const on = this.store.params.view.autoRotate as boolean;
-        this.spin.base = this.spinAngle(on, this.spin.rate);
-        this.spin.since = this.time;
-        this.spin.rate = spinRate(this.store.params.animation.loop as number);
-      }),
-      store.on('cloud.quality', () => ((this.auto = this.makeAuto()), this.applyQuality())),
-      store.on('cloud.cycle', () => ((this.auto = this.makeAuto()), this.applyQuality())),
+      store.on('view.autoRotate', (on) => this.spin.toggle(this.time, on as boolean)),
+      store.on('animation.loop', (loop) =>
+        this.spin.setLoop(this.time, this.store.params.view.autoRotate as boolean, loop as number),
+      ),
+      store.on('cloud.quality', () => (this.driver.remake(), this.applyQuality())),
+      store.on('cloud.cycle', () => (this.driver.remake(), this.applyQuality())),
       store.on('cloud.octaves', () => this.applyQuality()),
-      store.on('view.stats', (on) => this.showStats(on as boolean)),
-      store.on('light.azimuth', aimSun),
-      store.on('light.elevation', aimSun),
+      store.on('view.stats', (on) => this.stats.show(on as boolean)),
+      stopSun,
     );
     canvas.addEventListener('webglcontextrestored', this.onContextRestored);
     window.addEventListener('resize', this.onResize);
     this.timer.connect(document);
     this.applyQuality();
-    this.showStats(store.params.view.stats as boolean);
+    this.stats.show(store.params.view.stats as boolean);
     this.resize();
   }
 
@@ -226,9 +170,14 @@ export class NoiseLab {
     this.dirty = true;
   }
 
+  /** Picks the level and the cycle from the frame time, for the settings that are on Auto (null: none is). */
+  get auto(): AutoQuality | null {
+    return this.driver.auto;
+  }
+
   /** The GPU's name as WebGL reports it (unmasked where the browser allows). */
   rendererName(): string {
-    const gl = this.renderer.getContext();
+    const gl = this.gl;
     const info = gl.getExtension('WEBGL_debug_renderer_info');
     return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
   }
@@ -239,77 +188,37 @@ export class NoiseLab {
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
     this.renderer.setSize(w, h, false);
     this.renderer.getDrawingBufferSize(this.resolution);
-    this.target.setSize(this.resolution.x, this.resolution.y);
+    this.passes.target.setSize(this.resolution.x, this.resolution.y);
     this.sizeCloudTarget();
     this.view.resize(w, h);
   }
 
-  /**
-   * Draw one frame at frozen time t, every cloud pixel marched for t (the converged picture,
-   * whatever came before); resolves once the GPU has finished it.
-   */
+  /** One strip of an image export: the source's noise at a grid of the view's points (src/noise-view/explorer.ts). */
+  renderRegion(
+    source: Source,
+    origin: readonly [number, number],
+    step: number,
+    width: number,
+    rows: number,
+  ): Float32Array {
+    this.syncCloudTime();
+    return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);
+  }
+
+  // Frames on request, for the tests and the bench (src/app/recording.ts): loaded when first asked for.
+  /** A still at frozen time t, converged. */
   async renderAt(t: number): Promise<void> {
-    if (typeof t !== 'number' || !Number.isFinite(t))
-      throw new TypeError(`renderAt: t must be a finite number, not ${String(t)}`);
-    this.frozenTime = t;
-    this.timedDraw(false);
-    this.hold();
-    await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    return (await import('./recording')).renderAt(this, t);
   }
 
-  /** The canvas now shows what the caller drew: the loop draws again only after a change. */
-  private hold(): void {
-    this.dirty = false;
-    this.settle = 0;
-  }
-
-  /**
-   * Draw n frames at times t0, t0 + dt, …, as the animation loop draws them while time runs
-   * (temporal reuse included), turning the camera `orbit` degrees about the planet's vertical
-   * axis between frames. Each frame's wall time ends with a 1-pixel readback. Time stays frozen
-   * at the last frame's, so the loop leaves it on the canvas. Auto holds its level meanwhile, so
-   * the frames measure that level.
-   */
+  /** n frames as the loop draws them while time runs, with their wall times. */
   async renderSequence(t0: number, dt: number, n: number, options: { orbit?: number } | null = {}): Promise<number[]> {
-    const orbit = options?.orbit ?? 0;
-    for (const [name, v] of [
-      ['t0', t0],
-      ['dt', dt],
-      ['orbit', orbit],
-    ] as const) {
-      if (typeof v !== 'number' || !Number.isFinite(v))
-        throw new TypeError(`renderSequence: ${name} must be a finite number, not ${String(v)}`);
-    }
-    if (!Number.isInteger(n) || n < 1 || n > MAX_SEQUENCE)
-      throw new RangeError(
-        `renderSequence: n must be a whole number of frames from 1 to ${MAX_SEQUENCE}, not ${String(n)}`,
-      );
-    const wallMs: number[] = [];
-    // The same sequence whatever the loop drew before it: its pixels in the cycle's order from the first.
-    this.cloud.restartCycle();
-    for (let i = 0; i < n; i++) {
-      if (i > 0 && orbit !== 0) this.view.orbit(orbit);
-      this.frozenTime = t0 + i * dt;
-      wallMs.push(this.timedDraw(this.reuse));
-    }
-    // Else the loop would go on converging a live picture (`settle`) and draw a full march over the last frame.
-    this.hold();
-    await new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
-    return wallMs;
+    return (await import('./recording')).renderSequence(this, t0, dt, n, options);
   }
 
-  /**
-   * Draw `frames` frames at the current state. Each one's wall time ends with a 1-pixel readback,
-   * so the GPU has really finished (gl.finish returns early on SwiftShader); where the browser
-   * offers EXT_disjoint_timer_query_webgl2, each frame's GPU time is measured too.
-   */
+  /** `frames` frames at the current state, with their wall and GPU times. */
   async profile(frames: number): Promise<{ wallMs: number[]; gpuMs: number[] | null }> {
-    const timer = new GpuTimer<null>(this.renderer.getContext() as WebGL2RenderingContext);
-    const wallMs: number[] = [];
-    for (let i = 0; i < frames; i++) wallMs.push(this.timedDraw(false, timer));
-    if (!timer.available) return { wallMs, gpuMs: null };
-    const gpuMs = await timer.settle();
-    return { wallMs, gpuMs: gpuMs.every((ms) => ms === null) ? null : gpuMs.map((ms) => ms ?? NaN) };
+    return (await import('./recording')).profile(this, frames);
   }
 
   /** The current frame as a PNG at the canvas's size. Drawn and read in one task, so the
@@ -336,55 +245,35 @@ export class NoiseLab {
     return (this.gpuSampler ??= new GpuSampler(this.renderer));
   }
 
-  /**
-   * Auto for the Quality and Reuse cycle settings (null where neither is Auto, or Reference): its
-   * ladder's first step at High (High with a cycle of 16 on the whole ladder), or a chosen level's 16.
-   */
-  private makeAuto(): AutoQuality | null {
-    const { quality, cycle } = this.store.params.cloud;
-    const ladder = ladderFor(quality as Quality, cycle as CycleChoice);
-    if (!ladder) return null;
-    return new AutoQuality(
-      ladder.find((s) => s.level === 'high') ?? ladder[0]!,
-      this.software ? SOFTWARE_BUDGET_MS : BUDGET_MS,
-      this.software,
-      ladder,
-    );
+  hold(): void {
+    this.dirty = false;
+    this.settle = 0;
   }
 
-  private applyQuality(): void {
-    const chosen = this.store.params.cloud.quality as Quality;
-    const cycle = this.store.params.cloud.cycle as CycleChoice;
-    this.level = chosen === 'auto' ? this.auto!.level : chosen;
-    this.cycle = cycle !== 'auto' ? (Number(cycle) as Cycle) : (this.auto?.cycle ?? 16);
-    this.cloud.setLevel(LEVELS[this.level], this.store.params.cloud.octaves as number);
+  drawAndWait(reuse: boolean, timer?: GpuTimer<null>): number {
+    timer?.begin(null);
+    const start = performance.now();
+    this.draw(reuse);
+    timer?.end();
+    this.sync();
+    return performance.now() - start;
+  }
+
+  /** Draw at the level and cycle Auto picks or the settings choose. */
+  applyQuality(): void {
+    const { level, cycle } = this.driver.choice;
+    this.level = level;
+    this.cycle = cycle;
+    this.cloud.setLevel(LEVELS[level], this.store.params.cloud.octaves as number);
     this.sizeCloudTarget();
-    this.canvas.dataset.quality = this.level;
-    this.canvas.dataset.cycle = String(this.cycle);
+    this.canvas.dataset.quality = level;
+    this.canvas.dataset.cycle = String(cycle);
     this.invalidate();
   }
 
   private sizeCloudTarget(): void {
     const s = LEVELS[this.level].scale;
     this.cloud.setSize(Math.max(1, Math.round(this.resolution.x * s)), Math.max(1, Math.round(this.resolution.y * s)));
-  }
-
-  /** The frame-rate meter (view.stats), fetched the first time it is turned on. */
-  private showStats(on: boolean): void {
-    if (on && !this.stats) {
-      void import('three/addons/libs/stats.module.js').then(
-        ({ default: Meter }) => {
-          if (!this.store.params.view.stats || this.stats) return;
-          this.stats = new Meter();
-          this.stats.dom.id = 'stats';
-          document.body.append(this.stats.dom);
-        },
-        (err: unknown) => console.warn(`[noise-lab] the frame-rate meter could not load: ${String(err)}`),
-      );
-    } else if (!on && this.stats) {
-      this.stats.dom.remove();
-      this.stats = null;
-    }
   }
 
   private tick(timestamp: number): void {
@@ -407,60 +296,40 @@ export class NoiseLab {
       this.lastFrameAt = null;
       return;
     }
-    // One frame in flight at most: a GPU behind the page is a page whose every change shows late
-    // (two frames of the cloud on a software renderer), and a report waits for all of it.
-    if (this.gpuBusy()) return;
-    const auto = live && this.auto !== null && this.store.params.view.mode === 'scene';
-    if (auto) this.frameTimer.begin(this.level);
+    if (this.fence.busy) return;
+    const auto = live && this.driver.auto !== null && this.store.params.view.mode === 'scene';
+    if (auto) this.driver.begin(this.level);
     // Temporal reuse while time runs or the camera moves; once both stop, a cycle's more frames
     // march every pixel once, and the picture is the full march. Frozen time (?t=) draws it at once.
     const reuse = this.frozenTime === null && this.reuse && this.store.params.view.mode === 'scene';
     this.draw(reuse);
-    const gl = this.renderer.getContext() as WebGL2RenderingContext;
-    if (!gl.isContextLost()) this.inFlight = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    this.fence.set();
     this.settle = reuse ? (changed ? this.cycle : this.settle - 1) : 0;
-    this.frameTimer.end();
-    // Auto adapts only while frames run back to back; frozen time holds its level. It judges a
-    // frame by its GPU time where the browser measures it (the latest for the current level).
-    if (auto) {
-      for (const r of this.frameTimer.poll()) if (r.tag === this.level) this.lastGpuMs = r.ms;
-      if (
-        this.lastFrameAt !== null &&
-        this.auto!.observe({ intervalMs: timestamp - this.lastFrameAt, gpuMs: this.lastGpuMs }, timestamp)
-      ) {
-        this.lastGpuMs = null;
-        this.applyQuality();
-      }
-    }
+    this.driver.end();
+    // Auto adapts only while frames run back to back; frozen time holds its level.
+    if (
+      auto &&
+      this.driver.judge(this.level, this.lastFrameAt === null ? null : timestamp - this.lastFrameAt, timestamp)
+    )
+      this.applyQuality();
     this.lastFrameAt = live ? timestamp : null;
-    this.stats?.update();
-  }
-
-  /** Whether the GPU is still on the loop's last frame (its fence not yet passed). */
-  private gpuBusy(): boolean {
-    const gl = this.renderer.getContext() as WebGL2RenderingContext;
-    if (this.inFlight === null) return false;
-    if (!gl.isContextLost() && gl.clientWaitSync(this.inFlight, 0, 0) === gl.TIMEOUT_EXPIRED) return true;
-    gl.deleteSync(this.inFlight);
-    this.inFlight = null;
-    return false;
+    this.stats.update();
   }
 
   /** The cloud's noise (and the noise view's, which reads its offsets) at the scene's time. */
   private syncCloudTime(): void {
-    this.cloud.motion.setTime(this.time * CLOUD_TIME_SCALE, (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE);
-  }
-
-  private spinAngle(autoRotate: boolean, rate = this.spin.rate): number {
-    return autoRotate ? this.spin.base + (this.time - this.spin.since) * rate : this.spin.base;
+    this.cloud.motion.setTime(
+      this.time * CLOUD_TIME_SCALE,
+      (this.store.params.animation.loop as number) * CLOUD_TIME_SCALE,
+    );
   }
 
   private draw(reuse: boolean): void {
-    if (this.renderer.getContext().isContextLost()) return;
+    if (this.gl.isContextLost()) return;
     if (this.frozenTime !== null) this.time = this.frozenTime;
     this.dirty = false;
 
-    this.planet.mesh.rotation.y = this.spinAngle(this.store.params.view.autoRotate as boolean);
+    this.planet.mesh.rotation.y = this.spin.angle(this.time, this.store.params.view.autoRotate as boolean);
     this.cloud.motion.setSpin(this.planet.mesh.rotation.y);
     this.syncCloudTime();
     this.camera.updateMatrixWorld();
@@ -477,18 +346,9 @@ export class NoiseLab {
       this.drawn();
       return;
     }
-    // The first frame's parts are timed (src/gpu/boot-timing.ts): it also compiles and bakes.
     const first = this.frame === 0;
-    timedIf(first, 'planet-bake', () => this.planet.update(r));
-    timedIf(first, 'cloud-bake', () => this.cloud.prepare(r, !reuse));
-    timedIf(first, 'cloud-shadow', () => this.cloud.renderShadow(r));
-    r.setClearColor(0x000000, 0);
-    r.setRenderTarget(this.target);
-    r.clear();
-    timedIf(first, 'planet-draw', () => r.render(this.opaque, this.camera));
-    timedIf(first, 'cloud-march', () => this.cloud.render(r, this.camera, reuse, this.cycle));
-    timedIf(first, 'composite', () => r.render(this.screen, this.camera));
-    if (first) timedIf(true, 'first-frame-finish', () => this.sync());
+    this.passes.draw(r, this.camera, reuse, this.cycle, first);
+    if (first) timed('first-frame-finish', () => this.sync());
     this.drawn();
   }
 
@@ -502,19 +362,9 @@ export class NoiseLab {
     this.canvas.dataset.frame = String(this.frame);
   }
 
-  /** Draw a frame and wait for it; its wall time in ms, and its GPU time on `timer` if given. */
-  private timedDraw(reuse: boolean, timer?: GpuTimer<null>): number {
-    timer?.begin(null);
-    const start = performance.now();
-    this.draw(reuse);
-    timer?.end();
-    this.sync();
-    return performance.now() - start;
-  }
-
   /** Wait for the GPU: a 1-pixel readback, since gl.finish returns early on SwiftShader. */
   private sync(): void {
-    const gl = this.renderer.getContext();
+    const gl = this.gl;
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
   }
 
@@ -524,40 +374,16 @@ export class NoiseLab {
     window.removeEventListener('resize', this.onResize);
     this.canvas.removeEventListener('webglcontextrestored', this.onContextRestored);
     this.timer.dispose();
-    this.frameTimer.dispose();
+    this.driver.dispose();
     this.view.dispose();
     this.gpuSampler?.dispose();
-    this.showStats(false);
+    this.stats.show(false);
     this.planet.dispose();
     this.cloud.dispose();
     this.explorer.dispose();
     this.custom.dispose();
     provideGpuNoise(null);
-    this.composite.geometry.dispose();
-    this.composite.material.dispose();
-    this.target.dispose();
+    this.passes.dispose();
     this.renderer.dispose();
   }
-}
-
-/** The compiler's complaint, with the offending line of source, for the page to show. */
-export function describeShaderError(
-  gl: WebGLRenderingContext,
-  program: WebGLProgram,
-  ...shaders: WebGLShader[]
-): string {
-  const parts: string[] = [];
-  for (const shader of shaders) {
-    if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) continue;
-    const kind = gl.getShaderParameter(shader, gl.SHADER_TYPE) === gl.VERTEX_SHADER ? 'vertex' : 'fragment';
-    const log = (gl.getShaderInfoLog(shader) ?? '').trim();
-    const lines = (gl.getShaderSource(shader) ?? '').split('\n');
-    const at = /ERROR:\s*\d+:(\d+)/.exec(log);
-    const n = at ? Number(at[1]) : 0;
-    parts.push(
-      `${kind} shader: ${log}${n > 0 && lines[n - 1] !== undefined ? `\n  line ${n}: ${lines[n - 1]!.trim()}` : ''}`,
-    );
-  }
-  if (parts.length === 0) parts.push(`link: ${(gl.getProgramInfoLog(program) ?? '').trim()}`);
-  return `A shader failed to compile.\n${parts.join('\n')}`;
 }

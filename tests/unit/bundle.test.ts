@@ -63,6 +63,7 @@ describe('the first load', () => {
       /\/src\/custom\/editor\.ts$/,
       /\/src\/custom\/templates\.ts$/,
       /\/src\/exports\/image\.ts$/,
+      /\/src\/app\/recording\.ts$/,
       /\/src\/analysis\/panel\.ts$/,
       /\/src\/analysis\/report\.ts$/,
       /\/src\/analysis\/report-view\.ts$/,
