@@ -1,7 +1,7 @@
 // What a change costs (`--against DIR`): each level's whole frame with a reuse cycle of 16, still
 // and animated (0.1 s apart, as the levels table has it), at 640x360, for the build in dist/ and
 // another build, measured in turns in one browser, so a disturbance falls on both. Ultra's still
-// (seconds a frame here) is left out: its still marches every pixel, as it did before.
+// (seconds a frame on a software renderer) is left out: its still marches every pixel in either build.
 import { preview } from 'vite';
 import { SEQUENCE, T, median } from './config.mjs';
 import { animate, open, time } from './page.mjs';

@@ -33,9 +33,9 @@ const LAYER_CEILINGS = [
     scale: 1,
   },
 ];
-// Issue 27's targets for the thin deck, at 640×360: High's still against the layer's Reference,
-// and High's animated frame against the box's, measured in the same run (before and after the
-// layer's levels, their mean); issue 19's animated SSIM as it was.
+// The thin deck's targets, at 640×360: High's still against the layer's Reference, and High's
+// animated frame against the box's, measured in the same run (the mean of two runs), and the
+// layer's animated SSIM.
 const LAYER_TARGETS = {
   stillSsim: goal('≥', 0.95, { at: ['640x360'] }),
   animatedSsim: goal('≥', 0.95, { at: ['640x360'] }),

@@ -47,7 +47,7 @@ export const motionQuery = (level, cycle = 16, planet = false) =>
 /** A run's name: its level, and its cycle where that is not 16. */
 export const runKey = (level, cycle) => (cycle === 16 ? level : `${level}-c${cycle}`);
 
-// Issue 35's targets, the last frame against the level's own still: a cycle of 16 (what a software
+// The motion's targets, the last frame against the level's own still: a cycle of 16 (what a software
 // renderer runs) and of 4 (a GPU's).
 const ownStill = (high, mid, slow) => ({
   [1 / 60]: goal('≥', high, { at: ISSUE_SIZES }),

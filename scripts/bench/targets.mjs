@@ -1,7 +1,7 @@
 // Targets, and the tables that show them: a row is a measure, its value at each size, its target
 // (a goal) and how a value is written. judge says whether a value meets its target.
 export const sizeName = (size) => size.replace('x', '×');
-// Issue 16's targets; `at`: at those sizes only.
+// The levels' targets; `at`: at those sizes only.
 export const ISSUE_SIZES = ['640x360', '1280x720'];
 export const goal = (op, value, { at = null, text = `${op} ${value}` } = {}) => ({
   op,

@@ -308,7 +308,7 @@ const ENTRIES = [
     1,
   ),
   ...noiseControls('planet', { octaves: 6, persistence: 0.5, frequency: 1.4, lacunarity: 2, seed: 0 }),
-  // The largest displacement, whatever the noise (src/model/planet-heights.ts): 0.123 draws Perlin's fBm as 0.24 × h did before.
+  // The largest displacement, whatever the noise (src/model/planet-heights.ts): 0.123 keeps Perlin's fBm at 0.24 × h, the scale its old links drew.
   num(
     'planet.amplitude',
     'Amplitude',

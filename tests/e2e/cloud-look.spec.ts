@@ -1,4 +1,4 @@
-// The cloud's look in numbers (issue 16): the noise carves its silhouette, the light models it.
+// The cloud's look in numbers: the noise carves its silhouette, the light models it.
 // At 640×360, the size the targets are set at; still frames (renderAt), planet off.
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';

@@ -316,8 +316,8 @@ test.describe('temporal reuse', () => {
     expect(gentle.mean).toBeLessThan(6);
     expect(gentle.over(24)).toBeLessThan(0.06);
     expect(gentle.over(48)).toBeLessThan(0.008);
-    // Measured: 5.4 and 0.3% at 1/60 s, 1° a frame; 2.8% turning 3° a frame (the clamp before
-    // issue 35: 0.9% and 2.5%; the clamp of before on this frame's samples: 4.5% and 8.2%).
+    // Measured: 5.4 and 0.3% at 1/60 s, 1° a frame; 2.8% turning 3° a frame (the corner clamp,
+    // BLOCK_CLAMP: 0.9% and 2.5%; a clamp on this frame's samples alone: 4.5% and 8.2%).
     expect(quick.mean).toBeLessThan(6);
     expect(quick.over(48)).toBeLessThan(0.008);
     expect(turning.over(48)).toBeLessThan(0.035);

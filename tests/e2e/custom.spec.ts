@@ -1,4 +1,4 @@
-// The custom basis (issue 18): the user's GLSL in the planet, the cloud, the noise view, the
+// The custom basis: the user's GLSL in the planet, the cloud, the noise view, the
 // spectrum, the exports and links, checked against the app's own noise.
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';

@@ -262,7 +262,7 @@ test.describe('on a phone', () => {
     expect(box.x).toBeGreaterThanOrEqual(0);
     expect(box.x + box.width).toBeLessThanOrEqual(390);
     await expect(page.locator('#analysis')).not.toHaveAttribute('open', '');
-    // Inside the phone's scrolling panel every folder starts open, as before (a wide screen opens Planet only).
+    // Inside the phone's scrolling panel every folder starts open (a wide screen opens Planet only).
     expect(
       await page.evaluate(() => window.noiseLab!.gui.folders.filter((f) => f._closed).map((f) => f._title)),
     ).toEqual(['Share & save']);

@@ -1,4 +1,4 @@
-// The cloud layer around the planet (cloud.shape layer, issue 19): where it is, how the planet and
+// The cloud layer around the planet (cloud.shape layer): where it is, how the planet and
 // the sun light it, the shadow it casts, and how it moves. Still frames (renderAt) at Low, the
 // tests' 320×200 unless a test says otherwise.
 import { expect, test, type Page } from '@playwright/test';

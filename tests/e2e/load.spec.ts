@@ -1,4 +1,4 @@
-// The first load (issue 29): the code editor is a chunk of its own, fetched only when an editor
+// The first load: the code editor is a chunk of its own, fetched only when an editor
 // opens, and a link's code draws without it. The budget of the first load is tests/unit/bundle.test.ts.
 import { expect, test, type Page, type Route } from '@playwright/test';
 import { encodeCode } from '../../src/model/codec';

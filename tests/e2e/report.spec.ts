@@ -1,4 +1,4 @@
-// The report card (issue 28) on the GPU: the panel's Report view following the basis and the
+// The report card on the GPU: the panel's Report view following the basis and the
 // user's code, and noiseLab.report's JSON. The measures' math is checked on the twins in
 // tests/unit/report.test.ts; here, that the GPU's samples reach it and the table follows.
 import { readFileSync } from 'node:fs';
@@ -17,7 +17,7 @@ const SMOOTHSTEP = IMPROVED.replace(
 );
 const FLAT = IMPROVED.replace(
   /float grad\(int hash, float x, float y, float z\) \{[\s\S]*?\n\}/,
-  'float grad(int hash, float x, float y, float z) {\n  return ((hash & 1) == 0 ? x : -x) + ((hash & 2) == 0 ? y : -y);\n}',
+  'float grad(int hash, float x, float y, float z) {\n  return ((hash & 1) == 0 ? x: -x) + ((hash & 2) == 0 ? y : -y);\n}',
 );
 const WHITE = TEMPLATES.find((t) => t.name === 'White noise')!.code;
 

@@ -104,7 +104,7 @@ void main() {
 #else
   if (uCorrect > 0.0) history += uCorrect * read(uCorrection, s);
 #ifdef BLOCK_CLAMP
-  // Test instrumentation (tests/e2e/cloud.spec.ts): the clamp before issue 35, to the range of the
+  // Test instrumentation (tests/e2e/cloud.spec.ts): a coarser clamp, to the range of the
   // four samples at the block's corners, the same over the whole block, so it steps at its edges.
   ivec2 top = min(block + 1, uBlocks - 1);
   vec4 c00 = texelFetch(uCurrent, block, 0), c11 = texelFetch(uCurrent, top, 0);
