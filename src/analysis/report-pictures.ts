@@ -1,7 +1,7 @@
-// The report card's pictures (issue 37): one small plot a row, drawn from the report's JSON (each
+// The report card's pictures: one small plot a row, drawn from the report's JSON (each
 // measure's `plot`), so that the console API and Copy report carry what the table shows.
 import { fmt, type Report } from './report';
-import type { Histograms } from './measures';
+import type { Histograms } from './histograms';
 import { COLOURS, bars, plotSpectrum, polyline } from './plots';
 
 /** A picture's size in CSS px; drawn at twice that, for Copy report and sharp screens. */

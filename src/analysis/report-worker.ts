@@ -2,7 +2,8 @@
 // Noise's float64 twin at the same points (one octave for the basis's measures, the object's
 // fractal for the noise's), through the same measures.
 import type { Offsets } from '../noise/fbm';
-import { measure, plan, twinValues, type Measures, type Part, type Settings } from './measures';
+import { measure, type Measures } from './measures';
+import { plan, twinValues, type Part, type Settings } from './sampling-plan';
 
 export interface ReportRequest {
   id: number;

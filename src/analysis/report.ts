@@ -1,4 +1,4 @@
-// The report card (issue 28): an object's noise sampled on the GPU by the app's sampler, once
+// The report card: an object's noise sampled on the GPU by the app's sampler, once
 // the GPU has finished the frame it has (src/gpu/drain.ts), a piece at a time so the page runs
 // between them, and measured in a worker (./report-worker.ts) against Improved Noise's float64
 // twin at the same points. Its own chunk: fetched when the Report view opens or noiseLab.report()
@@ -6,16 +6,8 @@
 import type { GpuSampler } from '../gpu/sampler';
 import { objectNoise, type ObjectNoise, type Source } from '../model/object-noise';
 import type { Params } from '../model/params';
-import {
-  BASIS_PARTS,
-  NOISE_PARTS,
-  basisSettings,
-  plan,
-  type Measures,
-  type Part,
-  type Plan,
-  type Settings,
-} from './measures';
+import type { Measures } from './measures';
+import { BASIS_PARTS, NOISE_PARTS, basisSettings, plan, type Part, type Plan, type Settings } from './sampling-plan';
 import type { ReportRequest, ReportResult } from './report-worker';
 
 export interface Cost {

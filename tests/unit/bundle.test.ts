@@ -67,11 +67,16 @@ describe('the first load', () => {
       /\/src\/analysis\/panel\.ts$/,
       /\/src\/analysis\/report\.ts$/,
       /\/src\/analysis\/report-view\.ts$/,
-      /\/src\/analysis\/measures\.ts$/,
+      /\/src\/analysis\/sampling-plan\.ts$/,
     ]) {
       expect(holds(first, later), `${later} is in the first load`).toBe(false);
       expect(holds(chunks, later), `${later} is built`).toBe(true);
     }
+    // The measures are built into the report's worker, a file apart from the page's chunks.
+    for (const measure of ['measures', 'histograms', 'range', 'continuity', 'isotropy', 'band', 'lattice', 'tiling'])
+      expect(holds(first, new RegExp(`/src/analysis/${measure}\\.ts$`)), `${measure}.ts is in the first load`).toBe(
+        false,
+      );
     // A link's code compiles at boot: the custom basis itself is in the first load.
     expect(holds(first, /\/src\/gpu\/custom-basis\.ts$/)).toBe(true);
   }, 60_000);
