@@ -1,5 +1,5 @@
-// The first load's budget (issue 29): the entry chunk the page loads first, gzipped as the issue
-// measures it (gzip -9), and what it leaves to later chunks. Builds the app in memory.
+// The first load's budget: the entry chunk the page loads first, gzipped as a server would at
+// its best (gzip -9), and what it leaves to later chunks. Builds the app in memory.
 import { gzipSync } from 'node:zlib';
 import { readFileSync } from 'node:fs';
 import { build, type Logger, type Rollup } from 'vite';

@@ -414,7 +414,7 @@ describe('tiling', () => {
   });
 });
 
-// Each row's picture (issue 37) comes from the measure's own samples: what it shows is what the
+// Each row's picture comes from the measure's own samples: what it shows is what the
 // figure says.
 describe('the pictures', () => {
   const plotOf = (f: F) => continuity(at(P.lines, f)).plot;
