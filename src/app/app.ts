@@ -70,6 +70,8 @@ export class NoiseLab implements Recorder {
   private settle = 0;
   private lastFrameAt: number | null = null;
   private gpuSampler: GpuSampler | null = null;
+  /** Requests waiting for the recording module (recording()). */
+  private loading = 0;
   private firstDrawn: () => void = () => {};
   private readonly listening: Unsubscribe[] = [];
   private readonly onResize = (): void => this.resize();
@@ -205,20 +207,31 @@ export class NoiseLab implements Recorder {
     return this.explorer.renderRegion(this.renderer, source, origin, step, width, rows);
   }
 
-  // Frames on request, for the tests and the bench (src/app/recording.ts): loaded when first asked for.
+  // Frames on request, for the tests and the bench (src/app/recording.ts), loaded when first asked for.
   /** A still at frozen time t, converged. */
   async renderAt(t: number): Promise<void> {
-    return (await import('./recording')).renderAt(this, t);
+    return (await this.recording()).renderAt(this, t);
   }
 
   /** n frames as the loop draws them while time runs, with their wall times. */
   async renderSequence(t0: number, dt: number, n: number, options: { orbit?: number } | null = {}): Promise<number[]> {
-    return (await import('./recording')).renderSequence(this, t0, dt, n, options);
+    return (await this.recording()).renderSequence(this, t0, dt, n, options);
   }
 
   /** `frames` frames at the current state, with their wall and GPU times. */
   async profile(frames: number): Promise<{ wallMs: number[]; gpuMs: number[] | null }> {
-    return (await import('./recording')).profile(this, frames);
+    return (await this.recording()).profile(this, frames);
+  }
+
+  /** The recording module. The loop draws nothing while it loads, so what a request draws first
+   * is the state it was asked in, as if it had been drawn at once. */
+  private async recording(): Promise<typeof import('./recording')> {
+    this.loading++;
+    try {
+      return await import('./recording');
+    } finally {
+      this.loading--;
+    }
   }
 
   /** The current frame as a PNG at the canvas's size. Drawn and read in one task, so the
@@ -285,9 +298,10 @@ export class NoiseLab implements Recorder {
       this.time += dt * (speed as number);
       this.dirty = true;
     }
-    // A report waits for the GPU to drain (src/gpu/drain.ts): no frame joins the queue
-    // meanwhile (time goes on, as over any frame the GPU is slow to give). Auto skips the interval.
-    if (this.gpuSampler?.drain.holding) {
+    // A report waits for the GPU to drain (src/gpu/drain.ts), and a request for frames for its
+    // module: no frame joins the queue meanwhile (time goes on, as over any frame the GPU is slow
+    // to give). Auto skips the interval.
+    if (this.gpuSampler?.drain.holding || this.loading > 0) {
       this.lastFrameAt = null;
       return;
     }

@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { frameScene, type Extent, type Framing, type Rect } from './framing';
-import type { CloudVolume } from '../cloud';
+import type { CloudVolume } from '../cloud/volume';
 
 export const CAMERA_START = new THREE.Vector3(0, 0.35, 3.7);
 const FOV = 40;

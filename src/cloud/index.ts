@@ -20,6 +20,7 @@ import { readBytes } from './readback';
 import { ShadowMap } from './shadow';
 import { standardise } from './standardise';
 import { TemporalResolve, type Cycle } from './temporal';
+import { VOLUME_INPUTS, boundingSphere, cloudVolume, type CloudBox, type CloudVolume } from './volume';
 
 export { BAKE_PERIOD, BAKE_TEXELS_PER_CELL, cloudLattice } from '../model/cloud-shape';
 export { CYCLES, strideOf, type Cycle } from './temporal';
@@ -36,13 +37,8 @@ const BAKE_INPUTS = [
   'code',
   ...GABOR_CONTROLS,
 ].map((k) => `cloud.${k}`);
-const PLANET_CENTRE = new THREE.Vector3(0, 0, 0);
-/** The parameters the cloud's volume follows: its shape and radii, and whether the planet shades it. */
-export const VOLUME_INPUTS: readonly string[] = ['cloud.shape', 'cloud.layerBase', 'cloud.layerTop', 'planet.enabled'];
 
-/** Where the cloud is: its box beside the planet, or the layer's shell about the planet's centre. */
-export type CloudVolume =
-  { shape: 'box'; center: THREE.Vector3; halfSize: THREE.Vector3 } | { shape: 'layer'; base: number; top: number };
+export { VOLUME_INPUTS, type CloudVolume } from './volume';
 
 export interface CloudInputs {
   uSunDirection: { value: THREE.Vector3 };
@@ -94,7 +90,7 @@ export class Cloud {
   constructor(
     private readonly store: ParamStore,
     inputs: CloudInputs,
-    private readonly box: { center: THREE.Vector3; halfSize: THREE.Vector3 },
+    private readonly box: CloudBox,
     floatTargets: boolean,
   ) {
     const { center, halfSize } = box;
@@ -178,11 +174,9 @@ export class Cloud {
     this.stopListening = all(listening);
   }
 
-  /** Where the cloud is now: the layer's radii as the march uses them. */
+  /** Where the cloud is now (src/cloud/volume.ts). */
   get volume(): CloudVolume {
-    if (this.controls.shape !== 'layer') return { shape: 'box', ...this.box };
-    const shell = this.uniforms.uShell.value;
-    return { shape: 'layer', base: shell.x, top: shell.y };
+    return cloudVolume(this.store.params, this.box);
   }
 
   /** The last finished bake of the basis: its time and the memory the baked textures hold. */
@@ -277,15 +271,15 @@ export class Cloud {
    */
   private applyShape(): void {
     const layer = this.controls.shape === 'layer';
-    const planet = this.store.params.planet;
     const { base, top } = layerShell(this.store.params);
     const u = this.uniforms;
     u.uShell.value.set(base, top);
     u.uLimbChord.value = 2 * Math.sqrt(top * top - base * base);
-    u.uPlanetShadow.value = planet.enabled as boolean;
+    u.uPlanetShadow.value = this.store.params.planet.enabled as boolean;
     this.measureOctaves();
-    u.uCenter.value.copy(layer ? PLANET_CENTRE : this.box.center);
-    this.shadow.setVolume(layer ? PLANET_CENTRE : this.box.center, layer ? top : this.box.halfSize.length(), layer);
+    const { center, radius } = boundingSphere(this.volume);
+    u.uCenter.value.copy(center);
+    this.shadow.setVolume(center, radius, layer);
     for (const m of this.materials(false)) {
       setDefine(m, 'CLOUD_LAYER', layer ? '' : undefined);
       setDefine(m, 'OCTAVE_SPIN', layer ? '' : undefined);

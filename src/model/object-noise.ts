@@ -2,24 +2,16 @@
 // view and the exports all ask here, so each shows exactly what the object's shaders compute.
 import { cloudLattice } from './cloud-shape';
 import { CLOUD_TIME_SCALE } from './clock';
-import { octaveOffset, type Fbm, type Offsets } from '../noise/fbm';
+import { octaveOffset } from '../noise/fbm';
+import type { GlslNoise } from '../noise/glsl';
 import { fbmOf, tilePeriod, type Params } from './params';
 
 export const SOURCES = ['planet', 'cloud'] as const;
 export type Source = (typeof SOURCES)[number];
 
-export interface ObjectNoise {
-  /** The twins' settings: the object's controls. */
-  settings: Omit<Fbm, 'perm'>;
-  /** The cells its lattice wraps after (0: none); the cloud's always wraps, for its bake. */
-  lattice: number;
-  /** Whether its octaves are whole multiples, so the whole fractal tiles (a Period is set). */
-  tile: boolean;
-  /** Each octave's offset now (the cloud's drift; none for the planet). */
-  offsets: Offsets;
-  /** The user's GLSL while the basis is custom (src/custom), else null. */
-  code: string | null;
-}
+/** An object's noise: what its GLSL is written from (the cloud's lattice always wraps, for its bake;
+ * its offsets are its octaves' drift now, the planet has none). */
+export type ObjectNoise = GlslNoise;
 
 /** The object's code while its basis is custom, else none. */
 export function codeOf(values: Record<string, unknown>): string | null {

@@ -20,13 +20,15 @@ import { permutationTable } from './perlin';
 
 /** What the GLSL is written for: the twins' settings, and how the lattice wraps and the octaves drift. */
 export interface GlslNoise {
+  /** The twins' settings. */
   settings: Omit<Fbm, 'perm'>;
   /** The cells the lattice wraps after (0: none). */
   lattice: number;
   /** Whether the octaves are whole multiples, so the whole fractal tiles. */
   tile: boolean;
+  /** Each octave's offset. */
   offsets: Offsets;
-  /** The user's own float userNoise(vec3 p), for the custom basis. */
+  /** The user's own float userNoise(vec3 p), for the custom basis; else null. */
   code: string | null;
 }
 
