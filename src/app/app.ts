@@ -8,7 +8,7 @@ import { timed } from '../gpu/boot-timing';
 import { CustomBasis } from '../gpu/custom-basis';
 import { provideGpuNoise } from '../gpu/gpu-noise';
 import { GpuSampler } from '../gpu/sampler';
-import type { GpuTimer } from '../gpu/timer';
+import { GpuTimer } from '../gpu/timer';
 import { CLOUD_TIME_SCALE } from '../model/clock';
 import type { Source } from '../model/object-noise';
 import { LEVELS, type Level } from '../model/quality';
@@ -137,7 +137,7 @@ export class NoiseLab implements Recorder {
     this.fence = new FrameFence(this.gl);
 
     const software = /swiftshader|llvmpipe|software/i.test(this.rendererName());
-    this.driver = new AutoDriver(store, software, this.gl);
+    this.driver = new AutoDriver(store, software, new GpuTimer<string>(this.gl));
     this.level = this.driver.choice.level;
 
     this.spin = new PlanetSpin(store.params.animation.loop as number);
@@ -312,7 +312,7 @@ export class NoiseLab implements Recorder {
     }
     if (this.fence.busy) return;
     const auto = live && this.driver.auto !== null && this.store.params.view.mode === 'scene';
-    if (auto) this.driver.begin(this.level);
+    if (auto) this.driver.begin(this.level, this.cycle);
     // Temporal reuse while time runs or the camera moves; once both stop, a cycle's more frames
     // march every pixel once, and the picture is the full march. Frozen time (?t=) draws it at once.
     const reuse = this.frozenTime === null && this.reuse && this.store.params.view.mode === 'scene';
@@ -321,11 +321,8 @@ export class NoiseLab implements Recorder {
     this.settle = reuse ? (changed ? this.cycle : this.settle - 1) : 0;
     this.driver.end();
     // Auto adapts only while frames run back to back; frozen time holds its level.
-    if (
-      auto &&
-      this.driver.judge(this.level, this.lastFrameAt === null ? null : timestamp - this.lastFrameAt, timestamp)
-    )
-      this.applyQuality();
+    const interval = this.lastFrameAt === null ? null : timestamp - this.lastFrameAt;
+    if (auto && this.driver.judge(this.level, this.cycle, interval, timestamp)) this.applyQuality();
     this.lastFrameAt = live ? timestamp : null;
     this.stats.update();
   }

@@ -1,25 +1,36 @@
 // Auto driven by the loop: made for the Quality and Reuse cycle settings, fed each frame's
 // interval and GPU time while frames run back to back, and asked which level and cycle to draw.
 import type { Cycle } from '../cloud/temporal';
-import { GpuTimer } from '../gpu/timer';
+import type { GpuTime } from '../gpu/timer';
 import { ladderFor, type CycleChoice, type Level, type Quality } from '../model/quality';
 import type { ParamStore } from '../model/store';
 import { AutoQuality, BUDGET_MS, SOFTWARE_BUDGET_MS } from './auto';
 
+/** What Auto's driving needs of a GPU timer (src/gpu/timer.ts): frames tagged, and their times as they come. */
+export interface FrameTimer {
+  begin(tag: string): void;
+  end(): void;
+  poll(): GpuTime<string>[];
+  dispose(): void;
+}
+
+/** A frame's tag: its level and its cycle, so a time measured at one step never counts for another. */
+export const stepTag = (level: Level, cycle: Cycle): string => `${level}/${cycle}`;
+
 export class AutoDriver {
   /** Picks the level and the cycle from the frame time, for the settings that are on Auto (null: none is). */
   auto: AutoQuality | null;
-  /** Times the loop's frames on the GPU, tagged with the level they were drawn at. */
-  private readonly frameTimer: GpuTimer<Level>;
   private lastGpuMs: number | null = null;
 
-  /** `software`: a software renderer, which cannot reach 30 frames a second at any level. */
+  /**
+   * `software`: a software renderer, which cannot reach 30 frames a second at any level.
+   * `frameTimer` times the loop's frames on the GPU, each tagged with its step (stepTag).
+   */
   constructor(
     private readonly store: ParamStore,
     private readonly software: boolean,
-    gl: WebGL2RenderingContext,
+    private readonly frameTimer: FrameTimer,
   ) {
-    this.frameTimer = new GpuTimer(gl);
     this.auto = this.make();
   }
 
@@ -37,9 +48,9 @@ export class AutoDriver {
     };
   }
 
-  /** Time the frame about to be drawn at `level`. */
-  begin(level: Level): void {
-    this.frameTimer.begin(level);
+  /** Time the frame about to be drawn at `level` with `cycle`. */
+  begin(level: Level, cycle: Cycle): void {
+    this.frameTimer.begin(stepTag(level, cycle));
   }
 
   end(): void {
@@ -47,12 +58,13 @@ export class AutoDriver {
   }
 
   /**
-   * Tell Auto of a frame drawn at `level`, `intervalMs` after the one before (null: not back to
-   * back), judged by its GPU time where the browser measures it (the latest for the level). True
-   * when Auto moved to another step.
+   * Tell Auto of a frame drawn at `level` with `cycle`, `intervalMs` after the one before (null:
+   * not back to back), judged by its GPU time where the browser measures it: the latest measured
+   * at that step. True when Auto moved to another step.
    */
-  judge(level: Level, intervalMs: number | null, now: number): boolean {
-    for (const r of this.frameTimer.poll()) if (r.tag === level) this.lastGpuMs = r.ms;
+  judge(level: Level, cycle: Cycle, intervalMs: number | null, now: number): boolean {
+    const tag = stepTag(level, cycle);
+    for (const r of this.frameTimer.poll()) if (r.tag === tag) this.lastGpuMs = r.ms;
     if (intervalMs === null || !this.auto!.observe({ intervalMs, gpuMs: this.lastGpuMs }, now)) return false;
     this.lastGpuMs = null;
     return true;

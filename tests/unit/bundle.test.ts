@@ -48,7 +48,7 @@ const holds = (chunks: Rollup.OutputChunk[], pattern: RegExp): boolean =>
   chunks.some((c) => c.moduleIds.some((id) => pattern.test(id)));
 
 describe('the first load', () => {
-  it('is one entry chunk within its budget, gzipped; the editor, its templates, the export and the report card are later chunks', async () => {
+  it("is one entry chunk within its budget, gzipped; the editor, its templates, the export, the report card, the recording, the phone's sheet and the noise view's input are later chunks", async () => {
     const chunks = await bundle();
     const first = firstLoad(chunks);
     const entry = chunks.filter((c) => c.isEntry);
@@ -64,6 +64,8 @@ describe('the first load', () => {
       /\/src\/custom\/templates\.ts$/,
       /\/src\/exports\/image\.ts$/,
       /\/src\/app\/recording\.ts$/,
+      /\/src\/panel\/sheet\.ts$/,
+      /\/src\/noise-view\/input\.ts$/,
       /\/src\/analysis\/panel\.ts$/,
       /\/src\/analysis\/report\.ts$/,
       /\/src\/analysis\/report-view\.ts$/,

@@ -394,6 +394,54 @@ describe('AutoQuality and the reuse cycle', () => {
     expect(key(slow)).toBe('high/16');
   });
 
+  /** Each change of step over `seconds` of frames from `frames` (by step, in turn): its time in seconds, and the step. */
+  const timedLog = (auto: AutoQuality, frames: Record<string, Recorded[]>, seconds: number): [number, string][] => {
+    const log: [number, string][] = [];
+    const clock = { now: 0 };
+    while (clock.now < seconds * 1000) {
+      const before = clock.now;
+      const changed = replaySteps(auto, frames, 1, clock);
+      if (changed.length > 0) log.push([Math.round(before / 100) / 10, changed[0]!]);
+    }
+    return log;
+  };
+
+  it('where High takes 12 ms a cycle of 4 would not fit: it tries High/4 at 2.0, 6.2, 14.6 and 30.8 s, each time for one window, and backs off twice as long each time', () => {
+    const slow = new AutoQuality({ level: 'high', cycle: 16 }, BUDGET_MS);
+    expect(timedLog(slow, gpuSteps(12), 50)).toEqual([
+      [2, 'high/4'],
+      [2.2, 'high/16'],
+      [6.2, 'high/4'],
+      [6.4, 'high/16'],
+      [14.6, 'high/4'],
+      [14.8, 'high/16'],
+      [30.8, 'high/4'],
+      [31, 'high/16'],
+    ]);
+  });
+
+  it('GPU frames of 22 ms at High/16, two thirds of the budget, are fine: 3,000 of them change nothing', () => {
+    const auto = new AutoQuality({ level: 'high', cycle: 16 }, BUDGET_MS);
+    const frames = { 'high/16': [{ intervalMs: 1000 / 60, gpuMs: 22 }] };
+    expect(replaySteps(auto, frames, 3000)).toEqual([]);
+    expect(key(auto)).toBe('high/16');
+  });
+
+  it('an Ultra too slow at 45 ms is tried 9 times in 10 minutes: each failure doubles the wait, up to two minutes', () => {
+    const auto = new AutoQuality({ level: 'high', cycle: 4 }, BUDGET_MS);
+    const frames = {
+      'high/4': [{ intervalMs: 1000 / 60, gpuMs: 4 }],
+      'ultra/16': [{ intervalMs: 45, gpuMs: 45 }],
+    };
+    const log = timedLog(auto, frames, 600);
+    const trials = log.filter(([, step]) => step === 'ultra/16').map(([t]) => t);
+    expect(trials).toEqual([2, 6.5, 15.3, 31.8, 64.5, 129.1, 249.8, 370.4, 490.9]);
+    // Each trial is one window of Ultra's frames, then back.
+    expect(log.filter(([, step]) => step === 'high/4')).toHaveLength(trials.length);
+    const gaps = trials.slice(1).map((t, i) => t - trials[i]!);
+    expect(gaps.at(-1)).toBeGreaterThanOrEqual(120);
+  });
+
   it('within Ultra a shorter cycle needs room too: from Ultra/4 at 15 ms, four times its pixels would not fit, and without GPU times nothing climbs', () => {
     const a = new AutoQuality({ level: 'ultra', cycle: 4 }, BUDGET_MS);
     expect(replaySteps(a, gpuSteps(1), 600)).toEqual([]);

@@ -235,31 +235,41 @@ describe('isotropy', () => {
     expect(Math.abs(isotropy(spectra(white)).axes - 0.25)).toBeLessThan(0.04);
   });
 
+  // Gabor's twin is slow: 30 s, scaled where the code runs slower (Stryker's mutants: npm run mutate).
+  const GABOR_MS = 30_000 * Number(process.env.TEST_TIME_SCALE ?? 1);
   const gabor: Partial<Fbm> = { basis: 'gabor', impulses: 4, gaborFrequency: 2 };
   // Its slices span 16 cells, not 32: at F0 = 2, 4 samples a cycle.
   const gp = plan({ ...six, ...gabor }, false);
   const gaborAt = (orientation: number) => isotropy(spectra(twin({ ...gabor, isotropic: false, orientation }), gp));
-  it('finds anisotropic Gabor directional at its orientation, and isotropic Gabor round', () => {
-    expect(gp.slices[3 * (SLICE * SLICE - 1)]).toBeCloseTo(16 - 8 / SLICE, 9);
-    const aniso = gaborAt(0.5);
-    expect(aniso.verdict).toBe('directional');
-    expect(aniso.detail).toMatch(/in xy$/);
-    expect(Math.abs(aniso.angle[0]! - (0.5 * 180) / Math.PI)).toBeLessThan(5);
-    expect(isotropy(spectra(twin({ ...gabor, isotropic: true }), gp)).verdict).toBe('isotropic');
-  }, 30_000);
+  it(
+    'finds anisotropic Gabor directional at its orientation, and isotropic Gabor round',
+    () => {
+      expect(gp.slices[3 * (SLICE * SLICE - 1)]).toBeCloseTo(16 - 8 / SLICE, 9);
+      const aniso = gaborAt(0.5);
+      expect(aniso.verdict).toBe('directional');
+      expect(aniso.detail).toMatch(/in xy$/);
+      expect(Math.abs(aniso.angle[0]! - (0.5 * 180) / Math.PI)).toBeLessThan(5);
+      expect(isotropy(spectra(twin({ ...gabor, isotropic: true }), gp)).verdict).toBe('isotropic');
+    },
+    GABOR_MS,
+  );
 
-  it("takes a Gabor lean within 11.25° of an axis for the axis's, and one beyond it, diagonal too, for a direction", () => {
-    // 0.15 rad is 8.6°: on the x axis.
-    expect(gaborAt(0.15).verdict).toBe('axis-aligned');
-    const off = gaborAt(0.3);
-    expect(off.verdict).toBe('directional');
-    // 0.3 rad is 17.2°.
-    expect(Math.abs(off.angle[0]! - (0.3 * 180) / Math.PI)).toBeLessThan(3);
-    // At 45° the lean is all in the 2xy term: xx and yy are equal.
-    const diagonal = gaborAt(Math.PI / 4);
-    expect(diagonal.verdict).toBe('directional');
-    expect(diagonal.detail).toMatch(/^4[3-7]° in xy$/);
-  }, 30_000);
+  it(
+    "takes a Gabor lean within 11.25° of an axis for the axis's, and one beyond it, diagonal too, for a direction",
+    () => {
+      // 0.15 rad is 8.6°: on the x axis.
+      expect(gaborAt(0.15).verdict).toBe('axis-aligned');
+      const off = gaborAt(0.3);
+      expect(off.verdict).toBe('directional');
+      // 0.3 rad is 17.2°.
+      expect(Math.abs(off.angle[0]! - (0.3 * 180) / Math.PI)).toBeLessThan(3);
+      // At 45° the lean is all in the 2xy term: xx and yy are equal.
+      const diagonal = gaborAt(Math.PI / 4);
+      expect(diagonal.verdict).toBe('directional');
+      expect(diagonal.detail).toMatch(/^4[3-7]° in xy$/);
+    },
+    GABOR_MS,
+  );
 });
 
 describe('band', () => {

@@ -1,0 +1,21 @@
+// The unit tests Stryker runs against each mutant: those of the pure modules it mutates
+// (stryker.config.mjs). The build, the layer check and the docs' links test files, not logic.
+import { defineConfig, mergeConfig } from 'vitest/config';
+import base from './vite.config';
+
+export default mergeConfig(
+  base,
+  defineConfig({
+    test: {
+      // Stryker's instrumented code runs several times slower than the plain code.
+      testTimeout: 120_000,
+      exclude: [
+        'tests/unit/bundle.test.ts',
+        'tests/unit/layers.test.ts',
+        'tests/unit/readme.test.ts',
+        'tests/unit/workflow.test.ts',
+        'node_modules/**',
+      ],
+    },
+  }),
+);
