@@ -1,6 +1,10 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { fbmD } from '../../src/noise/fbm';
+import { twinHeights } from '../../src/gpu/palette-levels';
+import { objectNoise } from '../../src/model/object-noise';
+import type { Params } from '../../src/model/params';
+import { heightFrame, heightKind, type HeightRule } from '../../src/model/planet-heights';
 import { diffFraction, differenceMask, meanLuma, openApp, shoot, toScreen } from './helpers';
 
 test('at Detail 128 every vertex gets the full fBm and its analytic gradient', async ({ page }) => {
@@ -177,9 +181,15 @@ test("at the schema's extreme corners the planet stays a body: solid to the core
   expect(holes).toBe(0);
 });
 
-/** How far another basis's outline may lie from Perlin's, as a share of its mean radius on screen: measured
- * within 4% normalised (value noise's the furthest), against 34% and 13% as they come. */
-const SIZE_SPREAD = 0.05;
+/** How far each basis's outline may lie from Perlin's, as a share of its mean radius on screen,
+ * normalised: measured 0.2% (simplex), 0.9% and 0.4% (the Worley returns), and 4.1% for value
+ * noise, whose heights crowd its extremes less; as they come, 34% and 13%. */
+const SIZE_SPREAD: Record<string, number> = {
+  simplex: 0.015,
+  value: 0.045,
+  'worley f2 manhattan': 0.015,
+  'worley f2-f1': 0.015,
+};
 
 // Amplitude is the largest displacement (README: r = 1 + Amplitude × (h − centre) / reach): the
 // silhouette is where the displaced surface's points project furthest out, so it is measured
@@ -233,7 +243,7 @@ test("the displaced radius follows Amplitude's rule: each basis's silhouette lie
     // Directions near the limb at 480 angles round it, about the tangent,
     // displaced by the rule and projected: in each of 48 sectors the furthest out is where the
     // silhouette's furthest point in that sector must be.
-    const limb = await page.evaluate(async () => {
+    const { limb, frame, params } = await page.evaluate(async () => {
       const { app } = window.noiseLab!;
       app.camera.updateMatrixWorld();
       const mesh = app.planet.mesh;
@@ -264,7 +274,7 @@ test("the displaced radius follows Amplitude's rule: each basis's silhouette lie
       const amplitude = window.noiseLab!.params.planet.amplitude as number;
       const [c, scale] = mesh.material.uniforms.uHeightFrame!.value as number[];
       const rect = app.canvas.getBoundingClientRect();
-      return dirs
+      const points = dirs
         .map((_, k) => k)
         .filter((k) => k % 3 === 0)
         .map((k3) => {
@@ -277,7 +287,21 @@ test("the displaced radius follows Amplitude's rule: each basis's silhouette lie
             .project(app.camera);
           return [((s.x + 1) / 2) * rect.width, ((1 - s.y) / 2) * rect.height] as [number, number];
         });
+      return {
+        limb: points,
+        frame: [c!, scale!],
+        params: JSON.parse(JSON.stringify(window.noiseLab!.params)) as Params,
+      };
     });
+    // The frame the shader reads is the one the float64 twins give in Node: the same measure.
+    const own = params.planet;
+    const twins = heightFrame(
+      twinHeights(objectNoise(params, 'planet').settings),
+      heightKind(own as { basis?: string; fractal?: string }),
+      (own.heights ?? 'normalised') as HeightRule,
+    );
+    expect(Math.abs(frame[0]! - twins.centre), `${name}: centre`).toBeLessThan(1e-9);
+    expect(Math.abs(frame[1]! - twins.scale), `${name}: scale`).toBeLessThan(1e-9);
     const sectors = 48,
       sector = (x: number, y: number) =>
         Math.floor(((Math.atan2(y - centre!.y, x - centre!.x) + Math.PI) / (2 * Math.PI)) * sectors) % sectors;
@@ -302,10 +326,10 @@ test("the displaced radius follows Amplitude's rule: each basis's silhouette lie
     expect(errors[errors.length >> 1], name).toBeLessThan(1);
     expect(errors[Math.floor(0.9 * errors.length)], name).toBeLessThan(2);
   }
-  // Normalised, every basis's outline lies within SIZE_SPREAD of Perlin's; as it comes, Worley f2
-  // (manhattan) swells the planet and f2 − f1 sinks it, as the README's table says.
-  for (const name of ['simplex', 'value', 'worley f2 manhattan', 'worley f2-f1'])
-    expect(Math.abs(mean[name]! / mean.perlin! - 1), name).toBeLessThan(SIZE_SPREAD);
+  // Normalised, every basis's outline lies within its SIZE_SPREAD of Perlin's; as it comes, Worley
+  // f2 (manhattan) swells the planet and f2 − f1 sinks it, as docs/planet-and-cloud.md's table says.
+  for (const [name, spread] of Object.entries(SIZE_SPREAD))
+    expect(Math.abs(mean[name]! / mean.perlin! - 1), name).toBeLessThan(spread);
   expect(mean['worley f2 manhattan, as it comes']! / mean.perlin!).toBeGreaterThan(1.2);
   expect(mean['worley f2-f1, as it comes']! / mean.perlin!).toBeLessThan(0.98);
 });

@@ -306,8 +306,9 @@ test('in the scene as it opens, moving, a report takes under 0.5 s, the page run
   // Pieces of about 20 ms (30 at most here), the page running between them. All at once the GPU's
   // part held the page 150 ms; sampling while frames went on, each wait on the GPU 300.
   expect(Math.max(...r.pieces)).toBeLessThan(60);
-  // The page itself: a garbage collection may take 150 ms here, a report held whole 300–400.
-  expect(r.longest).toBeLessThan(250);
+  // The page itself: a garbage collection may take 150 ms here, a report held whole 300–400. The
+  // limit sits between, with room for this machine's spread (a run that changed nothing read 256).
+  expect(r.longest).toBeLessThan(290);
   // Back to back, a frame before each report but the first of a run (6 here for 6), and no wait
   // between two frames past 0.5 s (335–384 ms here; without the turn before each, up to 740).
   expect(r.frames).toBeGreaterThanOrEqual(5);

@@ -183,7 +183,7 @@ describe('the reach of a noise with no twin (your own GLSL, sampled on the GPU)'
     ['Simplex', { basis: 'simplex' }],
     ['Worley f2', { basis: 'worley', worleyReturn: 'f2' }],
   ] as const) {
-    it(`${name} through a function of points: its climbed extremes lie within 5% of a far denser measure's`, () => {
+    it(`${name} through a function of points: its climbed extremes lie within 2% of a measure 200 times denser`, () => {
       const values = planet(controls);
       const s = { ...fbmOf(values), perm: permutationTable(values.seed as number) };
       let calls = 0;
@@ -191,10 +191,11 @@ describe('the reach of a noise with no twin (your own GLSL, sampled on the GPU)'
         calls++, Float64Array.from({ length: p.length / 3 }, (_, k) => fbm(p[3 * k]!, p[3 * k + 1]!, p[3 * k + 2]!, s))
       );
       const measured = surfaceHeights(at, 512, { search: compass(at) });
-      const h = dense(values, 20000);
+      // Simplex's extremes, climbed one round instead of ten, lie 5% short of this measure's.
+      const h = dense(values, 100_000);
       const spread = h[h.length - 1]! - h[0]!;
-      expect(Math.abs(measured.highest - h[h.length - 1]!) / spread, 'highest').toBeLessThan(0.05);
-      expect(Math.abs(measured.lowest - h[0]!) / spread, 'lowest').toBeLessThan(0.05);
+      expect(Math.abs(measured.highest - h[h.length - 1]!) / spread, 'highest').toBeLessThan(0.02);
+      expect(Math.abs(measured.lowest - h[0]!) / spread, 'lowest').toBeLessThan(0.02);
       // One call for the points and one a round: the GPU is asked a few times, not once a point.
       expect(calls).toBeLessThanOrEqual(11);
     });
