@@ -70,3 +70,47 @@ test("while time runs on Auto, the loop hands Auto each frame's interval and the
   const timed = samples.filter((s) => typeof s.gpuMs === 'number' && s.gpuMs > 0);
   expect(timed.length / samples.length).toBeGreaterThan(0.5);
 });
+
+test("Auto's cycle reaches the march: held at High with a cycle of 4, the loop's moving frame marches a quarter of the rays a still one does", async ({
+  page,
+}) => {
+  // Time runs (no ?t=), so the loop draws with temporal reuse; the planet off so every ray crosses the box.
+  await openApp(
+    page,
+    '?cloud.quality=auto&cloud.cycle=auto&view.autoRotate=false&planet.enabled=false&cloud.density=20&cloud.coverage=0.9',
+  );
+  const r = await page.evaluate(async () => {
+    const { app } = window.noiseLab!;
+    const material = app.cloud.mesh.material;
+    material.defines.MARCH_STATS = '';
+    material.needsUpdate = true;
+    app.auto!.hold({ level: 'high', cycle: 4 });
+    app.applyQuality();
+    const canvas = app.canvas;
+    const rays = (): number => {
+      const { data } = app.readCloudTarget();
+      let n = 0;
+      for (let i = 0; i < data.length; i += 4) if (data[i]! > 0) n++;
+      return n;
+    };
+    // The loop's next frames: read each right after the loop drew it, in the same animation frame.
+    const frame = (): Promise<void> =>
+      new Promise((done) => {
+        const seen = canvas.dataset.frame;
+        const wait = (): void => void (canvas.dataset.frame !== seen ? done() : requestAnimationFrame(wait));
+        requestAnimationFrame(wait);
+      });
+    const moving: number[] = [];
+    for (let i = 0; i < 4; i++) {
+      await frame();
+      moving.push(rays());
+    }
+    const dataset = { quality: canvas.dataset.quality, cycle: canvas.dataset.cycle };
+    await window.noiseLab!.renderAt(2);
+    return { moving, still: rays(), dataset };
+  });
+  expect(r.dataset).toEqual({ quality: 'high', cycle: '4' });
+  expect(r.still).toBeGreaterThan(2000);
+  // One pixel of each 2×2 block (a cycle of 16 would march one in 16).
+  for (const n of r.moving) expect(Math.abs(n / r.still - 1 / 4), `${n} of ${r.still}`).toBeLessThan(0.03);
+});
