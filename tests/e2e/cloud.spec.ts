@@ -91,9 +91,9 @@ function errors(a: PNG, b: PNG, mask?: Uint8Array): { mean: number; over: (level
  * High with a cycle of 16 at t = 2, planet off, at `width`×`height`: the panel put away (H) and the
  * analysis hidden, so the cloud is framed in the whole canvas, as the bench's motion runs have it.
  */
-async function openFramed(page: Page, width: number, height: number): Promise<void> {
+async function openFramed(page: Page, width: number, height: number, cycle = 16): Promise<void> {
   await page.setViewportSize({ width, height });
-  await openApp(page, '?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=16');
+  await openApp(page, `?t=2&planet.enabled=false&view.autoRotate=false&cloud.quality=high&cloud.cycle=${cycle}`);
   await page.evaluate(async () => {
     window.noiseLab!.gui.hide();
     document.querySelector<HTMLElement>('#analysis')!.style.display = 'none';
@@ -130,6 +130,47 @@ async function marchedPixels(
 }
 
 test.describe('temporal reuse', () => {
+  // Each block starts the cycle at a phase of its own (cycle.glsl's blockPhase): in one frame the
+  // blocks march every pixel of a block in about equal shares, so no grid of fresh dots shows.
+  for (const [cycle, side] of [
+    [16, 4],
+    [4, 2],
+  ] as const) {
+    test(`with a cycle of ${cycle}, one frame's blocks march each of the ${side * side} pixels of a block in about equal shares`, async ({
+      page,
+    }) => {
+      // 640×360: High's cloud target is 320×180, enough blocks for each share to be seen.
+      await page.setViewportSize({ width: 640, height: 360 });
+      await openApp(
+        page,
+        `?t=2&planet.enabled=false&cloud.density=20&cloud.coverage=0.9&cloud.quality=high&cloud.cycle=${cycle}`,
+      );
+      const shares = await page.evaluate(async () => {
+        const { app } = window.noiseLab!;
+        const material = app.cloud.mesh.material;
+        material.defines.MARCH_STATS = '';
+        material.needsUpdate = true;
+        await window.noiseLab!.renderSequence(2, 0.1, 1);
+        const { data } = app.readCloudTarget();
+        const count = new Map<number, number>();
+        let blocks = 0;
+        for (let i = 0; i < data.length; i += 4) {
+          if (data[i]! === 0) continue;
+          blocks++;
+          count.set(data[i + 3]!, (count.get(data[i + 3]!) ?? 0) + 1);
+        }
+        return { blocks, shares: [...count.entries()].map(([at, n]) => [at, n / blocks] as const) };
+      });
+      expect(shares.blocks).toBeGreaterThan(200);
+      // 1 + x + 4y for each pixel of the block.
+      const positions = Array.from({ length: side * side }, (_, k) => 1 + (k % side) + 4 * Math.floor(k / side));
+      expect(shares.shares.map(([at]) => at).sort((a, b) => a - b)).toEqual(positions);
+      // Each between half and one and a half of its even share (measured: 0.67 to 1.32 at 16, 0.95 to 1.04 at 4).
+      for (const [at, share] of shares.shares)
+        expect(Math.abs(share * side * side - 1), `pixel ${at}`).toBeLessThan(0.5);
+    });
+  }
+
   // Each cycle: one pixel of each 4×4 block a frame, of each 2×2, or every pixel.
   for (const [cycle, side] of [
     [16, 4],
@@ -381,52 +422,63 @@ test.describe('temporal reuse', () => {
     expect(diffFraction(first.picture, again.picture, 0)).toBe(0);
   });
 
-  test('the moving cloud shows no grid: at 0.1 s a frame its luma steps do not repeat with the 4×4 block, where the clamp of before (one range a block) made them', async ({
-    page,
-  }) => {
-    // 640×360, planet off, as the bench's motion runs: High's cloud target is 320×180, its blocks 8 canvas pixels apart.
-    await openFramed(page, 640, 360);
-    const dt = 0.1,
-      end = 3.2,
-      degrees = 0.5;
-    await page.evaluate((t) => window.noiseLab!.renderAt(t), end);
-    const own = await shoot(page);
-    await page.evaluate(async (t) => {
-      window.noiseLab!.set('cloud.enabled', false);
-      await window.noiseLab!.renderAt(t);
-    }, end);
-    const cloud = differenceMask(own, await shoot(page), 2);
-    await page.evaluate(() => window.noiseLab!.set('cloud.enabled', true));
-    // The worse of two lengths three frames apart (which pixels were marched last), either axis.
-    const worst = async (blockClamp: boolean) => {
-      const figures: number[] = [];
-      for (const frames of [13, 16]) {
-        await page.evaluate(
-          async ({ frames, dt, end, degrees, blockClamp }) => {
-            const { app } = window.noiseLab!;
-            const m = app.cloud.resolve.material;
-            if (blockClamp) m.defines.BLOCK_CLAMP = '';
-            else delete m.defines.BLOCK_CLAMP;
-            m.needsUpdate = true;
-            app.view.reset();
-            app.view.orbit(-(frames - 1) * degrees);
-            const t0 = end - (frames - 1) * dt;
-            await window.noiseLab!.renderAt(t0);
-            await app.renderSequence(t0, dt, frames, { orbit: degrees });
-          },
-          { frames, dt, end, degrees, blockClamp },
-        );
-        const g = gridFigure(await shoot(page), cloud, 8);
-        figures.push(g.x!, g.y!);
-      }
-      return Math.max(...figures);
-    };
-    // Measured: 1.20 (Reference's own reads 1.06 here, High's still 1.17); with the clamp of
-    // before, 3.6 (its samples are no longer at the blocks' corners).
-    const ours = await worst(false);
-    expect(ours).toBeLessThan(1.3);
-    expect(await worst(true)).toBeGreaterThan(1.6);
-  });
+  // High's cloud target at 640×360 is 320×180: a cycle of 16's 4×4 blocks are 8 canvas pixels
+  // apart, a cycle of 4's 2×2 blocks 4.
+  // The corner clamp's figure shows the measure sees a grid where there is one: 3.6 at a cycle
+  // of 16, 1.62 at 4. A grid of fresh dots (every 2×2 block at one phase) reads 1.19 at 4, under
+  // the limit: the shares test above is the one that sees it.
+  for (const [cycle, period, clampedAbove] of [
+    [16, 8, 1.6],
+    [4, 4, 1.45],
+  ] as const)
+    test(`the moving cloud shows no grid at a cycle of ${cycle}: at 0.1 s a frame its luma steps do not repeat with the ${period}-pixel block, where the corner clamp (one range a block) made them`, async ({
+      page,
+    }) => {
+      // 640×360, planet off, as the bench's motion runs.
+      await openFramed(page, 640, 360, cycle);
+      const dt = 0.1,
+        end = 3.2,
+        degrees = 0.5;
+      await page.evaluate((t) => window.noiseLab!.renderAt(t), end);
+      const own = await shoot(page);
+      await page.evaluate(async (t) => {
+        window.noiseLab!.set('cloud.enabled', false);
+        await window.noiseLab!.renderAt(t);
+      }, end);
+      const cloud = differenceMask(own, await shoot(page), 2);
+      await page.evaluate(() => window.noiseLab!.set('cloud.enabled', true));
+      // The worse of two lengths three frames apart (which pixels were marched last), either axis.
+      const worst = async (blockClamp: boolean) => {
+        const figures: number[] = [];
+        for (const frames of [13, 16]) {
+          await page.evaluate(
+            async ({ frames, dt, end, degrees, blockClamp }) => {
+              const { app } = window.noiseLab!;
+              const m = app.cloud.resolve.material;
+              if (blockClamp) m.defines.BLOCK_CLAMP = '';
+              else delete m.defines.BLOCK_CLAMP;
+              m.needsUpdate = true;
+              app.view.reset();
+              app.view.orbit(-(frames - 1) * degrees);
+              const t0 = end - (frames - 1) * dt;
+              await window.noiseLab!.renderAt(t0);
+              await app.renderSequence(t0, dt, frames, { orbit: degrees });
+            },
+            { frames, dt, end, degrees, blockClamp },
+          );
+          const g = gridFigure(await shoot(page), cloud, period);
+          figures.push(g.x!, g.y!);
+        }
+        return Math.max(...figures);
+      };
+      // Measured at a cycle of 16: 1.20 (Reference's own reads 1.06 here, High's still 1.17); with
+      // the corner clamp, 3.6 (its samples are no longer at the blocks' corners).
+      const ours = await worst(false);
+      const clamped = await worst(true);
+      console.log(`cycle ${cycle}: grid figure ${ours.toFixed(2)}, with the corner clamp ${clamped.toFixed(2)}`);
+      expect(ours).toBeLessThan(1.3);
+      expect(clamped).toBeGreaterThan(clampedAbove);
+    });
 
   test('Reference and temporal reuse off draw every frame in full: a sequence ends on the still picture', async ({
     page,

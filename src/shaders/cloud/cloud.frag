@@ -201,8 +201,10 @@ void main() {
   float depth = weightSum > 1e-4 ? depthSum / weightSum : a0 + 0.5 * lenA;
   fragDepth = vec4(depth, depth * (1.0 - transmittance), 1.0 - transmittance, 1.0);
 #ifdef MARCH_STATS
-  // What the march did, in place of the colour: samples, skipped noise, start offset in steps.
-  fragColor = vec4(float(marched), float(min(skippedNoise, 255)), start * 255.0, 255.0) / 255.0;
+  // What the march did, in place of the colour: samples, skipped noise, start offset in steps, and
+  // which pixel of its block it marched (1 + x + 4y).
+  ivec2 inBlock = marchedIn(ivec2(gl_FragCoord.xy));
+  fragColor = vec4(float(marched), float(min(skippedNoise, 255)), start * 255.0, float(1 + inBlock.x + 4 * inBlock.y)) / 255.0;
   return;
 #endif
   if (alpha < 0.002) {
