@@ -348,3 +348,88 @@ test('the cost: Improved Noise typed in as code about 1 × the built-in, Worley 
   expect(gabor.ratio).toBeGreaterThan(8);
   expect(gabor.row).toMatch(/^\d+\.\d\d × Improved Noise$/);
 });
+
+test("the pictures read as pictures: Continuity's step tick sits at its step, Range's red only beyond the documented range, Isotropy's axes cross at its centre", async ({
+  page,
+}) => {
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=16&planet.octaves=1');
+  await page.locator('#analysis .view-report').click();
+  /** A row's picture, read: its size in CSS px, and the CSS positions of the pixels near a colour. */
+  const read = (measure: string, colour: readonly [number, number, number]) =>
+    report(page)
+      .locator(`tr[data-measure="${measure}"] + tr canvas.picture`)
+      .evaluate((c, rgb) => {
+        const canvas = c as HTMLCanvasElement;
+        const scale = canvas.width / canvas.clientWidth;
+        const d = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+        const at: [number, number][] = [];
+        for (let i = 0; i < d.length; i += 4) {
+          // Opaque enough to be the colour drawn, not a blend at an edge.
+          if (d[i + 3]! < 200) continue;
+          if (Math.abs(d[i]! - rgb[0]) + Math.abs(d[i + 1]! - rgb[1]) + Math.abs(d[i + 2]! - rgb[2]) > 60) continue;
+          const k = i / 4;
+          at.push([((k % canvas.width) + 0.5) / scale, (Math.floor(k / canvas.width) + 0.5) / scale]);
+        }
+        return { width: canvas.width / scale, height: canvas.height / scale, at };
+      }, colour);
+  const RED = [0xff, 0x7a, 0x7a] as const,
+    AMBER = [0xff, 0xcc, 0x66] as const;
+  const plots = () =>
+    page.evaluate(async () => {
+      const r = await window.noiseLab!.report('planet');
+      return {
+        continuity: r.continuity.plot,
+        documented: r.range.documented,
+        range: r.range.plot,
+        n: r.isotropy.plot.n,
+      };
+    });
+
+  // Linear value noise: f′ steps at the wall; the tick is drawn there, on f′'s half, 3 px wide.
+  await page.evaluate(
+    () => (window.noiseLab!.set('planet.basis', 'value'), window.noiseLab!.set('planet.interpolation', 'linear')),
+  );
+  await shows(page, /value \(linear\)/);
+  const linear = await plots();
+  const continuity = await read('Continuity', RED);
+  const p = linear.continuity;
+  expect(p.step1).not.toBeNull();
+  const stepX = 2 + ((p.step1! - p.x1[0]!) / (p.x1.at(-1)! - p.x1[0]!)) * (continuity.width - 4);
+  // f′ in the top half (f″'s own tick, below, marks its step).
+  const tick = continuity.at.filter(([, y]) => y < continuity.height / 2);
+  expect(tick.length).toBeGreaterThan(20);
+  for (const [x] of tick) expect(Math.abs(x - stepX)).toBeLessThanOrEqual(3);
+
+  // Isotropy: the axes (amber) through frequency 0 cross at the square's centre.
+  const iso = await read('Isotropy', AMBER);
+  const side = iso.height;
+  const inSquare = iso.at.filter(([x, y]) => x < side && y < side);
+  const busiest = (axis: 0 | 1): number => {
+    const count = new Map<number, number>();
+    for (const q of inSquare) count.set(Math.floor(q[axis]), (count.get(Math.floor(q[axis])) ?? 0) + 1);
+    return [...count.entries()].sort((a, b) => b[1] - a[1])[0]![0] + 0.5;
+  };
+  const c = ((linear.n / 2 - 0.5) / linear.n) * side;
+  expect(Math.abs(busiest(0) - c)).toBeLessThanOrEqual(1);
+  expect(Math.abs(busiest(1) - c)).toBeLessThanOrEqual(1);
+  expect(Math.abs(c - side / 2)).toBeLessThanOrEqual(side / linear.n);
+
+  // Perlin: no step, so no tick.
+  await page.evaluate(() => window.noiseLab!.set('planet.basis', 'perlin'));
+  await shows(page, /perlin; fbm, 1 octave/);
+  expect((await read('Continuity', RED)).at).toEqual([]);
+
+  // A noise past its documented range: red bars beyond the range's lines, and none between them.
+  await page.evaluate(() => {
+    window.noiseLab!.set('planet.basis', 'custom');
+    window.noiseLab!.set('planet.code', 'float userNoise(vec3 p) { return 1.6 * sin(3.1 * p.x + 1.7 * p.y); }');
+  });
+  await shows(page, /custom/);
+  const past = await plots();
+  const bars = await read('Range', RED);
+  const [lo, hi] = past.documented;
+  const toX = (v: number): number => 2 + ((v - past.range.lo) / (past.range.hi - past.range.lo)) * (bars.width - 4);
+  const below = bars.at.filter(([, y]) => y < bars.height - 12);
+  expect(below.length).toBeGreaterThan(10);
+  for (const [x] of below) expect(x < toX(lo) + 1 || x > toX(hi) - 1, `red at x ${x.toFixed(1)}`).toBe(true);
+});
