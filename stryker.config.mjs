@@ -1,44 +1,59 @@
-// Mutation testing of the pure modules: `npm run mutate` (incremental: a run tests only what
-// changed since reports/stryker-incremental.json). docs/verification.md has the scores;
-// scripts/mutation-scores.mjs writes them there from the report.
+// Mutation testing of the pure modules, in groups (scripts/mutate.mjs runs each group with this
+// base and its own incremental file, so a run tests only what changed in that group).
+// docs/verification.md has the scores, which scripts/mutate.mjs writes there.
+
+/** The groups: what each mutates, and the score below which its run fails (`thresholds.break`). */
+export const GROUPS = {
+  noise: {
+    title: 'The noise twins',
+    mutate: ['src/noise/*.ts', '!src/noise/glsl.ts', '!src/noise/index.ts', '!src/noise/code-paths.ts'],
+    break: 85,
+  },
+  analysis: {
+    title: 'The analysis: the sampling plan, the measures, the report, the spectrum',
+    mutate: [
+      'src/analysis/{sampling-plan,measures,histograms,range,continuity,isotropy,band,lattice,tiling,spectrum,report,slice}.ts',
+    ],
+    break: 80,
+  },
+  model: {
+    title: 'The model: the schema, the store, the links, what applies',
+    mutate: ['src/model/params.ts', 'src/model/store.ts', 'src/panel/url.ts', 'src/panel/applies.ts'],
+    break: 80,
+  },
+  planning: {
+    title: "The cloud's planning: quality, Auto, the cycle, temporal reuse's rules",
+    mutate: ['src/model/quality.ts', 'src/app/auto.ts', 'src/app/auto-driver.ts', 'src/cloud/temporal.ts:1-45'],
+    break: 80,
+  },
+  scene: {
+    title: "The scene's math: framing, the heights, the clock",
+    mutate: ['src/app/framing.ts', 'src/model/planet-heights.ts', 'src/model/clock.ts'],
+    break: 70,
+  },
+  metrics: {
+    title: 'The cloud metrics the e2e suite and the bench judge frames with',
+    mutate: ['scripts/cloud-metrics.mjs'],
+    break: 70,
+  },
+};
+
 /** @type {import('@stryker-mutator/api/core').PartialStrykerOptions} */
 export default {
   testRunner: 'vitest',
   plugins: ['@stryker-mutator/vitest-runner'],
   vitest: { configFile: 'vitest.stryker.config.ts' },
-  checkers: [],
   coverageAnalysis: 'perTest',
   concurrency: 2,
-  mutate: [
-    // The noise twins.
-    'src/noise/*.ts',
-    '!src/noise/glsl.ts',
-    '!src/noise/index.ts',
-    '!src/noise/code-paths.ts',
-    // The analysis: the sampling plan, the measures, the report, the spectrum.
-    'src/analysis/{sampling-plan,measures,histograms,range,continuity,isotropy,band,lattice,tiling,spectrum,report,slice}.ts',
-    // The model: the schema, the store, the links, what applies.
-    'src/model/params.ts',
-    'src/model/store.ts',
-    'src/panel/url.ts',
-    'src/panel/applies.ts',
-    // The cloud's planning: quality, Auto, the cycle, temporal reuse's rules.
-    'src/model/quality.ts',
-    'src/app/auto.ts',
-    'src/cloud/temporal.ts:1-45',
-    // The scene's math: framing, the heights, the clock.
-    'src/app/framing.ts',
-    'src/model/planet-heights.ts',
-    'src/model/clock.ts',
-    // The cloud metrics the e2e suite and the bench judge frames with.
-    'scripts/cloud-metrics.mjs',
-  ],
-  ignorePatterns: ['dist', 'test-results', 'playwright-report', 'bench', 'docs', 'packages/noise/dist'],
+  mutate: Object.values(GROUPS).flatMap((g) => g.mutate),
+  ignorePatterns: ['dist', 'test-results', 'playwright-report', 'bench', 'docs', 'packages/noise/dist', 'reports'],
   incremental: true,
   incrementalFile: 'reports/stryker-incremental.json',
   reporters: ['clear-text', 'progress', 'json'],
   jsonReporter: { fileName: 'reports/mutation/mutation.json' },
-  thresholds: { high: 90, low: 80, break: null },
+  thresholds: { high: 90, low: 80 },
+  // The instrumented suite's first run, with coverage, takes minutes on two cores.
+  dryRunTimeoutMinutes: 45,
   timeoutMS: 20000,
   tempDirName: 'stryker-tmp',
   cleanTempDir: 'always',

@@ -87,5 +87,13 @@ export default defineConfig({
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',
+    // npm run coverage: the unit tests' coverage of src/, by folder in docs/verification.md.
+    coverage: {
+      provider: 'v8',
+      include: ['src/**/*.ts', 'scripts/cloud-metrics.mjs'],
+      exclude: ['src/**/*.d.ts'],
+      reporter: ['text-summary', 'json-summary', 'html'],
+      reportsDirectory: 'coverage',
+    },
   },
 });
