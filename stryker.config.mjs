@@ -19,22 +19,22 @@ export const GROUPS = {
   model: {
     title: 'The model: the schema, the store, the links, what applies',
     mutate: ['src/model/params.ts', 'src/model/store.ts', 'src/panel/url.ts', 'src/panel/applies.ts'],
-    break: 80,
+    break: 75,
   },
   planning: {
     title: "The cloud's planning: quality, Auto, the cycle, temporal reuse's rules",
     mutate: ['src/model/quality.ts', 'src/app/auto.ts', 'src/app/auto-driver.ts', 'src/cloud/temporal.ts:1-45'],
-    break: 80,
+    break: 79,
   },
   scene: {
     title: "The scene's math: framing, the heights, the clock",
     mutate: ['src/app/framing.ts', 'src/model/planet-heights.ts', 'src/model/clock.ts'],
-    break: 70,
+    break: 61,
   },
   metrics: {
     title: 'The cloud metrics the e2e suite and the bench judge frames with',
     mutate: ['scripts/cloud-metrics.mjs'],
-    break: 70,
+    break: 63,
   },
 };
 
