@@ -22,6 +22,19 @@ const npm = (args: string[], cwd: string): string =>
 const node = (args: string[], cwd: string): string =>
   execFileSync(process.execPath, args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 
+/** What the package ships: its manifest, README and licence, the three entries and their declarations. */
+const SHIPPED = [
+  'package.json',
+  'README.md',
+  'LICENSE',
+  'dist/index.js',
+  'dist/glsl.js',
+  'dist/three.js',
+  'dist/types/packages/noise/src/index.d.ts',
+  'dist/types/packages/noise/src/glsl.d.ts',
+  'dist/types/packages/noise/src/three.d.ts',
+];
+
 /** The package README's examples, by file name: each code block after a `<!-- package example: NAME -->` line. */
 function examples(): Record<string, string> {
   const readme = readFileSync(join(PACKAGE, 'README.md'), 'utf8');
@@ -102,17 +115,7 @@ test.beforeAll(async ({}, info) => {
   }[];
   packed = report!.files.map((f) => f.path);
   expect(packed, 'npm pack with nothing built: the tarball holds the code, so its prepack built it').toEqual(
-    expect.arrayContaining([
-      'package.json',
-      'README.md',
-      'LICENSE',
-      'dist/index.js',
-      'dist/glsl.js',
-      'dist/three.js',
-      'dist/types/packages/noise/src/index.d.ts',
-      'dist/types/packages/noise/src/glsl.d.ts',
-      'dist/types/packages/noise/src/three.d.ts',
-    ]),
+    expect.arrayContaining(SHIPPED),
   );
   const tarball = report!.filename;
   expect(readdirSync(dir)).toContain(tarball);
@@ -388,17 +391,7 @@ test('npm publish --dry-run lists the built modules, their declarations, the REA
   const pkg = out['@noise-lab/noise']!;
   expect(pkg.version).toBe(JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8')).version);
   const files = pkg.files.map((f) => f.path);
-  expect(files).toEqual(
-    expect.arrayContaining([
-      'package.json',
-      'README.md',
-      'LICENSE',
-      'dist/index.js',
-      'dist/glsl.js',
-      'dist/three.js',
-      'dist/types/packages/noise/src/index.d.ts',
-    ]),
-  );
+  expect(files).toEqual(expect.arrayContaining(SHIPPED));
   // What the pack that the install used held, no more and no less.
   expect([...files].sort()).toEqual([...packed].sort());
   for (const f of files) {
