@@ -24,7 +24,7 @@ export const GROUPS = {
   planning: {
     title: "The cloud's planning: quality, Auto, the cycle, temporal reuse's rules",
     mutate: ['src/model/quality.ts', 'src/app/auto.ts', 'src/app/auto-driver.ts', 'src/cloud/temporal.ts:1-45'],
-    break: 79,
+    break: 85,
   },
   scene: {
     title: "The scene's math: framing, the heights, the clock",

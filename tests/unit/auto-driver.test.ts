@@ -30,7 +30,7 @@ function driver() {
   const auto = d.auto!;
   const observe = auto.observe.bind(auto);
   auto.observe = (frame, now) => (told.push({ ...frame }), observe(frame, now));
-  return { d, gpu, told, auto };
+  return { d, gpu, told, auto, store };
 }
 
 describe('AutoDriver', () => {
@@ -71,5 +71,35 @@ describe('AutoDriver', () => {
     // The time it polled still counts for the next frame at that step.
     d.judge('high', 16, 16, 16);
     expect(told).toEqual([{ intervalMs: 16, gpuMs: 20 }]);
+  });
+
+  it('draws at the step Auto picks where a setting is Auto, at the chosen one where not, and starts Auto anew when they change', () => {
+    const { d, gpu, store } = driver();
+    expect(d.choice).toEqual({ level: 'high', cycle: 16 });
+    // Both chosen: no Auto.
+    store.set('cloud.quality', 'low');
+    store.set('cloud.cycle', '4');
+    d.remake();
+    expect(d.auto).toBeNull();
+    expect(d.choice).toEqual({ level: 'low', cycle: 4 });
+    // A level chosen, its cycle on Auto: that level's cycles, from its first (the ladder has no High).
+    store.set('cloud.quality', 'medium');
+    store.set('cloud.cycle', 'auto');
+    d.remake();
+    expect(d.auto!.ladder.map((s) => `${s.level}/${s.cycle}`)).toEqual(['medium/16', 'medium/4', 'medium/1']);
+    expect(d.choice).toEqual({ level: 'medium', cycle: 16 });
+    // The quality on Auto, the cycle chosen: High at that cycle.
+    store.set('cloud.quality', 'auto');
+    store.set('cloud.cycle', '4');
+    d.remake();
+    expect(d.choice).toEqual({ level: 'high', cycle: 4 });
+    // A window of frames too slow for the budget moves Auto down a step: judge says so.
+    let moved = false;
+    for (let i = 0; i < 12; i++) {
+      gpu.arrive([{ tag: 'high/4', ms: 100 }]);
+      moved = d.judge('high', 4, 16, 16 * (i + 1)) || moved;
+    }
+    expect(moved).toBe(true);
+    expect(d.choice).toEqual({ level: 'medium', cycle: 4 });
   });
 });
