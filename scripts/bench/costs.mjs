@@ -12,7 +12,7 @@ const ROUNDS = 3;
 const LEVELS = ['low', 'medium', 'high', 'ultra'];
 // A build before the cycle was a setting ignores cloud.cycle (with a warning): it had only 16.
 const query = (level) => `t=${T}&cloud.quality=${level}&cloud.cycle=16&view.autoRotate=false`;
-/** Issues 26 and 35: no more than this of the other build's frame. */
+/** A change may cost no more than this of the other build's frame. */
 export const COST_LIMIT = 1.1;
 
 async function frames(page, base, level) {
