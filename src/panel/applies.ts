@@ -99,7 +99,7 @@ function noiseApplies(key: string, values: Params['planet'], compare: string | n
   if (key === 'period') return PERIODIC_BASES.includes(basis);
   if (key === 'orientation') return basis === 'gabor' && values.gaborDirections === 'anisotropic';
   const own = BASIS_OWN[key];
-  return own === undefined || own === basis || compare?.startsWith(own) === true;
+  return own === undefined || own === basis || compare === own;
 }
 
 /** What acts only as time passes: reuse between frames, the clock, the spin (which turns on or off from where the planet is). */

@@ -195,4 +195,41 @@ describe('which controls apply', () => {
     for (const live of ['planet.octaves', 'light.azimuth', 'animation.loop', 'view.mode'])
       expect(inertReason(live, frozen), live).toBe('');
   });
+
+  it("the unrolled sphere has no depth, no lattice lines and nothing stored: the plane's rows go with it", () => {
+    const plane = withValues({ 'view.mode': 'noise', 'planet.period': 4, 'explorer.storage': 'baked' });
+    const sphere = withValues({
+      'view.mode': 'noise',
+      'planet.period': 4,
+      'explorer.storage': 'baked',
+      'explorer.surface': 'sphere',
+    });
+    const explorer = (p: Params) => shown(p).filter((k) => k.startsWith('explorer.'));
+    const gone = explorer(plane).filter((k) => !explorer(sphere).includes(k));
+    expect(gone).toEqual(['explorer.z', 'explorer.lattice', 'explorer.storage', 'explorer.texels']);
+    expect(explorer(sphere)).toEqual(expect.arrayContaining(['explorer.source', 'explorer.layer', 'explorer.x']));
+    // Stored procedurally, it has no texels to count; on a machine that cannot store, neither.
+    expect(explorer(withValues({ 'view.mode': 'noise', 'planet.period': 4 }))).not.toContain('explorer.texels');
+    expect(explorer(withValues({ 'view.mode': 'noise', 'planet.period': 4 }))).toContain('explorer.z');
+    expect(shown(plane, { ...can, storeSlice: false })).not.toContain('explorer.texels');
+  });
+
+  it("the planet's own rows stay with any palette but the sea's, and the cloud's erosion scale comes with erosion", () => {
+    const lunar = shown(withValues({ 'planet.palette': 'lunar' }));
+    const terrain = shown(defaults());
+    expect(terrain.filter((p) => p.startsWith('planet.') && !lunar.includes(p))).toEqual(['planet.seaLevel']);
+    expect(shown(withValues({ 'cloud.erosion': 0.2 }))).toContain('cloud.erosionFrequency');
+    expect(shown(withValues({ 'planet.octaves': 2 }))).toEqual(
+      expect.arrayContaining(['planet.persistence', 'planet.lacunarity']),
+    );
+    expect(shown(withValues({ 'planet.basis': 'gabor', 'planet.gaborDirections': 'isotropic' }))).not.toContain(
+      'planet.orientation',
+    );
+    expect(shown(withValues({ 'planet.basis': 'perlin', 'planet.gaborDirections': 'anisotropic' }))).not.toContain(
+      'planet.orientation',
+    );
+    // The code is the custom basis's own, edited in the editor.
+    expect(shown(withValues({ 'planet.basis': 'custom' }))).toContain('planet.code');
+    expect(shown(defaults())).not.toContain('planet.code');
+  });
 });

@@ -1,9 +1,13 @@
+import { readFileSync, readdirSync } from 'node:fs';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import {
   SCHEMA,
   SPEC_BY_PATH,
   coerce,
   defaults,
+  NOISE_INPUTS,
+  NOISE_PATHS,
   fbmOf,
   groupOf,
   keyOf,
@@ -265,5 +269,173 @@ describe('bases', () => {
     expect(store.set('cloud.period', 300).warning).toMatch(/clamped to 256/);
     expect(store.set('animation.loop', 7.3).ok).toBe(true);
     expect(store.params.animation.loop).toBe(7.5);
+  });
+});
+
+describe('what the schema names', () => {
+  const glsl = (dir: string): string =>
+    readdirSync(dir, { recursive: true, encoding: 'utf8' })
+      .filter((f) => /\.(glsl|vert|frag)$/.test(f))
+      .map((f) => readFileSync(join(dir, f), 'utf8'))
+      .join('\n');
+  const shaders = glsl('src/shaders');
+
+  it('gives every control a label in every folder, and every uniform it names is one a shader declares', () => {
+    const groups = new Set(SCHEMA.map(groupOf));
+    expect([...groups].sort()).toEqual(['animation', 'cloud', 'explorer', 'export', 'light', 'planet', 'view']);
+    for (const s of SCHEMA) {
+      expect(s.name.trim().length, s.path).toBeGreaterThan(2);
+      if (s.uniform === undefined) continue;
+      expect(s.uniform, s.path).toMatch(/^u[A-Z]\w+$/);
+      expect(shaders, `${s.path} → ${s.uniform}`).toMatch(new RegExp(`uniform (float|int|bool) ${s.uniform};`));
+    }
+    // And the other way: each noise control a shader reads by uniform comes from the schema.
+    for (const u of ['uPersistence', 'uFrequency', 'uLacunarity', 'uWarp', 'uSeed', 'uJitter', 'uAmplitude'])
+      expect(
+        SCHEMA.some((s) => s.uniform === u),
+        u,
+      ).toBe(true);
+  });
+
+  it('opens as a first look should: time running, the planet turning, no wireframe, no overlays, no tile', () => {
+    const d = defaults();
+    expect([d.animation.paused, d.view.autoRotate, d.view.wireframe, d.view.stats]).toEqual([
+      false,
+      true,
+      false,
+      false,
+    ]);
+    expect([d.explorer.lattice, d.export.tile, d.view.mode, d.export.bits]).toEqual([false, false, 'scene', '16']);
+  });
+
+  it('lists every noise input of both objects by path, and gives the twins their Gabor settings', () => {
+    expect(NOISE_PATHS).toHaveLength(2 * NOISE_INPUTS.length);
+    for (const k of NOISE_INPUTS) {
+      expect(NOISE_PATHS).toContain(`planet.${k}`);
+      expect(NOISE_PATHS).toContain(`cloud.${k}`);
+      expect(SPEC_BY_PATH.has(`planet.${k}`), k).toBe(true);
+    }
+    const g = { ...defaults().planet, basis: 'gabor', orientation: 45, gaborDirections: 'anisotropic' };
+    expect(fbmOf(g).orientation).toBeCloseTo(Math.PI / 4, 12);
+    expect(fbmOf(g).isotropic).toBe(false);
+    expect(fbmOf({ ...g, gaborDirections: 'isotropic' }).isotropic).toBe(true);
+  });
+});
+
+describe("coerce's warnings", () => {
+  const octaves = spec('planet.octaves');
+  const warning = (s: Parameters<typeof coerce>[0], raw: unknown): string => {
+    const c = coerce(s, raw);
+    expect(c.ok, String(raw)).toBe(false);
+    return c.warning ?? '';
+  };
+
+  it('say what was given and why it was refused, and keep the value', () => {
+    expect(warning(octaves, 'abc')).toBe('planet.octaves: "abc" is not a number; keeping the current value');
+    expect(warning(octaves, '1e999')).toBe('planet.octaves: "1e999" is not a finite number; keeping the current value');
+    expect(warning(octaves, NaN)).toBe('planet.octaves: NaN is not a finite number; keeping the current value');
+    expect(warning(octaves, '9'.repeat(65))).toBe(
+      'planet.octaves: value is 65 characters long; keeping the current value',
+    );
+    expect(coerce(octaves, '9'.repeat(64)).ok).toBe(true);
+    expect(warning(spec('view.wireframe'), 'maybe')).toBe(
+      'view.wireframe: "maybe" is not a boolean; keeping the current value',
+    );
+    expect(warning(spec('view.wireframe'), 2)).toBe('view.wireframe: 2 is not a boolean; keeping the current value');
+    expect(warning(spec('planet.palette'), 'plaid')).toBe(
+      'planet.palette: "plaid" is not one of terrain, cosine, gas giant, lunar; keeping the current value',
+    );
+    expect(warning(spec('planet.palette'), 3)).toMatch(/^planet\.palette: 3 is not one of terrain,/);
+    expect(warning(spec('planet.code'), 42)).toBe('planet.code: 42 is not GLSL text; keeping the current value');
+    expect(warning(spec('planet.code'), 'x'.repeat(17 * 1024))).toBe(
+      `planet.code: the code is ${17 * 1024} bytes, over the 16 KB limit; keeping the current value`,
+    );
+  });
+
+  it('read numbers as people write them, and nothing else', () => {
+    for (const [raw, value] of [
+      [' 3 ', 3],
+      ['+4', 4],
+      ['5.', 5],
+      ['.5e1', 5],
+      ['2E0', 2],
+      ['1e-0', 1],
+      ['7.0', 7],
+      ['10.', 10],
+    ] as const)
+      expect(coerce(octaves, raw), raw).toEqual({ ok: true, value });
+    for (const raw of ['.', 'e3', '3e', '3e+', '1..2', '- 3', '3 4', '.e1', 'x3'])
+      expect(coerce(octaves, raw).ok, raw).toBe(false);
+    expect(coerce(spec('planet.persistence'), '.25')).toEqual({ ok: true, value: 0.25 });
+  });
+
+  it('read every word for on and off, in any case, and numbers 1 and 0', () => {
+    const w = spec('view.wireframe');
+    for (const raw of ['', 'true', '1', 'on', 'yes', ' YES ', 'On', 1, true])
+      expect(coerce(w, raw), String(raw)).toEqual({ ok: true, value: true });
+    for (const raw of ['false', '0', 'off', 'no', 'NO ', 'Off', 0, false])
+      expect(coerce(w, raw), String(raw)).toEqual({ ok: true, value: false });
+    for (const raw of [null, {}, [], 'y', 'none']) expect(coerce(w, raw).ok, String(raw)).toBe(false);
+    expect(coerce(spec('planet.palette'), ' Lunar ')).toEqual({ ok: true, value: 'lunar' });
+  });
+});
+
+describe("ParamStore's answers", () => {
+  it('reads any value by path, and names what it refuses', () => {
+    const store = new ParamStore();
+    expect(store.get('planet.octaves')).toBe(6);
+    expect(store.get('view.mode')).toBe('scene');
+    expect(store.get('no.such')).toBeUndefined();
+    expect(store.set('no.such', 1)).toEqual({ ok: false, changed: false, warning: 'unknown parameter "no.such"' });
+    expect(store.set(42 as unknown as string, 1).warning).toBe('unknown parameter "42"');
+    expect(store.set('planet.octaves', 'abc')).toEqual({
+      ok: false,
+      changed: false,
+      warning: 'planet.octaves: "abc" is not a number; keeping the current value',
+    });
+    expect(store.set('planet.octaves', 4)).toEqual({ ok: true, changed: true, warning: undefined });
+    expect(store.set('planet.octaves', 40)).toEqual({
+      ok: true,
+      changed: true,
+      warning: 'planet.octaves: 40 is outside [1, 10]; clamped to 10',
+    });
+  });
+
+  it('asks a guard before a change, and a guard stops when its owner lets go, not when another does', () => {
+    const store = new ParamStore();
+    const refuse = (v: unknown) => (v === 3 ? 'three is refused' : null);
+    const off = store.guard('planet.octaves', refuse);
+    expect(store.set('planet.octaves', 3)).toEqual({
+      ok: false,
+      changed: false,
+      warning: 'planet.octaves: three is refused; keeping the current value',
+    });
+    expect(store.get('planet.octaves')).toBe(6);
+    expect(store.set('planet.octaves', 4).ok).toBe(true);
+    // A second guard replaces the first; the first's release leaves it.
+    const other = store.guard('planet.octaves', (v) => (v === 5 ? 'five is refused' : null));
+    off();
+    expect(store.set('planet.octaves', 5).ok).toBe(false);
+    expect(store.set('planet.octaves', 3).ok).toBe(true);
+    other();
+    expect(store.set('planet.octaves', 5).ok).toBe(true);
+    // A bad value in assign falls back to the default even where the value before was not it.
+    store.assign({ 'planet.octaves': 'lots' });
+    expect(store.get('planet.octaves')).toBe(6);
+  });
+
+  it("gives each group's code paths as defines, and a bound material recompiles on a change", () => {
+    const store = new ParamStore();
+    const defines = store.defines('planet');
+    const names = SCHEMA.filter((s) => groupOf(s) === 'planet' && s.define).map((s) => s.define!);
+    expect(Object.keys(defines).sort()).toEqual([...names].sort());
+    expect(names.length).toBeGreaterThan(4);
+    for (const n of names) expect(n).toMatch(/^[A-Z][A-Z0-9_]+$/);
+    const material = { defines: { ...defines } as Record<string, unknown>, needsUpdate: false };
+    store.bindDefines('planet', material);
+    store.set('planet.basis', 'worley');
+    expect(material.needsUpdate).toBe(true);
+    expect(material.defines[spec('planet.basis').define!]).toBe(3);
+    expect(store.defines('planet')[spec('planet.basis').define!]).toBe(3);
   });
 });

@@ -3,6 +3,8 @@ import { LINK_VERSION, parseQuery, toQuery } from '../../src/panel/url';
 import { defaults } from '../../src/model/params';
 import { AMPLITUDE_AS_IT_CAME } from '../../src/panel/presets';
 import { encodeCode } from '../../src/model/codec';
+import { PRESETS } from '../../src/panel/presets';
+import { STEPS } from '../../src/model/steps';
 
 describe('parseQuery', () => {
   it('sets any schema parameter', () => {
@@ -103,5 +105,70 @@ describe('parseQuery', () => {
     const cloud = defaults();
     cloud.cloud.density = 20;
     expect(toQuery(cloud)).toBe('?cloud.density=20');
+  });
+});
+
+describe("parseQuery's view, preset and step", () => {
+  it('reads a camera as three numbers x,y,z, and refuses anything else with one warning', () => {
+    expect(parseQuery('?cam=1,2,3.5').camera).toEqual([1, 2, 3.5]);
+    expect(parseQuery('?cam= 0 , -4 ,0').camera).toEqual([0, -4, 0]);
+    for (const raw of ['1,2', '1,2,3,4', '1,,3', '1,2,', 'a,b,c', '0,0,0', '1,2,Infinity', `1,2,${'3'.repeat(94)}`]) {
+      const s = parseQuery(`?cam=${raw}`);
+      expect(s.camera, raw).toBeNull();
+      expect(s.warnings, raw).toEqual([
+        `cam: ${JSON.stringify(raw.slice(0, 64))} is not three numbers x,y,z; keeping the default view`,
+      ]);
+    }
+    // 96 characters is still a camera.
+    expect(parseQuery(`?cam=1,2,${'3'.repeat(92)}`).camera).toHaveLength(3);
+  });
+
+  it('reads a time of up to 32 characters, and names what it refused', () => {
+    expect(parseQuery(`?t=${'0'.repeat(31)}5`).frozenTime).toBe(5);
+    const long = parseQuery(`?t=${'0'.repeat(32)}5`);
+    expect(long.frozenTime).toBeNull();
+    expect(long.warnings).toEqual([`t: "${'0'.repeat(32)}" is not a time in seconds; time runs live`]);
+    expect(parseQuery('?t=').warnings).toEqual(['t: "" is not a time in seconds; time runs live']);
+    expect(parseQuery('?t=%20').frozenTime).toBeNull();
+  });
+
+  it('finds a preset or a step by name, and otherwise lists the names there are', () => {
+    expect(parseQuery('?preset=Rocky%20moon').preset?.name).toBe('Rocky moon');
+    expect(parseQuery(`?step=${encodeURIComponent(STEPS[1]!.name)}`).step).toBe(STEPS[1]);
+    const bad = parseQuery('?preset=Mars&step=Magic');
+    expect([bad.preset, bad.step]).toEqual([null, null]);
+    expect(bad.warnings).toEqual([
+      `preset: "Mars" is not one of ${PRESETS.map((p) => p.name).join(', ')}; ignored`,
+      `step: "Magic" is not one of ${STEPS.map((s) => s.name).join(', ')}; ignored`,
+    ]);
+    expect(bad.warnings[0]).toContain('Blue marble, Weather, Rocky moon');
+    expect(bad.warnings[1]).toContain('White noise');
+    // A preset or step is only that: it sets no value by its name.
+    expect(bad.values.size).toBe(0);
+  });
+
+  it('reads the short form ?stats, the hash with or without its #, and names an unknown key', () => {
+    expect(parseQuery('?stats=1').values.get('view.stats')).toBe(true);
+    expect(parseQuery('', '#planet.octaves=3').values.get('planet.octaves')).toBe(3);
+    expect(parseQuery('', 'planet.octaves=3').values.get('planet.octaves')).toBe(3);
+    expect(parseQuery('?bogus=1').warnings).toEqual(['unknown URL parameter "bogus"; ignored']);
+  });
+
+  it('reads 256 entries and warns at the 257th', () => {
+    const q = (n: number) => `?${Array.from({ length: n }, (_, i) => `planet.octaves=${1 + (i % 10)}`).join('&')}`;
+    expect(parseQuery(q(256)).warnings).toEqual([]);
+    expect(parseQuery(q(256)).values.get('planet.octaves')).toBe(6);
+    expect(parseQuery(q(257)).warnings).toEqual(['URL has more than 256 parameters; ignoring the rest']);
+  });
+});
+
+describe("toQuery's view", () => {
+  it('writes the frozen time and the camera to a millimetre, before the values, and reads them back', () => {
+    const q = toQuery(defaults(), { t: 0, camera: [1.23456, -2, 3.0004] });
+    expect(q).toBe('?t=0&cam=1.235%2C-2%2C3');
+    const back = parseQuery(q);
+    expect([back.frozenTime, back.camera]).toEqual([0, [1.235, -2, 3]]);
+    expect(toQuery(defaults(), { t: null })).toBe('');
+    expect(toQuery(defaults(), { t: 2.5 })).toBe('?t=2.5');
   });
 });
