@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { powerSpectrum2D } from '../../src/analysis/spectrum';
 import { gaborNoise3, gaborNoise3d } from '../../src/noise/gabor';
+import { scaledTimeout } from './fixtures/time-scale';
 
 let s = 11;
 const rnd = (): number => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
@@ -56,43 +57,53 @@ describe('Gabor noise', () => {
     expect(max).toBeLessThan(2.5);
   });
 
-  it("anisotropic, its spectrum peaks at F0 in the orientation's direction", () => {
-    for (const [frequency, orientation] of [
-      [2, 0],
-      [2.5, Math.PI / 3],
-      [1.5, (3 * Math.PI) / 4],
-    ] as const) {
-      const { fx, fy } = centroid({ frequency, orientation, isotropic: false, bandwidth: 1.5, impulses: 16 });
-      const direction = [Math.cos(orientation), Math.sin(orientation)].map((v) => (Math.cos(orientation) < 0 ? -v : v));
-      // Within about two bins (1/16 cycle a unit) of F0 ω.
-      expect(Math.hypot(fx - frequency * direction[0]!, fy - frequency * direction[1]!)).toBeLessThan(0.15);
-    }
-  }, 20_000); // three 2D spectra of 16-impulse Gabor: seconds on two busy cores
-
-  it('isotropic, its power lies in a ring at F0, in every direction', () => {
-    const n = 128,
-      extent = 16;
-    const data = new Float64Array(n * n);
-    for (let j = 0; j < n; j++)
-      for (let i = 0; i < n; i++)
-        data[j * n + i] = gaborNoise3((i / n) * extent, (j / n) * extent, 0.2, {
-          frequency: 2,
-          bandwidth: 1.5,
-          impulses: 16,
-        });
-    const power = powerSpectrum2D(data, n);
-    // A slice of an isotropic 3D ring is a disc up to F0; its power peaks near F0 and is small well past it.
-    let near = 0,
-      far = 0;
-    for (let j = 0; j < n; j++) {
-      for (let i = 0; i < n; i++) {
-        const f = Math.hypot(i <= n / 2 ? i : i - n, j <= n / 2 ? j : j - n) / extent;
-        if (f > 1.4 && f < 2.3) near += power[j * n + i]!;
-        if (f > 3.5) far += power[j * n + i]!;
+  it(
+    "anisotropic, its spectrum peaks at F0 in the orientation's direction",
+    () => {
+      for (const [frequency, orientation] of [
+        [2, 0],
+        [2.5, Math.PI / 3],
+        [1.5, (3 * Math.PI) / 4],
+      ] as const) {
+        const { fx, fy } = centroid({ frequency, orientation, isotropic: false, bandwidth: 1.5, impulses: 16 });
+        const direction = [Math.cos(orientation), Math.sin(orientation)].map((v) =>
+          Math.cos(orientation) < 0 ? -v : v,
+        );
+        // Within about two bins (1/16 cycle a unit) of F0 ω.
+        expect(Math.hypot(fx - frequency * direction[0]!, fy - frequency * direction[1]!)).toBeLessThan(0.15);
       }
-    }
-    expect(near).toBeGreaterThan(10 * far);
-  }, 20_000);
+    },
+    scaledTimeout(20_000),
+  ); // three 2D spectra of 16-impulse Gabor: seconds on two busy cores
+
+  it(
+    'isotropic, its power lies in a ring at F0, in every direction',
+    () => {
+      const n = 128,
+        extent = 16;
+      const data = new Float64Array(n * n);
+      for (let j = 0; j < n; j++)
+        for (let i = 0; i < n; i++)
+          data[j * n + i] = gaborNoise3((i / n) * extent, (j / n) * extent, 0.2, {
+            frequency: 2,
+            bandwidth: 1.5,
+            impulses: 16,
+          });
+      const power = powerSpectrum2D(data, n);
+      // A slice of an isotropic 3D ring is a disc up to F0; its power peaks near F0 and is small well past it.
+      let near = 0,
+        far = 0;
+      for (let j = 0; j < n; j++) {
+        for (let i = 0; i < n; i++) {
+          const f = Math.hypot(i <= n / 2 ? i : i - n, j <= n / 2 ? j : j - n) / extent;
+          if (f > 1.4 && f < 2.3) near += power[j * n + i]!;
+          if (f > 3.5) far += power[j * n + i]!;
+        }
+      }
+      expect(near).toBeGreaterThan(10 * far);
+    },
+    scaledTimeout(20_000),
+  );
 
   it('has the analytic gradient its value has', () => {
     const h = 1e-6;

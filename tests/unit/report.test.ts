@@ -34,6 +34,7 @@ import { fitSlope, powerSpectrum2D } from '../../src/analysis/spectrum';
 import { markdown, rows, type Cost, type Row } from '../../src/analysis/report';
 import { findStep } from '../../src/model/steps';
 import { axesShare, largestChange } from '../shared/pictures';
+import { scaledTimeout } from './fixtures/time-scale';
 
 type F = (x: number, y: number, z: number) => number;
 const one: Fbm = { octaves: 1, persistence: 0.5, lacunarity: 2, frequency: 1 };
@@ -235,8 +236,8 @@ describe('isotropy', () => {
     expect(Math.abs(isotropy(spectra(white)).axes - 0.25)).toBeLessThan(0.04);
   });
 
-  // Gabor's twin is slow: 30 s, scaled where the code runs slower (Stryker's mutants: npm run mutate).
-  const GABOR_MS = 30_000 * Number(process.env.TEST_TIME_SCALE ?? 1);
+  // Gabor's twin is slow: 30 s.
+  const GABOR_MS = scaledTimeout(30_000);
   const gabor: Partial<Fbm> = { basis: 'gabor', impulses: 4, gaborFrequency: 2 };
   // Its slices span 16 cells, not 32: at F0 = 2, 4 samples a cycle.
   const gp = plan({ ...six, ...gabor }, false);
