@@ -1,12 +1,12 @@
 // The noise's public face: what the package (packages/noise) exports, in float64. Each basis by
 // the name a user looks for, its seed and period as plain arguments, and the fractal over any
 // basis; the modules beside this one hold the definitions, which the app uses directly.
-import { fbm, type Fbm, type Offsets } from './fbm';
-import { gaborNoise3, type GaborOptions } from './gabor';
-import { improvedNoise3, permutationTable } from './perlin';
-import { simplexNoise3 } from './simplex';
-import { valueNoise3, type Interpolation } from './value';
-import { worleyNoise3, type WorleyOptions } from './worley';
+import { fbm, fbmD, type Fbm, type Offsets } from './fbm';
+import { gaborNoise3, gaborNoise3d, type GaborOptions } from './gabor';
+import { improvedNoise3, improvedNoise3d, permutationTable } from './perlin';
+import { simplexNoise3, simplexNoise3d } from './simplex';
+import { valueNoise3, valueNoise3d, type Interpolation } from './value';
+import { worleyNoise3, worleyNoise3d, type WorleyOptions } from './worley';
 
 export {
   BASES,
@@ -74,3 +74,41 @@ export type FractalSettings = Omit<Fbm, 'perm'>;
  */
 export const fractal = (x: number, y: number, z: number, settings: FractalSettings, offsets: Offsets = []): number =>
   fbm(x, y, z, { ...settings, perm: table(settings.seed ?? 0) }, offsets);
+
+/**
+ * A value and its gradient, [f, df/dx, df/dy, df/dz], from the same arithmetic as the value: the
+ * `…D` functions below. Where the gradient is undefined (ridged's fold at n = 0, turbulence's at
+ * n = 0, Worley's cell borders where the nearest point changes) it is the one-sided gradient of
+ * the side the point falls on, as the GLSL's is.
+ */
+export type ValueAndGradient = [number, number, number, number];
+
+/** `perlin` with its analytic gradient. */
+export const perlinD = (x: number, y: number, z: number, seed = 0, period = 0): ValueAndGradient =>
+  improvedNoise3d(x, y, z, table(seed), period);
+
+/** `value` with its analytic gradient (cubic's Catmull–Rom and cosine's included). */
+export const valueD = (
+  x: number,
+  y: number,
+  z: number,
+  interpolation: Interpolation = 'quintic',
+  seed = 0,
+  period = 0,
+): ValueAndGradient => valueNoise3d(x, y, z, interpolation, seed, period);
+
+/** `simplex` with its analytic gradient. */
+export const simplexD = (x: number, y: number, z: number, seed = 0, period = 0): ValueAndGradient =>
+  simplexNoise3d(x, y, z, table(seed), period);
+
+/** `worley` with its gradient: the chosen distance's, times 2. */
+export const worleyD = (x: number, y: number, z: number, options: WorleyOptions = {}): ValueAndGradient =>
+  worleyNoise3d(x, y, z, options);
+
+/** `gabor` with its analytic gradient. */
+export const gaborD = (x: number, y: number, z: number, options: GaborOptions = {}): ValueAndGradient =>
+  gaborNoise3d(x, y, z, options);
+
+/** `fractal` (without moving octaves) with its gradient, warp included: the chain rule through f(p + k f(p)). */
+export const fractalD = (x: number, y: number, z: number, settings: FractalSettings): ValueAndGradient =>
+  fbmD(x, y, z, { ...settings, perm: table(settings.seed ?? 0) });
