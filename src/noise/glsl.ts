@@ -180,6 +180,7 @@ export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false }
     },
   );
   const perm = Array.from(permutationTable(s.seed ?? 0)).join(', ');
+  const basis = s.basis ?? 'perlin';
   return `// noiseLab: procedural noise exported from Noise Lab ${header.version}, ${header.title}.
 //
 // float noiseLab(vec3 p)
@@ -188,6 +189,15 @@ export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false }
 //      ${header.where}.
 //   returns: ${glslRange(s).join('\n//      ')}
 //      The octaves' sum is divided by the sum of their weights, so it spans what one octave does.
+// vec4 fractalD(vec3 p)
+//   noiseLab(p) and its gradient: vec4(f, df/dx, df/dy, df/dz), from the same arithmetic.${
+    basis === 'custom'
+      ? ''
+      : `
+// vec4 ${basis}D(vec3 p)
+//   One octave of the basis at p, in lattice cells, with its gradient, as vec4 likewise.`
+  }
+//   At a crease (ridged's or turbulence's fold, a Worley cell border) it is one side's gradient.
 //
 // Exported with:
 ${header.settings.map((l) => `//   ${l}`).join('\n')}
@@ -210,5 +220,6 @@ ${defines(n).join('\n')}
 const int PERM[512] = int[512](${perm});
 ${body}
 ${n.code === null ? '' : `${USER_CODE_MARK}\n${n.code.trimEnd()}\n`}float noiseLab(vec3 p) { return fbm(p, controlledFbm(uOctaves)); }
-`;
+vec4 fractalD(vec3 p) { return fbmD(p, controlledFbm(uOctaves)); }
+${basis === 'custom' ? '' : `vec4 ${basis}D(vec3 p) { return basisNoise3d(p, controlledFbm(uOctaves)); }\n`}`;
 }

@@ -47,7 +47,7 @@ function examples(): Record<string, string> {
 /** The page that draws each noise with the helper into a float target and reads it back, beside the installed twins at the same float32 points. */
 const COMPARE = `import * as THREE from 'three';
 import { addNoise, noiseChunk, noiseMaterial } from '@noise-lab/noise/three';
-import { fractal } from '@noise-lab/noise';
+import { fractal, fractalD } from '@noise-lab/noise';
 import * as GLSL from '@noise-lab/noise/glsl';
 const W = 48, H = 24;
 const renderer = new THREE.WebGLRenderer();
@@ -93,6 +93,32 @@ window.compare = (settings, text, changes) => {
   }
   material.dispose();
   return { largest, spread, points: W * H };
+};
+/** The gradients: fractalD(p), or the basis's own (its name + D) against one octave at frequency 1, in rgba. */
+window.compareD = (settings, own) => {
+  const basis = settings.basis ?? 'perlin';
+  const call = own ? basis + 'D(p)' : 'fractalD(p)';
+  const fragmentShader = 'out vec4 color; void main() { vec3 p = vec3(gl_FragCoord.xy * vec2(0.173, 0.231) - 3.0, 0.61); color = ' + call + '; }';
+  const material = noiseMaterial(settings, { vertexShader, fragmentShader });
+  const scene = new THREE.Scene();
+  scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+  renderer.setRenderTarget(target);
+  renderer.render(scene, camera);
+  const gpu = new Float32Array(4 * W * H);
+  renderer.readRenderTargetPixels(target, 0, 0, W, H, gpu);
+  renderer.setRenderTarget(null);
+  const s = { octaves: 6, persistence: 0.5, lacunarity: 2, frequency: 1, ...settings, ...(own ? { octaves: 1, frequency: 1, fractal: 'fbm', warp: 0 } : {}) };
+  let value = 0, gradient = 0, size = 0;
+  for (let j = 0; j < H; j++) for (let i = 0; i < W; i++) {
+    const x = f(f(f(i + 0.5) * f(0.173)) - 3), y = f(f(f(j + 0.5) * f(0.231)) - 3), z = f(0.61);
+    const twin = fractalD(x, y, z, s);
+    const k = 4 * (j * W + i);
+    value = Math.max(value, Math.abs(gpu[k] - twin[0]));
+    for (let a = 1; a < 4; a++) gradient = Math.max(gradient, Math.abs(gpu[k + a] - twin[a]));
+    size = Math.max(size, Math.hypot(twin[1], twin[2], twin[3]));
+  }
+  material.dispose();
+  return { value, gradient, size, frequency: s.frequency * s.lacunarity ** (s.octaves - 1) };
 };
 document.body.dataset.ready = '1';
 `;
@@ -349,6 +375,45 @@ test("a three.js page built with Vite from the install: the helper's GPU values 
     if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 30) lit++, greys.add(png.data[i]!);
   expect(lit / (png.width * png.height)).toBeGreaterThan(0.1);
   expect(greys.size).toBeGreaterThan(40);
+  expect(w.errors).toEqual([]);
+});
+
+test("the GLSL's gradients, fractalD and each basis's own, match the installed twins' to 1e-4 × the top octave's frequency", async ({
+  page,
+}) => {
+  const w = watch(page);
+  await page.goto(`${base}compare.html`);
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  for (const [s, own] of [
+    [{}, false],
+    [{ fractal: 'ridged', octaves: 4 }, false],
+    [{ basis: 'value', interpolation: 'cubic', octaves: 3, warp: 0.2 }, false],
+    [{ basis: 'simplex', fractal: 'turbulence', octaves: 4, frequency: 1.7 }, false],
+    [{ basis: 'worley', worleyReturn: 'f2', octaves: 2 }, false],
+    [{ basis: 'gabor', octaves: 1, gaborFrequency: 2, impulses: 6 }, false],
+    [{ basis: 'perlin', period: 4, seed: 3 }, true],
+    [{ basis: 'value', interpolation: 'cosine', seed: 2 }, true],
+    [{ basis: 'simplex' }, true],
+    [{ basis: 'worley', distance: 'manhattan' }, true],
+    [{ basis: 'gabor', impulses: 4 }, true],
+  ] as const) {
+    const r = await page.evaluate(
+      ([x, o]) =>
+        (
+          window as unknown as {
+            compareD(s: object, own: boolean): { value: number; gradient: number; size: number; frequency: number };
+          }
+        ).compareD(x, o),
+      [s, own] as const,
+    );
+    const name = `${own ? `${(s as { basis?: string }).basis}D` : 'fractalD'} ${JSON.stringify(s)}`;
+    console.log(
+      `${name}: value ${r.value.toExponential(2)}, gradient ${r.gradient.toExponential(2)} of ${r.size.toFixed(2)}`,
+    );
+    expect(r.value, name).toBeLessThanOrEqual(1e-4);
+    expect(r.gradient, name).toBeLessThanOrEqual(1e-4 * r.frequency);
+    expect(r.size, `${name} is not flat`).toBeGreaterThan(0.5);
+  }
   expect(w.errors).toEqual([]);
 });
 
