@@ -189,15 +189,8 @@ export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false }
 //      ${header.where}.
 //   returns: ${glslRange(s).join('\n//      ')}
 //      The octaves' sum is divided by the sum of their weights, so it spans what one octave does.
-// vec4 fractalD(vec3 p)
-//   noiseLab(p) and its gradient: vec4(f, df/dx, df/dy, df/dz), from the same arithmetic.${
-    basis === 'custom'
-      ? ''
-      : `
-// vec4 ${basis}D(vec3 p)
-//   One octave of the basis at p, in lattice cells, with its gradient, as vec4 likewise.`
-  }
-//   At a crease (ridged's or turbulence's fold, a Worley cell border) it is one side's gradient.
+// vec4 fractalD(vec3 p)${basis === 'custom' ? '' : `, vec4 ${basis}D(vec3 p) (one octave, p in cells)`}: with the gradient,
+//   vec4(f, df/dx, df/dy, df/dz).
 //
 // Exported with:
 ${header.settings.map((l) => `//   ${l}`).join('\n')}

@@ -29,14 +29,6 @@ float nl_cosPi(float t) {
   return -x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 - x2 / 39916800.0)))));
 }
 
-// sin(pi t) on [0, 1] as cos(pi (t - 1/2)), by its Taylor series to x^12 (error < 1e-8): the
-// derivative of cosine's weight, where built-in sin would carry SwiftShader's 3e-4.
-float nl_sinPi(float t) {
-  float x = 3.14159265358979 * (t - 0.5);
-  float x2 = x * x;
-  return 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 + x2 / 479001600.0)))));
-}
-
 float nl_cosineInterpolate(float a, float b, float t) {
   float cosT = (1.0 - nl_cosPi(t)) * 0.5;
   return nl_linearInterpolate(a, b, cosT);
@@ -54,7 +46,8 @@ float nl_cubicInterpolate(float v0, float v1, float v2, float v3, float t) {
 // The two-point weight of the interpolation, and its derivative.
 vec2 nl_weight(float t) {
 #if NOISE_INTERPOLATION == INTERP_COSINE
-  return vec2((1.0 - nl_cosPi(t)) * 0.5, nl_sinPi(t) * 1.5707963267949);
+  // sin(pi t) = cos(pi |t - 1/2|): the built-in sin carries SwiftShader's error too.
+  return vec2((1.0 - nl_cosPi(t)) * 0.5, nl_cosPi(abs(t - 0.5)) * 1.5707963267949);
 #elif NOISE_INTERPOLATION == INTERP_QUINTIC
   return vec2(nl_fade(t), 30.0 * t * t * (t - 1.0) * (t - 1.0));
 #else
