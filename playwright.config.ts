@@ -43,6 +43,8 @@ export default defineConfig({
           args: [
             '--use-angle=swiftshader',
             '--enable-unsafe-swiftshader',
+            // WebGPU on SwiftShader, for the package's WGSL (on a secure origin: 127.0.0.1 is one).
+            '--enable-unsafe-webgpu',
             '--ignore-gpu-blocklist',
             '--disable-background-networking',
             '--disable-component-update',

@@ -38,7 +38,7 @@ function contentSecurityPolicy(): Plugin {
  * bytes, and nothing the GPU reads. Copy GLSL drops them anyway, so its text is the same in dev.
  */
 export function shadersWithoutComments(): Plugin {
-  const shaderFile = /\/src\/shaders\/.+\.(glsl|frag|vert)\?raw$/;
+  const shaderFile = /\/src\/shaders\/.+\.(glsl|frag|vert|wgsl)\?raw$/;
   return {
     name: 'noise-lab-shaders-without-comments',
     apply: 'build',

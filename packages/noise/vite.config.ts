@@ -15,7 +15,12 @@ export default defineConfig({
     emptyOutDir: true,
     minify: false,
     lib: {
-      entry: { index: here('src/index.ts'), glsl: here('src/glsl.ts'), three: here('src/three.ts') },
+      entry: {
+        index: here('src/index.ts'),
+        glsl: here('src/glsl.ts'),
+        wgsl: here('src/wgsl.ts'),
+        three: here('src/three.ts'),
+      },
       formats: ['es'],
     },
     rollupOptions: { external: ['three'], output: { chunkFileNames: 'shared/[name]-[hash].js' } },

@@ -10,3 +10,7 @@ declare module '*.frag?raw' {
   const src: string;
   export default src;
 }
+declare module '*.wgsl?raw' {
+  const src: string;
+  export default src;
+}

@@ -29,9 +29,11 @@ const SHIPPED = [
   'LICENSE',
   'dist/index.js',
   'dist/glsl.js',
+  'dist/wgsl.js',
   'dist/three.js',
   'dist/types/packages/noise/src/index.d.ts',
   'dist/types/packages/noise/src/glsl.d.ts',
+  'dist/types/packages/noise/src/wgsl.d.ts',
   'dist/types/packages/noise/src/three.d.ts',
 ];
 
@@ -123,6 +125,87 @@ window.compareD = (settings, own) => {
 document.body.dataset.ready = '1';
 `;
 
+/**
+ * The WGSL on WebGPU: a compute shader evaluates noiseLab, fractalD and the basis's own gradient at
+ * 3,000 float32 points, beside the installed twins at the same points. No WebGPU is a failure.
+ */
+const WGSL_PAGE = `import { wgsl } from '@noise-lab/noise/wgsl';
+import { fractal, fractalD } from '@noise-lab/noise';
+const N = 3000;
+const f = Math.fround;
+const points = new Float32Array(4 * N);
+let seed = 12345;
+const random = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
+for (let i = 0; i < N; i++) for (let a = 0; a < 3; a++) points[4 * i + a] = 16 * random() - 8;
+let device = null;
+async function gpu() {
+  if (device) return device;
+  if (!navigator.gpu) throw new Error('WebGPU is missing: navigator.gpu is undefined (Chromium needs --enable-unsafe-webgpu, on a secure origin)');
+  const adapter = await navigator.gpu.requestAdapter();
+  if (!adapter) throw new Error('WebGPU is missing: requestAdapter() gave no adapter');
+  device = await adapter.requestDevice();
+  return device;
+}
+window.runWgsl = async (settings) => {
+  const d = await gpu();
+  const basis = settings.basis ?? 'perlin';
+  const code = wgsl(settings) + \`
+@group(0) @binding(0) var<storage, read> points: array<vec4f>;
+@group(0) @binding(1) var<storage, read_write> out: array<vec4f>;
+@compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3u) {
+  let i = id.x;
+  if (i >= arrayLength(&points)) { return; }
+  let p = points[i].xyz;
+  out[3u * i] = vec4f(noiseLab(p), 0.0, 0.0, 0.0);
+  out[3u * i + 1u] = fractalD(p);
+  out[3u * i + 2u] = \${basis}D(p);
+}\`;
+  d.pushErrorScope('validation');
+  const module = d.createShaderModule({ code });
+  const info = await module.getCompilationInfo();
+  const errors = info.messages.filter((m) => m.type === 'error');
+  if (errors.length) throw new Error('WGSL: ' + errors.map((m) => m.lineNum + ': ' + m.message).join('; '));
+  const pipeline = d.createComputePipeline({ layout: 'auto', compute: { module, entryPoint: 'main' } });
+  const input = d.createBuffer({ size: points.byteLength, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+  d.queue.writeBuffer(input, 0, points);
+  const size = 3 * points.byteLength;
+  const output = d.createBuffer({ size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
+  const read = d.createBuffer({ size, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+  const group = d.createBindGroup({ layout: pipeline.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: input } }, { binding: 1, resource: { buffer: output } }] });
+  const encoder = d.createCommandEncoder();
+  const pass = encoder.beginComputePass();
+  pass.setPipeline(pipeline);
+  pass.setBindGroup(0, group);
+  pass.dispatchWorkgroups(Math.ceil(N / 64));
+  pass.end();
+  encoder.copyBufferToBuffer(output, 0, read, 0, size);
+  d.queue.submit([encoder.finish()]);
+  const error = await d.popErrorScope();
+  if (error) throw new Error('WebGPU: ' + error.message);
+  await read.mapAsync(GPUMapMode.READ);
+  const g = new Float32Array(read.getMappedRange().slice(0));
+  read.unmap();
+  [input, output, read].forEach((b) => b.destroy());
+  const s = { octaves: 6, persistence: 0.5, lacunarity: 2, frequency: 1, ...settings };
+  const one = { ...s, octaves: 1, frequency: 1, fractal: 'fbm', warp: 0 };
+  let value = 0, gradient = 0, own = 0, spread = 0;
+  for (let i = 0; i < N; i++) {
+    const [x, y, z] = [points[4 * i], points[4 * i + 1], points[4 * i + 2]];
+    const k = 12 * i;
+    const twin = fractal(x, y, z, s);
+    value = Math.max(value, Math.abs(g[k] - twin));
+    spread = Math.max(spread, Math.abs(twin));
+    const jet = fractalD(x, y, z, s), basisJet = fractalD(x, y, z, one);
+    for (let a = 0; a < 4; a++) {
+      gradient = Math.max(gradient, Math.abs(g[k + 4 + a] - jet[a]));
+      own = Math.max(own, Math.abs(g[k + 8 + a] - basisJet[a]));
+    }
+  }
+  return { value, gradient, own, spread, points: N, frequency: s.frequency * s.lacunarity ** (s.octaves - 1) };
+};
+document.body.dataset.ready = '1';
+`;
+
 let dir = '';
 /** What `npm pack` put in the tarball. */
 let packed: string[] = [];
@@ -150,21 +233,25 @@ test.beforeAll(async ({}, info) => {
   npm(['install', join(dir, tarball), join(ROOT, 'node_modules/three'), '--offline', '--no-audit', '--no-fund'], dir);
   for (const [name, code] of Object.entries(examples())) writeFileSync(join(dir, name), code);
   writeFileSync(join(dir, 'compare.js'), COMPARE);
+  writeFileSync(join(dir, 'wgsl.js'), WGSL_PAGE);
   writeFileSync(
     join(dir, 'index.html'),
     '<!doctype html><link rel="icon" href="data:,"><body style="margin:0"><script type="module" src="./scene.js"></script></body>',
   );
-  writeFileSync(
-    join(dir, 'compare.html'),
-    '<!doctype html><link rel="icon" href="data:,"><body><script type="module" src="./compare.js"></script></body>',
-  );
+  for (const page of ['compare', 'wgsl'])
+    writeFileSync(
+      join(dir, `${page}.html`),
+      `<!doctype html><link rel="icon" href="data:,"><body><script type="module" src="./${page}.js"></script></body>`,
+    );
   await build({
     root: dir,
     configFile: false,
     logLevel: 'warn',
     build: {
       outDir: 'dist',
-      rollupOptions: { input: { index: join(dir, 'index.html'), compare: join(dir, 'compare.html') } },
+      rollupOptions: {
+        input: { index: join(dir, 'index.html'), compare: join(dir, 'compare.html'), wgsl: join(dir, 'wgsl.html') },
+      },
     },
   });
   server = await preview({
@@ -413,6 +500,57 @@ test("the GLSL's gradients, fractalD and each basis's own, match the installed t
     expect(r.value, name).toBeLessThanOrEqual(1e-4);
     expect(r.gradient, name).toBeLessThanOrEqual(1e-4 * r.frequency);
     expect(r.size, `${name} is not flat`).toBeGreaterThan(0.5);
+  }
+  expect(w.errors).toEqual([]);
+});
+
+test("the WGSL on WebGPU: every basis and fractal, and their gradients, match the installed twins at 3,000 points, to 1e-4 (gradients × the top octave's frequency)", async ({
+  page,
+}) => {
+  const w = watch(page);
+  await page.goto(`${base}wgsl.html`);
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  for (const s of [
+    {},
+    { seed: 7, fractal: 'ridged', octaves: 4 },
+    { fractal: 'turbulence', warp: 0.3, octaves: 3 },
+    { period: 4, seed: 3, octaves: 4 },
+    { basis: 'value', interpolation: 'linear', octaves: 3 },
+    { basis: 'value', interpolation: 'cosine', seed: 2, octaves: 3 },
+    { basis: 'value', interpolation: 'cubic', octaves: 2, period: 8 },
+    { basis: 'value', octaves: 4 },
+    { basis: 'simplex', octaves: 4, frequency: 1.7 },
+    { basis: 'simplex', seed: 5, fractal: 'ridged', octaves: 3 },
+    { basis: 'worley', octaves: 2 },
+    { basis: 'worley', worleyReturn: 'f2', distance: 'manhattan', jitter: 0.5, octaves: 2 },
+    { basis: 'worley', worleyReturn: 'f2-f1', distance: 'chebyshev', octaves: 2, period: 4 },
+    { basis: 'gabor', octaves: 1, impulses: 6 },
+    { basis: 'gabor', octaves: 2, isotropic: false, orientation: 0.6, gaborFrequency: 3, period: 4 },
+  ]) {
+    const r = await page.evaluate(
+      (x) =>
+        (
+          window as unknown as {
+            runWgsl(s: object): Promise<{
+              value: number;
+              gradient: number;
+              own: number;
+              spread: number;
+              points: number;
+              frequency: number;
+            }>;
+          }
+        ).runWgsl(x),
+      s,
+    );
+    const name = JSON.stringify(s);
+    console.log(
+      `WGSL ${name}: ${r.points} points, noiseLab ${r.value.toExponential(2)}, fractalD ${r.gradient.toExponential(2)}, basis D ${r.own.toExponential(2)}`,
+    );
+    expect(r.value, name).toBeLessThanOrEqual(1e-4);
+    expect(r.gradient, name).toBeLessThanOrEqual(1e-4 * r.frequency);
+    expect(r.own, name).toBeLessThanOrEqual(1e-4);
+    expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);
   }
   expect(w.errors).toEqual([]);
 });

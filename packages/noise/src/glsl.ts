@@ -29,7 +29,7 @@ export function glslNoise(settings: FractalSettings): GlslNoise {
 }
 
 /** The settings in the header's words. */
-function words(s: FractalSettings): string[] {
+export function words(s: FractalSettings): string[] {
   const { perm: _, tile: __, ...shown } = s as FractalSettings & { perm?: unknown };
   return [Object.entries(shown).map(([k, v]) => `${k} ${String(v)}`).join(', ')];
 }
