@@ -20,9 +20,10 @@ export default defineConfig({
         glsl: here('src/glsl.ts'),
         wgsl: here('src/wgsl.ts'),
         three: here('src/three.ts'),
+        tsl: here('src/tsl.ts'),
       },
       formats: ['es'],
     },
-    rollupOptions: { external: ['three'], output: { chunkFileNames: 'shared/[name]-[hash].js' } },
+    rollupOptions: { external: [/^three(\/|$)/], output: { chunkFileNames: 'shared/[name]-[hash].js' } },
   },
 });

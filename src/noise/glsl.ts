@@ -151,13 +151,32 @@ export function glslValues(n: GlslNoise): Record<string, GlslValue> {
   };
 }
 
-/** A uniform's declaration as a constant of its value. */
-function constant(declaration: string, name: string, v: GlslValue): string {
+/**
+ * The controls a TSL node (packages/noise/src/tsl.ts) sets at run time: in its text they are
+ * plain globals, which the node's function assigns before it calls noiseLab. The seed is compiled
+ * in, as the table it makes is.
+ */
+export const SETTABLE_CONTROLS = [
+  'uOctaves',
+  'uPersistence',
+  'uFrequency',
+  'uLacunarity',
+  'uWarp',
+  'uJitter',
+  'uGaborFrequency',
+  'uGaborBandwidth',
+  'uGaborThreshold',
+  'uGaborScale',
+  'uGaborDirection',
+] as const;
+
+/** A uniform's declaration as a constant of its value, or (`global`) a variable that starts at it. */
+function constant(declaration: string, name: string, v: GlslValue, global = false): string {
   const type = /uniform\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)/.exec(declaration)![1]!;
   const one = (x: number | readonly number[]): string =>
     typeof x !== 'number' ? vec3(x) : type === 'int' ? String(Math.round(x)) : float(x);
   if (!Array.isArray(v) || (type === 'vec3' && typeof v[0] === 'number'))
-    return `const ${type} ${name} = ${one(v as number | readonly number[])};`;
+    return `${global ? '' : 'const '}${type} ${name} = ${one(v as number | readonly number[])};`;
   return `const ${type} ${name}[MAX_OCTAVES] = ${type}[MAX_OCTAVES](${(v as readonly (number | readonly number[])[]).map(one).join(', ')});`;
 }
 
@@ -168,7 +187,7 @@ function constant(declaration: string, name: string, v: GlslValue): string {
  * compile; the choices (basis, fractal, period, seed's table) are defines and constants either way.
  * Throws if a uniform of the chunks has no value here: then the text would not compile.
  */
-export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false } = {}): string {
+export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false, globals = false } = {}): string {
   const s = n.settings;
   const values = glslValues(n);
   const body = stripComments(inlined()).replace(
@@ -176,7 +195,8 @@ export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false }
     (line, name: string) => {
       const v = values[name];
       if (v === undefined) throw new Error(`noiseGlsl: the uniform ${name} has no value (${line.trim()})`);
-      return uniforms ? line.trim() : constant(line, name, v);
+      if (uniforms) return line.trim();
+      return constant(line, name, v, globals && (SETTABLE_CONTROLS as readonly string[]).includes(name));
     },
   );
   const perm = Array.from(permutationTable(s.seed ?? 0)).join(', ');

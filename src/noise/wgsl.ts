@@ -11,7 +11,7 @@ import gabor from '../shaders/wgsl/gabor.wgsl?raw';
 import fbm from '../shaders/wgsl/fbm.wgsl?raw';
 import { stripComments } from '../shaders/strip';
 import { CODE_PATHS } from './code-paths';
-import { glslRange, glslValues, type GlslHeader, type GlslNoise } from './glsl';
+import { glslRange, glslValues, SETTABLE_CONTROLS, type GlslHeader, type GlslNoise } from './glsl';
 import { permutationTable } from './perlin';
 
 /** Each basis's chunks after the hash, and its one-octave functions. */
@@ -75,10 +75,11 @@ function constants(n: GlslNoise): string[] {
 
 /**
  * The WGSL text of `n`: fn noiseLab(p: vec3f) -> f32, fn fractalD(p: vec3f) -> vec4f and the
- * basis's own, e.g. fn perlinD(p: vec3f) -> vec4f, with the controls as constants. Its header says
- * its range, how to call it, its settings and its version. The custom basis has no WGSL.
+ * basis's own, e.g. fn perlinD(p: vec3f) -> vec4f, with the controls as constants (or, with
+ * `globals`, those a TSL node sets as private variables). Its header says its range, how to call
+ * it, its settings and its version. The custom basis has no WGSL.
  */
-export function noiseWgsl(n: GlslNoise, header: GlslHeader): string {
+export function noiseWgsl(n: GlslNoise, header: GlslHeader, { globals = false } = {}): string {
   const s = n.settings;
   const basis = s.basis ?? 'perlin';
   const own = BASES[basis];
@@ -86,8 +87,11 @@ export function noiseWgsl(n: GlslNoise, header: GlslHeader): string {
     throw new TypeError(`noiseWgsl: the ${basis} basis has no WGSL; the bases: ${Object.keys(BASES).join(', ')}`);
   if (n.offsets.length > 0) throw new TypeError('noiseWgsl: the WGSL is still: it has no octave offsets');
   const values = glslValues(n);
+  // With `globals`, the controls a TSL node sets are private variables (see SETTABLE_CONTROLS).
+  const settable = (name: string): boolean => globals && (SETTABLE_CONTROLS as readonly string[]).includes(name);
   const controls = WGSL_CONTROLS.map(
-    (name) => `const ${name}: ${TYPES[name] ?? 'f32'} = ${literal(name, values[name] as number | readonly number[])};`,
+    (name) =>
+      `${settable(name) ? 'var<private>' : 'const'} ${name}: ${TYPES[name] ?? 'f32'} = ${literal(name, values[name] as number | readonly number[])};`,
   );
   const perm = Array.from(permutationTable(s.seed ?? 0)).join(', ');
   const body = [hash, ...own.chunks, fbm].map((c) => stripComments(c).trim()).join('\n\n');

@@ -31,10 +31,12 @@ const SHIPPED = [
   'dist/glsl.js',
   'dist/wgsl.js',
   'dist/three.js',
+  'dist/tsl.js',
   'dist/types/packages/noise/src/index.d.ts',
   'dist/types/packages/noise/src/glsl.d.ts',
   'dist/types/packages/noise/src/wgsl.d.ts',
   'dist/types/packages/noise/src/three.d.ts',
+  'dist/types/packages/noise/src/tsl.d.ts',
 ];
 
 /** The package README's examples, by file name: each code block after a `<!-- package example: NAME -->` line. */
@@ -206,6 +208,56 @@ window.runWgsl = async (settings) => {
 document.body.dataset.ready = '1';
 `;
 
+/**
+ * The TSL nodes drawn by WebGPURenderer, on WebGPU or on its WebGL2 fallback, into a float target:
+ * each pixel holds the noise and the point it was taken at (so the rows' order does not matter),
+ * then the gradient at the same pixel. The installed twins are evaluated at those points.
+ */
+const TSL_PAGE = `import * as THREE from 'three/webgpu';
+import { positionGeometry, screenCoordinate, vec3, vec4 } from 'three/tsl';
+import { noiseNode } from '@noise-lab/noise/tsl';
+import { fractal, fractalD } from '@noise-lab/noise';
+const W = 48, H = 24;
+window.runTsl = async (settings, forceWebGL, changes) => {
+  const renderer = new THREE.WebGPURenderer({ forceWebGL });
+  await renderer.init();
+  renderer.setSize(W, H);
+  const target = new THREE.RenderTarget(W, H, { type: THREE.FloatType });
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  const noise = noiseNode(settings);
+  const p = vec3(screenCoordinate.x.mul(0.173).sub(3), screenCoordinate.y.mul(0.231).sub(3), 0.61);
+  const draw = async (fragmentNode) => {
+    const material = new THREE.MeshBasicNodeMaterial();
+    material.vertexNode = vec4(positionGeometry.xy, 0, 1);
+    material.fragmentNode = fragmentNode;
+    const scene = new THREE.Scene();
+    scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+    renderer.setRenderTarget(target);
+    await renderer.renderAsync(scene, camera);
+    renderer.setRenderTarget(null);
+    const pixels = await renderer.readRenderTargetPixelsAsync(target, 0, 0, W, H);
+    material.dispose();
+    return new Float32Array(pixels);
+  };
+  if (changes) noise.set(changes);
+  const s = { octaves: 6, persistence: 0.5, lacunarity: 2, frequency: 1, ...settings, ...(changes ?? {}) };
+  const values = await draw(vec4(noise(p), p.x, p.y, 1));
+  const gradients = await draw(noise.gradient(p));
+  let value = 0, gradient = 0, spread = 0;
+  for (let i = 0; i < W * H; i++) {
+    const x = values[4 * i + 1], y = values[4 * i + 2], z = Math.fround(0.61);
+    const twin = fractal(x, y, z, s), jet = fractalD(x, y, z, s);
+    value = Math.max(value, Math.abs(values[4 * i] - twin));
+    spread = Math.max(spread, Math.abs(twin));
+    for (let a = 0; a < 4; a++) gradient = Math.max(gradient, Math.abs(gradients[4 * i + a] - jet[a]));
+  }
+  const backend = renderer.backend.isWebGPUBackend ? 'WebGPU' : 'WebGL2';
+  renderer.dispose();
+  return { value, gradient, spread, points: W * H, backend, frequency: s.frequency * s.lacunarity ** (s.octaves - 1) };
+};
+document.body.dataset.ready = '1';
+`;
+
 let dir = '';
 /** What `npm pack` put in the tarball. */
 let packed: string[] = [];
@@ -234,11 +286,12 @@ test.beforeAll(async ({}, info) => {
   for (const [name, code] of Object.entries(examples())) writeFileSync(join(dir, name), code);
   writeFileSync(join(dir, 'compare.js'), COMPARE);
   writeFileSync(join(dir, 'wgsl.js'), WGSL_PAGE);
+  writeFileSync(join(dir, 'tsl.js'), TSL_PAGE);
   writeFileSync(
     join(dir, 'index.html'),
     '<!doctype html><link rel="icon" href="data:,"><body style="margin:0"><script type="module" src="./scene.js"></script></body>',
   );
-  for (const page of ['compare', 'wgsl'])
+  for (const page of ['compare', 'wgsl', 'tsl'])
     writeFileSync(
       join(dir, `${page}.html`),
       `<!doctype html><link rel="icon" href="data:,"><body><script type="module" src="./${page}.js"></script></body>`,
@@ -250,7 +303,7 @@ test.beforeAll(async ({}, info) => {
     build: {
       outDir: 'dist',
       rollupOptions: {
-        input: { index: join(dir, 'index.html'), compare: join(dir, 'compare.html'), wgsl: join(dir, 'wgsl.html') },
+        input: Object.fromEntries(['index', 'compare', 'wgsl', 'tsl'].map((page) => [page, join(dir, `${page}.html`)])),
       },
     },
   });
@@ -552,6 +605,59 @@ test("the WGSL on WebGPU: every basis and fractal, and their gradients, match th
     expect(r.own, name).toBeLessThanOrEqual(1e-4);
     expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);
   }
+  expect(w.errors).toEqual([]);
+});
+
+test("the TSL nodes in WebGPURenderer, on WebGPU and on its WebGL2 fallback: the noise and its gradient match the installed twins to 1e-4 (the gradient × the top octave's frequency), set() included", async ({
+  page,
+}) => {
+  const w = watch(page);
+  await page.goto(`${base}tsl.html`);
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  for (const forceWebGL of [false, true])
+    for (const [s, changes] of [
+      [{}, null],
+      [{ basis: 'value', interpolation: 'cubic', octaves: 3 }, null],
+      [
+        { basis: 'simplex', fractal: 'ridged', octaves: 4 },
+        { persistence: 0.6, frequency: 1.3 },
+      ],
+      [{ basis: 'worley', worleyReturn: 'f2-f1', octaves: 2 }, { jitter: 0.6 }],
+      [
+        { basis: 'gabor', octaves: 1 },
+        { gaborFrequency: 3, impulses: 4 },
+      ],
+      [{ period: 4, seed: 3, warp: 0.2, octaves: 3 }, { octaves: 4 }],
+    ] as const) {
+      const r = await page.evaluate(
+        ([x, f, c]) =>
+          (
+            window as unknown as {
+              runTsl(
+                s: object,
+                f: boolean,
+                c: object | null,
+              ): Promise<{
+                value: number;
+                gradient: number;
+                spread: number;
+                points: number;
+                backend: string;
+                frequency: number;
+              }>;
+            }
+          ).runTsl(x, f, c),
+        [s, forceWebGL, changes] as const,
+      );
+      const name = `${r.backend} ${JSON.stringify(s)}${changes ? `, then set(${JSON.stringify(changes)})` : ''}`;
+      console.log(
+        `TSL ${name}: ${r.points} pixels, value ${r.value.toExponential(2)}, gradient ${r.gradient.toExponential(2)}`,
+      );
+      expect(r.backend).toBe(forceWebGL ? 'WebGL2' : 'WebGPU');
+      expect(r.value, name).toBeLessThanOrEqual(1e-4);
+      expect(r.gradient, name).toBeLessThanOrEqual(1e-4 * r.frequency);
+      expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);
+    }
   expect(w.errors).toEqual([]);
 });
 

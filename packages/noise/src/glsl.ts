@@ -1,6 +1,6 @@
 // The GLSL as strings: float noiseLab(vec3 p) for a chosen noise, with Copy GLSL's header.
 import { version } from '../package.json';
-import { MAX_OCTAVES, glslRange, glslValues, noiseGlsl, type GlslNoise, type GlslValue } from '../../../src/noise/glsl';
+import { MAX_OCTAVES, glslRange, glslValues, noiseGlsl, type GlslHeader, type GlslNoise, type GlslValue } from '../../../src/noise/glsl';
 import type { FractalSettings } from '../../../src/noise/index';
 
 export { MAX_OCTAVES, glslRange, glslValues, type GlslValue };
@@ -29,22 +29,24 @@ export function glslNoise(settings: FractalSettings): GlslNoise {
 }
 
 /** The settings in the header's words. */
-export function words(s: FractalSettings): string[] {
+function words(s: FractalSettings): string[] {
   const { perm: _, tile: __, ...shown } = s as FractalSettings & { perm?: unknown };
   return [Object.entries(shown).map(([k, v]) => `${k} ${String(v)}`).join(', ')];
+}
+
+/** The header every text of this package opens with: whose noise, its settings, its version. */
+export function headerOf(settings: FractalSettings): GlslHeader {
+  return { title: `@noise-lab/noise's ${settings.basis ?? 'perlin'} ${settings.fractal ?? 'fbm'}`, settings: words(settings), where: 'Evaluate it anywhere: p in your own units', version };
 }
 
 /**
  * float noiseLab(vec3 p) as GLSL ES 3.00 text, the same noise the twins compute: `fractal(x, y, z,
  * settings)` in float64, this in float32. Its header says its range, how to call it and its version.
+ * With it, vec4 fractalD(vec3 p) and the basis's own (perlinD, ...) give the value and its gradient.
  */
 export function glsl(options: GlslOptions = {}): string {
   const settings = settingsOf(options);
-  return noiseGlsl(
-    glslNoise(settings),
-    { title: `@noise-lab/noise's ${settings.basis ?? 'perlin'} ${settings.fractal ?? 'fbm'}`, settings: words(settings), where: 'Evaluate it anywhere: p in your own units', version },
-    { uniforms: options.uniforms === true },
-  );
+  return noiseGlsl(glslNoise(settings), headerOf(settings), { uniforms: options.uniforms === true });
 }
 
 /** Each basis's fBm as the app's defaults have it (6 octaves, persistence ½, lacunarity 2, frequency 1), as text to import. */

@@ -1,9 +1,8 @@
 // The WGSL as strings: fn noiseLab(p: vec3f) -> f32 for a chosen noise, with its gradients, and
 // the same header as the GLSL's.
-import { version } from '../package.json';
 import { noiseWgsl, WGSL_CONTROLS } from '../../../src/noise/wgsl';
 import type { FractalSettings } from '../../../src/noise/index';
-import { glslNoise, settingsOf, words } from './glsl';
+import { glslNoise, headerOf, settingsOf } from './glsl';
 
 export { WGSL_CONTROLS };
 
@@ -14,12 +13,7 @@ export { WGSL_CONTROLS };
  */
 export function wgsl(settings: Partial<FractalSettings> = {}): string {
   const s = settingsOf(settings);
-  return noiseWgsl(glslNoise(s), {
-    title: `@noise-lab/noise's ${s.basis ?? 'perlin'} ${s.fractal ?? 'fbm'}`,
-    settings: words(s),
-    where: 'Evaluate it anywhere: p in your own units',
-    version,
-  });
+  return noiseWgsl(glslNoise(s), headerOf(s));
 }
 
 /** Each basis's fBm as the app's defaults have it (6 octaves, persistence ½, lacunarity 2, frequency 1), as text to import. */
