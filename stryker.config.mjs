@@ -7,6 +7,8 @@ export const GROUPS = {
   noise: {
     title: 'The noise twins',
     mutate: ['src/noise/*.ts', '!src/noise/glsl.ts', '!src/noise/index.ts', '!src/noise/code-paths.ts'],
+    // The twins' own tests: the analysis's and the report's also call them, at minutes a mutant.
+    tests: ['perlin', 'simplex', 'worley', 'gabor', 'noise', 'period', 'gradients', 'stats'],
     break: 85,
   },
   analysis: {

@@ -7,6 +7,10 @@ export default mergeConfig(
   base,
   defineConfig({
     test: {
+      // A group's own tests (stryker.config.mjs's `tests`), where it names them.
+      ...(process.env.MUTATE_TESTS
+        ? { include: (JSON.parse(process.env.MUTATE_TESTS) as string[]).map((t) => `tests/unit/${t}.test.ts`) }
+        : {}),
       // Stryker's instrumented code runs several times slower than the plain code.
       testTimeout: 120_000,
       exclude: [

@@ -36,6 +36,7 @@ if (args[0] === '--one') {
   const name = args[1];
   const group = GROUPS[name];
   console.log(`mutate: ${name} (${group.title})`);
+  if (group.tests) process.env.MUTATE_TESTS = JSON.stringify(group.tests);
   await new Stryker({
     ...base,
     mutate: group.mutate,
