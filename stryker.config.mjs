@@ -9,6 +9,9 @@ export const GROUPS = {
     mutate: ['src/noise/*.ts', '!src/noise/glsl.ts', '!src/noise/index.ts', '!src/noise/code-paths.ts'],
     // The twins' own tests: the analysis's and the report's also call them, at minutes a mutant.
     tests: ['perlin', 'simplex', 'worley', 'gabor', 'noise', 'period', 'gradients', 'stats'],
+    // Its static mutants (the tables and constants, made when a module loads) run every test each:
+    // about 240 of them, hours here. They are left out, and the docs say so.
+    ignoreStatic: true,
     break: 85,
   },
   analysis: {
@@ -16,6 +19,7 @@ export const GROUPS = {
     mutate: [
       'src/analysis/{sampling-plan,measures,histograms,range,continuity,isotropy,band,lattice,tiling,spectrum,report,slice}.ts',
     ],
+    tests: ['report', 'spectrum', 'gabor'],
     break: 80,
   },
   model: {

@@ -3,14 +3,10 @@
 import { defineConfig, mergeConfig } from 'vitest/config';
 import base from './vite.config';
 
-export default mergeConfig(
+const config = mergeConfig(
   base,
   defineConfig({
     test: {
-      // A group's own tests (stryker.config.mjs's `tests`), where it names them.
-      ...(process.env.MUTATE_TESTS
-        ? { include: (JSON.parse(process.env.MUTATE_TESTS) as string[]).map((t) => `tests/unit/${t}.test.ts`) }
-        : {}),
       // Stryker's instrumented code runs several times slower than the plain code.
       testTimeout: 120_000,
       exclude: [
@@ -23,3 +19,9 @@ export default mergeConfig(
     },
   }),
 );
+// A group's own tests (stryker.config.mjs's `tests`), where it names them: set after the merge,
+// which would add them to the base's list.
+if (process.env.MUTATE_TESTS)
+  config.test!.include = (JSON.parse(process.env.MUTATE_TESTS) as string[]).map((t) => `tests/unit/${t}.test.ts`);
+
+export default config;

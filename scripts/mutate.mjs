@@ -40,6 +40,7 @@ if (args[0] === '--one') {
   await new Stryker({
     ...base,
     mutate: group.mutate,
+    ignoreStatic: group.ignoreStatic ?? false,
     incrementalFile: incrementalFile(name),
     jsonReporter: { fileName: `reports/mutation/${name}.json` },
   }).runMutationTest();
