@@ -7,9 +7,9 @@ import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'n
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { expect, test } from '@playwright/test';
+import { expect, type Page, test } from '@playwright/test';
 import { build, preview, type PreviewServer, type Rollup } from 'vite';
-import { fractal as sourceFractal } from '../../src/noise/index';
+import { fractal as sourceFractal, perlin as sourcePerlin } from '../../src/noise/index';
 import { openApp, watch } from './helpers';
 
 const ROOT = new URL('../../', import.meta.url).pathname;
@@ -39,11 +39,14 @@ const SHIPPED = [
   'dist/types/packages/noise/src/tsl.d.ts',
 ];
 
+/** The README's examples: on the CPU, GLSL and WGSL text in Node; the three.js and TSL scenes in a page. */
+const EXAMPLES = ['cpu.mjs', 'glsl.mjs', 'scene.js', 'tsl-scene.js', 'wgsl.mjs'];
+
 /** The package README's examples, by file name: each code block after a `<!-- package example: NAME -->` line. */
 function examples(): Record<string, string> {
   const readme = readFileSync(join(PACKAGE, 'README.md'), 'utf8');
   const out: Record<string, string> = {};
-  for (const m of readme.matchAll(/<!-- package example: ([\w.]+) -->\n```\w*\n([\s\S]*?)\n```/g))
+  for (const m of readme.matchAll(/<!-- package example: ([\w.-]+) -->\n```\w*\n([\s\S]*?)\n```/g))
     out[m[1]!] = `${m[2]!}\n`;
   return out;
 }
@@ -258,6 +261,31 @@ window.runTsl = async (settings, forceWebGL, changes) => {
 document.body.dataset.ready = '1';
 `;
 
+/** The built pages, each with its script. */
+const PAGES = {
+  index: 'scene.js',
+  'tsl-scene': 'tsl-scene.js',
+  compare: 'compare.js',
+  'compare-wgsl': 'compare-wgsl.js',
+  'compare-tsl': 'compare-tsl.js',
+};
+
+/** Whether `url` draws a sphere in the noise's greys, as the README's scenes do, within 20 s (a first compile is slow in software). */
+async function drawsGreys(page: Page, url: string): Promise<void> {
+  await page.setViewportSize({ width: 320, height: 200 });
+  await page.goto(url);
+  const { PNG } = await import('pngjs');
+  const look = async () => {
+    const png = PNG.sync.read(await page.locator('canvas').screenshot());
+    let lit = 0;
+    const greys = new Set<number>();
+    for (let i = 0; i < png.data.length; i += 4)
+      if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 30) lit++, greys.add(png.data[i]!);
+    return { lit: lit / (png.width * png.height) > 0.1, greys: greys.size > 40 };
+  };
+  await expect.poll(look, { message: url, timeout: 20_000 }).toEqual({ lit: true, greys: true });
+}
+
 let dir = '';
 /** What `npm pack` put in the tarball. */
 let packed: string[] = [];
@@ -285,16 +313,13 @@ test.beforeAll(async ({}, info) => {
   npm(['install', join(dir, tarball), join(ROOT, 'node_modules/three'), '--offline', '--no-audit', '--no-fund'], dir);
   for (const [name, code] of Object.entries(examples())) writeFileSync(join(dir, name), code);
   writeFileSync(join(dir, 'compare.js'), COMPARE);
-  writeFileSync(join(dir, 'wgsl.js'), WGSL_PAGE);
-  writeFileSync(join(dir, 'tsl.js'), TSL_PAGE);
-  writeFileSync(
-    join(dir, 'index.html'),
-    '<!doctype html><link rel="icon" href="data:,"><body style="margin:0"><script type="module" src="./scene.js"></script></body>',
-  );
-  for (const page of ['compare', 'wgsl', 'tsl'])
+  writeFileSync(join(dir, 'compare-wgsl.js'), WGSL_PAGE);
+  writeFileSync(join(dir, 'compare-tsl.js'), TSL_PAGE);
+  // Each page runs its script: the README's two scenes, and the pages that compare.
+  for (const [page, script] of Object.entries(PAGES))
     writeFileSync(
       join(dir, `${page}.html`),
-      `<!doctype html><link rel="icon" href="data:,"><body><script type="module" src="./${page}.js"></script></body>`,
+      `<!doctype html><link rel="icon" href="data:,"><body style="margin:0"><script type="module" src="./${script}"></script></body>`,
     );
   await build({
     root: dir,
@@ -303,7 +328,7 @@ test.beforeAll(async ({}, info) => {
     build: {
       outDir: 'dist',
       rollupOptions: {
-        input: Object.fromEntries(['index', 'compare', 'wgsl', 'tsl'].map((page) => [page, join(dir, `${page}.html`)])),
+        input: Object.fromEntries(Object.keys(PAGES).map((page) => [page, join(dir, `${page}.html`)])),
       },
     },
   });
@@ -321,12 +346,25 @@ test.afterAll(async () => {
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
 
-test("installed from its tarball, the README's CPU and GLSL examples run in Node as written, and give the twins' values", () => {
+test("installed from its tarball, the README's CPU, GLSL and WGSL examples run in Node as written, and give the twins' values and gradient", () => {
   expect(dir.startsWith(ROOT)).toBe(false);
   const ex = examples();
-  expect(Object.keys(ex).sort()).toEqual(['cpu.mjs', 'glsl.mjs', 'scene.js']);
-  const [first, second] = node(['cpu.mjs'], dir).trim().split('\n');
+  expect(Object.keys(ex).sort()).toEqual(EXAMPLES);
+  const [first, second, third] = node(['cpu.mjs'], dir).trim().split('\n');
   expect(first).toBe('0.13691995878400012');
+  // The gradient: its value is perlin's, its partials central differences of perlin's.
+  const jet = third!.split(' ').map(Number);
+  expect(jet).toHaveLength(4);
+  expect(jet[0]).toBe(0.13691995878400012);
+  for (const [a, e] of [
+    [1, [1, 0, 0]],
+    [2, [0, 1, 0]],
+    [3, [0, 0, 1]],
+  ] as const) {
+    const h = 1e-6;
+    const at = (s: number) => sourcePerlin(3.14 + s * e[0], 42 + s * e[1], 7 + s * e[2]);
+    expect(Math.abs(jet[a]! - (at(h) - at(-h)) / (2 * h))).toBeLessThan(1e-6);
+  }
   const height = sourceFractal(0.3, 0.7, 1.1, {
     basis: 'perlin',
     octaves: 6,
@@ -337,6 +375,9 @@ test("installed from its tarball, the README's CPU and GLSL examples run in Node
   expect(second!.split(' ').map(Number)[0]).toBe(height);
   expect(node(['glsl.mjs'], dir).trim()).toMatch(
     /^\/\/ noiseLab: procedural noise exported from Noise Lab \d+\.\d+\.\d+, @noise-lab\/noise's simplex ridged\.$/,
+  );
+  expect(node(['wgsl.mjs'], dir).trim()).toMatch(
+    /^\/\/ noiseLab: procedural noise exported from Noise Lab \d+\.\d+\.\d+, @noise-lab\/noise's worley fbm\.$/,
   );
   // Typed: a user's TypeScript finds the declarations through the exports map.
   writeFileSync(
@@ -379,13 +420,13 @@ test("installed from its tarball, the README's CPU and GLSL examples run in Node
   );
 });
 
-test("the package's README stands alone on npm: no link into the repository, and the examples' three files", () => {
+test("the package's README stands alone on npm: no link into the repository, and the examples' five files", () => {
   const readme = readFileSync(join(PACKAGE, 'README.md'), 'utf8');
   // npm's page has no repository beside it: a relative link (../../docs/x.md, LICENSE) goes nowhere.
   const targets = [...readme.matchAll(/\]\(([^)\s]+)\)|(?:href|src)="([^"]+)"/g)].map((m) => (m[1] ?? m[2])!);
   expect(targets.filter((t) => !/^(https:|#)/.test(t))).toEqual([]);
   expect(readme).not.toMatch(/\.\.\//);
-  expect(Object.keys(examples()).sort()).toEqual(['cpu.mjs', 'glsl.mjs', 'scene.js']);
+  expect(Object.keys(examples()).sort()).toEqual(EXAMPLES);
 });
 
 test("the installed twins match the app's noiseLab.sample at 3,000 points, to 1e-4", async ({ page }) => {
@@ -503,18 +544,7 @@ test("a three.js page built with Vite from the install: the helper's GPU values 
     expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);
   }
   // The README's three.js example: the sphere drawn in the noise's greys, the background black.
-  await page.setViewportSize({ width: 320, height: 200 });
-  await page.goto(base);
-  await page.waitForTimeout(1000);
-  const shot = await page.locator('canvas').screenshot();
-  const { PNG } = await import('pngjs');
-  const png = PNG.sync.read(shot);
-  let lit = 0;
-  const greys = new Set<number>();
-  for (let i = 0; i < png.data.length; i += 4)
-    if (png.data[i]! + png.data[i + 1]! + png.data[i + 2]! > 30) lit++, greys.add(png.data[i]!);
-  expect(lit / (png.width * png.height)).toBeGreaterThan(0.1);
-  expect(greys.size).toBeGreaterThan(40);
+  await drawsGreys(page, base);
   expect(w.errors).toEqual([]);
 });
 
@@ -561,7 +591,7 @@ test("the WGSL on WebGPU: every basis and fractal, and their gradients, match th
   page,
 }) => {
   const w = watch(page);
-  await page.goto(`${base}wgsl.html`);
+  await page.goto(`${base}compare-wgsl.html`);
   await page.waitForFunction(() => document.body.dataset.ready === '1');
   for (const s of [
     {},
@@ -612,7 +642,7 @@ test("the TSL nodes in WebGPURenderer, on WebGPU and on its WebGL2 fallback: the
   page,
 }) => {
   const w = watch(page);
-  await page.goto(`${base}tsl.html`);
+  await page.goto(`${base}compare-tsl.html`);
   await page.waitForFunction(() => document.body.dataset.ready === '1');
   for (const forceWebGL of [false, true])
     for (const [s, changes] of [
@@ -659,6 +689,16 @@ test("the TSL nodes in WebGPURenderer, on WebGPU and on its WebGL2 fallback: the
       expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);
     }
   expect(w.errors).toEqual([]);
+  // The README's TSL example as written, on the renderer's WebGL2 fallback: headless Chromium here
+  // does not present a WebGPU canvas (its frames drop the instance), so the page has no
+  // navigator.gpu, as a browser without WebGPU has none. The nodes' WebGPU half is checked above.
+  const own = await page.context().newPage();
+  await own.addInitScript(() => Object.defineProperty(navigator, 'gpu', { value: undefined }));
+  const errors: string[] = [];
+  own.on('pageerror', (e) => errors.push(String(e)));
+  own.on('console', (m) => void (m.type() === 'error' && errors.push(m.text())));
+  await drawsGreys(own, `${base}tsl-scene.html`);
+  expect(errors).toEqual([]);
 });
 
 test('importing only perlin costs under 5 KB gzipped, bundled from the install', async () => {
