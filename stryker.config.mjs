@@ -6,7 +6,7 @@
 export const GROUPS = {
   noise: {
     title: 'The noise twins',
-    mutate: ['src/noise/*.ts', '!src/noise/glsl.ts', '!src/noise/index.ts', '!src/noise/code-paths.ts'],
+    mutate: ['src/noise/*.ts', '!src/noise/{glsl,wgsl,index,code-paths}.ts'],
     // The twins' own tests: the analysis's and the report's also call them, at minutes a mutant.
     tests: ['perlin', 'simplex', 'worley', 'gabor', 'noise', 'period', 'gradients', 'stats'],
     // Its static mutants (the tables and constants, made when a module loads) run every test each:
@@ -25,6 +25,7 @@ export const GROUPS = {
   model: {
     title: 'The model: the schema, the store, the links, what applies',
     mutate: ['src/model/params.ts', 'src/model/store.ts', 'src/panel/url.ts', 'src/panel/applies.ts'],
+    tests: ['params', 'url', 'applies', 'steps', 'custom', 'export-glsl', 'auto-driver', 'quality', 'climate'],
     break: 75,
   },
   planning: {
