@@ -151,25 +151,6 @@ export function glslValues(n: GlslNoise): Record<string, GlslValue> {
   };
 }
 
-/**
- * The controls a TSL node (packages/noise/src/tsl.ts) sets at run time: in its text they are
- * plain globals, which the node's function assigns before it calls noiseLab. The seed is compiled
- * in, as the table it makes is.
- */
-export const SETTABLE_CONTROLS = [
-  'uOctaves',
-  'uPersistence',
-  'uFrequency',
-  'uLacunarity',
-  'uWarp',
-  'uJitter',
-  'uGaborFrequency',
-  'uGaborBandwidth',
-  'uGaborThreshold',
-  'uGaborScale',
-  'uGaborDirection',
-] as const;
-
 /** A uniform's declaration as a constant of its value, or (`global`) a variable that starts at it. */
 function constant(declaration: string, name: string, v: GlslValue, global = false): string {
   const type = /uniform\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)/.exec(declaration)![1]!;
@@ -185,9 +166,14 @@ function constant(declaration: string, name: string, v: GlslValue, global = fals
  * its range, how to call it, its settings and the version it came from. With `uniforms`, the
  * controls stay uniforms (glslValues gives their values), so that they can change without a
  * compile; the choices (basis, fractal, period, seed's table) are defines and constants either way.
+ * The `settable` controls (a TSL node's, packages/noise/src/tsl.ts) are plain globals instead.
  * Throws if a uniform of the chunks has no value here: then the text would not compile.
  */
-export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false, globals = false } = {}): string {
+export function noiseGlsl(
+  n: GlslNoise,
+  header: GlslHeader,
+  { uniforms = false, settable = [] as readonly string[] } = {},
+): string {
   const s = n.settings;
   const values = glslValues(n);
   const body = stripComments(inlined()).replace(
@@ -196,7 +182,7 @@ export function noiseGlsl(n: GlslNoise, header: GlslHeader, { uniforms = false, 
       const v = values[name];
       if (v === undefined) throw new Error(`noiseGlsl: the uniform ${name} has no value (${line.trim()})`);
       if (uniforms) return line.trim();
-      return constant(line, name, v, globals && (SETTABLE_CONTROLS as readonly string[]).includes(name));
+      return constant(line, name, v, settable.includes(name));
     },
   );
   const perm = Array.from(permutationTable(s.seed ?? 0)).join(', ');

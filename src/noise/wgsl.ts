@@ -11,7 +11,7 @@ import gabor from '../shaders/wgsl/gabor.wgsl?raw';
 import fbm from '../shaders/wgsl/fbm.wgsl?raw';
 import { stripComments } from '../shaders/strip';
 import { CODE_PATHS } from './code-paths';
-import { glslRange, glslValues, SETTABLE_CONTROLS, type GlslHeader, type GlslNoise } from './glsl';
+import { glslRange, glslValues, type GlslHeader, type GlslNoise } from './glsl';
 import { permutationTable } from './perlin';
 
 /** Each basis's chunks after the hash, and its one-octave functions. */
@@ -22,6 +22,26 @@ const BASES: Readonly<Record<string, { chunks: string[]; value: string; jet: str
   worley: { chunks: [worley], value: 'worleyNoise3(p, seed)', jet: 'worleyNoise3d(p, seed)' },
   gabor: { chunks: [perlin, value, gabor], value: 'gaborNoise3(p, seed)', jet: 'gaborNoise3d(p, seed)' },
 };
+
+/**
+ * The controls a TSL node (packages/noise/src/tsl.ts) sets at run time: in its text they are
+ * plain globals (private variables in WGSL), which the node's function assigns before it calls
+ * noiseLab. The seed is compiled
+ * in, as the table it makes is.
+ */
+export const SETTABLE_CONTROLS = [
+  'uOctaves',
+  'uPersistence',
+  'uFrequency',
+  'uLacunarity',
+  'uWarp',
+  'uJitter',
+  'uGaborFrequency',
+  'uGaborBandwidth',
+  'uGaborThreshold',
+  'uGaborScale',
+  'uGaborDirection',
+] as const;
 
 /** The controls' WGSL types; the rest are f32. */
 const TYPES: Readonly<Record<string, string>> = { uOctaves: 'i32', uSeed: 'i32', uGaborDirection: 'vec3f' };

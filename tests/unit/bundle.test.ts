@@ -48,7 +48,7 @@ const holds = (chunks: Rollup.OutputChunk[], pattern: RegExp): boolean =>
   chunks.some((c) => c.moduleIds.some((id) => pattern.test(id)));
 
 describe('the first load', () => {
-  it("is one entry chunk within its budget, gzipped; the editor, its templates, the export, the report card, the recording, the phone's sheet and the noise view's input are later chunks", async () => {
+  it("is one entry chunk within its budget, gzipped; the editor, its templates, the export, the report card, the recording, the phone's sheet and the noise view's input are later chunks; the WGSL and TSL are in none", async () => {
     const chunks = await bundle();
     const first = firstLoad(chunks);
     const entry = chunks.filter((c) => c.isEntry);
@@ -81,6 +81,11 @@ describe('the first load', () => {
       );
     // A link's code compiles at boot: the custom basis itself is in the first load.
     expect(holds(first, /\/src\/gpu\/custom-basis\.ts$/)).toBe(true);
+    // The package's WGSL and TSL are not the app's: no chunk holds them.
+    expect(holds(chunks, /\/src\/noise\/wgsl\.ts$|\/src\/shaders\/wgsl\/|three\/build\/three\.(webgpu|tsl)/)).toBe(
+      false,
+    );
+    expect(chunks.some((c) => c.code.includes('fn noiseLab(p: vec3f)'))).toBe(false);
   }, 60_000);
 
   it("leaves lil-gui's inline stylesheet out (the CSP loads its file instead), and the build warns of nothing", async () => {

@@ -4,8 +4,8 @@
 import { code, Fn, glslFn, uniform, wgslFn } from 'three/tsl';
 // From three/webgpu, not three: a WebGPU page has that build alone.
 import { Vector3, type Node, type NodeBuilder } from 'three/webgpu';
-import { glslValues, noiseGlsl, SETTABLE_CONTROLS } from '../../../src/noise/glsl';
-import { noiseWgsl } from '../../../src/noise/wgsl';
+import { glslValues, noiseGlsl } from '../../../src/noise/glsl';
+import { noiseWgsl, SETTABLE_CONTROLS } from '../../../src/noise/wgsl';
 import type { FractalSettings } from '../../../src/noise/index';
 import { glslNoise, headerOf, settingsOf } from './glsl';
 
@@ -61,7 +61,7 @@ export function noiseNode(options: Partial<FractalSettings> = {}): NoiseNode {
     }),
   ) as unknown as NoiseNode['uniforms'];
   const wgslLibrary = code(noiseWgsl(n, headerOf(settings), { globals: true }), [], 'wgsl');
-  const glslLibrary = code(noiseGlsl(n, headerOf(settings), { globals: true }), [], 'glsl');
+  const glslLibrary = code(noiseGlsl(n, headerOf(settings), { settable: SETTABLE_CONTROLS }), [], 'glsl');
   const functions = (name: string, type: { wgsl: string; glsl: string }, call: string) => ({
     wgsl: wgslFn(wgslEntry(name, type.wgsl, call), [wgslLibrary]),
     glsl: glslFn(glslEntry(name, type.glsl, call), [glslLibrary]),
