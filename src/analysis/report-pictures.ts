@@ -1,6 +1,6 @@
 // The report card's pictures: one small plot a row, drawn from the report's JSON (each
 // measure's `plot`), so that the console API and Copy report carry what the table shows.
-import { fmt, type Report } from './report';
+import { fmt, sci, type Report } from './report';
 import type { Histograms } from './histograms';
 import { COLOURS, bars, plotSpectrum, polyline } from './plots';
 
@@ -180,6 +180,37 @@ const DRAW: Record<string, Draw> = {
     label(ctx, 'x = +P/2', 56, 9, COLOURS.theory);
     label(ctx, `difference, ±${m.toExponential(0)}`, 3, h - 3, COLOURS.fitted);
     return `The noise along two opposite faces of a tile, and their difference: largest ${t.largest.toExponential(1)}`;
+  },
+
+  Precision(ctx, w, h, r) {
+    const q = r.precision;
+    if (!q) return null;
+    // log10 |p| from 0 to 6 across; log10 error from −8 to 0 up; the threshold dashed.
+    const x = scale(0, 6, 14, w - 2);
+    const y = scale(-8, 0, h - 11, 2);
+    const ly = (e: number): number => y(Math.min(0, Math.max(-8, Math.log10(Math.max(e, 1e-9)))));
+    const lx = q.radii.map((v) => x(Math.log10(v)));
+    ctx.strokeStyle = COLOURS.theory;
+    ctx.setLineDash([3, 2]);
+    polyline(ctx, [x(0), x(6)], [y(-3), y(-3)]);
+    ctx.setLineDash([]);
+    ctx.lineWidth = 1.25;
+    if (q.wrapped) {
+      ctx.strokeStyle = COLOURS.band.replace('0.12', '0.9');
+      polyline(ctx, lx, q.wrapped.map(ly));
+    }
+    ctx.strokeStyle = COLOURS.curve;
+    polyline(ctx, lx, q.error.map(ly));
+    // Where it breaks: a red tick at the last radius under the threshold.
+    if (q.holds > 0 && q.holds < q.radii[q.radii.length - 1]!) {
+      ctx.fillStyle = COLOURS.fitted;
+      ctx.fillRect(x(Math.log10(q.holds)) - 1, 2, 2, h - 13);
+    }
+    label(ctx, '10⁻³', 0, y(-3) + 3, COLOURS.theory);
+    label(ctx, '|p| 1', x(0) - 2, h - 2);
+    label(ctx, '10⁶', x(6) - 16, h - 2);
+    if (q.wrapped) label(ctx, 'wrapped', x(0.1), y(-4.4), COLOURS.band.replace('0.12', '0.9'));
+    return `Error against the twin by |p|, log–log, from 1 to 10⁶: under 10⁻³ out to ${sci(q.holds)}${q.wrapped ? `, wrapped by the period out to ${sci(q.holdsWrapped ?? 0)}` : ''}`;
   },
 };
 

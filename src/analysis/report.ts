@@ -7,7 +7,17 @@ import type { GpuSampler } from '../gpu/sampler';
 import { objectNoise, type ObjectNoise, type Source } from '../model/object-noise';
 import type { Params } from '../model/params';
 import type { Measures } from './measures';
-import { BASIS_PARTS, NOISE_PARTS, basisSettings, plan, type Part, type Plan, type Settings } from './sampling-plan';
+import type { Precision } from './precision';
+import {
+  BASIS_PARTS,
+  NOISE_PARTS,
+  PRECISION_PARTS,
+  basisSettings,
+  plan,
+  type Part,
+  type Plan,
+  type Settings,
+} from './sampling-plan';
 import type { ReportRequest, ReportResult } from './report-worker';
 
 export interface Cost {
@@ -41,6 +51,8 @@ export interface Report extends Measures {
   cost: Cost;
   /** Improved Noise's measures at the same points (one octave; the noise rows with this fractal). */
   reference: Measures;
+  /** The GPU against the noise's own twin far from the origin; null for your own GLSL, which has none. */
+  precision: Precision | null;
   rows: Row[];
   /** Wall ms from the call to the answer, and of its parts: compiling what was not compiled,
    * sampling (the wait for the GPU to drain included), timing the cost, measuring in the worker;
@@ -220,7 +232,8 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
       return [out, ms];
     });
   const ofBasis = await sampleParts(sampler, piece, basis, p, BASIS_PARTS);
-  const ofNoise = await sampleParts(sampler, piece, noise, p, NOISE_PARTS);
+  // The points far out go with the noise's own: more points in a piece, not another piece's wait.
+  const ofNoise = await sampleParts(sampler, piece, noise, p, [...NOISE_PARTS, ...PRECISION_PARTS]);
   const values: Record<Part, Float32Array> = { ...ofBasis.values, ...ofNoise.values };
   const sampled = performance.now();
   const cost = await nsPerSample(sampler, piece, noises, ofNoise.msPerPoint);
@@ -241,6 +254,7 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
     settings,
     cost,
     reference: result.reference,
+    precision: result.precision,
   };
   const end = performance.now();
   return {
@@ -261,6 +275,18 @@ export async function makeReport(sampler: GpuSampler, params: Params, source: So
 export const fmt = (v: number, digits = 2): string =>
   (Number.isFinite(v) ? v.toFixed(digits) : String(v)).replace('-', '−');
 const pct = (v: number): string => `${(100 * v).toFixed(v < 0.01 ? 2 : 1)}%`;
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+/** A magnitude as 2.4 × 10³ (10ⁿ alone where the mantissa is 1). */
+export function sci(v: number): string {
+  if (!Number.isFinite(v)) return String(v);
+  if (v === 0) return '0';
+  const [m, e] = v.toExponential(1).split('e') as [string, string];
+  const power = `10${e
+    .replace('+', '')
+    .replace('-', '⁻')
+    .replace(/\d/g, (d) => SUPERSCRIPT[Number(d)]!)}`;
+  return m === '1.0' ? power : `${m} × ${power}`;
+}
 const ORDER = ['C-1', 'C0', 'C1', 'C2'];
 const order = (o: string): string => (o === 'C-1' ? 'discontinuous' : o);
 
@@ -329,6 +355,26 @@ export function rows(r: Omit<Report, 'rows' | 'ms' | 'phases'>): Row[] {
     reference: ref.tiling ? ref.tiling.verdict : '—',
     meets: t ? t.verdict === 'tiles' : null,
     why: 'A texture that repeats must match across its edge, or the seam shows on every tile.',
+    step: null,
+  });
+  const q = r.precision;
+  const last = q?.radii[q.radii.length - 1] ?? 0;
+  out.push({
+    measure: 'Precision',
+    figure: q
+      ? `error under 10⁻³ out to |p| = ${sci(q.holds)}; ${sci(q.at1e4)} at |p| = 10⁴${q.holdsWrapped === null ? '' : `; wrapped by the period, under 10⁻³ out to ${sci(q.holdsWrapped)}`}`
+      : 'your own GLSL has no twin to compare with',
+    verdict: !q
+      ? '—'
+      : q.holds >= last
+        ? `holds to ${sci(last)}`
+        : q.holds === 0
+          ? 'breaks at once'
+          : `breaks past ${sci(q.holds)}`,
+    reference: q ? `float32's spacing: ${sci(q.predicted)}` : '—',
+    // Past a quarter of where float32's own spacing would take it, the noise loses bits of its own.
+    meets: q ? q.holds >= q.predicted / 4 : null,
+    why: 'Far from the origin float32 holds fewer bits of p: the GPU then draws another noise than the one set, in blocks.',
     step: null,
   });
   // A run of 5 evaluations a point no slower than one of 1 (a busy machine, a driver that skipped

@@ -3,6 +3,7 @@
 // of the basis's points are in lattice cells (one octave, frequency 1).
 import { fbm, type Fbm, type Offsets } from '../noise/fbm';
 import { permutationTable } from '../noise/perlin';
+import { precisionPoints, wrapPoints } from './precision';
 import { slicePoints } from './slice';
 
 /** The finest step of the lines across the walls (a power of two: exact in float32), and the
@@ -60,12 +61,18 @@ export interface Plan {
   edges: Float64Array;
   /** The tiling's shift in units (the period over the frequency), or 0 for none. */
   shift: number;
+  /** Far from the origin, for Precision (./precision.ts); and wrapped by the shift, where there is one. */
+  precision: Float64Array;
+  wrapped: Float64Array;
 }
 
 export const BASIS_PARTS = ['lines', 'slices', 'band', 'lattice', 'elsewhere'] as const;
 export const NOISE_PARTS = ['range', 'slope', 'tiles', 'edges'] as const;
-export type Part = (typeof BASIS_PARTS)[number] | (typeof NOISE_PARTS)[number];
-export type Values = Record<Part, ArrayLike<number>>;
+/** The noise as set, far out: against its own twin, not through the measures. */
+export const PRECISION_PARTS = ['precision', 'wrapped'] as const;
+type Measured = (typeof BASIS_PARTS)[number] | (typeof NOISE_PARTS)[number];
+export type Part = Measured | (typeof PRECISION_PARTS)[number];
+export type Values = Record<Measured, ArrayLike<number>>;
 
 /** The last plan: its points are only read. */
 let planned: { key: string; plan: Plan } | null = null;
@@ -143,6 +150,8 @@ export function plan(s: Settings, tile: boolean): Plan {
     tiles: Float64Array.from(tiles),
     edges,
     shift,
+    precision: precisionPoints(),
+    wrapped: shift ? wrapPoints(precisionPoints(), shift) : new Float64Array(0),
   };
   planned = { key, plan: made };
   return made;

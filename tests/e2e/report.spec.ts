@@ -62,7 +62,7 @@ test("the Report view measures the planet's noise, follows its basis, and copies
     Tiling: '—',
   });
   await expect(page.locator('#analysis canvas.spectrum')).toBeHidden();
-  await expect(report(page).locator('tbody tr[data-measure]')).toHaveCount(7);
+  await expect(report(page).locator('tbody tr[data-measure]')).toHaveCount(8);
   // Each row's step opens that step of the lecture.
   await expect(report(page).locator('tr[data-measure="Continuity"] a')).toHaveAttribute(
     'href',
@@ -81,7 +81,7 @@ test("the Report view measures the planet's noise, follows its basis, and copies
         return [c.closest('tr')!.previousElementSibling!.getAttribute('data-measure'), lit / (d.length / 4)] as const;
       }),
     );
-  expect(drawn.map(([m]) => m)).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice']);
+  expect(drawn.map(([m]) => m)).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', 'Precision']);
   for (const [m, lit] of drawn) expect(lit, `${m}'s picture drawn`).toBeGreaterThan(0.02);
   const perlinContinuity = await pictureOf(page, 'Continuity');
 
@@ -121,14 +121,14 @@ test("the Report view measures the planet's noise, follows its basis, and copies
   const md = (await report(page).getAttribute('data-markdown')) ?? '';
   expect(md).toContain("Report card: the planet's noise, value (cosine); fbm, 6 octaves");
   expect(md).toMatch(/\| Continuity \| .* \| ✗ C1 \| C2 \|/);
-  expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(9);
+  expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(10);
   // The pictures go with it, as data-URI PNGs in their rows' last column.
   const art = md
     .split('\n')
     .filter((l) => l.startsWith('| '))
     .slice(2)
     .map((l) => /\| !\[(\w+)\]\(data:image\/png;base64,[A-Za-z0-9+/=]{400,}\) \|$/.exec(l)?.[1] ?? null);
-  expect(art).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', null, null]);
+  expect(art).toEqual(['Range', 'Continuity', 'Isotropy', 'Band', 'Lattice', null, 'Precision', null]);
   // Each row carries its own picture, as the view draws it.
   const uris = [...md.matchAll(/!\[(\w+)\]\((data:image\/png;base64,[A-Za-z0-9+/=]+)\)/g)].map(
     (m) => [m[1]!, m[2]!] as const,
@@ -188,7 +188,7 @@ test("the table follows the user's code: the 3t² − 2t³ fade is C1 and gradie
   expect(r.band.verdict).toBe('broadband');
   expect(r.band.high).toBeGreaterThan(0.7);
   expect(r.reference).toBe('band-limited');
-  expect(r.rows).toBe(7);
+  expect(r.rows).toBe(8);
   await expect(page.evaluate(() => window.noiseLab!.report('sky' as 'planet'))).rejects.toThrow(/'planet' or 'cloud'/);
 });
 
@@ -432,4 +432,52 @@ test("the pictures read as pictures: Continuity's step tick sits at its step, Ra
   const below = bars.at.filter(([, y]) => y < bars.height - 12);
   expect(below.length).toBeGreaterThan(10);
   for (const [x] of below) expect(x < toX(lo) + 1 || x > toX(hi) - 1, `red at x ${x.toFixed(1)}`).toBe(true);
+});
+
+test('the Precision row: float32 breaks Improved Noise where its spacing, 2⁻²³|p|, reaches 10⁻³ (within 4×), a fractal earlier; wrapped by a period it holds to 10⁶; the picture plots it', async ({
+  page,
+}) => {
+  test.setTimeout(180_000);
+  await openApp(page, '?t=1&cloud.enabled=false&planet.detail=8&planet.octaves=1&planet.frequency=1');
+  const precisionOf = () =>
+    page.evaluate(async () => {
+      const a = await window.noiseLab!.report('planet');
+      return { p: a.precision!, row: a.rows.find((x) => x.measure === 'Precision')! };
+    });
+  const one = await precisionOf();
+  console.log(`Perlin, one octave: holds to ${one.p.holds}, ${one.p.at1e4} at 10⁴; ${one.row.figure}`);
+  const spacing = 1e-3 * 2 ** 23;
+  expect(one.p.predicted).toBeCloseTo(spacing, 3);
+  expect(one.p.holds).toBeGreaterThan(spacing / 4);
+  expect(one.p.holds).toBeLessThan(spacing * 4);
+  expect(one.p.at1e4).toBeGreaterThan(2e-4);
+  expect(one.p.wrapped).toBeNull();
+  expect(one.row.meets).toBe(true);
+  expect(one.row.verdict).toMatch(/^breaks past \d\.\d × 10[³⁴]$/);
+  // Six octaves at 1.4 cells a unit break earlier: the top octave sees p × 45.
+  await page.evaluate(() => (window.noiseLab!.set('planet.octaves', 6), window.noiseLab!.set('planet.frequency', 1.4)));
+  const six = await precisionOf();
+  console.log(`Perlin fBm: holds to ${six.p.holds}, predicted ${six.p.predicted}`);
+  expect(six.p.holds).toBeLessThan(one.p.holds / 2);
+  expect(six.row.meets).toBe(true);
+  // A period: the points wrapped by it keep the noise to 10⁶, where the unwrapped ones broke long before.
+  await page.evaluate(() => window.noiseLab!.set('planet.period', 8));
+  const tiled = await precisionOf();
+  console.log(`Perlin fBm, period 8: holds to ${tiled.p.holds}, wrapped to ${tiled.p.holdsWrapped}`);
+  expect(tiled.p.holdsWrapped).toBe(1e6);
+  expect(Math.max(...tiled.p.wrapped!)).toBeLessThan(1e-4);
+  expect(tiled.row.figure).toMatch(/wrapped by the period, under 10⁻³ out to 10⁶/);
+  // The view: the row, and its picture drawn.
+  await page.locator('#analysis .view-report').click();
+  expect((await shows(page, /perlin; fbm, 6 octaves, period 8/)).Precision).toMatch(/^breaks past /);
+  const lit = await report(page)
+    .locator('tr[data-measure="Precision"] + tr canvas.picture')
+    .evaluate((c) => {
+      const canvas = c as HTMLCanvasElement;
+      const d = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+      let n = 0;
+      for (let i = 3; i < d.length; i += 4) n += d[i]! > 0 ? 1 : 0;
+      return n / (d.length / 4);
+    });
+  expect(lit).toBeGreaterThan(0.01);
 });

@@ -528,13 +528,14 @@ describe('the report', () => {
     settings: six,
     cost: c,
     reference: m,
+    precision: null,
   });
   const row = (table: Row[], measure: string): Row => table.find((r) => r.measure === measure)!;
   const judged = (r: Row): [string, string, boolean | null] => [r.verdict, r.reference, r.meets];
   const linearSettings: Settings = { ...six, basis: 'value', interpolation: 'linear' };
   const linear = rows(card(measure(linearSettings, P, twinValues(linearSettings, P))));
 
-  it('measures Improved Noise with its own verdicts, rows a measure with a step of the lecture each but tiling', () => {
+  it('measures Improved Noise with its own verdicts, rows a measure with a step of the lecture each but tiling and precision', () => {
     expect(Object.keys(values).sort()).toEqual([...BASIS_PARTS, ...NOISE_PARTS].sort());
     expect([
       m.continuity.verdict,
@@ -553,15 +554,17 @@ describe('the report', () => {
       'Band',
       'Lattice',
       'Tiling',
+      'Precision',
       'Cost',
     ]);
-    // Against itself it meets every verdict; with no Period set there is no tiling to judge.
-    expect(table.map((r) => r.meets)).toEqual([true, true, true, true, true, null, true]);
+    // Against itself it meets every verdict; with no Period set there is no tiling to judge, and
+    // the twins against themselves have no precision to judge.
+    expect(table.map((r) => r.meets)).toEqual([true, true, true, true, true, null, null, true]);
     for (const r of table) if (r.step !== null) expect(findStep(r.step), r.step).toBeDefined();
-    expect(table.filter((r) => r.step === null).map((r) => r.measure)).toEqual(['Tiling']);
+    expect(table.filter((r) => r.step === null).map((r) => r.measure)).toEqual(['Tiling', 'Precision']);
     expect(table.find((r) => r.measure === 'Cost')!.verdict).toBe('1.50 × Improved Noise');
     const md = markdown({ ...report, rows: table }, 'https://x/noise-lab/');
-    expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(2 + 7);
+    expect(md.split('\n').filter((l) => l.startsWith('| '))).toHaveLength(2 + 8);
     expect(md).toContain('[Value noise, quintic](https://x/noise-lab/?step=Value%20noise%2C%20quintic)');
   });
 
