@@ -3,8 +3,9 @@
 // float32 holds it, 2⁻²⁴|p| away at worst, and computes on from there. Where the noise repeats,
 // the same points wrapped by its period first, where float32 holds them closely. Pure: the
 // report's worker runs it, the unit tests too.
-import { octaveFrequency } from '../noise/fbm';
-import type { Settings } from './sampling-plan';
+import { octaveFrequency, type Fbm } from '../noise/fbm';
+
+type Settings = Omit<Fbm, 'perm'>;
 
 /** The error the row holds the noise to. */
 export const PRECISION_THRESHOLD = 1e-3;
