@@ -42,6 +42,10 @@ function line(name, r) {
     `${b.verdict}: ${pct(b.high)} above 2× lattice; slope ${f(b.slope)}`,
     `${l.verdict} (× ${f(l.ratio)})`,
     t ? `${t.verdict}: ${t.largest.toExponential(1)}` : '—',
+    // The row's own words: where float32 breaks it, and with a period what the wrap keeps.
+    r.precision
+      ? `${r.rows.find((x) => x.measure === 'Precision').verdict}${r.precision.holdsWrapped === null ? '' : `; wrapped, ${r.precision.holdsWrapped >= 1e6 ? 'holds to 10⁶' : `breaks past ${r.precision.holdsWrapped.toExponential(1)}`}`}`
+      : '—',
     `${r.cost.nsPerSample.toFixed(0)} ns (${f(r.cost.ratio)} ×)`,
   ];
   return `| ${cells.join(' | ')} |`;
@@ -74,8 +78,8 @@ try {
 }
 
 const table = [
-  '| Basis | Range | Continuity | Isotropy | Band | Lattice | Tiling | Cost (× Improved Noise) |',
-  '| --- | --- | --- | --- | --- | --- | --- | --- |',
+  '| Basis | Range | Continuity | Isotropy | Band | Lattice | Tiling | Precision | Cost (× Improved Noise) |',
+  '| --- | --- | --- | --- | --- | --- | --- | --- | --- |',
   ...lines,
 ].join('\n');
 // Between its <!-- report --> and <!-- /report --> lines.
