@@ -6,20 +6,34 @@
 export const GROUPS = {
   noise: {
     title: 'The noise twins',
-    mutate: ['src/noise/*.ts', '!src/noise/{glsl,wgsl,index,code-paths}.ts'],
-    // The twins' own tests: the analysis's and the report's also call them, at minutes a mutant.
-    tests: ['perlin', 'simplex', 'worley', 'gabor', 'noise', 'period', 'gradients', 'stats'],
+    // A part a run: each part's results are kept as it ends, so a long group can stop between
+    // parts and go on later. Each part runs the twins' tests that read it.
+    parts: {
+      hash: { mutate: ['src/noise/hash.ts'], tests: ['noise', 'perlin', 'period', 'worley'] },
+      perlin: { mutate: ['src/noise/perlin.ts'], tests: ['perlin', 'noise', 'period', 'gradients'] },
+      value: { mutate: ['src/noise/value.ts'], tests: ['noise', 'period', 'gradients'] },
+      simplex: { mutate: ['src/noise/simplex.ts'], tests: ['simplex', 'noise', 'gradients'] },
+      worley: { mutate: ['src/noise/worley.ts'], tests: ['worley', 'noise', 'period', 'gradients'] },
+      gabor: { mutate: ['src/noise/gabor.ts'], tests: ['gabor', 'period', 'gradients'] },
+      fbm: { mutate: ['src/noise/fbm.ts', 'src/noise/stats.ts'], tests: ['noise', 'period', 'gradients', 'stats'] },
+    },
     // Its static mutants (the tables and constants, made when a module loads) run every test each:
     // about 240 of them, hours here. They are left out, and the docs say so.
     ignoreStatic: true,
     break: 85,
   },
   analysis: {
-    title: 'The analysis: the sampling plan, the measures, the report, the spectrum',
-    mutate: [
-      'src/analysis/{sampling-plan,measures,histograms,range,continuity,isotropy,band,lattice,tiling,spectrum,report,slice}.ts',
-    ],
-    tests: ['report', 'spectrum', 'gabor'],
+    title: 'The analysis: the sampling plan, the measures, the report, the spectrum, the precision',
+    parts: {
+      measures: {
+        mutate: [
+          'src/analysis/{sampling-plan,measures,histograms,range,continuity,isotropy,band,lattice,tiling,report,slice}.ts',
+        ],
+        tests: ['report'],
+      },
+      spectrum: { mutate: ['src/analysis/spectrum.ts'], tests: ['spectrum', 'report', 'gabor'] },
+      precision: { mutate: ['src/analysis/precision.ts'], tests: ['precision'] },
+    },
     break: 80,
   },
   model: {
@@ -52,7 +66,7 @@ export default {
   vitest: { configFile: 'vitest.stryker.config.ts' },
   coverageAnalysis: 'perTest',
   concurrency: 2,
-  mutate: Object.values(GROUPS).flatMap((g) => g.mutate),
+  mutate: Object.values(GROUPS).flatMap((g) => (g.parts ? Object.values(g.parts).flatMap((p) => p.mutate) : g.mutate)),
   ignorePatterns: ['dist', 'test-results', 'playwright-report', 'bench', 'docs', 'packages/noise/dist', 'reports'],
   incremental: true,
   incrementalFile: 'reports/stryker-incremental.json',

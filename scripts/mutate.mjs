@@ -1,7 +1,8 @@
 // Mutation testing by group (stryker.config.mjs's GROUPS): `npm run mutate [-- GROUP ...]`.
-// Each group runs incrementally from its own file in reports/stryker/, committed, so a later run
-// tests only the mutants whose code or tests changed. Then every group's score, from those
-// files, goes into docs/verification.md's mutation table. `--table-only` only rewrites the table.
+// Each group, or each part of a group that has parts, runs incrementally from its own file in
+// reports/stryker/, committed, so a later run tests only the mutants whose code or tests changed,
+// and a long group keeps each part's results as the part ends. Then every group's score, from
+// those files, goes into docs/verification.md's mutation table. `--table-only` only rewrites it.
 import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -15,34 +16,44 @@ const asked = args[0] === '--one' ? [] : args.filter((a) => !a.startsWith('--'))
 for (const name of asked)
   if (!(name in GROUPS)) throw new Error(`mutate: no group ${name}; the groups: ${Object.keys(GROUPS).join(', ')}`);
 const names = asked.length > 0 ? asked : Object.keys(GROUPS);
-const incrementalFile = (name) => `reports/stryker/${name}.json`;
-/** The day each group last ran. */
+/** A group's runs: its parts' names, or the group alone. */
+const partsOf = (name) => (GROUPS[name].parts ? Object.keys(GROUPS[name].parts) : [null]);
+const incrementalFile = (name, part) => `reports/stryker/${name}${part ? `.${part}` : ''}.json`;
+/** The day each group (or part) last ran. */
 const RUNS = 'reports/stryker/runs.json';
 
-/** A report's counts by status, and its score: detected (killed or timed out) over the valid mutants. */
-function score(report) {
+/** Reports' counts by status, and their score: detected (killed or timed out) over the valid mutants. */
+function score(reports) {
   const counts = { Killed: 0, Timeout: 0, Survived: 0, NoCoverage: 0, Ignored: 0, CompileError: 0, RuntimeError: 0 };
-  for (const file of Object.values(report.files))
-    for (const m of file.mutants) counts[m.status] = (counts[m.status] ?? 0) + 1;
+  for (const report of reports)
+    for (const file of Object.values(report.files))
+      for (const m of file.mutants) counts[m.status] = (counts[m.status] ?? 0) + 1;
   const detected = counts.Killed + counts.Timeout;
   const valid = detected + counts.Survived + counts.NoCoverage;
   return { counts, valid, score: valid === 0 ? null : (100 * detected) / valid };
 }
+/** The group's results so far: its parts' files that exist. */
+const resultsOf = (name) =>
+  partsOf(name)
+    .map((part) => incrementalFile(name, part))
+    .filter(existsSync)
+    .map((f) => JSON.parse(readFileSync(f, 'utf8')));
 
 const failed = [];
 if (args[0] === '--one') {
-  // One group in this process: Stryker reads its config module once a process, and a second run
-  // in the same one finds it changed by the first.
-  const name = args[1];
+  // One group or part in this process: Stryker reads its config module once a process, and a
+  // second run in the same one finds it changed by the first.
+  const [, name, part = null] = args;
   const group = GROUPS[name];
-  console.log(`mutate: ${name} (${group.title})`);
-  if (group.tests) process.env.MUTATE_TESTS = JSON.stringify(group.tests);
+  const unit = part ? group.parts[part] : group;
+  console.log(`mutate: ${name}${part ? ` (${part})` : ''}: ${group.title}`);
+  if (unit.tests) process.env.MUTATE_TESTS = JSON.stringify(unit.tests);
   await new Stryker({
     ...base,
-    mutate: group.mutate,
+    mutate: unit.mutate,
     ignoreStatic: group.ignoreStatic ?? false,
-    incrementalFile: incrementalFile(name),
-    jsonReporter: { fileName: `reports/mutation/${name}.json` },
+    incrementalFile: incrementalFile(name, part),
+    jsonReporter: { fileName: `reports/mutation/${name}${part ? `.${part}` : ''}.json` },
   }).runMutationTest();
   const runs = existsSync(RUNS) ? JSON.parse(readFileSync(RUNS, 'utf8')) : {};
   runs[name] = new Date().toISOString().slice(0, 10);
@@ -51,30 +62,37 @@ if (args[0] === '--one') {
 }
 if (!tableOnly) {
   for (const name of names) {
-    const run = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--one', name], { stdio: 'inherit' });
-    if (run.status !== 0) failed.push(`${name}: the run failed (exit ${run.status})`);
-    else if (existsSync(incrementalFile(name))) {
-      const s = score(JSON.parse(readFileSync(incrementalFile(name), 'utf8')));
-      if (s.score !== null && s.score < GROUPS[name].break)
-        failed.push(`${name}: ${s.score.toFixed(1)}% < ${GROUPS[name].break}%`);
+    for (const part of partsOf(name)) {
+      const run = spawnSync(
+        process.execPath,
+        [fileURLToPath(import.meta.url), '--one', name, ...(part ? [part] : [])],
+        { stdio: 'inherit' },
+      );
+      if (run.status !== 0) failed.push(`${name}${part ? ` (${part})` : ''}: the run failed (exit ${run.status})`);
     }
+    const s = score(resultsOf(name));
+    if (s.score !== null && s.score < GROUPS[name].break)
+      failed.push(`${name}: ${s.score.toFixed(1)}% < ${GROUPS[name].break}%`);
   }
 }
 
-// The table: every group with a result file, in GROUPS' order.
+// The table: every group with a result file, in GROUPS' order; a group of parts, its parts' sum.
 const runs = existsSync(RUNS) ? JSON.parse(readFileSync(RUNS, 'utf8')) : {};
 const rows = [
   '| Group | Run | Mutants | Killed | Timed out | Survived | No coverage | Score | Break at |',
   '| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
 ];
 for (const [name, group] of Object.entries(GROUPS)) {
-  if (!existsSync(incrementalFile(name))) {
+  const results = resultsOf(name);
+  const parts = partsOf(name);
+  if (results.length === 0) {
     rows.push(`| ${group.title} | not yet | | | | | | | ${group.break}% |`);
     continue;
   }
-  const { counts, valid, score: s } = score(JSON.parse(readFileSync(incrementalFile(name), 'utf8')));
+  const { counts, valid, score: s } = score(results);
+  const some = results.length < parts.length ? ` (${results.length} of ${parts.length} parts)` : '';
   rows.push(
-    `| ${group.title} | ${runs[name] ?? '—'} | ${valid} | ${counts.Killed} | ${counts.Timeout} | ${counts.Survived} | ${counts.NoCoverage} | ${s === null ? '—' : `${s.toFixed(1)}%`} | ${group.break}% |`,
+    `| ${group.title}${some} | ${runs[name] ?? '—'} | ${valid} | ${counts.Killed} | ${counts.Timeout} | ${counts.Survived} | ${counts.NoCoverage} | ${s === null ? '—' : `${s.toFixed(1)}%`} | ${group.break}% |`,
   );
 }
 const how = 'Each group as `npm run mutate -- GROUP` last ran it (GROUP: '.concat(
