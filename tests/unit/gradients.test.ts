@@ -35,6 +35,7 @@ function check(f: F, d: D, h: number): { worst: number; creased: number } {
     creased = 0;
   for (const [x, y, z] of POINTS) {
     const jet = d(x, y, z);
+    expect(jet).toHaveLength(4);
     expect(jet[0]).toBe(f(x, y, z));
     const diff = (s: number) => [
       (f(x + s, y, z) - f(x - s, y, z)) / (2 * s),

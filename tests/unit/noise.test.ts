@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { BASES, FRACTALS, fbm, fbmD, type Fbm } from '../../src/noise/fbm';
-import { integerHash, integerHashBits, latticeValue, sineHash } from '../../src/noise/hash';
+import { integerHash, integerHashBits, latticeBits, latticeValue, sineHash } from '../../src/noise/hash';
 import {
   INTERPOLATIONS,
   cosineInterpolate,
@@ -130,5 +130,104 @@ describe('GLSL and TypeScript agree on the option order', () => {
     INTERPOLATIONS.forEach((name, i) => expect(value).toContain(`#define INTERP_${name.toUpperCase()} ${i}\n`));
     BASES.forEach((name, i) => expect(fbmSrc).toContain(`#define BASIS_${name.toUpperCase()} ${i}\n`));
     FRACTALS.forEach((name, i) => expect(fbmSrc).toContain(`#define FRACTAL_${name.toUpperCase()} ${i}\n`));
+  });
+});
+
+describe('the hashes, as the lecture writes them', () => {
+  it('sine hash is fract(sin(x · 12.9898 + y · 78.233) · 43758.5453)', () => {
+    for (const [x, y] of [
+      [0.5, 0.25],
+      [3, -7],
+      [12.5, 40.75],
+      [-0.125, 2],
+    ] as const) {
+      const s = Math.sin(x * 12.9898 + y * 78.233) * 43758.5453;
+      expect(sineHash(x, y), `${x}, ${y}`).toBe(s - Math.floor(s));
+    }
+  });
+
+  it('a lattice point hashes z with the seed, then y, then x, each into the next; its value is 1 − bits / 2³⁰', () => {
+    for (const [x, y, z, seed] of [
+      [1, 2, 3, 0],
+      [-4, 9, 17, 5],
+      [200, -3, -1, 12],
+    ] as const) {
+      const bits = integerHashBits((x + integerHashBits((y + integerHashBits((z + seed) | 0)) | 0)) | 0);
+      expect(latticeBits(x, y, z, seed)).toBe(bits);
+      expect(latticeValue(x, y, z, seed)).toBe(1 - bits / 2 ** 30);
+      expect(latticeValue(x, y, z, seed)).toBeLessThanOrEqual(1);
+      expect(latticeValue(x, y, z, seed)).toBeGreaterThan(-1);
+    }
+    // Swapping axes, or the seed's sign, gives another point.
+    expect(latticeBits(1, 2, 3, 4)).not.toBe(latticeBits(3, 2, 1, 4));
+    expect(latticeBits(1, 2, 3, 4)).not.toBe(latticeBits(1, 2, 3, -4));
+  });
+});
+
+describe('value noise, from its lattice values by hand', () => {
+  /** The lattice value at a corner, and a weight's blend of two, per axis. */
+  const at = (x: number, y: number, z: number) => latticeValue(x, y, z, 3);
+  const blend = (w: (t: number) => number) => (a: number, b: number, t: number) => a + w(t) * (b - a);
+  const weights: Record<string, (t: number) => number> = {
+    linear: (t) => t,
+    cosine: (t) => (1 - Math.cos(Math.PI * t)) / 2,
+    quintic: (t) => t * t * t * (t * (t * 6 - 15) + 10),
+  };
+  const points = [
+    [0.3, 0.6, 0.1],
+    [-2.7, 5.2, 1.9],
+    [10.45, -3.3, -7.8],
+  ] as const;
+
+  it('blends its 8 corners by the interpolation weight along each axis', () => {
+    for (const [name, w] of Object.entries(weights))
+      for (const [x, y, z] of points) {
+        const [cx, cy, cz] = [x, y, z].map(Math.floor) as [number, number, number];
+        const [fx, fy, fz] = [x - cx, y - cy, z - cz];
+        const l = blend(w);
+        const face = (k: number) =>
+          l(
+            l(at(cx, cy, cz + k), at(cx + 1, cy, cz + k), fx),
+            l(at(cx, cy + 1, cz + k), at(cx + 1, cy + 1, cz + k), fx),
+            fy,
+          );
+        const expected = l(face(0), face(1), fz);
+        expect(valueNoise3(x, y, z, name as 'linear', 3), `${name} at ${x}, ${y}, ${z}`).toBeCloseTo(expected, 12);
+      }
+  });
+
+  it("cubic: the lecture's cubic through 4 lattice values along each axis, 64 in all; and in 2D through 16", () => {
+    for (const [x, y, z] of points) {
+      const [cx, cy, cz] = [x, y, z].map(Math.floor) as [number, number, number];
+      const [fx, fy, fz] = [x - cx, y - cy, z - cz];
+      const row = (j: number, k: number) =>
+        cubicInterpolate(
+          at(cx - 1, cy + j, cz + k),
+          at(cx, cy + j, cz + k),
+          at(cx + 1, cy + j, cz + k),
+          at(cx + 2, cy + j, cz + k),
+          fx,
+        );
+      const plane = (k: number) => cubicInterpolate(row(-1, k), row(0, k), row(1, k), row(2, k), fy);
+      const expected = cubicInterpolate(plane(-1), plane(0), plane(1), plane(2), fz);
+      expect(valueNoise3(x, y, z, 'cubic', 3)).toBeCloseTo(expected, 12);
+      const row2 = (j: number) =>
+        cubicInterpolate(at(cx - 1, cy + j, 0), at(cx, cy + j, 0), at(cx + 1, cy + j, 0), at(cx + 2, cy + j, 0), fx);
+      expect(valueNoise2(x, y, 'cubic', 3)).toBeCloseTo(cubicInterpolate(row2(-1), row2(0), row2(1), row2(2), fy), 12);
+    }
+  });
+
+  it('in 2D, blends its 4 corners on z = 0 by the weight', () => {
+    for (const [name, w] of Object.entries(weights))
+      for (const [x, y] of points) {
+        const [cx, cy] = [Math.floor(x), Math.floor(y)];
+        const l = blend(w);
+        const expected = l(
+          l(at(cx, cy, 0), at(cx + 1, cy, 0), x - cx),
+          l(at(cx, cy + 1, 0), at(cx + 1, cy + 1, 0), x - cx),
+          y - cy,
+        );
+        expect(valueNoise2(x, y, name as 'linear', 3), name).toBeCloseTo(expected, 12);
+      }
   });
 });

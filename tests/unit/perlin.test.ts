@@ -2,6 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { PERMUTATION, improvedNoise3, improvedNoise3d, permutationTable } from '../../src/noise/perlin';
 import { fbm, fbmD } from '../../src/noise/fbm';
 
+/** The first entries of seeds 1's and 42's tables, as the shuffle has made them since it was written (ab160e4). */
+const SEED_1 = [209, 124, 43, 91, 36, 231, 105, 7];
+const SEED_42 = [122, 81, 196, 24, 157, 154, 197, 95];
+
 describe('Improved Noise reference', () => {
   it("matches Ken Perlin's Java reference", () => {
     expect(improvedNoise3(3.14, 42, 7)).toBe(0.13691995878400012);
@@ -23,6 +27,18 @@ describe('Improved Noise reference', () => {
     ] as const) {
       expect(improvedNoise3(x, y, z)).toBe(0);
     }
+  });
+
+  it("seed 0 is Perlin's own table; any other seed's is that of the links saved with it, and any entry may land anywhere", () => {
+    expect(Array.from(permutationTable(0).subarray(0, 256))).toEqual(PERMUTATION);
+    // A saved link's seed must draw the noise it drew: the shuffle's first entries, pinned.
+    expect(Array.from(permutationTable(1).subarray(0, 8))).toEqual(SEED_1);
+    expect(Array.from(permutationTable(42).subarray(0, 8))).toEqual(SEED_42);
+    // Fisher–Yates: an entry may stay where it is. Over 2,000 seeds the last stays about 8 times.
+    let stayed = 0;
+    for (let seed = 1; seed <= 2000; seed++) stayed += permutationTable(seed)[255] === PERMUTATION[255] ? 1 : 0;
+    expect(stayed).toBeGreaterThan(0);
+    expect(stayed).toBeLessThan(30);
   });
 
   it('shuffles the table for a non-zero seed, deterministically', () => {
