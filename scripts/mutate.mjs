@@ -12,6 +12,9 @@ import { rewriteReadme } from './bench/readme.mjs';
 
 const args = process.argv.slice(2);
 const tableOnly = args.includes('--table-only');
+// --force: every mutant again. Stryker's incremental mode keeps a static mutant's result while its
+// code stands, whatever the tests did since.
+const force = args.includes('--force');
 const asked = args[0] === '--one' ? [] : args.filter((a) => !a.startsWith('--'));
 for (const name of asked)
   if (!(name in GROUPS)) throw new Error(`mutate: no group ${name}; the groups: ${Object.keys(GROUPS).join(', ')}`);
@@ -43,7 +46,8 @@ const failed = [];
 if (args[0] === '--one') {
   // One group or part in this process: Stryker reads its config module once a process, and a
   // second run in the same one finds it changed by the first.
-  const [, name, part = null] = args;
+  const [, name, maybe] = args;
+  const part = maybe && !maybe.startsWith('--') ? maybe : null;
   const group = GROUPS[name];
   const unit = part ? group.parts[part] : group;
   console.log(`mutate: ${name}${part ? ` (${part})` : ''}: ${group.title}`);
@@ -52,6 +56,7 @@ if (args[0] === '--one') {
     ...base,
     mutate: unit.mutate,
     ignoreStatic: group.ignoreStatic ?? false,
+    force,
     incrementalFile: incrementalFile(name, part),
     jsonReporter: { fileName: `reports/mutation/${name}${part ? `.${part}` : ''}.json` },
   }).runMutationTest();
@@ -65,7 +70,7 @@ if (!tableOnly) {
     for (const part of partsOf(name)) {
       const run = spawnSync(
         process.execPath,
-        [fileURLToPath(import.meta.url), '--one', name, ...(part ? [part] : [])],
+        [fileURLToPath(import.meta.url), '--one', name, ...(part ? [part] : []), ...(force ? ['--force'] : [])],
         { stdio: 'inherit' },
       );
       if (run.status !== 0) failed.push(`${name}${part ? ` (${part})` : ''}: the run failed (exit ${run.status})`);
