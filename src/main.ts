@@ -12,7 +12,6 @@ import { findStep, type Step } from './model/steps';
 import { findPreset, PRESETS, type Preset } from './panel/presets';
 import type { SampleFunction, SampleOptions } from './gpu/sampler';
 import { SOURCES, objectNoise, type Source } from './model/object-noise';
-import { exportGlsl } from './exports/glsl';
 import type { ExportImageOptions } from './exports/image';
 import type { Report } from './analysis/report';
 import { ExplorerInfo } from './noise-view/info';
@@ -38,8 +37,8 @@ export interface NoiseLabApi {
    * value range in the text chunk `noise-lab:range`; tiled (a period needed), exactly one period.
    */
   exportImage(options?: ExportImageOptions): Promise<Blob>;
-  /** The object's noise as one self-contained GLSL ES 3.00 function, float noiseLab(vec3 p). */
-  exportGlsl(source: Source): string;
+  /** The object's noise as one self-contained GLSL ES 3.00 function, float noiseLab(vec3 p), as it is set when called. */
+  exportGlsl(source: Source): Promise<string>;
   /**
    * The object's noise's report card (src/analysis/report.ts): its range, continuity at the cell
    * walls, isotropy, band, lattice artefacts, tiling and cost, measured in a worker on the GPU's
@@ -78,6 +77,8 @@ function hasWebGL2(): boolean {
 
 /** The image export, fetched when first used: no first frame needs it. */
 const loadExport = (): Promise<typeof import('./exports/image')> => import('./exports/image');
+/** Copy GLSL's writer, a chunk of its own: the header's text is not the first load's. */
+const loadGlsl = (): Promise<typeof import('./exports/glsl')> => import('./exports/glsl');
 /** The report card, fetched when first asked for. */
 const loadReport = (): Promise<typeof import('./analysis/report')> => import('./analysis/report');
 
@@ -240,9 +241,11 @@ function boot(): void {
       },
       editCode: (source) => editors.openOrSay(source),
       copyGlsl: () => {
-        const text = exportGlsl(store.params, store.params.explorer.source as Source, app.time);
-        navigator.clipboard
-          ?.writeText(text)
+        const [params, time] = [structuredClone(store.params), app.time];
+        void loadGlsl()
+          .then(({ exportGlsl }) =>
+            navigator.clipboard?.writeText(exportGlsl(params, params.explorer.source as Source, time)),
+          )
           .catch(() => warn('could not reach the clipboard; noiseLab.exportGlsl(source) returns the same text'));
       },
     },
@@ -342,7 +345,9 @@ function boot(): void {
     exportGlsl: (source) => {
       if (source !== 'planet' && source !== 'cloud')
         throw new TypeError(`exportGlsl: the source is 'planet' or 'cloud', not ${JSON.stringify(source)}`);
-      return exportGlsl(store.params, source, app.time);
+      // The controls as they are now, whenever the writer's chunk arrives.
+      const [params, time] = [structuredClone(store.params), app.time];
+      return loadGlsl().then(({ exportGlsl }) => exportGlsl(params, source, time));
     },
     exportImage: async (options) => (await (await loadExport()).exportImage(app, options)).blob,
     sample: async (fn, points, options) => {

@@ -98,8 +98,8 @@ export function glslRange(s: Omit<Fbm, 'perm'>): string[] {
   return [n];
 }
 
-/** The code paths' defines for `n`'s settings, then its period's. */
-function defines(n: GlslNoise): string[] {
+/** Each code path's define and the index of `n`'s choice in its options (the WGSL's constants too). */
+export function codePaths(n: GlslNoise): [string, number][] {
   const s = n.settings;
   const chosen: Record<keyof typeof CODE_PATHS, string> = {
     basis: s.basis ?? 'perlin',
@@ -109,10 +109,15 @@ function defines(n: GlslNoise): string[] {
     gaborDirections: s.isotropic === false ? 'anisotropic' : 'isotropic',
     fractal: s.fractal ?? 'fbm',
   };
-  const out = Object.entries(CODE_PATHS).map(
-    ([key, { define, options }]) =>
-      `#define ${define} ${(options as readonly string[]).indexOf(chosen[key as keyof typeof CODE_PATHS])}`,
-  );
+  return Object.entries(CODE_PATHS).map(([key, { define, options }]) => [
+    define,
+    (options as readonly string[]).indexOf(chosen[key as keyof typeof CODE_PATHS]),
+  ]);
+}
+
+/** The code paths' defines for `n`'s settings, then its period's. */
+function defines(n: GlslNoise): string[] {
+  const out = codePaths(n).map(([define, i]) => `#define ${define} ${i}`);
   if (n.lattice) out.push(`#define NOISE_PERIOD ${n.lattice}`);
   if (n.tile) out.push('#define TILE_OCTAVES');
   return out;

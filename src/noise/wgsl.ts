@@ -10,8 +10,7 @@ import worley from '../shaders/wgsl/worley.wgsl?raw';
 import gabor from '../shaders/wgsl/gabor.wgsl?raw';
 import fbm from '../shaders/wgsl/fbm.wgsl?raw';
 import { stripComments } from '../shaders/strip';
-import { CODE_PATHS } from './code-paths';
-import { glslRange, glslValues, type GlslHeader, type GlslNoise } from './glsl';
+import { codePaths, glslRange, glslValues, type GlslHeader, type GlslNoise } from './glsl';
 import { permutationTable } from './perlin';
 
 /** Each basis's chunks after the hash, and its one-octave functions. */
@@ -46,20 +45,7 @@ export const SETTABLE_CONTROLS = [
 /** The controls' WGSL types; the rest are f32. */
 const TYPES: Readonly<Record<string, string>> = { uOctaves: 'i32', uSeed: 'i32', uGaborDirection: 'vec3f' };
 /** The controls the WGSL reads (the GLSL's uniforms, less the app's octave drift and its custom taps). */
-export const WGSL_CONTROLS = [
-  'uOctaves',
-  'uPersistence',
-  'uFrequency',
-  'uLacunarity',
-  'uWarp',
-  'uSeed',
-  'uJitter',
-  'uGaborFrequency',
-  'uGaborBandwidth',
-  'uGaborThreshold',
-  'uGaborScale',
-  'uGaborDirection',
-] as const;
+export const WGSL_CONTROLS = [...SETTABLE_CONTROLS, 'uSeed'] as const;
 
 /** A float32 as a WGSL literal that reads back as the same float32. */
 function float(v: number): string {
@@ -74,20 +60,8 @@ function literal(name: string, v: number | readonly number[]): string {
 
 /** The code paths as constants: each choice's index in its list, as the GLSL's defines are. */
 function constants(n: GlslNoise): string[] {
-  const s = n.settings;
-  const chosen: Record<keyof typeof CODE_PATHS, string> = {
-    basis: s.basis ?? 'perlin',
-    interpolation: s.interpolation ?? 'quintic',
-    worleyReturn: s.worleyReturn ?? 'f1',
-    distance: s.distance ?? 'euclidean',
-    gaborDirections: s.isotropic === false ? 'anisotropic' : 'isotropic',
-    fractal: s.fractal ?? 'fbm',
-  };
   return [
-    ...Object.entries(CODE_PATHS).map(
-      ([key, { define, options }]) =>
-        `const ${define}: i32 = ${(options as readonly string[]).indexOf(chosen[key as keyof typeof CODE_PATHS])};`,
-    ),
+    ...codePaths(n).map(([define, i]) => `const ${define}: i32 = ${i};`),
     `const NOISE_PERIOD: i32 = ${n.lattice};`,
     `const TILE_OCTAVES: bool = ${n.tile};`,
   ];

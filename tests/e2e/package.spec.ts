@@ -286,6 +286,18 @@ async function drawsGreys(page: Page, url: string): Promise<void> {
   await expect.poll(look, { message: url, timeout: 20_000 }).toEqual({ lit: true, greys: true });
 }
 
+/** A built comparison page, open and ready. */
+async function ready(page: Page, name: string): Promise<void> {
+  await page.goto(`${base}${name}.html`);
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+}
+
+/** The GPU's noise within 1e-4 of the twins', its gradient within 1e-4 × the top octave's frequency. */
+function agrees(name: string, r: { value: number; gradient: number; frequency: number }): void {
+  expect(r.value, name).toBeLessThanOrEqual(1e-4);
+  expect(r.gradient, name).toBeLessThanOrEqual(1e-4 * r.frequency);
+}
+
 let dir = '';
 /** What `npm pack` put in the tarball. */
 let packed: string[] = [];
@@ -496,8 +508,7 @@ test("a three.js page built with Vite from the install: the helper's GPU values 
   page,
 }) => {
   const w = watch(page);
-  await page.goto(`${base}compare.html`);
-  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await ready(page, 'compare');
   const settings = [
     {},
     { basis: 'value', interpolation: 'linear', octaves: 3 },
@@ -552,8 +563,7 @@ test("the GLSL's gradients, fractalD and each basis's own, match the installed t
   page,
 }) => {
   const w = watch(page);
-  await page.goto(`${base}compare.html`);
-  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await ready(page, 'compare');
   for (const [s, own] of [
     [{}, false],
     [{ fractal: 'ridged', octaves: 4 }, false],
@@ -580,8 +590,7 @@ test("the GLSL's gradients, fractalD and each basis's own, match the installed t
     console.log(
       `${name}: value ${r.value.toExponential(2)}, gradient ${r.gradient.toExponential(2)} of ${r.size.toFixed(2)}`,
     );
-    expect(r.value, name).toBeLessThanOrEqual(1e-4);
-    expect(r.gradient, name).toBeLessThanOrEqual(1e-4 * r.frequency);
+    agrees(name, r);
     expect(r.size, `${name} is not flat`).toBeGreaterThan(0.5);
   }
   expect(w.errors).toEqual([]);
@@ -591,8 +600,7 @@ test("the WGSL on WebGPU: every basis and fractal, and their gradients, match th
   page,
 }) => {
   const w = watch(page);
-  await page.goto(`${base}compare-wgsl.html`);
-  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await ready(page, 'compare-wgsl');
   for (const s of [
     {},
     { seed: 7, fractal: 'ridged', octaves: 4 },
@@ -630,8 +638,7 @@ test("the WGSL on WebGPU: every basis and fractal, and their gradients, match th
     console.log(
       `WGSL ${name}: ${r.points} points, noiseLab ${r.value.toExponential(2)}, fractalD ${r.gradient.toExponential(2)}, basis D ${r.own.toExponential(2)}`,
     );
-    expect(r.value, name).toBeLessThanOrEqual(1e-4);
-    expect(r.gradient, name).toBeLessThanOrEqual(1e-4 * r.frequency);
+    agrees(name, r);
     expect(r.own, name).toBeLessThanOrEqual(1e-4);
     expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);
   }
@@ -642,8 +649,7 @@ test("the TSL nodes in WebGPURenderer, on WebGPU and on its WebGL2 fallback: the
   page,
 }) => {
   const w = watch(page);
-  await page.goto(`${base}compare-tsl.html`);
-  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await ready(page, 'compare-tsl');
   for (const forceWebGL of [false, true])
     for (const [s, changes] of [
       [{}, null],
@@ -684,8 +690,7 @@ test("the TSL nodes in WebGPURenderer, on WebGPU and on its WebGL2 fallback: the
         `TSL ${name}: ${r.points} pixels, value ${r.value.toExponential(2)}, gradient ${r.gradient.toExponential(2)}`,
       );
       expect(r.backend).toBe(forceWebGL ? 'WebGL2' : 'WebGPU');
-      expect(r.value, name).toBeLessThanOrEqual(1e-4);
-      expect(r.gradient, name).toBeLessThanOrEqual(1e-4 * r.frequency);
+      agrees(name, r);
       expect(r.spread, `${name} is not flat`).toBeGreaterThan(0.1);
     }
   expect(w.errors).toEqual([]);

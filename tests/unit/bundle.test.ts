@@ -48,7 +48,7 @@ const holds = (chunks: Rollup.OutputChunk[], pattern: RegExp): boolean =>
   chunks.some((c) => c.moduleIds.some((id) => pattern.test(id)));
 
 describe('the first load', () => {
-  it("is one entry chunk within its budget, gzipped; the editor, its templates, the export, the report card, the recording, the phone's sheet and the noise view's input are later chunks; the WGSL and TSL are in none", async () => {
+  it("is one entry chunk within its budget, gzipped; the editor, its templates, the exports, the report card, the recording, the phone's sheet and the noise view's input are later chunks; the WGSL and TSL are in none", async () => {
     const chunks = await bundle();
     const first = firstLoad(chunks);
     const entry = chunks.filter((c) => c.isEntry);
@@ -63,6 +63,7 @@ describe('the first load', () => {
       /\/src\/custom\/editor\.ts$/,
       /\/src\/custom\/templates\.ts$/,
       /\/src\/exports\/image\.ts$/,
+      /\/src\/exports\/glsl\.ts$/,
       /\/src\/app\/recording\.ts$/,
       /\/src\/panel\/sheet\.ts$/,
       /\/src\/noise-view\/input\.ts$/,
