@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { permutationTable } from '../../src/noise/perlin';
-import { SIMPLEX_G3, simplexNoise3, simplexNoise3d } from '../../src/noise/simplex';
+import { cornerHashes, gradVec, permutationTable } from '../../src/noise/perlin';
+import { SIMPLEX_G3, SIMPLEX_R2, SIMPLEX_SCALE, simplexNoise3, simplexNoise3d } from '../../src/noise/simplex';
 
 let s = 99;
 const rnd = (): number => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
@@ -11,7 +11,77 @@ function unskew(i: number, j: number, k: number, x0: number, y0: number, z0: num
   return [i - t + x0, j - t + y0, k - t + z0];
 }
 
+/** Simplex noise as the textbook skews it, whole: s = (x + y + z) / 3, the cell, its simplex
+ * from the order of the offsets, four kernels. The twin skews in parts, for float32's sake. */
+function textbook(x: number, y: number, z: number, p = permutationTable(0)): number {
+  const s = (x + y + z) / 3;
+  const [i, j, k] = [Math.floor(x + s), Math.floor(y + s), Math.floor(z + s)];
+  const t = (i + j + k) * SIMPLEX_G3;
+  const d0 = [x - (i - t), y - (j - t), z - (k - t)] as const;
+  const [a, b, c] = d0;
+  const [o1, o2] =
+    a >= b
+      ? b >= c
+        ? [
+            [1, 0, 0],
+            [1, 1, 0],
+          ]
+        : a >= c
+          ? [
+              [1, 0, 0],
+              [1, 0, 1],
+            ]
+          : [
+              [0, 0, 1],
+              [1, 0, 1],
+            ]
+      : b < c
+        ? [
+            [0, 0, 1],
+            [0, 1, 1],
+          ]
+        : a < c
+          ? [
+              [0, 1, 0],
+              [0, 1, 1],
+            ]
+          : [
+              [0, 1, 0],
+              [1, 1, 0],
+            ];
+  const h = cornerHashes(i & 255, j & 255, k & 255, p);
+  let sum = 0;
+  [[0, 0, 0], o1!, o2!, [1, 1, 1]].forEach((o, n) => {
+    const d = d0.map((v, axis) => v - o[axis]! + n * SIMPLEX_G3);
+    const r = SIMPLEX_R2 - (d[0]! ** 2 + d[1]! ** 2 + d[2]! ** 2);
+    if (r <= 0) return;
+    const g = gradVec(h[o[0]! + 2 * o[1]! + 4 * o[2]!]!);
+    sum += r ** 4 * (g[0] * d[0]! + g[1] * d[1]! + g[2] * d[2]!);
+  });
+  return sum * SIMPLEX_SCALE;
+}
+
 describe('simplex noise', () => {
+  it("is the textbook's simplex noise, skewed whole, at 3,000 points; and 0 at every vertex of its lattice", () => {
+    const seven = permutationTable(7);
+    for (let n = 0; n < 3000; n++) {
+      const [x, y, z] = [rnd() * 200 - 100, rnd() * 200 - 100, rnd() * 200 - 100];
+      expect(simplexNoise3(x, y, z), `${x}, ${y}, ${z}`).toBeCloseTo(textbook(x, y, z), 10);
+      if (n % 10 === 0) expect(simplexNoise3(x, y, z, seven)).toBeCloseTo(textbook(x, y, z, seven), 10);
+    }
+    for (let n = 0; n < 500; n++) {
+      const [x, y, z] = unskew(
+        Math.floor(rnd() * 64 - 32),
+        Math.floor(rnd() * 64 - 32),
+        Math.floor(rnd() * 64 - 32),
+        0,
+        0,
+        0,
+      );
+      expect(Math.abs(simplexNoise3(x, y, z))).toBeLessThan(1e-12);
+    }
+  });
+
   it('spans about ±1 and averages 0', () => {
     let lo = Infinity,
       hi = -Infinity,
