@@ -1,11 +1,56 @@
 import { describe, expect, it } from 'vitest';
-import { WORLEY_DISTANCES, metric, worleyDistance3, worleyDistances, worleyNoise3d } from '../../src/noise/worley';
+import {
+  WORLEY_DISTANCES,
+  featurePoint,
+  metric,
+  worleyDistance3,
+  worleyDistances,
+  worleyNoise3d,
+} from '../../src/noise/worley';
 
 let s = 7;
 const rnd = (): number => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
 const point = (r: number): [number, number, number] => [rnd() * 2 * r - r, rnd() * 2 * r - r, rnd() * 2 * r - r];
 
+/** Every feature point of the 27 cells around p, each at its cell's centre moved by jitter × (h − ½),
+ * sorted by the metric's distance, written out by hand. */
+function byHand(p: readonly number[], distance: string, jitter: number, seed: number): number[] {
+  const c = p.map(Math.floor);
+  const all: number[] = [];
+  for (let k = -1; k <= 1; k++)
+    for (let j = -1; j <= 1; j++)
+      for (let i = -1; i <= 1; i++) {
+        const h = featurePoint(c[0]! + i, c[1]! + j, c[2]! + k, seed);
+        const q = [i, j, k].map((o, a) => c[a]! + o + 0.5 + jitter * (h[a]! - 0.5));
+        const d = p.map((v, a) => Math.abs(v - q[a]!));
+        all.push(
+          distance === 'manhattan'
+            ? d[0]! + d[1]! + d[2]!
+            : distance === 'chebyshev'
+              ? Math.max(...d)
+              : Math.hypot(...d),
+        );
+      }
+  return all.sort((a, b) => a - b);
+}
+
 describe('Worley noise', () => {
+  it("is the nearest and second-nearest of the 27 cells' feature points, in each metric, jitter and seed", () => {
+    for (const distance of WORLEY_DISTANCES)
+      for (const [jitter, seed] of [
+        [1, 0],
+        [0.4, 9],
+      ] as const)
+        for (let n = 0; n < 300; n++) {
+          const p = point(40);
+          const [f1, f2] = byHand(p, distance, jitter, seed);
+          const o = { distance, jitter, seed };
+          expect(worleyDistance3(p[0], p[1], p[2], o), distance).toBeCloseTo(f1!, 12);
+          expect(worleyDistance3(p[0], p[1], p[2], { ...o, return: 'f2' })).toBeCloseTo(f2!, 12);
+          expect(worleyDistance3(p[0], p[1], p[2], { ...o, return: 'f2-f1' })).toBeCloseTo(f2! - f1!, 12);
+        }
+  });
+
   it('f1 is a distance: never negative, at most f2, and it changes by no more than the distance moved', () => {
     for (const distance of WORLEY_DISTANCES) {
       for (let n = 0; n < 3000; n++) {
