@@ -15,12 +15,22 @@ const tableOnly = args.includes('--table-only');
 // --force: every mutant again. Stryker's incremental mode keeps a static mutant's result while its
 // code stands, whatever the tests did since.
 const force = args.includes('--force');
+// GROUP runs the group, all its parts; GROUP:PART one part of it.
 const asked = args[0] === '--one' ? [] : args.filter((a) => !a.startsWith('--'));
-for (const name of asked)
+for (const a of asked) {
+  const [name, part] = a.split(':');
   if (!(name in GROUPS)) throw new Error(`mutate: no group ${name}; the groups: ${Object.keys(GROUPS).join(', ')}`);
-const names = asked.length > 0 ? asked : Object.keys(GROUPS);
+  if (part && !GROUPS[name].parts?.[part])
+    throw new Error(`mutate: ${name} has no part ${part}; its parts: ${Object.keys(GROUPS[name].parts ?? {}).join(', ')}`);
+}
+const names = asked.length > 0 ? [...new Set(asked.map((a) => a.split(':')[0]))] : Object.keys(GROUPS);
 /** A group's runs: its parts' names, or the group alone. */
 const partsOf = (name) => (GROUPS[name].parts ? Object.keys(GROUPS[name].parts) : [null]);
+/** The parts of `name` this run asked for: those named, or all. */
+const askedParts = (name) => {
+  const named = asked.filter((a) => a.startsWith(`${name}:`)).map((a) => a.split(':')[1]);
+  return named.length > 0 ? named : partsOf(name);
+};
 const incrementalFile = (name, part) => `reports/stryker/${name}${part ? `.${part}` : ''}.json`;
 /** The day each group (or part) last ran. */
 const RUNS = 'reports/stryker/runs.json';
@@ -67,7 +77,7 @@ if (args[0] === '--one') {
 }
 if (!tableOnly) {
   for (const name of names) {
-    for (const part of partsOf(name)) {
+    for (const part of askedParts(name)) {
       const run = spawnSync(
         process.execPath,
         [fileURLToPath(import.meta.url), '--one', name, ...(part ? [part] : []), ...(force ? ['--force'] : [])],
