@@ -15,7 +15,10 @@ export const GROUPS = {
       simplex: { mutate: ['src/noise/simplex.ts'], tests: ['simplex', 'noise', 'gradients'] },
       worley: { mutate: ['src/noise/worley.ts'], tests: ['worley', 'noise', 'period', 'gradients'] },
       gabor: { mutate: ['src/noise/gabor.ts'], tests: ['gabor', 'period', 'gradients'] },
-      fbm: { mutate: ['src/noise/fbm.ts', 'src/noise/stats.ts'], tests: ['noise', 'period', 'gradients', 'stats'] },
+      fbm: {
+        mutate: ['src/noise/fbm.ts', 'src/noise/stats.ts'],
+        tests: ['noise', 'period', 'gradients', 'stats', 'motion', 'perlin'],
+      },
     },
     // Its static mutants (the tables and constants, made when a module loads) run every test each:
     // about 240 of them, hours here. They are left out, and the docs say so.
