@@ -98,7 +98,7 @@ export function precision(
   wrappedGpu: ArrayLike<number> | null,
 ): Precision {
   const error = worst(gpu, twin);
-  const wrapped = wrappedGpu && wrappedGpu.length > 0 ? worst(wrappedGpu, twin) : null;
+  const wrapped = wrappedGpu ? worst(wrappedGpu, twin) : null;
   return {
     radii: [...RADII],
     error,

@@ -50,10 +50,17 @@ describe('where float32 breaks', () => {
     expect(points.length).toBe(3 * RADII.length * PER_RADIUS);
     // Not float32's own points: float32 would round most of them.
     expect(points.filter((c) => Math.fround(c) !== c).length).toBeGreaterThan(points.length * 0.99);
-    for (let k = 0; k < RADII.length; k++) {
-      const i = k * PER_RADIUS;
-      const r = Math.hypot(points[3 * i]!, points[3 * i + 1]!, points[3 * i + 2]!);
-      expect(Math.abs(r - RADII[k]!)).toBeLessThan(1);
+    // Every point lies within a unit of its radius, and each radius has points on both sides of 0 on each axis.
+    for (let k = 0; k < RADII.length; k++)
+      for (let i = k * PER_RADIUS; i < (k + 1) * PER_RADIUS; i++) {
+        const r = Math.hypot(points[3 * i]!, points[3 * i + 1]!, points[3 * i + 2]!);
+        expect(Math.abs(r - RADII[k]!), `radius ${RADII[k]}`).toBeLessThan(1);
+      }
+    const last = points.subarray(3 * 48 * PER_RADIUS);
+    for (let a = 0; a < 3; a++) {
+      const axis = Array.from({ length: PER_RADIUS }, (_, i) => last[3 * i + a]!);
+      expect(Math.min(...axis)).toBeLessThan(-1e5);
+      expect(Math.max(...axis)).toBeGreaterThan(1e5);
     }
   });
 
@@ -87,6 +94,7 @@ describe('where float32 breaks', () => {
     expect(gradientScale(six)).toBeCloseTo(expected, 12);
     // The octaves' errors have random signs: they add up to less than the bound's sum.
     const p = precision(six, rounded(six, 23), twinAt(six, points), null);
+    expect(p.predicted).toBeCloseTo(PRECISION_THRESHOLD / 2 ** -23 / gradientScale(six), 6);
     expect(p.holds).toBeGreaterThan(p.predicted / 4);
     expect(p.holds).toBeLessThan(precision(perlin, rounded(perlin, 23), twinAt(perlin, points), null).holds);
   });
