@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { BASES, FRACTALS, fbm, fbmD, type Fbm } from '../../src/noise/fbm';
+import { BASES, FRACTALS, basisNoise3, basisNoise3d, documentedRange, fbm, fbmD, type Fbm } from '../../src/noise/fbm';
+import { permutationTable } from '../../src/noise/perlin';
 import { integerHash, integerHashBits, latticeBits, latticeValue, sineHash } from '../../src/noise/hash';
 import {
   INTERPOLATIONS,
@@ -229,5 +230,38 @@ describe('value noise, from its lattice values by hand', () => {
         );
         expect(valueNoise2(x, y, name as 'linear', 3), name).toBeCloseTo(expected, 12);
       }
+  });
+});
+
+describe('the fractal over its basis', () => {
+  const one: Fbm = { octaves: 1, persistence: 0.5, lacunarity: 2, frequency: 1, perm: permutationTable(0) };
+  it('documents [0, 1] for ridged and turbulence, ±1 for fBm', () => {
+    expect(documentedRange({ fractal: 'ridged' })).toEqual([0, 1]);
+    expect(documentedRange({ fractal: 'turbulence' })).toEqual([0, 1]);
+    expect(documentedRange({ fractal: 'fbm' })).toEqual([-1, 1]);
+    expect(documentedRange({})).toEqual([-1, 1]);
+  });
+
+  it("refuses the user's basis, which has no twin, by name", () => {
+    const custom = { ...one, basis: 'custom' as const };
+    expect(() => basisNoise3(0.5, 0.5, 0.5, custom)).toThrow(/the custom basis has no float64 twin/);
+    expect(() => basisNoise3d(0.5, 0.5, 0.5, custom)).toThrow(
+      /the custom basis has no float64 twin: it runs on the GPU/,
+    );
+  });
+
+  it('gives value noise its seed, and moves each octave by its offset before it samples', () => {
+    const value = { ...one, basis: 'value' as const, seed: 9 };
+    expect(basisNoise3(1.3, 2.7, 0.4, value)).toBe(valueNoise3(1.3, 2.7, 0.4, 'quintic', 9));
+    expect(basisNoise3d(1.3, 2.7, 0.4, value)[0]).toBe(valueNoise3(1.3, 2.7, 0.4, 'quintic', 9));
+    const two = { ...one, octaves: 2 };
+    const offsets = [
+      [0.25, -1.5, 3],
+      [2, 0.5, -0.75],
+    ] as const;
+    const [x, y, z] = [0.3, 1.1, -0.6];
+    const expected =
+      (basisNoise3(x + 0.25, y - 1.5, z + 3, two) + 0.5 * basisNoise3(2 * x + 2, 2 * y + 0.5, 2 * z - 0.75, two)) / 1.5;
+    expect(fbm(x, y, z, two, offsets)).toBeCloseTo(expected, 12);
   });
 });

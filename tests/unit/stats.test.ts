@@ -1,5 +1,5 @@
-import { describe, expect, test } from 'vitest';
-import { LEVEL_SHARES, fbmStats, surfaceLevels, type NoiseAt } from '../../src/noise/stats';
+import { describe, expect, it, test } from 'vitest';
+import { LEVEL_SHARES, fbmStats, surfaceHeights, surfaceLevels, type NoiseAt } from '../../src/noise/stats';
 import { fbm, type Fbm } from '../../src/noise/fbm';
 
 const base: Fbm = { octaves: 5, persistence: 0.5, lacunarity: 2.1, frequency: 1.2, seed: 0 };
@@ -113,5 +113,36 @@ describe('surfaceLevels', () => {
     // fBm's median is near 0, ridged's well above it: a fixed sea level would drown one and dry the other.
     expect(Math.abs(fbmLevels[LEVEL_SHARES / 2]!)).toBeLessThan(0.08);
     expect(ridged[LEVEL_SHARES / 2]!).toBeGreaterThan(0.4);
+  });
+});
+
+describe('surfaceHeights without a gradient', () => {
+  // A noise known everywhere: the height of the point along x.
+  const along: NoiseAt = (points) => Float64Array.from({ length: points.length / 3 }, (_, k) => points[3 * k]!);
+  it('hands the search the lowest and the highest points, each with its sign and signed value, and keeps the extremes it climbs to', () => {
+    const asked: { starts: [number, number, number][]; value: number[]; signs: number[] }[] = [];
+    const climbed = surfaceHeights(along, 256, {
+      climbers: 4,
+      search: (starts, value, signs) => {
+        asked.push({ starts, value, signs });
+        // Each start climbs 0.5 further in its own direction.
+        return value.map((v) => v + 0.5);
+      },
+    });
+    expect(asked).toHaveLength(1);
+    const { starts, value, signs } = asked[0]!;
+    expect(signs).toEqual([-1, -1, -1, -1, 1, 1, 1, 1]);
+    // The four lowest x first (as −f), then the four highest.
+    const xs = starts.map((p) => p[0]);
+    expect(Math.max(...xs.slice(0, 4))).toBeLessThan(-0.9);
+    expect(Math.min(...xs.slice(4))).toBeGreaterThan(0.9);
+    expect(value).toEqual(xs.map((x, i) => signs[i]! * x));
+    // The lowest is −(the best −f), the highest the best f: each 0.5 past the start's own.
+    expect(climbed.lowest).toBeCloseTo(Math.min(...xs) - 0.5, 12);
+    expect(climbed.highest).toBeCloseTo(Math.max(...xs) + 0.5, 12);
+    // Without a search, or with none to climb, the levels' own ends.
+    const plain = surfaceHeights(along, 256);
+    expect([plain.lowest, plain.highest]).toEqual([plain.levels[0], plain.levels[plain.levels.length - 1]]);
+    expect(surfaceHeights(along, 256, { climbers: 0, search: () => [9] }).highest).toBe(plain.highest);
   });
 });
