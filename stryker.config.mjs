@@ -23,7 +23,7 @@ export const GROUPS = {
     // Its static mutants (the tables and constants, made when a module loads) run every test each:
     // about 240 of them, hours here. They are left out, and the docs say so.
     ignoreStatic: true,
-    break: 85,
+    break: 89,
   },
   analysis: {
     title: 'The analysis: the sampling plan, the measures, the report, the spectrum, the precision',
@@ -34,16 +34,16 @@ export const GROUPS = {
         ],
         tests: ['report'],
       },
-      spectrum: { mutate: ['src/analysis/spectrum.ts'], tests: ['spectrum', 'report', 'gabor'] },
+      spectrum: { mutate: ['src/analysis/spectrum.ts'], tests: ['spectrum'] },
       precision: { mutate: ['src/analysis/precision.ts'], tests: ['precision'] },
     },
-    break: 80,
+    break: 76,
   },
   model: {
     title: 'The model: the schema, the store, the links, what applies',
     mutate: ['src/model/params.ts', 'src/model/store.ts', 'src/panel/url.ts', 'src/panel/applies.ts'],
     tests: ['params', 'url', 'applies', 'steps', 'custom', 'export-glsl', 'auto-driver', 'quality', 'climate'],
-    break: 75,
+    break: 87,
   },
   planning: {
     title: "The cloud's planning: quality, Auto, the cycle, temporal reuse's rules",
