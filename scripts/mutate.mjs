@@ -21,7 +21,9 @@ for (const a of asked) {
   const [name, part] = a.split(':');
   if (!(name in GROUPS)) throw new Error(`mutate: no group ${name}; the groups: ${Object.keys(GROUPS).join(', ')}`);
   if (part && !GROUPS[name].parts?.[part])
-    throw new Error(`mutate: ${name} has no part ${part}; its parts: ${Object.keys(GROUPS[name].parts ?? {}).join(', ')}`);
+    throw new Error(
+      `mutate: ${name} has no part ${part}; its parts: ${Object.keys(GROUPS[name].parts ?? {}).join(', ')}`,
+    );
 }
 const names = asked.length > 0 ? [...new Set(asked.map((a) => a.split(':')[0]))] : Object.keys(GROUPS);
 /** A group's runs: its parts' names, or the group alone. */
