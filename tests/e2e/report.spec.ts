@@ -133,7 +133,7 @@ test("the Report view measures the planet's noise, follows its basis, and copies
   const uris = [...md.matchAll(/!\[(\w+)\]\((data:image\/png;base64,[A-Za-z0-9+/=]+)\)/g)].map(
     (m) => [m[1]!, m[2]!] as const,
   );
-  expect(new Set(uris.map(([, u]) => u)).size).toBe(5);
+  expect(new Set(uris.map(([, u]) => u)).size).toBe(6);
   for (const [m, uri] of uris) expect(uri, m).toBe(await pictureOf(page, m));
 
   // Collapsed, it waits; opened again, it measures what changed meanwhile. The change comes in the
