@@ -39,9 +39,14 @@ function table(seed: number): Uint8Array {
   return t;
 }
 
+/** A basis whose seed picks Perlin's table (Improved Noise and simplex), as (x, y, z, seed?, period?). */
+const seeded =
+  <T>(f: (x: number, y: number, z: number, p: Uint8Array, period: number) => T) =>
+  (x: number, y: number, z: number, seed = 0, period = 0): T =>
+    f(x, y, z, table(seed), period);
+
 /** Improved Noise (Perlin 2002), about −1 to 1; seed 0 is Perlin's own table; `period` cells, 0 for none. */
-export const perlin = (x: number, y: number, z: number, seed = 0, period = 0): number =>
-  improvedNoise3(x, y, z, table(seed), period);
+export const perlin = /* @__PURE__ */ seeded(improvedNoise3);
 
 /** Value noise, −1 to 1: random values at the lattice points, blended by `interpolation`. */
 export const value = (
@@ -54,8 +59,7 @@ export const value = (
 ): number => valueNoise3(x, y, z, interpolation, seed, period);
 
 /** Simplex noise, about −1 to 1 (its hashes wrap at `period`, but it does not tile). */
-export const simplex = (x: number, y: number, z: number, seed = 0, period = 0): number =>
-  simplexNoise3(x, y, z, table(seed), period);
+export const simplex = /* @__PURE__ */ seeded(simplexNoise3);
 
 /** Worley's cellular noise as 2r − 1, r the chosen distance (f1, f2 or f2 − f1) in lattice cells. */
 export const worley = (x: number, y: number, z: number, options: WorleyOptions = {}): number =>
@@ -84,8 +88,7 @@ export const fractal = (x: number, y: number, z: number, settings: FractalSettin
 export type ValueAndGradient = [number, number, number, number];
 
 /** `perlin` with its analytic gradient. */
-export const perlinD = (x: number, y: number, z: number, seed = 0, period = 0): ValueAndGradient =>
-  improvedNoise3d(x, y, z, table(seed), period);
+export const perlinD = /* @__PURE__ */ seeded<ValueAndGradient>(improvedNoise3d);
 
 /** `value` with its analytic gradient (cubic's Catmull–Rom and cosine's included). */
 export const valueD = (
@@ -98,8 +101,7 @@ export const valueD = (
 ): ValueAndGradient => valueNoise3d(x, y, z, interpolation, seed, period);
 
 /** `simplex` with its analytic gradient. */
-export const simplexD = (x: number, y: number, z: number, seed = 0, period = 0): ValueAndGradient =>
-  simplexNoise3d(x, y, z, table(seed), period);
+export const simplexD = /* @__PURE__ */ seeded<ValueAndGradient>(simplexNoise3d);
 
 /** `worley` with its gradient: the chosen distance's, times 2. */
 export const worleyD = (x: number, y: number, z: number, options: WorleyOptions = {}): ValueAndGradient =>

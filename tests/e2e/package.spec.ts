@@ -292,6 +292,14 @@ async function ready(page: Page, name: string): Promise<void> {
   await page.waitForFunction(() => document.body.dataset.ready === '1');
 }
 
+/** The comparison page's `window[name](...args)`, awaited: each page defines its own function. */
+function onPage<R>(page: Page, name: string, ...args: unknown[]): Promise<R> {
+  return page.evaluate(([n, a]) => (window as unknown as Record<string, (...x: unknown[]) => unknown>)[n]!(...a), [
+    name,
+    args,
+  ] as [string, unknown[]]) as Promise<R>;
+}
+
 /** The GPU's noise within 1e-4 of the twins', its gradient within 1e-4 × the top octave's frequency. */
 function agrees(name: string, r: { value: number; gradient: number; frequency: number }): void {
   expect(r.value, name).toBeLessThanOrEqual(1e-4);
@@ -540,15 +548,7 @@ test("a three.js page built with Vite from the install: the helper's GPU values 
     ...texts.map(([t, basis]) => [{ basis }, t, null] as const),
     ...hooks.map(([x, c]) => [x, null, c] as const),
   ]) {
-    const r = await page.evaluate(
-      ([x, t, c]) =>
-        (
-          window as unknown as {
-            compare(s: object, t: string | null, c: object | null): { largest: number; spread: number; points: number };
-          }
-        ).compare(x, t, c),
-      [s, text, changes] as const,
-    );
+    const r = await onPage<{ largest: number; spread: number; points: number }>(page, 'compare', s, text, changes);
     const name = `${text ?? (changes ? `addNoise, then set(${JSON.stringify(changes)})` : 'noiseMaterial')} ${JSON.stringify(s)}`;
     console.log(`${name}: ${r.points} pixels, largest difference ${r.largest.toExponential(2)}`);
     expect(r.largest, name).toBeLessThanOrEqual(1e-4);
@@ -577,14 +577,11 @@ test("the GLSL's gradients, fractalD and each basis's own, match the installed t
     [{ basis: 'worley', distance: 'manhattan' }, true],
     [{ basis: 'gabor', impulses: 4 }, true],
   ] as const) {
-    const r = await page.evaluate(
-      ([x, o]) =>
-        (
-          window as unknown as {
-            compareD(s: object, own: boolean): { value: number; gradient: number; size: number; frequency: number };
-          }
-        ).compareD(x, o),
-      [s, own] as const,
+    const r = await onPage<{ value: number; gradient: number; size: number; frequency: number }>(
+      page,
+      'compareD',
+      s,
+      own,
     );
     const name = `${own ? `${(s as { basis?: string }).basis}D` : 'fractalD'} ${JSON.stringify(s)}`;
     console.log(
@@ -618,22 +615,14 @@ test("the WGSL on WebGPU: every basis and fractal, and their gradients, match th
     { basis: 'gabor', octaves: 1, impulses: 6 },
     { basis: 'gabor', octaves: 2, isotropic: false, orientation: 0.6, gaborFrequency: 3, period: 4 },
   ]) {
-    const r = await page.evaluate(
-      (x) =>
-        (
-          window as unknown as {
-            runWgsl(s: object): Promise<{
-              value: number;
-              gradient: number;
-              own: number;
-              spread: number;
-              points: number;
-              frequency: number;
-            }>;
-          }
-        ).runWgsl(x),
-      s,
-    );
+    const r = await onPage<{
+      value: number;
+      gradient: number;
+      own: number;
+      spread: number;
+      points: number;
+      frequency: number;
+    }>(page, 'runWgsl', s);
     const name = JSON.stringify(s);
     console.log(
       `WGSL ${name}: ${r.points} points, noiseLab ${r.value.toExponential(2)}, fractalD ${r.gradient.toExponential(2)}, basis D ${r.own.toExponential(2)}`,
@@ -665,26 +654,14 @@ test("the TSL nodes in WebGPURenderer, on WebGPU and on its WebGL2 fallback: the
       ],
       [{ period: 4, seed: 3, warp: 0.2, octaves: 3 }, { octaves: 4 }],
     ] as const) {
-      const r = await page.evaluate(
-        ([x, f, c]) =>
-          (
-            window as unknown as {
-              runTsl(
-                s: object,
-                f: boolean,
-                c: object | null,
-              ): Promise<{
-                value: number;
-                gradient: number;
-                spread: number;
-                points: number;
-                backend: string;
-                frequency: number;
-              }>;
-            }
-          ).runTsl(x, f, c),
-        [s, forceWebGL, changes] as const,
-      );
+      const r = await onPage<{
+        value: number;
+        gradient: number;
+        spread: number;
+        points: number;
+        backend: string;
+        frequency: number;
+      }>(page, 'runTsl', s, forceWebGL, changes);
       const name = `${r.backend} ${JSON.stringify(s)}${changes ? `, then set(${JSON.stringify(changes)})` : ''}`;
       console.log(
         `TSL ${name}: ${r.points} pixels, value ${r.value.toExponential(2)}, gradient ${r.gradient.toExponential(2)}`,
