@@ -3,7 +3,8 @@
 // Each pixel is the surface at its centre's direction, from the same surface as the .glb
 // (src/exports/planet.ts): the solid noise has no seam to hide, at the date line or the poles.
 import type { NoiseLab } from '../app/app';
-import { CUBE_FACES, equirectangularDirection } from '../model/map-directions';
+import { CUBE_FACES, equirectangularUnits } from '../model/map-directions';
+import { srgbBytes } from '../model/planet-surface';
 import { MAP_LAYOUTS } from '../model/params';
 import { encodePng } from './encode';
 import { planetSurface } from './planet';
@@ -24,11 +25,7 @@ function layoutOf(
   layout: MapLayout,
 ): { name: string; width: number; height: number; unit: Float32Array }[] {
   if (layout === 'equirectangular') {
-    const [w, h] = [size, size / 2];
-    const unit = new Float32Array(3 * w * h);
-    for (let j = 0; j < h; j++)
-      for (let i = 0; i < w; i++) unit.set(equirectangularDirection(i, j, w, h), 3 * (j * w + i));
-    return [{ name: '', width: w, height: h, unit }];
+    return [{ name: '', width: size, height: size / 2, unit: equirectangularUnits(size, size / 2) }];
   }
   const n = size / 4;
   return CUBE_FACES.map(([name, face]) => {
@@ -86,15 +83,11 @@ export async function exportMaps(
     options.signal?.throwIfAborted();
     const count = im.width * im.height;
     const part = (a: Float32Array, k: number) => a.subarray(k * first, k * (first + count));
-    const normal = new Uint8Array(3 * count),
-      color = new Uint8Array(3 * count);
-    const n = part(surface.normal, 3),
-      c = part(surface.color, 3);
-    for (let k = 0; k < 3 * count; k++) {
-      normal[k] = Math.round((n[k]! * 0.5 + 0.5) * 255);
-      // The palette's sRGB colour: the file's linear one through planet.frag's 2.2 again.
-      color[k] = Math.round(Math.min(1, Math.max(0, c[k]!)) ** (1 / 2.2) * 255);
-    }
+    const normal = new Uint8Array(3 * count);
+    const n = part(surface.normal, 3);
+    for (let k = 0; k < 3 * count; k++) normal[k] = Math.round((n[k]! * 0.5 + 0.5) * 255);
+    // The linear albedo sRGB-encoded, as engines read colour maps: they decode what planet.frag lights.
+    const color = srgbBytes(part(surface.color, 3));
     // The layout's rows run from the top, as a PNG's.
     const image = { width: im.width, height: im.height, bits: 8 as const, topFirst: true };
     const height = await encodePng(
@@ -126,7 +119,7 @@ export async function exportMaps(
         {
           ...image,
           rgb: color,
-          text: { Software: 'Noise Lab', Description: `${about}: the palette's colour, sRGB` },
+          text: { Software: 'Noise Lab', Description: `${about}: the albedo planet.frag lights, sRGB-encoded` },
         },
         'exportMaps',
       )

@@ -7,14 +7,22 @@
 import * as THREE from 'three';
 import type { NoiseLab } from '../app/app';
 import { objectNoise } from '../model/object-noise';
-import { MAX_MESH_DETAIL } from '../model/params';
+import { equirectangularDirection, seamlessUvs } from '../model/map-directions';
+import { MAX_MESH_DETAIL, MESH_COLOURS } from '../model/params';
+import { srgbBytes } from '../model/planet-surface';
+import type { BakeMesh } from '../model/planet-texture';
 import type { SurfaceFrame } from '../model/planet-surface';
 import { icosphere } from '../planet/planet';
-import type { SurfaceRequest, SurfaceResult } from './surface-worker';
+import { encodePng } from './encode';
+import type { BakeRequest, SurfaceRequest, SurfaceResult } from './surface-worker';
 
 export interface ExportPlanetOptions {
   /** The icosphere's division, as the panel's Detail: 1 to MAX_MESH_DETAIL. Default: the Export folder's Mesh detail. */
   detail?: number;
+  /** 'texture': an equirectangular base-colour texture and TEXCOORD_0; 'vertex': linear COLOR_0. Default: the Export folder's Mesh colour. */
+  colour?: (typeof MESH_COLOURS)[number];
+  /** The texture's width in pixels, even, 64 to 4096 (its height is half). Default: the Export folder's Size, down to even. */
+  size?: number;
   /** Called with the share done, 0 to 1. */
   onProgress?: (fraction: number) => void;
   /** Aborting it ends the export: the promise rejects with an AbortError. */
@@ -95,7 +103,9 @@ export async function planetSurface(
   app: NoiseLab,
   unit: Float32Array,
   options: Pick<ExportPlanetOptions, 'onProgress' | 'signal'> = {},
-): Promise<Required<Omit<SurfaceResult, 'progress' | 'error'>> & { frame: SurfaceFrame; source: 'twins' | 'gpu' }> {
+): Promise<
+  Required<Omit<SurfaceResult, 'progress' | 'error' | 'texture'>> & { frame: SurfaceFrame; source: 'twins' | 'gpu' }
+> {
   const frame = surfaceFrame(app);
   const noise = objectNoise(app.store.params, 'planet');
   const request: SurfaceRequest = { unit, frame };
@@ -106,6 +116,23 @@ export async function planetSurface(
       throw new Error('exportPlanet: your own GLSL is read back from a float render target, which this GPU lacks');
     request.jets = jets;
   }
+  const result = await surfaceWorker(request, options);
+  return {
+    position: result.position!,
+    normal: result.normal!,
+    color: result.color!,
+    sea: result.sea!,
+    height: result.height!,
+    frame,
+    source: noise.code === null ? 'twins' : 'gpu',
+  };
+}
+
+/** One request to a surface worker of its own, which ends with it (or with the signal). */
+async function surfaceWorker(
+  request: SurfaceRequest | BakeRequest,
+  options: Pick<ExportPlanetOptions, 'onProgress' | 'signal'>,
+): Promise<SurfaceResult> {
   options.signal?.throwIfAborted();
   const worker = new Worker(new URL('./surface-worker.ts', import.meta.url), { type: 'module' });
   try {
@@ -123,26 +150,51 @@ export async function planetSurface(
       worker.postMessage(request);
     });
     if (result.error) throw new Error(`exportPlanet: ${result.error}`);
-    return {
-      position: result.position!,
-      normal: result.normal!,
-      color: result.color!,
-      sea: result.sea!,
-      height: result.height!,
-      frame,
-      source: noise.code === null ? 'twins' : 'gpu',
-    };
+    return result;
   } finally {
     worker.terminate();
   }
 }
 
-/** The .glb of the planet at `detail`: an indexed mesh with positions, normals, linear vertex colours, and its sea and heights. */
+/**
+ * The .glb's texture, w × h, sRGB-encoded: the view's colours baked from the mesh's heights
+ * (model/planet-texture.ts); a texel no triangle holds takes the surface's own colour there.
+ */
+async function bakedTexture(
+  app: NoiseLab,
+  mesh: BakeMesh,
+  frame: SurfaceFrame,
+  [w, h]: [number, number],
+  options: Pick<ExportPlanetOptions, 'signal'>,
+): Promise<Uint8Array> {
+  const rgb = (await surfaceWorker({ bake: { mesh, frame, width: w, height: h } }, options)).texture!;
+  const gaps: number[] = [];
+  for (let k = 0; k < w * h; k++) if (Number.isNaN(rgb[3 * k]!)) gaps.push(k);
+  if (gaps.length > 0) {
+    const unit = new Float32Array(3 * gaps.length);
+    gaps.forEach((k, g) => unit.set(equirectangularDirection(k % w, Math.floor(k / w), w, h), 3 * g));
+    const own = await planetSurface(app, unit, options);
+    gaps.forEach((k, g) => rgb.set(own.color.subarray(3 * g, 3 * g + 3), 3 * k));
+  }
+  return srgbBytes(rgb);
+}
+
+/** The .glb of the planet at `detail`: an indexed mesh with positions, normals, its colour (a texture or linear vertex colours), and its sea and heights. */
 export async function exportPlanet(app: NoiseLab, options: ExportPlanetOptions = {}): Promise<Blob> {
-  const detail = options.detail ?? (app.store.params.export.detail as number);
+  const own = app.store.params.export;
+  const detail = options.detail ?? (own.detail as number);
   if (typeof detail !== 'number' || !Number.isInteger(detail) || detail < 1 || detail > MAX_MESH_DETAIL)
     throw new RangeError(
       `exportPlanet: detail must be a whole number from 1 to ${MAX_MESH_DETAIL} (${meshVertices(MAX_MESH_DETAIL).toLocaleString('en')} vertices), not ${String(detail)}`,
+    );
+  const colour = options.colour ?? (own.colour as (typeof MESH_COLOURS)[number]);
+  if (!MESH_COLOURS.includes(colour))
+    throw new RangeError(`exportPlanet: colour must be 'texture' or 'vertex', not ${JSON.stringify(colour)}`);
+  const size = options.size ?? (own.size as number) - ((own.size as number) % 2);
+  const textured = colour === 'texture';
+  if (textured && (typeof size !== 'number' || !Number.isInteger(size) || size < 64 || size > 4096 || size % 2 !== 0))
+    throw new RangeError(
+      `exportPlanet: the texture's size must be an even whole number of pixels from 64 to 4096, not ${String(size)}`,
     );
   let geometry: THREE.BufferGeometry;
   try {
@@ -157,25 +209,55 @@ export async function exportPlanet(app: NoiseLab, options: ExportPlanetOptions =
   const progress = options.onProgress;
   try {
     const unit = geometry.getAttribute('position').array as Float32Array;
+    const [w, h] = [size, size / 2];
     // The surface is most of the work; the writing, the rest.
-    const surface = await planetSurface(app, unit, { signal: options.signal, onProgress: (f) => progress?.(0.9 * f) });
-    const { Document, WebIO } = await import('@gltf-transform/core');
+    const surface = await planetSurface(app, unit, { signal: options.signal, onProgress: (f) => progress?.(0.8 * f) });
+    const { Document, TextureInfo, WebIO } = await import('@gltf-transform/core');
     options.signal?.throwIfAborted();
     const doc = new Document();
     doc.getRoot().getAsset().generator = 'Noise Lab';
     const buffer = doc.createBuffer();
-    const accessor = (type: 'SCALAR' | 'VEC3', array: Float32Array | Uint32Array) =>
+    const accessor = (type: 'SCALAR' | 'VEC2' | 'VEC3', array: Float32Array | Uint32Array) =>
       doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
     const material = doc.createMaterial('planet').setRoughnessFactor(1).setMetallicFactor(0);
-    const primitive = doc
-      .createPrimitive()
-      .setMaterial(material)
-      .setIndices(accessor('SCALAR', geometry.getIndex()!.array as Uint32Array))
-      .setAttribute('POSITION', accessor('VEC3', surface.position))
-      .setAttribute('NORMAL', accessor('VEC3', surface.normal))
-      .setAttribute('COLOR_0', accessor('VEC3', surface.color))
-      .setAttribute('_SEA', accessor('SCALAR', surface.sea))
-      .setAttribute('_HEIGHT', accessor('SCALAR', surface.height));
+    const primitive = doc.createPrimitive().setMaterial(material);
+    const vertex = {
+      POSITION: [surface.position, 3],
+      NORMAL: [surface.normal, 3],
+      COLOR_0: [surface.color, 3],
+      _SEA: [surface.sea, 1],
+      _HEIGHT: [surface.height, 1],
+    } as const;
+    if (textured) {
+      // The date line and the poles split their vertices (model/map-directions.ts).
+      const split = seamlessUvs(unit, geometry.getIndex()!.array);
+      for (const [name, [array, k]] of Object.entries(vertex)) {
+        if (name === 'COLOR_0') continue;
+        const out = new Float32Array(k * split.from.length);
+        split.from.forEach((v, i) => out.set(array.subarray(k * v, k * v + k), k * i));
+        primitive.setAttribute(name, accessor(k === 3 ? 'VEC3' : 'SCALAR', out));
+      }
+      primitive.setIndices(accessor('SCALAR', split.index)).setAttribute('TEXCOORD_0', accessor('VEC2', split.uv));
+      const mesh = { unit, height: surface.height, ...split };
+      const rgb = await bakedTexture(app, mesh, surface.frame, [w, h], { signal: options.signal });
+      progress?.(0.9);
+      const text = {
+        Software: 'Noise Lab',
+        Description: 'Noise Lab planet: the albedo planet.frag lights, sRGB-encoded',
+      };
+      const png = (await encodePng({ width: w, height: h, bits: 8, topFirst: true, rgb, text }, 'exportPlanet')).png;
+      options.signal?.throwIfAborted();
+      material.setBaseColorTexture(doc.createTexture('planet').setImage(png).setMimeType('image/png'));
+      // Around the longitudes it repeats; from pole to pole it does not.
+      material
+        .getBaseColorTextureInfo()!
+        .setWrapS(TextureInfo.WrapMode.REPEAT!)
+        .setWrapT(TextureInfo.WrapMode.CLAMP_TO_EDGE!);
+    } else {
+      primitive.setIndices(accessor('SCALAR', geometry.getIndex()!.array as Uint32Array));
+      for (const [name, [array, k]] of Object.entries(vertex))
+        primitive.setAttribute(name, accessor(k === 3 ? 'VEC3' : 'SCALAR', array));
+    }
     const s = objectNoise(app.store.params, 'planet').settings;
     const mesh = doc
       .createMesh('planet')
@@ -183,6 +265,7 @@ export async function exportPlanet(app: NoiseLab, options: ExportPlanetOptions =
       .setExtras({
         noiseLab: {
           detail,
+          colour: textured ? `texture ${w} × ${h}` : 'vertex',
           heights: surface.source,
           frame: surface.frame,
           noise: `${s.basis} ${s.fractal}, ${s.octaves} octaves, frequency ${s.frequency}, seed ${s.seed}`,

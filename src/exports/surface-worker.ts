@@ -1,10 +1,17 @@
 // Builds the planet's surface off the main thread (src/exports/planet.ts): for a built-in basis,
 // each vertex's height and gradient from the float64 twins; for the user's GLSL, those the GPU
 // computed. Then planet.vert's displacement, normal and the palette's colour, by the twins of
-// src/model/planet-surface.ts. The page stays responsive, and a cancelled export ends the worker.
+// src/model/planet-surface.ts. It bakes the .glb's texture too (src/model/planet-texture.ts).
+// The page stays responsive, and a cancelled export ends the worker.
 import { fbmD, type Fbm } from '../noise/fbm';
 import { permutationTable } from '../noise/perlin';
 import { displace, linearAlbedo, planetAlbedo, type SurfaceFrame } from '../model/planet-surface';
+import { bakeTexture, type BakeMesh } from '../model/planet-texture';
+
+/** The texture to bake from a surface already made: its mesh, frame and size. */
+export interface BakeRequest {
+  bake: { mesh: BakeMesh; frame: SurfaceFrame; width: number; height: number };
+}
 
 export interface SurfaceRequest {
   /** The icosphere's unit vertices, as the vertex shader reads them (float32). */
@@ -27,16 +34,24 @@ export interface SurfaceResult {
   sea?: Float32Array;
   /** The heights before the sea is flattened, for the maps. */
   height?: Float32Array;
+  /** A bake's linear colours, NaN where no triangle holds the texel. */
+  texture?: Float32Array;
   error?: string;
 }
 
 /** Vertices between progress reports. */
 const CHUNK = 1 << 14;
 
-self.onmessage = (e: MessageEvent<SurfaceRequest>) => {
+self.onmessage = (e: MessageEvent<SurfaceRequest | BakeRequest>) => {
   const post = (r: SurfaceResult, transfer: Transferable[] = []): void =>
     (self as unknown as Worker).postMessage(r, transfer);
   try {
+    if ('bake' in e.data) {
+      const { mesh, frame, width, height } = e.data.bake;
+      const texture = bakeTexture(mesh, frame, width, height);
+      post({ texture }, [texture.buffer]);
+      return;
+    }
     const { unit, frame, settings, jets } = e.data;
     const count = unit.length / 3;
     const fbm = settings ? { ...settings, perm: permutationTable(settings.seed ?? 0) } : null;

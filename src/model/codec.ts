@@ -1,5 +1,7 @@
 // A custom basis's code in a link: deflated, then URL-safe base64 (RFC 4648 §5, no padding).
-import { deflateSync, inflateSync, strToU8 } from 'fflate';
+import { deflateSync, inflateSync } from 'fflate';
+
+const utf8 = (text: string): Uint8Array => new TextEncoder().encode(text);
 
 /** The longest code a link or a setter takes, in UTF-8 bytes. */
 export const MAX_CODE_BYTES = 16 * 1024;
@@ -7,11 +9,11 @@ export const MAX_CODE_BYTES = 16 * 1024;
 export type Decoded = { ok: true; code: string } | { ok: false; why: string };
 
 export function codeBytes(code: string): number {
-  return strToU8(code).length;
+  return utf8(code).length;
 }
 
 export function encodeCode(code: string): string {
-  const bytes = deflateSync(strToU8(code), { level: 9 });
+  const bytes = deflateSync(utf8(code), { level: 9 });
   let binary = '';
   for (const b of bytes) binary += String.fromCharCode(b);
   return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');

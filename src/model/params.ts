@@ -97,6 +97,7 @@ export const PALETTES = ['terrain', 'cosine', 'gas giant', 'lunar'] as const;
 export const MAX_MESH_DETAIL = 255;
 /** The planet maps' shapes (src/exports/maps.ts). */
 export const MAP_LAYOUTS = ['equirectangular', 'cube'] as const;
+export const MESH_COLOURS = ['texture', 'vertex'] as const;
 export const VIEW_MODES = ['scene', 'noise'] as const;
 export const COLORMAPS = ['grey', 'viridis', 'palette'] as const;
 export const LAYERS = ['noise', 'hash', 'difference'] as const;
@@ -649,6 +650,13 @@ const ENTRIES = [
     1,
     MAX_MESH_DETAIL,
     1,
+  ),
+  choice(
+    'export.colour',
+    'Mesh colour',
+    "The .glb's colour: a texture Size wide, or per vertex.",
+    MESH_COLOURS,
+    'texture',
   ),
   choice(
     'export.layout',

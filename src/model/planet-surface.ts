@@ -126,3 +126,13 @@ export function planetAlbedo(h: number, surface: readonly number[], f: SurfaceFr
 
 /** The linear colour the planet lights (planet.frag's pow(albedo, 2.2)): glTF's vertex colours are linear. */
 export const linearAlbedo = (albedo: readonly number[]): Rgb => albedo.map((v) => Math.max(v, 0) ** 2.2) as Rgb;
+
+/** Linear colours' 8-bit sRGB codes, as glTF's base-colour textures and the colour maps hold them. */
+export function srgbBytes(linear: ArrayLike<number>): Uint8Array {
+  const out = new Uint8Array(linear.length);
+  for (let k = 0; k < linear.length; k++) {
+    const c = Math.min(1, Math.max(0, linear[k]!));
+    out[k] = Math.round(255 * (c <= 0.0031308 ? 12.92 * c : 1.055 * c ** (1 / 2.4) - 0.055));
+  }
+  return out;
+}

@@ -15,6 +15,7 @@ import planetVert from './planet/planet.vert?raw';
 import planetFrag from './planet/planet.frag?raw';
 import planetHeight from './planet/height.glsl?raw';
 import planetPalette from './planet/palette.glsl?raw';
+import planetAlbedo from './planet/albedo.glsl?raw';
 import planetLevels from './planet/levels.glsl?raw';
 import explorerFrag from './explorer/explorer.frag?raw';
 import bakeVert from './planet/bake.vert?raw';
@@ -47,6 +48,7 @@ Object.assign(ShaderChunk as Record<string, string>, {
   planet_height: planetHeight,
   planet_levels: planetLevels,
   planet_palette: planetPalette,
+  planet_albedo: planetAlbedo,
   cloud_density: cloudDensity,
   cloud_erosion: cloudErosion,
   cloud_climate: cloudClimate,

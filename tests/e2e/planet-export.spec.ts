@@ -19,18 +19,21 @@ import { differenceMask, openApp, shoot } from './helpers';
 
 const IMPROVED = readFileSync(new URL('./fixtures/improved-noise.glsl', import.meta.url), 'utf8');
 
-/** Set the controls, draw, export at `detail`; the file's bytes and the controls it was made with. */
+/** Set the controls, draw, export at `detail` (vertex colours, unless a texture `size` wide is asked for); the file's bytes and the controls it was made with. */
 async function exportGlb(
   page: Page,
   detail: number,
   set: Record<string, unknown>,
+  texture?: number,
 ): Promise<{ bytes: Uint8Array; params: Params }> {
   const { base64, params } = await page.evaluate(
-    async ([d, s]) => {
+    async ([d, s, size]) => {
       const lab = window.noiseLab!;
       for (const [k, v] of Object.entries(s)) if (!lab.set(k, v)) throw new Error(`could not set ${k}`);
       await lab.renderAt(1);
-      const blob = await lab.exportPlanet({ detail: d });
+      const blob = await lab.exportPlanet(
+        size ? { detail: d, colour: 'texture', size } : { detail: d, colour: 'vertex' },
+      );
       const url = await new Promise<string>((resolve) => {
         const reader = new FileReader();
         reader.onload = () => resolve(reader.result as string);
@@ -38,7 +41,7 @@ async function exportGlb(
       });
       return { base64: url.slice(url.indexOf(',') + 1), params: JSON.parse(JSON.stringify(lab.params)) as Params };
     },
-    [detail, set] as const,
+    [detail, set, texture] as const,
   );
   return { bytes: new Uint8Array(Buffer.from(base64, 'base64')), params };
 }
@@ -98,12 +101,15 @@ const unit = (v: ArrayLike<number>, at = 0): number[] => {
 /** The .glb's mesh, read by glTF-Transform. */
 async function meshOf(bytes: Uint8Array) {
   const primitive = (await new NodeIO().readBinary(bytes)).getRoot().listMeshes()[0]!.listPrimitives()[0]!;
-  const array = (name: string) => primitive.getAttribute(name)!.getArray() as Float32Array;
+  const array = (name: string) => primitive.getAttribute(name)?.getArray() as Float32Array;
   const material = primitive.getMaterial()!;
   return {
     position: array('POSITION'),
     normal: array('NORMAL'),
-    color: array('COLOR_0'),
+    color: array('COLOR_0') as Float32Array | undefined,
+    uv: array('TEXCOORD_0') as Float32Array | undefined,
+    texture: material.getBaseColorTexture(),
+    wrap: [material.getBaseColorTextureInfo()?.getWrapS(), material.getBaseColorTextureInfo()?.getWrapT()],
     sea: array('_SEA'),
     height: array('_HEIGHT'),
     index: primitive.getIndices()!.getCount(),
@@ -140,7 +146,7 @@ async function readBack(
       a[0]! * b[1]! - a[1]! * b[0]!,
     );
     dn = Math.max(dn, Math.atan2(cross, a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]!));
-    dc = Math.max(dc, ...want.rgb.map((c, i) => Math.abs(c - color[3 * v + i]!)));
+    if (color) dc = Math.max(dc, ...want.rgb.map((c, i) => Math.abs(c - color[3 * v + i]!)));
     dh = Math.max(dh, Math.abs(height[v]! - want.h));
     if ((sea[v] === 1) !== want.wet)
       throw new Error(`vertex ${v}: _SEA ${sea[v]} where the sea ${want.wet ? 'covers' : 'does not cover'} it`);
@@ -186,6 +192,12 @@ const CUBE: [string, (s: number, t: number) => number[]][] = [
   ['pz', (s, t) => [s, -t, 1]],
   ['nz', (s, t) => [-s, -t, -1]],
 ];
+
+/** A linear value's sRGB encoding, 0 to 1 (IEC 61966-2-1): how colour maps and glTF's textures hold colour. */
+const srgb = (linear: number): number => {
+  const c = Math.min(1, Math.max(0, linear));
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * c ** (1 / 2.4) - 0.055;
+};
 
 type Image = ReturnType<typeof decode>;
 /** A height map's displacements (r − 1), from its 16 bits and its range. */
@@ -234,7 +246,7 @@ function texelErrors(
       dh = Math.max(dh, Math.abs(lift[k]! - exact[k]!) / step);
       for (let c = 0; c < 3; c++) {
         dn = Math.max(dn, Math.abs(normal.data[3 * k + c]! - (want.normal[c]! * 0.5 + 0.5) * 255));
-        dc = Math.max(dc, Math.abs(color.data[3 * k + c]! - Math.min(1, want.rgb[c]!) ** (1 / 2.2) * 255));
+        dc = Math.max(dc, Math.abs(color.data[3 * k + c]! - srgb(want.rgb[c]!) * 255));
       }
     }
   return { dh, dn, dc, lift, exact, step, width: height.width, height: height.height };
@@ -302,6 +314,103 @@ test.describe('planet export', () => {
       // The height before the sea: float32, at a direction 10⁻⁷ off.
       expect(r.dh, name).toBeLessThan(1e-5);
       if (params.planet.palette === 'terrain') expect(r.seas, name).toBeGreaterThan(0);
+    }
+  });
+
+  test("Mesh colour 'texture': the validator passes; each vertex's UV names its direction, split at the date line and the poles; each texel holds the view's colour, the palette as its triangle interpolates it", async ({
+    page,
+  }) => {
+    test.setTimeout(180_000);
+    await openApp(page, '?t=1&cloud.enabled=false');
+    const CASES: [string, number, number, Record<string, unknown>][] = [
+      ['terrain, an edge at each pole', 24, 256, {}],
+      ['gas giant, a vertex at each pole', 25, 128, { 'planet.palette': 'gas giant' }],
+    ];
+    for (const [name, detail, size, set] of CASES) {
+      await page.evaluate(() => window.noiseLab!.app.store.reset());
+      const { bytes, params } = await exportGlb(page, detail, { 'cloud.enabled': false, ...set }, size);
+      const v = await validate(bytes);
+      expect(v.errors, `${name}: ${JSON.stringify(v.messages)}`).toBe(0);
+      const frame = twinFrame(params);
+      // The surface as with vertex colours, its colour now in the texture.
+      const r = await readBack(bytes, params, frame);
+      expect([r.dp < 1e-5, r.dn < 1e-3, r.dh < 1e-5], name).toEqual([true, true, true]);
+      const mesh = await meshOf(bytes);
+      expect(mesh.color, name).toBeUndefined();
+      // Round the longitudes it repeats, from pole to pole it stops: REPEAT and CLAMP_TO_EDGE.
+      expect(mesh.wrap, name).toEqual([10497, 33071]);
+      const png = decode(mesh.texture!.getImage()!);
+      expect([png.width, png.height, png.channels, png.depth], name).toEqual([size, size / 2, 3, 8]);
+      const uv = mesh.uv!;
+      const count = mesh.position.length / 3;
+      // Each vertex's UV, read back through the docs' map, is its own direction (a pole's, any u).
+      let worst = 0,
+        poles = 0;
+      for (let k = 0; k < count; k++) {
+        const n = unit(mesh.position, 3 * k);
+        if (Math.hypot(n[0]!, n[2]!) < 1e-6) {
+          poles++;
+          expect(uv[2 * k + 1], name).toBe(n[1]! > 0 ? 0 : 1);
+          continue;
+        }
+        const d = equirectangular(uv[2 * k]! - 0.5, uv[2 * k + 1]! - 0.5, 1, 1);
+        worst = Math.max(worst, Math.hypot(...d.map((c, i) => c - n[i]!)));
+      }
+      expect(worst, name).toBeLessThan(1e-6);
+      expect(poles, name).toBe(detail % 2 ? 12 : 0);
+      // Split, not remade: the vertices past the icosphere's own repeat its positions.
+      expect(count, name).toBeGreaterThan(10 * (detail + 1) ** 2 + 2);
+      expect(r.index, name).toBe(60 * (detail + 1) ** 2);
+      // Texels, found by search: the triangle whose UVs hold the texel's centre (a turn either
+      // way), its weights, the palette at the height and direction they give; where none holds
+      // it, the surface's own colour at the texel's direction.
+      const doc = (await new NodeIO().readBinary(bytes)).getRoot().listMeshes()[0]!.listPrimitives()[0]!;
+      const index = doc.getIndices()!.getArray()!;
+      const heights = mesh.height;
+      const surface = twinSurface(frame, objectNoise(params, 'planet').settings);
+      const [w, h] = [size, size / 2];
+      const texels: [number, number][] = [];
+      for (let i = 0; i < w; i += 3) texels.push([i, 0], [i, 1], [i, h - 1], [(i * 7) % w, Math.floor(h / 2)]);
+      for (let j = 0; j < h; j++) texels.push([0, j], [w - 1, j]);
+      let s = 11;
+      const rnd = () => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 4294967296;
+      for (let n = 0; n < 300; n++) texels.push([Math.floor(rnd() * w), Math.floor(rnd() * h)]);
+      let held = 0,
+        off = 0;
+      for (const [i, j] of texels) {
+        let want: number[] | null = null;
+        for (let t = 0; t < index.length && !want; t += 3) {
+          const c = [index[t]!, index[t + 1]!, index[t + 2]!];
+          for (const turn of [-1, 0, 1]) {
+            const p = c.map((k) => [(uv[2 * k]! + turn) * w - 0.5, uv[2 * k + 1]! * h - 0.5]);
+            const det =
+              (p[1]![0]! - p[0]![0]!) * (p[2]![1]! - p[0]![1]!) - (p[2]![0]! - p[0]![0]!) * (p[1]![1]! - p[0]![1]!);
+            if (det === 0) continue;
+            const a = ((i - p[0]![0]!) * (p[2]![1]! - p[0]![1]!) - (p[2]![0]! - p[0]![0]!) * (j - p[0]![1]!)) / det;
+            const b = ((p[1]![0]! - p[0]![0]!) * (j - p[0]![1]!) - (i - p[0]![0]!) * (p[1]![1]! - p[0]![1]!)) / det;
+            const weights = [1 - a - b, a, b];
+            // Strictly inside: on a shared edge either triangle gives the same colour.
+            if (Math.min(...weights) <= 1e-6) continue;
+            const height = weights.reduce((sum, x, q) => sum + x * heights[c[q]!]!, 0);
+            const dir = [0, 1, 2].map((d) =>
+              weights.reduce((sum, x, q) => sum + x * unit(mesh.position, 3 * c[q]!)[d]!, 0),
+            );
+            want = linearAlbedo(planetAlbedo(height, dir, frame));
+            held++;
+            break;
+          }
+        }
+        want ??= surface(unit(equirectangular(i, j, w, h).map(Math.fround))).rgb;
+        const k = 3 * (j * w + i);
+        off = Math.max(off, ...want.map((c, q) => Math.abs(png.data[k + q]! - srgb(c) * 255)));
+      }
+      console.log(
+        `${name}: ${count} vertices, ${texels.length} texels checked, ${held} in a triangle; ${off.toFixed(2)} levels off at most`,
+      );
+      // Most lie in a triangle; those between the poles' triangles, in the first and last rows, in none.
+      expect(held, name).toBeGreaterThan(0.6 * texels.length);
+      expect(held, name).toBeLessThan(texels.length);
+      expect(off, name).toBeLessThan(0.6);
     }
   });
 
@@ -489,14 +598,20 @@ test.describe('planet export', () => {
     const out = await page.evaluate(async () => {
       const lab = window.noiseLab!;
       const errors: string[] = [];
-      for (const detail of [0, 256, 2.5])
-        await lab.exportPlanet({ detail }).catch((e: Error) => errors.push(`${e.name}: ${e.message}`));
+      for (const options of [
+        { detail: 0 },
+        { detail: 256 },
+        { detail: 2.5 },
+        { colour: 'rgb' as 'vertex' },
+        { size: 65 },
+      ])
+        await lab.exportPlanet(options).catch((e: Error) => errors.push(`${e.name}: ${e.message}`));
       for (const options of [{ size: 4100 }, { size: 60 }, { size: 66 }, { layout: 'sphere' as 'cube' }])
         await lab.exportMaps(options).catch((e: Error) => errors.push(`${e.name}: ${e.message}`));
       const progress: number[] = [];
       const smallest = await lab.exportPlanet({ detail: 1, onProgress: (f) => progress.push(f) });
       const start = performance.now();
-      const largest = await lab.exportPlanet({ detail: 255 });
+      const largest = await lab.exportPlanet({ detail: 255, colour: 'vertex' });
       const ms = performance.now() - start;
       // Cancelled 50 ms in: how soon each promise gives up after the abort.
       const cancel = async (run: (signal: AbortSignal) => Promise<Blob>): Promise<[string, number]> => {
@@ -510,7 +625,7 @@ test.describe('planet export', () => {
           (e: Error) => [`${e.name}: ${e.message}`, performance.now() - at],
         );
       };
-      const mesh = await cancel((signal) => lab.exportPlanet({ detail: 220, signal }));
+      const mesh = await cancel((signal) => lab.exportPlanet({ detail: 220, colour: 'vertex', signal }));
       const maps = await cancel((signal) => lab.exportMaps({ size: 4096, signal }));
       // The largest's vertices, from its JSON chunk (45 MB stay in the page).
       const buffer = await largest.arrayBuffer();
@@ -528,14 +643,18 @@ test.describe('planet export', () => {
         .slice(0, 3)
         .every((e) => /^RangeError: exportPlanet: detail must be a whole number from 1 to 255/.test(e)),
     ).toBe(true);
+    expect(out.errors[3]).toBe(`RangeError: exportPlanet: colour must be 'texture' or 'vertex', not "rgb"`);
+    expect(out.errors[4]).toBe(
+      "RangeError: exportPlanet: the texture's size must be an even whole number of pixels from 64 to 4096, not 65",
+    );
     expect(
       out.errors
-        .slice(3, 6)
+        .slice(5, 8)
         .every((e) =>
           /^RangeError: exportMaps: size must be a whole number of pixels from 64 to 4096, a multiple of 4/.test(e),
         ),
     ).toBe(true);
-    expect(out.errors[6]).toBe(`RangeError: exportMaps: layout must be 'equirectangular' or 'cube', not "sphere"`);
+    expect(out.errors[8]).toBe(`RangeError: exportMaps: layout must be 'equirectangular' or 'cube', not "sphere"`);
     // Up, ending at 1.
     expect(out.progress.every((f, i) => f >= (out.progress[i - 1] ?? 0) && f <= 1)).toBe(true);
     expect(out.progress.at(-1)).toBe(1);
@@ -551,7 +670,13 @@ test.describe('planet export', () => {
     page,
   }) => {
     test.setTimeout(120_000);
-    await openApp(page, '?t=1&cloud.enabled=false&export.detail=8&export.size=67&export.layout=cube', { panel: true });
+    await openApp(
+      page,
+      '?t=1&cloud.enabled=false&export.detail=8&export.size=67&export.layout=cube&export.colour=vertex',
+      {
+        panel: true,
+      },
+    );
     const click = (property: string) =>
       page.evaluate(
         (p) =>
@@ -579,6 +704,11 @@ test.describe('planet export', () => {
       // Size 67, down to 64: faces of 16.
       expect(decode(files['color-pz.png']!).width).toBe(16);
     }
+    // Mesh colour: a texture at Size, down to even, in place of the vertices' colours.
+    await page.evaluate(() => window.noiseLab!.set('export.colour', 'texture'));
+    const textured = await meshOf((await saved('exportPlanet')).bytes);
+    expect(textured.color).toBeUndefined();
+    expect(decode(textured.texture!.getImage()!)).toMatchObject({ width: 66, height: 33 });
     // A large export, cancelled by a second click: no file, no message, the button as it was.
     await page.evaluate(() => window.noiseLab!.set('export.detail', 220));
     let downloads = 0;
@@ -593,18 +723,23 @@ test.describe('planet export', () => {
     await expect(page.locator('#message')).toBeHidden();
   });
 
-  // Vertex colours blend across a triangle where the view's palette steps or turns fast: the
-  // terrain's coast, a line about a triangle wide (3.1% of the planet's pixels at detail 160), and
-  // the cosine palette's steep bands (1.4%). That is vertex colours' ceiling here; the gas giant
-  // and the lunar greys meet 99%. See docs/exports.md.
-  const MATCH = { terrain: 0.04, cosine: 0.02, 'gas giant': 0.01, lunar: 0.01 } as const;
-  test("the export matches the view: drawn in place of the live planet, within 2 levels at 99% of its pixels for the gas giant and the lunar greys, 98% and 96% across the cosine's bands and the terrain's coasts", async ({
+  // The share of the planet's pixels more than 2 levels off the live planet's, at most. The
+  // texture, 4096 wide, holds the view's colours texel by texel: 99% for every palette (the
+  // terrain's coast, finer than a texel in places, is 0.98% off). Vertex colours blend across a
+  // triangle where the palette steps or turns fast: the terrain's coast, a line about a triangle
+  // wide (3.1% at detail 160), and the cosine's steep bands (1.4%). See docs/exports.md.
+  const MATCH = {
+    texture: { terrain: 0.01, cosine: 0.01, 'gas giant': 0.01, lunar: 0.01 },
+    vertex: { terrain: 0.04, cosine: 0.02, 'gas giant': 0.01, lunar: 0.01 },
+  } as const;
+  const PALETTES = ['terrain', 'cosine', 'gas giant', 'lunar'] as const;
+  test("the export matches the view: drawn in place of the live planet, its texture within 2 levels at 99% of the planet's pixels for every palette; vertex colours, at 96% on the terrain's coasts and 98% on the cosine's bands", async ({
     page,
   }) => {
-    test.setTimeout(180_000);
+    test.setTimeout(240_000);
     await page.setViewportSize({ width: 640, height: 360 });
     await openApp(page, '?t=2&cloud.enabled=false&planet.detail=160');
-    for (const palette of Object.keys(MATCH) as (keyof typeof MATCH)[]) {
+    for (const palette of PALETTES) {
       await page.evaluate((p) => {
         window.noiseLab!.set('planet.palette', p);
         return window.noiseLab!.renderAt(2);
@@ -615,48 +750,51 @@ test.describe('planet export', () => {
         return window.noiseLab!.renderAt(2);
       });
       const empty = await shoot(page);
-      await page.evaluate(async () => {
-        const lab = window.noiseLab!;
-        lab.set('planet.enabled', true);
-        await lab.previewPlanet(await lab.exportPlanet({ detail: 160 }));
-        await lab.renderAt(2);
-      });
-      // In place of the live planet: its own surface stops drawing while the file's shows.
-      expect(
-        await page.evaluate(() => {
-          const planet = window.noiseLab!.app.planet.mesh;
-          return [planet.material.visible, planet.getObjectByName('planet-preview')?.type];
-        }),
-      ).toEqual([false, 'Mesh']);
-      const imported = await shoot(page);
-      await page.evaluate(async () => {
-        await window.noiseLab!.previewPlanet(null);
-        await window.noiseLab!.renderAt(2);
-      });
-      if (process.env.SAVE_SHOTS)
-        for (const [n, png] of Object.entries({ live, empty, imported }))
-          writeFileSync(`test-results/match-${palette}-${n}.png`, PNG.sync.write(png));
       const planet = differenceMask(live, empty, 2);
-      const differs = differenceMask(live, imported, 2);
-      let pixels = 0,
-        off = 0;
-      for (let i = 0; i < planet.length; i++) if (planet[i]) pixels++, (off += differs[i]!);
-      console.log(
-        `${palette}: ${pixels} planet pixels, ${off} (${((100 * off) / pixels).toFixed(2)}%) more than 2 levels off`,
-      );
+      const pixels = planet.reduce((n, m) => n + m, 0);
       expect(pixels).toBeGreaterThan(20_000);
-      expect(off / pixels, palette).toBeLessThan(MATCH[palette]);
-      // The preview is gone again: the live planet draws as before.
-      expect(differenceMask(live, await shoot(page), 0).some((m) => m === 1)).toBe(false);
+      for (const colour of ['texture', 'vertex'] as const) {
+        await page.evaluate(async (c) => {
+          const lab = window.noiseLab!;
+          lab.set('planet.enabled', true);
+          await lab.previewPlanet(await lab.exportPlanet({ detail: 160, colour: c, size: 4096 }));
+          await lab.renderAt(2);
+        }, colour);
+        // In place of the live planet: its own surface stops drawing while the file's shows.
+        expect(
+          await page.evaluate(() => {
+            const planet = window.noiseLab!.app.planet.mesh;
+            return [planet.material.visible, planet.getObjectByName('planet-preview')?.type];
+          }),
+        ).toEqual([false, 'Mesh']);
+        const imported = await shoot(page);
+        await page.evaluate(async () => {
+          await window.noiseLab!.previewPlanet(null);
+          await window.noiseLab!.renderAt(2);
+        });
+        if (process.env.SAVE_SHOTS)
+          for (const [n, png] of Object.entries({ live, empty, [colour]: imported }))
+            writeFileSync(`test-results/match-${palette}-${n}.png`, PNG.sync.write(png));
+        const differs = differenceMask(live, imported, 2);
+        let off = 0;
+        for (let i = 0; i < planet.length; i++) if (planet[i]) off += differs[i]!;
+        console.log(
+          `${palette}, ${colour}: ${pixels} planet pixels, ${off} (${((100 * off) / pixels).toFixed(2)}%) more than 2 levels off`,
+        );
+        expect(off / pixels, `${palette}, ${colour}`).toBeLessThan(MATCH[colour][palette]);
+        // The preview is gone again: the live planet draws as before.
+        expect(differenceMask(live, await shoot(page), 0).some((m) => m === 1)).toBe(false);
+      }
     }
   });
 
-  test("opens in a plain three.js page: three's GLTFLoader reads the mesh, indexed, its colours lit", async ({
+  test("opens in a plain three.js page: three's GLTFLoader reads the mesh, indexed, its texture sRGB, lit", async ({
     page,
   }) => {
     test.setTimeout(120_000);
     await openApp(page, '?t=1&cloud.enabled=false');
-    const { bytes } = await exportGlb(page, 160, {});
+    const { bytes } = await exportGlb(page, 160, {}, 2048);
+    const vertices = (await meshOf(bytes)).position.length / 3;
     // The page and three's own modules, served beside the app as a static site would.
     await page.route('**/viewer/**', (route) => {
       const path = new URL(route.request().url()).pathname.replace(/.*\/viewer\//, '');
@@ -678,10 +816,11 @@ test.describe('planet export', () => {
       (window as unknown as { show(url: string): Promise<Record<string, unknown>> }).show('planet.glb'),
     );
     expect(found).toMatchObject({
-      vertices: 10 * 161 ** 2 + 2,
+      vertices,
       indexed: true,
-      attributes: ['_height', '_sea', 'color', 'normal', 'position'],
-      vertexColors: true,
+      attributes: ['_height', '_sea', 'normal', 'position', 'uv'],
+      vertexColors: false,
+      map: { width: 2048, height: 1024, colorSpace: 'srgb' },
     });
     expect((found.extras as { detail: number }).detail).toBe(160);
     const png = PNG.sync.read(await page.locator('canvas').screenshot());

@@ -17,10 +17,8 @@ in vec3 vNormal;
 in vec3 vSurface;
 in vec3 vWorld;
 in float vHeight;
-#ifdef IMPORTED_MESH
-in vec3 vColor;
-in float vSea;
-#endif
+
+#include <planet_albedo>
 
 out vec4 fragColor;
 
@@ -40,15 +38,8 @@ void main() {
   vec3 N = normalize(vNormal);
   vec3 V = normalize(cameraPosition - vWorld);
   vec3 L = normalize(uSunDirection);
-#ifdef IMPORTED_MESH
-  // The export's colours are already linear, and its sea is a vertex attribute.
-  vec3 albedo = vColor;
-  float wet = vSea;
-#else
-  float wet = 0.0;
-  vec3 albedo = planetAlbedo(vHeight, vSurface, wet);
-  albedo = pow(albedo, vec3(2.2));
-#endif
+  float wet;
+  vec3 albedo = surfaceAlbedo(wet);
 
   float shadow = cloudShadow(vWorld);
   float diffuse = max(dot(N, L), 0.0) * shadow;

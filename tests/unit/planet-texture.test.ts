@@ -1,0 +1,123 @@
+// The .glb's texture (src/model/planet-texture.ts) and its UVs (src/model/map-directions.ts): the
+// icosphere split where the equirectangular map wraps and pinches, and the view's colours baked
+// texel by texel; the sRGB bytes glTF's textures hold. planet-export.spec.ts checks the file.
+import { describe, expect, it } from 'vitest';
+import { equirectangularDirection, equirectangularUv, seamlessUvs } from '../../src/model/map-directions';
+import { linearAlbedo, planetAlbedo, srgbBytes, type SurfaceFrame } from '../../src/model/planet-surface';
+import { bakeTexture } from '../../src/model/planet-texture';
+import { icosphere } from '../../src/planet/planet';
+
+const FRAME: SurfaceFrame = {
+  amplitude: 0.1,
+  centre: 0,
+  scale: 1,
+  levels: Array.from({ length: 17 }, (_, i) => -1 + i / 8),
+  seaLevel: 0,
+  palette: 'cosine',
+};
+
+describe("the texture's UVs", () => {
+  it('invert the map: a texel centre’s direction gives back its UV, the poles any u', () => {
+    const [w, h] = [40, 20];
+    for (let j = 0; j < h; j++)
+      for (let i = 0; i < w; i++) {
+        const [u, v] = equirectangularUv(...equirectangularDirection(i, j, w, h));
+        expect(u * w - 0.5, `${i}, ${j}`).toBeCloseTo(i, 9);
+        expect(v * h - 0.5, `${i}, ${j}`).toBeCloseTo(j, 9);
+      }
+    expect(equirectangularUv(0, 1, 0)).toEqual([Number.NaN, 0]);
+    expect(equirectangularUv(0, -1, 0)).toEqual([Number.NaN, 1]);
+    // The date line (−x) is u = 0, never 1.
+    expect(equirectangularUv(-1, 0, 0)).toEqual([0, 0.5]);
+    expect(equirectangularUv(-1, 0, -1e-9)[0]).toBeCloseTo(1, 9);
+  });
+
+  for (const detail of [6, 7]) {
+    it(`split the icosphere at detail ${detail} (${detail % 2 ? 'a vertex' : 'an edge'} at each pole) where the map wraps: no triangle spans it, each vertex keeps its own UV but a turn`, () => {
+      const g = icosphere(detail);
+      const unit = g.getAttribute('position').array as Float32Array;
+      const index = g.getIndex()!.array as Uint32Array;
+      const count = unit.length / 3;
+      const { uv, index: out, from } = seamlessUvs(unit, index);
+      expect(out).toHaveLength(index.length);
+      expect(uv).toHaveLength(2 * from.length);
+      // The originals first, as they were; the copies after.
+      expect(Array.from(from.subarray(0, count))).toEqual(Array.from({ length: count }, (_, v) => v));
+      let poles = 0,
+        turned = 0;
+      for (let k = 0; k < from.length; k++) {
+        const v = from[k]!;
+        const [u0, v0] = equirectangularUv(unit[3 * v]!, unit[3 * v + 1]!, unit[3 * v + 2]!);
+        expect(uv[2 * k + 1]).toBeCloseTo(v0, 6);
+        if (Number.isNaN(u0)) poles++;
+        else if (k >= count) {
+          turned++;
+          expect(Math.abs(uv[2 * k]! - u0)).toBeCloseTo(1, 6);
+        } else expect(uv[2 * k]).toBeCloseTo(u0, 6);
+      }
+      // Each triangle names the same vertices as before. One across the date line would span
+      // nearly a whole turn: away from the poles none spans a tenth, and none more than half at them.
+      for (let t = 0; t < index.length; t++) expect(from[out[t]!]).toBe(index[t]);
+      for (let t = 0; t < out.length; t += 3) {
+        const corners = [0, 1, 2].map((c) => out[t + c]!);
+        const us = corners.map((k) => uv[2 * k]!);
+        const polar = corners.some((k) => uv[2 * k + 1]! < 0.1 || uv[2 * k + 1]! > 0.9);
+        expect(Math.max(...us) - Math.min(...us), `triangle ${t / 3}`).toBeLessThanOrEqual(polar ? 0.5 : 0.1);
+      }
+      // A vertex at a pole: one copy for each of its triangles but the first; none at an edge.
+      expect(poles).toBe(detail % 2 ? 2 * 6 : 0);
+      // The date line's vertices, copied a turn along for the triangles past it.
+      expect(turned).toBeGreaterThan(2 * detail);
+      expect(turned).toBeLessThan(8 * (detail + 1));
+    });
+  }
+});
+
+describe("the texture's bake", () => {
+  it('paints each texel whose centre a triangle holds with the palette at the height and direction interpolated there, across the date line too; the rest NaN', () => {
+    const [w, h] = [8, 4];
+    // One triangle crossing u = 1 and one inside. In texels (x = u w − ½, y = v h − ½), the first's
+    // corners are (6.5, 0.5), (9.9, 0.5), (6.5, 2.9); the second's (1.9, 0.7), (4.3, 0.7), (1.9, 2.5).
+    const uv = [7 / 8, 0.25, 1.3, 0.25, 7 / 8, 0.85, 0.3, 0.3, 0.6, 0.3, 0.3, 0.75];
+    const unit = [1, 0, 0, 0, 1, 0, 0, 0, 1, 0.6, 0.8, 0, 0, 0.6, 0.8, 0.8, 0, 0.6];
+    const height = [-0.6, 0.7, 0.2, 0.9, -0.9, 0.1];
+    const mesh = { unit, height, uv, index: [0, 1, 2, 3, 4, 5], from: [0, 1, 2, 3, 4, 5] };
+    for (const palette of ['cosine', 'gas giant'] as const) {
+      const frame = { ...FRAME, palette };
+      const rgb = bakeTexture(mesh, frame, w, h);
+      const painted = new Set<number>();
+      for (const [first, texels] of [
+        // Columns 8 and 9 are 0 and 1, past the date line.
+        [0, [[7, 1], [8, 1], [9, 1], [7, 2]]],
+        [3, [[2, 1], [3, 1], [2, 2]]],
+      ] as const)
+        for (const [x, y] of texels) {
+          // Weights by Cramer's rule on (x, y) = A + s (B − A) + t (C − A).
+          const p = (c: number) => [uv[2 * (first + c)]! * w - 0.5, uv[2 * (first + c) + 1]! * h - 0.5];
+          const [a, b, c] = [p(0), p(1), p(2)];
+          const det = (b[0]! - a[0]!) * (c[1]! - a[1]!) - (c[0]! - a[0]!) * (b[1]! - a[1]!);
+          const s = ((x - a[0]!) * (c[1]! - a[1]!) - (c[0]! - a[0]!) * (y - a[1]!)) / det;
+          const t = ((b[0]! - a[0]!) * (y - a[1]!) - (x - a[0]!) * (b[1]! - a[1]!)) / det;
+          const weights = [1 - s - t, s, t];
+          expect(Math.min(...weights), `${x}, ${y} lies in its triangle`).toBeGreaterThanOrEqual(0);
+          const hh = weights.reduce((sum, wt, c) => sum + wt * height[first + c]!, 0);
+          const dir = [0, 1, 2].map((d) => weights.reduce((sum, wt, c) => sum + wt * unit[3 * (first + c) + d]!, 0));
+          const texel = (y * w + (x % w)) * 3;
+          painted.add(texel);
+          const want = linearAlbedo(planetAlbedo(hh, dir, frame));
+          for (let k = 0; k < 3; k++) expect(rgb[texel + k], `${palette} ${x}, ${y}`).toBeCloseTo(want[k]!, 6);
+        }
+      expect(painted.size).toBe(7);
+      for (let k = 0; k < 3 * w * h; k += 3) if (!painted.has(k)) expect(rgb[k], `texel ${k / 3}`).toBeNaN();
+    }
+  });
+});
+
+describe("sRGB's bytes", () => {
+  it('encode linear colour as IEC 61966-2-1 does: the linear toe, the 2.4 power, clamped', () => {
+    // Mid-grey 128 begins at 0.2159; 0.5 is 188.
+    expect(Array.from(srgbBytes([0, 1, -0.5, 2, 0.001, 0.0031308, 0.5, 0.214, 0.2159, 0.05]))).toEqual([
+      0, 255, 0, 255, 3, 10, 188, 127, 128, 63,
+    ]);
+  });
+});
