@@ -21,13 +21,21 @@ export interface ExportPlanetOptions {
   detail?: number;
   /** 'texture': an equirectangular base-colour texture and TEXCOORD_0; 'vertex': linear COLOR_0. Default: the Export folder's Mesh colour. */
   colour?: (typeof MESH_COLOURS)[number];
-  /** The texture's width in pixels, even, 64 to 4096 (its height is half). Default: the Export folder's Size, down to even. */
+  /** The texture's width in pixels, even, 64 to 4096 (its height is half). Default: textureWidth(detail), as fine as the mesh. */
   size?: number;
   /** Called with the share done, 0 to 1. */
   onProgress?: (fraction: number) => void;
   /** Aborting it ends the export: the promise rejects with an AbortError. */
   signal?: AbortSignal;
 }
+
+/**
+ * The texture's width at a detail: four texels to each step between vertices round the equator
+ * (the icosahedron's edge, 1.107 rad, in detail + 1 steps), up to a power of two, 64 to 4096.
+ * 4096 from detail 90: a coast finer than a triangle still has texels to step in.
+ */
+export const textureWidth = (detail: number): number =>
+  Math.min(4096, Math.max(64, 2 ** Math.ceil(Math.log2((4 * 2 * Math.PI * (detail + 1)) / 1.1071487))));
 
 /** An icosphere's vertices at a detail: ten faces' grids of (detail + 1)² and two poles. */
 export const meshVertices = (detail: number): number => 10 * (detail + 1) ** 2 + 2;
@@ -190,7 +198,7 @@ export async function exportPlanet(app: NoiseLab, options: ExportPlanetOptions =
   const colour = options.colour ?? (own.colour as (typeof MESH_COLOURS)[number]);
   if (!MESH_COLOURS.includes(colour))
     throw new RangeError(`exportPlanet: colour must be 'texture' or 'vertex', not ${JSON.stringify(colour)}`);
-  const size = options.size ?? (own.size as number) - ((own.size as number) % 2);
+  const size = options.size ?? textureWidth(detail);
   const textured = colour === 'texture';
   if (textured && (typeof size !== 'number' || !Number.isInteger(size) || size < 64 || size > 4096 || size % 2 !== 0))
     throw new RangeError(

@@ -654,7 +654,7 @@ const ENTRIES = [
   choice(
     'export.colour',
     'Mesh colour',
-    "The .glb's colour: a texture Size wide, or per vertex.",
+    "The .glb's colour: a texture as fine as the mesh, or per vertex.",
     MESH_COLOURS,
     'texture',
   ),

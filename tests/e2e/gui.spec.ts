@@ -53,6 +53,7 @@ test("the panel shows the controls that apply: a basis's own options only while 
       'Size (px)',
       'Bits',
       'Mesh detail',
+      'Mesh colour',
       'Map layout',
       'Save noise PNG',
       'Copy GLSL',

@@ -159,7 +159,11 @@ async function restore(page: Page, saved: string): Promise<void> {
 
 /** What a control can change: the canvas, the frame-time overlay, or (the Export folder's) the exported PNG, mesh or maps. */
 type Effect = 'canvas' | 'stats' | 'export' | 'mesh' | 'maps';
-const EXPORTS_OF: Record<string, Effect> = { 'export.detail': 'mesh', 'export.layout': 'maps' };
+const EXPORTS_OF: Record<string, Effect> = {
+  'export.detail': 'mesh',
+  'export.colour': 'mesh',
+  'export.layout': 'maps',
+};
 const effectOf = (id: string): Effect =>
   EXPORTS_OF[id] ?? (id.startsWith('export.') ? 'export' : id === 'view.stats' ? 'stats' : 'canvas');
 

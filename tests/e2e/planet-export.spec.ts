@@ -704,11 +704,12 @@ test.describe('planet export', () => {
       // Size 67, down to 64: faces of 16.
       expect(decode(files['color-pz.png']!).width).toBe(16);
     }
-    // Mesh colour: a texture at Size, down to even, in place of the vertices' colours.
+    // Mesh colour: a texture as fine as the mesh, four texels to a vertex's step round the
+    // equator (205 at detail 8, up to 256), in place of the vertices' colours.
     await page.evaluate(() => window.noiseLab!.set('export.colour', 'texture'));
     const textured = await meshOf((await saved('exportPlanet')).bytes);
     expect(textured.color).toBeUndefined();
-    expect(decode(textured.texture!.getImage()!)).toMatchObject({ width: 66, height: 33 });
+    expect(decode(textured.texture!.getImage()!)).toMatchObject({ width: 256, height: 128 });
     // A large export, cancelled by a second click: no file, no message, the button as it was.
     await page.evaluate(() => window.noiseLab!.set('export.detail', 220));
     let downloads = 0;
@@ -724,7 +725,7 @@ test.describe('planet export', () => {
   });
 
   // The share of the planet's pixels more than 2 levels off the live planet's, at most. The
-  // texture, 4096 wide, holds the view's colours texel by texel: 99% for every palette (the
+  // texture, 4096 wide at detail 160 (textureWidth), holds the view's colours texel by texel: 99% for every palette (the
   // terrain's coast, finer than a texel in places, is 0.98% off). Vertex colours blend across a
   // triangle where the palette steps or turns fast: the terrain's coast, a line about a triangle
   // wide (3.1% at detail 160), and the cosine's steep bands (1.4%). See docs/exports.md.
@@ -757,7 +758,7 @@ test.describe('planet export', () => {
         await page.evaluate(async (c) => {
           const lab = window.noiseLab!;
           lab.set('planet.enabled', true);
-          await lab.previewPlanet(await lab.exportPlanet({ detail: 160, colour: c, size: 4096 }));
+          await lab.previewPlanet(await lab.exportPlanet({ detail: 160, colour: c }));
           await lab.renderAt(2);
         }, colour);
         // In place of the live planet: its own surface stops drawing while the file's shows.

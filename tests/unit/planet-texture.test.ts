@@ -88,8 +88,23 @@ describe("the texture's bake", () => {
       const painted = new Set<number>();
       for (const [first, texels] of [
         // Columns 8 and 9 are 0 and 1, past the date line.
-        [0, [[7, 1], [8, 1], [9, 1], [7, 2]]],
-        [3, [[2, 1], [3, 1], [2, 2]]],
+        [
+          0,
+          [
+            [7, 1],
+            [8, 1],
+            [9, 1],
+            [7, 2],
+          ],
+        ],
+        [
+          3,
+          [
+            [2, 1],
+            [3, 1],
+            [2, 2],
+          ],
+        ],
       ] as const)
         for (const [x, y] of texels) {
           // Weights by Cramer's rule on (x, y) = A + s (B − A) + t (C − A).
