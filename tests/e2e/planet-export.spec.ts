@@ -551,10 +551,21 @@ test.describe('planet export', () => {
     test.setTimeout(120_000);
     await openApp(page, '?t=1&cloud.enabled=false');
     const { params: builtIn } = await exportGlb(page, 24, {});
+    const builtInTexture = decode((await meshOf((await exportGlb(page, 24, {}, 256)).bytes)).texture!.getImage()!);
     const ran = await page.evaluate((c) => window.noiseLab!.app.custom.submit('planet', c), IMPROVED);
     expect(ran).toBe(true);
     const { bytes, params } = await exportGlb(page, 24, { 'planet.basis': 'custom' });
     expect((await validate(bytes)).errors).toBe(0);
+    // Its texture, from the GPU's heights (and the GPU's colours between the poles' triangles):
+    // the built-in's, but where a coast's step moves by the float32 heights' 10⁻⁷.
+    const textured = (await exportGlb(page, 24, { 'planet.basis': 'custom' }, 256)).bytes;
+    expect((await validate(textured)).errors).toBe(0);
+    const texture = decode((await meshOf(textured)).texture!.getImage()!);
+    let unlike = 0;
+    for (let k = 0; k < texture.data.length; k += 3)
+      if ([0, 1, 2].some((c) => Math.abs(texture.data[k + c]! - builtInTexture.data[k + c]!) > 1)) unlike++;
+    console.log(`custom texture: ${unlike} of ${texture.data.length / 3} texels more than a level from the built-in's`);
+    expect(unlike / (texture.data.length / 3)).toBeLessThan(0.001);
     // Its frame is the GPU's own search; the surface, the twins' Improved Noise.
     const frame = await page.evaluate((): SurfaceFrame => {
       const { app, params } = window.noiseLab!;
