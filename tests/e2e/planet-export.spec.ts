@@ -835,6 +835,12 @@ test.describe('planet export', () => {
       map: { width: 2048, height: 1024, colorSpace: 'srgb' },
     });
     expect((found.extras as { detail: number }).detail).toBe(160);
+    if (process.env.SAVE_SHOTS)
+      for (const [name, at] of Object.entries({ pole: [0, 2.2, 0.001], dateline: [-2.2, 0, 0] })) {
+        await page.evaluate((p) => (window as unknown as { lookFrom(...p: number[]): void }).lookFrom(...p), at);
+        writeFileSync(`test-results/viewer-${name}.png`, await page.locator('canvas').screenshot());
+      }
+    await page.evaluate(() => (window as unknown as { lookFrom(...p: number[]): void }).lookFrom(0.6, 0.9, 4.2));
     const png = PNG.sync.read(await page.locator('canvas').screenshot());
     if (pictures) writeFileSync('docs/exports-planet-viewer.png', PNG.sync.write(png));
     // The terrain's colours: deep blue sea and green land both, lit.
