@@ -173,7 +173,7 @@ async function bakedTexture(
   mesh: BakeMesh,
   frame: SurfaceFrame,
   [w, h]: [number, number],
-  options: Pick<ExportPlanetOptions, 'signal'>,
+  options: Pick<ExportPlanetOptions, 'signal' | 'onProgress'>,
 ): Promise<Uint8Array> {
   const rgb = (await surfaceWorker({ bake: { mesh, frame, width: w, height: h } }, options)).texture!;
   const gaps: number[] = [];
@@ -181,7 +181,7 @@ async function bakedTexture(
   if (gaps.length > 0) {
     const unit = new Float32Array(3 * gaps.length);
     gaps.forEach((k, g) => unit.set(equirectangularDirection(k % w, Math.floor(k / w), w, h), 3 * g));
-    const own = await planetSurface(app, unit, options);
+    const own = await planetSurface(app, unit, { signal: options.signal });
     gaps.forEach((k, g) => rgb.set(own.color.subarray(3 * g, 3 * g + 3), 3 * k));
   }
   return srgbBytes(rgb);
@@ -218,8 +218,12 @@ export async function exportPlanet(app: NoiseLab, options: ExportPlanetOptions =
   try {
     const unit = geometry.getAttribute('position').array as Float32Array;
     const [w, h] = [size, size / 2];
-    // The surface is most of the work; the writing, the rest.
-    const surface = await planetSurface(app, unit, { signal: options.signal, onProgress: (f) => progress?.(0.8 * f) });
+    // The surface is most of the work, with the texture's bake after it; the writing, the rest.
+    const share = textured ? 0.6 : 0.9;
+    const surface = await planetSurface(app, unit, {
+      signal: options.signal,
+      onProgress: (f) => progress?.(share * f),
+    });
     const { Document, TextureInfo, WebIO } = await import('@gltf-transform/core');
     options.signal?.throwIfAborted();
     const doc = new Document();
@@ -247,8 +251,10 @@ export async function exportPlanet(app: NoiseLab, options: ExportPlanetOptions =
       }
       primitive.setIndices(accessor('SCALAR', split.index)).setAttribute('TEXCOORD_0', accessor('VEC2', split.uv));
       const mesh = { unit, height: surface.height, ...split };
-      const rgb = await bakedTexture(app, mesh, surface.frame, [w, h], { signal: options.signal });
-      progress?.(0.9);
+      const rgb = await bakedTexture(app, mesh, surface.frame, [w, h], {
+        signal: options.signal,
+        onProgress: (f) => progress?.(0.6 + 0.3 * f),
+      });
       const text = {
         Software: 'Noise Lab',
         Description: 'Noise Lab planet: the albedo planet.frag lights, sRGB-encoded',

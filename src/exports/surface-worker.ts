@@ -48,7 +48,7 @@ self.onmessage = (e: MessageEvent<SurfaceRequest | BakeRequest>) => {
   try {
     if ('bake' in e.data) {
       const { mesh, frame, width, height } = e.data.bake;
-      const texture = bakeTexture(mesh, frame, width, height);
+      const texture = bakeTexture(mesh, frame, width, height, (progress) => post({ progress }));
       post({ texture }, [texture.buffer]);
       return;
     }

@@ -21,7 +21,13 @@ export interface BakeMesh {
  * The w × h texture's linear colours, rows from the top (v = 0), three a texel. A texel whose
  * centre no triangle holds (between the poles' triangles) is NaN, for the caller to fill.
  */
-export function bakeTexture(mesh: BakeMesh, frame: SurfaceFrame, w: number, h: number): Float32Array {
+export function bakeTexture(
+  mesh: BakeMesh,
+  frame: SurfaceFrame,
+  w: number,
+  h: number,
+  onProgress?: (fraction: number) => void,
+): Float32Array {
   const rgb = new Float32Array(3 * w * h).fill(Number.NaN);
   const { unit, height, uv, index, from } = mesh;
   const corner = (k: number) => {
@@ -31,6 +37,7 @@ export function bakeTexture(mesh: BakeMesh, frame: SurfaceFrame, w: number, h: n
   };
   const surface = [0, 0, 0];
   for (let t = 0; t < index.length; t += 3) {
+    if (onProgress && t % (3 << 14) === 0) onProgress(t / index.length);
     const [a, b, c] = [corner(t), corner(t + 1), corner(t + 2)];
     const area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     if (Math.abs(area) < 1e-12) continue;

@@ -624,6 +624,10 @@ test.describe('planet export', () => {
       const start = performance.now();
       const largest = await lab.exportPlanet({ detail: 255, colour: 'vertex' });
       const ms = performance.now() - start;
+      // With its texture, 4096 wide: the bake and the PNG besides.
+      const texturedStart = performance.now();
+      const textured = await lab.exportPlanet({ detail: 255 });
+      const texturedMs = performance.now() - texturedStart;
       // Cancelled 50 ms in: how soon each promise gives up after the abort.
       const cancel = async (run: (signal: AbortSignal) => Promise<Blob>): Promise<[string, number]> => {
         const controller = new AbortController();
@@ -644,10 +648,19 @@ test.describe('planet export', () => {
         new TextDecoder().decode(new Uint8Array(buffer, 20, new DataView(buffer).getUint32(12, true))),
       );
       const vertices = json.accessors[json.meshes[0].primitives[0].attributes.POSITION].count as number;
-      return { errors, progress, sizes: [smallest.size, largest.size], ms, mesh, maps, vertices };
+      return {
+        errors,
+        progress,
+        sizes: [smallest.size, largest.size, textured.size],
+        ms,
+        texturedMs,
+        mesh,
+        maps,
+        vertices,
+      };
     });
     console.log(
-      `detail 255: ${out.sizes[1]} bytes in ${out.ms.toFixed(0)} ms; cancelled after ${out.mesh[1].toFixed(0)} ms (mesh), ${out.maps[1].toFixed(0)} ms (maps)`,
+      `detail 255: ${out.sizes[1]} bytes in ${out.ms.toFixed(0)} ms, textured ${out.sizes[2]} bytes in ${out.texturedMs.toFixed(0)} ms; cancelled after ${out.mesh[1].toFixed(0)} ms (mesh), ${out.maps[1].toFixed(0)} ms (maps)`,
     );
     expect(
       out.errors
