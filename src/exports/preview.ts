@@ -10,6 +10,12 @@ import importedVertex from '../shaders/planet/imported.vert?raw';
 
 const PREVIEW = 'planet-preview';
 const ALBEDO = '#include <planet_albedo>';
+/** glTF's sampler wraps (WebGL's codes) as three's. */
+const WRAPS: Record<number, THREE.Wrapping> = {
+  10497: THREE.RepeatWrapping,
+  33071: THREE.ClampToEdgeWrapping,
+  33648: THREE.MirroredRepeatWrapping,
+};
 
 /** Show the .glb's planet instead of the live one; null shows the live one again. */
 export async function previewPlanet(app: NoiseLab, glb: Blob | ArrayBuffer | null): Promise<void> {
@@ -49,12 +55,14 @@ export async function previewPlanet(app: NoiseLab, glb: Blob | ArrayBuffer | nul
       colorSpaceConversion: 'none',
       premultiplyAlpha: 'none',
     });
-    // glTF's texture rows run from the top (no flip), sRGB-encoded; read at its own texels, without
-    // mip-maps, as the view colours each pixel at its own point.
+    // glTF's texture rows run from the top (no flip), sRGB-encoded, wrapped as its sampler says;
+    // read at its own texels, without mip-maps, as the view colours each pixel at its own point.
     map = new THREE.Texture(image);
     map.flipY = false;
     map.colorSpace = THREE.SRGBColorSpace;
-    map.wrapS = THREE.RepeatWrapping;
+    const info = primitive!.getMaterial()!.getBaseColorTextureInfo()!;
+    map.wrapS = WRAPS[info.getWrapS()] ?? THREE.RepeatWrapping;
+    map.wrapT = WRAPS[info.getWrapT()] ?? THREE.RepeatWrapping;
     map.minFilter = THREE.LinearFilter;
     map.generateMipmaps = false;
     map.needsUpdate = true;

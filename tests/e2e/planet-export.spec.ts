@@ -4,6 +4,7 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { NodeIO } from '@gltf-transform/core';
 import { expect, test, type Page } from '@playwright/test';
+import type * as THREE from 'three';
 import validator from 'gltf-validator';
 import { twinHeights } from '../../src/gpu/palette-levels';
 import { objectNoise } from '../../src/model/object-noise';
@@ -785,13 +786,19 @@ test.describe('planet export', () => {
           await lab.previewPlanet(await lab.exportPlanet({ detail: 160, colour: c }));
           await lab.renderAt(2);
         }, colour);
-        // In place of the live planet: its own surface stops drawing while the file's shows.
+        // In place of the live planet: its own surface stops drawing while the file's shows, its
+        // texture wrapped as the file's sampler says (three's Repeat round, ClampToEdge at the poles).
         expect(
           await page.evaluate(() => {
             const planet = window.noiseLab!.app.planet.mesh;
-            return [planet.material.visible, planet.getObjectByName('planet-preview')?.type];
+            const shown = planet.getObjectByName('planet-preview') as THREE.Mesh<
+              THREE.BufferGeometry,
+              THREE.ShaderMaterial
+            >;
+            const map = shown.material.uniforms.uBaseColor!.value as THREE.Texture | null;
+            return [planet.material.visible, shown.type, map && [map.wrapS, map.wrapT]];
           }),
-        ).toEqual([false, 'Mesh']);
+        ).toEqual([false, 'Mesh', colour === 'texture' ? [1000, 1001] : null]);
         const imported = await shoot(page);
         await page.evaluate(async () => {
           await window.noiseLab!.previewPlanet(null);

@@ -74,19 +74,53 @@ describe("the texture's UVs", () => {
 });
 
 describe("the texture's bake", () => {
-  it('paints each texel whose centre a triangle holds with the palette at the height and direction interpolated there, across the date line too; the rest NaN', () => {
+  it('paints each texel whose centre a triangle holds with the palette at the height and direction interpolated there, across the date line, in the first and last rows, through a copied vertex; the rest NaN', () => {
     const [w, h] = [8, 4];
-    // One triangle crossing u = 1 and one inside. In texels (x = u w − ½, y = v h − ½), the first's
-    // corners are (6.5, 0.5), (9.9, 0.5), (6.5, 2.9); the second's (1.9, 0.7), (4.3, 0.7), (1.9, 2.5).
-    const uv = [7 / 8, 0.25, 1.3, 0.25, 7 / 8, 0.85, 0.3, 0.3, 0.6, 0.3, 0.3, 0.75];
-    const unit = [1, 0, 0, 0, 1, 0, 0, 0, 1, 0.6, 0.8, 0, 0, 0.6, 0.8, 0.8, 0, 0.6];
-    const height = [-0.6, 0.7, 0.2, 0.9, -0.9, 0.1];
-    const mesh = { unit, height, uv, index: [0, 1, 2, 3, 4, 5], from: [0, 1, 2, 3, 4, 5] };
+    // In texels (x = u w − ½, y = v h − ½): the first triangle crosses u = 1, its corners (6.5,
+    // 0.5), (9.9, 0.5), (6.5, 2.9), the first of them a copy (12) of vertex 0; the second lies
+    // inside, (1.9, 0.7), (4.3, 0.7), (1.9, 2.5); the third reaches the last row, (2.5, 2.5),
+    // (5.7, 2.5), (2.5, 3.5); the fourth the first, (4.5, −0.5), (6.8, −0.5), (4.5, 0.6).
+    const uv = [
+      0.5,
+      0.5,
+      1.3,
+      0.25,
+      7 / 8,
+      0.85,
+      0.3,
+      0.3,
+      0.6,
+      0.3,
+      0.3,
+      0.75,
+      0.375,
+      0.75,
+      0.775,
+      0.75,
+      0.375,
+      1,
+      0.625,
+      0,
+      0.7875,
+      0,
+      0.625,
+      0.275,
+      7 / 8,
+      0.25,
+    ];
+    const unit = [
+      1, 0, 0, 0, 1, 0, 0, 0, 1, 0.6, 0.8, 0, 0, 0.6, 0.8, 0.8, 0, 0.6, 0, -0.8, 0.6, 0.6, -0.8, 0, -1, 0, 0, 0, 0, -1,
+      0.8, -0.6, 0, 0, 0.8, -0.6,
+    ];
+    const height = [-0.6, 0.7, 0.2, 0.9, -0.9, 0.1, 0.4, -0.3, 0.8, -0.7, 0.3, 0.5];
+    const index = [12, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11];
+    const from = [...Array.from({ length: 12 }, (_, v) => v), 0];
+    const mesh = { unit, height, uv, index, from };
     for (const palette of ['cosine', 'gas giant'] as const) {
       const frame = { ...FRAME, palette };
       const rgb = bakeTexture(mesh, frame, w, h);
       const painted = new Set<number>();
-      for (const [first, texels] of [
+      for (const [t, texels] of [
         // Columns 8 and 9 are 0 and 1, past the date line.
         [
           0,
@@ -98,34 +132,61 @@ describe("the texture's bake", () => {
           ],
         ],
         [
-          3,
+          1,
           [
             [2, 1],
             [3, 1],
             [2, 2],
           ],
         ],
+        [
+          2,
+          [
+            [3, 3],
+            [4, 3],
+          ],
+        ],
+        [3, [[5, 0]]],
       ] as const)
         for (const [x, y] of texels) {
+          const corners = index.slice(3 * t, 3 * t + 3);
           // Weights by Cramer's rule on (x, y) = A + s (B − A) + t (C − A).
-          const p = (c: number) => [uv[2 * (first + c)]! * w - 0.5, uv[2 * (first + c) + 1]! * h - 0.5];
-          const [a, b, c] = [p(0), p(1), p(2)];
+          const p = (k: number) => [uv[2 * k]! * w - 0.5, uv[2 * k + 1]! * h - 0.5];
+          const [a, b, c] = corners.map(p) as [number[], number[], number[]];
           const det = (b[0]! - a[0]!) * (c[1]! - a[1]!) - (c[0]! - a[0]!) * (b[1]! - a[1]!);
           const s = ((x - a[0]!) * (c[1]! - a[1]!) - (c[0]! - a[0]!) * (y - a[1]!)) / det;
-          const t = ((b[0]! - a[0]!) * (y - a[1]!) - (x - a[0]!) * (b[1]! - a[1]!)) / det;
-          const weights = [1 - s - t, s, t];
+          const r = ((b[0]! - a[0]!) * (y - a[1]!) - (x - a[0]!) * (b[1]! - a[1]!)) / det;
+          const weights = [1 - s - r, s, r];
           expect(Math.min(...weights), `${x}, ${y} lies in its triangle`).toBeGreaterThanOrEqual(0);
-          const hh = weights.reduce((sum, wt, c) => sum + wt * height[first + c]!, 0);
-          const dir = [0, 1, 2].map((d) => weights.reduce((sum, wt, c) => sum + wt * unit[3 * (first + c) + d]!, 0));
+          // The vertices' own heights and directions: a copy reads its original's.
+          const original = corners.map((k) => from[k]!);
+          const hh = weights.reduce((sum, wt, q) => sum + wt * height[original[q]!]!, 0);
+          const dir = [0, 1, 2].map((d) => weights.reduce((sum, wt, q) => sum + wt * unit[3 * original[q]! + d]!, 0));
           const texel = (y * w + (x % w)) * 3;
           painted.add(texel);
           const want = linearAlbedo(planetAlbedo(hh, dir, frame));
           for (let k = 0; k < 3; k++) expect(rgb[texel + k], `${palette} ${x}, ${y}`).toBeCloseTo(want[k]!, 6);
         }
-      expect(painted.size).toBe(7);
+      expect(painted.size).toBe(10);
       for (let k = 0; k < 3 * w * h; k += 3) if (!painted.has(k)) expect(rgb[k], `texel ${k / 3}`).toBeNaN();
     }
   });
+
+  for (const detail of [6, 7])
+    it(`covers the map from an icosphere at detail ${detail}: every texel but those nearer a pole than its first ring`, () => {
+      const g = icosphere(detail);
+      const unit = g.getAttribute('position').array as Float32Array;
+      const split = seamlessUvs(unit, g.getIndex()!.array);
+      const [w, h] = [64, 32];
+      const rgb = bakeTexture({ unit, height: new Float32Array(unit.length / 3), ...split }, FRAME, w, h);
+      const missing = Array.from(
+        { length: h },
+        (_, j) => Array.from({ length: w }, (_, i) => Number.isNaN(rgb[3 * (j * w + i)]!)).filter(Boolean).length,
+      );
+      // The first ring lies 1.107 / (detail + 1) radians from the pole: a row and a half here.
+      expect(missing.slice(2, h - 2).every((n) => n === 0)).toBe(true);
+      expect(missing[0]! + missing[h - 1]!).toBeGreaterThan(0);
+    });
 });
 
 describe("sRGB's bytes", () => {
