@@ -54,6 +54,12 @@ export const GROUPS = {
     tests: ['params', 'url', 'applies', 'steps', 'custom', 'export-glsl', 'auto-driver', 'quality', 'climate'],
     break: 87,
   },
+  surface: {
+    title: "The planet's surface, maps and texture, as the exports compute them",
+    mutate: ['src/model/planet-surface.ts', 'src/model/map-directions.ts', 'src/model/planet-texture.ts'],
+    tests: ['planet-surface', 'maps', 'planet-texture'],
+    break: 94,
+  },
   planning: {
     title: "The cloud's planning: quality, Auto, the cycle, temporal reuse's rules",
     mutate: ['src/model/quality.ts', 'src/app/auto.ts', 'src/app/auto-driver.ts', 'src/cloud/temporal.ts:1-45'],

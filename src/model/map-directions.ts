@@ -57,7 +57,8 @@ export function seamlessUvs(
   const from: number[] = Array.from({ length: count }, (_, v) => v);
   const uv: number[] = Array.from(base);
   const out = new Uint32Array(index.length);
-  // A vertex moved a turn either way is shared by the triangles that move it alike.
+  // A vertex moves one way only (up from u below ½, down from above), so one copy serves every
+  // triangle that moves it.
   const turned = new Map<number, number>();
   for (let t = 0; t < index.length; t += 3) {
     const corners = [index[t]!, index[t + 1]!, index[t + 2]!];
@@ -76,12 +77,11 @@ export function seamlessUvs(
       } else {
         const turn = Math.round(centre - u);
         if (turn !== 0) {
-          const key = 2 * v + (turn > 0 ? 1 : 0);
-          let moved = turned.get(key);
+          let moved = turned.get(v);
           if (moved === undefined) {
             moved = from.push(v) - 1;
             uv.push(u + turn, base[2 * v + 1]!);
-            turned.set(key, moved);
+            turned.set(v, moved);
           }
           at = moved;
         }

@@ -129,6 +129,11 @@ describe("the planet's surface", () => {
       0.5 + 0.22 * Math.cos(6.2831853 * 1.08),
       0.38 + 0.16 * Math.cos(6.2831853 * 1.16),
     ]);
+    // And bent by the height: three quarters up at y = 0.1, band 0.4 + 0.25 × 1.8 = 0.85.
+    near(
+      at('gas giant', shareHeight(0.75, LEVELS), [0, 0.1, 0.99]),
+      [0.62, 0.5, 0.38].map((a, i) => a + [0.28, 0.22, 0.16][i]! * Math.cos(6.2831853 * (0.85 + [0, 0.08, 0.16][i]!))),
+    );
     // glTF's colours are linear: planet.frag's pow(albedo, 2.2).
     expect(linearAlbedo([0.5, 0, 1])).toEqual([0.5 ** 2.2, 0, 1]);
   });

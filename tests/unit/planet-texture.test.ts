@@ -2,7 +2,12 @@
 // icosphere split where the equirectangular map wraps and pinches, and the view's colours baked
 // texel by texel; the sRGB bytes glTF's textures hold. planet-export.spec.ts checks the file.
 import { describe, expect, it } from 'vitest';
-import { equirectangularDirection, equirectangularUv, seamlessUvs } from '../../src/model/map-directions';
+import {
+  equirectangularDirection,
+  equirectangularUnits,
+  equirectangularUv,
+  seamlessUvs,
+} from '../../src/model/map-directions';
 import { linearAlbedo, planetAlbedo, srgbBytes, type SurfaceFrame } from '../../src/model/planet-surface';
 import { bakeTexture } from '../../src/model/planet-texture';
 import { icosphere } from '../../src/planet/planet';
@@ -30,6 +35,17 @@ describe("the texture's UVs", () => {
     // The date line (−x) is u = 0, never 1.
     expect(equirectangularUv(-1, 0, 0)).toEqual([0, 0.5]);
     expect(equirectangularUv(-1, 0, -1e-9)[0]).toBeCloseTo(1, 9);
+  });
+
+  it("lists a map's directions row by row from the top, each its pixel's", () => {
+    const [w, h] = [12, 6];
+    const units = equirectangularUnits(w, h);
+    expect(units).toHaveLength(3 * w * h);
+    for (let j = 0; j < h; j++)
+      for (let i = 0; i < w; i++) {
+        const d = equirectangularDirection(i, j, w, h);
+        for (let k = 0; k < 3; k++) expect(units[3 * (j * w + i) + k]).toBeCloseTo(d[k]!, 6);
+      }
   });
 
   for (const detail of [6, 7]) {
@@ -64,6 +80,11 @@ describe("the texture's UVs", () => {
         const polar = corners.some((k) => uv[2 * k + 1]! < 0.1 || uv[2 * k + 1]! > 0.9);
         expect(Math.max(...us) - Math.min(...us), `triangle ${t / 3}`).toBeLessThanOrEqual(polar ? 0.5 : 0.1);
       }
+      // One copy a vertex moved a turn, whichever triangles move it.
+      const copies = Array.from(from.subarray(count)).filter(
+        (v) => !Number.isNaN(equirectangularUv(unit[3 * v]!, unit[3 * v + 1]!, unit[3 * v + 2]!)[0]),
+      );
+      expect(new Set(copies).size).toBe(copies.length);
       // A vertex at a pole: one copy for each of its triangles but the first; none at an edge.
       expect(poles).toBe(detail % 2 ? 2 * 6 : 0);
       // The date line's vertices, copied a turn along for the triangles past it.
@@ -79,42 +100,28 @@ describe("the texture's bake", () => {
     // In texels (x = u w − ½, y = v h − ½): the first triangle crosses u = 1, its corners (6.5,
     // 0.5), (9.9, 0.5), (6.5, 2.9), the first of them a copy (12) of vertex 0; the second lies
     // inside, (1.9, 0.7), (4.3, 0.7), (1.9, 2.5); the third reaches the last row, (2.5, 2.5),
-    // (5.7, 2.5), (2.5, 3.5); the fourth the first, (4.5, −0.5), (6.8, −0.5), (4.5, 0.6).
+    // (5.7, 2.5), (2.5, 3.5); the fourth the first, (4.5, −0.5), (6.8, −0.5), (4.5, 0.6). The
+    // fifth and sixth share the edge x + y = 7 through the centres (6, 1) and (5, 2): (4.6, 0.6),
+    // (6.4, 0.6), (4.6, 2.4) and (6.4, 0.6), (6.4, 2.4), (4.6, 2.4). The last has no area, on (2, 1).
+    // biome-ignore format: a triangle's corners a line
     const uv = [
-      0.5,
-      0.5,
-      1.3,
-      0.25,
-      7 / 8,
-      0.85,
-      0.3,
-      0.3,
-      0.6,
-      0.3,
-      0.3,
-      0.75,
-      0.375,
-      0.75,
-      0.775,
-      0.75,
-      0.375,
-      1,
-      0.625,
-      0,
-      0.7875,
-      0,
-      0.625,
-      0.275,
-      7 / 8,
-      0.25,
-    ];
+      [0.5, 0.5], [1.3, 0.25], [7 / 8, 0.85],
+      [0.3, 0.3], [0.6, 0.3], [0.3, 0.75],
+      [0.375, 0.75], [0.775, 0.75], [0.375, 1],
+      [0.625, 0], [0.7875, 0], [0.625, 0.275],
+      [7 / 8, 0.25],
+      [0.6375, 0.275], [0.8625, 0.275], [0.6375, 0.725], [0.8625, 0.725],
+      [0.3125, 0.375],
+    ].flat();
+    // biome-ignore format: six vertices a line
     const unit = [
-      1, 0, 0, 0, 1, 0, 0, 0, 1, 0.6, 0.8, 0, 0, 0.6, 0.8, 0.8, 0, 0.6, 0, -0.8, 0.6, 0.6, -0.8, 0, -1, 0, 0, 0, 0, -1,
-      0.8, -0.6, 0, 0, 0.8, -0.6,
-    ];
+      [1, 0, 0], [0, 1, 0], [0, 0, 1], [0.6, 0.8, 0], [0, 0.6, 0.8], [0.8, 0, 0.6],
+      [0, -0.8, 0.6], [0.6, -0.8, 0], [-1, 0, 0], [0, 0, -1], [0.8, -0.6, 0], [0, 0.8, -0.6],
+    ].flat();
     const height = [-0.6, 0.7, 0.2, 0.9, -0.9, 0.1, 0.4, -0.3, 0.8, -0.7, 0.3, 0.5];
-    const index = [12, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11];
-    const from = [...Array.from({ length: 12 }, (_, v) => v), 0];
+    const index = [12, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 14, 15, 14, 16, 15, 17, 17, 17];
+    // The copies: 12 of vertex 0; 13–16 of 3, 4, 6, 7; 17 of 1.
+    const from = [...Array.from({ length: 12 }, (_, v) => v), 0, 3, 4, 6, 7, 1];
     const mesh = { unit, height, uv, index, from };
     for (const palette of ['cosine', 'gas giant'] as const) {
       const frame = { ...FRAME, palette };
@@ -147,6 +154,15 @@ describe("the texture's bake", () => {
           ],
         ],
         [3, [[5, 0]]],
+        [
+          4,
+          [
+            [5, 1],
+            [6, 1],
+            [5, 2],
+          ],
+        ],
+        [5, [[6, 2]]],
       ] as const)
         for (const [x, y] of texels) {
           const corners = index.slice(3 * t, 3 * t + 3);
@@ -157,7 +173,8 @@ describe("the texture's bake", () => {
           const s = ((x - a[0]!) * (c[1]! - a[1]!) - (c[0]! - a[0]!) * (y - a[1]!)) / det;
           const r = ((b[0]! - a[0]!) * (y - a[1]!) - (x - a[0]!) * (b[1]! - a[1]!)) / det;
           const weights = [1 - s - r, s, r];
-          expect(Math.min(...weights), `${x}, ${y} lies in its triangle`).toBeGreaterThanOrEqual(0);
+          // On the shared edge a weight is 0 to rounding.
+          expect(Math.min(...weights), `${x}, ${y} lies in its triangle`).toBeGreaterThan(-1e-12);
           // The vertices' own heights and directions: a copy reads its original's.
           const original = corners.map((k) => from[k]!);
           const hh = weights.reduce((sum, wt, q) => sum + wt * height[original[q]!]!, 0);
@@ -167,7 +184,7 @@ describe("the texture's bake", () => {
           const want = linearAlbedo(planetAlbedo(hh, dir, frame));
           for (let k = 0; k < 3; k++) expect(rgb[texel + k], `${palette} ${x}, ${y}`).toBeCloseTo(want[k]!, 6);
         }
-      expect(painted.size).toBe(10);
+      expect(painted.size).toBe(14);
       for (let k = 0; k < 3 * w * h; k += 3) if (!painted.has(k)) expect(rgb[k], `texel ${k / 3}`).toBeNaN();
     }
   });
@@ -187,6 +204,16 @@ describe("the texture's bake", () => {
       expect(missing.slice(2, h - 2).every((n) => n === 0)).toBe(true);
       expect(missing[0]! + missing[h - 1]!).toBeGreaterThan(0);
     });
+
+  it('says how far it is every 16,384 triangles', () => {
+    const g = icosphere(40);
+    const unit = g.getAttribute('position').array as Float32Array;
+    const split = seamlessUvs(unit, g.getIndex()!.array);
+    const seen: number[] = [];
+    bakeTexture({ unit, height: new Float32Array(unit.length / 3), ...split }, FRAME, 64, 32, (f) => seen.push(f));
+    const triangles = split.index.length / 3;
+    expect(seen).toEqual(Array.from({ length: Math.ceil(triangles / 16384) }, (_, k) => (16384 * k) / triangles));
+  });
 });
 
 describe("sRGB's bytes", () => {
