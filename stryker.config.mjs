@@ -52,7 +52,7 @@ export const GROUPS = {
     title: 'The model: the schema, the store, the links, what applies',
     mutate: ['src/model/params.ts', 'src/model/store.ts', 'src/panel/url.ts', 'src/panel/applies.ts'],
     tests: ['params', 'url', 'applies', 'steps', 'custom', 'export-glsl', 'auto-driver', 'quality', 'climate'],
-    break: 87,
+    break: 97,
   },
   surface: {
     title: "The planet's surface, maps and texture, as the exports compute them",
