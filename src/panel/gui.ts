@@ -104,7 +104,11 @@ export function createGui(store: ParamStore, actions: GuiActions, can: Capabilit
       "Saves the noise view's source as a greyscale PNG, with the size, bits and tiling above.",
     ],
     ['copyGlsl', 'Copy GLSL', "Copies the source's noise as one self-contained GLSL function."],
-    ['exportPlanet', 'Export planet (.glb)', 'The planet as drawn, a glTF mesh at Mesh detail in Mesh colour. Click again to cancel.'],
+    [
+      'exportPlanet',
+      'Export planet (.glb)',
+      'The planet as drawn, a glTF mesh at Mesh detail in Mesh colour. Click again to cancel.',
+    ],
     [
       'exportMaps',
       'Save planet maps',
