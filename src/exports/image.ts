@@ -5,6 +5,7 @@
 import type { NoiseLab } from '../app/app';
 import { SOURCES, objectNoise, type Source } from '../model/object-noise';
 import { encodePng } from './encode';
+import { isPixelSize } from './size';
 
 export interface ExportImageOptions {
   source?: Source;
@@ -28,7 +29,7 @@ export function exportSettings(app: NoiseLab, options: ExportImageOptions = {}):
   const tile = options.tile ?? ((p.export.tile as boolean) && p.explorer.surface === 'plane');
   if (!SOURCES.includes(source))
     throw new RangeError(`exportImage: source must be 'planet' or 'cloud', not ${JSON.stringify(source)}`);
-  if (typeof size !== 'number' || !Number.isInteger(size) || size < 64 || size > 4096)
+  if (!isPixelSize(size))
     throw new RangeError(`exportImage: size must be a whole number of pixels from 64 to 4096, not ${String(size)}`);
   if (bits !== 8 && bits !== 16) throw new RangeError(`exportImage: bits must be 8 or 16, not ${String(bits)}`);
   if (typeof tile !== 'boolean') throw new TypeError(`exportImage: tile must be true or false, not ${String(tile)}`);

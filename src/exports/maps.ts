@@ -8,6 +8,7 @@ import { srgbBytes } from '../model/planet-surface';
 import { MAP_LAYOUTS } from '../model/params';
 import { encodePng } from './encode';
 import { planetSurface } from './planet';
+import { isPixelSize } from './size';
 
 export type MapLayout = (typeof MAP_LAYOUTS)[number];
 
@@ -49,7 +50,7 @@ export async function exportMaps(
   const panel = app.store.params.export.size as number;
   const size = options.size ?? panel - (panel % 4);
   const layout = options.layout ?? (app.store.params.export.layout as MapLayout);
-  if (typeof size !== 'number' || !Number.isInteger(size) || size < 64 || size > 4096 || size % 4 !== 0)
+  if (!isPixelSize(size, 4))
     throw new RangeError(
       `exportMaps: size must be a whole number of pixels from 64 to 4096, a multiple of 4, not ${String(size)}`,
     );

@@ -14,6 +14,7 @@ import type { BakeMesh } from '../model/planet-texture';
 import type { SurfaceFrame } from '../model/planet-surface';
 import { icosphere } from '../planet/planet';
 import { encodePng } from './encode';
+import { isPixelSize, PIXEL_SIZES } from './size';
 import type { BakeRequest, SurfaceRequest, SurfaceResult } from './surface-worker';
 
 export interface ExportPlanetOptions {
@@ -35,7 +36,10 @@ export interface ExportPlanetOptions {
  * 4096 from detail 90: a coast finer than a triangle still has texels to step in.
  */
 export const textureWidth = (detail: number): number =>
-  Math.min(4096, Math.max(64, 2 ** Math.ceil(Math.log2((4 * 2 * Math.PI * (detail + 1)) / 1.1071487))));
+  Math.min(
+    PIXEL_SIZES[1],
+    Math.max(PIXEL_SIZES[0], 2 ** Math.ceil(Math.log2((4 * 2 * Math.PI * (detail + 1)) / 1.1071487))),
+  );
 
 /** An icosphere's vertices at a detail: ten faces' grids of (detail + 1)² and two poles. */
 export const meshVertices = (detail: number): number => 10 * (detail + 1) ** 2 + 2;
@@ -200,7 +204,7 @@ export async function exportPlanet(app: NoiseLab, options: ExportPlanetOptions =
     throw new RangeError(`exportPlanet: colour must be 'texture' or 'vertex', not ${JSON.stringify(colour)}`);
   const size = options.size ?? textureWidth(detail);
   const textured = colour === 'texture';
-  if (textured && (typeof size !== 'number' || !Number.isInteger(size) || size < 64 || size > 4096 || size % 2 !== 0))
+  if (textured && !isPixelSize(size, 2))
     throw new RangeError(
       `exportPlanet: the texture's size must be an even whole number of pixels from 64 to 4096, not ${String(size)}`,
     );
